@@ -1,0 +1,27 @@
+# Two commands do all set-up on a fresh machine: `make demo` and `make test`.
+PYTHON ?= python3
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.mpv-installed
+
+.PHONY: demo test test-slow bench clean
+
+$(STAMP): setup.py setup.cfg package.xml
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[ros,test]"
+	@touch $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/mpv demo all
+
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+test-slow: $(STAMP)
+	$(PY) -m pytest -q -m slow
+
+bench: $(STAMP)
+	$(VENV)/bin/mpv bench --collision
+
+clean:
+	rm -rf $(VENV) mpv_out build *.egg-info

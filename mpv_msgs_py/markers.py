@@ -1,0 +1,550 @@
+"""Obstacle edits and path traces as ``visualization_msgs/MarkerArray``.
+
+Obstacles (``~/obstacles``): a marker's identity ``(ns, id)`` is the obstacle name
+(:func:`obstacle_name`, :func:`marker_identity`); ADD/MODIFY puts a CUBE, SPHERE or
+CYLINDER, DELETE removes one, DELETEALL clears the world. An array is converted as a
+whole or rejected as a whole.
+
+Ranked paths (``~/markers``): one LINE_STRIP per end-effector trace in namespace
+``ranked_paths`` (id = rank), the active path again, thicker and green, in namespace
+``active_path`` (id = its rank), preceded by a DELETEALL so stale traces vanish.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import Sequence
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Point
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import Marker, MarkerArray
+
+from mpv_planner.changes import Change, ClearObstacles, PutObstacle, RemoveObstacle
+from mpv_planner.errors import MessageError, WorldError
+from mpv_planner.world import Obstacle
+
+from .conversions import stamp_or_zero
+
+_INT32_MIN, _INT32_MAX = -(2**31), 2**31 - 1
+_ID_SUFFIX = re.compile(r"^(.*)/(-?[1-9][0-9]*)$", re.DOTALL)
+
+_SHAPE_OF_TYPE = {Marker.CUBE: "box", Marker.SPHERE: "sphere", Marker.CYLINDER: "cylinder"}
+_TYPE_OF_SHAPE = {v: k for k, v in _SHAPE_OF_TYPE.items()}
+_VALID_TYPES = "CUBE (1), SPHERE (2), CYLINDER (3)"
+_VALID_ACTIONS = "ADD/MODIFY (0), DELETE (2), DELETEALL (3)"
+_SCALE_TOLERANCE = 1e-9
+"""Relative tolerance for the equal scale components of spheres (x=y=z) and cylinders (x=y)."""
+
+OBSTACLE_COLOR = (0.85, 0.45, 0.15, 0.6)
+"""RGBA of obstacle markers we create."""
+
+RANKED_PATHS_NS = "ranked_paths"
+"""Default marker namespace of ranked path traces."""
+ACTIVE_PATH_NS = "active_path"
+"""Marker namespace of the active path trace."""
+RANKED_PATH_WIDTH = 0.004
+"""Line width of ranked path traces [m]."""
+ACTIVE_PATH_WIDTH = 0.012
+"""Line width of the active path trace [m]."""
+ACTIVE_PATH_COLOR = (0.1, 0.9, 0.2, 1.0)
+"""RGBA of the active path trace."""
+
+
+# -------------------------------------------------------------------------- identity
+
+
+def _split_suffix(name: str) -> tuple[str, int] | None:
+    m = _ID_SUFFIX.match(name)
+    if m is None:
+        return None
+    i = int(m.group(2))
+    if not _INT32_MIN <= i <= _INT32_MAX:
+        return None
+    return m.group(1), i
+
+
+def obstacle_name(ns: str, id: int) -> str:  # noqa: A002 - the marker field is called id
+    """The obstacle name of marker identity ``(ns, id)``: ``ns`` if id is 0, else ``"ns/id"``.
+
+    Inverse of :func:`marker_identity` for every identity this accepts.
+
+    Args:
+        ns: marker namespace.
+        id: marker id (int32).
+
+    Returns:
+        The obstacle name.
+
+    Raises:
+        MessageError: if the name would be empty (ns "" and id 0), or ``ns`` itself
+            ends in ``"/<nonzero int>"`` while id is 0 (ambiguous: it would be the same
+            name as ``(ns_prefix, int)``).
+    """
+    if not isinstance(ns, str):
+        raise MessageError(f"marker ns must be a string, got {ns!r}")
+    if isinstance(id, bool) or not isinstance(id, (int, np.integer)) or not _INT32_MIN <= int(id) <= _INT32_MAX:
+        raise MessageError(f"marker (ns={ns!r}) id must be an int32, got {id!r}")
+    id = int(id)  # noqa: A001
+    if id != 0:
+        return f"{ns}/{id}"
+    if not ns:
+        raise MessageError("marker (ns='', id=0) has no identity: give a non-empty ns or a nonzero id")
+    split = _split_suffix(ns)
+    if split is not None:
+        raise MessageError(
+            f"marker (ns={ns!r}, id=0) is ambiguous with (ns={split[0]!r}, id={split[1]}); "
+            f"use ns={split[0]!r}, id={split[1]}"
+        )
+    return ns
+
+
+def marker_identity(name: str) -> tuple[str, int]:
+    """The marker identity ``(ns, id)`` of an obstacle name.
+
+    A trailing ``"/<nonzero int32>"`` (canonical decimal, no leading zeros or ``+``)
+    is the id, everything before it the ns; any other name is ``(name, 0)``.
+
+    Args:
+        name: obstacle name (non-empty).
+
+    Returns:
+        ``(ns, id)`` with ``obstacle_name(ns, id) == name``.
+
+    Raises:
+        MessageError: for an empty or non-string name.
+    """
+    if not isinstance(name, str) or not name:
+        raise MessageError(f"obstacle name must be a non-empty string, got {name!r}")
+    split = _split_suffix(name)
+    return split if split is not None else (name, 0)
+
+
+def _label(marker: Marker) -> str:
+    return f"marker (ns={marker.ns!r}, id={marker.id})"
+
+
+# ---------------------------------------------------------------------------- poses
+
+
+def quaternion_to_rpy(x: float, y: float, z: float, w: float) -> tuple[float, float, float]:
+    """URDF roll, pitch, yaw of a quaternion (normalised first): R = Rz(yaw) Ry(pitch) Rx(roll).
+
+    Accurate also at gimbal lock (pitch = +-pi/2): yaw is taken first, the rest is
+    decomposed from Rz(-yaw) R, so ``rpy_to_matrix`` of the result reproduces R to
+    rounding error.
+
+    Args:
+        x, y, z, w: quaternion components.
+
+    Returns:
+        ``(roll, pitch, yaw)`` [rad], pitch in [-pi/2, pi/2].
+
+    Raises:
+        MessageError: for a non-finite or zero (norm < 1e-12) quaternion.
+    """
+    q = np.array([x, y, z, w], dtype=float)
+    if not np.all(np.isfinite(q)):
+        raise MessageError(f"quaternion must be finite, got (x, y, z, w) = {tuple(float(v) for v in q)}")
+    norm = float(np.linalg.norm(q))
+    if norm < 1e-12:
+        raise MessageError(f"quaternion must be non-zero, got (x, y, z, w) = {tuple(float(v) for v in q)}")
+    x, y, z, w = q / norm
+    r00 = 1 - 2 * (y * y + z * z)
+    r10 = 2 * (x * y + w * z)
+    yaw = math.atan2(r10, r00)
+    # R' = Rz(-yaw) R = Ry(pitch) Rx(roll) = [[cp, sp sr, sp cr], [0, cr, -sr], [-sp, cp sr, cp cr]]
+    r = np.array(
+        [
+            [r00, 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [r10, 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    rp = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]]) @ r
+    pitch = math.atan2(-rp[2, 0], rp[0, 0])
+    roll = math.atan2(-rp[1, 2], rp[1, 1])
+    return (roll, pitch, yaw)
+
+
+def rpy_to_quaternion(roll: float, pitch: float, yaw: float) -> tuple[float, float, float, float]:
+    """Unit quaternion ``(x, y, z, w)`` of URDF roll, pitch, yaw (R = Rz(yaw) Ry(pitch) Rx(roll)).
+
+    Args:
+        roll, pitch, yaw: angles [rad].
+
+    Returns:
+        ``(x, y, z, w)`` with w >= 0.
+    """
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    q = (
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+        cr * cp * cy + sr * sp * sy,
+    )
+    return tuple(-v for v in q) if q[3] < 0 else q  # type: ignore[return-value]
+
+
+# ------------------------------------------------------------------------ obstacles
+
+
+def _read_obstacle(marker: Marker, name: str) -> Obstacle:
+    label = _label(marker)
+    if marker.type not in _SHAPE_OF_TYPE:
+        raise MessageError(f"{label}: unknown type {marker.type!r}; valid types: {_VALID_TYPES}")
+    shape = _SHAPE_OF_TYPE[marker.type]
+    s = (float(marker.scale.x), float(marker.scale.y), float(marker.scale.z))
+    if not all(math.isfinite(v) and v > 0.0 for v in s):
+        raise MessageError(f"{label}: scale must be positive and finite, got (x, y, z) = {s}")
+
+    def same(a: float, b: float) -> bool:
+        return abs(a - b) <= _SCALE_TOLERANCE * max(abs(a), abs(b))
+
+    if shape == "box":
+        size: tuple[float, ...] = s
+    elif shape == "sphere":
+        if not (same(s[0], s[1]) and same(s[0], s[2])):
+            raise MessageError(
+                f"{label}: a SPHERE needs scale x = y = z (the diameter), got (x, y, z) = {s}; "
+                f"use a CUBE or equal scales"
+            )
+        size = (s[0] / 2.0,)
+    else:
+        if not same(s[0], s[1]):
+            raise MessageError(
+                f"{label}: a CYLINDER needs scale x = y (the diameter) and z = length, got (x, y, z) = {s}"
+            )
+        size = (s[0] / 2.0, s[2])
+    p = marker.pose.position
+    xyz = (float(p.x), float(p.y), float(p.z))
+    if not all(math.isfinite(v) for v in xyz):
+        raise MessageError(f"{label}: position must be finite, got (x, y, z) = {xyz}")
+    o = marker.pose.orientation
+    try:
+        rpy = quaternion_to_rpy(o.x, o.y, o.z, o.w)
+    except MessageError as e:
+        raise MessageError(f"{label}: {e}") from e
+    try:
+        return Obstacle(name=name, shape=shape, size=size, xyz=xyz, rpy=rpy)
+    except WorldError as e:  # not expected after the checks above
+        raise MessageError(f"{label}: {e}") from e
+
+
+def _check_frame(marker: Marker, world_frame: str, required: bool) -> None:
+    frame = marker.header.frame_id
+    if frame == world_frame or (not required and frame == ""):
+        return
+    raise MessageError(
+        f"{_label(marker)}: header.frame_id {frame!r} is not the world frame; "
+        f"expected frame_id {world_frame!r} (no transforms are applied)"
+    )
+
+
+def read_obstacle_markers(msg: MarkerArray, world_frame: str) -> list[Change]:
+    """The obstacle changes of a ``visualization_msgs/MarkerArray``, in array order.
+
+    * ADD/MODIFY (0) -> :class:`PutObstacle`: CUBE (scale = full extents x, y, z),
+      SPHERE (scale x = y = z = diameter), CYLINDER (scale x = y = diameter,
+      z = length along the local z axis). The pose (position, quaternion, normalised)
+      becomes xyz and URDF rpy. ``header.frame_id`` must be ``world_frame``.
+    * DELETE (2) -> :class:`RemoveObstacle` of the marker's identity.
+    * DELETEALL (3) with an empty ns -> :class:`ClearObstacles`. A DELETEALL with a
+      non-empty ns (delete that namespace only) is rejected rather than widened to
+      clear every obstacle.
+
+    For DELETE and DELETEALL the frame is irrelevant: an empty ``frame_id`` is accepted,
+    any other must still be ``world_frame``. Colour, lifetime and the rest are ignored.
+
+    Args:
+        msg: the received array.
+        world_frame: the planning world frame (URDF root link).
+
+    Returns:
+        One change per marker.
+
+    Raises:
+        MessageError: for any malformed marker (unknown type or action, NaN, a
+            non-positive size, unequal sphere/cylinder diameters, a zero quaternion,
+            a wrong frame, an identity without a name); the message names the marker
+            ``(ns, id)``, the bad value and the valid options. Nothing is returned
+            for the other markers of the array.
+    """
+    changes: list[Change] = []
+    for marker in msg.markers:
+        action = marker.action
+        if action == Marker.DELETEALL:
+            _check_frame(marker, world_frame, required=False)
+            if marker.ns:
+                raise MessageError(
+                    f"{_label(marker)}: DELETEALL of one namespace is not supported; "
+                    f"send ns '' to clear all obstacles, or DELETE them by id"
+                )
+            changes.append(ClearObstacles())
+            continue
+        if action not in (Marker.ADD, Marker.DELETE):
+            raise MessageError(f"{_label(marker)}: unknown action {action!r}; valid actions: {_VALID_ACTIONS}")
+        try:
+            name = obstacle_name(marker.ns, marker.id)
+        except MessageError as e:
+            raise MessageError(f"{_label(marker)}: {e}") from e
+        if action == Marker.DELETE:
+            _check_frame(marker, world_frame, required=False)
+            changes.append(RemoveObstacle(name))
+        else:
+            _check_frame(marker, world_frame, required=True)
+            changes.append(PutObstacle(_read_obstacle(marker, name)))
+    return changes
+
+
+def _color(rgba: Sequence[float]) -> ColorRGBA:
+    r, g, b, a = (float(v) for v in rgba)
+    return ColorRGBA(r=r, g=g, b=b, a=a)
+
+
+def _header_marker(frame: str, stamp: Time | None) -> Marker:
+    m = Marker()
+    m.header.frame_id = str(frame)
+    m.header.stamp = stamp_or_zero(stamp)
+    return m
+
+
+def create_obstacle_markers(obstacles: Sequence[Obstacle], frame: str, stamp: Time | None = None) -> MarkerArray:
+    """ADD markers for obstacles; :func:`read_obstacle_markers` turns them back into equal obstacles.
+
+    Args:
+        obstacles: the obstacles.
+        frame: ``header.frame_id`` (the world frame).
+        stamp: header stamp; None gives a zero stamp.
+
+    Returns:
+        One CUBE, SPHERE or CYLINDER marker per obstacle, identity from its name.
+
+    Raises:
+        MessageError: for something that is not an :class:`Obstacle`.
+    """
+    out = MarkerArray()
+    markers = []
+    for ob in obstacles:
+        if not isinstance(ob, Obstacle):
+            raise MessageError(f"expected an Obstacle, got {type(ob).__name__}")
+        m = _header_marker(frame, stamp)
+        m.ns, m.id = marker_identity(ob.name)
+        m.type = _TYPE_OF_SHAPE[ob.shape]
+        m.action = Marker.ADD
+        if ob.shape == "box":
+            sx, sy, sz = ob.size
+        elif ob.shape == "sphere":
+            sx = sy = sz = 2.0 * ob.size[0]
+        else:
+            sx = sy = 2.0 * ob.size[0]
+            sz = ob.size[1]
+        m.scale.x, m.scale.y, m.scale.z = float(sx), float(sy), float(sz)
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = (float(v) for v in ob.xyz)
+        qx, qy, qz, qw = rpy_to_quaternion(*ob.rpy)
+        m.pose.orientation.x, m.pose.orientation.y = float(qx), float(qy)
+        m.pose.orientation.z, m.pose.orientation.w = float(qz), float(qw)
+        m.color = _color(OBSTACLE_COLOR)
+        markers.append(m)
+    out.markers = markers
+    return out
+
+
+def create_obstacle_deletions(names: Sequence[str], frame: str, stamp: Time | None = None) -> MarkerArray:
+    """DELETE markers for obstacles by name.
+
+    Args:
+        names: obstacle names.
+        frame: ``header.frame_id`` (the world frame).
+        stamp: header stamp; None gives a zero stamp.
+
+    Returns:
+        One DELETE marker per name.
+
+    Raises:
+        MessageError: for an empty or non-string name.
+    """
+    if isinstance(names, str):
+        raise MessageError(f"names must be a sequence of names, got the string {names!r}")
+    out = MarkerArray()
+    markers = []
+    for name in names:
+        m = _header_marker(frame, stamp)
+        m.ns, m.id = marker_identity(name)
+        m.action = Marker.DELETE
+        markers.append(m)
+    out.markers = markers
+    return out
+
+
+def create_delete_all(frame: str, stamp: Time | None = None) -> MarkerArray:
+    """A single DELETEALL marker (ns ''): clears every obstacle, or every RViz marker of a topic.
+
+    Args:
+        frame: ``header.frame_id``.
+        stamp: header stamp; None gives a zero stamp.
+
+    Returns:
+        The array.
+    """
+    out = MarkerArray()
+    out.markers = [_delete_all_marker(frame, stamp)]
+    return out
+
+
+def _delete_all_marker(frame: str, stamp: Time | None) -> Marker:
+    m = _header_marker(frame, stamp)
+    m.action = Marker.DELETEALL
+    return m
+
+
+# ------------------------------------------------------------------------ path traces
+
+
+def _trace(trace: object, k: int) -> np.ndarray:
+    try:
+        arr = np.array(trace, dtype=float)
+    except (TypeError, ValueError) as e:
+        raise MessageError(f"trace {k} must be an (m, 3) array of numbers") from e
+    if arr.ndim != 2 or arr.shape[1] != 3 or arr.shape[0] < 1:
+        raise MessageError(f"trace {k} must have shape (m >= 1, 3), got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise MessageError(f"trace {k} must be finite")
+    return arr
+
+
+def _rank_color(k: int, count: int) -> tuple[float, float, float, float]:
+    """Best rank blue, worst grey-violet."""
+    f = 0.0 if count <= 1 else k / (count - 1)
+    return (0.2 + 0.4 * f, 0.4 - 0.1 * f, 1.0 - 0.4 * f, 0.8 - 0.4 * f)
+
+
+def _line_strip(frame: str, stamp: Time | None, ns: str, id: int, points: np.ndarray,  # noqa: A002
+                width: float, rgba: Sequence[float]) -> Marker:
+    m = _header_marker(frame, stamp)
+    m.ns, m.id = ns, int(id)
+    m.type = Marker.LINE_STRIP
+    m.action = Marker.ADD
+    m.scale.x = float(width)
+    m.color = _color(rgba)
+    m.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in points]
+    return m
+
+
+def create_path_markers(
+    traces: Sequence[np.ndarray],
+    frame: str,
+    active: int | None = None,
+    ns: str = RANKED_PATHS_NS,
+    stamp: Time | None = None,
+) -> MarkerArray:
+    """End-effector traces of ranked paths as LINE_STRIP markers.
+
+    The array starts with a DELETEALL marker (so traces of an earlier, longer ranking
+    vanish), then one LINE_STRIP per trace in namespace ``ns`` with id = rank
+    (thin, coloured from blue for rank 0 to grey for the last), then, if ``active`` is
+    given, that trace again in namespace ``"active_path"`` with id = its rank, thicker
+    and green.
+
+    Args:
+        traces: per ranked path, the (m, 3) end-effector positions [m] in ``frame``.
+        frame: ``header.frame_id``.
+        active: rank (index into ``traces``) of the path being executed, or None.
+        ns: namespace of the ranked traces (must differ from ``"active_path"``).
+        stamp: header stamp; None gives a zero stamp.
+
+    Returns:
+        The array.
+
+    Raises:
+        MessageError: for a trace that is not (m >= 1, 3) finite, an ``active`` index
+            out of range, or ``ns`` equal to ``"active_path"``.
+    """
+    arrays = [_trace(t, k) for k, t in enumerate(traces)]
+    if ns == ACTIVE_PATH_NS or not isinstance(ns, str):
+        raise MessageError(f"ranked path namespace must be a string other than {ACTIVE_PATH_NS!r}, got {ns!r}")
+    if active is not None and (
+        isinstance(active, bool) or not isinstance(active, (int, np.integer)) or not 0 <= active < len(arrays)
+    ):
+        raise MessageError(f"active path must be None or a rank in [0, {len(arrays) - 1}], got {active!r}")
+    markers = [_delete_all_marker(frame, stamp)]
+    for k, pts in enumerate(arrays):
+        markers.append(_line_strip(frame, stamp, ns, k, pts, RANKED_PATH_WIDTH, _rank_color(k, len(arrays))))
+    if active is not None:
+        a = int(active)
+        markers.append(_line_strip(frame, stamp, ACTIVE_PATH_NS, a, arrays[a], ACTIVE_PATH_WIDTH, ACTIVE_PATH_COLOR))
+    out = MarkerArray()
+    out.markers = markers
+    return out
+
+
+def _points(m: Marker) -> np.ndarray:
+    return np.array([[p.x, p.y, p.z] for p in m.points], dtype=float).reshape(len(m.points), 3)
+
+
+def read_path_markers(msg: MarkerArray, ns: str = RANKED_PATHS_NS) -> list[np.ndarray]:
+    """The ranked traces of a :func:`create_path_markers` array, in id (rank) order.
+
+    Markers of other namespaces (``"active_path"``), DELETE/DELETEALL markers and
+    other types are skipped.
+
+    Args:
+        msg: the array.
+        ns: namespace of the ranked traces.
+
+    Returns:
+        One (m, 3) array per LINE_STRIP in ``ns``, sorted by id.
+
+    Raises:
+        MessageError: if an id appears twice in ``ns``.
+    """
+    found: dict[int, np.ndarray] = {}
+    for m in msg.markers:
+        if m.ns == ns and m.action == Marker.ADD and m.type == Marker.LINE_STRIP:
+            if m.id in found:
+                raise MessageError(f"path marker (ns={ns!r}, id={m.id}) appears twice")
+            found[m.id] = _points(m)
+    return [found[i] for i in sorted(found)]
+
+
+def read_active_path(msg: MarkerArray) -> tuple[int, np.ndarray] | None:
+    """The active trace of a :func:`create_path_markers` array.
+
+    Args:
+        msg: the array.
+
+    Returns:
+        ``(rank, (m, 3) trace)`` of the LINE_STRIP in namespace ``"active_path"``
+        (the last one if several), or None when there is none.
+    """
+    result = None
+    for m in msg.markers:
+        if m.ns == ACTIVE_PATH_NS and m.action == Marker.ADD and m.type == Marker.LINE_STRIP:
+            result = (int(m.id), _points(m))
+    return result
+
+
+__all__ = [
+    "OBSTACLE_COLOR",
+    "RANKED_PATHS_NS",
+    "ACTIVE_PATH_NS",
+    "RANKED_PATH_WIDTH",
+    "ACTIVE_PATH_WIDTH",
+    "ACTIVE_PATH_COLOR",
+    "obstacle_name",
+    "marker_identity",
+    "quaternion_to_rpy",
+    "rpy_to_quaternion",
+    "read_obstacle_markers",
+    "create_obstacle_markers",
+    "create_obstacle_deletions",
+    "create_delete_all",
+    "create_path_markers",
+    "read_path_markers",
+    "read_active_path",
+]

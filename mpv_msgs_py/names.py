@@ -1,0 +1,89 @@
+"""Topic, service and node names and QoS profiles of the mpv_planner ROS interface.
+
+Every name of DESIGN §5 is defined here once; the node, the tests and any tool use
+these constants instead of string literals. Names starting with ``~/`` are private to
+the node (``/<namespace>/mpv_planner/obstacles`` ...), so namespacing and remapping
+work as usual.
+
+QoS choices:
+
+* ``LATCHED_QOS`` (reliable, transient-local, keep last 1) for the outputs
+  ``~/trajectory``, ``~/markers`` and ``~/status``: a subscriber that starts late
+  (RViz, a controller bridge, ``ros2 topic echo``) still gets the latest value. A
+  subscriber must ask for transient-local durability to receive the stored sample;
+  a volatile subscriber is compatible but only gets later samples.
+* ``INPUT_QOS`` (reliable, volatile, keep last 10) for ``~/obstacles`` and
+  ``~/joint_faults``: every change message counts (a DELETE lost would leave a ghost
+  obstacle), so delivery is reliable and a burst of up to 10 messages is queued while
+  the node is busy recovering. Volatile, because a late-joining planner must not
+  replay stale edits; publishers may be volatile or transient-local.
+* ``JOINT_STATES_QOS`` (best effort, volatile, keep last 10) for ``/joint_states``:
+  only the latest state matters and a lost sample is replaced by the next one. A
+  best-effort subscription matches both reliable publishers
+  (``joint_state_publisher``, ``ros2_control``'s broadcaster) and best-effort ones
+  (simulators, sensor-data drivers), whereas a reliable subscription would silently
+  get nothing from a best-effort publisher.
+"""
+
+from __future__ import annotations
+
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+NODE_NAME = "mpv_planner"
+"""Default node name."""
+
+OBSTACLES_TOPIC = "~/obstacles"
+"""Subscription, ``visualization_msgs/MarkerArray``: obstacle edits."""
+JOINT_FAULTS_TOPIC = "~/joint_faults"
+"""Subscription, ``diagnostic_msgs/DiagnosticArray``: joint locks, limits and recoveries."""
+JOINT_STATES_TOPIC = "/joint_states"
+"""Subscription, ``sensor_msgs/JointState``: the robot's current configuration."""
+TRAJECTORY_TOPIC = "~/trajectory"
+"""Publication, ``trajectory_msgs/JointTrajectory``: the latest planned trajectory."""
+STATUS_TOPIC = "~/status"
+"""Publication, ``diagnostic_msgs/DiagnosticArray``: roadmap, ranking and recovery status."""
+MARKERS_TOPIC = "~/markers"
+"""Publication, ``visualization_msgs/MarkerArray``: end-effector traces of ranked paths."""
+RANK_SERVICE = "~/rank"
+"""Service, ``std_srvs/Trigger``: build roadmap, diverse paths and ranking."""
+QUERY_SERVICE = "~/query"
+"""Service, ``std_srvs/Trigger``: solve start -> goal in the current C-space."""
+
+LATCHED_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=1,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+"""Outputs (trajectory, markers, status): reliable, transient-local, keep last 1."""
+
+INPUT_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=10,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
+"""Change inputs (obstacles, joint faults): reliable, volatile, keep last 10."""
+
+JOINT_STATES_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=10,
+    reliability=ReliabilityPolicy.BEST_EFFORT,
+    durability=DurabilityPolicy.VOLATILE,
+)
+"""``/joint_states``: best effort (matches reliable and best-effort publishers), keep last 10."""
+
+__all__ = [
+    "NODE_NAME",
+    "OBSTACLES_TOPIC",
+    "JOINT_FAULTS_TOPIC",
+    "JOINT_STATES_TOPIC",
+    "TRAJECTORY_TOPIC",
+    "STATUS_TOPIC",
+    "MARKERS_TOPIC",
+    "RANK_SERVICE",
+    "QUERY_SERVICE",
+    "LATCHED_QOS",
+    "INPUT_QOS",
+    "JOINT_STATES_QOS",
+]

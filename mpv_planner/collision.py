@@ -1,0 +1,576 @@
+"""Collision checking with python-fcl, batched over configurations.
+
+:class:`CollisionChecker` decides validity of configurations of a
+:class:`~mpv_planner.cspace.ConfigurationSpace`: inside the current joint bounds
+(locks and restricted ranges included), no robot primitive touching an obstacle, and
+no self-collision between link pairs outside the allowed set.
+
+The batched path runs numpy forward kinematics for the whole batch, then a
+conservative broad phase (primitive bounding sphere against the exact obstacle shape,
+and obstacle bounding sphere against the primitive's box), and calls FCL only for the
+pairs that survive it. The broad phase never discards a colliding pair, so the
+verdicts are those of FCL on every pair.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Iterable
+
+import fcl
+import numpy as np
+
+from .cspace import ConfigurationSpace
+from .errors import ConfigurationError, MpvError
+from .robot import Primitive, RobotModel
+from .world import Obstacle, World
+
+_MARGIN = 1e-9
+_CHUNK = 4096
+
+
+def _fcl_geometry(shape: str, size: tuple[float, ...]):
+    if shape == "box":
+        return fcl.Box(*size)
+    if shape == "sphere":
+        return fcl.Sphere(size[0])
+    return fcl.Cylinder(size[0], size[1])
+
+
+def _local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
+    if shape == "box":
+        return np.asarray(size, dtype=float) / 2.0
+    if shape == "sphere":
+        return np.full(3, size[0])
+    return np.array([size[0], size[0], size[1] / 2.0])
+
+
+def point_shape_distance(points: np.ndarray, shape: str, half: np.ndarray, size: tuple) -> np.ndarray:
+    """Distance from points given in a shape's local frame to the shape (0 inside).
+
+    Args:
+        points: (..., 3) local coordinates.
+        shape: ``box``, ``sphere`` or ``cylinder`` (axis along local z).
+        half: half extents (3,) of the shape's box.
+        size: the shape's size tuple.
+
+    Returns:
+        (...) distances [m].
+    """
+    if shape == "box":
+        ex = np.maximum(np.abs(points) - half, 0.0)
+        return np.sqrt(np.einsum("...i,...i->...", ex, ex))
+    if shape == "sphere":
+        return np.maximum(np.linalg.norm(points, axis=-1) - size[0], 0.0)
+    radial = np.maximum(np.hypot(points[..., 0], points[..., 1]) - size[0], 0.0)
+    axial = np.maximum(np.abs(points[..., 2]) - half[2], 0.0)
+    return np.hypot(radial, axial)
+
+
+def obb_overlap(Ra: np.ndarray, ca: np.ndarray, ha: np.ndarray, Rb: np.ndarray, cb: np.ndarray, hb: np.ndarray,
+                margin: float = 1e-6) -> np.ndarray:
+    """Separating-axis test of oriented boxes, vectorised over a leading axis.
+
+    Args:
+        Ra, Rb: (M, 3, 3) box orientations (columns are the box axes in the world).
+        ca, cb: (M, 3) box centres.
+        ha, hb: (M, 3) half extents.
+        margin: slack added to every projected radius [m], so boxes closer than this
+            count as overlapping (keeps the test conservative under rounding).
+
+    Returns:
+        (M,) bool, False when a separating axis proves the boxes disjoint.
+
+    Notes:
+        The 15 axes of Gottschalk et al. (OBBTree, 1996). Used as a conservative
+        filter before FCL: a primitive lies inside its box, so disjoint boxes mean
+        disjoint primitives.
+    """
+    R = np.einsum("mji,mjk->mik", Ra, Rb)  # Ra^T Rb
+    t = np.einsum("mji,mj->mi", Ra, cb - ca)  # centre of b in a's frame
+    A = np.abs(R) + 1e-9
+    sep = np.any(np.abs(t) > ha + np.einsum("mij,mj->mi", A, hb) + margin, axis=1)
+    tb = np.einsum("mi,mij->mj", t, R)
+    sep |= np.any(np.abs(tb) > np.einsum("mi,mij->mj", ha, A) + hb + margin, axis=1)
+    for i in range(3):
+        i1, i2 = (i + 1) % 3, (i + 2) % 3
+        for j in range(3):
+            j1, j2 = (j + 1) % 3, (j + 2) % 3
+            lhs = np.abs(t[:, i2] * R[:, i1, j] - t[:, i1] * R[:, i2, j])
+            rhs = (ha[:, i1] * A[:, i2, j] + ha[:, i2] * A[:, i1, j]
+                   + hb[:, j1] * A[:, i, j2] + hb[:, j2] * A[:, i, j1] + margin)
+            sep |= lhs > rhs
+    return ~sep
+
+
+class CollisionStats:
+    """Counters of the work a checker did (reset with :meth:`reset`)."""
+
+    __slots__ = ("states", "motions", "narrow", "distance")
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        """Set every counter to zero."""
+        self.states = 0
+        self.motions = 0
+        self.narrow = 0
+        self.distance = 0
+
+    def as_dict(self) -> dict[str, int]:
+        """Counters as a dict."""
+        return {"states": self.states, "motions": self.motions, "narrow": self.narrow, "distance": self.distance}
+
+
+def compute_allowed_pairs(
+    robot: RobotModel, samples: int = 2000, seed: int = 0, always_fraction: float = 0.95
+) -> frozenset[tuple[int, int]]:
+    """Link pairs whose self-collision is not checked, as MoveIt's setup assistant computes them.
+
+    A pair is allowed when the links are adjacent (share a joint, geometry-less links
+    skipped), collide in the default configuration, never collide over ``samples``
+    seeded random configurations, or collide in at least ``always_fraction`` of them.
+
+    Args:
+        robot: the robot.
+        samples: number of random configurations.
+        seed: seed of the sample.
+        always_fraction: fraction of samples above which a pair counts as always colliding.
+
+    Returns:
+        Pairs (i < j) of link indices.
+
+    Notes:
+        Bounding-sphere tests in numpy decide most pairs; FCL runs only where the
+        spheres overlap. O(samples * P^2) numpy work.
+    """
+    prims = robot.primitives
+    links = sorted({p.link for p in prims})
+    allowed = set(robot.adjacent_links)
+    if len(links) < 2:
+        return frozenset(allowed)
+    rng = np.random.default_rng(seed)
+    lo, hi = robot.lower, robot.upper
+    Q = rng.uniform(lo, hi, size=(samples, robot.dof))
+    Q = np.vstack([robot.default_configuration()[None], Q])
+    Rw, Cw = robot.primitive_poses(Q)
+    radius = np.array([p.bounding_radius for p in prims])
+    objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+    req = fcl.CollisionRequest()
+    plink = np.array([p.link for p in prims])
+    pair_hits: dict[tuple[int, int], np.ndarray] = {}
+    for a in range(len(prims)):
+        for b in range(a + 1, len(prims)):
+            la, lb = int(plink[a]), int(plink[b])
+            if la == lb:
+                continue
+            key = (min(la, lb), max(la, lb))
+            if key in allowed:
+                continue
+            d = np.linalg.norm(Cw[:, a] - Cw[:, b], axis=-1)
+            near = np.flatnonzero(d <= radius[a] + radius[b] + _MARGIN)
+            hits = pair_hits.setdefault(key, np.zeros(len(Q), dtype=bool))
+            for s in near:
+                if hits[s]:
+                    continue
+                objs[a].setRotation(Rw[s, a]); objs[a].setTranslation(Cw[s, a])
+                objs[b].setRotation(Rw[s, b]); objs[b].setTranslation(Cw[s, b])
+                if fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) > 0:
+                    hits[s] = True
+    for key, hits in pair_hits.items():
+        frac = hits[1:].mean()
+        if hits[0] or not hits[1:].any() or frac >= always_fraction:
+            allowed.add(key)
+    return frozenset(allowed)
+
+
+_ALLOWED_CACHE: dict[tuple[str, int, int], frozenset] = {}
+
+
+def allowed_pairs(robot: RobotModel, samples: int = 2000, seed: int = 0) -> frozenset[tuple[int, int]]:
+    """:func:`compute_allowed_pairs`, cached per URDF text, sample size and seed."""
+    key = (robot.digest, samples, seed)
+    if key not in _ALLOWED_CACHE:
+        _ALLOWED_CACHE[key] = compute_allowed_pairs(robot, samples, seed)
+    return _ALLOWED_CACHE[key]
+
+
+@dataclass(frozen=True)
+class CheckerSettings:
+    """Settings of a :class:`CollisionChecker`."""
+
+    resolution: float = 0.05
+    """C-space step between checked states of a motion [rad (or m for prismatic joints)]."""
+    self_collision: bool = True
+    """Check link pairs against each other (outside the allowed set)."""
+    allowed_samples: int = 2000
+    """Random configurations used to compute the allowed self-collision pairs."""
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
+            raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
+
+
+class CollisionChecker:
+    """State, batch and motion validity and clearance in one C-space and world.
+
+    Args:
+        robot: the robot model.
+        world: obstacles (read when the checker is built: build a new checker, or call
+            :meth:`set_world`, after the world changes).
+        cspace: the C-space whose bounds, locks and restrictions define validity
+            (read live: edits of the C-space apply at once).
+        settings: resolution and self-collision options.
+        allowed: allowed self-collision link pairs; computed (and cached) by default.
+
+    Attributes:
+        stats: :class:`CollisionStats` counting the checks made.
+    """
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        world: World,
+        cspace: ConfigurationSpace,
+        settings: CheckerSettings | None = None,
+        allowed: Iterable[tuple[int, int]] | None = None,
+    ) -> None:
+        self.robot = robot
+        self.cspace = cspace
+        self.settings = settings or CheckerSettings()
+        self.stats = CollisionStats()
+        prims = robot.primitives
+        self._prim_radius = np.array([p.bounding_radius for p in prims])
+        self._prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
+        self._prim_objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+        self._prim_objs2 = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+        if allowed is None:
+            allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
+        self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
+        pa, pb = [], []
+        if self.settings.self_collision:
+            for a in range(len(prims)):
+                for b in range(a + 1, len(prims)):
+                    la, lb = prims[a].link, prims[b].link
+                    if la != lb and (min(la, lb), max(la, lb)) not in self.allowed:
+                        pa.append(a)
+                        pb.append(b)
+        # group primitive pairs by link pair, so a link-level sphere test can discard
+        # whole groups before any primitive pair is looked at
+        link_of = np.array([p.link for p in prims], dtype=int)
+        order = sorted(range(len(pa)), key=lambda i: (link_of[pa[i]], link_of[pb[i]], pa[i], pb[i]))
+        self._self_a = np.array([pa[i] for i in order], dtype=int)
+        self._self_b = np.array([pb[i] for i in order], dtype=int)
+        lp = [(int(link_of[a]), int(link_of[b])) for a, b in zip(self._self_a, self._self_b)]
+        uniq = sorted(set(lp), key=lp.index)
+        self._lp_a = np.array([u[0] for u in uniq], dtype=int)
+        self._lp_b = np.array([u[1] for u in uniq], dtype=int)
+        self._lp_start = np.array([lp.index(u) for u in uniq], dtype=int)
+        self._lp_count = np.array([lp.count(u) for u in uniq], dtype=int)
+        geom_links = sorted(set(link_of.tolist()))
+        self._glinks = np.array(geom_links, dtype=int)
+        self._glink_pos = {l: i for i, l in enumerate(geom_links)}
+        centre, radius = [], []
+        for l in geom_links:
+            members = np.flatnonzero(link_of == l)
+            pts = np.array([prims[m].origin[:3, 3] for m in members])
+            c = pts.mean(axis=0)
+            centre.append(c)
+            radius.append(max(np.linalg.norm(prims[m].origin[:3, 3] - c) + self._prim_radius[m] for m in members))
+        self._glink_c = np.array(centre).reshape(-1, 3)
+        self._glink_r = np.array(radius)
+        self._lp_ga = np.array([self._glink_pos[l] for l in self._lp_a.tolist()], dtype=int)
+        self._lp_gb = np.array([self._glink_pos[l] for l in self._lp_b.tolist()], dtype=int)
+        self._req = fcl.CollisionRequest()
+        self._dreq = fcl.DistanceRequest()
+        self.set_world(world)
+
+    @property
+    def resolution(self) -> float:
+        """C-space step between the checked states of a motion [rad]."""
+        return self.settings.resolution
+
+    @property
+    def self_pairs(self) -> list[tuple[int, int]]:
+        """Primitive index pairs checked for self-collision."""
+        return list(zip(self._self_a.tolist(), self._self_b.tolist()))
+
+    def set_world(self, world: World) -> None:
+        """Use the obstacles of ``world`` from now on."""
+        self.world = world
+        self.world_version = world.version
+        obs = world.obstacles
+        self._obstacles = obs
+        self._obs_objs = []
+        for o in obs:
+            tf = fcl.Transform(o.rotation, np.asarray(o.xyz))
+            self._obs_objs.append(fcl.CollisionObject(_fcl_geometry(o.shape, o.size), tf))
+        self._obs_R = np.array([o.rotation for o in obs]).reshape(-1, 3, 3)
+        self._obs_c = np.array([o.xyz for o in obs], dtype=float).reshape(-1, 3)
+        self._obs_radius = np.array([o.bounding_radius for o in obs], dtype=float)
+        self._obs_shapes = [(o.shape, _local_half_extents(o.shape, o.size), o.size) for o in obs]
+        self._obs_half = np.array([h for _, h, _ in self._obs_shapes], dtype=float).reshape(-1, 3)
+
+    # ------------------------------------------------------------------ broad phase
+    def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper bounds on primitive–obstacle distances, each (B, P, O).
+
+        The upper bound is the exact distance from the primitive's centre (inside it)
+        to the obstacle; the lower bound subtracts the primitive's bounding radius and
+        is tightened with the obstacle bounding sphere against the primitive's box.
+        """
+        B, P = Cw.shape[:2]
+        O = len(self._obstacles)
+        upper = np.empty((B, P, O))
+        lower = np.empty((B, P, O))
+        for k, (shape, half, size) in enumerate(self._obs_shapes):
+            local = (Cw - self._obs_c[k]) @ self._obs_R[k]  # (B,P,3): R^T (c - c_o)
+            d = point_shape_distance(local, shape, half, size)
+            upper[:, :, k] = d
+            # obstacle centre in each primitive's frame, against the primitive's box
+            oc = np.einsum("bpji,bpj->bpi", Rw, self._obs_c[k] - Cw)
+            ex = np.maximum(np.abs(oc) - self._prim_half, 0.0)
+            d2 = np.sqrt(np.einsum("bpi,bpi->bp", ex, ex)) - self._obs_radius[k]
+            lower[:, :, k] = np.maximum(d - self._prim_radius, d2)
+        return lower, upper
+
+    def _narrow_world(self, s_idx, p_idx, o_idx, Rw, Cw, colliding: np.ndarray) -> None:
+        objs, obs, req = self._prim_objs, self._obs_objs, self._req
+        n = 0
+        for s, p, o in zip(s_idx.tolist(), p_idx.tolist(), o_idx.tolist()):
+            if colliding[s]:
+                continue
+            ob = objs[p]
+            ob.setRotation(Rw[s, p])
+            ob.setTranslation(Cw[s, p])
+            n += 1
+            if fcl.collide(ob, obs[o], req, fcl.CollisionResult()) > 0:
+                colliding[s] = True
+        self.stats.narrow += n
+
+    def _narrow_self(self, s_idx, k_idx, Rw, Cw, colliding: np.ndarray) -> None:
+        objs, objs2, req = self._prim_objs, self._prim_objs2, self._req
+        A, Bb = self._self_a, self._self_b
+        n = 0
+        for s, k in zip(s_idx.tolist(), k_idx.tolist()):
+            if colliding[s]:
+                continue
+            a, b = A[k], Bb[k]
+            oa, ob = objs[a], objs2[b]
+            oa.setRotation(Rw[s, a]); oa.setTranslation(Cw[s, a])
+            ob.setRotation(Rw[s, b]); ob.setTranslation(Cw[s, b])
+            n += 1
+            if fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0:
+                colliding[s] = True
+        self.stats.narrow += n
+
+    def _collision_free(self, Q_full: np.ndarray) -> np.ndarray:
+        """Collision verdicts (True = free) for full configurations, bounds ignored."""
+        B = len(Q_full)
+        colliding = np.zeros(B, dtype=bool)
+        if B == 0 or not self.robot.primitives:
+            return ~colliding
+        RL, pL = self.robot.fk_rp(self.cspace.to_robot(Q_full))
+        Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+        if len(self._obstacles):
+            lower, _ = self._obstacle_distance_lb(Rw, Cw)
+            s_idx, p_idx, o_idx = np.nonzero(lower <= _MARGIN)
+            if s_idx.size:
+                keep = obb_overlap(Rw[s_idx, p_idx], Cw[s_idx, p_idx], self._prim_half[p_idx],
+                                   self._obs_R[o_idx], self._obs_c[o_idx], self._obs_half[o_idx])
+                s_idx, p_idx, o_idx = s_idx[keep], p_idx[keep], o_idx[keep]
+            if s_idx.size:
+                self._narrow_world(s_idx, p_idx, o_idx, Rw, Cw, colliding)
+        if self._self_a.size:
+            # link-level spheres first
+            gl = self._glinks
+            Cl = pL[:, gl] + np.einsum("blij,lj->bli", RL[:, gl], self._glink_c)
+            diff = Cl[:, self._lp_ga] - Cl[:, self._lp_gb]
+            reach = self._glink_r[self._lp_ga] + self._glink_r[self._lp_gb] + _MARGIN
+            near = np.einsum("bki,bki->bk", diff, diff) <= reach * reach
+            near &= ~colliding[:, None]
+            s_lp, lp_idx = np.nonzero(near)
+            counts = self._lp_count[lp_idx]
+            total = int(counts.sum())
+            before = np.repeat(np.cumsum(counts) - counts, counts)
+            k_idx = np.arange(total) - before + np.repeat(self._lp_start[lp_idx], counts)
+            s_idx = np.repeat(s_lp, counts)
+            if s_idx.size:
+                a, b = self._self_a[k_idx], self._self_b[k_idx]
+                diff = Cw[s_idx, a] - Cw[s_idx, b]
+                reach = self._prim_radius[a] + self._prim_radius[b] + _MARGIN
+                keep = np.einsum("mi,mi->m", diff, diff) <= reach * reach
+                s_idx, k_idx = s_idx[keep], k_idx[keep]
+            if s_idx.size:
+                a, b = self._self_a[k_idx], self._self_b[k_idx]
+                keep = obb_overlap(Rw[s_idx, a], Cw[s_idx, a], self._prim_half[a],
+                                   Rw[s_idx, b], Cw[s_idx, b], self._prim_half[b])
+                s_idx, k_idx = s_idx[keep], k_idx[keep]
+            if s_idx.size:
+                self._narrow_self(s_idx, k_idx, Rw, Cw, colliding)
+        return ~colliding
+
+    # ------------------------------------------------------------------ public API
+    def are_valid(self, Q: np.ndarray) -> np.ndarray:
+        """Validity of a batch of full configurations.
+
+        Args:
+            Q: (B, n) full configurations (planning joints).
+
+        Returns:
+            (B,) bool: inside the current bounds and collision-free.
+
+        Raises:
+            ConfigurationError: wrong shape or non-finite values.
+        """
+        Q = self.cspace.check_full(np.atleast_2d(np.asarray(Q, dtype=float)))
+        out = self.cspace.within_bounds(Q)
+        self.stats.states += len(Q)
+        idx = np.flatnonzero(out)
+        for start in range(0, idx.size, _CHUNK):
+            part = idx[start : start + _CHUNK]
+            out[part] = self._collision_free(Q[part])
+        return out
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        """Validity of one full configuration (see :meth:`are_valid`)."""
+        q = np.asarray(q, dtype=float)
+        if q.ndim != 1:
+            raise ConfigurationError(f"is_valid takes one configuration, got shape {q.shape}")
+        return bool(self.are_valid(q[None])[0])
+
+    def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
+        """The states a motion check visits: endpoints included, at most ``resolution`` apart."""
+        return self.cspace.discretize(q1, q2, self.resolution)
+
+    def motion_valid(self, q1: np.ndarray, q2: np.ndarray) -> bool:
+        """Whether the straight motion q1 -> q2 is valid at every interpolated state.
+
+        States are checked coarse-to-fine in batches, so an invalid motion usually
+        stops after the first batch.
+        """
+        states = self.motion_states(q1, q2)
+        self.stats.motions += 1
+        order = _coarse_to_fine(len(states))
+        for start in range(0, len(order), 256):
+            if not np.all(self.are_valid(states[order[start : start + 256]])):
+                return False
+        return True
+
+    def motions_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """Validity of many straight motions A[i] -> B[i] at once.
+
+        Args:
+            A, B: (E, n) start and end configurations.
+
+        Returns:
+            (E,) bool.
+        """
+        A = np.atleast_2d(np.asarray(A, dtype=float))
+        B = np.atleast_2d(np.asarray(B, dtype=float))
+        E = len(A)
+        if E == 0:
+            return np.zeros(0, dtype=bool)
+        cs = self.cspace
+        diff = cs.difference(A, B)
+        steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
+        counts = steps + 1
+        offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        edge_of = np.repeat(np.arange(E), counts)
+        t = (np.arange(counts.sum()) - offsets[edge_of]) / steps[edge_of]
+        states = A[edge_of] + t[:, None] * diff[edge_of]
+        if np.any(cs.continuous):
+            from .cspace import wrap_angle
+
+            states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
+        self.stats.motions += E
+        ok = self.are_valid(states)
+        return np.logical_and.reduceat(ok, offsets)
+
+    def path_valid(self, path: np.ndarray) -> bool:
+        """Whether every node and every segment of a full-configuration path is valid."""
+        path = np.atleast_2d(np.asarray(path, dtype=float))
+        if len(path) == 1:
+            return self.is_valid(path[0])
+        return bool(np.all(self.motions_valid(path[:-1], path[1:])))
+
+    def clearances(self, Q: np.ndarray) -> np.ndarray:
+        """Minimum robot–obstacle distance per configuration [m].
+
+        0 where the robot touches an obstacle, ``inf`` in an empty world. Exact FCL
+        distances are computed only for the primitive–obstacle pairs whose lower bound
+        can beat the best upper bound (exact centre-to-obstacle distance).
+        """
+        Q = self.cspace.check_full(np.atleast_2d(np.asarray(Q, dtype=float)))
+        out = np.full(len(Q), np.inf)
+        if not len(self._obstacles) or not self.robot.primitives:
+            return out
+        objs, obs, dreq = self._prim_objs, self._obs_objs, self._dreq
+        for start in range(0, len(Q), _CHUNK):
+            part = slice(start, start + _CHUNK)
+            Rw, Cw = self.robot.primitive_poses(self.cspace.to_robot(Q[part]))
+            lower, upper = self._obstacle_distance_lb(Rw, Cw)
+            best = upper.reshape(len(upper), -1).min(axis=1)
+            cand = lower <= best[:, None, None] + _MARGIN
+            s_idx, p_idx, o_idx = np.nonzero(cand)
+            res = best.copy()
+            order = np.argsort(lower[s_idx, p_idx, o_idx], kind="stable")
+            for i in order.tolist():
+                s, p, o = int(s_idx[i]), int(p_idx[i]), int(o_idx[i])
+                if lower[s, p, o] >= res[s] or res[s] <= 0.0:
+                    continue
+                ob = objs[p]
+                ob.setRotation(Rw[s, p])
+                ob.setTranslation(Cw[s, p])
+                d = fcl.distance(ob, obs[o], dreq, fcl.DistanceResult())
+                self.stats.distance += 1
+                res[s] = min(res[s], max(d, 0.0))
+            out[part] = res
+        return out
+
+    def clearance(self, q: np.ndarray) -> float:
+        """Minimum robot–obstacle distance of one configuration [m] (see :meth:`clearances`)."""
+        return float(self.clearances(np.asarray(q, dtype=float)[None])[0])
+
+    def explain(self, q: np.ndarray) -> str:
+        """Why one configuration is invalid (for error messages), or ``"valid"``."""
+        q = self.cspace.check_full(np.asarray(q, dtype=float))
+        out = self.cspace.out_of_bounds_joints(q)
+        if out:
+            return f"joints outside their current limits: {out}"
+        Rw, Cw = self.robot.primitive_poses(self.cspace.to_robot(q[None]))
+        names = self.robot.link_names
+        hits = []
+        for p, prim in enumerate(self.robot.primitives):
+            ob = self._prim_objs[p]
+            ob.setRotation(Rw[0, p]); ob.setTranslation(Cw[0, p])
+            for o, obst in enumerate(self._obstacles):
+                if fcl.collide(ob, self._obs_objs[o], self._req, fcl.CollisionResult()) > 0:
+                    hits.append(f"link {names[prim.link]} hits obstacle {obst.name}")
+        for a, b in self.self_pairs:
+            oa, ob = self._prim_objs[a], self._prim_objs2[b]
+            oa.setRotation(Rw[0, a]); oa.setTranslation(Cw[0, a])
+            ob.setRotation(Rw[0, b]); ob.setTranslation(Cw[0, b])
+            if fcl.collide(oa, ob, self._req, fcl.CollisionResult()) > 0:
+                prims = self.robot.primitives
+                hits.append(f"self-collision {names[prims[a].link]} / {names[prims[b].link]}")
+        return "; ".join(sorted(set(hits))) if hits else "valid"
+
+
+def _coarse_to_fine(n: int) -> np.ndarray:
+    """Indices 0..n-1: endpoints first, then every 2^k-th state for decreasing k."""
+    if n <= 2:
+        return np.arange(n)
+    seen = np.zeros(n, dtype=bool)
+    seen[[0, n - 1]] = True
+    order = [np.array([0, n - 1])]
+    stride = 1 << int(math.ceil(math.log2(n - 1)))
+    while stride >= 1:
+        idx = np.arange(0, n, stride)
+        new = idx[~seen[idx]]
+        seen[new] = True
+        order.append(new)
+        stride //= 2
+    return np.concatenate(order)

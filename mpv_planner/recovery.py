@@ -1,0 +1,369 @@
+"""Algorithm 2: recovery in a changed C-space from the ranked paths.
+
+Order of work, cheapest first:
+
+1. **ranked**: project every ranked path into the changed C-space (locked joints held
+   at their values, Eq. 1), walk them in rank order and validate each lazily and in
+   batch (nodes first, then edges; marks are shared across paths so nothing is
+   checked twice), stop at the first valid one, and connect the projected start S_a
+   and goal S_b to its nearest reachable vertices with valid straight motions;
+2. **repaired**: when every ranked path is invalid, a lazy shortest path through the
+   whole roadmap with the invalid marks masked (each candidate validated, newly found
+   invalid nodes and edges masked, search repeated);
+3. **fallback**: a complete planner from OMPL in the reduced C-space, within the query
+   time limit.
+
+Every returned path is re-checked in the changed C-space at the checker's resolution;
+a path that fails that check is never returned (method ``failed``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from .collision import CollisionChecker
+from .cspace import ConfigurationSpace
+from .errors import PlanningError
+from .graph import shortest_path
+from .roadmap import INVALID, Roadmap, VALID
+
+METHODS = ("ranked", "repaired", "fallback", "failed")
+"""Possible values of :attr:`RecoveryResult.method`."""
+
+
+@dataclass(frozen=True)
+class RecoveryResult:
+    """Outcome of one recovery query (the fields of the DESIGN §6 JSON)."""
+
+    method: str
+    """``ranked``, ``repaired``, ``fallback`` or ``failed``."""
+    reason: str
+    """Why this method was used (or why recovery failed)."""
+    path: np.ndarray
+    """(m, n) full configurations, locked joints at their values; empty when failed."""
+    reduced_path: np.ndarray
+    """(m, n_free) the same path over the movable joints."""
+    joint_names: tuple[str, ...]
+    """Movable (free) joints, the columns of ``reduced_path``."""
+    cost: float
+    """C-space length of the path [rad]."""
+    nodes: int
+    """Configurations in the path."""
+    reconfigurations: int
+    """|nodes(p')| - |nodes(p)|: path nodes beyond those of the initial path."""
+    ranked_paths: int
+    """Size of the ranked set, n."""
+    valid_paths: int
+    """Ranked paths valid in the changed C-space (n - t); -1 when not counted."""
+    path_rank: int
+    """Rank (0-based) of the ranked path used; -1 for other methods."""
+    time_s: float
+    """Wall time of the query up to the returned path [s]."""
+    checks: int
+    """States checked by the collision checker during the query."""
+    mpv_bound: float
+    """Theorem 1: r (m - r)! r! / m! (computed in log space)."""
+    mpv_log10_bound: float
+    """log10 of ``mpv_bound`` (the bound itself underflows for large m)."""
+    feasible: bool
+    """Roadmap feasibility (n - t) > t; False when not counted."""
+    census_time_s: float = 0.0
+    """Time spent counting valid ranked paths after the path was found [s]."""
+    attempts: int = 0
+    """Ranked paths examined (ranked), searches made (repaired)."""
+
+    @property
+    def success(self) -> bool:
+        """Whether a path was returned."""
+        return self.method != "failed"
+
+
+def theorem1_log_bound(m: int, r: int) -> float:
+    """Natural log of Theorem 1's bound r (m - r)! r! / m!; -inf when undefined (r <= 0 or m <= r)."""
+    if r <= 0 or m <= r:
+        return -math.inf
+    return math.log(r) + math.lgamma(m - r + 1) + math.lgamma(r + 1) - math.lgamma(m + 1)
+
+
+@dataclass
+class RankedSet:
+    """The ranked coarsely diverse paths as recovery consumes them."""
+
+    paths: list[np.ndarray]
+    """Node-index paths in rank order."""
+    edge_ids: list[np.ndarray]
+    """Roadmap edge ids of each path, in rank order."""
+    initial_nodes: int = 0
+    """Nodes of the initial (top-ranked) path, for reconfigurations."""
+
+    def __len__(self) -> int:
+        return len(self.paths)
+
+
+@dataclass
+class _Query:
+    roadmap: Roadmap
+    checker: CollisionChecker
+    cspace: ConfigurationSpace
+    Sa: np.ndarray
+    Sb: np.ndarray
+    connect: int
+    deadline: float
+    t0: float
+    checks0: int
+    attempts: int = 0
+
+    def expired(self) -> bool:
+        return time.perf_counter() > self.deadline
+
+
+def _attach(q: _Query, x: np.ndarray, cand: np.ndarray) -> int | None:
+    """Index into ``cand`` of the nearest candidate vertex reachable from ``x`` by a valid motion."""
+    rm, cs = q.roadmap, q.cspace
+    P = cs.constrain(rm.nodes[cand])
+    d = cs.distance(P, x)
+    order = np.argsort(d, kind="stable")[: q.connect]
+    if d[order[0]] < 1e-12:
+        return int(order[0])
+    ok = q.checker.motions_valid(np.repeat(x[None], len(order), axis=0), P[order])
+    hit = np.flatnonzero(ok)
+    return int(order[hit[0]]) if hit.size else None
+
+
+def _assemble(q: _Query, node_path: np.ndarray) -> np.ndarray | None:
+    """[S_a] + path[ia..ib] + [S_b] for the nearest reachable attachment vertices."""
+    ia = _attach(q, q.Sa, node_path)
+    if ia is None:
+        return None
+    ib_rel = _attach(q, q.Sb, node_path[ia:])
+    if ib_rel is None:
+        return None
+    ib = ia + ib_rel
+    core = q.cspace.constrain(q.roadmap.nodes[node_path[ia : ib + 1]])
+    parts = [core]
+    if q.cspace.distance(core[0], q.Sa) >= 1e-12:
+        parts.insert(0, q.Sa[None])
+    if q.cspace.distance(core[-1], q.Sb) >= 1e-12:
+        parts.append(q.Sb[None])
+    return np.vstack(parts)
+
+
+def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, str]:
+    rm = q.roadmap
+    for rank, (p, e) in enumerate(zip(ranked.paths, ranked.edge_ids)):
+        if q.expired():
+            return None, -1, "query time limit reached while validating ranked paths"
+        q.attempts += 1
+        # lazily: cheapest evidence first; known-invalid marks reject without a check
+        if np.any(rm.node_mark[p] == INVALID) or np.any(rm.edge_mark[e] == INVALID):
+            continue
+        if not rm.mark_nodes(q.checker, q.cspace, p).all():
+            continue
+        if not rm.mark_edges(q.checker, q.cspace, e).all():
+            continue
+        path = _assemble(q, p)
+        if path is not None:
+            return path, rank, f"ranked path {rank} is valid in the changed C-space"
+    return None, -1, f"all {len(ranked)} ranked paths are invalid in the changed C-space"
+
+
+def _nearest_roadmap_nodes(q: _Query, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Roadmap nodes reachable from x by a valid straight motion (nearest ``connect``), and distances."""
+    rm, cs = q.roadmap, q.cspace
+    usable = np.flatnonzero(rm.node_mark != INVALID)
+    d = cs.distance(cs.constrain(rm.nodes[usable]), x)
+    order = usable[np.argsort(d, kind="stable")[: 3 * q.connect]]
+    ok_nodes = rm.mark_nodes(q.checker, cs, order)
+    order = order[ok_nodes][: q.connect]
+    if order.size == 0:
+        return order, np.zeros(0)
+    P = cs.constrain(rm.nodes[order])
+    ok = q.checker.motions_valid(np.repeat(x[None], len(order), axis=0), P)
+    return order[ok], cs.distance(P[ok], x)
+
+
+def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
+    rm = q.roadmap
+    N = rm.n_nodes
+    a_nodes, a_d = _nearest_roadmap_nodes(q, q.Sa)
+    b_nodes, b_d = _nearest_roadmap_nodes(q, q.Sb)
+    if a_nodes.size == 0:
+        return None, "no roadmap node is reachable from the start in the changed C-space"
+    if b_nodes.size == 0:
+        return None, "no roadmap node is reachable from the goal in the changed C-space"
+    va, vb = N, N + 1
+    edges = np.vstack([rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
+                       np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]).astype(np.int64)
+    weights = np.concatenate([rm.lengths, a_d, b_d])
+    E = rm.n_edges
+    for _ in range(max_searches):
+        if q.expired():
+            return None, "query time limit reached while repairing through the roadmap"
+        q.attempts += 1
+        node_mask = np.concatenate([rm.node_mark != INVALID, [True, True]])
+        edge_mask = np.concatenate([rm.edge_mark != INVALID, np.ones(a_nodes.size + b_nodes.size, dtype=bool)])
+        sp = shortest_path(N + 2, edges, weights, va, vb, node_mask=node_mask, edge_mask=edge_mask)
+        if sp is None:
+            return None, "the roadmap is disconnected in the changed C-space"
+        inner = np.array(sp[1:-1], dtype=np.int64)
+        if not rm.mark_nodes(q.checker, q.cspace, inner).all():
+            continue
+        if inner.size > 1:
+            from .graph import edge_index, path_edges
+
+            eids = path_edges(inner.tolist(), _edge_lookup(rm))
+            if not rm.mark_edges(q.checker, q.cspace, eids).all():
+                continue
+        path = np.vstack([q.Sa[None], q.cspace.constrain(rm.nodes[inner]), q.Sb[None]])
+        return path, "repaired through the roadmap with invalid nodes and edges masked"
+    return None, f"no valid roadmap path after {max_searches} lazy searches"
+
+
+_LOOKUPS: dict[int, tuple[int, dict]] = {}
+
+
+def _edge_lookup(rm: Roadmap) -> dict:
+    from .graph import edge_index
+
+    key = id(rm)
+    hit = _LOOKUPS.get(key)
+    if hit is None or hit[0] != rm.n_edges:
+        hit = (rm.n_edges, edge_index(rm.edges))
+        _LOOKUPS.clear()
+        _LOOKUPS[key] = hit
+    return hit[1]
+
+
+def _census(q: _Query, ranked: RankedSet) -> tuple[int, int]:
+    """(valid paths, valid distinct nodes) of the ranked set in the changed C-space, batched."""
+    rm = q.roadmap
+    allp = np.unique(np.concatenate(ranked.paths)) if len(ranked) else np.zeros(0, dtype=int)
+    rm.mark_nodes(q.checker, q.cspace, allp)
+    node_ok = rm.node_mark == VALID
+    cand = [i for i, p in enumerate(ranked.paths) if node_ok[p].all()]
+    if cand:
+        alle = np.unique(np.concatenate([ranked.edge_ids[i] for i in cand]))
+        if alle.size:
+            rm.mark_edges(q.checker, q.cspace, alle)
+    edge_ok = rm.edge_mark == VALID
+    valid = sum(1 for i in cand if edge_ok[ranked.edge_ids[i]].all())
+    return valid, int(node_ok[allp].sum())
+
+
+def recover(
+    roadmap: Roadmap,
+    ranked: RankedSet,
+    checker: CollisionChecker,
+    start: np.ndarray,
+    goal: np.ndarray,
+    *,
+    time_limit: float | None = None,
+    connect_neighbours: int = 10,
+    fallback_planner: str | None = "RRTConnect",
+    fallback_time_limit: float = 5.0,
+    seed: int = 1,
+    census: bool = True,
+) -> RecoveryResult:
+    """Algorithm 2: a valid path from ``start`` to ``goal`` in the checker's (changed) C-space.
+
+    Args:
+        roadmap: the roadmap; its marks must belong to the checker's C-space (reset them
+            to ``UNKNOWN`` after every change).
+        ranked: the ranked paths (Algorithm 1).
+        checker: collision checker of the changed C-space.
+        start, goal: full configurations; projected (locked joints set to their values).
+        time_limit: wall-clock limit of the whole query [s]; None for none.
+        connect_neighbours: path vertices tried when connecting S_a and S_b.
+        fallback_planner: OMPL planner name, or None for no fallback.
+        fallback_time_limit: budget of the fallback planner [s] (capped by the time limit).
+        seed: seed of the fallback planner.
+        census: after the path is found, count the valid ranked paths for ``valid_paths``,
+            ``feasible`` and Theorem 1 (timed separately, in ``census_time_s``).
+
+    Returns:
+        A :class:`RecoveryResult`; ``method == "failed"`` with a reason when no valid path
+        was found.
+
+    Raises:
+        PlanningError: the projected start or goal is invalid in the changed C-space.
+
+    Notes:
+        Ranked stage: O(sum over examined paths of their states), batched per path;
+        usually only the first valid path is checked. Repair: lazy Dijkstra,
+        O(E log N) per search. Paper: Algorithm 2 and Theorem 1.
+    """
+    t0 = time.perf_counter()
+    cs = checker.cspace
+    checks0 = checker.stats.states
+    Sa = cs.constrain(cs.check_full(start, "start"))
+    Sb = cs.constrain(cs.check_full(goal, "goal"))
+    for what, x in (("start", Sa), ("goal", Sb)):
+        if not checker.is_valid(x):
+            raise PlanningError(f"{what} is invalid in the changed C-space: {checker.explain(x)}")
+    deadline = t0 + time_limit if time_limit else math.inf
+    q = _Query(roadmap, checker, cs, Sa, Sb, max(1, int(connect_neighbours)), deadline, t0, checks0)
+
+    path, rank, reason = _try_ranked(q, ranked)
+    method = "ranked" if path is not None else None
+    if path is None:
+        path, why = _try_repair(q)
+        reason = f"{reason}; {why}"
+        method = "repaired" if path is not None else None
+    if path is None and fallback_planner:
+        remaining = deadline - time.perf_counter()
+        budget = min(fallback_time_limit, remaining) if math.isfinite(remaining) else fallback_time_limit
+        if budget > 0:
+            from .ompl_bridge import plan
+
+            res = plan(checker, Sa, Sb, planner=fallback_planner, time_limit=budget, seed=seed)
+            if res.success:
+                path, method = res.path, "fallback"
+                reason = f"{reason}; {fallback_planner} found a path in the reduced C-space"
+            else:
+                reason = f"{reason}; {fallback_planner}: {res.status}"
+        else:
+            reason = f"{reason}; no time left for the fallback planner"
+    if path is not None and not checker.path_valid(path):
+        reason = f"{reason}; the {method} path failed the final validity check"
+        path, method = None, None
+    elapsed = time.perf_counter() - t0
+    checks = checker.stats.states - checks0
+
+    valid, census_t, m_valid = -1, 0.0, 0
+    if census and len(ranked):
+        tc = time.perf_counter()
+        valid, m_valid = _census(q, ranked)
+        census_t = time.perf_counter() - tc
+    n = len(ranked)
+    feasible = valid >= 0 and (n - (n - valid)) > (n - valid)
+    if path is None:
+        path = np.zeros((0, cs.dim))
+        method = "failed"
+    r = max(len(path) - 2, 1) if len(path) else 1
+    logb = theorem1_log_bound(m_valid, r) if m_valid else -math.inf
+    bound = math.exp(logb) if math.isfinite(logb) else 0.0
+    return RecoveryResult(
+        method=method,
+        reason=reason,
+        path=path,
+        reduced_path=cs.project(path),
+        joint_names=cs.free_joints,
+        cost=cs.path_length(path) if len(path) else math.inf,
+        nodes=len(path),
+        reconfigurations=len(path) - ranked.initial_nodes if len(path) else 0,
+        ranked_paths=n,
+        valid_paths=valid,
+        path_rank=rank if method == "ranked" else -1,
+        time_s=elapsed,
+        checks=checks,
+        mpv_bound=bound,
+        mpv_log10_bound=logb / math.log(10) if math.isfinite(logb) else -math.inf,
+        feasible=bool(feasible),
+        census_time_s=census_t,
+        attempts=q.attempts,
+    )

@@ -1,0 +1,152 @@
+import fcl
+import numpy as np
+import pytest
+
+from mpv_planner.collision import CheckerSettings, CollisionChecker, _coarse_to_fine, _fcl_geometry
+from mpv_planner.cspace import ConfigurationSpace
+from mpv_planner.errors import ConfigurationError
+from mpv_planner.robot import RobotModel
+from mpv_planner.scenario import load_scenario
+from mpv_planner.world import Obstacle, World
+
+
+def _brute_force_valid(checker: CollisionChecker, q: np.ndarray) -> bool:
+    """One FCL query per primitive pair, fresh objects, no broad phase."""
+    cs, robot = checker.cspace, checker.robot
+    if not cs.within_bounds(q):
+        return False
+    R, C = robot.primitive_poses(cs.to_robot(q[None]))
+    objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
+            for i, p in enumerate(robot.primitives)]
+    for o in checker.world:
+        ob = fcl.CollisionObject(_fcl_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz)))
+        for po in objs:
+            if fcl.collide(po, ob, fcl.CollisionRequest(), fcl.CollisionResult()) > 0:
+                return False
+    for a, b in checker.self_pairs:
+        if fcl.collide(objs[a], objs[b], fcl.CollisionRequest(), fcl.CollisionResult()) > 0:
+            return False
+    return True
+
+
+@pytest.fixture(scope="module", params=["cluttered", "pick_and_place", "object_displacement"])
+def scenario_checker(request):
+    sc = load_scenario(request.param)
+    st = sc.setup()
+    return CollisionChecker(st.robot, st.world, st.cspace, CheckerSettings(resolution=sc.settings.resolution)), st
+
+
+def test_are_valid_agrees_with_brute_force_fcl_on_random_configurations(scenario_checker):
+    checker, st = scenario_checker
+    rng = np.random.default_rng(11)
+    cs = checker.cspace
+    # half uniform, half near the start/goal segment so both verdicts are well represented
+    Q = np.vstack([cs.sample(rng, 150),
+                   cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 150)) + rng.normal(0, 0.05, (150, cs.dim))])
+    Q = np.clip(Q, *cs.bounds())
+    fast = checker.are_valid(Q)
+    slow = np.array([_brute_force_valid(checker, q) for q in Q])
+    np.testing.assert_array_equal(fast, slow)
+    assert 0 < fast.sum() < len(Q), "the sample should contain valid and invalid states"
+
+
+def test_is_valid_matches_batched_verdicts(scenario_checker):
+    checker, _ = scenario_checker
+    Q = checker.cspace.sample(np.random.default_rng(3), 20)
+    assert [checker.is_valid(q) for q in Q] == checker.are_valid(Q).tolist()
+
+
+def _planar_checker(obstacles, resolution=0.01):
+    robot = RobotModel.from_name("planar_3dof")
+    cs = ConfigurationSpace.from_robot(robot)
+    return CollisionChecker(robot, World.from_obstacles(obstacles, frame=robot.root_link), cs,
+                            CheckerSettings(resolution=resolution))
+
+
+def test_motion_valid_catches_a_thin_obstacle_between_two_valid_states():
+    # a 1 cm wall on the +y side; the arm swings from +x to -x through it
+    wall = Obstacle("wall", "box", (0.01, 0.2, 1.0), (0.0, 0.9, 0.3))
+    checker = _planar_checker([wall], resolution=0.005)
+    a = np.array([0.0, 0.0, 0.0])
+    b = np.array([3.1, 0.0, 0.0])
+    assert checker.is_valid(a) and checker.is_valid(b)
+    assert not checker.motion_valid(a, b)
+    assert not checker.motions_valid(a[None], b[None])[0]
+    # going the other way round (through -y) is free
+    assert checker.motion_valid(a, np.array([-1.0, 0.0, 0.0]))
+
+
+def test_motions_valid_matches_single_motion_checks():
+    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))])
+    rng = np.random.default_rng(5)
+    A = checker.cspace.sample(rng, 30)
+    B = checker.cspace.sample(rng, 30)
+    assert checker.motions_valid(A, B).tolist() == [checker.motion_valid(a, b) for a, b in zip(A, B)]
+
+
+def test_locked_joint_out_of_its_lock_value_is_invalid():
+    checker = _planar_checker([])
+    checker.cspace.lock("joint2", 0.5)
+    assert checker.is_valid(np.array([0.0, 0.5, 0.0]))
+    assert not checker.is_valid(np.array([0.0, 0.4, 0.0]))
+
+
+def test_restricted_range_makes_outside_configurations_invalid():
+    checker = _planar_checker([])
+    checker.cspace.limit("joint3", -0.5, 0.5)
+    assert not checker.is_valid(np.array([0.0, 0.0, 1.0]))
+    assert checker.is_valid(np.array([0.0, 0.0, 0.4]))
+
+
+def test_clearance_is_the_exact_distance_and_zero_in_collision():
+    box = Obstacle("b", "box", (0.2, 0.2, 1.0), (1.6, 0.0, 0.1))
+    checker = _planar_checker([box])
+    q = np.zeros(3)  # links along +x up to x = 1.2, width 0.06
+    d = checker.clearance(q)
+    assert d == pytest.approx(1.5 - 1.2, abs=1e-6)
+    assert checker.clearance(np.zeros(3)) > 0
+    hit = _planar_checker([Obstacle("b", "box", (0.2, 0.2, 1.0), (1.0, 0.0, 0.1))])
+    assert hit.clearance(q) == 0.0
+    assert np.isinf(_planar_checker([]).clearance(q))
+
+
+def test_clearances_agree_with_brute_force_fcl_distance():
+    obs = [Obstacle("b", "box", (0.2, 0.3, 1.0), (0.9, 0.5, 0.1), (0, 0, 0.4)),
+           Obstacle("c", "cylinder", (0.1, 1.0), (-0.7, 0.4, 0.2)),
+           Obstacle("s", "sphere", (0.15,), (0.2, -0.9, 0.1))]
+    checker = _planar_checker(obs)
+    rng = np.random.default_rng(2)
+    Q = checker.cspace.sample(rng, 40)
+    fast = checker.clearances(Q)
+    robot = checker.robot
+    for q, f in zip(Q, fast):
+        R, C = robot.primitive_poses(q[None])
+        best = np.inf
+        for i, p in enumerate(robot.primitives):
+            po = fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
+            for o in obs:
+                ob = fcl.CollisionObject(_fcl_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz)))
+                best = min(best, max(fcl.distance(po, ob, fcl.DistanceRequest(), fcl.DistanceResult()), 0.0))
+        assert f == pytest.approx(best, abs=1e-6)
+
+
+def test_checker_counts_the_states_it_checks():
+    checker = _planar_checker([])
+    checker.are_valid(np.zeros((7, 3)))
+    assert checker.stats.states == 7
+    checker.stats.reset()
+    assert checker.stats.states == 0
+
+
+def test_wrong_shape_raises_configuration_error():
+    checker = _planar_checker([])
+    with pytest.raises(ConfigurationError):
+        checker.are_valid(np.zeros((2, 4)))
+
+
+def test_coarse_to_fine_visits_every_state_once_endpoints_first():
+    for n in range(1, 40):
+        order = _coarse_to_fine(n)
+        assert sorted(order.tolist()) == list(range(n))
+        if n >= 2:
+            assert set(order[:2].tolist()) == {0, n - 1}
