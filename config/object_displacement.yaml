@@ -1,9 +1,45 @@
 name: object_displacement
+description: >
+  PR2 (torso, head pan, two 7-joint arms with 6-joint grippers: 28 DOF) in front of a
+  table with two sticks (paper Section VI-A, "Object displacement"). Initially the left
+  arm, which starts reaching across in front of the right arm, moves out to the left
+  while the right arm reaches over the table. The fault locks the left arm and gripper
+  where they are and holds the head; the query is limited to 10 s. The right arm (with
+  torso and right gripper, 14 DOF) must find a way past the held left arm.
 robot: pr2
 world_frame: base_footprint
-start: {torso_lift_joint: 0.1}
-goal: {torso_lift_joint: 0.2, r_shoulder_pan_joint: -1.0}
+start: {torso_lift_joint: 0.1, head_pan_joint: 0.0,
+        r_shoulder_pan_joint: -1.5, r_shoulder_lift_joint: 0.0, r_upper_arm_roll_joint: -1.5, r_elbow_flex_joint: -1.6, r_forearm_roll_joint: 0.0, r_wrist_flex_joint: -0.5, r_wrist_roll_joint: 0.0,
+        l_shoulder_pan_joint: -0.45, l_shoulder_lift_joint: 0.35, l_upper_arm_roll_joint: 0.0, l_elbow_flex_joint: -0.4, l_forearm_roll_joint: 0.0, l_wrist_flex_joint: -0.3, l_wrist_roll_joint: 0.0}
+goal: {torso_lift_joint: 0.15, head_pan_joint: 0.0,
+        r_shoulder_pan_joint: 0.0, r_shoulder_lift_joint: -0.3, r_upper_arm_roll_joint: 0.0, r_elbow_flex_joint: -0.9, r_forearm_roll_joint: 0.0, r_wrist_flex_joint: -0.6, r_wrist_roll_joint: 0.0,
+        l_shoulder_pan_joint: 1.4, l_shoulder_lift_joint: 0.3, l_upper_arm_roll_joint: 0.0, l_elbow_flex_joint: -1.0, l_forearm_roll_joint: 0.0, l_wrist_flex_joint: -0.6, l_wrist_roll_joint: 0.0}
 obstacles:
-  - {name: table, type: box, size: [0.6, 1.2, 0.7], xyz: [1.0, 0.0, 0.35]}
-planner: {seed: 1, samples: 1500, k: 5, resolution: 0.05, max_paths: 20}
-changes: []
+  - {name: table, type: box, size: [0.7, 1.6, 0.05], xyz: [1.05, 0.0, 0.5]}
+  - {name: stick_1, type: cylinder, radius: 0.02, length: 0.3, xyz: [0.95, -0.25, 0.675]}
+  - {name: stick_2, type: cylinder, radius: 0.02, length: 0.3, xyz: [0.95, 0.45, 0.675]}
+  - {name: lamp_post, type: cylinder, radius: 0.04, length: 1.4, xyz: [0.45, 0.72, 0.7]}
+planner:
+  seed: 1
+  samples: 400
+  k: 5
+  resolution: 0.1
+  max_paths: 10
+  fallback_planner: RRTConnect
+  fallback_time_limit: 5.0
+changes:
+  - {lock_joint: {joint: head_pan_joint}}
+  - {lock_joint: {joint: l_shoulder_pan_joint}}
+  - {lock_joint: {joint: l_shoulder_lift_joint}}
+  - {lock_joint: {joint: l_upper_arm_roll_joint}}
+  - {lock_joint: {joint: l_elbow_flex_joint}}
+  - {lock_joint: {joint: l_forearm_roll_joint}}
+  - {lock_joint: {joint: l_wrist_flex_joint}}
+  - {lock_joint: {joint: l_wrist_roll_joint}}
+  - {lock_joint: {joint: l_gripper_l_finger_joint}}
+  - {lock_joint: {joint: l_gripper_r_finger_joint}}
+  - {lock_joint: {joint: l_gripper_l_parallel_root_joint}}
+  - {lock_joint: {joint: l_gripper_r_parallel_root_joint}}
+  - {lock_joint: {joint: l_gripper_l_finger_tip_joint}}
+  - {lock_joint: {joint: l_gripper_r_finger_tip_joint}}
+  - {query_time_limit: 10.0}

@@ -1,9 +1,29 @@
 name: pick_and_place
+description: >
+  KUKA youBot (mobile base x, y, yaw + 5-joint arm + 2 fingers, 10 DOF) picks from a
+  front table and places on a side table, past a post that blocks the direct sweep
+  (paper Section VI-A, "Pick and Place"). The change adds a crate between the robot
+  and the post, restricts arm_joint_3's range and locks the base (3 joints), leaving
+  the 7-DOF arm and gripper.
 robot: youbot
 world_frame: odom
-start: {base_x: 0.0, base_y: 0.0, base_yaw: 0.0, arm_joint_1: 2.95, arm_joint_2: 1.1, arm_joint_3: -2.5, arm_joint_4: 1.8, arm_joint_5: 2.9}
-goal: {base_x: 0.5, base_y: 0.5, base_yaw: 1.2, arm_joint_1: 1.5, arm_joint_2: 1.1, arm_joint_3: -2.5, arm_joint_4: 1.8, arm_joint_5: 2.9}
+start: {base_x: 0.0, base_y: 0.0, base_yaw: 0.0, arm_joint_1: 2.95, arm_joint_2: 2.0, arm_joint_3: -1.6, arm_joint_4: 2.8, arm_joint_5: 2.95, gripper_finger_joint_l: 0.01, gripper_finger_joint_r: 0.01}
+goal: {base_x: 0.0, base_y: 0.0, base_yaw: 0.0, arm_joint_1: 1.38, arm_joint_2: 2.0, arm_joint_3: -1.6, arm_joint_4: 2.8, arm_joint_5: 2.95, gripper_finger_joint_l: 0.002, gripper_finger_joint_r: 0.002}
 obstacles:
-  - {name: table, type: box, size: [0.5, 0.8, 0.4], xyz: [0.9, 0.0, 0.2]}
-planner: {seed: 1, samples: 1500, k: 5, resolution: 0.05, max_paths: 20}
-changes: []
+  - {name: front_table, type: box, size: [0.3, 0.6, 0.08], xyz: [0.68, 0.0, 0.04]}
+  - {name: side_table, type: box, size: [0.6, 0.3, 0.08], xyz: [0.15, 0.52, 0.04]}
+  - {name: post, type: cylinder, radius: 0.04, length: 0.9, xyz: [0.42, 0.27, 0.45]}
+planner:
+  seed: 1
+  samples: 1000
+  k: 5
+  resolution: 0.05
+  max_paths: 20
+  fallback_planner: RRTConnect
+  fallback_time_limit: 5.0
+changes:
+  - {add_obstacle: {name: crate, type: box, size: [0.18, 0.18, 0.29], xyz: [0.37, 0.22, 0.31]}}
+  - {limit_joint: {joint: arm_joint_3, lower: -2.6, upper: -0.6}}
+  - {lock_joint: {joint: base_x, value: 0.0}}
+  - {lock_joint: {joint: base_y, value: 0.0}}
+  - {lock_joint: {joint: base_yaw, value: 0.0}}

@@ -293,9 +293,12 @@ class LazyPRMstar:
     def connections(self, checker: CollisionChecker, nodes: np.ndarray, d: int, measure: float) -> np.ndarray:
         """Roadmap edges (E, 2), i < j, sorted: pairs within the PRM* radius (capped).
 
+        The start-goal pair (0, 1) is always an edge, so a valid straight line is found
+        first (as :func:`mpv_planner.ompl_bridge.plan` does for the OMPL planners).
+
         Args:
             checker: its C-space gives the metric (continuous joints periodic).
-            nodes: (N, n_full) full configurations.
+            nodes: (N, n_full) full configurations; node 0 is the start, node 1 the goal.
             d: dimension of the reduced space.
             measure: its volume mu(X).
 
@@ -315,9 +318,8 @@ class LazyPRMstar:
             dst = nbr.reshape(-1)
             ok = (dst < N) & (dst != src)
             pairs = np.stack([np.minimum(src[ok], dst[ok]), np.maximum(src[ok], dst[ok])], axis=1)
-        if len(pairs) == 0:
-            return np.zeros((0, 2), dtype=np.int64)
-        return np.unique(pairs.astype(np.int64), axis=0)
+        pairs = np.vstack([np.asarray(pairs, dtype=np.int64).reshape(-1, 2), [[0, 1]]])
+        return np.unique(pairs, axis=0)
 
     def _search(self, checker, nodes, node_mark, known, d, measure, deadline) -> list[int] | None:
         """Lazy shortest-path rounds on the current roadmap; a valid node path or None."""

@@ -136,6 +136,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--time-limit", type=float, default=10.0, help="time limit per baseline plan [s]")
     b.add_argument("--out", default="mpv_out/bench", help="output directory")
     b.add_argument("--samples", type=int, default=None, help="override roadmap samples (quick runs)")
+    b.add_argument("--repeats", type=int, default=5, help="--speed: timed repeats per seed (median)")
+    b.add_argument("--no-progress", dest="progress", action="store_false", help="no progress bar on stderr")
     b.set_defaults(func=cmd_bench)
     return p
 

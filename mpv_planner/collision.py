@@ -68,6 +68,13 @@ def point_shape_distance(points: np.ndarray, shape: str, half: np.ndarray, size:
     return np.hypot(radial, axial)
 
 
+def _primitive_corners(p: Primitive) -> np.ndarray:
+    """Corners (8, 3) of a primitive's box in its link frame."""
+    h = _local_half_extents(p.shape, p.size)
+    c = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
+    return c @ p.origin[:3, :3].T + p.origin[:3, 3]
+
+
 def obb_overlap(Ra: np.ndarray, ca: np.ndarray, ha: np.ndarray, Rb: np.ndarray, cb: np.ndarray, hb: np.ndarray,
                 margin: float = 1e-6) -> np.ndarray:
     """Separating-axis test of oriented boxes, vectorised over a leading axis.
@@ -87,21 +94,30 @@ def obb_overlap(Ra: np.ndarray, ca: np.ndarray, ha: np.ndarray, Rb: np.ndarray, 
         filter before FCL: a primitive lies inside its box, so disjoint boxes mean
         disjoint primitives.
     """
-    R = np.einsum("mji,mjk->mik", Ra, Rb)  # Ra^T Rb
-    t = np.einsum("mji,mj->mi", Ra, cb - ca)  # centre of b in a's frame
+    RaT = np.swapaxes(Ra, 1, 2)
+    R = RaT @ Rb  # Ra^T Rb
+    t = (RaT @ (cb - ca)[:, :, None])[:, :, 0]  # centre of b in a's frame
     A = np.abs(R) + 1e-9
-    sep = np.any(np.abs(t) > ha + np.einsum("mij,mj->mi", A, hb) + margin, axis=1)
-    tb = np.einsum("mi,mij->mj", t, R)
-    sep |= np.any(np.abs(tb) > np.einsum("mi,mij->mj", ha, A) + hb + margin, axis=1)
-    for i in range(3):
-        i1, i2 = (i + 1) % 3, (i + 2) % 3
-        for j in range(3):
-            j1, j2 = (j + 1) % 3, (j + 2) % 3
-            lhs = np.abs(t[:, i2] * R[:, i1, j] - t[:, i1] * R[:, i2, j])
-            rhs = (ha[:, i1] * A[:, i2, j] + ha[:, i2] * A[:, i1, j]
-                   + hb[:, j1] * A[:, i, j2] + hb[:, j2] * A[:, i, j1] + margin)
-            sep |= lhs > rhs
-    return ~sep
+    # face axes of a, then of b, then the 9 edge-edge axes, each on the survivors only
+    alive = ~np.any(np.abs(t) > ha + (A @ hb[:, :, None])[:, :, 0] + margin, axis=1)
+    idx = np.flatnonzero(alive)
+    if idx.size:
+        Ri, ti, Ai, hai, hbi = R[idx], t[idx], A[idx], ha[idx], hb[idx]
+        tb = (ti[:, None, :] @ Ri)[:, 0, :]
+        ok = ~np.any(np.abs(tb) > (hai[:, None, :] @ Ai)[:, 0, :] + hbi + margin, axis=1)
+        idx, Ri, ti, Ai, hai, hbi = idx[ok], Ri[ok], ti[ok], Ai[ok], hai[ok], hbi[ok]
+        ok = np.ones(idx.size, dtype=bool)
+        for i in range(3):
+            i1, i2 = (i + 1) % 3, (i + 2) % 3
+            for j in range(3):
+                j1, j2 = (j + 1) % 3, (j + 2) % 3
+                lhs = np.abs(ti[:, i2] * Ri[:, i1, j] - ti[:, i1] * Ri[:, i2, j])
+                rhs = (hai[:, i1] * Ai[:, i2, j] + hai[:, i2] * Ai[:, i1, j]
+                       + hbi[:, j1] * Ai[:, i, j2] + hbi[:, j2] * Ai[:, i, j1] + margin)
+                ok &= lhs <= rhs
+        alive[:] = False
+        alive[idx[ok]] = True
+    return alive
 
 
 class CollisionStats:
@@ -281,6 +297,19 @@ class CollisionChecker:
             radius.append(max(np.linalg.norm(prims[m].origin[:3, 3] - c) + self._prim_radius[m] for m in members))
         self._glink_c = np.array(centre).reshape(-1, 3)
         self._glink_r = np.array(radius)
+        # link boxes: the link-frame box around all of a link's primitives
+        box_c, box_h = [], []
+        for l in geom_links:
+            pts = np.vstack([_primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
+            box_c.append((pts.max(0) + pts.min(0)) / 2)
+            box_h.append((pts.max(0) - pts.min(0)) / 2)
+        self._glink_box_c = np.array(box_c).reshape(-1, 3)
+        self._glink_box_h = np.array(box_h).reshape(-1, 3)
+        members = [np.flatnonzero(link_of == l) for l in geom_links]
+        width = max((len(m) for m in members), default=1)
+        self._glink_prims = np.full((len(geom_links), width), -1, dtype=int)
+        for i, m in enumerate(members):
+            self._glink_prims[i, : len(m)] = m
         self._lp_ga = np.array([self._glink_pos[l] for l in self._lp_a.tolist()], dtype=int)
         self._lp_gb = np.array([self._glink_pos[l] for l in self._lp_b.tolist()], dtype=int)
         self._req = fcl.CollisionRequest()
@@ -312,6 +341,9 @@ class CollisionChecker:
         self._obs_radius = np.array([o.bounding_radius for o in obs], dtype=float)
         self._obs_shapes = [(o.shape, _local_half_extents(o.shape, o.size), o.size) for o in obs]
         self._obs_half = np.array([h for _, h, _ in self._obs_shapes], dtype=float).reshape(-1, 3)
+        self._obs_is_cyl = np.array([o.shape == "cylinder" for o in obs], dtype=bool)
+        self._obs_is_sph = np.array([o.shape == "sphere" for o in obs], dtype=bool)
+        self._obs_round = self._obs_is_cyl | self._obs_is_sph
 
     # ------------------------------------------------------------------ broad phase
     def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -321,19 +353,22 @@ class CollisionChecker:
         to the obstacle; the lower bound subtracts the primitive's bounding radius and
         is tightened with the obstacle bounding sphere against the primitive's box.
         """
-        B, P = Cw.shape[:2]
-        O = len(self._obstacles)
-        upper = np.empty((B, P, O))
-        lower = np.empty((B, P, O))
-        for k, (shape, half, size) in enumerate(self._obs_shapes):
-            local = (Cw - self._obs_c[k]) @ self._obs_R[k]  # (B,P,3): R^T (c - c_o)
-            d = point_shape_distance(local, shape, half, size)
-            upper[:, :, k] = d
-            # obstacle centre in each primitive's frame, against the primitive's box
-            oc = np.einsum("bpji,bpj->bpi", Rw, self._obs_c[k] - Cw)
-            ex = np.maximum(np.abs(oc) - self._prim_half, 0.0)
-            d2 = np.sqrt(np.einsum("bpi,bpi->bp", ex, ex)) - self._obs_radius[k]
-            lower[:, :, k] = np.maximum(d - self._prim_radius, d2)
+        # every obstacle at once: primitive centres in the obstacle frames (B, P, O, 3)
+        local = (Cw[:, :, None, None, :] - self._obs_c[:, None, :]) @ self._obs_R
+        local = local[:, :, :, 0, :]
+        half = self._obs_half
+        ex = np.maximum(np.abs(local) - half, 0.0)
+        upper = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex, ex))
+        if self._obs_round.any():
+            radial = np.maximum(np.hypot(local[..., 0], local[..., 1]) - half[:, 0], 0.0)
+            cyl = np.hypot(radial, ex[..., 2])
+            sph = np.maximum(np.linalg.norm(local, axis=-1) - half[:, 0], 0.0)
+            upper = np.where(self._obs_is_cyl, cyl, np.where(self._obs_is_sph, sph, upper))
+        # obstacle centres in each primitive's frame, against the primitive's box
+        oc = (self._obs_c[None, None, :, :] - Cw[:, :, None, :]) @ Rw
+        ex2 = np.maximum(np.abs(oc) - self._prim_half[:, None, :], 0.0)
+        d2 = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex2, ex2)) - self._obs_radius
+        lower = np.maximum(upper - self._prim_radius[:, None], d2)
         return lower, upper
 
     def _narrow_world(self, s_idx, p_idx, o_idx, Rw, Cw, colliding: np.ndarray) -> None:
@@ -350,14 +385,12 @@ class CollisionChecker:
                 colliding[s] = True
         self.stats.narrow += n
 
-    def _narrow_self(self, s_idx, k_idx, Rw, Cw, colliding: np.ndarray) -> None:
+    def _narrow_self(self, s_idx, a_idx, b_idx, Rw, Cw, colliding: np.ndarray) -> None:
         objs, objs2, req = self._prim_objs, self._prim_objs2, self._req
-        A, Bb = self._self_a, self._self_b
         n = 0
-        for s, k in zip(s_idx.tolist(), k_idx.tolist()):
+        for s, a, b in zip(s_idx.tolist(), a_idx.tolist(), b_idx.tolist()):
             if colliding[s]:
                 continue
-            a, b = A[k], Bb[k]
             oa, ob = objs[a], objs2[b]
             oa.setRotation(Rw[s, a]); oa.setTranslation(Cw[s, a])
             ob.setRotation(Rw[s, b]); ob.setTranslation(Cw[s, b])
@@ -365,6 +398,43 @@ class CollisionChecker:
             if fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0:
                 colliding[s] = True
         self.stats.narrow += n
+
+    def _surviving_prim_pairs(self, s_lp, lp_idx, Rw, Cw, RL, pL):
+        """Primitive pairs of the candidate link pairs whose primitives both reach the
+        other link's box (bounding sphere against box), as (a, b, state) index arrays."""
+        if s_lp.size == 0:
+            e = np.zeros(0, dtype=int)
+            return e, e, e
+        ga, gb = self._lp_ga[lp_idx], self._lp_gb[lp_idx]
+
+        def reach(g_self, g_other):
+            P = self._glink_prims[g_self]  # (M, W), -1 padded
+            valid = P >= 0
+            Pc = np.where(valid, P, 0)
+            lo = self._glinks[g_other]
+            Ro = RL[s_lp, lo]
+            co = pL[s_lp, lo] + (Ro @ self._glink_box_c[g_other][:, :, None])[:, :, 0]
+            local = (Cw[s_lp[:, None], Pc] - co[:, None]) @ Ro
+            ex = np.maximum(np.abs(local) - self._glink_box_h[g_other][:, None], 0.0)
+            r = self._prim_radius[Pc] + _MARGIN
+            ok = valid & (np.einsum("mpi,mpi->mp", ex, ex) <= r * r)
+            m, i = np.nonzero(ok)
+            return m, P[m, i]
+
+        am, ap = reach(ga, gb)
+        bm, bp = reach(gb, ga)
+        M = len(s_lp)
+        cb = np.bincount(bm, minlength=M)
+        start_b = np.cumsum(cb) - cb
+        per_a = cb[am]
+        total = int(per_a.sum())
+        if total == 0:
+            e = np.zeros(0, dtype=int)
+            return e, e, e
+        rep = np.repeat(np.arange(len(am)), per_a)
+        j = np.arange(total) - np.repeat(np.cumsum(per_a) - per_a, per_a)
+        b_entry = start_b[am[rep]] + j
+        return ap[rep], bp[b_entry], s_lp[am[rep]]
 
     def _collision_free(self, Q_full: np.ndarray) -> np.ndarray:
         """Collision verdicts (True = free) for full configurations, bounds ignored."""
@@ -386,30 +456,33 @@ class CollisionChecker:
         if self._self_a.size:
             # link-level spheres first
             gl = self._glinks
-            Cl = pL[:, gl] + np.einsum("blij,lj->bli", RL[:, gl], self._glink_c)
+            Cl = pL[:, gl] + (RL[:, gl] @ self._glink_c[:, :, None])[..., 0]
             diff = Cl[:, self._lp_ga] - Cl[:, self._lp_gb]
             reach = self._glink_r[self._lp_ga] + self._glink_r[self._lp_gb] + _MARGIN
             near = np.einsum("bki,bki->bk", diff, diff) <= reach * reach
             near &= ~colliding[:, None]
             s_lp, lp_idx = np.nonzero(near)
-            counts = self._lp_count[lp_idx]
-            total = int(counts.sum())
-            before = np.repeat(np.cumsum(counts) - counts, counts)
-            k_idx = np.arange(total) - before + np.repeat(self._lp_start[lp_idx], counts)
-            s_idx = np.repeat(s_lp, counts)
+            if s_lp.size:
+                ga, gb = self._lp_ga[lp_idx], self._lp_gb[lp_idx]
+                la, lb = gl[ga], gl[gb]
+                Ra, Rb = RL[s_lp, la], RL[s_lp, lb]
+                ca = pL[s_lp, la] + (Ra @ self._glink_box_c[ga][:, :, None])[:, :, 0]
+                cb = pL[s_lp, lb] + (Rb @ self._glink_box_c[gb][:, :, None])[:, :, 0]
+                keep = obb_overlap(Ra, ca, self._glink_box_h[ga], Rb, cb, self._glink_box_h[gb])
+                s_lp, lp_idx = s_lp[keep], lp_idx[keep]
+            # primitives of each link against the other link's box; pair the survivors
+            a_idx, b_idx, s_idx = self._surviving_prim_pairs(s_lp, lp_idx, Rw, Cw, RL, pL)
             if s_idx.size:
-                a, b = self._self_a[k_idx], self._self_b[k_idx]
-                diff = Cw[s_idx, a] - Cw[s_idx, b]
-                reach = self._prim_radius[a] + self._prim_radius[b] + _MARGIN
+                diff = Cw[s_idx, a_idx] - Cw[s_idx, b_idx]
+                reach = self._prim_radius[a_idx] + self._prim_radius[b_idx] + _MARGIN
                 keep = np.einsum("mi,mi->m", diff, diff) <= reach * reach
-                s_idx, k_idx = s_idx[keep], k_idx[keep]
+                s_idx, a_idx, b_idx = s_idx[keep], a_idx[keep], b_idx[keep]
             if s_idx.size:
-                a, b = self._self_a[k_idx], self._self_b[k_idx]
-                keep = obb_overlap(Rw[s_idx, a], Cw[s_idx, a], self._prim_half[a],
-                                   Rw[s_idx, b], Cw[s_idx, b], self._prim_half[b])
-                s_idx, k_idx = s_idx[keep], k_idx[keep]
+                keep = obb_overlap(Rw[s_idx, a_idx], Cw[s_idx, a_idx], self._prim_half[a_idx],
+                                   Rw[s_idx, b_idx], Cw[s_idx, b_idx], self._prim_half[b_idx])
+                s_idx, a_idx, b_idx = s_idx[keep], a_idx[keep], b_idx[keep]
             if s_idx.size:
-                self._narrow_self(s_idx, k_idx, Rw, Cw, colliding)
+                self._narrow_self(s_idx, a_idx, b_idx, Rw, Cw, colliding)
         return ~colliding
 
     # ------------------------------------------------------------------ public API

@@ -3,6 +3,7 @@ the benchmarks and the tests."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -58,36 +59,54 @@ def run_scenario(scenario: Scenario | str, seed: int | None = None, settings: Pl
     return ScenarioRun(sc, setup, planner, rank, initial, bool(still_valid), result)
 
 
-def recovery_json(run: ScenarioRun) -> dict[str, Any]:
-    """The DESIGN §6 JSON object of a scenario run."""
-    p, r, cs = run.planner, run.result, run.planner.cspace
-    inf = float("inf")
+def _finite_or_none(x: float) -> float | None:
+    x = float(x)
+    return x if math.isfinite(x) else None
 
-    def num(x: float) -> float | None:
-        return None if x in (inf, -inf) or x != x else float(x)
 
+def recovery_dict(planner: MPVPlanner, result: RecoveryResult, *, scenario: str, robot: str, urdf: str,
+                  initial_path: np.ndarray, rank_time_s: float) -> dict[str, Any]:
+    """The DESIGN §6 JSON object of one recovery (used by the CLI and the ROS node).
+
+    Args:
+        planner: the planner, in the C-space the recovery ran in.
+        result: the recovery.
+        scenario: scenario name.
+        robot: robot name.
+        urdf: path of the URDF used (or a description of its source).
+        initial_path: the top-ranked initial path (full configurations).
+        rank_time_s: time the ranking took [s].
+    """
+    cs = planner.cspace
     return {
-        "scenario": run.scenario.name,
-        "robot": run.setup.robot.name,
-        "urdf": str(run.scenario.urdf_path),
-        "resolution": p.checker.resolution,
+        "scenario": scenario,
+        "robot": robot,
+        "urdf": urdf,
+        "resolution": planner.checker.resolution,
         "joint_names": list(cs.free_joints),
         "locked": {j: float(v) for j, v in cs.locked.items()},
         "limits": cs.limits_dict(),
         "initial_joint_names": list(cs.joint_names),
-        "initial_path": run.initial_path.tolist(),
-        "path": r.reduced_path.tolist(),
-        "obstacles": p.world.to_list(),
-        "method": r.method,
-        "reason": r.reason,
-        "cost": num(r.cost),
-        "reconfigurations": int(r.reconfigurations),
-        "nodes": int(r.nodes),
-        "ranked_paths": int(r.ranked_paths),
-        "valid_paths": int(r.valid_paths),
-        "time_s": float(r.time_s),
-        "rank_time_s": float(run.rank.time_s),
-        "checks": int(r.checks),
-        "mpv_bound": float(r.mpv_bound),
-        "feasible": bool(r.feasible),
+        "initial_path": np.asarray(initial_path, dtype=float).tolist(),
+        "path": np.asarray(result.reduced_path, dtype=float).tolist(),
+        "obstacles": planner.world.to_list(),
+        "method": result.method,
+        "reason": result.reason,
+        "cost": _finite_or_none(result.cost),
+        "reconfigurations": int(result.reconfigurations),
+        "nodes": int(result.nodes),
+        "ranked_paths": int(result.ranked_paths),
+        "valid_paths": int(result.valid_paths),
+        "time_s": float(result.time_s),
+        "rank_time_s": float(rank_time_s),
+        "checks": int(result.checks),
+        "mpv_bound": float(result.mpv_bound),
+        "feasible": bool(result.feasible),
     }
+
+
+def recovery_json(run: ScenarioRun) -> dict[str, Any]:
+    """The DESIGN §6 JSON object of a scenario run."""
+    return recovery_dict(run.planner, run.result, scenario=run.scenario.name, robot=run.setup.robot.name,
+                         urdf=str(run.scenario.urdf_path), initial_path=run.initial_path,
+                         rank_time_s=run.rank.time_s)

@@ -8,21 +8,30 @@ OMPL returns is valid at our checker's resolution.
 
 How validity is wired (``ompl`` 2.0, nanobind bindings):
 
+* **Space**: a ``RealVectorStateSpace`` over the free joints with their current
+  bounds. A continuous joint (unrestricted) is *unrolled*: bounds ``start +- 2 pi``,
+  and the goal is given as ``ob.GoalStates`` holding its copies reached either way
+  round (:func:`goal_representatives`), so paths may cross the +-pi seam while the
+  metric stays the C-space's Euclidean one. (An SO2 compound space would wrap
+  natively, but OMPL's informed samplers (InformedRRTstar, SORRTstar, AORRTC,
+  BITstar) reject compound spaces and the KPIECE family needs a projection, and its
+  metric would be a sum over subspaces.)
 * **States**: a Python callable on the ``SpaceInformation``; it lifts the reduced
-  state to a full configuration and calls :meth:`CollisionChecker.is_valid`.
-* **Motions**: a Python subclass of ``ob.MotionValidator``. A motion a -> b is the
-  straight line *in R^n* (OMPL's own interpolation of a ``RealVectorStateSpace``,
-  which does not wrap continuous joints). It is cut into ``k`` equal pieces so that no
-  piece moves a continuous joint by more than :data:`MAX_CONTINUOUS_STEP` (< pi), and
-  the pieces are checked with :meth:`CollisionChecker.motions_valid` in one batch:
-  states at most ``checker.resolution`` apart, both ends included. Inside a piece the
-  checker's wrapped (shorter-arc) interpolation and the straight line coincide, so
-  the motion checked is the motion OMPL plans with.
-* **Returned path**: the same cut points are inserted as waypoints, so every
-  consecutive pair of the returned path is exactly a piece that was checked and
-  :meth:`CollisionChecker.path_valid` (wrapped interpolation) agrees. The lifted path
-  is verified with ``path_valid`` before it is returned; a failure is reported as
-  status ``"invalid"`` and never as a success.
+  state to a full configuration and calls :meth:`CollisionChecker.is_valid` (which
+  wraps continuous joints itself).
+* **Motions**: a Python subclass of ``ob.MotionValidator``. A motion a -> b is OMPL's
+  straight line in R^n. It is cut into ``k`` equal pieces so that no piece moves a
+  continuous joint by more than :data:`MAX_CONTINUOUS_STEP` (< pi) and the pieces are
+  checked with :meth:`CollisionChecker.motions_valid` in one batch: states at most
+  ``checker.resolution`` apart, both ends included. On such a piece the checker's
+  wrapped (shorter-arc) interpolation is the straight line, so the motion checked is
+  the motion OMPL plans with.
+* **Returned path**: the same cut points are inserted as waypoints (every
+  consecutive pair moves a continuous joint by < pi), continuous joints are wrapped
+  back to [-pi, pi) and the ends are the caller's start and goal (projected), so
+  :meth:`CollisionChecker.path_valid` checks exactly the motions that were checked.
+  The lifted path is verified with ``path_valid`` before it is returned; a failure
+  is reported as status ``"invalid"``, never as a success.
 * OMPL's longest valid segment is set to ``checker.resolution`` (as a fraction of the
   space's maximum extent), so OMPL-side interpolation (path simplification,
   ``PathGeometric.interpolate``) uses the same step.
@@ -50,6 +59,11 @@ Notes:
       returns a valid straight line directly (for every planner) and stops optimal
       planners at their first solution with both a cost threshold and an
       exact-solution termination condition.
+    * PRM and PRMstar check goal states beyond the first in a second C++ thread while
+      holding their graph mutex; our Python callbacks then need the GIL the planning
+      thread holds while it waits for that mutex: a deadlock. They get only the
+      shorter-arc goal (they cannot cross the seam of a continuous joint); the first
+      goal is added on the calling thread, which is safe.
     * Callbacks must not reference OMPL objects: a Python callable held by C++ that
       refers back to the ``SpaceInformation`` forms a cycle the garbage collector
       cannot see. Every OMPL object of a query is released before :func:`plan`
@@ -85,6 +99,8 @@ __all__ = [
     "plan",
     "split_motion",
     "split_path",
+    "goal_representatives",
+    "endpoints",
     "set_log_level",
     "seed_ompl",
 ]
@@ -108,6 +124,9 @@ OPTIMAL_PLANNERS: frozenset[str] = frozenset(
 _NO_PLANNER_DATA = frozenset({"BITstar", "AORRTC"})
 """Planners whose vertex count is taken from accepted states (see module notes)."""
 
+_SINGLE_GOAL = frozenset({"PRM", "PRMstar", "LazyPRM", "LazyPRMstar"})
+"""Planners that check extra goal states in a second thread (deadlock with Python callbacks)."""
+
 MAX_CONTINUOUS_STEP: float = 3.0
 """Largest change of a continuous joint within one checked piece of a motion [rad] (< pi)."""
 
@@ -123,7 +142,7 @@ _LOG_LEVELS = {
 }
 
 
-def set_log_level(level: str = "warn") -> None:
+def set_log_level(level: str = "error") -> None:
     """Set OMPL's console log level.
 
     Args:
@@ -133,8 +152,11 @@ def set_log_level(level: str = "warn") -> None:
         PlanningError: an unknown level name.
 
     Notes:
-        OMPL's log level is process-wide. Importing this module sets ``warn`` so that
-        OMPL's Info/Debug messages stay off the console.
+        OMPL's log level is process-wide. Importing this module sets ``error``: OMPL's
+        Info/Debug output stays off the console, and so do its warnings, which the
+        :class:`PlanResult` reports in its own terms (and some of which our fast-failing
+        checks after the time limit provoke, e.g. "Solution path may slightly touch on
+        an invalid region" from AORRTC's internal simplifier).
     """
     key = str(level).lower()
     if key not in _LOG_LEVELS:
@@ -142,7 +164,7 @@ def set_log_level(level: str = "warn") -> None:
     ou.setLogLevel(_LOG_LEVELS[key])
 
 
-set_log_level("warn")
+set_log_level("error")
 
 
 def seed_ompl(seed: int) -> None:
@@ -174,13 +196,14 @@ class PlanResult:
         success: True when ``path`` is a valid path from start to goal.
         path: (m, n_full) full configurations from start to goal; (0, n_full) on failure.
         reduced_path: (m, n_reduced) the same path over the free joints.
-        time_s: wall-clock time of the query [s].
+        time_s: wall-clock time of the whole call [s] (argument and start/goal checks,
+            the straight-line test, planning and the final verification).
         planner: planner name.
         status: ``"solved"``, ``"DNF"``, ``"invalid"``, or OMPL's status in lower case.
         tree_nodes: vertices of the planner's tree or roadmap.
         cost: C-space length of ``path`` [rad]; ``inf`` on failure.
-        checks: states our checker checked while planning (the final verification of
-            the returned path is not counted).
+        checks: states our checker checked while planning (the straight-line test
+            included; the final verification of the returned path not).
     """
 
     success: bool
@@ -302,6 +325,11 @@ class _Callbacks:
         self.continuous = continuous
         self.accepted = 0
         self.error: BaseException | None = None
+        self.deadline = math.inf
+        """After this time (``time.perf_counter``) every check fails fast, so a planner
+        iteration that checks many motions cannot overrun the time limit by much."""
+        self.timed_out = False
+        """Whether a check was refused because the deadline had passed."""
 
     def values(self, state: ob.State) -> np.ndarray:
         return np.fromiter((state[i] for i in range(self.dim)), dtype=float, count=self.dim)
@@ -310,8 +338,14 @@ class _Callbacks:
         W = self.cspace.lift(split_motion(a, b, self.continuous))
         return bool(np.all(self.checker.motions_valid(W[:-1], W[1:])))
 
+    def expired(self) -> bool:
+        if time.perf_counter() > self.deadline:
+            self.timed_out = True
+            return True
+        return False
+
     def state(self, s: ob.State) -> bool:
-        if self.error is not None:
+        if self.error is not None or self.expired():
             return False
         try:
             ok = self.checker.is_valid(self.cspace.lift(self.values(s)))
@@ -322,7 +356,7 @@ class _Callbacks:
         return ok
 
     def motion(self, s1: ob.State, s2: ob.State) -> bool:
-        if self.error is not None:
+        if self.error is not None or self.expired():
             return False
         try:
             return self.motion_ok(self.values(s1), self.values(s2))
@@ -412,8 +446,8 @@ def plan(
         time_limit: planning time budget [s].
         seed: seeds OMPL's RNGs for this call (see :func:`seed_ompl`); None leaves
             OMPL's generator as it is.
-        simplify: shorten the solution with OMPL's ``PathSimplifier.simplifyMax``
-            (validated by our checker; its time comes on top of ``time_limit``).
+        simplify: shorten the solution with OMPL's ``PathSimplifier.simplify`` (checked
+            by our checker), for at most another ``time_limit`` seconds.
         optimizing_objective: give the problem a path-length objective (used by the
             asymptotically optimal planners in :data:`OPTIMAL_PLANNERS`).
         stop_at_first: stop optimal planners at their first exact solution instead of
@@ -436,7 +470,9 @@ def plan(
     Notes:
         A valid straight line start -> goal is returned at once (tree_nodes 0): the
         optimum of every planner, and AORRTC cannot handle it. Optimal planners run for
-        the whole ``time_limit`` unless ``stop_at_first``. Cost is the C-space length
+        the whole ``time_limit`` unless ``stop_at_first``. Once the time limit has
+        passed, every further check inside OMPL fails at once, so an iteration that
+        checks many motions (RRT* rewiring) ends quickly. Cost is the C-space length
         (continuous joints wrapped) of the returned path. Time per motion check is one
         batched checker call; time per state check is one Python callback.
     """
@@ -452,10 +488,11 @@ def plan(
     rs, rg = cs.project(start), cs.project(goal)
     lo, hi = cs.reduced_bounds()
     lo[wrap], hi[wrap] = rs[wrap] - TWO_PI, rs[wrap] + TWO_PI  # unrolled continuous joints
-    goals = goal_representatives(rs, rg, wrap)
+    goals = goal_representatives(rs, rg, wrap, 1 if planner in _SINGLE_GOAL else 16)
     cb = _Callbacks(checker, d, continuous)
     if cb.motion_ok(rs, goals[0]):
         reduced = split_path(np.stack([rs, goals[0]]), continuous)
+        reduced[1:-1, wrap] = wrap_angle(reduced[1:-1, wrap])
         reduced[-1] = rg
         return _result(checker, planner, STATUS_SOLVED, t0, checks0, 0, reduced, "straight line is valid")
     if seed is not None:
@@ -471,6 +508,7 @@ def plan(
     if raw is None:
         return _result(checker, planner, status, t0, checks0, tree_nodes, None, message, checks)
     reduced = split_path(raw, continuous)
+    reduced[1:-1, wrap] = wrap_angle(reduced[1:-1, wrap])
     reduced[0], reduced[-1] = rs, rg  # the caller's ends (the goal may be a full turn away in R^n)
     if not checker.path_valid(cs.lift(reduced)):
         return _result(checker, planner, STATUS_INVALID, t0, checks0, tree_nodes, None,
@@ -524,7 +562,9 @@ def _solve(cb: _Callbacks, lo, hi, start, goals, name, time_limit, simplify, obj
     ptc = ob.timedPlannerTerminationCondition(time_limit)
     if stop_at_first:
         ptc = ob.plannerOrTerminationCondition(ptc, ob.exactSolnPlannerTerminationCondition(pdef))
+    cb.deadline = time.perf_counter() + time_limit
     status = p.solve(ptc)
+    cb.deadline = math.inf
     kind = status.getStatus()
     raw = None
     message = ""
@@ -532,12 +572,15 @@ def _solve(cb: _Callbacks, lo, hi, start, goals, name, time_limit, simplify, obj
         path = pdef.getSolutionPath()
         if simplify:
             ps = og.PathSimplifier(si)
-            ps.simplifyMax(path)
+            cb.deadline = time.perf_counter() + time_limit
+            ps.simplify(path, time_limit)
+            cb.deadline = math.inf
             del ps
         raw = np.array([cb.values(path.getState(i)) for i in range(path.getStateCount())], dtype=float).reshape(-1, d)
         del path
         text = STATUS_SOLVED
-    elif kind in (ob.PlannerStatus.TIMEOUT, ob.PlannerStatus.APPROXIMATE_SOLUTION, ob.PlannerStatus.EXACT_SOLUTION):
+    elif kind in (ob.PlannerStatus.TIMEOUT, ob.PlannerStatus.APPROXIMATE_SOLUTION, ob.PlannerStatus.EXACT_SOLUTION) \
+            or cb.timed_out:  # e.g. INVALID_START when even the start check came too late
         text = STATUS_DNF
         message = f"no exact solution within {time_limit} s" + (
             " (approximate solution discarded)" if kind == ob.PlannerStatus.APPROXIMATE_SOLUTION else "")

@@ -24,7 +24,7 @@ from .collision import CheckerSettings, CollisionChecker
 from .cspace import ConfigurationSpace
 from .diverse import DiverseSettings, coarsely_diverse_paths
 from .errors import PlanningError, RoadmapError
-from .graph import edge_index, path_edges
+from .graph import path_edges
 from .ranking import RankedPaths, rank_paths
 from .recovery import RankedSet, RecoveryResult, recover
 from .roadmap import Roadmap, kdtree_coordinates, roadmap_key
@@ -174,7 +174,8 @@ class MPVPlanner:
         clearance = np.zeros(N)
         c = checker.clearances(roadmap.nodes[topo.kept])
         clearance[topo.kept] = np.minimum(c, _CLEARANCE_CAP)
-        eps = s.morse_eps or float(np.median(roadmap.lengths)) if roadmap.n_edges else 1.0
+        # density radius: the typical edge length unless set
+        eps = s.morse_eps or (float(np.median(roadmap.lengths)) if roadmap.n_edges else 1.0)
         X, box = kdtree_coordinates(cs, roadmap.nodes)
         delta = cKDTree(X, boxsize=box).query_ball_point(X, r=eps, return_length=True) - 1
         f = morse_function(roadmap.nodes, clearance, eps, s.morse_k, delta=delta)
@@ -207,7 +208,7 @@ class MPVPlanner:
         return self.rank_result
 
     def _install(self, roadmap: Roadmap, ranked: RankedPaths, start: np.ndarray, goal: np.ndarray) -> None:
-        lookup = edge_index(roadmap.edges)
+        lookup = roadmap.edge_lookup()
         paths = [np.asarray(p, dtype=np.int64) for p in ranked.paths]
         self.roadmap = roadmap
         self.ranked = ranked

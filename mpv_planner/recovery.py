@@ -30,7 +30,7 @@ from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
 from .graph import shortest_path
-from .roadmap import INVALID, Roadmap, VALID
+from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
 
 METHODS = ("ranked", "repaired", "fallback", "failed")
 """Possible values of :attr:`RecoveryResult.method`."""
@@ -155,21 +155,27 @@ def _assemble(q: _Query, node_path: np.ndarray) -> np.ndarray | None:
 
 def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, str]:
     rm = q.roadmap
-    for rank, (p, e) in enumerate(zip(ranked.paths, ranked.edge_ids)):
+    n = len(ranked)
+    start, group = 0, 1
+    while start < n:
         if q.expired():
             return None, -1, "query time limit reached while validating ranked paths"
-        q.attempts += 1
-        # lazily: cheapest evidence first; known-invalid marks reject without a check
-        if np.any(rm.node_mark[p] == INVALID) or np.any(rm.edge_mark[e] == INVALID):
-            continue
-        if not rm.mark_nodes(q.checker, q.cspace, p).all():
-            continue
-        if not rm.mark_edges(q.checker, q.cspace, e).all():
-            continue
-        path = _assemble(q, p)
-        if path is not None:
-            return path, rank, f"ranked path {rank} is valid in the changed C-space"
-    return None, -1, f"all {len(ranked)} ranked paths are invalid in the changed C-space"
+        # nodes of the next group of paths in one batch (groups double: lazy for the
+        # common case that an early path survives, few calls when many are broken)
+        stop = min(n, start + group)
+        rm.mark_nodes(q.checker, q.cspace, np.concatenate(ranked.paths[start:stop]))
+        for rank in range(start, stop):
+            p, e = ranked.paths[rank], ranked.edge_ids[rank]
+            q.attempts += 1
+            if np.any(rm.node_mark[p] != VALID) or np.any(rm.edge_mark[e] == INVALID):
+                continue
+            if not rm.mark_edges(q.checker, q.cspace, e).all():
+                continue
+            path = _assemble(q, p)
+            if path is not None:
+                return path, rank, f"ranked path {rank} is valid in the changed C-space"
+        start, group = stop, group * 2
+    return None, -1, f"all {n} ranked paths are invalid in the changed C-space"
 
 
 def _nearest_roadmap_nodes(q: _Query, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -188,6 +194,10 @@ def _nearest_roadmap_nodes(q: _Query, x: np.ndarray) -> tuple[np.ndarray, np.nda
 
 
 def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
+    from scipy.sparse.csgraph import dijkstra
+
+    from .graph import arcs, arcs_csr, path_edges
+
     rm = q.roadmap
     N = rm.n_nodes
     a_nodes, a_d = _nearest_roadmap_nodes(q, q.Sa)
@@ -200,43 +210,34 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     edges = np.vstack([rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
                        np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]).astype(np.int64)
     weights = np.concatenate([rm.lengths, a_d, b_d])
-    E = rm.n_edges
-    for _ in range(max_searches):
+    skeleton = arcs(N + 2, edges, np.maximum(weights, 1e-12))
+    extra = np.ones(a_nodes.size + b_nodes.size, dtype=bool)
+    lookup = rm.edge_lookup()
+    for search in range(max_searches):
         if q.expired():
             return None, "query time limit reached while repairing through the roadmap"
         q.attempts += 1
+        if search == 3:
+            # lazy searches keep finding new invalid nodes: one batch for all the rest
+            # costs less than many small ones (each batch has a fixed overhead)
+            rm.mark_nodes(q.checker, q.cspace, np.flatnonzero(rm.node_mark == UNKNOWN))
         node_mask = np.concatenate([rm.node_mark != INVALID, [True, True]])
-        edge_mask = np.concatenate([rm.edge_mark != INVALID, np.ones(a_nodes.size + b_nodes.size, dtype=bool)])
-        sp = shortest_path(N + 2, edges, weights, va, vb, node_mask=node_mask, edge_mask=edge_mask)
-        if sp is None:
+        edge_mask = np.concatenate([rm.edge_mark != INVALID, extra])
+        graph = arcs_csr(skeleton, node_mask=node_mask, edge_mask=edge_mask)
+        dist, pred = dijkstra(graph, directed=True, indices=va, return_predecessors=True)
+        if not np.isfinite(dist[vb]):
             return None, "the roadmap is disconnected in the changed C-space"
-        inner = np.array(sp[1:-1], dtype=np.int64)
+        sp = [vb]
+        while sp[-1] != va:
+            sp.append(int(pred[sp[-1]]))
+        inner = np.array(sp[-2:0:-1], dtype=np.int64)
         if not rm.mark_nodes(q.checker, q.cspace, inner).all():
             continue
-        if inner.size > 1:
-            from .graph import edge_index, path_edges
-
-            eids = path_edges(inner.tolist(), _edge_lookup(rm))
-            if not rm.mark_edges(q.checker, q.cspace, eids).all():
-                continue
+        if inner.size > 1 and not rm.mark_edges(q.checker, q.cspace, path_edges(inner.tolist(), lookup)).all():
+            continue
         path = np.vstack([q.Sa[None], q.cspace.constrain(rm.nodes[inner]), q.Sb[None]])
         return path, "repaired through the roadmap with invalid nodes and edges masked"
     return None, f"no valid roadmap path after {max_searches} lazy searches"
-
-
-_LOOKUPS: dict[int, tuple[int, dict]] = {}
-
-
-def _edge_lookup(rm: Roadmap) -> dict:
-    from .graph import edge_index
-
-    key = id(rm)
-    hit = _LOOKUPS.get(key)
-    if hit is None or hit[0] != rm.n_edges:
-        hit = (rm.n_edges, edge_index(rm.edges))
-        _LOOKUPS.clear()
-        _LOOKUPS[key] = hit
-    return hit[1]
 
 
 def _census(q: _Query, ranked: RankedSet) -> tuple[int, int]:
@@ -328,7 +329,9 @@ def recover(
                 reason = f"{reason}; {fallback_planner}: {res.status}"
         else:
             reason = f"{reason}; no time left for the fallback planner"
-    if path is not None and not checker.path_valid(path):
+    verified = path is not None and (
+        checker.are_valid(path).all() if method in ("ranked", "repaired") else checker.path_valid(path))
+    if path is not None and not verified:
         reason = f"{reason}; the {method} path failed the final validity check"
         path, method = None, None
     elapsed = time.perf_counter() - t0

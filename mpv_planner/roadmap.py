@@ -187,6 +187,16 @@ class Roadmap:
         rm.checks = checker.stats.states - checks0
         return rm
 
+    def edge_lookup(self) -> dict[tuple[int, int], int]:
+        """``{(i, j): edge id}`` in both orders (built once, cached on the roadmap)."""
+        cached = getattr(self, "_lookup", None)
+        if cached is None or cached[0] != self.n_edges:
+            from .graph import edge_index
+
+            cached = (self.n_edges, edge_index(self.edges))
+            self._lookup = cached
+        return cached[1]
+
     # ------------------------------------------------------------------ marks
     def reset_marks(self, valid: bool = False) -> None:
         """Set every mark to ``VALID`` (the C-space the roadmap was built in) or ``UNKNOWN``."""

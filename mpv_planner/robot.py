@@ -91,7 +91,9 @@ class RobotModel:
         self.source = source
         try:
             urdf = yourdfpy.URDF.load(
-                io.StringIO(urdf_xml),
+                # bytes: lxml refuses str input that carries an encoding declaration,
+                # which robot_description strings often do
+                io.BytesIO(urdf_xml.encode("utf-8")),
                 build_scene_graph=False,
                 load_meshes=False,
                 build_collision_scene_graph=False,
@@ -384,7 +386,7 @@ class RobotModel:
     def _primitive_poses_from(self, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         links, oR, op = self._prim_arrays
         RL = R[:, links]  # (B,P,3,3)
-        return RL @ oR, p[:, links] + np.einsum("bpij,pj->bpi", RL, op)
+        return RL @ oR, p[:, links] + (RL @ op[:, :, None])[..., 0]
 
 
 def load_robot(name_or_path: str) -> RobotModel:

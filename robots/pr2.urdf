@@ -3,13 +3,17 @@
   pr2: robot description written for mpv_planner.
 
   Kinematic facts (joint origins xyz/rpy, axes, position limits, velocity limits) are taken
-  from the reference description shared/reference/pr2.urdf (pr2_description as shipped in example-robot-data, BSD licence) (BSD licence).
+  from the reference description shared/reference/pr2.urdf (pr2_description as shipped in the
+  example-robot-data wheel, BSD licence).
   Collision geometry is our own primitive approximation (box / cylinder / sphere only, no
   meshes), sized to cover the real links; each visual repeats its collision primitives.
   Every movable joint is independent (no mimic tags).
-  Fixed here: the base (no caster or wheel joints), head_tilt_joint and laser_tilt_mount_joint
-  (held at 0). Left out: sensor and camera frames. The reference's mimic gripper joints are
-  independent revolute joints with the reference's own limits (0 .. 0.548 rad, 0.5 rad/s).
+
+  Fixed here: the base (casters and wheels are part of base_link), head_tilt_joint and
+  laser_tilt_mount_joint (held at 0). Left out: sensor and camera frames. The reference's mimic
+  gripper joints are independent revolute joints with the limits the reference gives each
+  (0 .. 0.548 rad, 0.5 rad/s). forearm_roll_link, wrist_roll_link and the gripper parallel
+  links carry no collision of their own: their bodies lie inside the neighbouring links.
 -->
 <robot name="pr2">
 
@@ -23,16 +27,16 @@
     <child link="base_link"/>
     <origin xyz="0 0 0.051" rpy="0 0 0"/>
   </joint>
-  <!-- base body 0.672 x 0.672 x 0.291 m down to the floor (casters and wheels inside) -->
+  <!-- base body 0.672 x 0.672 x 0.2865 m down to the floor (casters and wheels inside) -->
   <link name="base_link">
     <visual>
-      <origin xyz="0 0 0.0945" rpy="0 0 0"/>
-      <geometry><box size="0.672 0.672 0.291"/></geometry>
+      <origin xyz="0 0 0.09225" rpy="0 0 0"/>
+      <geometry><box size="0.672 0.672 0.2865"/></geometry>
       <material name="white"/>
     </visual>
     <visual>
-      <origin xyz="-0.26 0 0.285" rpy="0 0 0"/>
-      <geometry><box size="0.13 0.58 0.09"/></geometry>
+      <origin xyz="-0.26 0 0.28275" rpy="0 0 0"/>
+      <geometry><box size="0.13 0.58 0.0945"/></geometry>
       <material name="white"/>
     </visual>
     <visual>
@@ -41,30 +45,30 @@
       <material name="white"/>
     </visual>
     <visual>
-      <origin xyz="0.2325 0 0.268" rpy="0 0 0"/>
-      <geometry><box size="0.141 0.094 0.056"/></geometry>
+      <origin xyz="0.2325 0 0.26575" rpy="0 0 0"/>
+      <geometry><box size="0.141 0.094 0.0605"/></geometry>
       <material name="white"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.0945" rpy="0 0 0"/>
-      <geometry><box size="0.672 0.672 0.291"/></geometry>
+      <origin xyz="0 0 0.09225" rpy="0 0 0"/>
+      <geometry><box size="0.672 0.672 0.2865"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.26 0 0.285" rpy="0 0 0"/>
-      <geometry><box size="0.13 0.58 0.09"/></geometry>
+      <origin xyz="-0.26 0 0.28275" rpy="0 0 0"/>
+      <geometry><box size="0.13 0.58 0.0945"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.288 0 0.494" rpy="0 0 0"/>
       <geometry><box size="0.096 0.466 0.328"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.2325 0 0.268" rpy="0 0 0"/>
-      <geometry><box size="0.141 0.094 0.056"/></geometry>
+      <origin xyz="0.2325 0 0.26575" rpy="0 0 0"/>
+      <geometry><box size="0.141 0.094 0.0605"/></geometry>
     </collision>
     <inertial>
-      <origin xyz="0 0 0.0945" rpy="0 0 0"/>
+      <origin xyz="0 0 0.09225" rpy="0 0 0"/>
       <mass value="116"/>
-      <inertia ixx="5.184e+00" ixy="0" ixz="0" iyy="5.184e+00" iyz="0" izz="8.731e+00"/>
+      <inertia ixx="5.159e+00" ixy="0" ixz="0" iyy="5.159e+00" iyz="0" izz="8.731e+00"/>
     </inertial>
   </link>
   <joint name="torso_lift_joint" type="prismatic">
@@ -158,8 +162,8 @@
     </collision>
     <inertial>
       <origin xyz="-0.1965 0 -0.1745" rpy="0 0 0"/>
-      <mass value="36.4"/>
-      <inertia ixx="1.676e+00" ixy="0" ixz="0" iyy="1.345e+00" iyz="0" izz="3.376e-01"/>
+      <mass value="36.248046"/>
+      <inertia ixx="1.669e+00" ixy="0" ixz="0" iyy="1.339e+00" iyz="0" izz="3.362e-01"/>
     </inertial>
   </link>
   <!-- tilting laser, held at 0 (revolute in the reference) -->
@@ -180,8 +184,8 @@
     </collision>
     <inertial>
       <origin xyz="-0.003 0 0.00375" rpy="0 0 0"/>
-      <mass value="0.59"/>
-      <inertia ixx="2.113e-03" ixy="0" ixz="0" iyy="1.518e-03" iyz="0" izz="2.082e-03"/>
+      <mass value="0.05"/>
+      <inertia ixx="1.791e-04" ixy="0" ixz="0" iyy="1.287e-04" iyz="0" izz="1.765e-04"/>
     </inertial>
   </link>
   <joint name="head_pan_joint" type="revolute">
@@ -203,8 +207,8 @@
     </collision>
     <inertial>
       <origin xyz="0.016 0 0.00675" rpy="0 0 0"/>
-      <mass value="6.3"/>
-      <inertia ixx="6.688e-02" ixy="0" ixz="0" iyy="4.691e-02" iyz="0" izz="9.094e-02"/>
+      <mass value="1.611118"/>
+      <inertia ixx="1.710e-02" ixy="0" ixz="0" iyy="1.200e-02" iyz="0" izz="2.326e-02"/>
     </inertial>
   </link>
   <!-- head tilt, held at 0 (revolute in the reference) -->
@@ -234,8 +238,8 @@
     </collision>
     <inertial>
       <origin xyz="0.0045 0 -0.008" rpy="0 0 0"/>
-      <mass value="4.5"/>
-      <inertia ixx="1.836e-02" ixy="0" ixz="0" iyy="1.137e-02" iyz="0" izz="2.066e-02"/>
+      <mass value="1.749727"/>
+      <inertia ixx="7.139e-03" ixy="0" ixz="0" iyy="4.422e-03" iyz="0" izz="8.033e-03"/>
     </inertial>
   </link>
 
@@ -245,7 +249,7 @@
     <child link="r_shoulder_pan_link"/>
     <origin xyz="0 -0.188 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.285398" upper="0.714602" effort="30" velocity="2.088"/>
+    <limit lower="-2.2853981634" upper="0.714601836603" effort="30" velocity="2.088"/>
   </joint>
   <link name="r_shoulder_pan_link">
     <visual>
@@ -254,8 +258,63 @@
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.05225 0 -0.1745" rpy="0 0 0"/>
-      <geometry><box size="0.0345 0.25 0.636"/></geometry>
+      <origin xyz="0.05175 -0.09425 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0335 0.0585 0.1225"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04975 -0.095 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0295 0.06 0.12"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04625 -0.095 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.0225 0.06 0.09"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05425 -0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05225 0 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.13 0.1225"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.047 0 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.13 0.12"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04 0 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.13 0.09"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04925 0 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0285 0.13 0.3035"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05225 0.09475 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.0595 0.1225"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05025 0.09525 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0605 0.12"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.0465 0.0945 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.023 0.059 0.09"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05425 0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
@@ -264,33 +323,33 @@
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="-0.072575 -0.072575 -0.1745" rpy="0 0 2.356194"/>
-      <geometry><box size="0.107339 0.053669 0.636"/></geometry>
-      <material name="grey"/>
-    </visual>
-    <visual>
       <origin xyz="-0.072575 0.072575 -0.1745" rpy="0 0 -2.356194"/>
       <geometry><box size="0.107339 0.053669 0.636"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.13475 -0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="-0.072575 -0.072575 -0.1745" rpy="0 0 2.356194"/>
+      <geometry><box size="0.107339 0.053669 0.636"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.215 -0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.08475 -0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.13475 0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="0.1 -0.1024 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.215 0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.08475 0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.1 0.1024 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
@@ -298,40 +357,84 @@
       <geometry><box size="0.0886 0.259 0.636"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.05225 0 -0.1745" rpy="0 0 0"/>
-      <geometry><box size="0.0345 0.25 0.636"/></geometry>
+      <origin xyz="0.05175 -0.09425 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0335 0.0585 0.1225"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04975 -0.095 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0295 0.06 0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04625 -0.095 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.0225 0.06 0.09"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05425 -0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05225 0 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.13 0.1225"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.047 0 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.13 0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04 0 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.13 0.09"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04925 0 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0285 0.13 0.3035"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05225 0.09475 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.0595 0.1225"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05025 0.09525 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0605 0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0465 0.0945 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.023 0.059 0.09"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05425 0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.09155 0 -0.1745" rpy="0 0 0"/>
       <geometry><box size="0.0759 0.1072 0.636"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.072575 -0.072575 -0.1745" rpy="0 0 2.356194"/>
-      <geometry><box size="0.107339 0.053669 0.636"/></geometry>
-    </collision>
-    <collision>
       <origin xyz="-0.072575 0.072575 -0.1745" rpy="0 0 -2.356194"/>
       <geometry><box size="0.107339 0.053669 0.636"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.13475 -0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="-0.072575 -0.072575 -0.1745" rpy="0 0 2.356194"/>
+      <geometry><box size="0.107339 0.053669 0.636"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.215 -0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.08475 -0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.13475 0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="0.1 -0.1024 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.215 0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.08475 0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1 0.1024 0" rpy="-1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
     </collision>
     <inertial>
       <origin xyz="-0.0093 0 -0.1745" rpy="0 0 0"/>
-      <mass value="25.8"/>
+      <mass value="25.799322"/>
       <inertia ixx="1.014e+00" ixy="0" ixz="0" iyy="8.865e-01" iyz="0" izz="1.611e-01"/>
     </inertial>
   </link>
@@ -344,35 +447,80 @@
   </joint>
   <link name="r_shoulder_lift_link">
     <visual>
-      <origin xyz="0 0 0" rpy="-1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
       <geometry><cylinder radius="0.1305" length="0.155"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.06125 0 0.064" rpy="0 0 0"/>
-      <geometry><box size="0.1225 0.155 0.128"/></geometry>
+      <origin xyz="0.112718 0.00225 -0.072211" rpy="0 0.610865 0"/>
+      <geometry><box size="0.017497 0.0665 0.015"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.09625 0 -0.05175" rpy="0 0 0"/>
-      <geometry><box size="0.0525 0.155 0.1035"/></geometry>
+      <origin xyz="0.118388 -0.00125 -0.05802" rpy="0 0.453786 0"/>
+      <geometry><box size="0.013318 0.1085 0.0205"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.118843 0.0005 0.058798" rpy="0 -0.453786 0"/>
+      <geometry><box size="0.014818 0.116 0.0205"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.115116 0.0005 0.076793" rpy="0 -0.584685 0"/>
+      <geometry><box size="0.026243 0.105 0.02"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.108206 -0.0005 0.094393" rpy="0 -0.715585 0"/>
+      <geometry><box size="0.036818 0.088 0.0235"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.094364 0.00025 0.106282" rpy="0 -0.846485 0"/>
+      <geometry><box size="0.033743 0.0685 0.0205"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.075624 -0.0015 0.11186" rpy="0 -0.994838 0"/>
+      <geometry><box size="0.019997 0.047 0.022"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="-1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
       <geometry><cylinder radius="0.1305" length="0.155"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.06125 0 0.064" rpy="0 0 0"/>
-      <geometry><box size="0.1225 0.155 0.128"/></geometry>
+      <origin xyz="0.112718 0.00225 -0.072211" rpy="0 0.610865 0"/>
+      <geometry><box size="0.017497 0.0665 0.015"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.09625 0 -0.05175" rpy="0 0 0"/>
-      <geometry><box size="0.0525 0.155 0.1035"/></geometry>
+      <origin xyz="0.118388 -0.00125 -0.05802" rpy="0 0.453786 0"/>
+      <geometry><box size="0.013318 0.1085 0.0205"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.118843 0.0005 0.058798" rpy="0 -0.453786 0"/>
+      <geometry><box size="0.014818 0.116 0.0205"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.115116 0.0005 0.076793" rpy="0 -0.584685 0"/>
+      <geometry><box size="0.026243 0.105 0.02"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.108206 -0.0005 0.094393" rpy="0 -0.715585 0"/>
+      <geometry><box size="0.036818 0.088 0.0235"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.094364 0.00025 0.106282" rpy="0 -0.846485 0"/>
+      <geometry><box size="0.033743 0.0685 0.0205"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.075624 -0.0015 0.11186" rpy="0 -0.994838 0"/>
+      <geometry><box size="0.019997 0.047 0.022"/></geometry>
     </collision>
     <inertial>
-      <origin xyz="0 0 0" rpy="-1.570796 0 0"/>
-      <mass value="2.75"/>
+      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <mass value="2.74988"/>
       <inertia ixx="2.112e-02" ixy="0" ixz="0" iyy="2.112e-02" iyz="0" izz="3.122e-02"/>
     </inertial>
   </link>
@@ -387,17 +535,17 @@
   <link name="r_upper_arm_roll_link">
     <visual>
       <origin xyz="0.13275 0 0" rpy="0 1.570796 0"/>
-      <geometry><cylinder radius="0.0765" length="0.0365"/></geometry>
+      <geometry><cylinder radius="0.0735" length="0.0365"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0.13275 0 0" rpy="0 1.570796 0"/>
-      <geometry><cylinder radius="0.0765" length="0.0365"/></geometry>
+      <geometry><cylinder radius="0.0735" length="0.0365"/></geometry>
     </collision>
     <inertial>
       <origin xyz="0.13275 0 0" rpy="0 1.570796 0"/>
       <mass value="0.1"/>
-      <inertia ixx="2.062e-04" ixy="0" ixz="0" iyy="2.062e-04" iyz="0" izz="3.901e-04"/>
+      <inertia ixx="1.912e-04" ixy="0" ixz="0" iyy="1.912e-04" iyz="0" izz="3.601e-04"/>
     </inertial>
   </link>
   <joint name="r_upper_arm_joint" type="fixed">
@@ -589,8 +737,8 @@
     </collision>
     <inertial>
       <origin xyz="0.1805 -0.00025 -0.003" rpy="0 0 0"/>
-      <mass value="6.01"/>
-      <inertia ixx="2.434e-02" ixy="0" ixz="0" iyy="1.489e-02" iyz="0" izz="1.294e-02"/>
+      <mass value="6.01769"/>
+      <inertia ixx="2.437e-02" ixy="0" ixz="0" iyy="1.491e-02" iyz="0" izz="1.295e-02"/>
     </inertial>
   </link>
   <joint name="r_elbow_flex_joint" type="revolute">
@@ -622,8 +770,8 @@
     </collision>
     <inertial>
       <origin xyz="-0.0085 0 0" rpy="0 0 0"/>
-      <mass value="1.9"/>
-      <inertia ixx="4.396e-03" ixy="0" ixz="0" iyy="7.484e-03" iyz="0" izz="3.570e-03"/>
+      <mass value="1.90327"/>
+      <inertia ixx="4.404e-03" ixy="0" ixz="0" iyy="7.497e-03" iyz="0" izz="3.576e-03"/>
     </inertial>
   </link>
   <joint name="r_forearm_roll_joint" type="continuous">
@@ -859,8 +1007,8 @@
     </collision>
     <inertial>
       <origin xyz="0.122 0 0" rpy="0 1.570796 0"/>
-      <mass value="2.35"/>
-      <inertia ixx="4.962e-03" ixy="0" ixz="0" iyy="4.962e-03" iyz="0" izz="8.695e-03"/>
+      <mass value="2.57968"/>
+      <inertia ixx="5.447e-03" ixy="0" ixz="0" iyy="5.447e-03" iyz="0" izz="9.545e-03"/>
     </inertial>
   </link>
   <joint name="r_wrist_flex_joint" type="revolute">
@@ -882,8 +1030,8 @@
     </collision>
     <inertial>
       <origin xyz="-0.00525 0 -0.0015" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.389e-04" ixy="0" ixz="0" iyy="1.782e-04" iyz="0" izz="1.038e-04"/>
+      <mass value="0.61402"/>
+      <inertia ixx="4.265e-04" ixy="0" ixz="0" iyy="5.470e-04" iyz="0" izz="3.186e-04"/>
     </inertial>
   </link>
   <joint name="r_wrist_roll_joint" type="continuous">
@@ -921,8 +1069,8 @@
     </collision>
     <inertial>
       <origin xyz="0.03425 0 0" rpy="0 1.570796 0"/>
-      <mass value="0.58"/>
-      <inertia ixx="9.775e-05" ixy="0" ixz="0" iyy="9.775e-05" iyz="0" izz="1.804e-04"/>
+      <mass value="0.58007"/>
+      <inertia ixx="9.777e-05" ixy="0" ixz="0" iyy="9.777e-05" iyz="0" izz="1.804e-04"/>
     </inertial>
   </link>
   <joint name="r_gripper_tool_joint" type="fixed">
@@ -978,8 +1126,8 @@
     </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.17"/>
-      <inertia ixx="4.954e-05" ixy="0" ixz="0" iyy="4.954e-05" iyz="0" izz="1.023e-05"/>
+      <mass value="0.17126"/>
+      <inertia ixx="4.991e-05" ixy="0" ixz="0" iyy="4.991e-05" iyz="0" izz="1.030e-05"/>
     </inertial>
   </link>
   <joint name="r_gripper_r_finger_joint" type="revolute">
@@ -1028,8 +1176,8 @@
     </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.17"/>
-      <inertia ixx="4.954e-05" ixy="0" ixz="0" iyy="4.954e-05" iyz="0" izz="1.023e-05"/>
+      <mass value="0.17389"/>
+      <inertia ixx="5.067e-05" ixy="0" ixz="0" iyy="5.067e-05" iyz="0" izz="1.046e-05"/>
     </inertial>
   </link>
   <joint name="r_gripper_l_parallel_root_joint" type="revolute">
@@ -1064,8 +1212,8 @@
       <material name="dark"/>
     </visual>
     <visual>
-      <origin xyz="0.0125 0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -1073,13 +1221,13 @@
       <geometry><box size="0.02 0.024 0.023"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0125 0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
     </collision>
     <inertial>
       <origin xyz="-0.0165 0.0175 0" rpy="0 0 0"/>
-      <mass value="0.044"/>
-      <inertia ixx="4.052e-06" ixy="0" ixz="0" iyy="3.406e-06" iyz="0" izz="3.579e-06"/>
+      <mass value="0.04419"/>
+      <inertia ixx="4.069e-06" ixy="0" ixz="0" iyy="3.421e-06" iyz="0" izz="3.594e-06"/>
     </inertial>
   </link>
   <joint name="r_gripper_r_finger_tip_joint" type="revolute">
@@ -1096,8 +1244,8 @@
       <material name="dark"/>
     </visual>
     <visual>
-      <origin xyz="0.0125 -0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 -0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -1105,13 +1253,13 @@
       <geometry><box size="0.02 0.024 0.023"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0125 -0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 -0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
     </collision>
     <inertial>
       <origin xyz="-0.0165 -0.0175 0" rpy="0 0 0"/>
-      <mass value="0.044"/>
-      <inertia ixx="4.052e-06" ixy="0" ixz="0" iyy="3.406e-06" iyz="0" izz="3.579e-06"/>
+      <mass value="0.04419"/>
+      <inertia ixx="4.069e-06" ixy="0" ixz="0" iyy="3.421e-06" iyz="0" izz="3.594e-06"/>
     </inertial>
   </link>
 
@@ -1121,7 +1269,7 @@
     <child link="l_shoulder_pan_link"/>
     <origin xyz="0 0.188 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.714602" upper="2.285398" effort="30" velocity="2.088"/>
+    <limit lower="-0.714601836603" upper="2.2853981634" effort="30" velocity="2.088"/>
   </joint>
   <link name="l_shoulder_pan_link">
     <visual>
@@ -1130,8 +1278,63 @@
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.05225 0 -0.1745" rpy="0 0 0"/>
-      <geometry><box size="0.0345 0.25 0.636"/></geometry>
+      <origin xyz="0.05175 -0.09425 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0335 0.0585 0.1225"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04975 -0.095 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0295 0.06 0.12"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04625 -0.095 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.0225 0.06 0.09"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05425 -0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05225 0 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.13 0.1225"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.047 0 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.13 0.12"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04 0 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.13 0.09"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.04925 0 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0285 0.13 0.3035"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05225 0.09475 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.0595 0.1225"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05025 0.09525 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0605 0.12"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.0465 0.0945 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.023 0.059 0.09"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.05425 0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
@@ -1150,23 +1353,23 @@
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.13475 0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="0.08475 0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.215 0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.1 0.1024 0" rpy="1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.13475 -0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="0.08475 -0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.215 -0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.1 -0.1024 0" rpy="1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
@@ -1174,8 +1377,52 @@
       <geometry><box size="0.0886 0.259 0.636"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.05225 0 -0.1745" rpy="0 0 0"/>
-      <geometry><box size="0.0345 0.25 0.636"/></geometry>
+      <origin xyz="0.05175 -0.09425 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0335 0.0585 0.1225"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04975 -0.095 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0295 0.06 0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04625 -0.095 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.0225 0.06 0.09"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05425 -0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05225 0 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.13 0.1225"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.047 0 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.024 0.13 0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04 0 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.01 0.13 0.09"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.04925 0 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0285 0.13 0.3035"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05225 0.09475 -0.43125" rpy="0 0 0"/>
+      <geometry><box size="0.0345 0.0595 0.1225"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05025 0.09525 -0.31" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0605 0.12"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0465 0.0945 -0.205" rpy="0 0 0"/>
+      <geometry><box size="0.023 0.059 0.09"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.05425 0.0965 -0.00825" rpy="0 0 0"/>
+      <geometry><box size="0.0385 0.063 0.3035"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.09155 0 -0.1745" rpy="0 0 0"/>
@@ -1190,24 +1437,24 @@
       <geometry><box size="0.107339 0.053669 0.636"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.13475 0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="0.08475 0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.215 0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.1 0.1024 0" rpy="1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.13475 -0.1024 -0.0045" rpy="0 0 0"/>
-      <geometry><box size="0.1305 0.0512 0.265"/></geometry>
+      <origin xyz="0.08475 -0.1024 -0.00275" rpy="0 0 0"/>
+      <geometry><box size="0.0305 0.0512 0.2685"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.215 -0.1024 -0.0025" rpy="0 0 0"/>
-      <geometry><box size="0.03 0.0512 0.155"/></geometry>
+      <origin xyz="0.1 -0.1024 0" rpy="1.570796 0 0"/>
+      <geometry><cylinder radius="0.1305" length="0.0512"/></geometry>
     </collision>
     <inertial>
       <origin xyz="-0.0093 0 -0.1745" rpy="0 0 0"/>
-      <mass value="25.8"/>
+      <mass value="25.799322"/>
       <inertia ixx="1.014e+00" ixy="0" ixz="0" iyy="8.865e-01" iyz="0" izz="1.611e-01"/>
     </inertial>
   </link>
@@ -1225,13 +1472,38 @@
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.06125 0 0.064" rpy="0 0 0"/>
-      <geometry><box size="0.1225 0.155 0.128"/></geometry>
+      <origin xyz="0.112718 0.00225 -0.072211" rpy="0 0.610865 0"/>
+      <geometry><box size="0.017497 0.0665 0.015"/></geometry>
       <material name="grey"/>
     </visual>
     <visual>
-      <origin xyz="0.09625 0 -0.05175" rpy="0 0 0"/>
-      <geometry><box size="0.0525 0.155 0.1035"/></geometry>
+      <origin xyz="0.118388 -0.00125 -0.05802" rpy="0 0.453786 0"/>
+      <geometry><box size="0.013318 0.1085 0.0205"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.118843 0.0005 0.058798" rpy="0 -0.453786 0"/>
+      <geometry><box size="0.014818 0.116 0.0205"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.115116 0.0005 0.076793" rpy="0 -0.584685 0"/>
+      <geometry><box size="0.026243 0.105 0.02"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.108206 -0.0005 0.094393" rpy="0 -0.715585 0"/>
+      <geometry><box size="0.036818 0.088 0.0235"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.094364 0.00025 0.106282" rpy="0 -0.846485 0"/>
+      <geometry><box size="0.033743 0.0685 0.0205"/></geometry>
+      <material name="grey"/>
+    </visual>
+    <visual>
+      <origin xyz="0.075624 -0.0015 0.11186" rpy="0 -0.994838 0"/>
+      <geometry><box size="0.019997 0.047 0.022"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
@@ -1239,16 +1511,36 @@
       <geometry><cylinder radius="0.1305" length="0.155"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.06125 0 0.064" rpy="0 0 0"/>
-      <geometry><box size="0.1225 0.155 0.128"/></geometry>
+      <origin xyz="0.112718 0.00225 -0.072211" rpy="0 0.610865 0"/>
+      <geometry><box size="0.017497 0.0665 0.015"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.09625 0 -0.05175" rpy="0 0 0"/>
-      <geometry><box size="0.0525 0.155 0.1035"/></geometry>
+      <origin xyz="0.118388 -0.00125 -0.05802" rpy="0 0.453786 0"/>
+      <geometry><box size="0.013318 0.1085 0.0205"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.118843 0.0005 0.058798" rpy="0 -0.453786 0"/>
+      <geometry><box size="0.014818 0.116 0.0205"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.115116 0.0005 0.076793" rpy="0 -0.584685 0"/>
+      <geometry><box size="0.026243 0.105 0.02"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.108206 -0.0005 0.094393" rpy="0 -0.715585 0"/>
+      <geometry><box size="0.036818 0.088 0.0235"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.094364 0.00025 0.106282" rpy="0 -0.846485 0"/>
+      <geometry><box size="0.033743 0.0685 0.0205"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.075624 -0.0015 0.11186" rpy="0 -0.994838 0"/>
+      <geometry><box size="0.019997 0.047 0.022"/></geometry>
     </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="1.570796 0 0"/>
-      <mass value="2.75"/>
+      <mass value="2.74988"/>
       <inertia ixx="2.112e-02" ixy="0" ixz="0" iyy="2.112e-02" iyz="0" izz="3.122e-02"/>
     </inertial>
   </link>
@@ -1263,17 +1555,17 @@
   <link name="l_upper_arm_roll_link">
     <visual>
       <origin xyz="0.13275 0 0" rpy="0 1.570796 0"/>
-      <geometry><cylinder radius="0.0765" length="0.0365"/></geometry>
+      <geometry><cylinder radius="0.0735" length="0.0365"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0.13275 0 0" rpy="0 1.570796 0"/>
-      <geometry><cylinder radius="0.0765" length="0.0365"/></geometry>
+      <geometry><cylinder radius="0.0735" length="0.0365"/></geometry>
     </collision>
     <inertial>
       <origin xyz="0.13275 0 0" rpy="0 1.570796 0"/>
       <mass value="0.1"/>
-      <inertia ixx="2.062e-04" ixy="0" ixz="0" iyy="2.062e-04" iyz="0" izz="3.901e-04"/>
+      <inertia ixx="1.912e-04" ixy="0" ixz="0" iyy="1.912e-04" iyz="0" izz="3.601e-04"/>
     </inertial>
   </link>
   <joint name="l_upper_arm_joint" type="fixed">
@@ -1465,8 +1757,8 @@
     </collision>
     <inertial>
       <origin xyz="0.1805 -0.00025 -0.003" rpy="0 0 0"/>
-      <mass value="6.01"/>
-      <inertia ixx="2.434e-02" ixy="0" ixz="0" iyy="1.489e-02" iyz="0" izz="1.294e-02"/>
+      <mass value="6.01769"/>
+      <inertia ixx="2.437e-02" ixy="0" ixz="0" iyy="1.491e-02" iyz="0" izz="1.295e-02"/>
     </inertial>
   </link>
   <joint name="l_elbow_flex_joint" type="revolute">
@@ -1498,8 +1790,8 @@
     </collision>
     <inertial>
       <origin xyz="-0.0085 0 0" rpy="0 0 0"/>
-      <mass value="1.9"/>
-      <inertia ixx="4.396e-03" ixy="0" ixz="0" iyy="7.484e-03" iyz="0" izz="3.570e-03"/>
+      <mass value="1.90327"/>
+      <inertia ixx="4.404e-03" ixy="0" ixz="0" iyy="7.497e-03" iyz="0" izz="3.576e-03"/>
     </inertial>
   </link>
   <joint name="l_forearm_roll_joint" type="continuous">
@@ -1735,8 +2027,8 @@
     </collision>
     <inertial>
       <origin xyz="0.122 0 0" rpy="0 1.570796 0"/>
-      <mass value="2.35"/>
-      <inertia ixx="4.962e-03" ixy="0" ixz="0" iyy="4.962e-03" iyz="0" izz="8.695e-03"/>
+      <mass value="2.57968"/>
+      <inertia ixx="5.447e-03" ixy="0" ixz="0" iyy="5.447e-03" iyz="0" izz="9.545e-03"/>
     </inertial>
   </link>
   <joint name="l_wrist_flex_joint" type="revolute">
@@ -1758,8 +2050,8 @@
     </collision>
     <inertial>
       <origin xyz="-0.00525 0 -0.0015" rpy="0 0 0"/>
-      <mass value="0.2"/>
-      <inertia ixx="1.389e-04" ixy="0" ixz="0" iyy="1.782e-04" iyz="0" izz="1.038e-04"/>
+      <mass value="0.61402"/>
+      <inertia ixx="4.265e-04" ixy="0" ixz="0" iyy="5.470e-04" iyz="0" izz="3.186e-04"/>
     </inertial>
   </link>
   <joint name="l_wrist_roll_joint" type="continuous">
@@ -1797,8 +2089,8 @@
     </collision>
     <inertial>
       <origin xyz="0.03425 0 0" rpy="0 1.570796 0"/>
-      <mass value="0.58"/>
-      <inertia ixx="9.775e-05" ixy="0" ixz="0" iyy="9.775e-05" iyz="0" izz="1.804e-04"/>
+      <mass value="0.58007"/>
+      <inertia ixx="9.777e-05" ixy="0" ixz="0" iyy="9.777e-05" iyz="0" izz="1.804e-04"/>
     </inertial>
   </link>
   <joint name="l_gripper_tool_joint" type="fixed">
@@ -1854,8 +2146,8 @@
     </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.17"/>
-      <inertia ixx="4.954e-05" ixy="0" ixz="0" iyy="4.954e-05" iyz="0" izz="1.023e-05"/>
+      <mass value="0.17126"/>
+      <inertia ixx="4.991e-05" ixy="0" ixz="0" iyy="4.991e-05" iyz="0" izz="1.030e-05"/>
     </inertial>
   </link>
   <joint name="l_gripper_r_finger_joint" type="revolute">
@@ -1904,8 +2196,8 @@
     </collision>
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.17"/>
-      <inertia ixx="4.954e-05" ixy="0" ixz="0" iyy="4.954e-05" iyz="0" izz="1.023e-05"/>
+      <mass value="0.17389"/>
+      <inertia ixx="5.067e-05" ixy="0" ixz="0" iyy="5.067e-05" iyz="0" izz="1.046e-05"/>
     </inertial>
   </link>
   <joint name="l_gripper_l_parallel_root_joint" type="revolute">
@@ -1940,8 +2232,8 @@
       <material name="dark"/>
     </visual>
     <visual>
-      <origin xyz="0.0125 0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -1949,13 +2241,13 @@
       <geometry><box size="0.02 0.024 0.023"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0125 0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
     </collision>
     <inertial>
       <origin xyz="-0.0165 0.0175 0" rpy="0 0 0"/>
-      <mass value="0.044"/>
-      <inertia ixx="4.052e-06" ixy="0" ixz="0" iyy="3.406e-06" iyz="0" izz="3.579e-06"/>
+      <mass value="0.04419"/>
+      <inertia ixx="4.069e-06" ixy="0" ixz="0" iyy="3.421e-06" iyz="0" izz="3.594e-06"/>
     </inertial>
   </link>
   <joint name="l_gripper_r_finger_tip_joint" type="revolute">
@@ -1972,8 +2264,8 @@
       <material name="dark"/>
     </visual>
     <visual>
-      <origin xyz="0.0125 -0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 -0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
@@ -1981,13 +2273,13 @@
       <geometry><box size="0.02 0.024 0.023"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0125 -0.0035 0" rpy="0 0 0"/>
-      <geometry><box size="0.038 0.04 0.023"/></geometry>
+      <origin xyz="0.0125 -0.00465 0" rpy="0 0 0"/>
+      <geometry><box size="0.038 0.0377 0.023"/></geometry>
     </collision>
     <inertial>
       <origin xyz="-0.0165 -0.0175 0" rpy="0 0 0"/>
-      <mass value="0.044"/>
-      <inertia ixx="4.052e-06" ixy="0" ixz="0" iyy="3.406e-06" iyz="0" izz="3.579e-06"/>
+      <mass value="0.04419"/>
+      <inertia ixx="4.069e-06" ixy="0" ixz="0" iyy="3.421e-06" iyz="0" izz="3.594e-06"/>
     </inertial>
   </link>
 

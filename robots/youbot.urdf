@@ -3,24 +3,27 @@
   youbot: robot description written for mpv_planner.
 
   Kinematic facts (joint origins xyz/rpy, axes, position limits, velocity limits) are taken
-  from the reference description shared/reference/youbot.urdf (youbot_description, MIT licence) (MIT licence).
+  from the reference description shared/reference/youbot.urdf (youbot_description, MIT licence).
   Collision geometry is our own primitive approximation (box / cylinder / sphere only, no
   meshes), sized to cover the real links; each visual repeats its collision primitives.
   Every movable joint is independent (no mimic tags).
-  Not in the reference (which has a pen on arm_link_5 instead): the youBot gripper. Its palm
-  and finger frames follow youbot_description's gripper.urdf.xacro (palm on arm_link_5, fingers
-  at (0.004, +/-0.008, 0.046) in the palm frame, travel 0 .. 0.0115 m each); the palm offset
-  (-0.003, 0, 0.015) re-expresses that mounting in the reference's arm_link_5 frame, which sits
-  0.015 m lower on the wrist than youbot_description's. The virtual planar base joints
-  (base_x, base_y, base_yaw) replace the reference's virtual_joint_x/y/z with this project's
-  limits; base_yaw keeps the reference's 0.1 m height offset of base_footprint.
+
+  Not from the reference:
+  - base_x, base_y, base_yaw: virtual planar base joints in place of the reference's
+    virtual_joint_x/y/z, with this project's limits (+/-2 m at 0.8 m/s, +/-3.14159 rad at
+    1 rad/s); base_yaw keeps the reference's 0.1 m height of base_footprint.
+  - the gripper (the reference carries a pen on arm_link_5 instead): palm and finger frames as
+    in youbot_description's gripper.urdf.xacro (palm mounted on the wrist flange, fingers at
+    (0.004, +/-0.008, 0.046) in the palm frame, each travelling 0 .. 0.0115 m); the palm offset
+    (-0.003, 0, 0.015) re-expresses that mounting in the reference's arm_link_5 frame, which
+    sits 0.015 m lower on the wrist. Finger velocity 1.0 m/s is this project's value.
+  - tool_link: end-effector frame between the fingers, 0.07 m above the palm frame.
 -->
 <robot name="youbot">
 
   <material name="orange"><color rgba="1 0.55 0 1"/></material>
   <material name="dark"><color rgba="0.25 0.25 0.25 1"/></material>
   <material name="black"><color rgba="0.05 0.05 0.05 1"/></material>
-
 
   <!-- virtual planar base: odom -> x -> y -> yaw -->
   <link name="odom"/>
@@ -216,9 +219,9 @@
   <joint name="arm_joint_1" type="revolute">
     <parent link="arm_link_0"/>
     <child link="arm_link_1"/>
-    <origin xyz="0.024 0 0.095" rpy="0 0 2.967057"/>
+    <origin xyz="0.024 0 0.095" rpy="0 0 2.96705722222"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="0" upper="5.899208" effort="10000" velocity="1.570795"/>
+    <limit lower="0" upper="5.89920788889" effort="10000" velocity="1.570795"/>
   </joint>
   <link name="arm_link_1">
     <visual>
@@ -275,9 +278,9 @@
   <joint name="arm_joint_2" type="revolute">
     <parent link="arm_link_1"/>
     <child link="arm_link_2"/>
-    <origin xyz="0.033 0 0.02" rpy="0 -1.134463 0"/>
+    <origin xyz="0.033 0 0.02" rpy="0 -1.13446305556 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="2.705258" effort="10000" velocity="1.570795"/>
+    <limit lower="0" upper="2.70525805556" effort="10000" velocity="1.570795"/>
   </joint>
   <link name="arm_link_2">
     <visual>
@@ -352,9 +355,9 @@
   <joint name="arm_joint_3" type="revolute">
     <parent link="arm_link_2"/>
     <child link="arm_link_3"/>
-    <origin xyz="0 0 0.155" rpy="0 2.548179 0"/>
+    <origin xyz="0 0 0.155" rpy="0 2.54817855556 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-5.183624" upper="0" effort="10000" velocity="1.570795"/>
+    <limit lower="-5.1836235" upper="0" effort="10000" velocity="1.570795"/>
   </joint>
   <link name="arm_link_3">
     <visual>
@@ -429,9 +432,9 @@
   <joint name="arm_joint_4" type="revolute">
     <parent link="arm_link_3"/>
     <child link="arm_link_4"/>
-    <origin xyz="0 0 0.135" rpy="0 -1.788961 0"/>
+    <origin xyz="0 0 0.135" rpy="0 -1.78896097222 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="3.577922" effort="10000" velocity="1.570795"/>
+    <limit lower="0" upper="3.57792194444" effort="10000" velocity="1.570795"/>
   </joint>
   <link name="arm_link_4">
     <visual>
@@ -488,9 +491,9 @@
   <joint name="arm_joint_5" type="revolute">
     <parent link="arm_link_4"/>
     <child link="arm_link_5"/>
-    <origin xyz="0 0 0.114" rpy="0 0 2.923424"/>
+    <origin xyz="0 0 0.114" rpy="0 0 2.92342402778"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="0" upper="5.846848" effort="10000" velocity="1.570795"/>
+    <limit lower="0" upper="5.84684805556" effort="10000" velocity="1.570795"/>
   </joint>
   <link name="arm_link_5">
     <visual>

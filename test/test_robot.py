@@ -87,3 +87,9 @@ def test_unknown_joint_lists_the_valid_names():
 def test_unknown_robot_name_raises():
     with pytest.raises(MpvError, match="planar_3dof"):
         load_robot("no_such_robot")
+
+
+def test_xml_with_an_encoding_declaration_loads():
+    robot = RobotModel.from_name("planar_3dof")
+    xml = '<?xml version="1.0" encoding="utf-8"?>\n' + robot.urdf_xml.split("?>", 1)[-1] if robot.urdf_xml.startswith("<?xml") else '<?xml version="1.0" encoding="utf-8"?>\n' + robot.urdf_xml
+    assert RobotModel.from_xml(xml).joint_names == robot.joint_names

@@ -1,0 +1,62 @@
+"""Acceptance of the MPV planner on the bundled scenarios (issue: the MPV planner, §8)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from mpv_planner.collision import CheckerSettings, CollisionChecker
+from mpv_planner.experiment import recovery_json, run_scenario
+from mpv_planner.resources import SCENARIO_NAMES
+
+
+def _check_run(run):
+    p, r = run.planner, run.result
+    assert not run.initial_valid_after_change, "the scenario's change must break the top-ranked path"
+    assert r.success, r.reason
+    half = CollisionChecker(p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2),
+                            allowed=p.checker.allowed)
+    assert half.path_valid(r.path), "recovery path invalid at half the checker's resolution"
+    for joint, value in p.cspace.locked.items():
+        np.testing.assert_allclose(r.path[:, p.cspace.index(joint)], value, atol=0)
+    np.testing.assert_allclose(r.path[0], p.cspace.constrain(run.setup.start))
+    np.testing.assert_allclose(r.path[-1], p.cspace.constrain(run.setup.goal))
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_cluttered_recovers_a_valid_path_with_the_wrist_locked(seed):
+    run = run_scenario("cluttered", seed=seed)
+    _check_run(run)
+    assert run.result.method in ("ranked", "repaired")
+    assert run.rank.ranked_paths >= 10, "Table I: tens of ranked paths on cluttered"
+
+
+def test_same_seed_gives_the_same_json_path_twice():
+    a = recovery_json(run_scenario("cluttered", seed=3))
+    b = recovery_json(run_scenario("cluttered", seed=3))
+    assert a["path"] == b["path"] and a["initial_path"] == b["initial_path"]
+    assert json.loads(json.dumps(a)) == a
+
+
+def test_recovery_json_has_every_design_field():
+    d = recovery_json(run_scenario("cluttered", seed=1))
+    for key in ("scenario", "robot", "urdf", "resolution", "joint_names", "locked", "limits", "initial_joint_names",
+                "initial_path", "path", "obstacles", "method", "reason", "cost", "reconfigurations", "nodes",
+                "ranked_paths", "valid_paths", "time_s", "rank_time_s", "checks", "mpv_bound", "feasible"):
+        assert key in d
+    assert "joint3" not in d["joint_names"] and d["locked"] == {"joint3": 0.0}
+    assert all(len(q) == len(d["joint_names"]) for q in d["path"])
+    assert all(len(q) == len(d["initial_joint_names"]) for q in d["initial_path"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", SCENARIO_NAMES)
+def test_every_scenario_recovers_on_at_least_14_of_15_seeds(name):
+    methods = []
+    for seed in range(1, 16):
+        run = run_scenario(name, seed=seed)
+        _check_run(run)
+        assert run.rank.ranked_paths > 1
+        methods.append(run.result.method)
+    good = sum(m in ("ranked", "repaired") for m in methods)
+    assert good >= 14, methods

@@ -1,0 +1,611 @@
+"""The ROS node end to end: real topics and services inside one process (and one test
+across processes), driven by a test client node.
+
+Most tests use the ``cluttered`` scenario with a small roadmap (``roadmap.samples``
+500) to keep the run short. Every planner node lives in its own namespace (its
+``/joint_states`` remapped into it), so the nodes of different tests never hear each
+other. One node ranked once (module fixture) serves every bad-input test: rejected
+input must leave it exactly as it was, which is what those tests check.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import os
+import random
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+import pytest
+import yaml
+
+rclpy = pytest.importorskip("rclpy")
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
+from rcl_interfaces.srv import GetParameters, SetParameters  # noqa: E402
+from rclpy.executors import MultiThreadedExecutor  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
+from trajectory_msgs.msg import JointTrajectory  # noqa: E402
+from visualization_msgs.msg import MarkerArray  # noqa: E402
+
+import mpv_msgs_py as mm  # noqa: E402
+from mpv_planner import node as node_mod  # noqa: E402
+from mpv_planner.changes import AddObstacle, LockJoint, apply_changes  # noqa: E402
+from mpv_planner.collision import CheckerSettings, CollisionChecker  # noqa: E402
+from mpv_planner.settings import SettingsError  # noqa: E402
+from mpv_planner.node import MPVPlannerNode  # noqa: E402
+from mpv_planner.scenario import load_scenario  # noqa: E402
+from mpv_planner.settings import PlannerSettings  # noqa: E402
+from mpv_planner.world import Obstacle  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+SAMPLES = 500
+FRAME = "base_link"
+TIMEOUT = 30.0
+REPO = Path(__file__).resolve().parent.parent
+DESIGN_FIELDS = {
+    "scenario", "robot", "urdf", "resolution", "joint_names", "locked", "limits", "initial_joint_names",
+    "initial_path", "path", "obstacles", "method", "reason", "cost", "reconfigurations", "nodes", "ranked_paths",
+    "valid_paths", "time_s", "rank_time_s", "checks", "mpv_bound", "feasible",
+}
+_ns = itertools.count(1)
+
+
+# --------------------------------------------------------------------------- harness
+
+
+class Client(Node):
+    """Test client: publishes inputs, calls services, records outputs of one planner node."""
+
+    def __init__(self, context: Any, target: str, joint_states: str) -> None:
+        super().__init__("test_client", context=context, namespace=target.rsplit("/", 1)[0] or "/")
+        self.target = target
+        self.cv = threading.Condition()
+        self.trajectories: list[JointTrajectory] = []
+        self.statuses: list[dict[str, mm.StatusEntry]] = []
+        self.markers: list[MarkerArray] = []
+        self.create_subscription(JointTrajectory, f"{target}/trajectory", self._store(self.trajectories),
+                                 mm.LATCHED_QOS)
+        self.create_subscription(DiagnosticArray, f"{target}/status",
+                                 self._store(self.statuses, lambda m: {e.name: e for e in mm.read_status(m)}),
+                                 mm.LATCHED_QOS)
+        self.create_subscription(MarkerArray, f"{target}/markers", self._store(self.markers), mm.LATCHED_QOS)
+        self.obstacles = self.create_publisher(MarkerArray, f"{target}/obstacles", mm.INPUT_QOS)
+        self.faults = self.create_publisher(DiagnosticArray, f"{target}/joint_faults", mm.INPUT_QOS)
+        self.joint_states = self.create_publisher(JointState, joint_states, 10)
+        self._rank = self.create_client(Trigger, f"{target}/rank")
+        self._query = self.create_client(Trigger, f"{target}/query")
+        self._set = self.create_client(SetParameters, f"{target}/set_parameters")
+        self._get = self.create_client(GetParameters, f"{target}/get_parameters")
+
+    def _store(self, into: list, convert: Callable[[Any], Any] = lambda m: m) -> Callable[[Any], None]:
+        def callback(msg: Any) -> None:
+            value = convert(msg)
+            with self.cv:
+                into.append(value)
+                self.cv.notify_all()
+        return callback
+
+    def wait(self, predicate: Callable[[], Any], timeout: float = TIMEOUT) -> Any:
+        deadline = time.monotonic() + timeout
+        with self.cv:
+            while True:
+                value = predicate()
+                if value:
+                    return value
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    return value
+                self.cv.wait(min(left, 0.05))
+
+    def call_async(self, client: Any, request: Any) -> tuple[Any, threading.Event]:
+        assert client.wait_for_service(timeout_sec=TIMEOUT), f"{client.srv_name} not available"
+        future = client.call_async(request)
+        done = threading.Event()
+        future.add_done_callback(lambda _f: done.set())
+        return future, done
+
+    def call(self, client: Any, request: Any, timeout: float = 120.0) -> Any:
+        future, done = self.call_async(client, request)
+        assert done.wait(timeout), f"{client.srv_name} did not answer within {timeout} s"
+        return future.result()
+
+    def rank(self) -> tuple[bool, dict]:
+        res = self.call(self._rank, Trigger.Request())
+        return res.success, json.loads(res.message)
+
+    def query(self) -> tuple[bool, dict]:
+        res = self.call(self._query, Trigger.Request())
+        return res.success, json.loads(res.message)
+
+    def set_params(self, **values: Any) -> list:
+        req = SetParameters.Request()
+        req.parameters = [Parameter(k.replace("__", "."), value=v).to_parameter_msg() for k, v in values.items()]
+        return list(self.call(self._set, req, 60.0).results)
+
+    def get_params(self, *names: str) -> list:
+        req = GetParameters.Request()
+        req.names = list(names)
+        answer = self.call(self._get, req).values
+        values = [Parameter.from_parameter_msg(_as_msg(n, v)).value for n, v in zip(names, answer)]
+        return [list(v) if not isinstance(v, (str, bytes, int, float, bool)) else v for v in values]
+
+    def status(self) -> dict[str, mm.StatusEntry]:
+        assert self.wait(lambda: self.statuses, 10.0), "no status received"
+        with self.cv:
+            return self.statuses[-1]
+
+    def status_after(self, n: int, predicate: Callable[[dict], bool], timeout: float = TIMEOUT) -> dict | None:
+        return self.wait(lambda: next((s for s in self.statuses[n:] if predicate(s)), None), timeout)
+
+
+def _as_msg(name: str, value: Any) -> Any:
+    from rcl_interfaces.msg import Parameter as ParameterMsg
+
+    return ParameterMsg(name=name, value=value)
+
+
+class Ros:
+    """One rclpy context and a spinning multi-threaded executor shared by a test module."""
+
+    def __init__(self, domain_id: int | None = None) -> None:
+        self.context = rclpy.Context()
+        kw = {} if domain_id is None else {"domain_id": domain_id}
+        rclpy.init(context=self.context, args=[], **kw)
+        self.executor = MultiThreadedExecutor(num_threads=6, context=self.context)
+        self.thread = threading.Thread(target=self.executor.spin, daemon=True)
+        self.thread.start()
+        self.nodes: list[Node] = []
+
+    def add(self, node: Node) -> Node:
+        self.nodes.append(node)
+        self.executor.add_node(node)
+        return node
+
+    def planner(self, **params: Any) -> tuple[MPVPlannerNode, Client]:
+        """A planner node in a fresh namespace with ``params`` (``__`` stands for ``.``) and its client."""
+        ns = f"/t{next(_ns)}"
+        values = {"scenario": "cluttered", "roadmap__samples": SAMPLES, **params}
+        overrides = [Parameter(k.replace("__", "."), value=v) for k, v in values.items()]
+        node = MPVPlannerNode(context=self.context, namespace=ns, parameter_overrides=overrides,
+                              cli_args=["--ros-args", "-r", f"/joint_states:={ns}/joint_states"])
+        self.add(node)
+        client = self.add(Client(self.context, node.get_fully_qualified_name(), f"{ns}/joint_states"))
+        client.status()
+        return node, client
+
+    def remove(self, node: Node) -> None:
+        self.executor.remove_node(node)
+        self.nodes.remove(node)
+        node.destroy_node()
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=10.0)
+        self.thread.join(timeout=10.0)
+        for n in reversed(self.nodes):
+            n.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+
+
+@pytest.fixture(scope="module")
+def ros():
+    r = Ros()
+    yield r
+    r.close()
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return load_scenario("cluttered")
+
+
+@pytest.fixture(scope="module")
+def ranked(ros):
+    """A ranked cluttered node with an active trajectory (shared by the bad-input tests)."""
+    node, client = ros.planner()
+    ok, data = client.rank()
+    assert ok, data
+    ok, data = client.query()
+    assert ok, data
+    assert client.wait(lambda: client.trajectories)
+    return node, client
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+def checker_for(scenario, changes=()):
+    """The core checker of the scenario's world after ``changes`` (and that C-space)."""
+    setup = scenario.setup()
+    world, cspace, _ = apply_changes(setup.world, setup.cspace, list(changes), setup.start)
+    return CollisionChecker(setup.robot, world, cspace, CheckerSettings(resolution=scenario.settings.resolution)), setup
+
+
+def trajectory_arrays(msg: JointTrajectory) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray]:
+    names, q, t = mm.read_joint_trajectory(msg)
+    v = mm.read_joint_trajectory_velocities(msg)
+    assert v is not None, "the trajectory carries velocities"
+    return list(names), q, t, v
+
+
+def assert_well_timed(msg: JointTrajectory, robot, scaling: float = 1.0) -> None:
+    """Strictly increasing times; speeds (message and finite differences) within the limits."""
+    names, q, t, v = trajectory_arrays(msg)
+    assert msg.header.frame_id == FRAME
+    assert len(t) >= 2 and t[0] == 0.0 and np.all(np.diff(t) > 0)
+    vmax = np.array([robot.velocity_limits[robot.joint_index(j)] for j in names]) * scaling
+    assert np.all(np.abs(v) <= vmax * (1 + 1e-9) + 1e-12)
+    fd = np.abs(np.diff(q, axis=0)) / np.diff(t)[:, None]
+    assert np.all(fd <= vmax * (1 + 1e-6) + 1e-9), f"finite-difference speed {fd.max()} > {vmax}"
+
+
+def rest_points(msg: JointTrajectory) -> np.ndarray:
+    """The waypoints of the trajectory: the samples at rest."""
+    _, q, _, v = trajectory_arrays(msg)
+    return q[np.all(v == 0.0, axis=1)]
+
+
+def dedup(path: np.ndarray) -> np.ndarray:
+    path = np.asarray(path, dtype=float)
+    keep = [0] + [k for k in range(1, len(path)) if np.max(np.abs(path[k] - path[k - 1])) > 1e-12]
+    return path[keep]
+
+
+def world_values(status: dict) -> dict:
+    w = status["world"].values
+    return {k: w[k] for k in ("obstacles", "obstacle_count", "locked", "limited", "joint_names")}
+
+
+def expect_rejected(client: Client, send: Callable[[], Any], words: tuple[str, ...]) -> dict:
+    """Send bad input; check the ERROR status entry, unchanged world and no new trajectory."""
+    before = world_values(client.status())
+    n_traj, n_stat = len(client.trajectories), len(client.statuses)
+    last = client.trajectories[-1] if client.trajectories else None
+    out = send()
+    status = client.status_after(n_stat, lambda s: s["input"].level == "ERROR")
+    assert status is not None, "an ERROR status entry is published"
+    text = status["input"].message.lower()
+    assert all(w.lower() in text for w in words), status["input"].message
+    time.sleep(0.3)
+    assert world_values(client.status()) == before, "world and faults unchanged"
+    assert len(client.trajectories) == n_traj, "no trajectory published"
+    if last is not None:
+        assert client.trajectories[-1] is last
+    return out if isinstance(out, dict) else {"status": status, "result": out}
+
+
+def sphere(name: str, xyz, r: float = 0.04) -> Obstacle:
+    return Obstacle(name, "sphere", (r,), tuple(xyz))
+
+
+# --------------------------------------------------------------------------- pure helpers
+
+
+def test_effective_settings_keep_scenario_values_unless_a_parameter_is_set():
+    base = PlannerSettings(seed=3, samples=1500, k=5, max_paths=40, fallback_planner="RRTConnect")
+    values = node_mod.parameter_defaults()
+    assert node_mod.effective_settings(base, values) == base
+    values.update({"seed": 7, "roadmap.samples": 400, "fallback.planner": "PRM", "query.time_limit": 2.0})
+    s = node_mod.effective_settings(base, values)
+    assert (s.seed, s.samples, s.k, s.fallback_planner, s.query_time_limit) == (7, 400, 5, "PRM", 2.0)
+
+
+def test_check_parameter_rejects_out_of_range_values_with_a_reason():
+    for name, value in [("trajectory.velocity_scaling", 0.0), ("trajectory.velocity_scaling", 1.5),
+                        ("trajectory.acceleration_limit", 0.0), ("fallback.planner", "Dijkstra"),
+                        ("roadmap.samples", -1), ("goal", [0.0, float("nan")]), ("planning_joints", ["a", "a"])]:
+        with pytest.raises(SettingsError, match=name.replace(".", r"\.")):
+            node_mod.check_parameter(name, value)
+    node_mod.check_parameter("trajectory.velocity_scaling", 1.0)
+    node_mod.check_parameter("fallback.planner", "")
+
+
+def test_start_is_the_parameter_then_the_joint_state_then_the_default():
+    p, js, d = np.array([1.0]), np.array([2.0]), np.array([3.0])
+    assert node_mod.choose_start(p, js, d)[1] == "parameter"
+    assert node_mod.choose_start(None, js, d)[0][0] == 2.0
+    q, source = node_mod.choose_start(None, None, d)
+    assert source == "default" and q[0] == 3.0
+
+
+# --------------------------------------------------------------------------- behaviour
+
+
+def test_query_before_any_ranking_fails_with_reason(ros):
+    node, client = ros.planner()
+    try:
+        out = expect_rejected(client, client.query, ("query", "no ranking"))
+        ok, data = out["result"]
+        assert not ok and "rank" in data["reason"]
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
+    node, client = ros.planner()
+    try:
+        ok, rank = client.rank()
+        assert ok and rank["success"] and rank["ranked_paths"] > 0 and not rank["from_cache"]
+        ok, data = client.query()
+        assert ok, data
+        assert DESIGN_FIELDS <= set(data), DESIGN_FIELDS - set(data)
+        assert data["method"] == "ranked" and data["joint_names"] == ["joint1", "joint2", "joint3"]
+        assert data["locked"] == {} and len(data["obstacles"]) == len(scenario.obstacles)
+        msg = client.wait(lambda: client.trajectories and client.trajectories[-1])
+        assert list(msg.joint_names) == data["joint_names"]
+        assert_well_timed(msg, node.robot)
+        chk, setup = checker_for(scenario)
+        _, q, _, _ = trajectory_arrays(msg)
+        np.testing.assert_allclose(q[0], setup.start)
+        np.testing.assert_allclose(q[-1], setup.goal)
+        np.testing.assert_allclose(rest_points(msg), dedup(data["path"]), atol=1e-12)
+        assert chk.path_valid(setup.cspace.lift(q))
+        status = client.status()
+        assert status["roadmap"].level == "OK" and status["recovery"].values["method"] == "ranked"
+        assert status["trajectory"].values["valid"] == "true"
+        markers = client.wait(lambda: client.markers and mm.read_active_path(client.markers[-1]) and client.markers[-1])
+        assert len(mm.read_path_markers(markers)) == rank["ranked_paths"]
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(ros, scenario):
+    node, client = ros.planner()
+    try:
+        assert client.rank()[0]
+        chk0, setup = checker_for(scenario)
+        here = setup.start.copy()
+        here[2] = 0.1  # the robot stands with its wrist slightly bent: start of the queries, lock value
+        assert chk0.is_valid(here)
+        client.joint_states.publish(mm.create_joint_state(setup.cspace.joint_names, here))
+        time.sleep(0.3)
+        ok, data = client.query()
+        assert ok and data["start_source"] == "joint_states", data
+        n = len(client.trajectories)
+        obstacles = [c.obstacle for c in scenario.changes if isinstance(c, AddObstacle)]
+        client.obstacles.publish(mm.create_obstacle_markers(obstacles, FRAME))
+        client.faults.publish(mm.create_joint_faults([LockJoint("joint3")]))  # no position: the joint state's
+        triggers = ("joint_faults", "obstacles, joint_faults")
+        status = client.status_after(0, lambda s: s["world"].values["locked"] == '{"joint3": 0.1}'
+                                     and s["world"].values["obstacle_count"] == str(len(setup.world) + 2)
+                                     and s["recovery"].values.get("trigger") in triggers)
+        assert status is not None, client.status()
+        msg = client.wait(lambda: len(client.trajectories) > n and list(client.trajectories[-1].joint_names)
+                          == ["joint1", "joint2"] and client.trajectories[-1])
+        assert msg, "a trajectory without the locked joint is republished"
+        assert status["trajectory"].level == "OK"
+        assert_well_timed(msg, node.robot)
+        changes = [*(AddObstacle(o) for o in obstacles), LockJoint("joint3", 0.1)]
+        chk, setup = checker_for(scenario, changes)
+        _, q, _, _ = trajectory_arrays(msg)
+        np.testing.assert_allclose(q[0], here[:2])
+        assert chk.path_valid(chk.cspace.lift(q)), "valid in the changed world"
+        ok, data = client.query()  # the same recovery, reported as JSON
+        assert ok and data["joint_names"] == ["joint1", "joint2"] and data["locked"] == {"joint3": 0.1}
+        np.testing.assert_allclose(rest_points(msg), dedup(data["path"]), atol=1e-12)
+        assert {o["name"] for o in data["obstacles"]} >= {o.name for o in obstacles}
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_burst_of_obstacle_messages_is_fully_applied_and_last_trajectory_is_valid(ros, scenario):
+    node, client = ros.planner()
+    try:
+        assert client.rank()[0] and client.query()[0]
+        n_traj, n_stat = len(client.trajectories), len(client.statuses)
+        burst = [sphere(f"burst/{i + 1}", (1.05 * math.cos(a), 1.05 * math.sin(a), 0.1))
+                 for i, a in enumerate((-2.6, -1.9, -0.4, 2.2, 3.0))]
+        for ob in burst:
+            client.obstacles.publish(mm.create_obstacle_markers([ob], FRAME))
+        total = str(len(scenario.obstacles) + len(burst))
+        status = client.status_after(n_stat, lambda s: s["world"].values["obstacle_count"] == total
+                                     and s["recovery"].values.get("recoveries", "0") != "0"
+                                     and s["recovery"].values.get("trigger", "") != "~/query")
+        assert status is not None, client.status()
+        assert set(json.loads(status["world"].values["obstacles"])) >= {o.name for o in burst}
+        time.sleep(0.3)
+        assert status["recovery"].level != "ERROR", status["recovery"].message
+        assert len(client.trajectories) > n_traj
+        assert len(client.trajectories) - n_traj <= len(burst)
+        chk, setup = checker_for(scenario, [AddObstacle(o) for o in burst])
+        _, q, _, _ = trajectory_arrays(client.trajectories[-1])
+        assert chk.path_valid(setup.cspace.lift(q)), "the last trajectory is valid in the final world"
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_failed_recovery_keeps_the_last_trajectory_and_reports_it_invalid(ros, scenario):
+    node, client = ros.planner()
+    try:
+        assert client.rank()[0] and client.query()[0]
+        chk, setup = checker_for(scenario)
+        a = float(setup.goal[0])
+        blocker = sphere("on_goal", (0.8 * math.cos(a), 0.8 * math.sin(a), 0.1), r=0.06)
+        n_traj, n_stat = len(client.trajectories), len(client.statuses)
+        last = client.trajectories[-1]
+        client.obstacles.publish(mm.create_obstacle_markers([blocker], FRAME))
+        status = client.status_after(n_stat, lambda s: s["recovery"].level == "ERROR")
+        assert status is not None and "goal" in status["recovery"].message
+        assert status["input"].level == "OK", "the obstacle itself was valid input and is in the world"
+        assert "on_goal" in json.loads(status["world"].values["obstacles"])
+        assert status["trajectory"].level == "ERROR" and status["trajectory"].values["valid"] == "false"
+        time.sleep(0.3)
+        assert len(client.trajectories) == n_traj and client.trajectories[-1] is last, "nothing published"
+        client.obstacles.publish(mm.create_obstacle_deletions(["on_goal"], FRAME))  # cleared: plan again
+        assert client.wait(lambda: len(client.trajectories) > n_traj)
+        status = client.status_after(n_stat, lambda s: s["trajectory"].level == "OK" and s["recovery"].level != "ERROR"
+                                     and "on_goal" not in s["world"].values["obstacles"])
+        assert status is not None, client.status()
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_rank_keeps_the_node_responsive_and_refuses_a_concurrent_rank(ros):
+    node, client = ros.planner()
+    try:
+        assert client.rank()[0] and client.query()[0]
+        assert all(r.successful for r in client.set_params(roadmap__samples=1500))
+        n_stat = len(client.statuses)
+        future, done = client.call_async(client._rank, Trigger.Request())
+        assert client.status_after(n_stat, lambda s: s["roadmap"].values.get("ranking") == "true", 10.0)
+        ok, data = client.query()  # served by the previous ranking meanwhile
+        assert ok and data["method"] == "ranked"
+        assert client.get_params("roadmap.samples") == [1500]
+        res = client.call(client._rank, Trigger.Request(), 10.0)
+        assert not res.success and json.loads(res.message)["reason"] == "ranking already in progress"
+        assert not done.is_set(), "the first ranking is still running while the node answered"
+        assert done.wait(120.0)
+        data = json.loads(future.result().message)
+        assert future.result().success and data["roadmap_nodes"] == 1502
+        assert client.status()["roadmap"].values["roadmap_nodes"] == "1502"
+        assert client.query()[0]
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_roadmap_cache_is_loaded_when_its_key_matches_and_ignored_otherwise(ros, tmp_path):
+    cache = str(tmp_path / "cluttered.npz")
+    node, client = ros.planner(roadmap__cache=cache)
+    ok, data = client.rank()
+    assert ok and data["cache"] == cache and Path(cache).exists()
+    ros.remove(node)
+    ros.remove(client)
+
+    node, client = ros.planner(roadmap__cache=cache)
+    try:
+        roadmap = client.status()["roadmap"]
+        assert roadmap.values["from_cache"] == "true" and roadmap.values["cache"] == f"loaded {cache}"
+        ok, res = client.query()
+        assert ok and res["method"] == "ranked"
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+    text = yaml.safe_load((REPO / "config" / "cluttered.yaml").read_text())
+    text["obstacles"][0]["xyz"][0] += 0.05  # a different world
+    moved = tmp_path / "cluttered_moved.yaml"
+    moved.write_text(yaml.safe_dump(text))
+    node, client = ros.planner(scenario=str(moved), roadmap__cache=cache)
+    try:
+        roadmap = client.status()["roadmap"]
+        assert roadmap.level == "WARN" and roadmap.values["cache"].startswith("ignored")
+        assert "world" in roadmap.values["cache"]
+        ok, res = client.query()
+        assert not ok and "no ranking" in res["reason"]
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+# --------------------------------------------------------------------------- bad input
+
+
+def test_unknown_joint_fault_is_rejected(ranked):
+    _, client = ranked
+    expect_rejected(client, lambda: client.faults.publish(mm.create_joint_faults([LockJoint("joint9", 0.0)])),
+                    ("joint_faults", "unknown joint", "joint9"))
+
+
+def test_nan_fault_position_is_rejected(ranked):
+    _, client = ranked
+    msg = DiagnosticArray()
+    st = DiagnosticStatus(name="joint2", level=DiagnosticStatus.ERROR, message="locked")
+    st.values = [KeyValue(key="mode", value="locked"), KeyValue(key="position", value="nan")]
+    msg.status = [st]
+    expect_rejected(client, lambda: client.faults.publish(msg), ("joint2", "finite"))
+
+
+def test_lock_outside_the_joint_limits_is_rejected(ranked):
+    _, client = ranked
+    expect_rejected(client, lambda: client.faults.publish(mm.create_joint_faults([LockJoint("joint2", 3.0)])),
+                    ("joint_faults", "outside", "joint2"))
+
+
+def test_negative_marker_size_is_rejected(ranked):
+    _, client = ranked
+    msg = mm.create_obstacle_markers([sphere("bad", (0.0, 0.5, 0.1))], FRAME)
+    msg.markers[0].scale.x = msg.markers[0].scale.y = msg.markers[0].scale.z = -0.1
+    expect_rejected(client, lambda: client.obstacles.publish(msg), ("obstacles", "scale must be positive"))
+
+
+def test_wrong_marker_frame_is_rejected(ranked):
+    _, client = ranked
+    msg = mm.create_obstacle_markers([sphere("elsewhere", (0.0, 0.5, 0.1))], "map")
+    expect_rejected(client, lambda: client.obstacles.publish(msg), ("obstacles", "map", FRAME))
+
+
+def test_goal_in_collision_is_rejected_by_the_parameter_callback(ranked, scenario):
+    _, client = ranked
+    chk, setup = checker_for(scenario)
+    straight = (np.array([a, 0.0, 0.0]) for a in np.linspace(-3.0, 3.0, 121))
+    bad = next(q for q in straight if not chk.is_valid(q))  # the extended arm on a pillar
+    out = expect_rejected(client, lambda: client.set_params(goal=[float(x) for x in bad]), ("goal", "invalid"))
+    (result,) = out["result"]
+    assert not result.successful and "obstacle" in result.reason
+    assert client.get_params("goal") == [[]]
+
+
+def test_zero_velocity_scaling_is_rejected_by_the_parameter_callback(ranked):
+    _, client = ranked
+    out = expect_rejected(client, lambda: client.set_params(trajectory__velocity_scaling=0.0),
+                          ("parameters", "velocity_scaling"))
+    (result,) = out["result"]
+    assert not result.successful and "(0, 1]" in result.reason
+    assert client.get_params("trajectory.velocity_scaling") == [1.0]
+
+
+# --------------------------------------------------------------------------- processes
+
+
+def test_node_process_ranks_queries_publishes_and_exits_cleanly_on_sigint(tmp_path, monkeypatch):
+    domain = random.randint(30, 200)
+    env = os.environ.copy()  # keeps LD_LIBRARY_PATH (the ROS wheels need it)
+    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain),
+               PYTHONPATH=os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")])))
+    log = open(tmp_path / "node.log", "w+")
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "mpv_planner.node", "--ros-args", "-p", "scenario:=cluttered",
+         "-p", "roadmap.samples:=400"],
+        env=env, stdout=log, stderr=subprocess.STDOUT, cwd=str(tmp_path),
+    )
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    ros = Ros(domain_id=domain)
+    try:
+        client = ros.add(Client(ros.context, "/mpv_planner", "/joint_states"))
+        ok, rank = client.rank()
+        assert ok and rank["roadmap_nodes"] == 402
+        ok, data = client.query()
+        assert ok and data["method"] != "failed"
+        msg = client.wait(lambda: client.trajectories and client.trajectories[-1])
+        assert msg and list(msg.joint_names) == data["joint_names"] and len(msg.points) >= 2
+    finally:
+        ros.close()
+        proc.send_signal(signal.SIGINT)
+        try:
+            code = proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            code = proc.wait()
+        log.seek(0)
+        output = log.read()
+        log.close()
+    assert code == 0, f"exit code {code}; output:\n{output}"
+    assert "Traceback" not in output, output

@@ -1,0 +1,134 @@
+import math
+
+import numpy as np
+import pytest
+
+from mpv_planner.changes import AddObstacle, LockJoint
+from mpv_planner.collision import CheckerSettings, CollisionChecker
+from mpv_planner.cspace import ConfigurationSpace
+from mpv_planner.errors import PlanningError
+from mpv_planner.planner import MPVPlanner
+from mpv_planner.recovery import RankedSet, recover, theorem1_log_bound
+from mpv_planner.robot import RobotModel
+from mpv_planner.settings import PlannerSettings
+from mpv_planner.world import Obstacle, World
+
+START = np.array([0.0, 0.0, 0.0])
+GOAL = np.array([2.9, 0.0, 0.0])
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return RobotModel.from_name("planar_3dof")
+
+
+def _planner(robot, obstacles, samples=500, seed=2, **kw):
+    cs = ConfigurationSpace.from_robot(robot)
+    world = World.from_obstacles(obstacles, frame=robot.root_link)
+    p = MPVPlanner(robot, world, cs, PlannerSettings(seed=seed, samples=samples, resolution=0.02, max_paths=15, **kw))
+    p.rank(START, GOAL)
+    return p
+
+
+PILLARS = [Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)), Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3))]
+
+
+def _half_resolution_checker(p):
+    return CollisionChecker(p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2),
+                            allowed=p.checker.allowed)
+
+
+def test_unchanged_c_space_recovers_the_top_ranked_path(robot):
+    p = _planner(robot, PILLARS)
+    r = p.recover()
+    assert r.method == "ranked" and r.path_rank == 0
+    np.testing.assert_allclose(r.path, p.initial_path())
+    assert r.valid_paths == r.ranked_paths and r.feasible
+
+
+def test_locked_joint_is_held_constant_on_recovery(robot):
+    p = _planner(robot, PILLARS)
+    p.apply(LockJoint("joint3", 0.0))
+    r = p.recover()
+    assert r.success
+    np.testing.assert_allclose(r.path[:, 2], 0.0)
+    assert r.joint_names == ("joint1", "joint2")
+    assert r.reduced_path.shape[1] == 2
+    assert _half_resolution_checker(p).path_valid(r.path)
+
+
+def test_an_obstacle_on_the_top_path_makes_recovery_use_another_ranked_path(robot):
+    p = _planner(robot, PILLARS)
+    top = p.initial_path()
+    # put a pillar where the top path's end effector passes halfway
+    tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    assert not p.checker.path_valid(top)
+    r = p.recover()
+    assert r.method in ("ranked", "repaired", "fallback")
+    assert r.path_rank != 0
+    assert _half_resolution_checker(p).path_valid(r.path)
+    np.testing.assert_allclose(r.path[0], START)
+    np.testing.assert_allclose(r.path[-1], GOAL)
+
+
+def test_when_every_ranked_path_is_blocked_the_roadmap_repairs(robot):
+    p = _planner(robot, PILLARS)
+    # keep only the top path in the ranked set, then block it
+    rs = p.ranked_set
+    p.ranked_set = RankedSet(rs.paths[:1], rs.edge_ids[:1], rs.initial_nodes)
+    top = p.initial_path()
+    tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    r = p.recover()
+    assert r.method in ("repaired", "fallback")
+    assert r.valid_paths == 0 and not r.feasible
+    assert _half_resolution_checker(p).path_valid(r.path)
+
+
+def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot):
+    p = _planner(robot, PILLARS, samples=30, seed=5)
+    rm = p.roadmap
+    # a C-space change the tiny roadmap cannot route around: wall off the roadmap's nodes
+    # by marking every edge invalid in the changed state (as if checked)
+    p.apply(LockJoint("joint3", 0.0))
+    rm.edge_mark[:] = 0
+    r = p.recover()
+    assert r.method in ("fallback", "failed")
+    if r.method == "fallback":
+        assert _half_resolution_checker(p).path_valid(r.path)
+        np.testing.assert_allclose(r.path[:, 2], 0.0)
+
+
+def test_an_unreachable_goal_fails_with_a_reason_and_no_path(robot):
+    p = _planner(robot, PILLARS, fallback_time_limit=0.3)
+    # a post next to the base on the +y side: link1 must sweep through it, and the -y way
+    # round is closed by joint1's limits, so no path exists
+    p.apply(AddObstacle(Obstacle("post", "cylinder", (0.05, 0.6), (0.0, 0.3, 0.3))))
+    assert p.checker.is_valid(START) and p.checker.is_valid(GOAL)
+    r = p.recover()
+    assert r.method == "failed" and len(r.path) == 0
+    assert "RRTConnect" in r.reason
+
+
+def test_invalid_start_in_the_changed_c_space_raises_planning_error(robot):
+    p = _planner(robot, PILLARS)
+    p.apply(AddObstacle(Obstacle("on_start", "box", (0.2, 0.2, 0.6), (1.0, 0.0, 0.3))))
+    with pytest.raises(PlanningError, match="start"):
+        p.recover()
+
+
+def test_query_time_limit_stops_the_query(robot):
+    p = _planner(robot, PILLARS)
+    p.apply(LockJoint("joint3", 0.0))
+    p.time_limit = 1e-9
+    r = p.recover()
+    assert r.method == "failed" and "time limit" in r.reason
+
+
+def test_theorem1_bound_matches_the_factorial_formula():
+    for m, r in [(10, 3), (20, 5), (7, 1), (30, 29)]:
+        exact = r * math.factorial(m - r) * math.factorial(r) / math.factorial(m)
+        assert math.exp(theorem1_log_bound(m, r)) == pytest.approx(exact, rel=1e-9)
+    assert theorem1_log_bound(5, 5) == -math.inf
+    assert math.isfinite(theorem1_log_bound(100000, 40))
