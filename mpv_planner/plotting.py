@@ -78,7 +78,9 @@ def plot_run(run: ScenarioRun, path: str | Path) -> Path:
             P = robot.fk_rp(Q)[1][:, chain, :2]
             for i, pts in enumerate(P):
                 ax.plot(pts[:, 0], pts[:, 1], "-", color=color, alpha=0.15 + 0.6 * (i in (0, len(P) - 1)), lw=2)
-            ax.plot(P[:, -1, 0], P[:, -1, 1], "o-", color=color, ms=3, label=label)
+            tip = robot.fk_rp(_densify(Q, 0.02))[1][:, chain[-1], :2]  # the tip's real curve
+            ax.plot(tip[:, 0], tip[:, 1], "-", color=color, label=label)
+            ax.plot(P[:, -1, 0], P[:, -1, 1], "o", color=color, ms=3)
         ax.plot(*robot.fk_rp(init_q[:1])[1][0, ee, :2], "s", color="red", ms=9, label="start")
         ax.plot(*robot.fk_rp(init_q[-1:])[1][0, ee, :2], "s", color="blue", ms=9, label="goal")
         ax.set_aspect("equal")

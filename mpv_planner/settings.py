@@ -8,7 +8,8 @@ from typing import Any, Mapping
 
 from .errors import MpvError
 
-FALLBACK_PLANNERS = ("RRTConnect", "RRT", "PRM", "PRMstar", "RRTstar", "InformedRRTstar", "AORRTC", "BITstar", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "BiEST", "SBL", "STRIDE", "FMT", "BFMT")
+FALLBACK_PLANNERS = ("RRTConnect", "RRT", "PRM", "PRMstar", "RRTstar", "InformedRRTstar", "SORRTstar", "AORRTC",
+                     "BITstar", "KPIECE1", "BKPIECE1", "LBKPIECE1", "FMT", "BFMT")
 """OMPL geometric planners accepted as fallback (all present in OMPL 2.0's Python bindings)."""
 
 

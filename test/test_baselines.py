@@ -14,40 +14,12 @@ from mpv_planner.errors import PlanningError
 from mpv_planner.ompl_bridge import PlanResult
 from mpv_planner.robot import RobotModel
 from mpv_planner.world import Obstacle, World
-
-
-def _link(name: str, length: float) -> str:
-    return (f'<link name="{name}"><collision><origin xyz="{length / 2} 0 0"/>'
-            f'<geometry><box size="{length} 0.04 0.04"/></geometry></collision></link>')
-
-
-def _joint(name: str, parent: str, child: str, x: float, kind: str = "revolute") -> str:
-    lim = ('<limit effort="1" velocity="1"/>' if kind == "continuous"
-           else '<limit lower="-2.6" upper="2.6" effort="1" velocity="1"/>')
-    return (f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
-            f'<origin xyz="{x} 0 0"/><axis xyz="0 0 1"/>{lim}</joint>')
-
-
-# planar arm: j1 continuous (base), j2, j3 revolute; links 0.4 + 0.3 + 0.2 along x
-TOY_XML = ('<robot name="toy3"><link name="base"/>' + _link("l1", 0.4) + _link("l2", 0.3) + _link("l3", 0.2)
-           + _joint("j1", "base", "l1", 0.0, "continuous") + _joint("j2", "l1", "l2", 0.4)
-           + _joint("j3", "l2", "l3", 0.3) + "</robot>")
-BLOCK = Obstacle("block", "box", (0.2, 0.2, 1.0), (0.7, 0.0, 0.0))
-START = np.array([-1.0, 0.0, 0.0])
-GOAL = np.array([1.0, 0.0, 0.0])
+from toy_arm import BLOCK, GOAL, START, TOY_XML, make_checker, toy_robot  # noqa: F401
 
 
 @pytest.fixture(scope="module")
 def robot() -> RobotModel:
-    return RobotModel.from_xml(TOY_XML)
-
-
-def make_checker(robot: RobotModel, obstacles=(BLOCK,), edit=None) -> CollisionChecker:
-    cs = ConfigurationSpace.from_robot(robot)
-    if edit is not None:
-        edit(cs)
-    return CollisionChecker(robot, World.from_obstacles(list(obstacles)), cs,
-                            CheckerSettings(resolution=0.02, allowed_samples=200))
+    return toy_robot()
 
 
 @pytest.fixture(scope="module")

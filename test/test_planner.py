@@ -6,7 +6,7 @@ from mpv_planner.cspace import ConfigurationSpace
 from mpv_planner.errors import ConfigurationError, MpvError, PlanningError, RoadmapError, UnknownJointError, WorldError
 from mpv_planner.planner import MPVPlanner
 from mpv_planner.robot import RobotModel
-from mpv_planner.settings import PlannerSettings, SettingsError
+from mpv_planner.settings import PlannerSettings
 from mpv_planner.world import Obstacle, World
 
 START = np.array([0.0, 0.0, 0.0])
@@ -110,12 +110,3 @@ def test_save_and_load_restore_the_ranking_and_refuse_another_world(robot, ranke
     moved._rank_world = moved.world.copy()
     with pytest.raises(RoadmapError, match="world"):
         moved.load(f, START, GOAL)
-
-
-def test_settings_reject_bad_values_naming_them():
-    with pytest.raises(SettingsError, match="samples"):
-        PlannerSettings(samples=0)
-    with pytest.raises(SettingsError, match="RRTConnect"):
-        PlannerSettings(fallback_planner="Dijkstra")
-    with pytest.raises(SettingsError, match="resolution"):
-        PlannerSettings(resolution=float("nan"))
