@@ -341,6 +341,8 @@ class CollisionChecker:
         self._obs_radius = np.array([o.bounding_radius for o in obs], dtype=float)
         self._obs_shapes = [(o.shape, _local_half_extents(o.shape, o.size), o.size) for o in obs]
         self._obs_half = np.array([h for _, h, _ in self._obs_shapes], dtype=float).reshape(-1, 3)
+        self._obs_R_cat = np.concatenate(list(self._obs_R), axis=1) if len(obs) else np.zeros((3, 0))
+        self._obs_c_local = np.einsum("oj,oji->oi", self._obs_c, self._obs_R)  # R_o^T c_o
         self._obs_is_cyl = np.array([o.shape == "cylinder" for o in obs], dtype=bool)
         self._obs_is_sph = np.array([o.shape == "sphere" for o in obs], dtype=bool)
         self._obs_round = self._obs_is_cyl | self._obs_is_sph
@@ -354,8 +356,10 @@ class CollisionChecker:
         is tightened with the obstacle bounding sphere against the primitive's box.
         """
         # every obstacle at once: primitive centres in the obstacle frames (B, P, O, 3)
-        local = (Cw[:, :, None, None, :] - self._obs_c[:, None, :]) @ self._obs_R
-        local = local[:, :, :, 0, :]
+        B, P = Cw.shape[:2]
+        O = len(self._obstacles)
+        # R_o^T (c - c_o) for every obstacle o as one GEMM: (B P, 3) x (3, 3 O)
+        local = (Cw.reshape(-1, 3) @ self._obs_R_cat).reshape(B, P, O, 3) - self._obs_c_local
         half = self._obs_half
         ex = np.maximum(np.abs(local) - half, 0.0)
         upper = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex, ex))
@@ -365,11 +369,35 @@ class CollisionChecker:
             sph = np.maximum(np.linalg.norm(local, axis=-1) - half[:, 0], 0.0)
             upper = np.where(self._obs_is_cyl, cyl, np.where(self._obs_is_sph, sph, upper))
         # obstacle centres in each primitive's frame, against the primitive's box
-        oc = (self._obs_c[None, None, :, :] - Cw[:, :, None, :]) @ Rw
+        oc = self._obs_c @ Rw - (Cw[:, :, None, :] @ Rw)  # (B, P, O, 3): R_p^T (c_o - c_p)
         ex2 = np.maximum(np.abs(oc) - self._prim_half[:, None, :], 0.0)
         d2 = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex2, ex2)) - self._obs_radius
         lower = np.maximum(upper - self._prim_radius[:, None], d2)
         return lower, upper
+
+    def _world_candidates(self, Cl: np.ndarray, Rw: np.ndarray, Cw: np.ndarray):
+        """(state, primitive, obstacle) triples that may touch: link spheres against the
+        obstacles' boxes first, then the primitives of the links that pass, each
+        primitive's sphere against the obstacle's box."""
+        B, G = Cl.shape[:2]
+        O = len(self._obstacles)
+        local = (Cl.reshape(-1, 3) @ self._obs_R_cat).reshape(B, G, O, 3) - self._obs_c_local
+        ex = np.maximum(np.abs(local) - self._obs_half, 0.0)
+        r = self._glink_r[:, None] + _MARGIN
+        s_l, g_l, o_l = np.nonzero(np.einsum("bgoi,bgoi->bgo", ex, ex) <= (r * r))
+        if s_l.size == 0:
+            e = np.zeros(0, dtype=int)
+            return e, e, e
+        P = self._glink_prims[g_l]  # (M, W), -1 padded
+        valid = P >= 0
+        Pc = np.where(valid, P, 0)
+        c = Cw[s_l[:, None], Pc]  # (M, W, 3)
+        Ro = self._obs_R[o_l]
+        loc = (c - self._obs_c[o_l][:, None, :]) @ Ro  # rows: R_o^T (c - c_o)
+        ex = np.maximum(np.abs(loc) - self._obs_half[o_l][:, None, :], 0.0)
+        rp = self._prim_radius[Pc] + _MARGIN
+        m, w = np.nonzero(valid & (np.einsum("mwi,mwi->mw", ex, ex) <= rp * rp))
+        return s_l[m], P[m, w], o_l[m]
 
     def _narrow_world(self, s_idx, p_idx, o_idx, Rw, Cw, colliding: np.ndarray) -> None:
         objs, obs, req = self._prim_objs, self._obs_objs, self._req
@@ -444,9 +472,10 @@ class CollisionChecker:
             return ~colliding
         RL, pL = self.robot.fk_rp(self.cspace.to_robot(Q_full))
         Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+        gl = self._glinks
+        Cl = pL[:, gl] + (RL[:, gl] @ self._glink_c[:, :, None])[..., 0]  # link sphere centres
         if len(self._obstacles):
-            lower, _ = self._obstacle_distance_lb(Rw, Cw)
-            s_idx, p_idx, o_idx = np.nonzero(lower <= _MARGIN)
+            s_idx, p_idx, o_idx = self._world_candidates(Cl, Rw, Cw)
             if s_idx.size:
                 keep = obb_overlap(Rw[s_idx, p_idx], Cw[s_idx, p_idx], self._prim_half[p_idx],
                                    self._obs_R[o_idx], self._obs_c[o_idx], self._obs_half[o_idx])
@@ -455,8 +484,6 @@ class CollisionChecker:
                 self._narrow_world(s_idx, p_idx, o_idx, Rw, Cw, colliding)
         if self._self_a.size:
             # link-level spheres first
-            gl = self._glinks
-            Cl = pL[:, gl] + (RL[:, gl] @ self._glink_c[:, :, None])[..., 0]
             diff = Cl[:, self._lp_ga] - Cl[:, self._lp_gb]
             reach = self._glink_r[self._lp_ga] + self._glink_r[self._lp_gb] + _MARGIN
             near = np.einsum("bki,bki->bk", diff, diff) <= reach * reach

@@ -58,6 +58,28 @@ class _Joint:
     p: np.ndarray  # origin translation (3,)
     axis: np.ndarray  # unit axis (3,)
     q_index: int  # index into the robot configuration, -1 for fixed
+    identity_rotation: bool = False  # origin rotation is the identity
+    principal: int = -1  # 0/1/2 when the axis is +-x/y/z, else -1
+    sign: float = 1.0  # sign of the principal axis
+
+
+def _principal_axis(axis: np.ndarray) -> tuple[int, float]:
+    """(k, sign) when ``axis`` is exactly +-e_k, else (-1, 1.0)."""
+    nz = np.flatnonzero(axis != 0.0)
+    if nz.size == 1 and abs(abs(axis[nz[0]]) - 1.0) < 1e-15:
+        return int(nz[0]), float(np.sign(axis[nz[0]]))
+    return -1, 1.0
+
+
+def _rotate_columns(A: np.ndarray, k: int, q: np.ndarray) -> np.ndarray:
+    """``A @ Rot_k(q)`` for a rotation about the principal axis k, batched over q."""
+    c, s = np.cos(q)[:, None], np.sin(q)[:, None]
+    i, j = (k + 1) % 3, (k + 2) % 3
+    out = np.empty_like(A) if A.flags.writeable else np.empty(A.shape)
+    out[:, :, k] = A[:, :, k]
+    out[:, :, i] = A[:, :, i] * c + A[:, :, j] * s
+    out[:, :, j] = A[:, :, j] * c - A[:, :, i] * s
+    return out
 
 
 def _axis_matrices(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -218,6 +240,9 @@ class RobotModel:
                     p=T[:3, 3].copy(),
                     axis=axis / (nrm if nrm > 0 else 1.0),
                     q_index=q_index.get(j.name, -1),
+                    identity_rotation=bool(np.allclose(T[:3, :3], np.eye(3), atol=0, rtol=0)),
+                    principal=_principal_axis(axis / (nrm if nrm > 0 else 1.0))[0],
+                    sign=_principal_axis(axis / (nrm if nrm > 0 else 1.0))[1],
                 )
             )
         self._parent_link = {jt.child: jt.parent for jt in self._joints}
@@ -318,25 +343,31 @@ class RobotModel:
             raise RobotModelError(f"expected configurations with {self.dof} joints, got shape {Q.shape}")
         B = Q.shape[0]
         L = len(self.link_names)
-        R = np.empty((B, L, 3, 3))
-        p = np.empty((B, L, 3))
-        R[:, 0] = np.eye(3)
-        p[:, 0] = 0.0
+        # one contiguous (B, 3, 3) / (B, 3) array per link: strided slices of a
+        # (B, L, 3, 3) block make every product slower
+        Rs: list = [None] * L
+        ps: list = [None] * L
+        Rs[0] = np.broadcast_to(np.eye(3), (B, 3, 3))
+        ps[0] = np.zeros((B, 3))
         for jt in self._joints:
-            Rp, pp = R[:, jt.parent], p[:, jt.parent]
-            A = Rp @ jt.R  # (B,3,3)
+            Rp, pp = Rs[jt.parent], ps[jt.parent]
+            A = Rp if jt.identity_rotation else Rp @ jt.R
             pc = pp + Rp @ jt.p
             if jt.kind == "prismatic":
                 pc = pc + (A @ jt.axis) * Q[:, jt.q_index, None]
-                R[:, jt.child] = A
+                Rc = A
             elif jt.kind in ("revolute", "continuous"):
-                K, K2 = _axis_matrices(jt.axis)
                 q = Q[:, jt.q_index]
-                R[:, jt.child] = A + np.sin(q)[:, None, None] * (A @ K) + (1.0 - np.cos(q))[:, None, None] * (A @ K2)
+                if jt.principal >= 0:
+                    Rc = _rotate_columns(A, jt.principal, jt.sign * q)
+                else:
+                    K, K2 = _axis_matrices(jt.axis)
+                    Rc = A + np.sin(q)[:, None, None] * (A @ K) + (1.0 - np.cos(q))[:, None, None] * (A @ K2)
             else:
-                R[:, jt.child] = A
-            p[:, jt.child] = pc
-        return R, p
+                Rc = A
+            Rs[jt.child] = Rc
+            ps[jt.child] = pc
+        return np.stack(Rs, axis=1), np.stack(ps, axis=1)
 
     def fk(self, Q: np.ndarray) -> np.ndarray:
         """Batched forward kinematics as homogeneous transforms.
@@ -381,12 +412,18 @@ class RobotModel:
         links = np.array([pr.link for pr in self.primitives], dtype=int)
         oR = np.array([pr.origin[:3, :3] for pr in self.primitives]).reshape(-1, 3, 3)
         op = np.array([pr.origin[:3, 3] for pr in self.primitives]).reshape(-1, 3)
-        return links, oR, op
+        rotated = np.flatnonzero([not np.array_equal(r, np.eye(3)) for r in oR])
+        return links, oR, op, rotated
 
     def _primitive_poses_from(self, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        links, oR, op = self._prim_arrays
-        RL = R[:, links]  # (B,P,3,3)
-        return RL @ oR, p[:, links] + (RL @ op[:, :, None])[..., 0]
+        links, oR, op, rotated = self._prim_arrays
+        RL = R[:, links]  # (B,P,3,3), a copy
+        B, P = RL.shape[:2]
+        # offsets as one GEMM per batch: (B P, 3, 3) x (3,) rows
+        centres = p[:, links] + np.einsum("bpij,pj->bpi", RL, op, optimize=True)
+        if rotated.size:  # most primitives sit unrotated in their link frame
+            RL[:, rotated] = RL[:, rotated] @ oR[rotated]
+        return RL, centres
 
 
 def load_robot(name_or_path: str) -> RobotModel:
