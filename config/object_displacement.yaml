@@ -19,6 +19,7 @@ obstacles:
   - {name: stick_1, type: cylinder, radius: 0.02, length: 0.3, xyz: [0.95, -0.25, 0.675]}
   - {name: stick_2, type: cylinder, radius: 0.02, length: 0.3, xyz: [0.95, 0.45, 0.675]}
   - {name: lamp_post, type: cylinder, radius: 0.04, length: 1.4, xyz: [0.45, 0.72, 0.7]}
+  - {name: shelf, type: box, size: [0.3, 0.32, 0.03], xyz: [0.55, -0.44, 1.2]}
 planner:
   seed: 1
   samples: 400

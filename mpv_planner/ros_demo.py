@@ -3,8 +3,9 @@
 One process, one executor, two nodes: the planner node (:mod:`mpv_planner.node`) and a
 scripted fault injector. For each scenario the injector sets the node's ``scenario``
 parameter, calls ``~/rank`` and ``~/query`` (the first trajectory), then sends the
-scenario's changes one message per change — obstacle edits as ``MarkerArray`` on
-``~/obstacles``, joint locks and limits as ``DiagnosticArray`` on ``~/joint_faults``,
+scenario's changes as real messages — each obstacle edit as a ``MarkerArray`` on
+``~/obstacles``, consecutive joint locks and limits together as one ``DiagnosticArray``
+on ``~/joint_faults`` (a whole arm failing is one report),
 a query time limit as a ``query.time_limit`` parameter set — and measures, for each,
 the time from publishing the message to receiving the republished
 ``JointTrajectory`` (the benchmark figure: median per scenario).
@@ -280,12 +281,22 @@ def _make_injector(context: Any, target: str):
             setup = sc.setup()
             world, cspace = setup.world, setup.cspace
             frame = setup.robot.root_link
-            for k, ch in enumerate(sc.changes, 1):
-                label = f"{tag} change {k}/{len(sc.changes)}"
+            # consecutive joint faults travel in one DiagnosticArray, as a controller
+            # reports a whole arm failing at once; every other change is its own message
+            groups: list[list] = []
+            for ch in sc.changes:
+                fault = isinstance(ch, (LockJoint, LimitJoint, ClearJoint))
+                if fault and groups and isinstance(groups[-1][0], (LockJoint, LimitJoint, ClearJoint)):
+                    groups[-1].append(ch)
+                else:
+                    groups.append([ch])
+            for k, group in enumerate(groups, 1):
+                ch = group[0]
+                label = f"{tag} message {k}/{len(groups)}"
                 with self._cv:
                     n0 = len(self._trajectories)
                 r0 = self._recoveries()
-                world, cspace, _ = apply_changes(world, cspace, [ch], setup.start)
+                world, cspace, _ = apply_changes(world, cspace, group, setup.start)
                 if isinstance(ch, (AddObstacle, PutObstacle)):
                     send = (self._obstacles, mm.create_obstacle_markers([ch.obstacle], frame), "~/obstacles")
                 elif isinstance(ch, MoveObstacle):
@@ -295,7 +306,7 @@ def _make_injector(context: Any, target: str):
                 elif isinstance(ch, ClearObstacles):
                     send = (self._obstacles, mm.create_delete_all(frame), "~/obstacles")
                 elif isinstance(ch, (LockJoint, LimitJoint, ClearJoint)):
-                    send = (self._faults, mm.create_joint_faults([ch]), "~/joint_faults")
+                    send = (self._faults, mm.create_joint_faults(group), "~/joint_faults")
                 elif isinstance(ch, QueryTimeLimit):
                     send = None
                 else:
@@ -307,7 +318,7 @@ def _make_injector(context: Any, target: str):
                 else:
                     pub, message, topic = send
                     pub.publish(message)
-                    print(f"{label} sent: {describe_changes([ch])} on {topic}", flush=True)
+                    print(f"{label} sent: {describe_changes(group)} on {topic}", flush=True)
                 def answered() -> str | None:
                     if len(self._trajectories) > n0:
                         return "trajectory"
@@ -316,11 +327,11 @@ def _make_injector(context: Any, target: str):
 
                 outcome = self._wait(answered, 60.0)
                 if outcome is None:
-                    raise RuntimeError(f"change {k}: no trajectory and no recovery status within 60 s")
+                    raise RuntimeError(f"message {k}: no trajectory and no recovery status within 60 s")
                 status = self._wait(lambda: self._status_after(r0), 10.0)
                 rec = status.get("recovery") if status else None
                 if outcome != "trajectory":
-                    rep.error = f"change {k}: recovery failed: {rec.values.get('reason') if rec else '?'}"
+                    rep.error = f"message {k}: recovery failed: {rec.values.get('reason') if rec else '?'}"
                     print(f"{label}: recovery FAILED: {rep.error}", flush=True)
                     continue
                 t1, msg = self._trajectories[n0]
@@ -333,6 +344,7 @@ def _make_injector(context: Any, target: str):
                 print(f"{label}: trajectory received {ms:.1f} ms after the message: {rep.method}, {rep.nodes} "
                       f"nodes, {len(msg.points)} points over {list(msg.joint_names)}", flush=True)
                 if status is not None and status["trajectory"].level != "OK":
-                    rep.error = f"change {k}: {status['trajectory'].message}"
+                    rep.error = f"message {k}: {status['trajectory'].message}"
+
 
     return FaultInjector()
