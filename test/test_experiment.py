@@ -50,8 +50,9 @@ def test_recovery_json_has_every_design_field():
 
 
 KNOWN_WEAK = pytest.mark.xfail(
-    reason="object_displacement: with the left arm held, the roadmap (400 PR2 samples) often cannot repair "
-           "and recovery needs the OMPL fallback (3 of seeds 1-5 in docs/results)",
+    reason="object_displacement: with the left arm held, the 400-sample PR2 roadmap often cannot repair and "
+           "recovery needs the OMPL fallback (7 of 13 seeds in docs/results), and on seeds 8 and 15 the "
+           "roadmap does not connect start and goal at all",
     strict=False)
 
 
