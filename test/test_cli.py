@@ -1,0 +1,43 @@
+import json
+import subprocess
+import sys
+
+from mpv_planner.cli import main
+
+
+def test_check_prints_every_scenario_with_valid_endpoints_and_an_invalid_straight_motion(capsys):
+    assert main(["check"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    rows = [line for line in out[1:] if line.strip()]
+    assert [r.split()[0] for r in rows] == ["cluttered", "pick_and_place", "object_displacement"]
+    for r in rows:
+        cells = r.split()
+        assert cells[4:7] == ["valid", "valid", "INVALID"], r
+
+
+def test_recover_json_prints_exactly_one_design_object(capsys):
+    assert main(["recover", "--scenario", "cluttered", "--json", "--seed", "2"]) == 0
+    out = capsys.readouterr().out.strip().splitlines()
+    assert len(out) == 1
+    data = json.loads(out[0])
+    assert data["scenario"] == "cluttered" and data["method"] in ("ranked", "repaired", "fallback")
+    assert data["joint_names"] == ["joint1", "joint2"] and data["locked"] == {"joint3": 0.0}
+
+
+def test_unknown_scenario_is_a_clear_error_with_exit_status_2(capsys):
+    assert main(["recover", "--scenario", "nope"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown scenario 'nope'" in err and "cluttered" in err
+
+
+def test_the_core_library_imports_without_rclpy():
+    code = ("import sys, importlib\n"
+            "mods = ['robot', 'world', 'cspace', 'changes', 'collision', 'roadmap', 'topology', 'diverse',\n"
+            "        'ranking', 'recovery', 'metrics', 'trajectory', 'scenario', 'planner', 'experiment',\n"
+            "        'baselines', 'ompl_bridge', 'experiments', 'bench', 'cli', 'plotting']\n"
+            "for m in mods: importlib.import_module('mpv_planner.' + m)\n"
+            "bad = [m for m in sys.modules if m.startswith(('rclpy', 'visualization_msgs', 'std_msgs'))]\n"
+            "print(bad)\n"
+            "assert not bad, bad\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
