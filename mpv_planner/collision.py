@@ -46,28 +46,6 @@ def _local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
     return np.array([size[0], size[0], size[1] / 2.0])
 
 
-def point_shape_distance(points: np.ndarray, shape: str, half: np.ndarray, size: tuple) -> np.ndarray:
-    """Distance from points given in a shape's local frame to the shape (0 inside).
-
-    Args:
-        points: (..., 3) local coordinates.
-        shape: ``box``, ``sphere`` or ``cylinder`` (axis along local z).
-        half: half extents (3,) of the shape's box.
-        size: the shape's size tuple.
-
-    Returns:
-        (...) distances [m].
-    """
-    if shape == "box":
-        ex = np.maximum(np.abs(points) - half, 0.0)
-        return np.sqrt(np.einsum("...i,...i->...", ex, ex))
-    if shape == "sphere":
-        return np.maximum(np.linalg.norm(points, axis=-1) - size[0], 0.0)
-    radial = np.maximum(np.hypot(points[..., 0], points[..., 1]) - size[0], 0.0)
-    axial = np.maximum(np.abs(points[..., 2]) - half[2], 0.0)
-    return np.hypot(radial, axial)
-
-
 def _primitive_corners(p: Primitive) -> np.ndarray:
     """Corners (8, 3) of a primitive's box in its link frame."""
     h = _local_half_extents(p.shape, p.size)

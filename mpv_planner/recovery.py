@@ -21,15 +21,13 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
-from typing import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
 from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
-from .graph import shortest_path
 from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
 
 METHODS = ("ranked", "repaired", "fallback", "failed")
