@@ -60,7 +60,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
         run = run_scenario(name, seed=args.seed)
         r, rk = run.result, run.rank
         cs = run.planner.cspace
-        hd = hausdorff(cs.constrain(run.initial_path), r.path, distance=cs.distance, resolution=cs_res(run)) if len(r.path) else float("nan")
+        hd = hausdorff(cs.constrain(run.initial_path), r.path, distance=cs.distance, resolution=run.planner.checker.resolution) if len(r.path) else float("nan")
         png = plot_run(run, out / f"{name}.png")
         print(f"[{name}] {rk.roadmap_nodes} roadmap nodes, {rk.ranked_paths} ranked paths in {rk.time_s:.2f} s; "
               f"change: {len(run.scenario.changes)} edits, top path {'still valid' if run.initial_valid_after_change else 'invalidated'}; "
@@ -75,10 +75,6 @@ def cmd_demo(args: argparse.Namespace) -> int:
     print(_table(rows, ["scenario", "DOF", "ranked", "init nodes", "init cost", "new nodes", "new cost", "method",
                         "rank", "rank [s]", "recover [ms]", "Hausdorff", "valid"]))
     return 0
-
-
-def cs_res(run) -> float:
-    return run.planner.checker.resolution
 
 
 def cmd_recover(args: argparse.Namespace) -> int:

@@ -509,6 +509,15 @@ def _group(rows: Sequence[dict], scenario: str, planner: str) -> list[dict]:
     return [r for r in rows if r["scenario"] == scenario and r["planner"] == planner]
 
 
+def _groups(rows: Sequence[dict], scenarios: Sequence[str], planners: Sequence[str]):
+    """``(scenario, planner, runs)`` for every scenario x planner that has runs, table order."""
+    for s in scenarios:
+        for p in planners:
+            g = _group(rows, s, p)
+            if g:
+                yield s, p, g
+
+
 def _order(rows: Sequence[dict], key: str) -> list[str]:
     return list(dict.fromkeys(r[key] for r in rows))
 
@@ -578,28 +587,19 @@ def results_markdown(rows: Sequence[dict], meta: dict[str, Any] | None = None) -
             "Time: MPV rank + recovery, a baseline's plan + re-plan from scratch. Nodes: MPV's roadmap, "
             "a baseline's tree/roadmap (mean of plan and re-plan). Cost, clearance, smoothness and path "
             "nodes: mean of the initial and the new path.", ""]
-    t6 = []
-    for s in scenarios:
-        for p in planners:
-            g = _group(rows, s, p)
-            if not g:
-                continue
-            ok = sum(bool(r["success"]) for r in g)
-            t6.append([scenario_label(s), planner_label(p), f"{ok}/{len(g)}", _pm((r["time_s"] for r in g)),
-                       *(_cell(g, k) for k in ("cost", "nodes", "clearance", "smoothness", "path_nodes"))])
+    t6 = [[scenario_label(s), planner_label(p), f"{sum(bool(r['success']) for r in g)}/{len(g)}",
+           _pm((r["time_s"] for r in g)),
+           *(_cell(g, k) for k in ("cost", "nodes", "clearance", "smoothness", "path_nodes"))]
+          for s, p, g in _groups(rows, scenarios, planners)]
     out += [_md_table(["Environments", "Planner", "Solved", "Time [s]", "Cost [rad]", "Nodes", "Clearance [m]",
                        "Smoothness [rad]", "Path nodes"], t6), ""]
 
     out += ["## Timing breakdown", "",
             "Initial: MPV rank (roadmap, topology, diverse paths, Algorithm 1) or a baseline's plan; "
             "new: MPV recovery (Algorithm 2) or a baseline's re-plan from scratch. Over all runs.", ""]
-    tt = []
-    for s in scenarios:
-        for p in planners:
-            g = _group(rows, s, p)
-            if g:
-                tt.append([scenario_label(s), planner_label(p), _pm((r["time_initial_s"] for r in g)),
-                           _pm((r["time_new_s"] for r in g)), _pm((r["time_s"] for r in g))])
+    tt = [[scenario_label(s), planner_label(p), _pm((r["time_initial_s"] for r in g)),
+           _pm((r["time_new_s"] for r in g)), _pm((r["time_s"] for r in g))]
+          for s, p, g in _groups(rows, scenarios, planners)]
     out += [_md_table(["Environments", "Planner", "Initial [s]", "New [s]", "Total [s]"], tt), ""]
 
     bad = [r for r in rows if not r["success"]]

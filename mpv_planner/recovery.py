@@ -24,10 +24,12 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.sparse.csgraph import dijkstra
 
 from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
+from .graph import arcs, arcs_csr, path_edges
 from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
 
 METHODS = ("ranked", "repaired", "fallback", "failed")
@@ -192,10 +194,6 @@ def _nearest_roadmap_nodes(q: _Query, x: np.ndarray) -> tuple[np.ndarray, np.nda
 
 
 def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
-    from scipy.sparse.csgraph import dijkstra
-
-    from .graph import arcs, arcs_csr, path_edges
-
     rm = q.roadmap
     N = rm.n_nodes
     a_nodes, a_d = _nearest_roadmap_nodes(q, q.Sa)

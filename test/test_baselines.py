@@ -14,17 +14,7 @@ from mpv_planner.errors import PlanningError
 from mpv_planner.ompl_bridge import PlanResult
 from mpv_planner.robot import RobotModel
 from mpv_planner.world import Obstacle, World
-from toy_arm import BLOCK, GOAL, START, TOY_XML, make_checker, toy_robot  # noqa: F401
-
-
-@pytest.fixture(scope="module")
-def robot() -> RobotModel:
-    return toy_robot()
-
-
-@pytest.fixture(scope="module")
-def checker(robot) -> CollisionChecker:
-    return make_checker(robot)
+from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
 
 
 def test_every_baseline_constructs():

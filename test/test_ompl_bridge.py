@@ -18,21 +18,11 @@ from mpv_planner.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.errors import PlanningError
 from mpv_planner.robot import RobotModel
 from mpv_planner.world import Obstacle, World
-from toy_arm import BLOCK, GOAL, START, TOY_XML, make_checker, toy_robot  # noqa: F401
+from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
 
 from ompl import geometric as og
 
 REPO = Path(__file__).resolve().parents[1]
-
-
-@pytest.fixture(scope="module")
-def robot() -> RobotModel:
-    return toy_robot()
-
-
-@pytest.fixture(scope="module")
-def checker(robot) -> CollisionChecker:
-    return make_checker(robot)
 
 
 def test_planners_exist_in_bindings():

@@ -4,6 +4,7 @@ baseline tests."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from mpv_planner.collision import CheckerSettings, CollisionChecker
 from mpv_planner.cspace import ConfigurationSpace
@@ -47,3 +48,15 @@ def make_checker(robot: RobotModel, obstacles=(BLOCK,), edit=None) -> CollisionC
         edit(cs)
     return CollisionChecker(robot, World.from_obstacles(list(obstacles)), cs,
                             CheckerSettings(resolution=0.02, allowed_samples=200))
+
+
+@pytest.fixture(scope="module")
+def robot() -> RobotModel:
+    """The toy arm (module-scoped fixture)."""
+    return toy_robot()
+
+
+@pytest.fixture(scope="module")
+def checker(robot) -> CollisionChecker:
+    """A checker for the toy arm with the block (module-scoped fixture)."""
+    return make_checker(robot)
