@@ -14,6 +14,7 @@ verdicts are those of FCL on every pair.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Iterable
@@ -21,7 +22,7 @@ from typing import Iterable
 import fcl
 import numpy as np
 
-from .cspace import ConfigurationSpace
+from .cspace import ConfigurationSpace, wrap_angle
 from .errors import ConfigurationError, MpvError
 from .robot import Primitive, RobotModel
 from .world import Obstacle, World
@@ -537,14 +538,28 @@ class CollisionChecker:
                 return False
         return True
 
-    def motions_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    def motions_valid(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
         """Validity of many straight motions A[i] -> B[i] at once.
+
+        Every motion is checked at every state at most ``resolution`` apart (the same
+        states as :meth:`motion_states`), but coarse-to-fine and in a few batched rounds
+        over all motions at once: endpoints and midpoints first, then ever finer
+        bisection levels, each round only for the motions with no invalid state yet.
+        An invalid motion usually stops after a handful of states, a valid one costs
+        exactly its states; the verdicts are those of checking every state.
 
         Args:
             A, B: (E, n) start and end configurations.
+            ends_known_valid: the caller has already checked every A[i] and B[i] (e.g.
+                roadmap nodes with valid marks); they are not checked again.
 
         Returns:
             (E,) bool.
+
+        Notes:
+            O(total states) checks in at most ``len(_ROUNDS) + 1`` batches; the round
+            sizes trade the fixed cost of a batch against the states an early failure
+            saves.
         """
         A = np.atleast_2d(np.asarray(A, dtype=float))
         B = np.atleast_2d(np.asarray(B, dtype=float))
@@ -554,18 +569,34 @@ class CollisionChecker:
         cs = self.cspace
         diff = cs.difference(A, B)
         steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
+        self.stats.motions += E
+        # priority of every state of every motion: its position in the coarse-to-fine
+        # order of its motion (0, 1 = endpoints)
         counts = steps + 1
         offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
         edge_of = np.repeat(np.arange(E), counts)
-        t = (np.arange(counts.sum()) - offsets[edge_of]) / steps[edge_of]
-        states = A[edge_of] + t[:, None] * diff[edge_of]
-        if np.any(cs.continuous):
-            from .cspace import wrap_angle
-
-            states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
-        self.stats.motions += E
-        ok = self.are_valid(states)
-        return np.logical_and.reduceat(ok, offsets)
+        index = np.arange(counts.sum()) - offsets[edge_of]
+        prio = _priorities(counts)
+        ok = np.ones(E, dtype=bool)
+        lo = 2 if ends_known_valid else 0
+        for hi in (*_ROUNDS, np.inf):
+            rest = (prio >= lo) & ok[edge_of]
+            if np.count_nonzero(rest) <= _ONE_BATCH:
+                hi = np.inf  # a batch has a fixed cost: finish small remainders at once
+            sel = np.flatnonzero(rest & (prio < hi))
+            lo = hi
+            if sel.size == 0:
+                continue
+            e = edge_of[sel]
+            t = index[sel] / steps[e]
+            states = A[e] + t[:, None] * diff[e]
+            if np.any(cs.continuous):
+                states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
+            bad = ~self.are_valid(states)
+            ok[e[bad]] = False
+            if not ok.any():
+                break
+        return ok
 
     def path_valid(self, path: np.ndarray) -> bool:
         """Whether every node and every segment of a full-configuration path is valid."""
@@ -652,3 +683,26 @@ def _coarse_to_fine(n: int) -> np.ndarray:
         order.append(new)
         stride //= 2
     return np.concatenate(order)
+
+
+_ROUNDS = (3, 8, 32)
+"""Coarse-to-fine rounds of :meth:`CollisionChecker.motions_valid`: a round checks the
+states whose priority is below the bound (0, 1 endpoints, 2 the midpoint, ...)."""
+_ONE_BATCH = 100
+"""Remaining states of :meth:`CollisionChecker.motions_valid` checked in one last batch."""
+
+
+@functools.lru_cache(maxsize=4096)
+def _coarse_to_fine_rank(n: int) -> np.ndarray:
+    """Position of each state 0..n-1 in :func:`_coarse_to_fine` order (read-only, cached)."""
+    rank = np.empty(n, dtype=np.int64)
+    rank[_coarse_to_fine(n)] = np.arange(n)
+    rank.setflags(write=False)
+    return rank
+
+
+def _priorities(counts: np.ndarray) -> np.ndarray:
+    """Concatenated :func:`_coarse_to_fine_rank` of many motions (one per distinct count)."""
+    uniq, inv = np.unique(counts, return_inverse=True)
+    ranks = [_coarse_to_fine_rank(int(c)) for c in uniq]
+    return np.concatenate([ranks[i] for i in inv.tolist()])

@@ -130,7 +130,8 @@ def _attach(q: _Query, x: np.ndarray, cand: np.ndarray) -> int | None:
     order = np.argsort(d, kind="stable")[: q.connect]
     if d[order[0]] < 1e-12:
         return int(order[0])
-    ok = q.checker.motions_valid(np.repeat(x[None], len(order), axis=0), P[order])
+    # x (S_a or S_b) was checked on entry and the path's nodes before attaching
+    ok = q.checker.motions_valid(np.repeat(x[None], len(order), axis=0), P[order], ends_known_valid=True)
     hit = np.flatnonzero(ok)
     return int(order[hit[0]]) if hit.size else None
 
@@ -160,8 +161,9 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
     while start < n:
         if q.expired():
             return None, -1, "query time limit reached while validating ranked paths"
-        # nodes of the next group of paths in one batch (groups double: lazy for the
-        # common case that an early path survives, few calls when many are broken)
+        # the top path alone first (the common case after a small change is that it
+        # survives), then all the others in one batch: a batch has a fixed cost that
+        # dominates a few paths' nodes
         stop = min(n, start + group)
         rm.mark_nodes(q.checker, q.cspace, np.concatenate(ranked.paths[start:stop]))
         for rank in range(start, stop):
@@ -174,65 +176,111 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
             path = _assemble(q, p)
             if path is not None:
                 return path, rank, f"ranked path {rank} is valid in the changed C-space"
-        start, group = stop, group * 2
+        start, group = stop, n
     return None, -1, f"all {n} ranked paths are invalid in the changed C-space"
 
 
-def _nearest_roadmap_nodes(q: _Query, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Roadmap nodes reachable from x by a valid straight motion (nearest ``connect``), and distances."""
-    rm, cs = q.roadmap, q.cspace
-    usable = np.flatnonzero(rm.node_mark != INVALID)
-    d = cs.distance(cs.constrain(rm.nodes[usable]), x)
-    order = usable[np.argsort(d, kind="stable")[: 3 * q.connect]]
-    ok_nodes = rm.mark_nodes(q.checker, cs, order)
-    order = order[ok_nodes][: q.connect]
-    if order.size == 0:
-        return order, np.zeros(0)
-    P = cs.constrain(rm.nodes[order])
-    ok = q.checker.motions_valid(np.repeat(x[None], len(order), axis=0), P)
-    return order[ok], cs.distance(P[ok], x)
+_LOOKAHEAD_NODES = 16
+"""Unknown nodes checked per repair batch: those on the shortest paths through them."""
+_LOOKAHEAD_EDGES = 4
+"""Unknown motions checked per repair batch: those on the shortest paths through them."""
 
 
 def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
-    rm = q.roadmap
-    N = rm.n_nodes
-    a_nodes, a_d = _nearest_roadmap_nodes(q, q.Sa)
-    b_nodes, b_d = _nearest_roadmap_nodes(q, q.Sb)
-    if a_nodes.size == 0:
-        return None, "no roadmap node is reachable from the start in the changed C-space"
-    if b_nodes.size == 0:
-        return None, "no roadmap node is reachable from the goal in the changed C-space"
+    """Lazy shortest path through the whole roadmap in the changed C-space, in batches.
+
+    The graph is the roadmap with its edges weighted by their length in the changed
+    C-space (projected ends), plus the projected start S_a and goal S_b joined to their
+    nearest usable nodes by candidate straight motions. Each round takes the shortest
+    path over everything not known to be invalid (LazyPRM). When it has unknown nodes,
+    one batch checks the unknown nodes with the smallest ``d(S_a, x) + d(x, S_b)``
+    (the shortest path through them: exactly the nodes the next searches would reach
+    for); when its nodes are valid but motions are unknown, one coarse-to-fine batch
+    checks the unknown motions with the smallest ``d(S_a, u) + |uv| + d(v, S_b)``.
+    Failures are masked and the search repeats; a path all of whose nodes and motions
+    are valid is returned. Marks stay on the roadmap for later queries.
+
+    Notes:
+        Two Dijkstra runs, O(E log N), per round. Batching the lookahead makes the
+        number of checker calls (each with a fixed cost) a few instead of one per
+        search, at the price of some checks off the final path.
+    """
+    rm, cs = q.roadmap, q.cspace
+    N, E = rm.n_nodes, rm.n_edges
+    P = cs.constrain(rm.nodes)
+    usable = np.flatnonzero(rm.node_mark != INVALID)
+    if usable.size == 0:
+        return None, "every roadmap node is invalid in the changed C-space"
+    m = 3 * q.connect
+
+    def nearest(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        d = cs.distance(P[usable], x)
+        order = np.argsort(d, kind="stable")[:m]
+        return usable[order], d[order]
+
+    a_nodes, a_d = nearest(q.Sa)
+    b_nodes, b_d = nearest(q.Sb)
     va, vb = N, N + 1
-    edges = np.vstack([rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
-                       np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]).astype(np.int64)
-    weights = np.concatenate([rm.lengths, a_d, b_d])
-    skeleton = arcs(N + 2, edges, np.maximum(weights, 1e-12))
-    extra = np.ones(a_nodes.size + b_nodes.size, dtype=bool)
-    lookup = rm.edge_lookup()
-    for search in range(max_searches):
+    # the motions of the graph: roadmap edges, then S_a and S_b attachments
+    ends = np.vstack([rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
+                      np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]).astype(np.int64)
+    # lengths in the changed C-space: with joints locked an edge can be much shorter
+    # than it was, and the repaired path should be short in the reduced space
+    lengths = cs.distance(P[rm.edges[:, 0]], P[rm.edges[:, 1]]) if E else np.zeros(0)
+    skeleton = arcs(N + 2, ends, np.maximum(np.concatenate([lengths, a_d, b_d]), 1e-12))
+    X = np.vstack([P, q.Sa[None], q.Sb[None]])  # configuration of every graph vertex
+    node_mark = np.concatenate([rm.node_mark, [VALID, VALID]]).astype(rm.node_mark.dtype)
+    motion_mark = np.concatenate([rm.edge_mark, np.full(a_nodes.size + b_nodes.size, UNKNOWN,
+                                                        dtype=rm.edge_mark.dtype)])
+    lookup = {(int(u), int(v)): i for i, (u, v) in enumerate(ends.tolist())}
+    lookup.update({(v, u): i for (u, v), i in list(lookup.items())})
+
+    def distances(graph, source: int, predecessors: bool = False):
+        return dijkstra(graph, directed=True, indices=source, return_predecessors=predecessors)
+
+    for _ in range(max_searches):
         if q.expired():
             return None, "query time limit reached while repairing through the roadmap"
         q.attempts += 1
-        if search == 3:
-            # lazy searches keep finding new invalid nodes: one batch for all the rest
-            # costs less than many small ones (each batch has a fixed overhead)
-            rm.mark_nodes(q.checker, q.cspace, np.flatnonzero(rm.node_mark == UNKNOWN))
-        node_mask = np.concatenate([rm.node_mark != INVALID, [True, True]])
-        edge_mask = np.concatenate([rm.edge_mark != INVALID, extra])
-        graph = arcs_csr(skeleton, node_mask=node_mask, edge_mask=edge_mask)
-        dist, pred = dijkstra(graph, directed=True, indices=va, return_predecessors=True)
-        if not np.isfinite(dist[vb]):
+        graph = arcs_csr(skeleton, node_mask=node_mark != INVALID, edge_mask=motion_mark != INVALID)
+        da, pred = distances(graph, va, True)
+        if not np.isfinite(da[vb]):
             return None, "the roadmap is disconnected in the changed C-space"
         sp = [vb]
         while sp[-1] != va:
             sp.append(int(pred[sp[-1]]))
-        inner = np.array(sp[-2:0:-1], dtype=np.int64)
-        if not rm.mark_nodes(q.checker, q.cspace, inner).all():
+        sp.reverse()
+        sp_nodes = np.array(sp, dtype=np.int64)
+        sp_motions = np.array([lookup[(u, v)] for u, v in zip(sp[:-1], sp[1:])], dtype=np.int64)
+        unknown_nodes = sp_nodes[node_mark[sp_nodes] == UNKNOWN]
+        unknown_motions = sp_motions[motion_mark[sp_motions] == UNKNOWN]
+        if unknown_nodes.size == 0 and unknown_motions.size == 0:
+            inner = sp_nodes[1:-1]
+            parts = [P[inner]]
+            if cs.distance(P[inner[0]], q.Sa) >= 1e-12:
+                parts.insert(0, q.Sa[None])
+            if cs.distance(P[inner[-1]], q.Sb) >= 1e-12:
+                parts.append(q.Sb[None])
+            return np.vstack(parts), "repaired through the roadmap with invalid nodes and edges masked"
+        db = distances(graph, vb)
+        if unknown_nodes.size:
+            f = da + db
+            pool = np.flatnonzero((node_mark == UNKNOWN) & np.isfinite(f))
+            pick = pool[np.argsort(f[pool], kind="stable")[:_LOOKAHEAD_NODES]]
+            batch = np.union1d(pick, unknown_nodes)
+            rm.mark_nodes(q.checker, cs, batch)
+            node_mark[batch] = rm.node_mark[batch]
             continue
-        if inner.size > 1 and not rm.mark_edges(q.checker, q.cspace, path_edges(inner.tolist(), lookup)).all():
-            continue
-        path = np.vstack([q.Sa[None], q.cspace.constrain(rm.nodes[inner]), q.Sb[None]])
-        return path, "repaired through the roadmap with invalid nodes and edges masked"
+        u, v = ends[:, 0], ends[:, 1]
+        f = np.minimum(da[u] + db[v], da[v] + db[u]) + np.concatenate([lengths, a_d, b_d])
+        pool = np.flatnonzero((motion_mark == UNKNOWN) & (node_mark[u] == VALID) & (node_mark[v] == VALID)
+                              & np.isfinite(f))
+        pick = pool[np.argsort(f[pool], kind="stable")[:_LOOKAHEAD_EDGES]]
+        batch = np.union1d(pick, unknown_motions)
+        ok = q.checker.motions_valid(X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True)
+        motion_mark[batch] = np.where(ok, VALID, INVALID)
+        roadmap_part = batch < E
+        rm.edge_mark[batch[roadmap_part]] = motion_mark[batch[roadmap_part]]
     return None, f"no valid roadmap path after {max_searches} lazy searches"
 
 
@@ -299,8 +347,9 @@ def recover(
     checks0 = checker.stats.states
     Sa = cs.constrain(cs.check_full(start, "start"))
     Sb = cs.constrain(cs.check_full(goal, "goal"))
-    for what, x in (("start", Sa), ("goal", Sb)):
-        if not checker.is_valid(x):
+    ends_ok = checker.are_valid(np.stack([Sa, Sb]))
+    for what, x, ok in (("start", Sa, ends_ok[0]), ("goal", Sb, ends_ok[1])):
+        if not ok:
             raise PlanningError(f"{what} is invalid in the changed C-space: {checker.explain(x)}")
     deadline = t0 + time_limit if time_limit else math.inf
     q = _Query(roadmap, checker, cs, Sa, Sb, max(1, int(connect_neighbours)), deadline, t0, checks0)

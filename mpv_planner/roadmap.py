@@ -168,7 +168,8 @@ class Roadmap:
         src, dst = src[ok_idx], dst[ok_idx]
         a, b = np.minimum(src, dst), np.maximum(src, dst)
         pairs = np.unique(np.stack([a, b], axis=1), axis=0)
-        valid = checker.motions_valid(nodes[pairs[:, 0]], nodes[pairs[:, 1]])
+        # every node is a checked valid sample (or the checked start/goal)
+        valid = checker.motions_valid(nodes[pairs[:, 0]], nodes[pairs[:, 1]], ends_known_valid=True)
         good = pairs[valid]
         # visibility: successful connections among each node's own K attempts
         good_set = set(map(tuple, good.tolist()))
@@ -236,7 +237,7 @@ class Roadmap:
             if rest.size:
                 A = cspace.constrain(self.nodes[self.edges[rest, 0]])
                 B = cspace.constrain(self.nodes[self.edges[rest, 1]])
-                ok = checker.motions_valid(A, B)
+                ok = checker.motions_valid(A, B, ends_known_valid=True)
                 self.edge_mark[rest] = np.where(ok, VALID, INVALID)
         return self.edge_mark[eidx] == VALID
 

@@ -84,6 +84,33 @@ def test_motions_valid_matches_single_motion_checks():
     assert checker.motions_valid(A, B).tolist() == [checker.motion_valid(a, b) for a, b in zip(A, B)]
 
 
+def test_batched_coarse_to_fine_motions_agree_with_checking_every_state():
+    # long and short motions mixed, so several rounds run and some motions stop early
+    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3)),
+                               Obstacle("q", "box", (0.05, 0.5, 1.0), (-0.5, 0.5, 0.3))], resolution=0.01)
+    rng = np.random.default_rng(11)
+    A = checker.cspace.sample(rng, 80)
+    B = np.where(rng.random((80, 1)) < 0.5, A + rng.normal(0, 0.05, A.shape), checker.cspace.sample(rng, 80))
+    B = np.clip(B, checker.cspace.lower, checker.cspace.upper)
+    brute = [bool(checker.are_valid(checker.motion_states(a, b)).all()) for a, b in zip(A, B)]
+    assert checker.motions_valid(A, B).tolist() == brute
+
+
+def test_motions_with_known_valid_ends_skip_the_end_checks_only():
+    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
+    rng = np.random.default_rng(12)
+    Q = checker.cspace.sample(rng, 200)
+    Q = Q[checker.are_valid(Q)][:40]
+    A, B = Q[:20], Q[20:40]
+    n0 = checker.stats.states
+    full = checker.motions_valid(A, B)
+    n1 = checker.stats.states
+    skipped = checker.motions_valid(A, B, ends_known_valid=True)
+    n2 = checker.stats.states
+    assert skipped.tolist() == full.tolist()
+    assert n2 - n1 < n1 - n0
+
+
 def test_locked_joint_out_of_its_lock_value_is_invalid():
     checker = _planar_checker([])
     checker.cspace.lock("joint2", 0.5)

@@ -9,6 +9,7 @@ from mpv_planner.cspace import ConfigurationSpace
 from mpv_planner.errors import PlanningError
 from mpv_planner.planner import MPVPlanner
 from mpv_planner.recovery import RankedSet, recover, theorem1_log_bound
+from mpv_planner.roadmap import UNKNOWN
 from mpv_planner.robot import RobotModel
 from mpv_planner.settings import PlannerSettings
 from mpv_planner.world import Obstacle, World
@@ -83,6 +84,20 @@ def test_when_every_ranked_path_is_blocked_the_roadmap_repairs(robot):
     r = p.recover()
     assert r.method in ("repaired", "fallback")
     assert r.valid_paths == 0 and not r.feasible
+    assert _half_resolution_checker(p).path_valid(r.path)
+
+
+def test_repair_checks_candidate_paths_not_the_whole_roadmap(robot):
+    p = _planner(robot, PILLARS, samples=800)
+    rs = p.ranked_set
+    p.ranked_set = RankedSet(rs.paths[:1], rs.edge_ids[:1], rs.initial_nodes)
+    top = p.initial_path()
+    tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    r = p.recover(census=False)
+    assert r.method == "repaired"
+    checked_nodes = int((p.roadmap.node_mark != UNKNOWN).sum())
+    assert checked_nodes < p.roadmap.n_nodes // 2
     assert _half_resolution_checker(p).path_valid(r.path)
 
 
