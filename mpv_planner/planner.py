@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from .changes import Change, apply_changes
@@ -24,7 +25,7 @@ from .collision import CheckerSettings, CollisionChecker
 from .cspace import ConfigurationSpace
 from .diverse import DiverseSettings, coarsely_diverse_paths
 from .errors import PlanningError, RoadmapError
-from .graph import path_edges
+from .graph import csr_graph, path_edges
 from .ranking import RankedPaths, rank_paths
 from .recovery import RankedSet, RecoveryResult, recover
 from .roadmap import Roadmap, kdtree_coordinates, roadmap_key
@@ -88,6 +89,13 @@ class RankResult:
         return d
 
 
+def _connected(roadmap: Roadmap, a: int, b: int) -> bool:
+    """Whether nodes ``a`` and ``b`` are in one connected component of the roadmap."""
+    graph = csr_graph(roadmap.n_nodes, roadmap.edges, np.maximum(roadmap.lengths, 1e-12))
+    _, labels = connected_components(graph, directed=False)
+    return bool(labels[a] == labels[b])
+
+
 class MPVPlanner:
     """Minimal Path Violation planner over one robot, world and C-space.
 
@@ -134,7 +142,7 @@ class MPVPlanner:
         s = self.settings
         return roadmap_key(
             self.robot, self.world, self.cspace,
-            {"seed": s.seed, "samples": s.samples, "k": s.k, "resolution": s.resolution,
+            {"seed": s.seed, "samples": s.samples, "k": s.k, "growth_steps": s.growth_steps, "resolution": s.resolution,
              "max_paths": s.max_paths, "tau": s.tau, "morse_k": s.morse_k, "morse_eps": s.morse_eps,
              "persistence": s.persistence, "locked": self.cspace.locked,
              "limited": {j: list(v) for j, v in self.cspace.limited.items()}},
@@ -164,6 +172,12 @@ class MPVPlanner:
         t0 = time.perf_counter()
         try:
             roadmap = Roadmap.build(checker, start, goal, s.samples, s.k, s.seed, key=self.key(start, goal))
+            # a sparse roadmap may miss the passage between start and goal: grow it (PRM
+            # expansion) before giving up, so ranking succeeds on every seed that can
+            for step in range(s.growth_steps):
+                if _connected(roadmap, roadmap.start, roadmap.goal):
+                    break
+                roadmap.grow(checker, max(1, s.samples // 2), seed=s.seed + 7919 * (step + 1))
         except RoadmapError as e:
             raise PlanningError(str(e)) from e
         t1 = time.perf_counter()

@@ -54,6 +54,26 @@ def kdtree_coordinates(cspace: ConfigurationSpace, Q: np.ndarray) -> tuple[np.nd
     return X, box
 
 
+def _valid_samples(checker: CollisionChecker, rng: np.random.Generator, samples: int, limit: int) -> np.ndarray:
+    """``samples`` valid uniform samples of the checker's C-space, in batches.
+
+    Raises:
+        RoadmapError: fewer than ``samples`` valid ones among ``limit`` tries.
+    """
+    found: list[np.ndarray] = []
+    have = tried = 0
+    while have < samples:
+        if tried >= limit:
+            raise RoadmapError(f"only {have} valid samples out of {tried}; the free C-space is too small")
+        batch = max(256, min(20000, 2 * (samples - have)))
+        Q = checker.cspace.sample(rng, batch)
+        tried += batch
+        ok = Q[checker.are_valid(Q)]
+        found.append(ok[: samples - have])
+        have += len(found[-1])
+    return np.vstack(found) if found else np.zeros((0, checker.cspace.dim))
+
+
 @dataclass
 class Roadmap:
     """A PRM roadmap.
@@ -142,20 +162,8 @@ class Roadmap:
             if not checker.is_valid(q):
                 raise RoadmapError(f"{what} configuration is invalid: {checker.explain(q)}")
         rng = np.random.default_rng(seed)
-        found: list[np.ndarray] = []
-        have = 0
-        tried = 0
         limit = max(1000, samples * max_attempts_factor)
-        while have < samples:
-            if tried >= limit:
-                raise RoadmapError(f"only {have} valid samples out of {tried}; the free C-space is too small")
-            batch = max(256, min(20000, 2 * (samples - have)))
-            Q = cs.sample(rng, batch)
-            tried += batch
-            ok = Q[checker.are_valid(Q)]
-            found.append(ok[: samples - have])
-            have += len(found[-1])
-        nodes = np.vstack([start[None], goal[None], *found])
+        nodes = np.vstack([start[None], goal[None], _valid_samples(checker, rng, samples, limit)])
         N = len(nodes)
         X, box = kdtree_coordinates(cs, nodes)
         tree = cKDTree(X, boxsize=box)
@@ -187,6 +195,63 @@ class Roadmap:
         rm.build_time = time.perf_counter() - t0
         rm.checks = checker.stats.states - checks0
         return rm
+
+    def grow(self, checker: CollisionChecker, samples: int, seed: int, max_attempts_factor: int = 200) -> int:
+        """Add ``samples`` valid nodes, each connected to its K nearest nodes (PRM growth).
+
+        Used when the first roadmap leaves start and goal unconnected. Existing nodes
+        keep their visibility (their own K attempts were made at build time); marks of
+        the new nodes and edges are ``VALID`` (the checker's C-space must be the one the
+        roadmap was built in).
+
+        Args:
+            checker: collision checker of the roadmap's C-space.
+            samples: valid nodes to add.
+            seed: seed of the new samples (use a different one per growth step).
+            max_attempts_factor: give up after ``samples * factor`` samples.
+
+        Returns:
+            Number of edges added.
+
+        Raises:
+            RoadmapError: not enough valid samples.
+
+        Notes:
+            O(samples · K · L / resolution) states checked; the cKDTree is rebuilt
+            over all nodes.
+        """
+        t0 = time.perf_counter()
+        checks0 = checker.stats.states
+        cs = checker.cspace
+        rng = np.random.default_rng(seed)
+        new = _valid_samples(checker, rng, samples, max(1000, samples * max_attempts_factor))
+        N0 = self.n_nodes
+        nodes = np.vstack([self.nodes, new])
+        N = len(nodes)
+        X, box = kdtree_coordinates(cs, nodes)
+        kk = min(self.k + 1, N)
+        _, nbr = cKDTree(X, boxsize=box).query(X[N0:], k=kk)
+        nbr = np.asarray(nbr).reshape(N - N0, kk)[:, 1:]
+        src = np.repeat(np.arange(N0, N), nbr.shape[1])
+        dst = nbr.reshape(-1)
+        keep = dst < N
+        src, dst = src[keep], dst[keep]
+        a, b = np.minimum(src, dst), np.maximum(src, dst)
+        pairs = np.unique(np.stack([a, b], axis=1), axis=0)
+        valid = checker.motions_valid(nodes[pairs[:, 0]], nodes[pairs[:, 1]], ends_known_valid=True)
+        good = pairs[valid]
+        good_set = set(map(tuple, good.tolist()))
+        success = np.array([(x, y) in good_set for x, y in zip(a.tolist(), b.tolist())], dtype=bool)
+        visibility = np.bincount(src[success] - N0, minlength=N - N0).astype(int)
+        self.nodes = nodes
+        self.edges = np.vstack([self.edges, good.astype(np.int64)])
+        self.lengths = np.concatenate([self.lengths, cs.distance(nodes[good[:, 0]], nodes[good[:, 1]])])
+        self.visibility = np.concatenate([self.visibility, visibility])
+        self.node_mark = np.concatenate([self.node_mark, np.full(N - N0, VALID, dtype=self.node_mark.dtype)])
+        self.edge_mark = np.concatenate([self.edge_mark, np.full(len(good), VALID, dtype=self.edge_mark.dtype)])
+        self.build_time += time.perf_counter() - t0
+        self.checks += checker.stats.states - checks0
+        return len(good)
 
     def edge_lookup(self) -> dict[tuple[int, int], int]:
         """``{(i, j): edge id}`` in both orders (built once, cached on the roadmap)."""

@@ -30,6 +30,8 @@ class PlannerSettings:
     """Valid roadmap nodes to sample (start and goal come on top)."""
     k: int = 5
     """Connection attempts per node, K (the paper's value is 5)."""
+    growth_steps: int = 3
+    """Times the roadmap grows by ``samples / 2`` nodes while start and goal are unconnected; 0 never."""
     resolution: float = 0.05
     """C-space step between checked states of a motion [rad]."""
     max_paths: int = 20
@@ -66,6 +68,8 @@ class PlannerSettings:
             raise SettingsError(f"seed must be a non-negative integer, got {self.seed!r}")
         for n in ("samples", "k", "max_paths", "connect_neighbours"):
             positive_int(n)
+        if isinstance(self.growth_steps, bool) or not isinstance(self.growth_steps, int) or self.growth_steps < 0:
+            raise SettingsError(f"growth_steps must be a non-negative integer, got {self.growth_steps!r}")
         for n in ("tau", "morse_eps", "persistence", "query_time_limit"):
             nonneg(n)
         nonneg("morse_k")

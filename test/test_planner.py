@@ -68,6 +68,23 @@ def test_rank_rejects_bad_start_or_goal_naming_it(robot, start, goal, what):
     assert not p.is_ranked
 
 
+def _sparse(robot, growth_steps):
+    # 5 samples cannot link start and goal around the pillars on this seed
+    cs = ConfigurationSpace.from_robot(robot)
+    world = World.from_obstacles(PILLARS, frame=robot.root_link)
+    return MPVPlanner(robot, world, cs, PlannerSettings(seed=1, samples=5, resolution=0.02, max_paths=3,
+                                                        growth_steps=growth_steps))
+
+
+def test_rank_grows_a_roadmap_that_leaves_start_and_goal_unconnected(robot):
+    with pytest.raises(PlanningError, match="not connected"):
+        _sparse(robot, 0).rank(START, GOAL)
+    p = _sparse(robot, 6)
+    res = p.rank(START, GOAL)
+    assert res.roadmap_nodes > 7
+    assert p.checker.path_valid(p.initial_path())
+
+
 def test_recover_before_rank_raises(robot):
     with pytest.raises(PlanningError, match="rank"):
         _make(robot).recover()

@@ -110,3 +110,22 @@ def test_build_refuses_an_invalid_start(setup):
     _, _, _, checker, _ = setup
     with pytest.raises(RoadmapError, match="start"):
         Roadmap.build(checker, np.array([1.35, 0.0, 0.0]), GOAL, samples=10)
+
+
+def test_grow_adds_valid_nodes_and_edges_and_keeps_the_old_ones():
+    robot = RobotModel.from_name("planar_3dof")
+    cs = ConfigurationSpace.from_robot(robot)
+    world = World.from_obstacles([Obstacle("p", "cylinder", (0.1, 0.6), (0.2, 1.0, 0.3))], frame=robot.root_link)
+    checker = CollisionChecker(robot, world, cs, CheckerSettings(resolution=0.02))
+    rm = Roadmap.build(checker, START, GOAL, samples=40, k=5, seed=3)
+    nodes, edges = rm.nodes.copy(), rm.edges.copy()
+    added = rm.grow(checker, 30, seed=4)
+    assert rm.n_nodes == 72 and rm.n_edges == len(edges) + added > len(edges)
+    np.testing.assert_array_equal(rm.nodes[:42], nodes)
+    np.testing.assert_array_equal(rm.edges[: len(edges)], edges)
+    assert checker.are_valid(rm.nodes).all()
+    assert checker.motions_valid(rm.nodes[rm.edges[:, 0]], rm.nodes[rm.edges[:, 1]]).all()
+    assert len(np.unique(rm.edges, axis=0)) == rm.n_edges and np.all(rm.edges[:, 0] < rm.edges[:, 1])
+    assert len(rm.visibility) == len(rm.node_mark) == rm.n_nodes and len(rm.edge_mark) == rm.n_edges
+    np.testing.assert_allclose(rm.lengths, cs.distance(rm.nodes[rm.edges[:, 0]], rm.nodes[rm.edges[:, 1]]))
+    assert rm.edge_lookup()[tuple(rm.edges[-1])] == rm.n_edges - 1
