@@ -293,6 +293,11 @@ class CollisionChecker:
         self._lp_gb = np.array([self._glink_pos[l] for l in self._lp_b.tolist()], dtype=int)
         self._req = fcl.CollisionRequest()
         self._dreq = fcl.DistanceRequest()
+        # pairs and links whose verdict cannot change in the current C-space (see
+        # _refresh_static); all checked until the first query says otherwise
+        self._lp_active = np.ones(len(self._lp_a), dtype=bool)
+        self._glink_world = np.ones(len(geom_links), dtype=bool)
+        self._static_for: tuple | None = None
         self.set_world(world)
 
     @property
@@ -326,6 +331,37 @@ class CollisionChecker:
         self._obs_is_sph = np.array([o.shape == "sphere" for o in obs], dtype=bool)
         self._obs_round = self._obs_is_cyl | self._obs_is_sph
 
+    def _refresh_static(self) -> None:
+        """Skip the checks whose verdict is the same for every configuration.
+
+        With joints locked, two links whose kinematic paths differ only by locked (or
+        non-planning) joints keep their relative pose, and a link moved by no free joint
+        keeps its pose in the world: their verdict is one and the same for every state
+        of the C-space. They are evaluated once, at one configuration; when all of them
+        are free there they are skipped from then on, otherwise (every state would
+        collide) they stay checked. Exact: no verdict changes. Recomputed when the
+        C-space (locks) or the world changes.
+        """
+        sig = (id(self.cspace), self.cspace.version, self.world_version, len(self._obstacles))
+        if sig == self._static_for:
+            return
+        self._static_for = sig
+        self._lp_active[:] = True
+        self._glink_world[:] = True
+        free = set(self.cspace.free_joints) & set(self.cspace.joint_names)
+        lj = self.robot.link_joints
+        const_lp = np.array([not ((lj[a] ^ lj[b]) & free) for a, b in zip(self._lp_a.tolist(), self._lp_b.tolist())],
+                            dtype=bool)
+        static = np.array([not (lj[g] & free) for g in self._glinks.tolist()], dtype=bool)
+        if not len(self._obstacles):
+            static[:] = False
+        if not (const_lp.any() or static.any()):
+            return
+        q0 = self.cspace.constrain((self.cspace.lower + self.cspace.upper) / 2.0)
+        if self._collision_free(q0[None], lp_active=const_lp, glink_world=static)[0]:
+            self._lp_active[const_lp] = False
+            self._glink_world[static] = False
+
     # ------------------------------------------------------------------ broad phase
     def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lower and upper bounds on primitive–obstacle distances, each (B, P, O).
@@ -354,7 +390,7 @@ class CollisionChecker:
         lower = np.maximum(upper - self._prim_radius[:, None], d2)
         return lower, upper
 
-    def _world_candidates(self, Cl: np.ndarray, Rw: np.ndarray, Cw: np.ndarray):
+    def _world_candidates(self, Cl: np.ndarray, Rw: np.ndarray, Cw: np.ndarray, glink_world: np.ndarray):
         """(state, primitive, obstacle) triples that may touch: link spheres against the
         obstacles' boxes first, then the primitives of the links that pass, each
         primitive's sphere against the obstacle's box."""
@@ -363,7 +399,7 @@ class CollisionChecker:
         local = (Cl.reshape(-1, 3) @ self._obs_R_cat).reshape(B, G, O, 3) - self._obs_c_local
         ex = np.maximum(np.abs(local) - self._obs_half, 0.0)
         r = self._glink_r[:, None] + _MARGIN
-        s_l, g_l, o_l = np.nonzero(np.einsum("bgoi,bgoi->bgo", ex, ex) <= (r * r))
+        s_l, g_l, o_l = np.nonzero((np.einsum("bgoi,bgoi->bgo", ex, ex) <= (r * r)) & glink_world[None, :, None])
         if s_l.size == 0:
             e = np.zeros(0, dtype=int)
             return e, e, e
@@ -443,18 +479,29 @@ class CollisionChecker:
         b_entry = start_b[am[rep]] + j
         return ap[rep], bp[b_entry], s_lp[am[rep]]
 
-    def _collision_free(self, Q_full: np.ndarray) -> np.ndarray:
-        """Collision verdicts (True = free) for full configurations, bounds ignored."""
+    def _collision_free(self, Q_full: np.ndarray, lp_active: np.ndarray | None = None,
+                        glink_world: np.ndarray | None = None) -> np.ndarray:
+        """Collision verdicts (True = free) for full configurations, bounds ignored.
+
+        Args:
+            Q_full: (B, n) full configurations.
+            lp_active: link pairs to check for self-collision; default those whose
+                verdict can change (:meth:`_refresh_static`).
+            glink_world: geometry links to check against the world; default likewise.
+        """
         B = len(Q_full)
         colliding = np.zeros(B, dtype=bool)
         if B == 0 or not self.robot.primitives:
             return ~colliding
+        if lp_active is None or glink_world is None:
+            self._refresh_static()
+            lp_active, glink_world = self._lp_active, self._glink_world
         RL, pL = self.robot.fk_rp(self.cspace.to_robot(Q_full))
         Rw, Cw = self.robot._primitive_poses_from(RL, pL)
         gl = self._glinks
         Cl = pL[:, gl] + (RL[:, gl] @ self._glink_c[:, :, None])[..., 0]  # link sphere centres
         if len(self._obstacles):
-            s_idx, p_idx, o_idx = self._world_candidates(Cl, Rw, Cw)
+            s_idx, p_idx, o_idx = self._world_candidates(Cl, Rw, Cw, glink_world)
             if s_idx.size:
                 keep = obb_overlap(Rw[s_idx, p_idx], Cw[s_idx, p_idx], self._prim_half[p_idx],
                                    self._obs_R[o_idx], self._obs_c[o_idx], self._obs_half[o_idx])
@@ -467,6 +514,7 @@ class CollisionChecker:
             reach = self._glink_r[self._lp_ga] + self._glink_r[self._lp_gb] + _MARGIN
             near = np.einsum("bki,bki->bk", diff, diff) <= reach * reach
             near &= ~colliding[:, None]
+            near &= lp_active[None, :]
             s_lp, lp_idx = np.nonzero(near)
             if s_lp.size:
                 ga, gb = self._lp_ga[lp_idx], self._lp_gb[lp_idx]

@@ -319,6 +319,22 @@ class RobotModel:
                 pairs.add((min(a, child), max(a, child)))
         return frozenset(pairs)
 
+    @cached_property
+    def link_joints(self) -> tuple[frozenset[str], ...]:
+        """Per link (by index), the movable joints on its path from the root: the joints
+        that move it relative to the root frame."""
+        by_child = {jt.child: jt for jt in self._joints}
+        out: list[frozenset[str]] = []
+        for link in range(len(self.link_names)):
+            names = set()
+            while link in by_child:
+                jt = by_child[link]
+                if jt.kind in MOVABLE:
+                    names.add(jt.name)
+                link = jt.parent
+            out.append(frozenset(names))
+        return tuple(out)
+
     def default_configuration(self) -> np.ndarray:
         """Zeros clipped into the joint limits."""
         return np.clip(np.zeros(self.dof), self.lower, self.upper)

@@ -2,6 +2,7 @@ import fcl
 import numpy as np
 import pytest
 
+from mpv_planner.changes import apply_changes
 from mpv_planner.collision import CheckerSettings, CollisionChecker, _coarse_to_fine, _fcl_geometry
 from mpv_planner.cspace import ConfigurationSpace
 from mpv_planner.errors import ConfigurationError
@@ -48,6 +49,27 @@ def test_are_valid_agrees_with_brute_force_fcl_on_random_configurations(scenario
     slow = np.array([_brute_force_valid(checker, q) for q in Q])
     np.testing.assert_array_equal(fast, slow)
     assert 0 < fast.sum() < len(Q), "the sample should contain valid and invalid states"
+
+
+@pytest.mark.parametrize("name", ["cluttered", "pick_and_place", "object_displacement"])
+def test_checks_skipped_after_a_lock_leave_every_verdict_as_brute_force_fcl(name):
+    # the scenario's changes lock joints: pairs and links held rigid are checked once
+    # and skipped from then on, which must not change a single verdict
+    sc = load_scenario(name)
+    st = sc.setup()
+    applied = apply_changes(st.world, st.cspace, list(sc.changes), st.start, None)
+    changed = CollisionChecker(st.robot, applied.world, applied.cspace, CheckerSettings(resolution=sc.settings.resolution))
+    rng = np.random.default_rng(12)
+    cs = changed.cspace
+    Q = cs.constrain(np.vstack([cs.sample(rng, 100),
+                                cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 100)) + rng.normal(0, 0.05, (100, cs.dim))]))
+    Q = np.clip(Q, *cs.bounds())
+    fast = changed.are_valid(Q)
+    slow = np.array([_brute_force_valid(changed, q) for q in Q])
+    np.testing.assert_array_equal(fast, slow)
+    assert 0 < fast.sum() < len(Q)
+    if name == "object_displacement":
+        assert not changed._lp_active.all(), "the held left arm's internal pairs should be skipped"
 
 
 def test_is_valid_matches_batched_verdicts(scenario_checker):
