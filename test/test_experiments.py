@@ -17,9 +17,11 @@ import struct
 from pathlib import Path
 
 import pytest
+import yaml
 
 from mpv_planner import experiments as ex
 from mpv_planner.errors import MpvError, PlanningError, ScenarioError
+from mpv_planner.resources import scenario_path
 
 QUICK = dict(scenario="cluttered", runs=1, samples=300, planners="mpv,RRTConnect", time_limit=2.0, progress=False)
 
@@ -160,8 +162,13 @@ def test_bad_arguments(tmp_path):
     assert not any(tmp_path.iterdir())  # nothing written on bad input
 
 
-def test_run_task_records_errors():
-    r = ex.run_task(ex.RunTask("cluttered", "mpv", 1, 1, 5, 1.0))  # 5 samples cannot connect start and goal
+def test_run_task_records_errors(tmp_path):
+    # 5 samples and no growth cannot connect start and goal: rank raises inside the run
+    data = yaml.safe_load(scenario_path("cluttered").read_text())
+    data["planner"]["growth_steps"] = 0
+    f = tmp_path / "sparse.yaml"
+    f.write_text(yaml.safe_dump(data))
+    r = ex.run_task(ex.RunTask(str(f), "mpv", 1, 1, 5, 1.0))
     assert r["status"] == ex.STATUS_ERROR and not r["success"] and "PlanningError" in r["message"]
     assert set(r) == set(ex.COLUMNS)
 
