@@ -25,12 +25,13 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
+from scipy.spatial import cKDTree
 
 from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
 from .graph import arcs, arcs_csr, path_edges
-from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
+from .roadmap import INVALID, UNKNOWN, Roadmap, VALID, kdtree_coordinates
 
 METHODS = ("ranked", "repaired", "fallback", "failed")
 """Possible values of :attr:`RecoveryResult.method`."""
@@ -180,10 +181,44 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
     return None, -1, f"all {n} ranked paths are invalid in the changed C-space"
 
 
+def _reduced_neighbours(rm: Roadmap, cs: ConfigurationSpace, P: np.ndarray, usable: np.ndarray) -> np.ndarray:
+    """Candidate edges (i < j) between the K nearest neighbours of the projected nodes
+    that are not roadmap edges already.
+
+    With joints locked, nodes that were far apart in the initial C-space can be close in
+    the reduced one (their locked coordinates collapse), and the K-nearest-neighbour
+    edges of the initial roadmap no longer join the nearest nodes. These candidates are
+    the reduced-space PRM's edges over the same nodes; no new samples are drawn and
+    nothing is checked until a search needs it.
+
+    Notes:
+        One cKDTree build and query over the usable nodes: O(N log N).
+    """
+    if not cs.locked or usable.size < 2:
+        return np.zeros((0, 2), dtype=np.int64)
+    Xk, box = kdtree_coordinates(cs, P[usable])
+    kk = min(rm.k + 1, usable.size)
+    _, nbr = cKDTree(Xk, boxsize=box).query(Xk, k=kk)
+    nbr = np.asarray(nbr).reshape(usable.size, kk)[:, 1:]
+    a = np.repeat(usable, nbr.shape[1])
+    b = usable[nbr.reshape(-1)]
+    pairs = np.unique(np.stack([np.minimum(a, b), np.maximum(a, b)], 1), axis=0)
+    pairs = pairs[pairs[:, 0] != pairs[:, 1]]
+    if rm.n_edges and pairs.size:
+        n = np.int64(rm.n_nodes)
+        have = rm.edges[:, 0].astype(np.int64) * n + rm.edges[:, 1]
+        pairs = pairs[~np.isin(pairs[:, 0] * n + pairs[:, 1], have)]
+    return pairs.astype(np.int64)
+
+
 _LOOKAHEAD_NODES = 16
 """Unknown nodes checked per repair batch: those on the shortest paths through them."""
 _LOOKAHEAD_EDGES = 4
 """Unknown motions checked per repair batch: those on the shortest paths through them."""
+_LOOKAHEAD_ATTACH = 4
+"""Start or goal attachments checked per repair batch once one on the path is unknown."""
+_ATTACH_CANDIDATES = 200
+"""Nearest usable nodes offered as attachments of the start and the goal (checked lazily)."""
 
 
 def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
@@ -211,7 +246,9 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     usable = np.flatnonzero(rm.node_mark != INVALID)
     if usable.size == 0:
         return None, "every roadmap node is invalid in the changed C-space"
-    m = 3 * q.connect
+    # attachment candidates: many, since they are checked lazily in distance order; near
+    # a held arm the nearest nodes are often unreachable by a straight motion
+    m = max(3 * q.connect, _ATTACH_CANDIDATES)
 
     def nearest(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         d = cs.distance(P[usable], x)
@@ -221,16 +258,19 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     a_nodes, a_d = nearest(q.Sa)
     b_nodes, b_d = nearest(q.Sb)
     va, vb = N, N + 1
-    # the motions of the graph: roadmap edges, then S_a and S_b attachments
-    ends = np.vstack([rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
+    near = _reduced_neighbours(rm, cs, P, usable)
+    # the motions of the graph: roadmap edges, reduced-space neighbours, then the S_a
+    # and S_b attachments; only roadmap edges keep their marks beyond this query
+    ends = np.vstack([rm.edges, near, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
                       np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]).astype(np.int64)
     # lengths in the changed C-space: with joints locked an edge can be much shorter
     # than it was, and the repaired path should be short in the reduced space
-    lengths = cs.distance(P[rm.edges[:, 0]], P[rm.edges[:, 1]]) if E else np.zeros(0)
-    skeleton = arcs(N + 2, ends, np.maximum(np.concatenate([lengths, a_d, b_d]), 1e-12))
+    lengths = cs.distance(P[ends[: E + len(near), 0]], P[ends[: E + len(near), 1]])
+    weights = np.concatenate([lengths, a_d, b_d])
+    skeleton = arcs(N + 2, ends, np.maximum(weights, 1e-12))
     X = np.vstack([P, q.Sa[None], q.Sb[None]])  # configuration of every graph vertex
     node_mark = np.concatenate([rm.node_mark, [VALID, VALID]]).astype(rm.node_mark.dtype)
-    motion_mark = np.concatenate([rm.edge_mark, np.full(a_nodes.size + b_nodes.size, UNKNOWN,
+    motion_mark = np.concatenate([rm.edge_mark, np.full(len(near) + a_nodes.size + b_nodes.size, UNKNOWN,
                                                         dtype=rm.edge_mark.dtype)])
     lookup = {(int(u), int(v)): i for i, (u, v) in enumerate(ends.tolist())}
     lookup.update({(v, u): i for (u, v), i in list(lookup.items())})
@@ -238,14 +278,31 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     def distances(graph, source: int, predecessors: bool = False):
         return dijkstra(graph, directed=True, indices=source, return_predecessors=predecessors)
 
+    # attachments are offered nearest first, in a window that widens only when the
+    # graph is disconnected: far attachments are straight-line shortcuts that the search
+    # would otherwise try (and usually fail) before any path through the roadmap
+    first_att = E + len(near)
+    window = 3 * q.connect
+    offered = np.ones(len(ends), dtype=bool)
+
+    def offer(w: int) -> None:
+        offered[first_att:] = False
+        offered[first_att : first_att + min(w, a_nodes.size)] = True
+        offered[first_att + a_nodes.size : first_att + a_nodes.size + min(w, b_nodes.size)] = True
+
+    offer(window)
     for _ in range(max_searches):
         if q.expired():
             return None, "query time limit reached while repairing through the roadmap"
         q.attempts += 1
-        graph = arcs_csr(skeleton, node_mask=node_mark != INVALID, edge_mask=motion_mark != INVALID)
+        graph = arcs_csr(skeleton, node_mask=node_mark != INVALID, edge_mask=(motion_mark != INVALID) & offered)
         da, pred = distances(graph, va, True)
         if not np.isfinite(da[vb]):
-            return None, "the roadmap is disconnected in the changed C-space"
+            if window >= max(a_nodes.size, b_nodes.size):
+                return None, "the roadmap is disconnected in the changed C-space"
+            window *= 2
+            offer(window)
+            continue
         sp = [vb]
         while sp[-1] != va:
             sp.append(int(pred[sp[-1]]))
@@ -261,7 +318,8 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
                 parts.insert(0, q.Sa[None])
             if cs.distance(P[inner[-1]], q.Sb) >= 1e-12:
                 parts.append(q.Sb[None])
-            return np.vstack(parts), "repaired through the roadmap with invalid nodes and edges masked"
+            extra = "; nearest neighbours in the reduced C-space joined" if len(near) else ""
+            return np.vstack(parts), f"repaired through the roadmap with invalid nodes and edges masked{extra}"
         db = distances(graph, vb)
         if unknown_nodes.size:
             f = da + db
@@ -272,11 +330,18 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
             node_mark[batch] = rm.node_mark[batch]
             continue
         u, v = ends[:, 0], ends[:, 1]
-        f = np.minimum(da[u] + db[v], da[v] + db[u]) + np.concatenate([lengths, a_d, b_d])
-        pool = np.flatnonzero((motion_mark == UNKNOWN) & (node_mark[u] == VALID) & (node_mark[v] == VALID)
+        f = np.minimum(da[u] + db[v], da[v] + db[u]) + weights
+        pool = np.flatnonzero((motion_mark == UNKNOWN) & offered & (node_mark[u] == VALID) & (node_mark[v] == VALID)
                               & np.isfinite(f))
-        pick = pool[np.argsort(f[pool], kind="stable")[:_LOOKAHEAD_EDGES]]
-        batch = np.union1d(pick, unknown_motions)
+        ranked_pool = pool[np.argsort(f[pool], kind="stable")]
+        pick = [ranked_pool[:_LOOKAHEAD_EDGES], unknown_motions]
+        # an unknown attachment on the path: its end's next candidates in the same batch
+        # (when the nearest fail, many usually do)
+        for lo, hi in ((first_att, first_att + a_nodes.size), (first_att + a_nodes.size, len(ends))):
+            if np.any((unknown_motions >= lo) & (unknown_motions < hi)):
+                side = ranked_pool[(ranked_pool >= lo) & (ranked_pool < hi)]
+                pick.append(side[:_LOOKAHEAD_ATTACH])
+        batch = np.unique(np.concatenate(pick))
         ok = q.checker.motions_valid(X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True)
         motion_mark[batch] = np.where(ok, VALID, INVALID)
         roadmap_part = batch < E
