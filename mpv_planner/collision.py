@@ -244,26 +244,29 @@ class CollisionChecker:
         if allowed is None:
             allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
         self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
-        pa, pb = [], []
-        if self.settings.self_collision:
-            for a in range(len(prims)):
-                for b in range(a + 1, len(prims)):
-                    la, lb = prims[a].link, prims[b].link
-                    if la != lb and (min(la, lb), max(la, lb)) not in self.allowed:
-                        pa.append(a)
-                        pb.append(b)
+        link_of = np.array([p.link for p in prims], dtype=int)
+        n_links = len(robot.link_names)
+        if self.settings.self_collision and len(prims) > 1:
+            pa, pb = np.triu_indices(len(prims), 1)
+            la, lb = link_of[pa], link_of[pb]
+            key = np.minimum(la, lb) * n_links + np.maximum(la, lb)
+            allowed_keys = np.array([a * n_links + b for a, b in self.allowed], dtype=int)
+            keep = (la != lb) & ~np.isin(key, allowed_keys)
+            pa, pb = pa[keep], pb[keep]
+        else:
+            pa = pb = np.zeros(0, dtype=int)
         # group primitive pairs by link pair, so a link-level sphere test can discard
         # whole groups before any primitive pair is looked at
-        link_of = np.array([p.link for p in prims], dtype=int)
-        order = sorted(range(len(pa)), key=lambda i: (link_of[pa[i]], link_of[pb[i]], pa[i], pb[i]))
-        self._self_a = np.array([pa[i] for i in order], dtype=int)
-        self._self_b = np.array([pb[i] for i in order], dtype=int)
-        lp = [(int(link_of[a]), int(link_of[b])) for a, b in zip(self._self_a, self._self_b)]
-        uniq = sorted(set(lp), key=lp.index)
-        self._lp_a = np.array([u[0] for u in uniq], dtype=int)
-        self._lp_b = np.array([u[1] for u in uniq], dtype=int)
-        self._lp_start = np.array([lp.index(u) for u in uniq], dtype=int)
-        self._lp_count = np.array([lp.count(u) for u in uniq], dtype=int)
+        order = np.lexsort((pb, pa, link_of[pb], link_of[pa]))
+        self._self_a = pa[order].astype(int)
+        self._self_b = pb[order].astype(int)
+        la, lb = link_of[self._self_a], link_of[self._self_b]
+        first = np.flatnonzero(np.r_[True, (la[1:] != la[:-1]) | (lb[1:] != lb[:-1])]) if la.size else \
+            np.zeros(0, dtype=int)
+        self._lp_a = la[first]
+        self._lp_b = lb[first]
+        self._lp_start = first
+        self._lp_count = np.diff(np.r_[first, la.size]).astype(int)
         geom_links = sorted(set(link_of.tolist()))
         self._glinks = np.array(geom_links, dtype=int)
         self._glink_pos = {l: i for i, l in enumerate(geom_links)}
@@ -646,6 +649,35 @@ class CollisionChecker:
                 break
         return ok
 
+    def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """Validity of the states halfway between the states :meth:`motions_valid` checks.
+
+        Together with :meth:`motions_valid`, every motion is checked at states at most
+        ``resolution / 2`` apart: the verification a returned path gets at twice the
+        checker's resolution, at the cost of one more state per step.
+
+        Args:
+            A, B: (E, n) start and end configurations.
+
+        Returns:
+            (E,) bool.
+        """
+        A = np.atleast_2d(np.asarray(A, dtype=float))
+        B = np.atleast_2d(np.asarray(B, dtype=float))
+        E = len(A)
+        if E == 0:
+            return np.zeros(0, dtype=bool)
+        cs = self.cspace
+        diff = cs.difference(A, B)
+        steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
+        offsets = np.concatenate([[0], np.cumsum(steps)[:-1]])
+        edge_of = np.repeat(np.arange(E), steps)
+        t = (np.arange(steps.sum()) - offsets[edge_of] + 0.5) / steps[edge_of]
+        states = A[edge_of] + t[:, None] * diff[edge_of]
+        if np.any(cs.continuous):
+            states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
+        return np.logical_and.reduceat(self.are_valid(states), offsets)
+
     def path_valid(self, path: np.ndarray) -> bool:
         """Whether every node and every segment of a full-configuration path is valid."""
         path = np.atleast_2d(np.asarray(path, dtype=float))
@@ -736,8 +768,9 @@ def _coarse_to_fine(n: int) -> np.ndarray:
 _ROUNDS = (3, 8, 32)
 """Coarse-to-fine rounds of :meth:`CollisionChecker.motions_valid`: a round checks the
 states whose priority is below the bound (0, 1 endpoints, 2 the midpoint, ...)."""
-_ONE_BATCH = 100
-"""Remaining states of :meth:`CollisionChecker.motions_valid` checked in one last batch."""
+_ONE_BATCH = 512
+"""Remaining states of :meth:`CollisionChecker.motions_valid` checked in one last batch:
+below this a batch's fixed cost outweighs the states an early failure could save."""
 
 
 @functools.lru_cache(maxsize=4096)

@@ -25,13 +25,12 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse.csgraph import dijkstra
-from scipy.spatial import cKDTree
 
 from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
 from .graph import arcs, arcs_csr, path_edges
-from .roadmap import INVALID, UNKNOWN, Roadmap, VALID, kdtree_coordinates
+from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
 
 METHODS = ("ranked", "repaired", "fallback", "failed")
 """Possible values of :attr:`RecoveryResult.method`."""
@@ -155,6 +154,28 @@ def _assemble(q: _Query, node_path: np.ndarray) -> np.ndarray | None:
     return np.vstack(parts)
 
 
+def _verified(q: _Query, path: np.ndarray, edge_ids: np.ndarray | None = None) -> bool:
+    """Final check of a found path at twice the checker's resolution (the midpoints
+    between the states already checked); roadmap edges that fail it are marked invalid
+    so the search does not offer them again.
+
+    ``edge_ids`` are the roadmap edges the path may use (a path segment whose two ends
+    are an edge's projected ends is that edge).
+    """
+    ok = q.checker.midpoints_valid(path[:-1], path[1:])
+    if ok.all():
+        return True
+    if edge_ids is not None and len(edge_ids):
+        rm, cs = q.roadmap, q.cspace
+        for i in np.flatnonzero(~ok).tolist():
+            for e in np.asarray(edge_ids).tolist():
+                u, v = cs.constrain(rm.nodes[rm.edges[e]])
+                if (np.allclose(u, path[i]) and np.allclose(v, path[i + 1])) or \
+                        (np.allclose(v, path[i]) and np.allclose(u, path[i + 1])):
+                    rm.edge_mark[e] = INVALID
+    return False
+
+
 def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, str]:
     rm = q.roadmap
     n = len(ranked)
@@ -175,44 +196,15 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
             if not rm.mark_edges(q.checker, q.cspace, e).all():
                 continue
             path = _assemble(q, p)
-            if path is not None:
+            if path is not None and _verified(q, path, e):
                 return path, rank, f"ranked path {rank} is valid in the changed C-space"
         start, group = stop, n
     return None, -1, f"all {n} ranked paths are invalid in the changed C-space"
 
 
-def _reduced_neighbours(rm: Roadmap, cs: ConfigurationSpace, P: np.ndarray, usable: np.ndarray) -> np.ndarray:
-    """Candidate edges (i < j) between the K nearest neighbours of the projected nodes
-    that are not roadmap edges already.
-
-    With joints locked, nodes that were far apart in the initial C-space can be close in
-    the reduced one (their locked coordinates collapse), and the K-nearest-neighbour
-    edges of the initial roadmap no longer join the nearest nodes. These candidates are
-    the reduced-space PRM's edges over the same nodes; no new samples are drawn and
-    nothing is checked until a search needs it.
-
-    Notes:
-        One cKDTree build and query over the usable nodes: O(N log N).
-    """
-    if not cs.locked or usable.size < 2:
-        return np.zeros((0, 2), dtype=np.int64)
-    Xk, box = kdtree_coordinates(cs, P[usable])
-    kk = min(rm.k + 1, usable.size)
-    _, nbr = cKDTree(Xk, boxsize=box).query(Xk, k=kk)
-    nbr = np.asarray(nbr).reshape(usable.size, kk)[:, 1:]
-    a = np.repeat(usable, nbr.shape[1])
-    b = usable[nbr.reshape(-1)]
-    pairs = np.unique(np.stack([np.minimum(a, b), np.maximum(a, b)], 1), axis=0)
-    pairs = pairs[pairs[:, 0] != pairs[:, 1]]
-    if rm.n_edges and pairs.size:
-        n = np.int64(rm.n_nodes)
-        have = rm.edges[:, 0].astype(np.int64) * n + rm.edges[:, 1]
-        pairs = pairs[~np.isin(pairs[:, 0] * n + pairs[:, 1], have)]
-    return pairs.astype(np.int64)
-
-
-_LOOKAHEAD_NODES = 16
-"""Unknown nodes checked per repair batch: those on the shortest paths through them."""
+_LOOKAHEAD_NODES = 32
+"""Unknown nodes in the first repair node batch (later ones double): those on the
+shortest paths through them."""
 _LOOKAHEAD_EDGES = 4
 """Unknown motions checked per repair batch: those on the shortest paths through them."""
 _LOOKAHEAD_ATTACH = 4
@@ -225,15 +217,18 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     """Lazy shortest path through the whole roadmap in the changed C-space, in batches.
 
     The graph is the roadmap with its edges weighted by their length in the changed
-    C-space (projected ends), plus the projected start S_a and goal S_b joined to their
-    nearest usable nodes by candidate straight motions. Each round takes the shortest
-    path over everything not known to be invalid (LazyPRM). When it has unknown nodes,
-    one batch checks the unknown nodes with the smallest ``d(S_a, x) + d(x, S_b)``
-    (the shortest path through them: exactly the nodes the next searches would reach
-    for); when its nodes are valid but motions are unknown, one coarse-to-fine batch
-    checks the unknown motions with the smallest ``d(S_a, u) + |uv| + d(v, S_b)``.
-    Failures are masked and the search repeats; a path all of whose nodes and motions
-    are valid is returned. Marks stay on the roadmap for later queries.
+    C-space (projected ends), plus the projected start S_a and goal S_b joined to
+    their nearest usable nodes by candidate straight motions, offered nearest first in
+    a window that doubles whenever the graph is disconnected. Each round takes the
+    shortest path over everything not known to be invalid (LazyPRM). When it has
+    unknown nodes, one batch checks the unknown nodes with the smallest
+    ``d(S_a, x) + d(x, S_b)`` (the shortest paths through them: the nodes the next
+    searches would reach for), batches doubling from ``_LOOKAHEAD_NODES``;
+    when its nodes are valid but motions are unknown, one batch checks its unknown
+    motions and the few with the next smallest ``d(S_a, u) + |uv| + d(v, S_b)``. A
+    path all of whose nodes and motions are valid gets the final check at twice the
+    resolution (:meth:`CollisionChecker.midpoints_valid`) and is returned. Failures
+    are masked and the search repeats; roadmap marks stay for later queries.
 
     Notes:
         Two Dijkstra runs, O(E log N), per round. Batching the lookahead makes the
@@ -258,22 +253,21 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     a_nodes, a_d = nearest(q.Sa)
     b_nodes, b_d = nearest(q.Sb)
     va, vb = N, N + 1
-    near = _reduced_neighbours(rm, cs, P, usable)
-    # the motions of the graph: roadmap edges, reduced-space neighbours, then the S_a
-    # and S_b attachments; only roadmap edges keep their marks beyond this query
-    ends = np.vstack([rm.edges, near, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
+    # the motions of the graph: roadmap edges, then the S_a and S_b attachments; only
+    # roadmap edges keep their marks beyond this query
+    ends = np.vstack([rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1),
                       np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]).astype(np.int64)
     # lengths in the changed C-space: with joints locked an edge can be much shorter
     # than it was, and the repaired path should be short in the reduced space
-    lengths = cs.distance(P[ends[: E + len(near), 0]], P[ends[: E + len(near), 1]])
+    lengths = cs.distance(P[rm.edges[:, 0]], P[rm.edges[:, 1]]) if E else np.zeros(0)
     weights = np.concatenate([lengths, a_d, b_d])
     skeleton = arcs(N + 2, ends, np.maximum(weights, 1e-12))
     X = np.vstack([P, q.Sa[None], q.Sb[None]])  # configuration of every graph vertex
     node_mark = np.concatenate([rm.node_mark, [VALID, VALID]]).astype(rm.node_mark.dtype)
-    motion_mark = np.concatenate([rm.edge_mark, np.full(len(near) + a_nodes.size + b_nodes.size, UNKNOWN,
+    motion_mark = np.concatenate([rm.edge_mark, np.full(a_nodes.size + b_nodes.size, UNKNOWN,
                                                         dtype=rm.edge_mark.dtype)])
-    lookup = {(int(u), int(v)): i for i, (u, v) in enumerate(ends.tolist())}
-    lookup.update({(v, u): i for (u, v), i in list(lookup.items())})
+    # motion id of an arc (u, v): the skeleton's arcs are sorted by (tail, head)
+    arc_key = skeleton.tail * (N + 2) + skeleton.head
 
     def distances(graph, source: int, predecessors: bool = False):
         return dijkstra(graph, directed=True, indices=source, return_predecessors=predecessors)
@@ -281,7 +275,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     # attachments are offered nearest first, in a window that widens only when the
     # graph is disconnected: far attachments are straight-line shortcuts that the search
     # would otherwise try (and usually fail) before any path through the roadmap
-    first_att = E + len(near)
+    first_att = E
     window = 3 * q.connect
     offered = np.ones(len(ends), dtype=bool)
 
@@ -291,6 +285,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         offered[first_att + a_nodes.size : first_att + a_nodes.size + min(w, b_nodes.size)] = True
 
     offer(window)
+    node_batch = _LOOKAHEAD_NODES
     for _ in range(max_searches):
         if q.expired():
             return None, "query time limit reached while repairing through the roadmap"
@@ -308,23 +303,33 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
             sp.append(int(pred[sp[-1]]))
         sp.reverse()
         sp_nodes = np.array(sp, dtype=np.int64)
-        sp_motions = np.array([lookup[(u, v)] for u, v in zip(sp[:-1], sp[1:])], dtype=np.int64)
+        sp_motions = skeleton.edge_id[np.searchsorted(arc_key, sp_nodes[:-1] * (N + 2) + sp_nodes[1:])]
         unknown_nodes = sp_nodes[node_mark[sp_nodes] == UNKNOWN]
         unknown_motions = sp_motions[motion_mark[sp_motions] == UNKNOWN]
         if unknown_nodes.size == 0 and unknown_motions.size == 0:
+            # the final check at twice the resolution, motion by motion of the graph path
+            fine = q.checker.midpoints_valid(X[sp_nodes[:-1]], X[sp_nodes[1:]])
+            if not fine.all():
+                bad = sp_motions[~fine]
+                motion_mark[bad] = INVALID
+                rm.edge_mark[bad[bad < E]] = INVALID
+                continue
             inner = sp_nodes[1:-1]
             parts = [P[inner]]
             if cs.distance(P[inner[0]], q.Sa) >= 1e-12:
                 parts.insert(0, q.Sa[None])
             if cs.distance(P[inner[-1]], q.Sb) >= 1e-12:
                 parts.append(q.Sb[None])
-            extra = "; nearest neighbours in the reduced C-space joined" if len(near) else ""
-            return np.vstack(parts), f"repaired through the roadmap with invalid nodes and edges masked{extra}"
+            return np.vstack(parts), "repaired through the roadmap with invalid nodes and edges masked"
         db = distances(graph, vb)
         if unknown_nodes.size:
             f = da + db
             pool = np.flatnonzero((node_mark == UNKNOWN) & np.isfinite(f))
-            pick = pool[np.argsort(f[pool], kind="stable")[:_LOOKAHEAD_NODES]]
+            # batches grow geometrically: O(log N) calls however many nodes turn out
+            # invalid, at most twice the checks of the last batch
+            size = max(node_batch, 2 * unknown_nodes.size)
+            node_batch *= 2
+            pick = pool[np.argsort(f[pool], kind="stable")[:size]]
             batch = np.union1d(pick, unknown_nodes)
             rm.mark_nodes(q.checker, cs, batch)
             node_mark[batch] = rm.node_mark[batch]
@@ -334,7 +339,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         pool = np.flatnonzero((motion_mark == UNKNOWN) & offered & (node_mark[u] == VALID) & (node_mark[v] == VALID)
                               & np.isfinite(f))
         ranked_pool = pool[np.argsort(f[pool], kind="stable")]
-        pick = [ranked_pool[:_LOOKAHEAD_EDGES], unknown_motions]
+        pick = [ranked_pool[: max(_LOOKAHEAD_EDGES, unknown_motions.size)], unknown_motions]
         # an unknown attachment on the path: its end's next candidates in the same batch
         # (when the nearest fail, many usually do)
         for lo, hi in ((first_att, first_att + a_nodes.size), (first_att + a_nodes.size, len(ends))):

@@ -49,16 +49,8 @@ def test_recovery_json_has_every_design_field():
     assert all(len(q) == len(d["initial_joint_names"]) for q in d["initial_path"])
 
 
-KNOWN_WEAK = pytest.mark.xfail(
-    reason="object_displacement: with the left arm held, the 400-sample PR2 roadmap often cannot repair and "
-           "recovery needs the OMPL fallback (7 of 13 seeds in docs/results), and on seeds 8 and 15 the "
-           "roadmap does not connect start and goal at all",
-    strict=False)
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("name", [n if n != "object_displacement" else pytest.param(n, marks=KNOWN_WEAK)
-                                  for n in SCENARIO_NAMES])
+@pytest.mark.parametrize("name", SCENARIO_NAMES)
 def test_every_scenario_recovers_on_at_least_14_of_15_seeds(name):
     methods = []
     for seed in range(1, 16):
@@ -66,5 +58,6 @@ def test_every_scenario_recovers_on_at_least_14_of_15_seeds(name):
         _check_run(run)
         assert run.rank.ranked_paths > 1
         methods.append(run.result.method)
+    print(name, methods)
     good = sum(m in ("ranked", "repaired") for m in methods)
     assert good >= 14, methods

@@ -8,7 +8,7 @@ from mpv_planner.collision import CheckerSettings, CollisionChecker
 from mpv_planner.cspace import ConfigurationSpace
 from mpv_planner.errors import PlanningError
 from mpv_planner.planner import MPVPlanner
-from mpv_planner.recovery import RankedSet, _reduced_neighbours, recover, theorem1_log_bound
+from mpv_planner.recovery import RankedSet, recover, theorem1_log_bound
 from mpv_planner.roadmap import UNKNOWN
 from mpv_planner.robot import RobotModel
 from mpv_planner.settings import PlannerSettings
@@ -147,25 +147,3 @@ def test_theorem1_bound_matches_the_factorial_formula():
         assert math.exp(theorem1_log_bound(m, r)) == pytest.approx(exact, rel=1e-9)
     assert theorem1_log_bound(5, 5) == -math.inf
     assert math.isfinite(theorem1_log_bound(100000, 40))
-
-
-def test_reduced_space_neighbours_are_the_nearest_projected_nodes_minus_roadmap_edges(robot):
-    p = _planner(robot, PILLARS, samples=120)
-    p.apply(LockJoint("joint2", 0.3))
-    rm, cs = p.roadmap, p.cspace
-    P = cs.constrain(rm.nodes)
-    usable = np.arange(rm.n_nodes)
-    near = _reduced_neighbours(rm, cs, P, usable)
-    assert np.all(near[:, 0] < near[:, 1])
-    existing = set(map(tuple, rm.edges.tolist()))
-    assert not existing & set(map(tuple, near.tolist()))
-    # brute force: every node's K nearest in the reduced space is an edge or a candidate
-    D = cs.distance(P[:, None, :], P[None, :, :])
-    np.fill_diagonal(D, np.inf)
-    both = existing | set(map(tuple, near.tolist()))
-    for i in range(rm.n_nodes):
-        for j in np.argsort(D[i], kind="stable")[: rm.k - 1]:  # ties at the K-th may differ
-            assert (min(i, j), max(i, j)) in both
-    # without a lock the roadmap's own neighbours are the reduced-space ones
-    p.reset()
-    assert _reduced_neighbours(rm, p.cspace, rm.nodes, usable).shape == (0, 2)
