@@ -8,13 +8,17 @@ Order of work, cheapest first:
    checked twice), stop at the first valid one, and connect the projected start S_a
    and goal S_b to its nearest reachable vertices with valid straight motions;
 2. **repaired**: when every ranked path is invalid, a lazy shortest path through the
-   whole roadmap with the invalid marks masked (each candidate validated, newly found
-   invalid nodes and edges masked, search repeated);
+   whole roadmap with the invalid marks masked, edges weighted by their length in the
+   changed C-space (each candidate validated in batches, newly found invalid nodes and
+   edges masked, search repeated; start and goal attachments offered nearest first);
 3. **fallback**: a complete planner from OMPL in the reduced C-space, within the query
    time limit.
 
-Every returned path is re-checked in the changed C-space at the checker's resolution;
-a path that fails that check is never returned (method ``failed``).
+Motions are checked coarse-to-fine in batches; a ranked or repaired path gets a final
+check at twice the checker's resolution (the midpoints between the states already
+checked), so it stays valid when re-checked at half the resolution. Every returned
+path is re-checked in the changed C-space; a path that fails that check is never
+returned (method ``failed``).
 """
 
 from __future__ import annotations
