@@ -55,6 +55,7 @@ from .markers import (
     read_obstacle_markers,
     read_path_markers,
     rpy_to_quaternion,
+    simplify_trace,
 )
 from .names import (
     INPUT_QOS,
@@ -110,6 +111,7 @@ __all__ = [
     "create_obstacle_deletions",
     "create_delete_all",
     "create_path_markers",
+    "simplify_trace",
     "read_path_markers",
     "read_active_path",
     # diagnostics

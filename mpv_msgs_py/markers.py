@@ -418,6 +418,59 @@ def _trace(trace: object, k: int) -> np.ndarray:
     return arr
 
 
+def simplify_trace(trace: Sequence[Sequence[float]] | np.ndarray, tolerance: float) -> np.ndarray:
+    """The trace with the points dropped that a LINE_STRIP does not need (Ramer-Douglas-Peucker).
+
+    Keeps the first and the last point and, recursively, the point farthest from the
+    segment between two kept points while it is more than ``tolerance`` away, so every
+    dropped point lies within ``tolerance`` of the simplified polyline. Path traces are
+    densified for forward kinematics, not for drawing: most of their points sit on
+    nearly straight stretches, and every point costs a ``Point`` message to build and
+    to serialise on each ``~/markers`` publication.
+
+    Args:
+        trace: (m >= 1, 3) positions [m].
+        tolerance: largest distance [m] of a dropped point from the result; 0 drops
+            only points exactly on the line between their kept neighbours.
+
+    Returns:
+        The kept points, in order, as a new (k, 3) array (k <= m).
+
+    Raises:
+        MessageError: a trace that is not (m >= 1, 3) finite, or a negative or
+            non-finite tolerance.
+    """
+    pts = _trace(trace, 0)
+    if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float, np.floating, np.integer)) \
+            or not math.isfinite(tolerance) or tolerance < 0:
+        raise MessageError(f"trace tolerance must be a finite number >= 0 [m], got {tolerance!r}")
+    n = len(pts)
+    keep = np.zeros(n, dtype=bool)
+    keep[[0, -1]] = True
+    every = np.arange(n)
+    while n > 2:
+        # All segments between kept points at once (one pass per recursion level): a
+        # point-by-point recursion costs ~20 small numpy calls per kept point.
+        kept = np.flatnonzero(keep)
+        seg = np.minimum(np.searchsorted(kept, every, side="right") - 1, len(kept) - 2)
+        a = pts[kept[seg]]
+        ab = pts[kept[seg + 1]] - a
+        rel = pts - a
+        den = np.einsum("ij,ij->i", ab, ab)
+        t = np.clip(np.einsum("ij,ij->i", rel, ab) / np.where(den > 0.0, den, 1.0), 0.0, 1.0)
+        dist = np.linalg.norm(rel - t[:, None] * ab, axis=1)
+        dist[keep] = -1.0
+        order = np.lexsort((-dist, seg))  # per segment, farthest point first
+        first = np.ones(n, dtype=bool)
+        first[1:] = seg[order][1:] != seg[order][:-1]
+        farthest = order[first]
+        split = farthest[dist[farthest] > tolerance]
+        if split.size == 0:
+            break
+        keep[split] = True
+    return pts[keep]
+
+
 def _rank_color(k: int, count: int) -> tuple[float, float, float, float]:
     """Best rank blue, worst grey-violet."""
     f = 0.0 if count <= 1 else k / (count - 1)
@@ -545,6 +598,7 @@ __all__ = [
     "create_obstacle_deletions",
     "create_delete_all",
     "create_path_markers",
+    "simplify_trace",
     "read_path_markers",
     "read_active_path",
 ]

@@ -14,8 +14,10 @@ Interface (DESIGN §5; names and QoS from :mod:`mpv_msgs_py`):
   lock position of a fault that gives none).
 * ``~/trajectory``, ``~/status``, ``~/markers``: latched outputs.
 
-Threading (spin the node with a :class:`~rclpy.executors.MultiThreadedExecutor` of at
-least 3 threads, as :func:`main` does):
+Threading (spin the node with a multi-threaded executor of at least 3 threads; use
+:class:`HandOffExecutor`, as :func:`main` does: rclpy's own
+:class:`~rclpy.executors.MultiThreadedExecutor` busy-loops and starts callbacks tens
+to hundreds of milliseconds late):
 
 * ``~/rank`` and ``~/query`` are in one :class:`ReentrantCallbackGroup`. A ranking runs
   on the service's executor thread, on a *new* :class:`MPVPlanner` built from a
@@ -29,7 +31,11 @@ least 3 threads, as :func:`main` does):
   lost while a recovery runs.
 * One change worker thread drains the queue: it applies every queued change in order
   (each message atomically; a rejected one changes nothing) and then runs ONE
-  recovery for the resulting state (bursts are coalesced, the last state wins).
+  recovery for the resulting state (bursts are coalesced, the last state wins). It
+  publishes ``~/trajectory`` as soon as the path is checked, then ``~/status``; the
+  display work (census of valid ranked paths, ``~/markers``) waits until input has
+  been quiet for a moment (at most a second under continuous input) and gives way to
+  input that arrives while it runs.
 * One re-entrant lock (``_lock``) serialises everything that touches the planner:
   the worker, ``~/query``, the parameter callback and the install step of a ranking.
 
@@ -50,9 +56,10 @@ import sys
 import threading
 import time
 import traceback
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -82,6 +89,7 @@ from .errors import MpvError, PlanningError
 from .experiment import recovery_dict
 from .planner import MPVPlanner, RankResult
 from .recovery import RecoveryResult
+from .recovery import recover as recover_query
 from .resources import ROBOT_NAMES, robot_path
 from .robot import RobotModel, load_robot
 from .scenario import Scenario, load_scenario
@@ -93,7 +101,13 @@ from .world import World
 
 _INT32_MAX = 2**31 - 1
 _QUIET_S = 0.05
-"""Input-free time after a republication before its census, markers and status are done [s]."""
+"""Input-free time after a change before its display work (census, markers) is done [s]."""
+_DISPLAY_MAX_DELAY_S = 1.0
+"""Longest continuing input puts off the display work owed after a change [s]."""
+_TRACE_TOLERANCE_M = 0.005
+"""Largest distance of a dropped point from a simplified ``~/markers`` trace [m] (line width: 4-12 mm)."""
+_HANDOFF_WAIT_S = 0.1
+"""Longest the spinning thread of :class:`HandOffExecutor` waits for a pool thread to start a callback [s]."""
 
 
 @dataclass(frozen=True)
@@ -417,6 +431,134 @@ def _check_endpoints(planner: MPVPlanner, configurations: Mapping[str, np.ndarra
                                 f"C-space: {planner.checker.explain(qc)}")
 
 
+# ----------------------------------------------------------------------------- executor
+
+
+class _HandOffPool(ThreadPoolExecutor):
+    """A thread pool whose :meth:`submit` returns once a pool thread has started the call.
+
+    A callable submitted again while it is still queued or running is not queued a
+    second time: the caller waits for the start of the first submission instead.
+
+    Args:
+        max_workers: pool threads.
+        wait_s: longest :meth:`submit` waits for the start [s] (all threads busy: it
+            returns, the call stays queued).
+    """
+
+    def __init__(self, max_workers: int, wait_s: float = _HANDOFF_WAIT_S) -> None:
+        super().__init__(max_workers, thread_name_prefix="mpv_executor")
+        self._wait_s = wait_s
+        self._pending_lock = threading.Lock()
+        self._pending: dict[Any, tuple[threading.Event, Future]] = {}
+
+    def submit(self, fn: Callable[..., Any], /, *args: Any, **kwargs: Any) -> Future:
+        with self._pending_lock:
+            entry = self._pending.get(fn)
+            if entry is None:
+                started = threading.Event()
+
+                def run() -> Any:
+                    started.set()
+                    try:
+                        return fn(*args, **kwargs)
+                    finally:
+                        with self._pending_lock:
+                            self._pending.pop(fn, None)
+
+                entry = self._pending[fn] = (started, super().submit(run))
+        started, future = entry
+        started.wait(self._wait_s)  # the GIL is free meanwhile: this is what lets the pool thread start
+        return future
+
+
+class HandOffExecutor(MultiThreadedExecutor):
+    """rclpy's :class:`~rclpy.executors.MultiThreadedExecutor` without its busy loop.
+
+    In rclpy up to at least 7.1.x (Jazzy) the executor hands a ready callback to its
+    thread pool and goes straight back to looking for work; a callback that is queued
+    in the pool but not started yet is found again, handed over again and the loop
+    does not wait (ros2/rclpy#1452, fixed upstream by ros2/rclpy#1547). The spinning
+    thread then loops holding the GIL, and the pool thread that should run the
+    callback starts it only after 20-300 ms (measured here: ``mpv demo --ros``,
+    publication to subscription callback, 2 CPUs). This executor's pool makes the
+    spinning thread wait, GIL released, until a pool thread has started the
+    callback (at most ``_HANDOFF_WAIT_S`` when every thread is busy), so a callback
+    starts within about a millisecond, and it never queues a callback twice.
+
+    Args:
+        num_threads: pool threads (the node needs at least 3, see the module docstring).
+        context: the rclpy context.
+    """
+
+    def __init__(self, num_threads: int = 4, *, context: Any = None) -> None:
+        super().__init__(num_threads=num_threads, context=context)
+        self._executor.shutdown(wait=False)  # the stock pool has started no thread yet
+        self._executor = _HandOffPool(num_threads)
+
+
+# ------------------------------------------------------------------------ display work
+
+
+class _GiveWay(MpvError):
+    """Display work stopped because input is waiting (caught in the node, never raised out of it)."""
+
+
+class _YieldingChecker:
+    """A collision checker that checks in small batches and gives way to input between them.
+
+    The census re-runs the core's recovery with it so that new input interrupts the
+    census within milliseconds (:class:`_GiveWay` is raised before a batch once
+    ``stop()`` holds) instead of waiting for all of it (20-100 ms). Results and
+    statistics are the wrapped checker's: validity is per configuration and per
+    motion, so splitting a batch changes nothing, and an interrupted census leaves the
+    roadmap marks consistent (the core writes a batch's marks after its check returns).
+
+    Args:
+        checker: the planner's checker (every other attribute is read from it).
+        stop: asked before every batch.
+        states: configurations per :meth:`are_valid` batch.
+        motions: motions per :meth:`motions_valid` batch.
+    """
+
+    def __init__(self, checker: Any, stop: Callable[[], bool], states: int = 256, motions: int = 8) -> None:
+        self._checker, self._stop = checker, stop
+        self._states, self._motions = states, motions
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._checker, name)
+
+    def _give_way(self) -> None:
+        if self._stop():
+            raise _GiveWay("input is waiting")
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        self._give_way()
+        return self._checker.is_valid(q)
+
+    def are_valid(self, Q: np.ndarray) -> np.ndarray:
+        Q = np.atleast_2d(np.asarray(Q, dtype=float))
+        parts = []
+        for i in range(0, max(len(Q), 1), self._states):
+            self._give_way()
+            parts.append(self._checker.are_valid(Q[i:i + self._states]))
+        return np.concatenate(parts)
+
+    def motions_valid(self, A: np.ndarray, B: np.ndarray, **options: Any) -> np.ndarray:
+        A, B = np.atleast_2d(np.asarray(A, dtype=float)), np.atleast_2d(np.asarray(B, dtype=float))
+        parts = []
+        for i in range(0, max(len(A), 1), self._motions):
+            self._give_way()
+            parts.append(self._checker.motions_valid(A[i:i + self._motions], B[i:i + self._motions], **options))
+        return np.concatenate(parts)
+
+    def path_valid(self, path: np.ndarray) -> bool:
+        path = np.atleast_2d(np.asarray(path, dtype=float))
+        if len(path) == 1:
+            return self.is_valid(path[0])
+        return bool(np.all(self.motions_valid(path[:-1], path[1:])))
+
+
 # --------------------------------------------------------------------------------- node
 
 
@@ -433,7 +575,35 @@ class _Edit:
     """Configuration generation the message was read in (-1: any)."""
 
 
-@dataclass
+@dataclass(frozen=True)
+class _Display:
+    """Display work the change worker owes after changes."""
+
+    since: float
+    """When the markers became owed (``perf_counter``); input puts them off until ``_DISPLAY_MAX_DELAY_S`` later."""
+    census_of: tuple | None
+    """``(planner, checker, active)`` of the publication whose census is owed, or None."""
+    markers: bool = True
+    """Whether ``~/markers`` is owed."""
+
+
+def display_wait(since: float, now: float, quiet: float = _QUIET_S, max_delay: float = _DISPLAY_MAX_DELAY_S) -> float:
+    """How long the change worker waits for more input before display work owed since ``since`` [s].
+
+    Args:
+        since: when the work was first owed [s, any monotonic clock].
+        now: the current time on that clock [s].
+        quiet: input-free time wanted before display work [s].
+        max_delay: longest the work may be put off in all [s].
+
+    Returns:
+        ``quiet``, shortened so that the work is done by ``since + max_delay``; 0 when
+        it is due now (then it is done even if input is waiting).
+    """
+    return max(0.0, min(quiet, since + max_delay - now))
+
+
+@dataclass(eq=False)  # compared by identity (a state key); field equality would compare numpy arrays
 class _Active:
     """The last published trajectory."""
 
@@ -723,34 +893,40 @@ class MPVPlannerNode(Node):
 
     # ------------------------------------------------------------------ change worker
     def _worker_loop(self) -> None:
-        """Drain the queue; after a publication, finish its status work once input is quiet.
+        """Drain the queue; do the display work owed after changes once input is quiet.
 
-        The census of valid ranked paths, the markers and the status of a republished
-        trajectory are deferred until no input arrived for ``_QUIET_S``: a burst goes
-        straight to the next recovery, and receivers of the trajectory (in this
-        process too) are not slowed down by work that is for display only.
+        A batch publishes its trajectory and then its status at once (:meth:`_process`).
+        The census of valid ranked paths and the markers are display work: they wait
+        until no input arrived for ``_QUIET_S`` (a burst goes straight to the next
+        recovery) but at most ``_DISPLAY_MAX_DELAY_S`` (so a steady stream of changes
+        still updates them), and they give way to input that arrives while they run.
         """
-        owed: Any = None  # the state whose census/markers/status are still to be done
+        owed: _Display | None = None
         while True:
             with self._cv:
                 if owed is None:
                     while not self._queue and not self._stopping:
                         self._cv.wait()
                 elif not self._queue and not self._stopping:
-                    self._cv.wait(_QUIET_S)
+                    self._cv.wait(display_wait(owed.since, time.perf_counter()))
                 if self._stopping:
                     return
                 batch = list(self._queue)
                 self._queue.clear()
             try:
                 if batch:
-                    owed = self._process(batch) or owed  # a batch without publication still owes the last
+                    owed = self._process(batch, owed)
+                    if owed is not None and display_wait(owed.since, time.perf_counter()) == 0.0:
+                        owed = self._finish(owed, overdue=True)
                 elif owed is not None:
-                    self._finish(owed)
-                    owed = None
+                    owed = self._finish(owed)
             except Exception as e:  # keep the worker alive whatever happens
                 owed = None
                 self.get_logger().error(f"change worker: unexpected {type(e).__name__}: {e}\n{traceback.format_exc()}")
+
+    def _input_waiting(self) -> bool:
+        with self._cv:
+            return bool(self._queue) or self._stopping
 
     def _lock_reference(self) -> np.ndarray | None:
         """The configuration a lock without a position holds: joint state, else ranking/query start."""
@@ -761,11 +937,17 @@ class MPVPlannerNode(Node):
             return self._planner.start
         return self._start()[0]
 
-    def _process(self, batch: list[_Edit]) -> Any:
-        """Apply a batch in order, then recover once; returns the state owed a ``_finish``, or None."""
+    def _process(self, batch: list[_Edit], owed: _Display | None) -> _Display | None:
+        """Apply a batch in order, then recover once, publish the trajectory, then the status.
+
+        Returns:
+            The display work owed afterwards: ``owed`` (still due since when it was
+            first owed) extended by this batch, or ``owed`` itself when the batch
+            changed nothing.
+        """
         with self._lock:
             p = self._planner
-            recover, sources = False, []
+            recover, changed, sources = False, False, []
             for ed in batch:
                 if ed.error is None and ed.generation != self._generation:
                     ed.error = "the robot or scenario was reconfigured after the message arrived; dropped"
@@ -790,30 +972,72 @@ class MPVPlannerNode(Node):
                         self._journal.extend(resolved)
                     self._set_input(ed.source, True, describe_changes(resolved))
                     self.get_logger().info(f"applied {ed.source}: {describe_changes(resolved)}")
+                    changed = True
                 recover = recover or ed.recover
                 sources.append(ed.source)
-            if recover and self._active is not None and p.is_ranked:
+            census_of = None
+            recovered = recover and self._active is not None and p.is_ranked
+            if recovered:
                 trigger = ", ".join(dict.fromkeys(sources))
                 received = min(ed.received for ed in batch)
-                result, published = self._recover_and_publish(trigger, census=False, received=received)
+                _, published = self._recover_and_publish(trigger, census=False, received=received)
                 if published:
-                    return (p, p.checker, self._active)
-                self._publish_markers()
-            self._publish_status()
-            return None
+                    census_of = (p, p.checker, self._active)
+            self._publish_status()  # right after the trajectory: it reports this recovery
+            if not (changed or recovered):
+                return owed
+            since = owed.since if owed is not None and owed.markers else time.perf_counter()
+            return _Display(since, census_of)
 
-    def _finish(self, owed: Any) -> None:
-        """Census (valid ranked paths, feasibility, Theorem 1 bound), markers and status of a publication."""
-        with self._lock:
-            p = self._planner
-            if owed == (p, p.checker, self._active):  # nothing changed since: count for that state
-                try:
-                    start, _ = self._start()
-                    self._last_census = p.recover(start, self._goal(), census=True)
-                except MpvError:
-                    self._last_census = None
-            self._publish_markers()
-            self._publish_status()
+    def _finish(self, owed: _Display, overdue: bool = False) -> _Display | None:
+        """The census of the last publication and its status, then the markers, unless input is waiting.
+
+        Both give way to input that arrives while they run (they stop and stay owed).
+        When ``overdue`` the markers are published even so: a steady stream of changes
+        holds one recovery up by the marker work once every ``_DISPLAY_MAX_DELAY_S``.
+
+        Returns:
+            None when everything is done, else the display work still owed.
+        """
+        waiting = self._input_waiting
+        if owed.census_of is not None and not waiting():
+            with self._lock:
+                if self._census(owed.census_of, waiting):
+                    owed = replace(owed, census_of=None)
+        if owed.markers and (overdue or not waiting()):
+            with self._lock:
+                if self._publish_markers(stop=None if overdue else waiting):
+                    owed = replace(owed, markers=False, since=time.perf_counter())
+        return None if owed.census_of is None and not owed.markers else owed
+
+    def _census(self, census_of: tuple, stop: Callable[[], bool]) -> bool:
+        """Count the valid ranked paths for the status of the publication ``census_of`` (caller holds _lock).
+
+        The recovery is re-run (the roadmap marks make that quick) with the census,
+        through a :class:`_YieldingChecker` so that ``stop`` can interrupt it, and
+        without the fallback planner: a fallback path is not counted (re-planning for
+        display only could take seconds), its status keeps ``valid_paths`` -1.
+
+        Returns:
+            False when ``stop`` interrupted it, else True (counted, moot, or failed).
+        """
+        p = self._planner
+        if census_of != (p, p.checker, self._active) or self._active.method == "fallback":
+            return True  # the state changed since (its own census is owed), or not countable
+        s = p.settings
+        try:
+            start, _ = self._start()
+            self._last_census = recover_query(
+                p.roadmap, p.ranked_set, _YieldingChecker(p.checker, stop), start, self._goal(),
+                time_limit=p.time_limit, connect_neighbours=s.connect_neighbours, fallback_planner=None,
+                seed=s.seed, census=True,
+            )
+        except _GiveWay:
+            return False
+        except MpvError:
+            self._last_census = None
+        self._publish_status()
+        return True
 
     # ------------------------------------------------------------------ recovery
     def _recover_and_publish(self, trigger: str, census: bool,
@@ -856,7 +1080,7 @@ class MPVPlannerNode(Node):
         self._recovery_error = ""
         self._active = _Active(np.asarray(result.path, dtype=float).copy(), tuple(result.joint_names),
                                len(traj.times), float(traj.duration), result.method, int(result.path_rank))
-        self._valid_memo = None
+        self._valid_memo = ((id(self._active), id(p.checker)), True)  # checked above: the status needs no recheck
         since = "" if received is None else f", {1e3 * (time.perf_counter() - received):.1f} ms after the input arrived"
         self.get_logger().info(
             f"published trajectory ({trigger}): {result.method}, {result.nodes} nodes, cost {result.cost:.3f}, "
@@ -911,8 +1135,8 @@ class MPVPlannerNode(Node):
                     "start_source": self._start()[1],
                     "trajectory": {"joint_names": list(self._active.joint_names), "points": self._active.points,
                                    "duration_s": self._active.duration}}
-            self._publish_markers()
             self._publish_status()
+            self._publish_markers()
         response.success = True
         response.message = to_json(data)
         return response
@@ -999,8 +1223,8 @@ class MPVPlannerNode(Node):
                     self.get_logger().error(f"cannot save the roadmap cache {cache}: {e}")
             self._set_input("~/rank", True, f"{rr.ranked_paths} ranked paths")
             self._valid_memo = None
-            self._publish_markers()
             self._publish_status()
+            self._publish_markers()
         self.get_logger().info(
             f"ranked: {rr.roadmap_nodes} roadmap nodes, {rr.ranked_paths} ranked paths in {rr.time_s:.2f} s"
             + (f"; saved to {saved}" if saved else "")
@@ -1076,42 +1300,68 @@ class MPVPlannerNode(Node):
         except MpvError as e:
             self.get_logger().error(f"cannot publish status: {e}")
 
-    def _ranked_traces(self) -> list[np.ndarray]:
+    def _trace(self, path: np.ndarray) -> np.ndarray:
+        """The display trace of a full-configuration path in the current C-space."""
+        return mm.simplify_trace(end_effector_trace(self._cfg.robot, self._planner.cspace, path), _TRACE_TOLERANCE_M)
+
+    def _ranked_traces(self, stop: Callable[[], bool] | None = None) -> list[np.ndarray] | None:
+        """Traces of the ranked paths projected into the current C-space (memoised per ranking and locks).
+
+        They are computed one path at a time and ``stop`` is asked between paths, so
+        that new input need not wait for all of them; the traces done so far are kept
+        for the next call.
+
+        Returns:
+            The traces in rank order, or None when ``stop`` said so.
+        """
         p = self._planner
         key = (id(p.ranked_set), tuple(sorted(p.cspace.locked.items())))
-        if self._trace_cache is not None and self._trace_cache[0] == key:
-            return list(self._trace_cache[1])
-        robot, cs = self._cfg.robot, p.cspace
-        traces = [end_effector_trace(robot, cs, cs.constrain(path)) for path in p.ranked_configurations()]
-        self._trace_cache = (key, traces)
-        return list(traces)
+        if self._trace_cache is None or self._trace_cache[0] != key:
+            self._trace_cache = (key, [])
+        done = self._trace_cache[1]
+        cs = p.cspace
+        for path in p.ranked_configurations()[len(done):]:
+            if stop is not None and stop():
+                return None
+            done.append(self._trace(cs.constrain(path)))
+        return list(done)
 
-    def _publish_markers(self) -> None:
+    def _publish_markers(self, stop: Callable[[], bool] | None = None) -> bool:
         """Ranked-path traces (projected into the current C-space) and the active path.
 
         The active path is drawn as its rank (its trace replaces the ranked one) when it
         is a ranked path, else appended as one more trace (id = number of ranked paths).
+
+        Args:
+            stop: asked while the traces are computed and before the message is built;
+                when it returns True nothing is published (see :meth:`_ranked_traces`).
+
+        Returns:
+            False when ``stop`` interrupted it, else True (published, or the error logged).
         """
         frame = self._cfg.world_frame
-        stamp = self.get_clock().now().to_msg()
         try:
             if not self._planner.is_ranked:
-                self._markers_pub.publish(mm.create_path_markers([], frame, stamp=stamp))
-                return
-            traces = self._ranked_traces()
+                self._markers_pub.publish(mm.create_path_markers([], frame, stamp=self.get_clock().now().to_msg()))
+                return True
+            traces = self._ranked_traces(stop)
+            if traces is None or (stop is not None and stop()):
+                return False
             active = None
             a = self._active
             if a is not None:
-                trace = end_effector_trace(self._cfg.robot, self._planner.cspace, a.path)
+                trace = self._trace(a.path)
                 if a.method == "ranked" and 0 <= a.path_rank < len(traces):
                     traces[a.path_rank] = trace
                     active = a.path_rank
                 else:
                     traces.append(trace)
                     active = len(traces) - 1
+            stamp = self.get_clock().now().to_msg()
             self._markers_pub.publish(mm.create_path_markers(traces, frame, active=active, stamp=stamp))
         except MpvError as e:
             self.get_logger().error(f"cannot publish markers: {e}")
+        return True
 
     # ------------------------------------------------------------------ lifecycle
     def destroy_node(self) -> None:
@@ -1132,7 +1382,7 @@ def main(args: Sequence[str] | None = None) -> int:
     code = 0
     try:
         node = MPVPlannerNode()
-        executor = MultiThreadedExecutor(num_threads=4)
+        executor = HandOffExecutor(num_threads=4)
         executor.add_node(node)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -1,9 +1,12 @@
 """``mpv demo --ros``: drive the planner node over real ROS 2 topics and services.
 
-One process, one executor, two nodes: the planner node (:mod:`mpv_planner.node`) and a
-scripted fault injector. For each scenario the injector sets the node's ``scenario``
-parameter, calls ``~/rank`` and ``~/query`` (the first trajectory), then sends the
-scenario's changes as real messages — each obstacle edit as a ``MarkerArray`` on
+One process, two nodes, each on its own executor and thread: the planner node
+(:mod:`mpv_planner.node`, on a :class:`~mpv_planner.node.HandOffExecutor`) and a
+scripted fault injector (single-threaded), so the injector's receiving side never
+queues behind the planner's callbacks, as in a deployment where they are separate
+processes. For each scenario the injector sets the node's ``scenario`` parameter,
+calls ``~/rank`` and ``~/query`` (the first trajectory), then sends the scenario's
+changes as real messages — each obstacle edit as a ``MarkerArray`` on
 ``~/obstacles``, consecutive joint locks and limits together as one ``DiagnosticArray``
 on ``~/joint_faults`` (a whole arm failing is one report),
 a query time limit as a ``query.time_limit`` parameter set — and measures, for each,
@@ -83,9 +86,9 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
     """
     try:
         import rclpy  # noqa: F401
-        from rclpy.executors import MultiThreadedExecutor
+        from rclpy.executors import SingleThreadedExecutor
 
-        from .node import MPVPlannerNode
+        from .node import HandOffExecutor, MPVPlannerNode
     except ImportError as e:
         print(f"mpv demo --ros: error: rclpy or the ROS 2 message packages are missing ({e}); {_INSTALL_HINT}",
               file=sys.stderr)
@@ -106,28 +109,29 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     context = rclpy.Context()
     rclpy.init(context=context, args=["mpv"])
-    planner = injector = executor = spinner = None
+    planner = injector = None
+    spinning: list[tuple[Any, threading.Thread]] = []
     reports: list[ScenarioReport] = []
     try:
         overrides = [] if seed is None else [Parameter("seed", value=int(seed))]
         planner = MPVPlannerNode(context=context, parameter_overrides=overrides)
         planner.get_logger().set_level(LoggingSeverity.WARN)
         injector = _make_injector(context, planner.get_fully_qualified_name())
-        executor = MultiThreadedExecutor(num_threads=4, context=context)
-        executor.add_node(planner)
-        executor.add_node(injector)
-        spinner = threading.Thread(target=executor.spin, name="mpv_demo_executor", daemon=True)
-        spinner.start()
+        for node, executor, name in ((planner, HandOffExecutor(num_threads=4, context=context), "planner"),
+                                     (injector, SingleThreadedExecutor(context=context), "injector")):
+            executor.add_node(node)
+            thread = threading.Thread(target=executor.spin, name=f"mpv_demo_{name}_executor", daemon=True)
+            thread.start()
+            spinning.append((executor, thread))
         for sc in loaded:
             reports.append(injector.run_scenario(sc))
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
     finally:
-        if executor is not None:
+        for executor, thread in spinning:
             executor.shutdown(timeout_sec=5.0)
-            if spinner is not None:
-                spinner.join(timeout=5.0)
+            thread.join(timeout=5.0)
         for node in (injector, planner):
             if node is not None:
                 node.destroy_node()
@@ -194,6 +198,7 @@ def _make_injector(context: Any, target: str):
 
         # -------------------------------------------------------------- helpers
         def _wait(self, predicate: Callable[[], Any], timeout: float) -> Any:
+            """``predicate()`` once true (None after ``timeout``); woken by every received message."""
             deadline = time.monotonic() + timeout
             with self._cv:
                 while True:
@@ -203,7 +208,7 @@ def _make_injector(context: Any, target: str):
                     left = deadline - time.monotonic()
                     if left <= 0:
                         return None
-                    self._cv.wait(min(left, 0.05))
+                    self._cv.wait(left)
 
         def _call(self, client: Any, request: Any, timeout: float) -> Any:
             if not client.wait_for_service(timeout_sec=10.0):

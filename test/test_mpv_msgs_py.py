@@ -702,3 +702,49 @@ def test_path_markers_reject_bad_traces_and_active_index():
         mm.create_path_markers([np.zeros((3, 2))], FRAME)
     with pytest.raises(MessageError, match="active path"):
         mm.create_path_markers([np.zeros((3, 3))], FRAME, active=1)
+
+
+def _segment_distances(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ab = b - a
+    den = float(ab @ ab)
+    t = np.clip((points - a) @ ab / den, 0.0, 1.0) if den > 0 else np.zeros(len(points))
+    return np.linalg.norm(points - a - t[:, None] * ab, axis=1)
+
+
+def _simplify_recursively(pts: np.ndarray, tol: float) -> np.ndarray:
+    """Textbook Ramer-Douglas-Peucker, the reference for the batched implementation."""
+    if len(pts) < 3:
+        return pts
+    d = _segment_distances(pts[1:-1], pts[0], pts[-1])
+    k = int(np.argmax(d)) + 1
+    if d[k - 1] <= tol:
+        return pts[[0, -1]]
+    return np.vstack([_simplify_recursively(pts[:k + 1], tol)[:-1], _simplify_recursively(pts[k:], tol)])
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 80), st.integers(0, 2**31 - 1), st.sampled_from([0.0, 0.002, 0.01, 0.05]))
+def test_simplified_trace_keeps_its_ends_and_every_dropped_point_within_the_tolerance(m, seed, tol):
+    trace = np.cumsum(np.random.default_rng(seed).normal(scale=0.01, size=(m, 3)), axis=0)
+    out = mm.simplify_trace(trace, tol)
+    kept = [int(np.flatnonzero((trace == p).all(axis=1))[0]) for p in out]
+    assert kept == sorted(kept) and kept[0] == 0 and kept[-1] == m - 1, "an ordered subset with both ends"
+    for i, j in zip(kept, kept[1:]):
+        if j > i + 1:
+            assert _segment_distances(trace[i + 1:j], trace[i], trace[j]).max() <= tol
+    np.testing.assert_array_equal(out, _simplify_recursively(trace, tol))
+
+
+def test_simplified_trace_drops_points_on_straight_stretches_and_keeps_corners():
+    leg = np.linspace(0.0, 1.0, 50)
+    corner = np.vstack([np.c_[leg, 0 * leg, 0 * leg], np.c_[1 + 0 * leg[1:], leg[1:], 0 * leg[1:]]])
+    np.testing.assert_allclose(mm.simplify_trace(corner, 0.001), [[0, 0, 0], [1, 0, 0], [1, 1, 0]])
+    np.testing.assert_array_equal(mm.simplify_trace(np.ones((1, 3)), 0.01), np.ones((1, 3)))
+
+
+def test_simplify_trace_rejects_a_bad_trace_or_tolerance():
+    with pytest.raises(MessageError, match="shape"):
+        mm.simplify_trace(np.zeros((3, 2)), 0.01)
+    for tol in (-0.001, float("nan"), float("inf"), "1"):
+        with pytest.raises(MessageError, match="tolerance"):
+            mm.simplify_trace(np.zeros((3, 3)), tol)

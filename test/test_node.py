@@ -20,6 +20,7 @@ import subprocess
 import sys
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Callable
 
@@ -31,10 +32,10 @@ rclpy = pytest.importorskip("rclpy")
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
 from rcl_interfaces.srv import GetParameters, SetParameters  # noqa: E402
-from rclpy.executors import MultiThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
+from std_msgs.msg import Int32  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from trajectory_msgs.msg import JointTrajectory  # noqa: E402
 from visualization_msgs.msg import MarkerArray  # noqa: E402
@@ -158,13 +159,13 @@ def _as_msg(name: str, value: Any) -> Any:
 
 
 class Ros:
-    """One rclpy context and a spinning multi-threaded executor shared by a test module."""
+    """One rclpy context and a spinning :class:`HandOffExecutor` (as ``main`` uses) shared by a test module."""
 
     def __init__(self, domain_id: int | None = None) -> None:
         self.context = rclpy.Context()
         kw = {} if domain_id is None else {"domain_id": domain_id}
         rclpy.init(context=self.context, args=[], **kw)
-        self.executor = MultiThreadedExecutor(num_threads=6, context=self.context)
+        self.executor = node_mod.HandOffExecutor(num_threads=6, context=self.context)
         self.thread = threading.Thread(target=self.executor.spin, daemon=True)
         self.thread.start()
         self.nodes: list[Node] = []
@@ -320,6 +321,59 @@ def test_start_is_the_parameter_then_the_joint_state_then_the_default():
     assert source == "default" and q[0] == 3.0
 
 
+def test_display_work_waits_for_quiet_input_but_at_most_the_max_delay():
+    assert node_mod.display_wait(since=10.0, now=10.0, quiet=0.05, max_delay=1.0) == 0.05
+    assert node_mod.display_wait(since=10.0, now=10.5, quiet=0.05, max_delay=1.0) == 0.05
+    assert node_mod.display_wait(since=10.0, now=10.98, quiet=0.05, max_delay=1.0) == pytest.approx(0.02)
+    assert node_mod.display_wait(since=10.0, now=11.0, quiet=0.05, max_delay=1.0) == 0.0
+    assert node_mod.display_wait(since=10.0, now=13.0, quiet=0.05, max_delay=1.0) == 0.0
+
+
+# --------------------------------------------------------------------------- executor
+
+
+def test_hand_off_executor_runs_each_callback_once_and_hands_it_to_its_pool_once(monkeypatch):
+    context = rclpy.Context()
+    rclpy.init(context=context, args=[])
+    executor = node_mod.HandOffExecutor(num_threads=2, context=context)
+    pool = executor._executor
+    handed = []
+    submit = ThreadPoolExecutor.submit
+
+    def counting_submit(self, fn, /, *args, **kwargs):
+        if self is pool:
+            handed.append(fn)
+        return submit(self, fn, *args, **kwargs)
+
+    monkeypatch.setattr(ThreadPoolExecutor, "submit", counting_submit)
+    node = Node("hand_off", context=context, namespace=f"/t{next(_ns)}")
+    received, cv = [], threading.Condition()
+
+    def on_message(msg: Int32) -> None:
+        with cv:
+            received.append(msg.data)
+            cv.notify_all()
+
+    node.create_subscription(Int32, "numbers", on_message, 100)
+    publisher = node.create_publisher(Int32, "numbers", 100)
+    executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    try:
+        for i in range(20):
+            publisher.publish(Int32(data=i))
+            with cv:
+                assert cv.wait_for(lambda: len(received) > i, TIMEOUT), f"message {i} not received"
+        assert received == list(range(20))
+        # rclpy's own MultiThreadedExecutor hands a queued callback to its pool again and again
+        assert len(handed) == 20, f"{len(handed)} pool work items for 20 callbacks"
+    finally:
+        executor.shutdown(timeout_sec=10.0)
+        spinner.join(timeout=10.0)
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+
 # --------------------------------------------------------------------------- behaviour
 
 
@@ -425,6 +479,111 @@ def test_burst_of_obstacle_messages_is_fully_applied_and_last_trajectory_is_vali
         chk, setup = checker_for(scenario, [AddObstacle(o) for o in burst])
         _, q, _, _ = trajectory_arrays(client.trajectories[-1])
         assert chk.path_valid(setup.cspace.lift(q)), "the last trajectory is valid in the final world"
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def record_publications(node: MPVPlannerNode) -> list[tuple[str, Any]]:
+    """``(output, message)`` of every later publication of the node, in publishing order."""
+    published: list[tuple[str, Any]] = []
+    for name, pub in (("trajectory", node._traj_pub), ("status", node._status_pub), ("markers", node._markers_pub)):
+        def publish(msg: Any, _name: str = name, _publish: Callable[[Any], None] = pub.publish) -> None:
+            published.append((_name, msg))
+            _publish(msg)
+        pub.publish = publish
+    return published
+
+
+def test_trajectory_is_published_before_its_status_and_census_and_markers_come_later(ros, scenario):
+    node, client = ros.planner()
+    try:
+        assert client.rank()[0] and client.query()[0]
+        with node._lock:
+            recoveries = node._recoveries
+        published = record_publications(node)
+        obstacle = next(c.obstacle for c in scenario.changes if isinstance(c, AddObstacle))
+        client.obstacles.publish(mm.create_obstacle_markers([obstacle], FRAME))
+        assert client.wait(lambda: any(name == "markers" for name, _ in published)), "markers follow"
+        names = [name for name, _ in published]
+        assert names[:2] == ["trajectory", "status"], names
+        status = {e.name: e for e in mm.read_status(published[1][1])}
+        assert status["recovery"].values["recoveries"] == str(recoveries + 1)
+        assert status["recovery"].values["trigger"] == "obstacles"
+        assert status["trajectory"].level == "OK" and status["trajectory"].values["valid"] == "true"
+        assert status["recovery"].values["valid_paths"] == "-1", "the census is not in the way of the status"
+        counted = next(k for k, (name, msg) in enumerate(published) if name == "status"
+                       and {e.name: e for e in mm.read_status(msg)}["recovery"].values["valid_paths"] != "-1")
+        assert 1 < counted < names.index("markers"), names
+        markers = published[names.index("markers")][1]
+        assert mm.read_active_path(markers) is not None
+        assert names.count("trajectory") == 1
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_markers_give_way_to_waiting_input_and_resume_where_they_stopped(ros):
+    node, client = ros.planner()
+    try:
+        ok, rank = client.rank()
+        assert ok and rank["ranked_paths"] > 3 and client.query()[0]
+        published = record_publications(node)
+        asked = itertools.count()
+        with node._lock:  # keeps the change worker out meanwhile
+            node._trace_cache = None
+            assert node._publish_markers(stop=lambda: next(asked) >= 3) is False
+            assert published == [] and len(node._trace_cache[1]) == 3, "nothing published, the work done is kept"
+            assert node._publish_markers(stop=lambda: False) is True
+        ((name, msg),) = published
+        assert name == "markers" and len(mm.read_path_markers(msg)) == rank["ranked_paths"]
+    finally:
+        ros.remove(node)
+        ros.remove(client)
+
+
+def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_input_waits(scenario):
+    chk, setup = checker_for(scenario)
+    rng = np.random.default_rng(3)
+    lo, hi = setup.cspace.nominal_lower, setup.cspace.nominal_upper
+    Q = rng.uniform(lo, hi, size=(41, len(lo)))
+    asked = []
+    view = node_mod._YieldingChecker(chk, lambda: asked.append(1) and False, states=8, motions=3)
+    np.testing.assert_array_equal(view.are_valid(Q), chk.are_valid(Q))
+    np.testing.assert_array_equal(view.motions_valid(Q[:-1], Q[1:]), chk.motions_valid(Q[:-1], Q[1:]))
+    assert view.path_valid(Q[:5]) == chk.path_valid(Q[:5]) and view.is_valid(Q[0]) == chk.is_valid(Q[0])
+    assert len(view.are_valid(Q[:0])) == 0 and len(view.motions_valid(Q[:0], Q[:0])) == 0
+    assert len(asked) >= 41 // 8 + 40 // 3, "asked before every batch"
+    assert view.cspace is chk.cspace and view.stats is chk.stats
+    stopping = node_mod._YieldingChecker(chk, lambda: True)
+    with pytest.raises(node_mod._GiveWay):
+        stopping.motions_valid(Q[:-1], Q[1:])
+
+
+def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(ros):
+    node, client = ros.planner()
+    try:
+        assert client.rank()[0] and client.query()[0]
+        published = record_publications(node)
+        with node._lock:  # keeps the change worker out meanwhile
+            p = node._planner
+            state = (p, p.checker, node._active)
+            node._last_census = None
+            assert node._census(state, stop=lambda: True) is False
+            assert node._last_census is None and published == [], "interrupted: nothing counted or published"
+            assert node._census(state, stop=lambda: False) is True
+            expected = p.recover(node._start()[0], node._goal(), census=True)
+        got = node._last_census
+        assert (got.valid_paths, got.feasible, got.mpv_bound) == (expected.valid_paths, expected.feasible,
+                                                                 expected.mpv_bound)
+        assert got.valid_paths >= 1
+        ((name, msg),) = published
+        status = {e.name: e for e in mm.read_status(msg)}
+        assert name == "status" and status["recovery"].values["valid_paths"] == str(expected.valid_paths)
+        assert client.query()[0]  # the same planner and checker, a new trajectory: the old census is moot
+        with node._lock:
+            node._last_census = None
+            assert node._census(state, stop=lambda: False) is True and node._last_census is None
     finally:
         ros.remove(node)
         ros.remove(client)
