@@ -58,6 +58,5 @@ def test_every_scenario_recovers_on_at_least_14_of_15_seeds(name):
         _check_run(run)
         assert run.rank.ranked_paths > 1
         methods.append(run.result.method)
-    print(name, methods)
     good = sum(m in ("ranked", "repaired") for m in methods)
     assert good >= 14, methods
