@@ -590,7 +590,15 @@ class CollisionChecker:
         return True
 
     def motions_valid(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
-        """Validity of many straight motions A[i] -> B[i] at once.
+        """Validity of many straight motions A[i] -> B[i] at once: (E,) bool.
+
+        Every state of every motion is decided; see :meth:`motions_status`.
+        """
+        return self.motions_status(A, B, ends_known_valid=ends_known_valid)[0]
+
+    def motions_status(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False,
+                       stop_at_first_invalid: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """Validity of many straight motions A[i] -> B[i] at once, possibly undecided.
 
         Every motion is checked at every state at most ``resolution`` apart (the same
         states as :meth:`motion_states`), but coarse-to-fine and in a few batched rounds
@@ -603,9 +611,14 @@ class CollisionChecker:
             A, B: (E, n) start and end configurations.
             ends_known_valid: the caller has already checked every A[i] and B[i] (e.g.
                 roadmap nodes with valid marks); they are not checked again.
+            stop_at_first_invalid: the caller needs all motions valid or none (a
+                path): rounds run whatever the batch size, and checking stops after
+                the first round that finds an invalid motion.
 
         Returns:
-            (E,) bool.
+            ``(valid, decided)``, (E,) bool each: ``valid`` is True for a motion
+            checked at every state and found valid; ``decided`` is False only for
+            motions left unfinished by ``stop_at_first_invalid``.
 
         Notes:
             O(total states) checks in at most ``len(_ROUNDS) + 1`` batches; the round
@@ -616,7 +629,7 @@ class CollisionChecker:
         B = np.atleast_2d(np.asarray(B, dtype=float))
         E = len(A)
         if E == 0:
-            return np.zeros(0, dtype=bool)
+            return np.zeros(0, dtype=bool), np.ones(0, dtype=bool)
         cs = self.cspace
         diff = cs.difference(A, B)
         steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
@@ -632,7 +645,7 @@ class CollisionChecker:
         lo = 2 if ends_known_valid else 0
         for hi in (*_ROUNDS, np.inf):
             rest = (prio >= lo) & ok[edge_of]
-            if np.count_nonzero(rest) <= _ONE_BATCH:
+            if np.count_nonzero(rest) <= _ONE_BATCH and not stop_at_first_invalid:
                 hi = np.inf  # a batch has a fixed cost: finish small remainders at once
             sel = np.flatnonzero(rest & (prio < hi))
             lo = hi
@@ -645,9 +658,10 @@ class CollisionChecker:
                 states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
             bad = ~self.are_valid(states)
             ok[e[bad]] = False
-            if not ok.any():
-                break
-        return ok
+            if not ok.any() or (stop_at_first_invalid and bad.any()):
+                unfinished = np.bincount(edge_of[(prio >= lo) & ok[edge_of]], minlength=E) > 0
+                return ok & ~unfinished, ~ok | ~unfinished
+        return ok, np.ones(E, dtype=bool)
 
     def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
         """Validity of the states halfway between the states :meth:`motions_valid` checks.

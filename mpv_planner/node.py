@@ -1066,8 +1066,9 @@ class MPVPlannerNode(Node):
         self._last_result = result
         if not result.success:
             return self._recovery_failed(result, result.reason)
-        if not p.checker.path_valid(result.path):  # never publish an invalid trajectory
-            return self._recovery_failed(result, "the recovery path is invalid in the current C-space; not published")
+        # no second check here: recover() returns a path only after validating every
+        # motion of it in this C-space (and, for ranked and repaired paths, the
+        # midpoints too), under the same lock; a failed check is method "failed" above
         v = self._values
         try:
             traj = timed_reduced_path(result, self._cfg.robot, p.cspace, v["trajectory.velocity_scaling"],
@@ -1080,7 +1081,7 @@ class MPVPlannerNode(Node):
         self._recovery_error = ""
         self._active = _Active(np.asarray(result.path, dtype=float).copy(), tuple(result.joint_names),
                                len(traj.times), float(traj.duration), result.method, int(result.path_rank))
-        self._valid_memo = ((id(self._active), id(p.checker)), True)  # checked above: the status needs no recheck
+        self._valid_memo = ((id(self._active), id(p.checker)), True)  # recover() checked it: the status needs no recheck
         since = "" if received is None else f", {1e3 * (time.perf_counter() - received):.1f} ms after the input arrived"
         self.get_logger().info(
             f"published trajectory ({trigger}): {result.method}, {result.nodes} nodes, cost {result.cost:.3f}, "

@@ -197,7 +197,7 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
             q.attempts += 1
             if np.any(rm.node_mark[p] != VALID) or np.any(rm.edge_mark[e] == INVALID):
                 continue
-            if not rm.mark_edges(q.checker, q.cspace, e).all():
+            if not rm.mark_edges(q.checker, q.cspace, e, stop_at_first_invalid=True).all():
                 continue
             path = _assemble(q, p)
             if path is not None and _verified(q, path, e):
@@ -215,6 +215,7 @@ _LOOKAHEAD_ATTACH = 4
 """Start or goal attachments checked per repair batch once one on the path is unknown."""
 _ATTACH_CANDIDATES = 200
 """Nearest usable nodes offered as attachments of the start and the goal (checked lazily)."""
+_STOP_EARLY = True
 
 
 def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
@@ -351,7 +352,11 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
                 side = ranked_pool[(ranked_pool >= lo) & (ranked_pool < hi)]
                 pick.append(side[:_LOOKAHEAD_ATTACH])
         batch = np.unique(np.concatenate(pick))
-        ok = q.checker.motions_valid(X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True)
+        # all or nothing for the path: stop at the first round that breaks a motion
+        # (the lookahead's unfinished motions stay unknown)
+        ok, decided = q.checker.motions_status(X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True,
+                                               stop_at_first_invalid=_STOP_EARLY)
+        batch, ok = batch[decided], ok[decided]
         motion_mark[batch] = np.where(ok, VALID, INVALID)
         roadmap_part = batch < E
         rm.edge_mark[batch[roadmap_part]] = motion_mark[batch[roadmap_part]]

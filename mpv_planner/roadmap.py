@@ -284,10 +284,13 @@ class Roadmap:
             self.node_mark[todo] = np.where(ok, VALID, INVALID)
         return self.node_mark[idx] == VALID
 
-    def mark_edges(self, checker: CollisionChecker, cspace: ConfigurationSpace, eidx: np.ndarray) -> np.ndarray:
+    def mark_edges(self, checker: CollisionChecker, cspace: ConfigurationSpace, eidx: np.ndarray,
+                   stop_at_first_invalid: bool = False) -> np.ndarray:
         """Check the still-unknown edges among ``eidx`` (projected into ``cspace``) in one batch.
 
-        An edge with an invalid end is invalid without a motion check.
+        An edge with an invalid end is invalid without a motion check. With
+        ``stop_at_first_invalid`` (the edges of one path: all or nothing) checking stops
+        once one edge is found invalid, and unfinished edges stay ``UNKNOWN``.
 
         Returns:
             (len(eidx),) bool validity of the edges in ``eidx``.
@@ -302,8 +305,9 @@ class Roadmap:
             if rest.size:
                 A = cspace.constrain(self.nodes[self.edges[rest, 0]])
                 B = cspace.constrain(self.nodes[self.edges[rest, 1]])
-                ok = checker.motions_valid(A, B, ends_known_valid=True)
-                self.edge_mark[rest] = np.where(ok, VALID, INVALID)
+                ok, decided = checker.motions_status(A, B, ends_known_valid=True,
+                                                     stop_at_first_invalid=stop_at_first_invalid)
+                self.edge_mark[rest[decided]] = np.where(ok[decided], VALID, INVALID)
         return self.edge_mark[eidx] == VALID
 
     # ------------------------------------------------------------------ persistence

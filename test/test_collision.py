@@ -118,6 +118,24 @@ def test_batched_coarse_to_fine_motions_agree_with_checking_every_state():
     assert checker.motions_valid(A, B).tolist() == brute
 
 
+def test_stopping_at_the_first_invalid_motion_leaves_the_rest_undecided_never_wrong():
+    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
+    rng = np.random.default_rng(13)
+    A = checker.cspace.sample(rng, 40)
+    B = checker.cspace.sample(rng, 40)
+    truth = checker.motions_valid(A, B)
+    assert not truth.all() and truth.any()
+    n0 = checker.stats.states
+    valid, decided = checker.motions_status(A, B, stop_at_first_invalid=True)
+    n1 = checker.stats.states
+    full = checker.motions_status(A, B)
+    assert (n1 - n0) < checker.stats.states - n1, "stopping early checks fewer states"
+    assert not decided.all() and (decided & ~valid).any()
+    np.testing.assert_array_equal(valid[decided], truth[decided])
+    assert not valid[~decided].any()
+    assert full[1].all() and full[0].tolist() == truth.tolist()
+
+
 def test_motions_with_known_valid_ends_skip_the_end_checks_only():
     checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
     rng = np.random.default_rng(12)
