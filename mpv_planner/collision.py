@@ -102,7 +102,7 @@ def obb_overlap(Ra: np.ndarray, ca: np.ndarray, ha: np.ndarray, Rb: np.ndarray, 
 class CollisionStats:
     """Counters of the work a checker did (reset with :meth:`reset`)."""
 
-    __slots__ = ("states", "motions", "narrow", "distance")
+    __slots__ = ("states", "motions", "narrow", "exact", "distance")
 
     def __init__(self) -> None:
         self.reset()
@@ -112,11 +112,13 @@ class CollisionStats:
         self.states = 0
         self.motions = 0
         self.narrow = 0
+        self.exact = 0
         self.distance = 0
 
     def as_dict(self) -> dict[str, int]:
         """Counters as a dict."""
-        return {"states": self.states, "motions": self.motions, "narrow": self.narrow, "distance": self.distance}
+        return {"states": self.states, "motions": self.motions, "narrow": self.narrow, "exact": self.exact,
+                "distance": self.distance}
 
 
 def compute_allowed_pairs(
@@ -239,6 +241,7 @@ class CollisionChecker:
         prims = robot.primitives
         self._prim_radius = np.array([p.bounding_radius for p in prims])
         self._prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
+        self._prim_is_box = np.array([p.shape == "box" for p in prims], dtype=bool)
         self._prim_objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
         self._prim_objs2 = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
         if allowed is None:
@@ -332,6 +335,7 @@ class CollisionChecker:
         self._obs_c_local = np.einsum("oj,oji->oi", self._obs_c, self._obs_R)  # R_o^T c_o
         self._obs_is_cyl = np.array([o.shape == "cylinder" for o in obs], dtype=bool)
         self._obs_is_sph = np.array([o.shape == "sphere" for o in obs], dtype=bool)
+        self._obs_is_box = np.array([o.shape == "box" for o in obs], dtype=bool)
         self._obs_round = self._obs_is_cyl | self._obs_is_sph
 
     def _refresh_static(self) -> None:
@@ -510,6 +514,8 @@ class CollisionChecker:
                                    self._obs_R[o_idx], self._obs_c[o_idx], self._obs_half[o_idx])
                 s_idx, p_idx, o_idx = s_idx[keep], p_idx[keep], o_idx[keep]
             if s_idx.size:
+                s_idx, p_idx, o_idx = self._box_pairs_world(s_idx, p_idx, o_idx, Rw, Cw, colliding)
+            if s_idx.size:
                 self._narrow_world(s_idx, p_idx, o_idx, Rw, Cw, colliding)
         if self._self_a.size:
             # link-level spheres first
@@ -539,8 +545,33 @@ class CollisionChecker:
                                    Rw[s_idx, b_idx], Cw[s_idx, b_idx], self._prim_half[b_idx])
                 s_idx, a_idx, b_idx = s_idx[keep], a_idx[keep], b_idx[keep]
             if s_idx.size:
+                s_idx, a_idx, b_idx = self._box_pairs_self(s_idx, a_idx, b_idx, Rw, Cw, colliding)
+            if s_idx.size:
                 self._narrow_self(s_idx, a_idx, b_idx, Rw, Cw, colliding)
         return ~colliding
+
+    # Two boxes collide exactly when no separating axis among the 15 of the SAT test
+    # exists: for box-box pairs the SAT test without margin is the narrow phase, and
+    # FCL is called only for pairs with a cylinder or a sphere.
+    def _box_pairs_world(self, s_idx, p_idx, o_idx, Rw, Cw, colliding):
+        box = self._prim_is_box[p_idx] & self._obs_is_box[o_idx]
+        if box.any():
+            sb, pb, ob = s_idx[box], p_idx[box], o_idx[box]
+            hit = obb_overlap(Rw[sb, pb], Cw[sb, pb], self._prim_half[pb], self._obs_R[ob], self._obs_c[ob],
+                              self._obs_half[ob], margin=0.0)
+            colliding[sb[hit]] = True
+            self.stats.exact += int(box.sum())
+        return s_idx[~box], p_idx[~box], o_idx[~box]
+
+    def _box_pairs_self(self, s_idx, a_idx, b_idx, Rw, Cw, colliding):
+        box = self._prim_is_box[a_idx] & self._prim_is_box[b_idx]
+        if box.any():
+            sb, ab, bb = s_idx[box], a_idx[box], b_idx[box]
+            hit = obb_overlap(Rw[sb, ab], Cw[sb, ab], self._prim_half[ab], Rw[sb, bb], Cw[sb, bb],
+                              self._prim_half[bb], margin=0.0)
+            colliding[sb[hit]] = True
+            self.stats.exact += int(box.sum())
+        return s_idx[~box], a_idx[~box], b_idx[~box]
 
     # ------------------------------------------------------------------ public API
     def are_valid(self, Q: np.ndarray) -> np.ndarray:
