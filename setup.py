@@ -27,6 +27,7 @@ setup(
         "ompl>=2.0",
         "pyyaml>=6",
         "matplotlib>=3.7",
+        "threadpoolctl>=3.1",
     ],
     extras_require={
         "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces"],

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
+from .blas import limit_blas_threads
 from .errors import MpvError
 from .resources import SCENARIO_NAMES
 
@@ -141,6 +142,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``mpv`` console script."""
     args = build_parser().parse_args(argv)
+    limit_blas_threads()
     try:
         return int(args.func(args) or 0)
     except MpvError as e:

@@ -83,6 +83,7 @@ from visualization_msgs.msg import MarkerArray
 
 import mpv_msgs_py as mm
 
+from .blas import limit_blas_threads
 from .changes import Change, LockJoint
 from .cspace import ConfigurationSpace
 from .errors import MpvError, PlanningError
@@ -1378,6 +1379,7 @@ class MPVPlannerNode(Node):
 
 def main(args: Sequence[str] | None = None) -> int:
     """Entry point of ``mpv_planner_node`` (``--ros-args -p name:=value ...``)."""
+    limit_blas_threads()
     rclpy.init(args=args)
     node = None
     code = 0
