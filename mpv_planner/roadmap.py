@@ -74,6 +74,36 @@ def _valid_samples(checker: CollisionChecker, rng: np.random.Generator, samples:
     return np.vstack(found) if found else np.zeros((0, checker.cspace.dim))
 
 
+def _connect(checker: CollisionChecker, nodes: np.ndarray, first: int, k: int
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Valid edges from ``nodes[first:]`` to their K nearest nodes (all of ``nodes``).
+
+    Every node must be a checked valid configuration (its ends are not re-checked).
+
+    Returns:
+        ``(edges, visibility, lengths)``: (E, 2) unique pairs i < j, the successful
+        connections out of each of ``nodes[first:]``'s own K attempts, and edge lengths.
+    """
+    cs = checker.cspace
+    N = len(nodes)
+    X, box = kdtree_coordinates(cs, nodes)
+    kk = min(k + 1, N)
+    _, nbr = cKDTree(X, boxsize=box).query(X[first:], k=kk)
+    nbr = np.asarray(nbr).reshape(N - first, kk)[:, 1:]
+    src = np.repeat(np.arange(first, N), nbr.shape[1])
+    dst = nbr.reshape(-1)
+    keep = dst < N
+    src, dst = src[keep], dst[keep]
+    a, b = np.minimum(src, dst), np.maximum(src, dst)
+    pairs = np.unique(np.stack([a, b], axis=1), axis=0)
+    good = pairs[checker.motions_valid(nodes[pairs[:, 0]], nodes[pairs[:, 1]], ends_known_valid=True)]
+    good_set = set(map(tuple, good.tolist()))
+    success = np.array([(x, y) in good_set for x, y in zip(a.tolist(), b.tolist())], dtype=bool)
+    visibility = np.bincount(src[success] - first, minlength=N - first).astype(int)
+    lengths = np.asarray(cs.distance(nodes[good[:, 0]], nodes[good[:, 1]]), dtype=float).reshape(-1)
+    return good.astype(np.int64), visibility, lengths
+
+
 @dataclass
 class Roadmap:
     """A PRM roadmap.
@@ -164,30 +194,11 @@ class Roadmap:
         rng = np.random.default_rng(seed)
         limit = max(1000, samples * max_attempts_factor)
         nodes = np.vstack([start[None], goal[None], _valid_samples(checker, rng, samples, limit)])
-        N = len(nodes)
-        X, box = kdtree_coordinates(cs, nodes)
-        tree = cKDTree(X, boxsize=box)
-        kk = min(k + 1, N)
-        _, nbr = tree.query(X, k=kk)
-        nbr = np.asarray(nbr).reshape(N, kk)[:, 1:]
-        src = np.repeat(np.arange(N), nbr.shape[1])
-        dst = nbr.reshape(-1)
-        ok_idx = dst < N
-        src, dst = src[ok_idx], dst[ok_idx]
-        a, b = np.minimum(src, dst), np.maximum(src, dst)
-        pairs = np.unique(np.stack([a, b], axis=1), axis=0)
-        # every node is a checked valid sample (or the checked start/goal)
-        valid = checker.motions_valid(nodes[pairs[:, 0]], nodes[pairs[:, 1]], ends_known_valid=True)
-        good = pairs[valid]
-        # visibility: successful connections among each node's own K attempts
-        good_set = set(map(tuple, good.tolist()))
-        success = np.array([(x, y) in good_set for x, y in zip(a.tolist(), b.tolist())], dtype=bool)
-        visibility = np.bincount(src[success], minlength=N).astype(int)
-        lengths = cs.distance(nodes[good[:, 0]], nodes[good[:, 1]])
+        good, visibility, lengths = _connect(checker, nodes, 0, k)
         rm = cls(
             nodes=nodes,
-            edges=good.astype(np.int64),
-            lengths=np.asarray(lengths, dtype=float),
+            edges=good,
+            lengths=lengths,
             visibility=visibility,
             k=int(k),
             key=dict(key or {}),
@@ -222,32 +233,15 @@ class Roadmap:
         """
         t0 = time.perf_counter()
         checks0 = checker.stats.states
-        cs = checker.cspace
         rng = np.random.default_rng(seed)
         new = _valid_samples(checker, rng, samples, max(1000, samples * max_attempts_factor))
-        N0 = self.n_nodes
         nodes = np.vstack([self.nodes, new])
-        N = len(nodes)
-        X, box = kdtree_coordinates(cs, nodes)
-        kk = min(self.k + 1, N)
-        _, nbr = cKDTree(X, boxsize=box).query(X[N0:], k=kk)
-        nbr = np.asarray(nbr).reshape(N - N0, kk)[:, 1:]
-        src = np.repeat(np.arange(N0, N), nbr.shape[1])
-        dst = nbr.reshape(-1)
-        keep = dst < N
-        src, dst = src[keep], dst[keep]
-        a, b = np.minimum(src, dst), np.maximum(src, dst)
-        pairs = np.unique(np.stack([a, b], axis=1), axis=0)
-        valid = checker.motions_valid(nodes[pairs[:, 0]], nodes[pairs[:, 1]], ends_known_valid=True)
-        good = pairs[valid]
-        good_set = set(map(tuple, good.tolist()))
-        success = np.array([(x, y) in good_set for x, y in zip(a.tolist(), b.tolist())], dtype=bool)
-        visibility = np.bincount(src[success] - N0, minlength=N - N0).astype(int)
+        good, visibility, lengths = _connect(checker, nodes, self.n_nodes, self.k)
         self.nodes = nodes
-        self.edges = np.vstack([self.edges, good.astype(np.int64)])
-        self.lengths = np.concatenate([self.lengths, cs.distance(nodes[good[:, 0]], nodes[good[:, 1]])])
+        self.edges = np.vstack([self.edges, good])
+        self.lengths = np.concatenate([self.lengths, lengths])
         self.visibility = np.concatenate([self.visibility, visibility])
-        self.node_mark = np.concatenate([self.node_mark, np.full(N - N0, VALID, dtype=self.node_mark.dtype)])
+        self.node_mark = np.concatenate([self.node_mark, np.full(len(new), VALID, dtype=self.node_mark.dtype)])
         self.edge_mark = np.concatenate([self.edge_mark, np.full(len(good), VALID, dtype=self.edge_mark.dtype)])
         self.build_time += time.perf_counter() - t0
         self.checks += checker.stats.states - checks0

@@ -112,11 +112,8 @@ def test_build_refuses_an_invalid_start(setup):
         Roadmap.build(checker, np.array([1.35, 0.0, 0.0]), GOAL, samples=10)
 
 
-def test_grow_adds_valid_nodes_and_edges_and_keeps_the_old_ones():
-    robot = RobotModel.from_name("planar_3dof")
-    cs = ConfigurationSpace.from_robot(robot)
-    world = World.from_obstacles([Obstacle("p", "cylinder", (0.1, 0.6), (0.2, 1.0, 0.3))], frame=robot.root_link)
-    checker = CollisionChecker(robot, world, cs, CheckerSettings(resolution=0.02))
+def test_grow_adds_valid_nodes_and_edges_and_keeps_the_old_ones(setup):
+    _, cs, _, checker, _ = setup
     rm = Roadmap.build(checker, START, GOAL, samples=40, k=5, seed=3)
     nodes, edges = rm.nodes.copy(), rm.edges.copy()
     added = rm.grow(checker, 30, seed=4)
