@@ -140,16 +140,8 @@ def _attach(q: _Query, x: np.ndarray, cand: np.ndarray) -> int | None:
     return int(order[hit[0]]) if hit.size else None
 
 
-def _assemble(q: _Query, node_path: np.ndarray) -> np.ndarray | None:
-    """[S_a] + path[ia..ib] + [S_b] for the nearest reachable attachment vertices."""
-    ia = _attach(q, q.Sa, node_path)
-    if ia is None:
-        return None
-    ib_rel = _attach(q, q.Sb, node_path[ia:])
-    if ib_rel is None:
-        return None
-    ib = ia + ib_rel
-    core = q.cspace.constrain(q.roadmap.nodes[node_path[ia : ib + 1]])
+def _with_ends(q: _Query, core: np.ndarray) -> np.ndarray:
+    """[S_a] + core + [S_b], leaving out an end that ``core`` already starts or ends at."""
     parts = [core]
     if q.cspace.distance(core[0], q.Sa) >= 1e-12:
         parts.insert(0, q.Sa[None])
@@ -158,26 +150,37 @@ def _assemble(q: _Query, node_path: np.ndarray) -> np.ndarray | None:
     return np.vstack(parts)
 
 
-def _verified(q: _Query, path: np.ndarray, edge_ids: np.ndarray | None = None) -> bool:
+def _assemble(q: _Query, node_path: np.ndarray, edge_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """[S_a] + path[ia..ib] + [S_b] for the nearest reachable attachment vertices.
+
+    Returns:
+        The path and, per segment, the roadmap edge it runs along (-1 for an
+        attachment to S_a or S_b); None when S_a or S_b reaches no path vertex.
+    """
+    ia = _attach(q, q.Sa, node_path)
+    if ia is None:
+        return None
+    ib_rel = _attach(q, q.Sb, node_path[ia:])
+    if ib_rel is None:
+        return None
+    ib = ia + ib_rel
+    core = q.cspace.constrain(q.roadmap.nodes[node_path[ia : ib + 1]])
+    head = [-1] * int(q.cspace.distance(core[0], q.Sa) >= 1e-12)  # as _with_ends adds them
+    tail = [-1] * int(q.cspace.distance(core[-1], q.Sb) >= 1e-12)
+    return _with_ends(q, core), np.concatenate([head, np.asarray(edge_ids)[ia:ib], tail]).astype(np.int64)
+
+
+def _verified(q: _Query, path: np.ndarray, segment_edges: np.ndarray) -> bool:
     """Final check of a found path at twice the checker's resolution (the midpoints
     between the states already checked); roadmap edges that fail it are marked invalid
     so the search does not offer them again.
 
-    ``edge_ids`` are the roadmap edges the path may use (a path segment whose two ends
-    are an edge's projected ends is that edge).
+    ``segment_edges`` are the roadmap edges of the path's segments (-1: not an edge).
     """
     ok = q.checker.midpoints_valid(path[:-1], path[1:])
-    if ok.all():
-        return True
-    if edge_ids is not None and len(edge_ids):
-        rm, cs = q.roadmap, q.cspace
-        for i in np.flatnonzero(~ok).tolist():
-            for e in np.asarray(edge_ids).tolist():
-                u, v = cs.constrain(rm.nodes[rm.edges[e]])
-                if (np.allclose(u, path[i]) and np.allclose(v, path[i + 1])) or \
-                        (np.allclose(v, path[i]) and np.allclose(u, path[i + 1])):
-                    rm.edge_mark[e] = INVALID
-    return False
+    bad = segment_edges[~ok]
+    q.roadmap.edge_mark[bad[bad >= 0]] = INVALID
+    return bool(ok.all())
 
 
 def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, str]:
@@ -199,9 +202,9 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
                 continue
             if not rm.mark_edges(q.checker, q.cspace, e, stop_at_first_invalid=True).all():
                 continue
-            path = _assemble(q, p)
-            if path is not None and _verified(q, path, e):
-                return path, rank, f"ranked path {rank} is valid in the changed C-space"
+            found = _assemble(q, p, e)
+            if found is not None and _verified(q, *found):
+                return found[0], rank, f"ranked path {rank} is valid in the changed C-space"
         start, group = stop, n
     return None, -1, f"all {n} ranked paths are invalid in the changed C-space"
 
@@ -215,7 +218,6 @@ _LOOKAHEAD_ATTACH = 4
 """Start or goal attachments checked per repair batch once one on the path is unknown."""
 _ATTACH_CANDIDATES = 200
 """Nearest usable nodes offered as attachments of the start and the goal (checked lazily)."""
-_STOP_EARLY = True
 
 
 def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
@@ -280,14 +282,13 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     # attachments are offered nearest first, in a window that widens only when the
     # graph is disconnected: far attachments are straight-line shortcuts that the search
     # would otherwise try (and usually fail) before any path through the roadmap
-    first_att = E
     window = 3 * q.connect
     offered = np.ones(len(ends), dtype=bool)
 
     def offer(w: int) -> None:
-        offered[first_att:] = False
-        offered[first_att : first_att + min(w, a_nodes.size)] = True
-        offered[first_att + a_nodes.size : first_att + a_nodes.size + min(w, b_nodes.size)] = True
+        offered[E:] = False
+        offered[E : E + min(w, a_nodes.size)] = True
+        offered[E + a_nodes.size : E + a_nodes.size + min(w, b_nodes.size)] = True
 
     offer(window)
     node_batch = _LOOKAHEAD_NODES
@@ -319,13 +320,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
                 motion_mark[bad] = INVALID
                 rm.edge_mark[bad[bad < E]] = INVALID
                 continue
-            inner = sp_nodes[1:-1]
-            parts = [P[inner]]
-            if cs.distance(P[inner[0]], q.Sa) >= 1e-12:
-                parts.insert(0, q.Sa[None])
-            if cs.distance(P[inner[-1]], q.Sb) >= 1e-12:
-                parts.append(q.Sb[None])
-            return np.vstack(parts), "repaired through the roadmap with invalid nodes and edges masked"
+            return _with_ends(q, P[sp_nodes[1:-1]]), "repaired through the roadmap with invalid nodes and edges masked"
         db = distances(graph, vb)
         if unknown_nodes.size:
             f = da + db
@@ -347,7 +342,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         pick = [ranked_pool[: max(_LOOKAHEAD_EDGES, unknown_motions.size)], unknown_motions]
         # an unknown attachment on the path: its end's next candidates in the same batch
         # (when the nearest fail, many usually do)
-        for lo, hi in ((first_att, first_att + a_nodes.size), (first_att + a_nodes.size, len(ends))):
+        for lo, hi in ((E, E + a_nodes.size), (E + a_nodes.size, len(ends))):
             if np.any((unknown_motions >= lo) & (unknown_motions < hi)):
                 side = ranked_pool[(ranked_pool >= lo) & (ranked_pool < hi)]
                 pick.append(side[:_LOOKAHEAD_ATTACH])
@@ -355,7 +350,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         # all or nothing for the path: stop at the first round that breaks a motion
         # (the lookahead's unfinished motions stay unknown)
         ok, decided = q.checker.motions_status(X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True,
-                                               stop_at_first_invalid=_STOP_EARLY)
+                                               stop_at_first_invalid=True)
         batch, ok = batch[decided], ok[decided]
         motion_mark[batch] = np.where(ok, VALID, INVALID)
         roadmap_part = batch < E
