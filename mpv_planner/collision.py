@@ -355,7 +355,7 @@ class CollisionChecker:
         self._static_for = sig
         self._lp_active[:] = True
         self._glink_world[:] = True
-        free = set(self.cspace.free_joints) & set(self.cspace.joint_names)
+        free = set(self.cspace.free_joints)
         lj = self.robot.link_joints
         const_lp = np.array([not ((lj[a] ^ lj[b]) & free) for a, b in zip(self._lp_a.tolist(), self._lp_b.tolist())],
                             dtype=bool)
@@ -656,14 +656,10 @@ class CollisionChecker:
             sizes trade the fixed cost of a batch against the states an early failure
             saves.
         """
-        A = np.atleast_2d(np.asarray(A, dtype=float))
-        B = np.atleast_2d(np.asarray(B, dtype=float))
+        A, diff, steps = self._motions(A, B)
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool), np.ones(0, dtype=bool)
-        cs = self.cspace
-        diff = cs.difference(A, B)
-        steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
         self.stats.motions += E
         # priority of every state of every motion: its position in the coarse-to-fine
         # order of its motion (0, 1 = endpoints)
@@ -683,11 +679,7 @@ class CollisionChecker:
             if sel.size == 0:
                 continue
             e = edge_of[sel]
-            t = index[sel] / steps[e]
-            states = A[e] + t[:, None] * diff[e]
-            if np.any(cs.continuous):
-                states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
-            bad = ~self.are_valid(states)
+            bad = ~self.are_valid(self._along(A, diff, e, index[sel] / steps[e]))
             ok[e[bad]] = False
             if not ok.any() or (stop_at_first_invalid and bad.any()):
                 unfinished = np.bincount(edge_of[(prio >= lo) & ok[edge_of]], minlength=E) > 0
@@ -707,21 +699,30 @@ class CollisionChecker:
         Returns:
             (E,) bool.
         """
-        A = np.atleast_2d(np.asarray(A, dtype=float))
-        B = np.atleast_2d(np.asarray(B, dtype=float))
+        A, diff, steps = self._motions(A, B)
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool)
-        cs = self.cspace
-        diff = cs.difference(A, B)
-        steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
         offsets = np.concatenate([[0], np.cumsum(steps)[:-1]])
         edge_of = np.repeat(np.arange(E), steps)
         t = (np.arange(steps.sum()) - offsets[edge_of] + 0.5) / steps[edge_of]
-        states = A[edge_of] + t[:, None] * diff[edge_of]
+        return np.logical_and.reduceat(self.are_valid(self._along(A, diff, edge_of, t)), offsets)
+
+    def _motions(self, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(A, B - A, steps)`` of straight motions: the difference respects continuous
+        joints, ``steps`` is the number of intervals at most ``resolution`` long."""
+        A = np.atleast_2d(np.asarray(A, dtype=float))
+        diff = self.cspace.difference(A, np.atleast_2d(np.asarray(B, dtype=float)))
+        steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
+        return A, diff, steps
+
+    def _along(self, A: np.ndarray, diff: np.ndarray, motion: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """States at fractions ``t`` of motions ``motion``, continuous joints wrapped."""
+        states = A[motion] + t[:, None] * diff[motion]
+        cs = self.cspace
         if np.any(cs.continuous):
             states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
-        return np.logical_and.reduceat(self.are_valid(states), offsets)
+        return states
 
     def path_valid(self, path: np.ndarray) -> bool:
         """Whether every node and every segment of a full-configuration path is valid."""
