@@ -545,13 +545,23 @@ class _YieldingChecker:
             parts.append(self._checker.are_valid(Q[i:i + self._states]))
         return np.concatenate(parts)
 
-    def motions_valid(self, A: np.ndarray, B: np.ndarray, **options: Any) -> np.ndarray:
+    def _by_motions(self, check: Callable[..., Any], A: np.ndarray, B: np.ndarray, **options: Any) -> list:
         A, B = np.atleast_2d(np.asarray(A, dtype=float)), np.atleast_2d(np.asarray(B, dtype=float))
         parts = []
         for i in range(0, max(len(A), 1), self._motions):
             self._give_way()
-            parts.append(self._checker.motions_valid(A[i:i + self._motions], B[i:i + self._motions], **options))
-        return np.concatenate(parts)
+            parts.append(check(A[i:i + self._motions], B[i:i + self._motions], **options))
+        return parts
+
+    def motions_status(self, A: np.ndarray, B: np.ndarray, **options: Any) -> tuple[np.ndarray, np.ndarray]:
+        parts = self._by_motions(self._checker.motions_status, A, B, **options)
+        return np.concatenate([v for v, _ in parts]), np.concatenate([d for _, d in parts])
+
+    def motions_valid(self, A: np.ndarray, B: np.ndarray, **options: Any) -> np.ndarray:
+        return np.concatenate(self._by_motions(self._checker.motions_valid, A, B, **options))
+
+    def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        return np.concatenate(self._by_motions(self._checker.midpoints_valid, A, B))
 
     def path_valid(self, path: np.ndarray) -> bool:
         path = np.atleast_2d(np.asarray(path, dtype=float))
