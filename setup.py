@@ -28,6 +28,7 @@ setup(
         "pyyaml>=6",
         "matplotlib>=3.7",
         "threadpoolctl>=3.1",
+        "numba>=0.60",
     ],
     extras_require={
         "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces"],

@@ -5,11 +5,12 @@
 (locks and restricted ranges included), no robot primitive touching an obstacle, and
 no self-collision between link pairs outside the allowed set.
 
-The batched path runs numpy forward kinematics for the whole batch, then a
-conservative broad phase (primitive bounding sphere against the exact obstacle shape,
-and obstacle bounding sphere against the primitive's box), and calls FCL only for the
-pairs that survive it. The broad phase never discards a colliding pair, so the
-verdicts are those of FCL on every pair.
+The batched path runs compiled forward kinematics and a conservative broad phase for
+the whole batch (:mod:`mpv_planner.kernels`: link and primitive bounding spheres
+against boxes, then the separating-axis test of the boxes), decides box–box pairs
+exactly by the separating-axis test, and calls FCL only for the pairs with a
+cylinder or a sphere that survive. The broad phase never discards a colliding pair,
+so the verdicts are those of FCL (or the exact box test) on every pair.
 """
 
 from __future__ import annotations
@@ -22,12 +23,16 @@ from typing import Iterable
 import fcl
 import numpy as np
 
+from . import kernels
 from .cspace import ConfigurationSpace, wrap_angle
 from .errors import ConfigurationError, MpvError
 from .robot import Primitive, RobotModel
 from .world import Obstacle, World
 
 _MARGIN = 1e-9
+_SAT_MARGIN = 1e-6
+"""Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
+so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
 
 
@@ -52,51 +57,6 @@ def _primitive_corners(p: Primitive) -> np.ndarray:
     h = _local_half_extents(p.shape, p.size)
     c = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
     return c @ p.origin[:3, :3].T + p.origin[:3, 3]
-
-
-def obb_overlap(Ra: np.ndarray, ca: np.ndarray, ha: np.ndarray, Rb: np.ndarray, cb: np.ndarray, hb: np.ndarray,
-                margin: float = 1e-6) -> np.ndarray:
-    """Separating-axis test of oriented boxes, vectorised over a leading axis.
-
-    Args:
-        Ra, Rb: (M, 3, 3) box orientations (columns are the box axes in the world).
-        ca, cb: (M, 3) box centres.
-        ha, hb: (M, 3) half extents.
-        margin: slack added to every projected radius [m], so boxes closer than this
-            count as overlapping (keeps the test conservative under rounding).
-
-    Returns:
-        (M,) bool, False when a separating axis proves the boxes disjoint.
-
-    Notes:
-        The 15 axes of Gottschalk et al. (OBBTree, 1996). Used as a conservative
-        filter before FCL: a primitive lies inside its box, so disjoint boxes mean
-        disjoint primitives.
-    """
-    RaT = np.swapaxes(Ra, 1, 2)
-    R = RaT @ Rb  # Ra^T Rb
-    t = (RaT @ (cb - ca)[:, :, None])[:, :, 0]  # centre of b in a's frame
-    A = np.abs(R) + 1e-9
-    # face axes of a, then of b, then the 9 edge-edge axes, each on the survivors only
-    alive = ~np.any(np.abs(t) > ha + (A @ hb[:, :, None])[:, :, 0] + margin, axis=1)
-    idx = np.flatnonzero(alive)
-    if idx.size:
-        Ri, ti, Ai, hai, hbi = R[idx], t[idx], A[idx], ha[idx], hb[idx]
-        tb = (ti[:, None, :] @ Ri)[:, 0, :]
-        ok = ~np.any(np.abs(tb) > (hai[:, None, :] @ Ai)[:, 0, :] + hbi + margin, axis=1)
-        idx, Ri, ti, Ai, hai, hbi = idx[ok], Ri[ok], ti[ok], Ai[ok], hai[ok], hbi[ok]
-        ok = np.ones(idx.size, dtype=bool)
-        for i in range(3):
-            i1, i2 = (i + 1) % 3, (i + 2) % 3
-            for j in range(3):
-                j1, j2 = (j + 1) % 3, (j + 2) % 3
-                lhs = np.abs(ti[:, i2] * Ri[:, i1, j] - ti[:, i1] * Ri[:, i2, j])
-                rhs = (hai[:, i1] * Ai[:, i2, j] + hai[:, i2] * Ai[:, i1, j]
-                       + hbi[:, j1] * Ai[:, i, j2] + hbi[:, j2] * Ai[:, i, j1] + margin)
-                ok &= lhs <= rhs
-        alive[:] = False
-        alive[idx[ok]] = True
-    return alive
 
 
 class CollisionStats:
@@ -397,34 +357,11 @@ class CollisionChecker:
         lower = np.maximum(upper - self._prim_radius[:, None], d2)
         return lower, upper
 
-    def _world_candidates(self, Cl: np.ndarray, Rw: np.ndarray, Cw: np.ndarray, glink_world: np.ndarray):
-        """(state, primitive, obstacle) triples that may touch: link spheres against the
-        obstacles' boxes first, then the primitives of the links that pass, each
-        primitive's sphere against the obstacle's box."""
-        B, G = Cl.shape[:2]
-        O = len(self._obstacles)
-        local = (Cl.reshape(-1, 3) @ self._obs_R_cat).reshape(B, G, O, 3) - self._obs_c_local
-        ex = np.maximum(np.abs(local) - self._obs_half, 0.0)
-        r = self._glink_r[:, None] + _MARGIN
-        s_l, g_l, o_l = np.nonzero((np.einsum("bgoi,bgoi->bgo", ex, ex) <= (r * r)) & glink_world[None, :, None])
-        if s_l.size == 0:
-            e = np.zeros(0, dtype=int)
-            return e, e, e
-        P = self._glink_prims[g_l]  # (M, W), -1 padded
-        valid = P >= 0
-        Pc = np.where(valid, P, 0)
-        c = Cw[s_l[:, None], Pc]  # (M, W, 3)
-        Ro = self._obs_R[o_l]
-        loc = (c - self._obs_c[o_l][:, None, :]) @ Ro  # rows: R_o^T (c - c_o)
-        ex = np.maximum(np.abs(loc) - self._obs_half[o_l][:, None, :], 0.0)
-        rp = self._prim_radius[Pc] + _MARGIN
-        m, w = np.nonzero(valid & (np.einsum("mwi,mwi->mw", ex, ex) <= rp * rp))
-        return s_l[m], P[m, w], o_l[m]
-
-    def _narrow_world(self, s_idx, p_idx, o_idx, Rw, Cw, colliding: np.ndarray) -> None:
-        objs, obs, req = self._prim_objs, self._obs_objs, self._req
+    def _narrow(self, world: np.ndarray, pairs: np.ndarray, Rw, Cw, colliding: np.ndarray) -> None:
+        """FCL on the pairs the broad phase left open, skipping states already colliding."""
+        objs, objs2, obs, req = self._prim_objs, self._prim_objs2, self._obs_objs, self._req
         n = 0
-        for s, p, o in zip(s_idx.tolist(), p_idx.tolist(), o_idx.tolist()):
+        for s, p, o in world.tolist():
             if colliding[s]:
                 continue
             ob = objs[p]
@@ -433,12 +370,7 @@ class CollisionChecker:
             n += 1
             if fcl.collide(ob, obs[o], req, fcl.CollisionResult()) > 0:
                 colliding[s] = True
-        self.stats.narrow += n
-
-    def _narrow_self(self, s_idx, a_idx, b_idx, Rw, Cw, colliding: np.ndarray) -> None:
-        objs, objs2, req = self._prim_objs, self._prim_objs2, self._req
-        n = 0
-        for s, a, b in zip(s_idx.tolist(), a_idx.tolist(), b_idx.tolist()):
+        for s, a, b in pairs.tolist():
             if colliding[s]:
                 continue
             oa, ob = objs[a], objs2[b]
@@ -449,43 +381,6 @@ class CollisionChecker:
                 colliding[s] = True
         self.stats.narrow += n
 
-    def _surviving_prim_pairs(self, s_lp, lp_idx, Rw, Cw, RL, pL):
-        """Primitive pairs of the candidate link pairs whose primitives both reach the
-        other link's box (bounding sphere against box), as (a, b, state) index arrays."""
-        if s_lp.size == 0:
-            e = np.zeros(0, dtype=int)
-            return e, e, e
-        ga, gb = self._lp_ga[lp_idx], self._lp_gb[lp_idx]
-
-        def reach(g_self, g_other):
-            P = self._glink_prims[g_self]  # (M, W), -1 padded
-            valid = P >= 0
-            Pc = np.where(valid, P, 0)
-            lo = self._glinks[g_other]
-            Ro = RL[s_lp, lo]
-            co = pL[s_lp, lo] + (Ro @ self._glink_box_c[g_other][:, :, None])[:, :, 0]
-            local = (Cw[s_lp[:, None], Pc] - co[:, None]) @ Ro
-            ex = np.maximum(np.abs(local) - self._glink_box_h[g_other][:, None], 0.0)
-            r = self._prim_radius[Pc] + _MARGIN
-            ok = valid & (np.einsum("mpi,mpi->mp", ex, ex) <= r * r)
-            m, i = np.nonzero(ok)
-            return m, P[m, i]
-
-        am, ap = reach(ga, gb)
-        bm, bp = reach(gb, ga)
-        M = len(s_lp)
-        cb = np.bincount(bm, minlength=M)
-        start_b = np.cumsum(cb) - cb
-        per_a = cb[am]
-        total = int(per_a.sum())
-        if total == 0:
-            e = np.zeros(0, dtype=int)
-            return e, e, e
-        rep = np.repeat(np.arange(len(am)), per_a)
-        j = np.arange(total) - np.repeat(np.cumsum(per_a) - per_a, per_a)
-        b_entry = start_b[am[rep]] + j
-        return ap[rep], bp[b_entry], s_lp[am[rep]]
-
     def _collision_free(self, Q_full: np.ndarray, lp_active: np.ndarray | None = None,
                         glink_world: np.ndarray | None = None) -> np.ndarray:
         """Collision verdicts (True = free) for full configurations, bounds ignored.
@@ -495,83 +390,32 @@ class CollisionChecker:
             lp_active: link pairs to check for self-collision; default those whose
                 verdict can change (:meth:`_refresh_static`).
             glink_world: geometry links to check against the world; default likewise.
+
+        Notes:
+            Forward kinematics and every filter run compiled
+            (:func:`kernels.broad_phase`); two boxes are decided there by the exact
+            separating-axis test, and FCL is called only for the pairs with a cylinder
+            or a sphere that survive the filters.
         """
         B = len(Q_full)
-        colliding = np.zeros(B, dtype=bool)
         if B == 0 or not self.robot.primitives:
-            return ~colliding
+            return np.ones(B, dtype=bool)
         if lp_active is None or glink_world is None:
             self._refresh_static()
             lp_active, glink_world = self._lp_active, self._glink_world
         RL, pL = self.robot.fk_rp(self.cspace.to_robot(Q_full))
         Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-        gl = self._glinks
-        Cl = pL[:, gl] + (RL[:, gl] @ self._glink_c[:, :, None])[..., 0]  # link sphere centres
-        if len(self._obstacles):
-            s_idx, p_idx, o_idx = self._world_candidates(Cl, Rw, Cw, glink_world)
-            if s_idx.size:
-                keep = obb_overlap(Rw[s_idx, p_idx], Cw[s_idx, p_idx], self._prim_half[p_idx],
-                                   self._obs_R[o_idx], self._obs_c[o_idx], self._obs_half[o_idx])
-                s_idx, p_idx, o_idx = s_idx[keep], p_idx[keep], o_idx[keep]
-            if s_idx.size:
-                s_idx, p_idx, o_idx = self._box_pairs_world(s_idx, p_idx, o_idx, Rw, Cw, colliding)
-            if s_idx.size:
-                self._narrow_world(s_idx, p_idx, o_idx, Rw, Cw, colliding)
-        if self._self_a.size:
-            # link-level spheres first
-            diff = Cl[:, self._lp_ga] - Cl[:, self._lp_gb]
-            reach = self._glink_r[self._lp_ga] + self._glink_r[self._lp_gb] + _MARGIN
-            near = np.einsum("bki,bki->bk", diff, diff) <= reach * reach
-            near &= ~colliding[:, None]
-            near &= lp_active[None, :]
-            s_lp, lp_idx = np.nonzero(near)
-            if s_lp.size:
-                ga, gb = self._lp_ga[lp_idx], self._lp_gb[lp_idx]
-                la, lb = gl[ga], gl[gb]
-                Ra, Rb = RL[s_lp, la], RL[s_lp, lb]
-                ca = pL[s_lp, la] + (Ra @ self._glink_box_c[ga][:, :, None])[:, :, 0]
-                cb = pL[s_lp, lb] + (Rb @ self._glink_box_c[gb][:, :, None])[:, :, 0]
-                keep = obb_overlap(Ra, ca, self._glink_box_h[ga], Rb, cb, self._glink_box_h[gb])
-                s_lp, lp_idx = s_lp[keep], lp_idx[keep]
-            # primitives of each link against the other link's box; pair the survivors
-            a_idx, b_idx, s_idx = self._surviving_prim_pairs(s_lp, lp_idx, Rw, Cw, RL, pL)
-            if s_idx.size:
-                diff = Cw[s_idx, a_idx] - Cw[s_idx, b_idx]
-                reach = self._prim_radius[a_idx] + self._prim_radius[b_idx] + _MARGIN
-                keep = np.einsum("mi,mi->m", diff, diff) <= reach * reach
-                s_idx, a_idx, b_idx = s_idx[keep], a_idx[keep], b_idx[keep]
-            if s_idx.size:
-                keep = obb_overlap(Rw[s_idx, a_idx], Cw[s_idx, a_idx], self._prim_half[a_idx],
-                                   Rw[s_idx, b_idx], Cw[s_idx, b_idx], self._prim_half[b_idx])
-                s_idx, a_idx, b_idx = s_idx[keep], a_idx[keep], b_idx[keep]
-            if s_idx.size:
-                s_idx, a_idx, b_idx = self._box_pairs_self(s_idx, a_idx, b_idx, Rw, Cw, colliding)
-            if s_idx.size:
-                self._narrow_self(s_idx, a_idx, b_idx, Rw, Cw, colliding)
+        colliding, world, pairs, exact = kernels.broad_phase(
+            RL, pL, Rw, Cw, np.ones(B, dtype=bool),
+            self._prim_half, self._prim_radius, self._prim_is_box,
+            self._glinks, self._glink_c, self._glink_r, self._glink_box_c, self._glink_box_h, self._glink_prims,
+            glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_is_box,
+            self._lp_ga, self._lp_gb, lp_active, self._lp_start, self._lp_count, self._self_a, self._self_b,
+            _MARGIN, _SAT_MARGIN)
+        self.stats.exact += exact
+        if len(world) or len(pairs):
+            self._narrow(world, pairs, Rw, Cw, colliding)
         return ~colliding
-
-    # Two boxes collide exactly when no separating axis among the 15 of the SAT test
-    # exists: for box-box pairs the SAT test without margin is the narrow phase, and
-    # FCL is called only for pairs with a cylinder or a sphere.
-    def _box_pairs_world(self, s_idx, p_idx, o_idx, Rw, Cw, colliding):
-        box = self._prim_is_box[p_idx] & self._obs_is_box[o_idx]
-        if box.any():
-            sb, pb, ob = s_idx[box], p_idx[box], o_idx[box]
-            hit = obb_overlap(Rw[sb, pb], Cw[sb, pb], self._prim_half[pb], self._obs_R[ob], self._obs_c[ob],
-                              self._obs_half[ob], margin=0.0)
-            colliding[sb[hit]] = True
-            self.stats.exact += int(box.sum())
-        return s_idx[~box], p_idx[~box], o_idx[~box]
-
-    def _box_pairs_self(self, s_idx, a_idx, b_idx, Rw, Cw, colliding):
-        box = self._prim_is_box[a_idx] & self._prim_is_box[b_idx]
-        if box.any():
-            sb, ab, bb = s_idx[box], a_idx[box], b_idx[box]
-            hit = obb_overlap(Rw[sb, ab], Cw[sb, ab], self._prim_half[ab], Rw[sb, bb], Cw[sb, bb],
-                              self._prim_half[bb], margin=0.0)
-            colliding[sb[hit]] = True
-            self.stats.exact += int(box.sum())
-        return s_idx[~box], a_idx[~box], b_idx[~box]
 
     # ------------------------------------------------------------------ public API
     def are_valid(self, Q: np.ndarray) -> np.ndarray:

@@ -1,9 +1,10 @@
 """Robot model: joints, limits and primitive collision geometry from a URDF, with
-batched forward kinematics in numpy.
+batched, compiled forward kinematics.
 
 yourdfpy parses the URDF; per-state FK through yourdfpy costs hundreds of
 microseconds, so :meth:`RobotModel.fk` evaluates the kinematic tree for a whole batch
-of configurations at once (a few microseconds per state).
+of configurations in one compiled call (:mod:`mpv_planner.kernels`), about a
+microsecond per state.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from typing import NamedTuple, Sequence
 
 import numpy as np
 
+from . import kernels
 from .errors import RobotModelError, UnknownJointError, unknown_name
 from .resources import robot_path, ROBOT_NAMES
 
@@ -58,34 +60,6 @@ class _Joint:
     p: np.ndarray  # origin translation (3,)
     axis: np.ndarray  # unit axis (3,)
     q_index: int  # index into the robot configuration, -1 for fixed
-    identity_rotation: bool = False  # origin rotation is the identity
-    principal: int = -1  # 0/1/2 when the axis is +-x/y/z, else -1
-    sign: float = 1.0  # sign of the principal axis
-
-
-def _principal_axis(axis: np.ndarray) -> tuple[int, float]:
-    """(k, sign) when ``axis`` is exactly +-e_k, else (-1, 1.0)."""
-    nz = np.flatnonzero(axis != 0.0)
-    if nz.size == 1 and abs(abs(axis[nz[0]]) - 1.0) < 1e-15:
-        return int(nz[0]), float(np.sign(axis[nz[0]]))
-    return -1, 1.0
-
-
-def _rotate_columns(A: np.ndarray, k: int, q: np.ndarray) -> np.ndarray:
-    """``A @ Rot_k(q)`` for a rotation about the principal axis k, batched over q."""
-    c, s = np.cos(q)[:, None], np.sin(q)[:, None]
-    i, j = (k + 1) % 3, (k + 2) % 3
-    out = np.empty_like(A) if A.flags.writeable else np.empty(A.shape)
-    out[:, :, k] = A[:, :, k]
-    out[:, :, i] = A[:, :, i] * c + A[:, :, j] * s
-    out[:, :, j] = A[:, :, j] * c - A[:, :, i] * s
-    return out
-
-
-def _axis_matrices(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    x, y, z = axis
-    K = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-    return K, K @ K
 
 
 class RobotModel:
@@ -240,9 +214,6 @@ class RobotModel:
                     p=T[:3, 3].copy(),
                     axis=axis / (nrm if nrm > 0 else 1.0),
                     q_index=q_index.get(j.name, -1),
-                    identity_rotation=bool(np.allclose(T[:3, :3], np.eye(3), atol=0, rtol=0)),
-                    principal=_principal_axis(axis / (nrm if nrm > 0 else 1.0))[0],
-                    sign=_principal_axis(axis / (nrm if nrm > 0 else 1.0))[1],
                 )
             )
         self._parent_link = {jt.child: jt.parent for jt in self._joints}
@@ -351,39 +322,29 @@ class RobotModel:
             every link (``link_names`` order) in the root frame.
 
         Notes:
-            One pass over the joints in breadth-first order; each joint costs two
-            (B, 3, 3) x (3, 3) products. O(B L).
+            One compiled pass over the joints in breadth-first order per state
+            (:func:`kernels.fk_rp`): O(B L), about a microsecond per state and a few
+            microseconds per call.
         """
         Q = np.atleast_2d(np.asarray(Q, dtype=float))
-        if Q.shape[-1] != self.dof:
+        if Q.ndim != 2 or Q.shape[-1] != self.dof:
             raise RobotModelError(f"expected configurations with {self.dof} joints, got shape {Q.shape}")
-        B = Q.shape[0]
-        L = len(self.link_names)
-        # one contiguous (B, 3, 3) / (B, 3) array per link: strided slices of a
-        # (B, L, 3, 3) block make every product slower
-        Rs: list = [None] * L
-        ps: list = [None] * L
-        Rs[0] = np.broadcast_to(np.eye(3), (B, 3, 3))
-        ps[0] = np.zeros((B, 3))
-        for jt in self._joints:
-            Rp, pp = Rs[jt.parent], ps[jt.parent]
-            A = Rp if jt.identity_rotation else Rp @ jt.R
-            pc = pp + Rp @ jt.p
-            if jt.kind == "prismatic":
-                pc = pc + (A @ jt.axis) * Q[:, jt.q_index, None]
-                Rc = A
-            elif jt.kind in ("revolute", "continuous"):
-                q = Q[:, jt.q_index]
-                if jt.principal >= 0:
-                    Rc = _rotate_columns(A, jt.principal, jt.sign * q)
-                else:
-                    K, K2 = _axis_matrices(jt.axis)
-                    Rc = A + np.sin(q)[:, None, None] * (A @ K) + (1.0 - np.cos(q))[:, None, None] * (A @ K2)
-            else:
-                Rc = A
-            Rs[jt.child] = Rc
-            ps[jt.child] = pc
-        return np.stack(Rs, axis=1), np.stack(ps, axis=1)
+        return kernels.fk_rp(np.ascontiguousarray(Q), *self._fk_table, len(self.link_names))
+
+    @cached_property
+    def _fk_table(self) -> tuple[np.ndarray, ...]:
+        """The joint table :func:`kernels.fk_rp` walks (breadth-first joint order)."""
+        kinds = {"revolute": kernels.REVOLUTE, "continuous": kernels.REVOLUTE, "prismatic": kernels.PRISMATIC}
+        js = self._joints
+        return (
+            np.array([j.parent for j in js], dtype=np.int64),
+            np.array([j.child for j in js], dtype=np.int64),
+            np.array([kinds.get(j.kind, kernels.FIXED) for j in js], dtype=np.int64),
+            np.array([j.R for j in js], dtype=float).reshape(-1, 3, 3),
+            np.array([j.p for j in js], dtype=float).reshape(-1, 3),
+            np.array([j.axis for j in js], dtype=float).reshape(-1, 3),
+            np.array([max(j.q_index, 0) for j in js], dtype=np.int64),
+        )
 
     def fk(self, Q: np.ndarray) -> np.ndarray:
         """Batched forward kinematics as homogeneous transforms.
@@ -424,22 +385,14 @@ class RobotModel:
         return self._primitive_poses_from(R, p)
 
     @cached_property
-    def _prim_arrays(self):
-        links = np.array([pr.link for pr in self.primitives], dtype=int)
-        oR = np.array([pr.origin[:3, :3] for pr in self.primitives]).reshape(-1, 3, 3)
-        op = np.array([pr.origin[:3, 3] for pr in self.primitives]).reshape(-1, 3)
-        rotated = np.flatnonzero([not np.array_equal(r, np.eye(3)) for r in oR])
-        return links, oR, op, rotated
+    def _prim_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        links = np.array([pr.link for pr in self.primitives], dtype=np.int64)
+        oR = np.array([pr.origin[:3, :3] for pr in self.primitives], dtype=float).reshape(-1, 3, 3)
+        op = np.array([pr.origin[:3, 3] for pr in self.primitives], dtype=float).reshape(-1, 3)
+        return links, oR, op
 
     def _primitive_poses_from(self, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        links, oR, op, rotated = self._prim_arrays
-        RL = R[:, links]  # (B,P,3,3), a copy
-        B, P = RL.shape[:2]
-        # offsets as one GEMM per batch: (B P, 3, 3) x (3,) rows
-        centres = p[:, links] + np.einsum("bpij,pj->bpi", RL, op, optimize=True)
-        if rotated.size:  # most primitives sit unrotated in their link frame
-            RL[:, rotated] = RL[:, rotated] @ oR[rotated]
-        return RL, centres
+        return kernels.primitive_poses(R, p, *self._prim_arrays)
 
 
 def load_robot(name_or_path: str) -> RobotModel:

@@ -1,0 +1,296 @@
+"""Compiled (numba) kernels of forward kinematics and the collision broad phase.
+
+A batch of one state through numpy costs a few hundred microseconds of array
+overhead (forward kinematics alone runs two small products per joint), and recovery
+and the OMPL planners check many small batches. These kernels do the same arithmetic
+per state in compiled loops: forward kinematics over the joint table, primitive
+poses, and the conservative filters and exact box–box tests of
+:class:`~mpv_planner.collision.CollisionChecker`. Pairs that need FCL (a cylinder or a
+sphere on either side) are returned as index lists for the caller.
+
+Compiled once per machine (``cache=True`` keeps the machine code next to this file)
+and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
+while a check does.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+FIXED, REVOLUTE, PRISMATIC = 0, 1, 2
+"""Joint kinds of the kinematic table (continuous joints are revolute)."""
+
+_OPTS = dict(cache=True, nogil=True, fastmath=False, boundscheck=False)
+
+
+@njit(**_OPTS)
+def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, n_links):
+    """Link poses of a batch of robot configurations.
+
+    Args:
+        Q: (B, dof) robot configurations.
+        parent, child: (J,) link indices of each joint, joints in breadth-first order.
+        kind: (J,) FIXED, REVOLUTE or PRISMATIC.
+        jR, jp: (J, 3, 3), (J, 3) joint origin in the parent link frame.
+        axis: (J, 3) unit joint axis in the joint frame.
+        qidx: (J,) index into Q (ignored for fixed joints).
+        n_links: number of links.
+
+    Returns:
+        ``(R, p)``: (B, L, 3, 3) rotations and (B, L, 3) positions in the root frame.
+
+    Notes:
+        O(B J) with 3x3 products written out; rotations about the axis by Rodrigues'
+        formula.
+    """
+    B = Q.shape[0]
+    J = parent.shape[0]
+    R = np.zeros((B, n_links, 3, 3))
+    p = np.zeros((B, n_links, 3))
+    A = np.empty((3, 3))
+    Rot = np.empty((3, 3))
+    for b in range(B):
+        R[b, 0, 0, 0] = 1.0
+        R[b, 0, 1, 1] = 1.0
+        R[b, 0, 2, 2] = 1.0
+        for j in range(J):
+            pa = parent[j]
+            ch = child[j]
+            for r in range(3):
+                acc = p[b, pa, r]
+                for c in range(3):
+                    acc += R[b, pa, r, c] * jp[j, c]
+                    A[r, c] = R[b, pa, r, 0] * jR[j, 0, c] + R[b, pa, r, 1] * jR[j, 1, c] + R[b, pa, r, 2] * jR[j, 2, c]
+                p[b, ch, r] = acc
+            k = kind[j]
+            if k == REVOLUTE:
+                q = Q[b, qidx[j]]
+                s = np.sin(q)
+                v = 1.0 - np.cos(q)
+                x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
+                # I + s K + v K^2, K the cross-product matrix of the axis
+                Rot[0, 0] = 1.0 - v * (y * y + z * z)
+                Rot[0, 1] = -s * z + v * x * y
+                Rot[0, 2] = s * y + v * x * z
+                Rot[1, 0] = s * z + v * x * y
+                Rot[1, 1] = 1.0 - v * (x * x + z * z)
+                Rot[1, 2] = -s * x + v * y * z
+                Rot[2, 0] = -s * y + v * x * z
+                Rot[2, 1] = s * x + v * y * z
+                Rot[2, 2] = 1.0 - v * (x * x + y * y)
+                for r in range(3):
+                    for c in range(3):
+                        R[b, ch, r, c] = A[r, 0] * Rot[0, c] + A[r, 1] * Rot[1, c] + A[r, 2] * Rot[2, c]
+            else:
+                for r in range(3):
+                    for c in range(3):
+                        R[b, ch, r, c] = A[r, c]
+                if k == PRISMATIC:
+                    q = Q[b, qidx[j]]
+                    for r in range(3):
+                        p[b, ch, r] += (A[r, 0] * axis[j, 0] + A[r, 1] * axis[j, 1] + A[r, 2] * axis[j, 2]) * q
+    return R, p
+
+
+@njit(**_OPTS)
+def primitive_poses(RL, pL, link, oR, op):
+    """World poses of primitives fixed in their links: (B, P, 3, 3), (B, P, 3)."""
+    B = RL.shape[0]
+    P = link.shape[0]
+    Rw = np.empty((B, P, 3, 3))
+    Cw = np.empty((B, P, 3))
+    for b in range(B):
+        for m in range(P):
+            li = link[m]
+            for r in range(3):
+                acc = pL[b, li, r]
+                for c in range(3):
+                    acc += RL[b, li, r, c] * op[m, c]
+                    Rw[b, m, r, c] = RL[b, li, r, 0] * oR[m, 0, c] + RL[b, li, r, 1] * oR[m, 1, c] \
+                        + RL[b, li, r, 2] * oR[m, 2, c]
+                Cw[b, m, r] = acc
+    return Rw, Cw
+
+
+@njit(**_OPTS)
+def _obb_overlap(Ra, ca, ha, Rb, cb, hb, margin):
+    """Separating-axis test of two oriented boxes (see :func:`collision.obb_overlap`).
+
+    False when one of the 15 axes separates the boxes by more than ``margin``.
+    """
+    R = np.empty((3, 3))
+    A = np.empty((3, 3))
+    t = np.empty(3)
+    d0 = cb[0] - ca[0]
+    d1 = cb[1] - ca[1]
+    d2 = cb[2] - ca[2]
+    for i in range(3):
+        t[i] = Ra[0, i] * d0 + Ra[1, i] * d1 + Ra[2, i] * d2
+        for j in range(3):
+            R[i, j] = Ra[0, i] * Rb[0, j] + Ra[1, i] * Rb[1, j] + Ra[2, i] * Rb[2, j]
+            A[i, j] = abs(R[i, j]) + 1e-9
+    for i in range(3):
+        if abs(t[i]) > ha[i] + A[i, 0] * hb[0] + A[i, 1] * hb[1] + A[i, 2] * hb[2] + margin:
+            return False
+    for j in range(3):
+        tb = t[0] * R[0, j] + t[1] * R[1, j] + t[2] * R[2, j]
+        if abs(tb) > ha[0] * A[0, j] + ha[1] * A[1, j] + ha[2] * A[2, j] + hb[j] + margin:
+            return False
+    for i in range(3):
+        i1 = (i + 1) % 3
+        i2 = (i + 2) % 3
+        for j in range(3):
+            j1 = (j + 1) % 3
+            j2 = (j + 2) % 3
+            lhs = abs(t[i2] * R[i1, j] - t[i1] * R[i2, j])
+            rhs = ha[i1] * A[i2, j] + ha[i2] * A[i1, j] + hb[j1] * A[i, j2] + hb[j2] * A[i, j1] + margin
+            if lhs > rhs:
+                return False
+    return True
+
+
+@njit(**_OPTS)
+def _sphere_reaches_box(c, r, Rb, cb, hb):
+    """Whether a sphere (centre c, radius r) reaches the oriented box (Rb, cb, hb)."""
+    d0 = c[0] - cb[0]
+    d1 = c[1] - cb[1]
+    d2 = c[2] - cb[2]
+    acc = 0.0
+    for i in range(3):
+        x = abs(Rb[0, i] * d0 + Rb[1, i] * d1 + Rb[2, i] * d2) - hb[i]
+        if x > 0.0:
+            acc += x * x
+    return acc <= r * r
+
+
+@njit(**_OPTS)
+def broad_phase(RL, pL, Rw, Cw, todo,
+                prim_half, prim_radius, prim_is_box,
+                glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
+                obs_R, obs_c, obs_half, obs_is_box,
+                lp_ga, lp_gb, lp_active, lp_start, lp_count, self_a, self_b,
+                margin, sat_margin):
+    """Collision verdicts of a batch, up to the pairs only FCL can decide.
+
+    For each state (``todo`` True): robot links against obstacles (link sphere against
+    the obstacle's box, then each primitive's sphere against it, then the separating
+    axis test of the two boxes), then the link pairs checked for self-collision (link
+    spheres, link boxes, then primitive pairs: spheres and boxes). A surviving pair of
+    two boxes is decided exactly by the separating-axis test without margin; any other
+    surviving pair is returned for FCL. A state stops at its first exact collision.
+
+    Returns:
+        ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
+        primitive, obstacle) and (M, 3) rows (state, primitive a, primitive b) for FCL;
+        the number of exact box–box tests.
+
+    Notes:
+        O(B (G O + K)) for G geometry links, O obstacles and K link pairs, plus the
+        primitive pairs of the links that are near; every filter is conservative (a
+        primitive lies inside its bounding sphere and its box), so no colliding pair
+        is dropped.
+    """
+    B = RL.shape[0]
+    G = glinks.shape[0]
+    O = obs_R.shape[0]
+    K = lp_ga.shape[0]
+    W = glink_prims.shape[1]
+    colliding = np.zeros(B, dtype=np.bool_)
+    world = []
+    pairs = []
+    exact = 0
+    Cl = np.empty((G, 3))
+    for s in range(B):
+        if not todo[s]:
+            continue
+        for g in range(G):
+            li = glinks[g]
+            for r in range(3):
+                Cl[g, r] = pL[s, li, r] + RL[s, li, r, 0] * glink_c[g, 0] + RL[s, li, r, 1] * glink_c[g, 1] \
+                    + RL[s, li, r, 2] * glink_c[g, 2]
+        hit = False
+        # ---- robot against the world
+        for g in range(G):
+            if hit:
+                break
+            if not glink_world[g]:
+                continue
+            for o in range(O):
+                if hit:
+                    break
+                if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                    continue
+                for w in range(W):
+                    m = glink_prims[g, w]
+                    if m < 0:
+                        break
+                    if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                        continue
+                    if not _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o],
+                                        sat_margin):
+                        continue
+                    if prim_is_box[m] and obs_is_box[o]:
+                        exact += 1
+                        if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0):
+                            hit = True
+                            break
+                    else:
+                        world.append((s, m, o))
+        # ---- self-collision
+        for k in range(K):
+            if hit:
+                break
+            if not lp_active[k]:
+                continue
+            ga = lp_ga[k]
+            gb = lp_gb[k]
+            dx = Cl[ga, 0] - Cl[gb, 0]
+            dy = Cl[ga, 1] - Cl[gb, 1]
+            dz = Cl[ga, 2] - Cl[gb, 2]
+            reach = glink_r[ga] + glink_r[gb] + margin
+            if dx * dx + dy * dy + dz * dz > reach * reach:
+                continue
+            la = glinks[ga]
+            lb = glinks[gb]
+            Ra = RL[s, la]
+            Rb = RL[s, lb]
+            ca = np.empty(3)
+            cb = np.empty(3)
+            for r in range(3):
+                ca[r] = pL[s, la, r] + Ra[r, 0] * glink_box_c[ga, 0] + Ra[r, 1] * glink_box_c[ga, 1] \
+                    + Ra[r, 2] * glink_box_c[ga, 2]
+                cb[r] = pL[s, lb, r] + Rb[r, 0] * glink_box_c[gb, 0] + Rb[r, 1] * glink_box_c[gb, 1] \
+                    + Rb[r, 2] * glink_box_c[gb, 2]
+            if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin):
+                continue
+            for e in range(lp_start[k], lp_start[k] + lp_count[k]):
+                a = self_a[e]
+                b = self_b[e]
+                if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
+                    continue
+                if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
+                    continue
+                dx = Cw[s, a, 0] - Cw[s, b, 0]
+                dy = Cw[s, a, 1] - Cw[s, b, 1]
+                dz = Cw[s, a, 2] - Cw[s, b, 2]
+                reach = prim_radius[a] + prim_radius[b] + margin
+                if dx * dx + dy * dy + dz * dz > reach * reach:
+                    continue
+                if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
+                    continue
+                if prim_is_box[a] and prim_is_box[b]:
+                    exact += 1
+                    if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0):
+                        hit = True
+                        break
+                else:
+                    pairs.append((s, a, b))
+        colliding[s] = hit
+    world_arr = np.empty((len(world), 3), dtype=np.int64)
+    for i in range(len(world)):
+        world_arr[i, 0], world_arr[i, 1], world_arr[i, 2] = world[i]
+    pair_arr = np.empty((len(pairs), 3), dtype=np.int64)
+    for i in range(len(pairs)):
+        pair_arr[i, 0], pair_arr[i, 1], pair_arr[i, 2] = pairs[i]
+    return colliding, world_arr, pair_arr, exact

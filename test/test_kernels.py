@@ -1,0 +1,91 @@
+import fcl
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from mpv_planner import kernels
+from mpv_planner.robot import RobotModel
+
+
+def _rotation(rng: np.random.Generator) -> np.ndarray:
+    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
+    q = q * np.sign(np.diag(r))
+    return q if np.linalg.det(q) > 0 else -q
+
+
+def _homogeneous_fk(robot: RobotModel, q: np.ndarray) -> np.ndarray:
+    """Reference FK: 4x4 products along the tree, Rodrigues by scipy's rotation vector."""
+    from scipy.spatial.transform import Rotation
+
+    T = [None] * len(robot.link_names)
+    T[0] = np.eye(4)
+    for jt in robot._joints:
+        J = np.eye(4)
+        J[:3, :3], J[:3, 3] = jt.R, jt.p
+        M = np.eye(4)
+        if jt.kind in ("revolute", "continuous"):
+            M[:3, :3] = Rotation.from_rotvec(jt.axis * q[jt.q_index]).as_matrix()
+        elif jt.kind == "prismatic":
+            M[:3, 3] = jt.axis * q[jt.q_index]
+        T[jt.child] = T[jt.parent] @ J @ M
+    return np.array(T)
+
+
+def test_compiled_fk_matches_homogeneous_transform_products_on_every_bundled_robot():
+    rng = np.random.default_rng(3)
+    for name in ("planar_3dof", "youbot", "pr2"):
+        robot = RobotModel.from_name(name)
+        Q = rng.uniform(robot.lower, robot.upper, size=(20, robot.dof))
+        R, p = robot.fk_rp(Q)
+        for b in range(len(Q)):
+            T = _homogeneous_fk(robot, Q[b])
+            np.testing.assert_allclose(R[b], T[:, :3, :3], atol=1e-12)
+            np.testing.assert_allclose(p[b], T[:, :3, 3], atol=1e-12)
+
+
+def test_primitive_poses_compose_link_pose_and_primitive_origin():
+    robot = RobotModel.from_name("youbot")
+    Q = np.random.default_rng(4).uniform(robot.lower, robot.upper, size=(5, robot.dof))
+    R, p = robot.fk_rp(Q)
+    Rw, Cw = robot.primitive_poses(Q)
+    for m, prim in enumerate(robot.primitives):
+        np.testing.assert_allclose(Rw[:, m], R[:, prim.link] @ prim.origin[:3, :3], atol=1e-12)
+        np.testing.assert_allclose(Cw[:, m], p[:, prim.link] + R[:, prim.link] @ prim.origin[:3, 3], atol=1e-12)
+
+
+@settings(max_examples=300, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), spread=st.floats(0.0, 1.5))
+def test_exact_box_test_agrees_with_fcl_on_random_boxes(seed, spread):
+    rng = np.random.default_rng(seed)
+    Ra, Rb = _rotation(rng), _rotation(rng)
+    ha, hb = rng.uniform(0.02, 0.5, 3), rng.uniform(0.02, 0.5, 3)
+    ca, cb = np.zeros(3), rng.normal(0, spread, 3)
+    a = fcl.CollisionObject(fcl.Box(*(2 * ha)), fcl.Transform(Ra, ca))
+    b = fcl.CollisionObject(fcl.Box(*(2 * hb)), fcl.Transform(Rb, cb))
+    d = fcl.distance(a, b, fcl.DistanceRequest(), fcl.DistanceResult())
+    if abs(d) < 1e-6:  # touching within rounding: either verdict is right
+        return
+    expected = fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
+    assert kernels._obb_overlap(Ra, ca, ha, Rb, cb, hb, 0.0) == expected
+
+
+@settings(max_examples=200, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_box_filter_with_margin_never_separates_boxes_that_touch(seed):
+    rng = np.random.default_rng(seed)
+    Ra, Rb = _rotation(rng), _rotation(rng)
+    ha, hb = rng.uniform(0.02, 0.5, 3), rng.uniform(0.02, 0.5, 3)
+    cb = rng.normal(0, 0.6, 3)
+    if kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 0.0):
+        assert kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 1e-6)
+
+
+def test_sphere_reaches_box_is_the_exact_point_box_distance():
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        Rb, cb, hb = _rotation(rng), rng.normal(0, 0.3, 3), rng.uniform(0.05, 0.4, 3)
+        c, r = rng.normal(0, 0.8, 3), rng.uniform(0.01, 0.3)
+        local = Rb.T @ (c - cb)
+        dist = np.linalg.norm(np.maximum(np.abs(local) - hb, 0.0))
+        if abs(dist - r) > 1e-9:
+            assert kernels._sphere_reaches_box(c, r, Rb, cb, hb) == (dist <= r)
