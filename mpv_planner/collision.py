@@ -34,6 +34,7 @@ _SAT_MARGIN = 1e-6
 """Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
+_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
 
 
 def _fcl_geometry(shape: str, size: tuple[float, ...]):
@@ -201,7 +202,7 @@ class CollisionChecker:
         prims = robot.primitives
         self._prim_radius = np.array([p.bounding_radius for p in prims])
         self._prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
-        self._prim_is_box = np.array([p.shape == "box" for p in prims], dtype=bool)
+        self._prim_shape = np.array([_SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
         self._prim_objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
         self._prim_objs2 = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
         if allowed is None:
@@ -295,7 +296,7 @@ class CollisionChecker:
         self._obs_c_local = np.einsum("oj,oji->oi", self._obs_c, self._obs_R)  # R_o^T c_o
         self._obs_is_cyl = np.array([o.shape == "cylinder" for o in obs], dtype=bool)
         self._obs_is_sph = np.array([o.shape == "sphere" for o in obs], dtype=bool)
-        self._obs_is_box = np.array([o.shape == "box" for o in obs], dtype=bool)
+        self._obs_shape = np.array([_SHAPE_CODE[o.shape] for o in obs], dtype=np.int64)
         self._obs_round = self._obs_is_cyl | self._obs_is_sph
 
     def _refresh_static(self) -> None:
@@ -407,9 +408,9 @@ class CollisionChecker:
         Rw, Cw = self.robot._primitive_poses_from(RL, pL)
         colliding, world, pairs, exact = kernels.broad_phase(
             RL, pL, Rw, Cw, np.ones(B, dtype=bool),
-            self._prim_half, self._prim_radius, self._prim_is_box,
+            self._prim_half, self._prim_radius, self._prim_shape,
             self._glinks, self._glink_c, self._glink_r, self._glink_box_c, self._glink_box_h, self._glink_prims,
-            glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_is_box,
+            glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_shape,
             self._lp_ga, self._lp_gb, lp_active, self._lp_start, self._lp_count, self._self_a, self._self_b,
             _MARGIN, _SAT_MARGIN)
         self.stats.exact += exact

@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
+from . import kernels
 from .errors import PlanningError, RoadmapError
 
 __all__ = [
@@ -302,6 +303,42 @@ def arcs_csr(a: Arcs, node_mask: np.ndarray | None = None, edge_mask: np.ndarray
     indptr = np.zeros(a.n_nodes + 1, dtype=np.int64)
     np.cumsum(np.bincount(tail, minlength=a.n_nodes), out=indptr[1:])
     return csr_matrix((a.weight[keep], a.head[keep], indptr), shape=(a.n_nodes, a.n_nodes))
+
+
+def masked_shortest_paths(a: Arcs, source: int, node_mask: np.ndarray | None = None,
+                          edge_mask: np.ndarray | None = None, indptr: np.ndarray | None = None
+                          ) -> tuple[np.ndarray, np.ndarray]:
+    """Dijkstra from ``source`` over the usable subgraph, without building a matrix.
+
+    The same distances as ``dijkstra(arcs_csr(a, node_mask, edge_mask), indices=source)``
+    (compiled, :func:`kernels.masked_dijkstra`), for lazy searches that change a few
+    marks between rounds.
+
+    Args:
+        a: arcs from :func:`arcs`.
+        source: start vertex.
+        node_mask: optional ``(N,)`` bool, True = usable.
+        edge_mask: optional ``(E,)`` bool, True = usable.
+        indptr: ``arcs_indptr(a)``, to skip recomputing it in a loop.
+
+    Returns:
+        ``(dist, pred)``, each ``(N,)``: inf where unreachable,
+        :data:`NO_PREDECESSOR` where no predecessor.
+
+    Raises:
+        RoadmapError: source is not a vertex.
+    """
+    source = validate_node(a.n_nodes, source, "source")
+    n_edges = int(a.edge_id.max()) + 1 if a.edge_id.size else 0
+    nm = np.ones(a.n_nodes, dtype=bool) if node_mask is None else np.asarray(node_mask, dtype=bool)
+    em = np.ones(n_edges, dtype=bool) if edge_mask is None else np.asarray(edge_mask, dtype=bool)
+    ptr = arcs_indptr(a) if indptr is None else indptr
+    return kernels.masked_dijkstra(ptr, a.head, a.weight, a.edge_id, nm, em, np.int64(source))
+
+
+def arcs_indptr(a: Arcs) -> np.ndarray:
+    """CSR row pointers ``(N + 1,)`` of the arcs (they are sorted by tail)."""
+    return np.searchsorted(a.tail, np.arange(a.n_nodes + 1), side="left").astype(np.int64)
 
 
 def csr_graph(

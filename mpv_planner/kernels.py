@@ -20,6 +20,9 @@ from numba import njit
 
 FIXED, REVOLUTE, PRISMATIC = 0, 1, 2
 """Joint kinds of the kinematic table (continuous joints are revolute)."""
+BOX, SPHERE, CYLINDER = 0, 1, 2
+"""Shape codes of primitives and obstacles (half extents: box (x, y, z); sphere
+(r, r, r); cylinder (r, r, length / 2) along its local z axis)."""
 
 _OPTS = dict(cache=True, nogil=True, fastmath=False, boundscheck=False)
 
@@ -165,10 +168,80 @@ def _sphere_reaches_box(c, r, Rb, cb, hb):
 
 
 @njit(**_OPTS)
+def _support_radius(shape, R, h, nx, ny, nz):
+    """Half-width of a shape's projection on the unit direction n (its support value).
+
+    Exact for the three shapes: a box projects to sum_i h_i |n . R_i|; a cylinder of
+    radius r and half length l about axis a to r sqrt(1 - (n . a)^2) + l |n . a|; a
+    sphere to r.
+    """
+    if shape == SPHERE:
+        return h[0]
+    if shape == CYLINDER:
+        c = abs(R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
+        return h[0] * np.sqrt(max(0.0, 1.0 - c * c)) + h[2] * c
+    return h[0] * abs(R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz) \
+        + h[1] * abs(R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz) \
+        + h[2] * abs(R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
+
+
+@njit(**_OPTS)
+def _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, nx, ny, nz, margin):
+    """Whether the direction n (any length) separates shape a from shape b (centre b -
+    centre a = d) by more than ``margin``."""
+    nn = nx * nx + ny * ny + nz * nz
+    if nn < 1e-18:
+        return False
+    inv = 1.0 / np.sqrt(nn)
+    nx *= inv
+    ny *= inv
+    nz *= inv
+    return abs(dx * nx + dy * ny + dz * nz) > _support_radius(sa, Ra, ha, nx, ny, nz) \
+        + _support_radius(sb, Rb, hb, nx, ny, nz) + margin
+
+
+@njit(**_OPTS)
+def _separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, margin):
+    """A conservative disjointness proof for two convex shapes of any kind.
+
+    Tries the candidate axes a separating plane of boxes, cylinders and spheres
+    usually has: the centre line, each shape's axes, their pairwise cross products,
+    and the centre line made perpendicular to each cylinder's axis. True means
+    disjoint (a plane separates them); False means undecided (FCL decides).
+    """
+    dx = cb[0] - ca[0]
+    dy = cb[1] - ca[1]
+    dz = cb[2] - ca[2]
+    if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, dx, dy, dz, margin):
+        return True
+    for i in range(3):
+        if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, Ra[0, i], Ra[1, i], Ra[2, i], margin):
+            return True
+        if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, Rb[0, i], Rb[1, i], Rb[2, i], margin):
+            return True
+    for i in range(3):
+        for j in range(3):
+            nx = Ra[1, i] * Rb[2, j] - Ra[2, i] * Rb[1, j]
+            ny = Ra[2, i] * Rb[0, j] - Ra[0, i] * Rb[2, j]
+            nz = Ra[0, i] * Rb[1, j] - Ra[1, i] * Rb[0, j]
+            if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, nx, ny, nz, margin):
+                return True
+    for side in range(2):
+        if (sa if side == 0 else sb) != CYLINDER:
+            continue
+        R = Ra if side == 0 else Rb
+        t = dx * R[0, 2] + dy * R[1, 2] + dz * R[2, 2]
+        if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, dx - t * R[0, 2], dy - t * R[1, 2], dz - t * R[2, 2],
+                         margin):
+            return True
+    return False
+
+
+@njit(**_OPTS)
 def broad_phase(RL, pL, Rw, Cw, todo,
-                prim_half, prim_radius, prim_is_box,
+                prim_half, prim_radius, prim_shape,
                 glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
-                obs_R, obs_c, obs_half, obs_is_box,
+                obs_R, obs_c, obs_half, obs_shape,
                 lp_ga, lp_gb, lp_active, lp_start, lp_count, self_a, self_b,
                 margin, sat_margin):
     """Collision verdicts of a batch, up to the pairs only FCL can decide.
@@ -178,7 +251,9 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     axis test of the two boxes), then the link pairs checked for self-collision (link
     spheres, link boxes, then primitive pairs: spheres and boxes). A surviving pair of
     two boxes is decided exactly by the separating-axis test without margin; any other
-    surviving pair is returned for FCL. A state stops at its first exact collision.
+    surviving pair is tried on the separating axes of its true shapes
+    (:func:`_separating_axis_found`) and returned for FCL when none separates. A state
+    stops at its first exact collision.
 
     Returns:
         ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
@@ -230,12 +305,13 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                     if not _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o],
                                         sat_margin):
                         continue
-                    if prim_is_box[m] and obs_is_box[o]:
+                    if prim_shape[m] == BOX and obs_shape[o] == BOX:
                         exact += 1
                         if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0):
                             hit = True
                             break
-                    else:
+                    elif not _separating_axis_found(prim_shape[m], Rw[s, m], Cw[s, m], prim_half[m], obs_shape[o],
+                                                    obs_R[o], obs_c[o], obs_half[o], sat_margin):
                         world.append((s, m, o))
         # ---- self-collision
         for k in range(K):
@@ -279,12 +355,13 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                     continue
                 if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
                     continue
-                if prim_is_box[a] and prim_is_box[b]:
+                if prim_shape[a] == BOX and prim_shape[b] == BOX:
                     exact += 1
                     if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0):
                         hit = True
                         break
-                else:
+                elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],
+                                                Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
                     pairs.append((s, a, b))
         colliding[s] = hit
     world_arr = np.empty((len(world), 3), dtype=np.int64)
@@ -294,3 +371,85 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     for i in range(len(pairs)):
         pair_arr[i, 0], pair_arr[i, 1], pair_arr[i, 2] = pairs[i]
     return colliding, world_arr, pair_arr, exact
+
+
+@njit(**_OPTS)
+def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source):
+    """Single-source shortest paths over the usable part of a CSR graph.
+
+    Args:
+        indptr, head, weight, edge_id: CSR arcs (tail-sorted); ``edge_id`` maps an arc
+            to its undirected edge.
+        node_ok: (N,) bool; arcs touching an unusable node are ignored.
+        edge_ok: (E,) bool per undirected edge.
+        source: start vertex.
+
+    Returns:
+        ``(dist, pred)``: (N,) distances (inf when unreachable) and predecessors
+        (-1 where none).
+
+    Notes:
+        Indexed binary-heap Dijkstra, O((N + A) log N); the masks are read in place, so a
+        lazy search that invalidates a few edges per round rebuilds nothing.
+    """
+    n = indptr.shape[0] - 1
+    dist = np.full(n, np.inf)
+    pred = np.full(n, -1, dtype=np.int64)
+    dist[source] = 0.0
+    if not node_ok[source]:
+        return dist, pred
+    # indexed binary heap keyed by dist: heap[i] a vertex, pos[v] its slot (-1 never
+    # queued, -2 settled); decrease-key in place instead of duplicate entries
+    heap = np.empty(n, dtype=np.int64)
+    pos = np.full(n, -1, dtype=np.int64)
+    size = 1
+    heap[0] = source
+    pos[source] = 0
+    while size:
+        u = heap[0]
+        pos[u] = -2
+        size -= 1
+        if size:
+            # move the last entry to the root and sift it down
+            x = heap[size]
+            dx = dist[x]
+            i = 0
+            while True:
+                c = 2 * i + 1
+                if c >= size:
+                    break
+                if c + 1 < size and dist[heap[c + 1]] < dist[heap[c]]:
+                    c += 1
+                if dist[heap[c]] < dx:
+                    heap[i] = heap[c]
+                    pos[heap[i]] = i
+                    i = c
+                else:
+                    break
+            heap[i] = x
+            pos[x] = i
+        du = dist[u]
+        for k in range(indptr[u], indptr[u + 1]):
+            v = head[k]
+            if pos[v] == -2 or not node_ok[v] or not edge_ok[edge_id[k]]:
+                continue
+            nd = du + weight[k]
+            if nd < dist[v]:
+                dist[v] = nd
+                pred[v] = u
+                i = pos[v]
+                if i == -1:
+                    i = size
+                    size += 1
+                # sift up from its slot
+                while i > 0:
+                    par = (i - 1) // 2
+                    if dist[heap[par]] > nd:
+                        heap[i] = heap[par]
+                        pos[heap[i]] = i
+                        i = par
+                    else:
+                        break
+                heap[i] = v
+                pos[v] = i
+    return dist, pred

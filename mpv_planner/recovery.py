@@ -28,12 +28,11 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse.csgraph import dijkstra
 
 from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
-from .graph import arcs, arcs_csr, path_edges
+from .graph import arcs, arcs_indptr, masked_shortest_paths, path_edges
 from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
 
 METHODS = ("ranked", "repaired", "fallback", "failed")
@@ -238,7 +237,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     are masked and the search repeats; roadmap marks stay for later queries.
 
     Notes:
-        Two Dijkstra runs, O(E log N), per round. Batching the lookahead makes the
+        Two compiled Dijkstra runs over the masks in place, O(E log N), per round. Batching the lookahead makes the
         number of checker calls (each with a fixed cost) a few instead of one per
         search, at the price of some checks off the final path.
     """
@@ -276,8 +275,11 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     # motion id of an arc (u, v): the skeleton's arcs are sorted by (tail, head)
     arc_key = skeleton.tail * (N + 2) + skeleton.head
 
-    def distances(graph, source: int, predecessors: bool = False):
-        return dijkstra(graph, directed=True, indices=source, return_predecessors=predecessors)
+    indptr = arcs_indptr(skeleton)
+
+    def distances(source: int) -> tuple[np.ndarray, np.ndarray]:
+        return masked_shortest_paths(skeleton, source, node_mark != INVALID, (motion_mark != INVALID) & offered,
+                                     indptr)
 
     # attachments are offered nearest first, in a window that widens only when the
     # graph is disconnected: far attachments are straight-line shortcuts that the search
@@ -296,8 +298,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         if q.expired():
             return None, "query time limit reached while repairing through the roadmap"
         q.attempts += 1
-        graph = arcs_csr(skeleton, node_mask=node_mark != INVALID, edge_mask=(motion_mark != INVALID) & offered)
-        da, pred = distances(graph, va, True)
+        da, pred = distances(va)
         if not np.isfinite(da[vb]):
             if window >= max(a_nodes.size, b_nodes.size):
                 return None, "the roadmap is disconnected in the changed C-space"
@@ -321,7 +322,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
                 rm.edge_mark[bad[bad < E]] = INVALID
                 continue
             return _with_ends(q, P[sp_nodes[1:-1]]), "repaired through the roadmap with invalid nodes and edges masked"
-        db = distances(graph, vb)
+        db = distances(vb)[0]
         if unknown_nodes.size:
             f = da + db
             pool = np.flatnonzero((node_mark == UNKNOWN) & np.isfinite(f))

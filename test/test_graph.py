@@ -4,11 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.sparse.csgraph import dijkstra as scipy_dijkstra
 from scipy.sparse.csgraph import shortest_path as scipy_all_pairs
 
 from mpv_planner.errors import MpvError, PlanningError, RoadmapError
 from mpv_planner.graph import (
     NO_PREDECESSOR,
+    arcs,
+    arcs_csr,
+    masked_shortest_paths,
     csr_graph,
     edge_index,
     neighbours,
@@ -201,3 +205,35 @@ def test_empty_graph_has_no_paths_but_self_path():
     assert shortest_path(3, np.zeros((0, 2), dtype=int), np.zeros(0), 0, 0) == [0]
     assert shortest_path(3, np.zeros((0, 2), dtype=int), np.zeros(0), 0, 2) is None
     assert csr_graph(3, [], []).nnz == 0
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_masked_shortest_paths_match_scipy_dijkstra_on_the_masked_csr(seed):
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 60))
+    edges, w = random_graph(rng, n, float(rng.uniform(0.02, 0.3)))
+    if len(edges) == 0:
+        return
+    sk = arcs(n, edges, w)
+    node_mask = rng.random(n) > 0.2
+    edge_mask = rng.random(len(edges)) > 0.2
+    source = int(rng.integers(0, n))
+    node_mask[source] = True
+    dist, pred = masked_shortest_paths(sk, source, node_mask, edge_mask)
+    ref = scipy_dijkstra(arcs_csr(sk, node_mask, edge_mask), directed=True, indices=source)
+    np.testing.assert_allclose(dist, ref)
+    # every predecessor is a usable edge on a shortest path
+    for v in np.flatnonzero(np.isfinite(dist) & (np.arange(n) != source)):
+        u = pred[v]
+        k = np.flatnonzero(((edges[:, 0] == u) & (edges[:, 1] == v)) | ((edges[:, 0] == v) & (edges[:, 1] == u)))
+        assert k.size == 1 and edge_mask[k[0]] and node_mask[u]
+        assert dist[u] + w[k[0]] == pytest.approx(dist[v])
+    assert np.all(pred[~np.isfinite(dist)] == NO_PREDECESSOR)
+
+
+def test_masked_shortest_paths_from_a_masked_source_reach_nothing():
+    sk = arcs(4, SQUARE[:4], SQUARE_W[:4])
+    dist, _ = masked_shortest_paths(sk, 0, np.array([False, True, True, True]))
+    assert dist[0] == 0 and np.all(np.isinf(dist[1:]))
+    with pytest.raises(RoadmapError, match="source"):
+        masked_shortest_paths(sk, 7)

@@ -89,3 +89,50 @@ def test_sphere_reaches_box_is_the_exact_point_box_distance():
         dist = np.linalg.norm(np.maximum(np.abs(local) - hb, 0.0))
         if abs(dist - r) > 1e-9:
             assert kernels._sphere_reaches_box(c, r, Rb, cb, hb) == (dist <= r)
+
+
+_SHAPES = {kernels.BOX: "box", kernels.SPHERE: "sphere", kernels.CYLINDER: "cylinder"}
+
+
+def _random_shape(rng: np.random.Generator, code: int):
+    if code == kernels.BOX:
+        h = rng.uniform(0.02, 0.4, 3)
+        return h, fcl.Box(*(2 * h))
+    if code == kernels.SPHERE:
+        r = rng.uniform(0.02, 0.4)
+        return np.full(3, r), fcl.Sphere(r)
+    r, hl = rng.uniform(0.02, 0.3), rng.uniform(0.02, 0.5)
+    return np.array([r, r, hl]), fcl.Cylinder(r, 2 * hl)
+
+
+@settings(max_examples=600, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), sa=st.sampled_from(list(_SHAPES)), sb=st.sampled_from(list(_SHAPES)),
+       spread=st.floats(0.0, 1.0))
+def test_a_separating_axis_is_found_only_for_shapes_fcl_finds_disjoint(seed, sa, sb, spread):
+    rng = np.random.default_rng(seed)
+    Ra, Rb = _rotation(rng), _rotation(rng)
+    ha, ga = _random_shape(rng, sa)
+    hb, gb = _random_shape(rng, sb)
+    ca, cb = np.zeros(3), rng.normal(0, spread, 3)
+    a = fcl.CollisionObject(ga, fcl.Transform(Ra, ca))
+    b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
+    if kernels._separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, 1e-6):
+        assert fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0
+
+
+def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
+    # the filter is only worth its cost if it spares FCL most disjoint near misses
+    rng = np.random.default_rng(6)
+    decided = disjoint = 0
+    for _ in range(400):
+        Ra, Rb = _rotation(rng), _rotation(rng)
+        ha, ga = _random_shape(rng, kernels.CYLINDER)
+        hb, gb = _random_shape(rng, kernels.CYLINDER)
+        cb = rng.normal(0, 0.4, 3)
+        a = fcl.CollisionObject(ga, fcl.Transform(Ra, np.zeros(3)))
+        b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
+        if fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0:
+            disjoint += 1
+            decided += kernels._separating_axis_found(kernels.CYLINDER, Ra, np.zeros(3), ha, kernels.CYLINDER, Rb, cb,
+                                                      hb, 1e-6)
+    assert disjoint > 100 and decided / disjoint > 0.8
