@@ -219,18 +219,15 @@ class CollisionChecker:
             pa, pb = pa[keep], pb[keep]
         else:
             pa = pb = np.zeros(0, dtype=int)
-        # group primitive pairs by link pair, so a link-level sphere test can discard
-        # whole groups before any primitive pair is looked at
-        order = np.lexsort((pb, pa, link_of[pb], link_of[pa]))
-        self._self_a = pa[order].astype(int)
-        self._self_b = pb[order].astype(int)
-        la, lb = link_of[self._self_a], link_of[self._self_b]
-        first = np.flatnonzero(np.r_[True, (la[1:] != la[:-1]) | (lb[1:] != lb[:-1])]) if la.size else \
-            np.zeros(0, dtype=int)
-        self._lp_a = la[first]
-        self._lp_b = lb[first]
-        self._lp_start = first
-        self._lp_count = np.diff(np.r_[first, la.size]).astype(int)
+        self._self_a = pa.astype(np.int64)
+        self._self_b = pb.astype(np.int64)
+        # the checked link pairs (each once, lower link first): the allowed set is per
+        # link pair, so the broad phase pairs every primitive of one with every
+        # primitive of the other, after link-level tests discard most of them
+        lp = np.unique(np.stack([np.minimum(link_of[pa], link_of[pb]), np.maximum(link_of[pa], link_of[pb])], 1),
+                       axis=0).reshape(-1, 2)
+        self._lp_a = lp[:, 0]
+        self._lp_b = lp[:, 1]
         geom_links = sorted(set(link_of.tolist()))
         self._glinks = np.array(geom_links, dtype=int)
         self._glink_pos = {l: i for i, l in enumerate(geom_links)}
@@ -411,7 +408,7 @@ class CollisionChecker:
             self._prim_half, self._prim_radius, self._prim_shape,
             self._glinks, self._glink_c, self._glink_r, self._glink_box_c, self._glink_box_h, self._glink_prims,
             glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_shape,
-            self._lp_ga, self._lp_gb, lp_active, self._lp_start, self._lp_count, self._self_a, self._self_b,
+            self._lp_ga, self._lp_gb, lp_active,
             _MARGIN, _SAT_MARGIN)
         self.stats.exact += exact
         if len(world) or len(pairs):

@@ -242,14 +242,16 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                 prim_half, prim_radius, prim_shape,
                 glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
                 obs_R, obs_c, obs_half, obs_shape,
-                lp_ga, lp_gb, lp_active, lp_start, lp_count, self_a, self_b,
+                lp_ga, lp_gb, lp_active,
                 margin, sat_margin):
     """Collision verdicts of a batch, up to the pairs only FCL can decide.
 
     For each state (``todo`` True): robot links against obstacles (link sphere against
     the obstacle's box, then each primitive's sphere against it, then the separating
     axis test of the two boxes), then the link pairs checked for self-collision (link
-    spheres, link boxes, then primitive pairs: spheres and boxes). A surviving pair of
+    spheres, link boxes, each primitive's sphere against the other link's box, then
+    the pairs of the primitives that reach it: spheres and boxes). Every primitive pair
+    of a checked link pair is a checked pair (the allowed set is per link pair). A surviving pair of
     two boxes is decided exactly by the separating-axis test without margin; any other
     surviving pair is tried on the separating axes of its true shapes
     (:func:`_separating_axis_found`) and returned for FCL when none separates. A state
@@ -276,6 +278,10 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     pairs = []
     exact = 0
     Cl = np.empty((G, 3))
+    near_a = np.empty(W, dtype=np.int64)
+    near_b = np.empty(W, dtype=np.int64)
+    ca = np.empty(3)
+    cb = np.empty(3)
     for s in range(B):
         if not todo[s]:
             continue
@@ -331,8 +337,6 @@ def broad_phase(RL, pL, Rw, Cw, todo,
             lb = glinks[gb]
             Ra = RL[s, la]
             Rb = RL[s, lb]
-            ca = np.empty(3)
-            cb = np.empty(3)
             for r in range(3):
                 ca[r] = pL[s, la, r] + Ra[r, 0] * glink_box_c[ga, 0] + Ra[r, 1] * glink_box_c[ga, 1] \
                     + Ra[r, 2] * glink_box_c[ga, 2]
@@ -340,29 +344,48 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                     + Rb[r, 2] * glink_box_c[gb, 2]
             if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin):
                 continue
-            for e in range(lp_start[k], lp_start[k] + lp_count[k]):
-                a = self_a[e]
-                b = self_b[e]
-                if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
-                    continue
-                if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
-                    continue
-                dx = Cw[s, a, 0] - Cw[s, b, 0]
-                dy = Cw[s, a, 1] - Cw[s, b, 1]
-                dz = Cw[s, a, 2] - Cw[s, b, 2]
-                reach = prim_radius[a] + prim_radius[b] + margin
-                if dx * dx + dy * dy + dz * dz > reach * reach:
-                    continue
-                if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
-                    continue
-                if prim_shape[a] == BOX and prim_shape[b] == BOX:
-                    exact += 1
-                    if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0):
-                        hit = True
-                        break
-                elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],
-                                                Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
-                    pairs.append((s, a, b))
+            # primitives of each link that reach the other link's box, then their pairs
+            na = 0
+            for w in range(W):
+                a = glink_prims[ga, w]
+                if a < 0:
+                    break
+                if _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
+                    near_a[na] = a
+                    na += 1
+            if na == 0:
+                continue
+            nb = 0
+            for w in range(W):
+                b = glink_prims[gb, w]
+                if b < 0:
+                    break
+                if _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
+                    near_b[nb] = b
+                    nb += 1
+            for ia in range(na):
+                if hit:
+                    break
+                a = near_a[ia]
+                for ib in range(nb):
+                    b = near_b[ib]
+                    dx = Cw[s, a, 0] - Cw[s, b, 0]
+                    dy = Cw[s, a, 1] - Cw[s, b, 1]
+                    dz = Cw[s, a, 2] - Cw[s, b, 2]
+                    reach = prim_radius[a] + prim_radius[b] + margin
+                    if dx * dx + dy * dy + dz * dz > reach * reach:
+                        continue
+                    if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b],
+                                        sat_margin):
+                        continue
+                    if prim_shape[a] == BOX and prim_shape[b] == BOX:
+                        exact += 1
+                        if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0):
+                            hit = True
+                            break
+                    elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],
+                                                    Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
+                        pairs.append((s, a, b))
         colliding[s] = hit
     world_arr = np.empty((len(world), 3), dtype=np.int64)
     for i in range(len(world)):
