@@ -268,7 +268,12 @@ def arcs(n_nodes: int, edges: np.ndarray, weights: np.ndarray) -> Arcs:
     ids = np.arange(len(e), dtype=np.int64)
     tail = np.concatenate([e[:, 0], e[:, 1]])
     head = np.concatenate([e[:, 1], e[:, 0]])
-    order = np.lexsort((head, tail))
+    # one integer key sorts several times faster than lexsort; equal keys (a repeated
+    # edge) need lexsort's stable order
+    key = tail * max(int(n_nodes), 1) + head
+    order = np.argsort(key)
+    if np.any(key[order][1:] == key[order][:-1]):
+        order = np.lexsort((head, tail))
     return Arcs(
         int(n_nodes),
         tail[order],

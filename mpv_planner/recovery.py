@@ -237,9 +237,11 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     are masked and the search repeats; roadmap marks stay for later queries.
 
     Notes:
-        Two compiled Dijkstra runs over the masks in place, O(E log N), per round. Batching the lookahead makes the
-        number of checker calls (each with a fixed cost) a few instead of one per
-        search, at the price of some checks off the final path.
+        One compiled Dijkstra run from S_a over the masks in place, O(E log N), per
+        round, and one from S_b per attachment window (its field ranks the lookahead
+        only). Batching the lookahead makes the number of checker calls (each with a
+        fixed cost) a few instead of one per search, at the price of some checks off
+        the final path.
     """
     rm, cs = q.roadmap, q.cspace
     N, E = rm.n_nodes, rm.n_edges
@@ -294,6 +296,10 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
 
     offer(window)
     node_batch = _LOOKAHEAD_NODES
+    # distances to S_b only rank the lookahead: the field computed once per attachment
+    # window is a lower bound of the current one (marks only remove edges), ranks as
+    # well in measurements, and saves a Dijkstra run per round
+    db = None
     for _ in range(max_searches):
         if q.expired():
             return None, "query time limit reached while repairing through the roadmap"
@@ -304,6 +310,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
                 return None, "the roadmap is disconnected in the changed C-space"
             window *= 2
             offer(window)
+            db = None
             continue
         sp = [vb]
         while sp[-1] != va:
@@ -322,7 +329,8 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
                 rm.edge_mark[bad[bad < E]] = INVALID
                 continue
             return _with_ends(q, P[sp_nodes[1:-1]]), "repaired through the roadmap with invalid nodes and edges masked"
-        db = distances(vb)[0]
+        if db is None:
+            db = distances(vb)[0]
         if unknown_nodes.size:
             f = da + db
             pool = np.flatnonzero((node_mark == UNKNOWN) & np.isfinite(f))
