@@ -116,15 +116,14 @@ def primitive_poses(RL, pL, link, oR, op):
     return Rw, Cw
 
 
-@njit(**_OPTS)
-def _obb_overlap(Ra, ca, ha, Rb, cb, hb, margin):
-    """Separating-axis test of two oriented boxes (see :func:`collision.obb_overlap`).
+@njit(inline="always", **_OPTS)
+def _obb_overlap(Ra, ca, ha, Rb, cb, hb, margin, R, A, t):
+    """Separating-axis test of two oriented boxes (Gottschalk et al., OBBTree, 1996).
 
     False when one of the 15 axes separates the boxes by more than ``margin``.
+    ``R``, ``A`` (3, 3) and ``t`` (3,) are scratch space (allocating them per call
+    would cost more than the test).
     """
-    R = np.empty((3, 3))
-    A = np.empty((3, 3))
-    t = np.empty(3)
     d0 = cb[0] - ca[0]
     d1 = cb[1] - ca[1]
     d2 = cb[2] - ca[2]
@@ -153,7 +152,7 @@ def _obb_overlap(Ra, ca, ha, Rb, cb, hb, margin):
     return True
 
 
-@njit(**_OPTS)
+@njit(inline="always", **_OPTS)
 def _sphere_reaches_box(c, r, Rb, cb, hb):
     """Whether a sphere (centre c, radius r) reaches the oriented box (Rb, cb, hb)."""
     d0 = c[0] - cb[0]
@@ -278,6 +277,9 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     pairs = []
     exact = 0
     Cl = np.empty((G, 3))
+    sR = np.empty((3, 3))
+    sA = np.empty((3, 3))
+    st = np.empty(3)
     near_a = np.empty(W, dtype=np.int64)
     near_b = np.empty(W, dtype=np.int64)
     ca = np.empty(3)
@@ -309,11 +311,12 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                     if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
                         continue
                     if not _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o],
-                                        sat_margin):
+                                        sat_margin, sR, sA, st):
                         continue
                     if prim_shape[m] == BOX and obs_shape[o] == BOX:
                         exact += 1
-                        if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0):
+                        if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0,
+                                        sR, sA, st):
                             hit = True
                             break
                     elif not _separating_axis_found(prim_shape[m], Rw[s, m], Cw[s, m], prim_half[m], obs_shape[o],
@@ -342,7 +345,7 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                     + Ra[r, 2] * glink_box_c[ga, 2]
                 cb[r] = pL[s, lb, r] + Rb[r, 0] * glink_box_c[gb, 0] + Rb[r, 1] * glink_box_c[gb, 1] \
                     + Rb[r, 2] * glink_box_c[gb, 2]
-            if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin):
+            if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
                 continue
             # primitives of each link that reach the other link's box, then their pairs
             na = 0
@@ -376,11 +379,12 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                     if dx * dx + dy * dy + dz * dz > reach * reach:
                         continue
                     if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b],
-                                        sat_margin):
+                                        sat_margin, sR, sA, st):
                         continue
                     if prim_shape[a] == BOX and prim_shape[b] == BOX:
                         exact += 1
-                        if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0):
+                        if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0,
+                                        sR, sA, st):
                             hit = True
                             break
                     elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],

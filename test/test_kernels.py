@@ -13,6 +13,10 @@ def _rotation(rng: np.random.Generator) -> np.ndarray:
     return q if np.linalg.det(q) > 0 else -q
 
 
+def _scratch():
+    return np.empty((3, 3)), np.empty((3, 3)), np.empty(3)
+
+
 def _homogeneous_fk(robot: RobotModel, q: np.ndarray) -> np.ndarray:
     """Reference FK: 4x4 products along the tree, Rodrigues by scipy's rotation vector."""
     from scipy.spatial.transform import Rotation
@@ -66,7 +70,7 @@ def test_exact_box_test_agrees_with_fcl_on_random_boxes(seed, spread):
     if abs(d) < 1e-6:  # touching within rounding: either verdict is right
         return
     expected = fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
-    assert kernels._obb_overlap(Ra, ca, ha, Rb, cb, hb, 0.0) == expected
+    assert kernels._obb_overlap(Ra, ca, ha, Rb, cb, hb, 0.0, *_scratch()) == expected
 
 
 @settings(max_examples=200, deadline=None)
@@ -76,8 +80,8 @@ def test_box_filter_with_margin_never_separates_boxes_that_touch(seed):
     Ra, Rb = _rotation(rng), _rotation(rng)
     ha, hb = rng.uniform(0.02, 0.5, 3), rng.uniform(0.02, 0.5, 3)
     cb = rng.normal(0, 0.6, 3)
-    if kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 0.0):
-        assert kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 1e-6)
+    if kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 0.0, *_scratch()):
+        assert kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 1e-6, *_scratch())
 
 
 def test_sphere_reaches_box_is_the_exact_point_box_distance():
