@@ -246,6 +246,9 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     rm, cs = q.roadmap, q.cspace
     N, E = rm.n_nodes, rm.n_edges
     P = cs.constrain(rm.nodes)
+    # out of a cut range is invalid without a collision check: such nodes are never
+    # searched through, attached to or offered to the lookahead
+    rm.mark_out_of_bounds(cs)
     usable = np.flatnonzero(rm.node_mark != INVALID)
     if usable.size == 0:
         return None, "every roadmap node is invalid in the changed C-space"

@@ -278,6 +278,22 @@ class Roadmap:
             self.node_mark[todo] = np.where(ok, VALID, INVALID)
         return self.node_mark[idx] == VALID
 
+    def mark_out_of_bounds(self, cspace: ConfigurationSpace) -> int:
+        """Mark the unknown nodes outside ``cspace``'s bounds (projected) invalid.
+
+        A bounds test costs no collision check, so after a joint's range is cut this
+        marks all the nodes it excludes at once, and a lazy search never offers them.
+
+        Returns:
+            The number of nodes newly marked invalid.
+        """
+        todo = np.flatnonzero(self.node_mark == UNKNOWN)
+        if todo.size == 0:
+            return 0
+        out = todo[~cspace.within_bounds(cspace.constrain(self.nodes[todo]))]
+        self.node_mark[out] = INVALID
+        return int(out.size)
+
     def mark_edges(self, checker: CollisionChecker, cspace: ConfigurationSpace, eidx: np.ndarray,
                    stop_at_first_invalid: bool = False) -> np.ndarray:
         """Check the still-unknown edges among ``eidx`` (projected into ``cspace``) in one batch.

@@ -126,3 +126,24 @@ def test_grow_adds_valid_nodes_and_edges_and_keeps_the_old_ones(setup):
     assert len(rm.visibility) == len(rm.node_mark) == rm.n_nodes and len(rm.edge_mark) == rm.n_edges
     np.testing.assert_allclose(rm.lengths, cs.distance(rm.nodes[rm.edges[:, 0]], rm.nodes[rm.edges[:, 1]]))
     assert rm.edge_lookup()[tuple(rm.edges[-1])] == rm.n_edges - 1
+
+
+def test_a_cut_range_marks_exactly_the_nodes_outside_it_invalid_without_collision_checks(setup):
+    robot, _, _, checker, rm = setup
+    saved = rm.node_mark.copy(), rm.edge_mark.copy()
+    try:
+        cs = ConfigurationSpace.from_robot(robot)
+        joint = cs.joint_names[1]
+        cs.limit(joint, -0.5, 0.5)
+        rm.reset_marks(valid=False)
+        rm.node_mark[:3] = VALID  # known marks are left alone
+        before = checker.stats.states
+        n = rm.mark_out_of_bounds(cs)
+        assert checker.stats.states == before
+        outside = np.abs(rm.nodes[:, 1]) > 0.5 + 1e-9
+        outside[:3] = False
+        assert n == outside.sum() > 0
+        assert np.all(rm.node_mark[outside] == INVALID)
+        assert np.all(rm.node_mark[3:][~outside[3:]] == UNKNOWN)
+    finally:
+        rm.node_mark[:], rm.edge_mark[:] = saved
