@@ -480,3 +480,33 @@ def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source):
                 heap[i] = v
                 pos[v] = i
     return dist, pred
+
+
+_WARM = False
+
+
+def warm_up() -> None:
+    """Load (or compile) every kernel now, on tiny inputs of the production types.
+
+    A kernel's first call in a process costs up to a few hundred milliseconds even
+    with its machine code cached on disk; a node calls this at start-up so that the
+    first fault message does not pay it. Idempotent and cheap after the first call.
+    """
+    global _WARM
+    if _WARM:
+        return
+    i64, f64 = np.int64, np.float64
+    one = np.zeros(1, dtype=i64)
+    Q = np.zeros((1, 1))
+    R, p = fk_rp(Q, one, one + 1, np.ones(1, dtype=i64), np.eye(3)[None].copy(), np.zeros((1, 3)),
+                 np.array([[0.0, 0.0, 1.0]]), one, 2)
+    Rw, Cw = primitive_poses(R, p, one + 1, np.eye(3)[None].copy(), np.zeros((1, 3)))
+    h = np.full((1, 3), 0.1)
+    broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), h, np.full(1, 0.2), one,
+                one + 1, np.zeros((1, 3)), np.full(1, 0.2), np.zeros((1, 3)), h, np.zeros((1, 1), dtype=i64),
+                np.ones(1, dtype=np.bool_), np.eye(3)[None].copy(), np.array([[0.0, 0.0, 0.1]]), h,
+                np.ones(1, dtype=i64) * CYLINDER, np.zeros(0, dtype=i64), np.zeros(0, dtype=i64),
+                np.zeros(0, dtype=np.bool_), f64(1e-9), f64(1e-6))
+    masked_dijkstra(np.array([0, 1, 2], dtype=i64), np.array([1, 0], dtype=i64), np.ones(2), np.zeros(2, dtype=i64),
+                    np.ones(2, dtype=np.bool_), np.ones(1, dtype=np.bool_), i64(0))
+    _WARM = True

@@ -83,6 +83,7 @@ from visualization_msgs.msg import MarkerArray
 
 import mpv_msgs_py as mm
 
+from . import kernels
 from .blas import limit_blas_threads
 from .changes import Change, LockJoint
 from .cspace import ConfigurationSpace
@@ -666,6 +667,9 @@ class MPVPlannerNode(Node):
         self._trace_cache: tuple[Any, list[np.ndarray]] | None = None
         self._valid_memo: tuple[Any, bool] | None = None
 
+        # load the compiled checker and search kernels now: a first call costs up to a
+        # few hundred ms, which the first fault message must not pay
+        kernels.warm_up()
         self._values = self._declare_parameters()
         for name, value in self._values.items():
             check_parameter(name, value)

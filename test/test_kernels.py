@@ -140,3 +140,21 @@ def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
             decided += kernels._separating_axis_found(kernels.CYLINDER, Ra, np.zeros(3), ha, kernels.CYLINDER, Rb, cb,
                                                       hb, 1e-6)
     assert disjoint > 100 and decided / disjoint > 0.8
+
+
+def test_warm_up_compiles_the_production_signatures_once():
+    kernels.warm_up()
+    before = {f.__name__: len(f.signatures) for f in
+              (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.masked_dijkstra)}
+    assert all(n >= 1 for n in before.values())
+    # a real check afterwards adds no new specialisation (warm-up used the same types)
+    from mpv_planner.scenario import load_scenario
+    from mpv_planner.collision import CollisionChecker
+    from mpv_planner.graph import arcs, masked_shortest_paths
+
+    st_ = load_scenario("pick_and_place").setup()
+    CollisionChecker(st_.robot, st_.world, st_.cspace).are_valid(st_.start[None])
+    masked_shortest_paths(arcs(3, np.array([[0, 1], [1, 2]]), np.ones(2)), 0)
+    after = {f.__name__: len(f.signatures) for f in
+             (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.masked_dijkstra)}
+    assert after == before
