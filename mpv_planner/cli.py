@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 from typing import Sequence
 
+from . import kernels
 from .blas import limit_blas_threads
 from .errors import MpvError
 from .resources import SCENARIO_NAMES
@@ -143,6 +144,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``mpv`` console script."""
     args = build_parser().parse_args(argv)
     limit_blas_threads()
+    # before anything is timed: the first call of a kernel loads (or, on a new install,
+    # compiles) its machine code
+    kernels.warm_up()
     try:
         return int(args.func(args) or 0)
     except MpvError as e:

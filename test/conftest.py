@@ -1,4 +1,6 @@
-"""Test-wide settings: isolated ROS 2 discovery and logs, quiet message imports."""
+"""Test-wide settings: isolated ROS 2 discovery and logs, quiet message imports, and the
+compiled kernels loaded before any test (a fresh clone compiles them once, which must
+not count against a test's planning time limit)."""
 
 from __future__ import annotations
 
@@ -10,3 +12,9 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "OFF")
 os.environ.setdefault("ROS_LOG_DIR", tempfile.mkdtemp(prefix="mpv_ros_log_"))
 os.environ.setdefault("MPLBACKEND", "Agg")
 warnings.filterwarnings("ignore", category=DeprecationWarning, module="lark")
+
+
+def pytest_sessionstart(session) -> None:
+    from mpv_planner import kernels
+
+    kernels.warm_up()
