@@ -378,6 +378,12 @@ def broad_phase(RL, pL, Rw, Cw, todo,
                     reach = prim_radius[a] + prim_radius[b] + margin
                     if dx * dx + dy * dy + dz * dz > reach * reach:
                         continue
+                    # each one's sphere against the other's box: a few operations that
+                    # spare most pairs the 15-axis test
+                    if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rw[s, b], Cw[s, b], prim_half[b]):
+                        continue
+                    if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Rw[s, a], Cw[s, a], prim_half[a]):
+                        continue
                     if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b],
                                         sat_margin, sR, sA, st):
                         continue
