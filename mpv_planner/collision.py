@@ -8,8 +8,9 @@ no self-collision between link pairs outside the allowed set.
 The batched path runs compiled forward kinematics and a conservative broad phase for
 the whole batch (:mod:`mpv_planner.kernels`: link and primitive bounding spheres
 against boxes, then the separating-axis test of the boxes), decides box–box pairs
-exactly by the separating-axis test, and calls FCL only for the pairs with a
-cylinder or a sphere that survive. The broad phase never discards a colliding pair,
+exactly by the separating-axis test, tries the other pairs on the separating axes of
+their true shapes, and calls FCL only for the pairs with a cylinder or a sphere that
+survive all of it. The broad phase never discards a colliding pair,
 so the verdicts are those of FCL (or the exact box test) on every pair.
 """
 
@@ -393,7 +394,8 @@ class CollisionChecker:
             Forward kinematics and every filter run compiled
             (:func:`kernels.broad_phase`); two boxes are decided there by the exact
             separating-axis test, and FCL is called only for the pairs with a cylinder
-            or a sphere that survive the filters.
+            or a sphere that survive the filters and that no separating axis of their
+            true shapes splits.
         """
         B = len(Q_full)
         if B == 0 or not self.robot.primitives:

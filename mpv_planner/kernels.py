@@ -1,12 +1,14 @@
-"""Compiled (numba) kernels of forward kinematics and the collision broad phase.
+"""Compiled (numba) kernels: forward kinematics, the collision broad phase, and the
+masked Dijkstra of the lazy repair search.
 
 A batch of one state through numpy costs a few hundred microseconds of array
 overhead (forward kinematics alone runs two small products per joint), and recovery
 and the OMPL planners check many small batches. These kernels do the same arithmetic
 per state in compiled loops: forward kinematics over the joint table, primitive
 poses, and the conservative filters and exact box–box tests of
-:class:`~mpv_planner.collision.CollisionChecker`. Pairs that need FCL (a cylinder or a
-sphere on either side) are returned as index lists for the caller.
+:class:`~mpv_planner.collision.CollisionChecker`. Pairs with a cylinder or a sphere
+that no separating axis of their true shapes splits are returned as index lists for
+FCL.
 
 Compiled once per machine (``cache=True`` keeps the machine code next to this file)
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
@@ -249,12 +251,12 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     the obstacle's box, then each primitive's sphere against it, then the separating
     axis test of the two boxes), then the link pairs checked for self-collision (link
     spheres, link boxes, each primitive's sphere against the other link's box, then
-    the pairs of the primitives that reach it: spheres and boxes). Every primitive pair
-    of a checked link pair is a checked pair (the allowed set is per link pair). A surviving pair of
-    two boxes is decided exactly by the separating-axis test without margin; any other
-    surviving pair is tried on the separating axes of its true shapes
-    (:func:`_separating_axis_found`) and returned for FCL when none separates. A state
-    stops at its first exact collision.
+    the pairs of the primitives that reach it: spheres, sphere against box, boxes).
+    Every primitive pair of a checked link pair is a checked pair (the allowed set is
+    per link pair). A surviving pair of two boxes is decided exactly by the
+    separating-axis test without margin; any other surviving pair is tried on the
+    separating axes of its true shapes (:func:`_separating_axis_found`) and returned
+    for FCL when none separates. A state stops at its first exact collision.
 
     Returns:
         ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
