@@ -28,7 +28,7 @@ from . import kernels
 from .cspace import ConfigurationSpace, wrap_angle
 from .errors import ConfigurationError, MpvError
 from .robot import Primitive, RobotModel
-from .world import Obstacle, World
+from .world import World
 
 _MARGIN = 1e-9
 _SAT_MARGIN = 1e-6

@@ -10,7 +10,6 @@ The planner never imports rclpy; the ROS node and the CLI drive it.
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass
 from pathlib import Path

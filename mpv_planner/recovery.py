@@ -32,7 +32,7 @@ import numpy as np
 from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
-from .graph import arcs, arcs_indptr, masked_shortest_paths, path_edges
+from .graph import arcs, arcs_indptr, masked_shortest_paths
 from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
 
 METHODS = ("ranked", "repaired", "fallback", "failed")

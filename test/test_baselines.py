@@ -8,12 +8,9 @@ import numpy as np
 import pytest
 
 from mpv_planner import baselines as BL
-from mpv_planner.collision import CheckerSettings, CollisionChecker
-from mpv_planner.cspace import ConfigurationSpace
 from mpv_planner.errors import PlanningError
 from mpv_planner.ompl_bridge import PlanResult
-from mpv_planner.robot import RobotModel
-from mpv_planner.world import Obstacle, World
+from mpv_planner.world import Obstacle
 from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
 
 

@@ -13,11 +13,9 @@ import numpy as np
 import pytest
 
 from mpv_planner import ompl_bridge as B
-from mpv_planner.collision import CheckerSettings, CollisionChecker
-from mpv_planner.cspace import ConfigurationSpace, wrap_angle
+from mpv_planner.cspace import wrap_angle
 from mpv_planner.errors import PlanningError
-from mpv_planner.robot import RobotModel
-from mpv_planner.world import Obstacle, World
+from mpv_planner.world import Obstacle
 from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
 
 from ompl import geometric as og

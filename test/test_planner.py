@@ -3,7 +3,7 @@ import pytest
 
 from mpv_planner.changes import AddObstacle, LockJoint, RemoveObstacle
 from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import ConfigurationError, MpvError, PlanningError, RoadmapError, UnknownJointError, WorldError
+from mpv_planner.errors import MpvError, PlanningError, RoadmapError, UnknownJointError, WorldError
 from mpv_planner.planner import MPVPlanner
 from mpv_planner.robot import RobotModel
 from mpv_planner.settings import PlannerSettings

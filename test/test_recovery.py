@@ -8,7 +8,7 @@ from mpv_planner.collision import CheckerSettings, CollisionChecker
 from mpv_planner.cspace import ConfigurationSpace
 from mpv_planner.errors import PlanningError
 from mpv_planner.planner import MPVPlanner
-from mpv_planner.recovery import RankedSet, recover, theorem1_log_bound
+from mpv_planner.recovery import RankedSet, theorem1_log_bound
 from mpv_planner.roadmap import UNKNOWN
 from mpv_planner.robot import RobotModel
 from mpv_planner.settings import PlannerSettings

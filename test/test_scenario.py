@@ -1,6 +1,5 @@
 import textwrap
 
-import numpy as np
 import pytest
 
 from mpv_planner.changes import AddObstacle, LimitJoint, LockJoint, QueryTimeLimit
