@@ -10,6 +10,7 @@ input must leave it exactly as it was, which is what those tests check.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import json
 import math
@@ -22,7 +23,7 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterator
 
 import numpy as np
 import pytest
@@ -186,6 +187,16 @@ class Ros:
         client = self.add(Client(self.context, node.get_fully_qualified_name(), f"{ns}/joint_states"))
         client.status()
         return node, client
+
+    @contextlib.contextmanager
+    def session(self, **params: Any) -> Iterator[tuple[MPVPlannerNode, Client]]:
+        """:meth:`planner`, and both nodes removed at the end, however the test ends."""
+        node, client = self.planner(**params)
+        try:
+            yield node, client
+        finally:
+            self.remove(node)
+            self.remove(client)
 
     def remove(self, node: Node) -> None:
         self.executor.remove_node(node)
@@ -378,19 +389,14 @@ def test_hand_off_executor_runs_each_callback_once_and_hands_it_to_its_pool_once
 
 
 def test_query_before_any_ranking_fails_with_reason(ros):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         out = expect_rejected(client, client.query, ("query", "no ranking"))
         ok, data = out["result"]
         assert not ok and "rank" in data["reason"]
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         ok, rank = client.rank()
         assert ok and rank["success"] and rank["ranked_paths"] > 0 and not rank["from_cache"]
         ok, data = client.query()
@@ -412,14 +418,10 @@ def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
         assert status["trajectory"].values["valid"] == "true"
         markers = client.wait(lambda: client.markers and mm.read_active_path(client.markers[-1]) and client.markers[-1])
         assert len(mm.read_path_markers(markers)) == rank["ranked_paths"]
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(ros, scenario):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         assert client.rank()[0]
         chk0, setup = checker_for(scenario)
         here = setup.start.copy()
@@ -452,14 +454,10 @@ def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(
         assert ok and data["joint_names"] == ["joint1", "joint2"] and data["locked"] == {"joint3": 0.1}
         np.testing.assert_allclose(rest_points(msg), dedup(data["path"]), atol=1e-12)
         assert {o["name"] for o in data["obstacles"]} >= {o.name for o in obstacles}
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_burst_of_obstacle_messages_is_fully_applied_and_last_trajectory_is_valid(ros, scenario):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
         n_traj, n_stat = len(client.trajectories), len(client.statuses)
         burst = [sphere(f"burst/{i + 1}", (1.05 * math.cos(a), 1.05 * math.sin(a), 0.1))
@@ -479,9 +477,6 @@ def test_burst_of_obstacle_messages_is_fully_applied_and_last_trajectory_is_vali
         chk, setup = checker_for(scenario, [AddObstacle(o) for o in burst])
         _, q, _, _ = trajectory_arrays(client.trajectories[-1])
         assert chk.path_valid(setup.cspace.lift(q)), "the last trajectory is valid in the final world"
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def record_publications(node: MPVPlannerNode) -> list[tuple[str, Any]]:
@@ -496,8 +491,7 @@ def record_publications(node: MPVPlannerNode) -> list[tuple[str, Any]]:
 
 
 def test_trajectory_is_published_before_its_status_and_census_and_markers_come_later(ros, scenario):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
         with node._lock:
             recoveries = node._recoveries
@@ -518,14 +512,10 @@ def test_trajectory_is_published_before_its_status_and_census_and_markers_come_l
         markers = published[names.index("markers")][1]
         assert mm.read_active_path(markers) is not None
         assert names.count("trajectory") == 1
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_markers_give_way_to_waiting_input_and_resume_where_they_stopped(ros):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         ok, rank = client.rank()
         assert ok and rank["ranked_paths"] > 3 and client.query()[0]
         published = record_publications(node)
@@ -537,9 +527,6 @@ def test_markers_give_way_to_waiting_input_and_resume_where_they_stopped(ros):
             assert node._publish_markers(stop=lambda: False) is True
         ((name, msg),) = published
         assert name == "markers" and len(mm.read_path_markers(msg)) == rank["ranked_paths"]
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_input_waits(scenario):
@@ -561,8 +548,7 @@ def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_i
 
 
 def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(ros):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
         published = record_publications(node)
         with node._lock:  # keeps the change worker out meanwhile
@@ -584,14 +570,10 @@ def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(r
         with node._lock:
             node._last_census = None
             assert node._census(state, stop=lambda: False) is True and node._last_census is None
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_failed_recovery_keeps_the_last_trajectory_and_reports_it_invalid(ros, scenario):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
         chk, setup = checker_for(scenario)
         a = float(setup.goal[0])
@@ -611,14 +593,10 @@ def test_failed_recovery_keeps_the_last_trajectory_and_reports_it_invalid(ros, s
         status = client.status_after(n_stat, lambda s: s["trajectory"].level == "OK" and s["recovery"].level != "ERROR"
                                      and "on_goal" not in s["world"].values["obstacles"])
         assert status is not None, client.status()
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_rank_keeps_the_node_responsive_and_refuses_a_concurrent_rank(ros):
-    node, client = ros.planner()
-    try:
+    with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
         assert all(r.successful for r in client.set_params(roadmap__samples=1500))
         n_stat = len(client.statuses)
@@ -635,43 +613,30 @@ def test_rank_keeps_the_node_responsive_and_refuses_a_concurrent_rank(ros):
         assert future.result().success and data["roadmap_nodes"] == 1502
         assert client.status()["roadmap"].values["roadmap_nodes"] == "1502"
         assert client.query()[0]
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 def test_roadmap_cache_is_loaded_when_its_key_matches_and_ignored_otherwise(ros, tmp_path):
     cache = str(tmp_path / "cluttered.npz")
-    node, client = ros.planner(roadmap__cache=cache)
-    ok, data = client.rank()
-    assert ok and data["cache"] == cache and Path(cache).exists()
-    ros.remove(node)
-    ros.remove(client)
+    with ros.session(roadmap__cache=cache) as (node, client):
+        ok, data = client.rank()
+        assert ok and data["cache"] == cache and Path(cache).exists()
 
-    node, client = ros.planner(roadmap__cache=cache)
-    try:
+    with ros.session(roadmap__cache=cache) as (node, client):
         roadmap = client.status()["roadmap"]
         assert roadmap.values["from_cache"] == "true" and roadmap.values["cache"] == f"loaded {cache}"
         ok, res = client.query()
         assert ok and res["method"] == "ranked"
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
     text = yaml.safe_load((REPO / "config" / "cluttered.yaml").read_text())
     text["obstacles"][0]["xyz"][0] += 0.05  # a different world
     moved = tmp_path / "cluttered_moved.yaml"
     moved.write_text(yaml.safe_dump(text))
-    node, client = ros.planner(scenario=str(moved), roadmap__cache=cache)
-    try:
+    with ros.session(scenario=str(moved), roadmap__cache=cache) as (node, client):
         roadmap = client.status()["roadmap"]
         assert roadmap.level == "WARN" and roadmap.values["cache"].startswith("ignored")
         assert "world" in roadmap.values["cache"]
         ok, res = client.query()
         assert not ok and "no ranking" in res["reason"]
-    finally:
-        ros.remove(node)
-        ros.remove(client)
 
 
 # --------------------------------------------------------------------------- bad input
