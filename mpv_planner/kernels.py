@@ -350,6 +350,8 @@ def broad_phase(RL, pL, Rw, Cw, todo,
             if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
                 continue
             # primitives of each link that reach the other link's box, then their pairs
+            # (the two loops are written out: as one inlined helper they
+            # measured 4-10% slower on the PR2, and this is the innermost hot path)
             na = 0
             for w in range(W):
                 a = glink_prims[ga, w]
