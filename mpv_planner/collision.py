@@ -472,7 +472,8 @@ class CollisionChecker:
         return self.motions_status(A, B, ends_known_valid=ends_known_valid)[0]
 
     def motions_status(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False,
-                       stop_at_first_invalid: bool = False) -> tuple[np.ndarray, np.ndarray]:
+                       stop_at_first_invalid: bool = False,
+                       verified: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Validity of many straight motions A[i] -> B[i] at once, possibly undecided.
 
         Every motion is checked at every state at most ``resolution`` apart (the same
@@ -489,11 +490,21 @@ class CollisionChecker:
             stop_at_first_invalid: the caller needs all motions valid or none (a
                 path): rounds run whatever the batch size, and checking stops after
                 the first round that finds an invalid motion.
+            verified: optional (E,) int array, read and updated in place: the states
+                of motion i whose coarse-to-fine position is below ``verified[i]`` are
+                known valid (from an earlier call on the same motion that left it
+                unfinished) and are not checked again; on return an unfinished
+                motion's entry says how far this call got. Positions depend only on
+                the number of states, so the entry stays meaningful for the same
+                motion in the same C-space and world.
 
         Returns:
             ``(valid, decided)``, (E,) bool each: ``valid`` is True for a motion
             checked at every state and found valid; ``decided`` is False only for
             motions left unfinished by ``stop_at_first_invalid``.
+
+        Raises:
+            ConfigurationError: ``verified`` of the wrong shape.
 
         Notes:
             O(total states) checks in at most ``len(_ROUNDS) + 1`` batches; the round
@@ -513,9 +524,16 @@ class CollisionChecker:
         index = np.arange(counts.sum()) - offsets[edge_of]
         prio = _priorities(counts)
         ok = np.ones(E, dtype=bool)
-        lo = 2 if ends_known_valid else 0
+        first = np.full(E, 2 if ends_known_valid else 0, dtype=np.int64)
+        if verified is not None:
+            if not (isinstance(verified, np.ndarray) and verified.shape == (E,)):
+                raise ConfigurationError(f"verified must be an ({E},) int array, got "
+                                         f"{getattr(verified, 'shape', type(verified).__name__)}")
+            np.maximum(first, verified, out=first)
+        todo = prio >= first[edge_of]
+        lo = 0
         for hi in (*_ROUNDS, np.inf):
-            rest = (prio >= lo) & ok[edge_of]
+            rest = (prio >= lo) & todo & ok[edge_of]
             if np.count_nonzero(rest) <= _ONE_BATCH and not stop_at_first_invalid:
                 hi = np.inf  # a batch has a fixed cost: finish small remainders at once
             sel = np.flatnonzero(rest & (prio < hi))
@@ -526,7 +544,9 @@ class CollisionChecker:
             bad = ~self.are_valid(self._along(A, diff, e, index[sel] / steps[e]))
             ok[e[bad]] = False
             if not ok.any() or (stop_at_first_invalid and bad.any()):
-                unfinished = np.bincount(edge_of[(prio >= lo) & ok[edge_of]], minlength=E) > 0
+                unfinished = np.bincount(edge_of[(prio >= lo) & todo & ok[edge_of]], minlength=E) > 0
+                if verified is not None:
+                    verified[unfinished] = np.maximum(first[unfinished], lo)
                 return ok & ~unfinished, ~ok | ~unfinished
         return ok, np.ones(E, dtype=bool)
 

@@ -549,8 +549,11 @@ class _YieldingChecker:
     def _by_motions(self, check: Callable[..., Any], A: np.ndarray, B: np.ndarray, **options: Any) -> list:
         A, B = np.atleast_2d(np.asarray(A, dtype=float)), np.atleast_2d(np.asarray(B, dtype=float))
         parts = []
+        verified = options.pop("verified", None)
         for i in range(0, max(len(A), 1), self._motions):
             self._give_way()
+            if verified is not None:  # a view: the checker's progress lands in the caller's array
+                options["verified"] = verified[i:i + self._motions]
             parts.append(check(A[i:i + self._motions], B[i:i + self._motions], **options))
         return parts
 

@@ -277,6 +277,9 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     node_mark = np.concatenate([rm.node_mark, [VALID, VALID]]).astype(rm.node_mark.dtype)
     motion_mark = np.concatenate([rm.edge_mark, np.full(a_nodes.size + b_nodes.size, UNKNOWN,
                                                         dtype=rm.edge_mark.dtype)])
+    # how far each unfinished motion's coarse-to-fine check got: a motion left
+    # unfinished by one round resumes there in the next instead of starting over
+    motion_verified = np.zeros(len(ends), dtype=np.int64)
     # motion id of an arc (u, v): the skeleton's arcs are sorted by (tail, head)
     arc_key = skeleton.tail * (N + 2) + skeleton.head
 
@@ -361,8 +364,10 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         batch = np.unique(np.concatenate(pick))
         # all or nothing for the path: stop at the first round that breaks a motion
         # (the lookahead's unfinished motions stay unknown)
+        progress = motion_verified[batch]
         ok, decided = q.checker.motions_status(X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True,
-                                               stop_at_first_invalid=True)
+                                               stop_at_first_invalid=True, verified=progress)
+        motion_verified[batch] = progress
         batch, ok = batch[decided], ok[decided]
         motion_mark[batch] = np.where(ok, VALID, INVALID)
         roadmap_part = batch < E

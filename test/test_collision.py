@@ -136,6 +136,49 @@ def test_stopping_at_the_first_invalid_motion_leaves_the_rest_undecided_never_wr
     assert full[1].all() and full[0].tolist() == truth.tolist()
 
 
+def test_resumed_motion_checks_agree_with_full_checks_and_skip_verified_states():
+    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
+    rng = np.random.default_rng(14)
+    A = checker.cspace.sample(rng, 60)
+    B = checker.cspace.sample(rng, 60)
+    truth = checker.motions_valid(A, B)
+    assert not truth.all() and truth.any()
+
+    def decide_all(resume: bool) -> tuple[np.ndarray, int]:
+        verdict = np.zeros(len(A), dtype=bool)
+        open_ = np.ones(len(A), dtype=bool)
+        verified = np.zeros(len(A), dtype=np.int64)
+        n0 = checker.stats.states
+        while open_.any():  # a lazy search asks again about what it left unfinished
+            idx = np.flatnonzero(open_)
+            progress = verified[idx]
+            ok, decided = checker.motions_status(A[idx], B[idx], stop_at_first_invalid=True,
+                                                 verified=progress if resume else None)
+            verified[idx] = progress
+            verdict[idx[decided]] = ok[decided]
+            open_[idx[decided]] = False
+        return verdict, checker.stats.states - n0
+
+    resumed, n_resumed = decide_all(resume=True)
+    restarted, n_restarted = decide_all(resume=False)
+    assert resumed.tolist() == truth.tolist() == restarted.tolist()
+    assert n_resumed < n_restarted
+
+
+def test_fully_verified_motions_are_valid_without_a_check():
+    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
+    A, B = np.zeros((1, 3)), np.full((1, 3), 0.5)
+    n0 = checker.stats.states
+    ok, decided = checker.motions_status(A, B, ends_known_valid=True, verified=np.array([10**6]))
+    assert ok.all() and decided.all() and checker.stats.states == n0
+
+
+def test_progress_of_the_wrong_shape_is_refused():
+    checker = _planar_checker([])
+    with pytest.raises(ConfigurationError, match="verified"):
+        checker.motions_status(np.zeros((2, 3)), np.ones((2, 3)), verified=np.zeros(3, dtype=np.int64))
+
+
 def test_motions_with_known_valid_ends_skip_the_end_checks_only():
     checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
     rng = np.random.default_rng(12)
