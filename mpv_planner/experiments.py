@@ -128,7 +128,9 @@ STATUS_ERROR = "error"
 """``status`` of a run that raised (the message says what)."""
 
 SPEED_TARGETS: dict[str, float] = {"replan_ratio": 10.0, "validate_ratio": 3.0}
-"""Targets of :func:`speed_benchmark`: re-plan / recovery >= 10, recovery / validation <= 3."""
+"""Targets of :func:`speed_benchmark`: re-plan / recovery >= 10, recovery / validation <= 3
+(judged against both validations: at the checker's resolution, and at half of it as recovery
+verifies)."""
 
 
 # ============================================================================ helpers
@@ -795,6 +797,13 @@ def _states_per_s(checker, seed: int, count: int = 4000, repeats: int = 3) -> fl
     return count / best if best > 0 else math.inf
 
 
+def _valid_at_half_resolution(checker, path: np.ndarray) -> bool:
+    """What a returned path is guaranteed: every state at the checker's resolution and
+    every midpoint between them valid (what recovery verifies before it returns)."""
+    path = np.atleast_2d(path)
+    return checker.path_valid(path) and (len(path) < 2 or bool(checker.midpoints_valid(path[:-1], path[1:]).all()))
+
+
 def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, rrt) -> dict[str, Any]:
     """One seed of :func:`speed_benchmark`: timings interleaved so load drifts hit all three alike."""
     from .experiment import run_scenario
@@ -808,21 +817,24 @@ def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, 
         return p.recover(census=False)
 
     res = recover_fresh()  # warm-up (imports, caches)
-    t_rec, t_val, plans = [], [], []
+    t_rec, t_val, t_fine, plans = [], [], [], []
     for k in range(repeats):
         t, res = _median_time(recover_fresh, 1)
         t_rec.append(t)
         if res.success:
             t_val.append(_median_time(lambda: p.checker.path_valid(res.path), 1)[0])
+            t_fine.append(_median_time(lambda: _valid_at_half_resolution(p.checker, res.path), 1)[0])
         plans.append(rrt.replan(p.checker, run.setup.start, run.setup.goal, time_limit=limit,
                                 seed=1000 * seed + k))
     rec = float(statistics.median(t_rec))
     val = float(statistics.median(t_val)) if t_val else math.nan
+    fine = float(statistics.median(t_fine)) if t_fine else math.nan
     replan = float(statistics.median(r.time_s if r.success else max(r.time_s, limit) for r in plans))
     return {
         "seed": seed, "recovery_s": rec, "replan_s": replan, "validate_s": val,
         "replan_ratio": replan / rec if rec > 0 else math.inf,
         "validate_ratio": rec / val if val > 0 else math.nan,
+        "validate_fine_s": fine, "validate_fine_ratio": rec / fine if fine > 0 else math.nan,
         "replan_solved": sum(bool(r.success) for r in plans), "replan_tries": len(plans),
         "method": res.method, "path_nodes": int(res.nodes), "recovery_checks": int(res.checks),
         "states_per_s": _states_per_s(p.checker, seed),
@@ -836,6 +848,7 @@ def _speed_summary(name: str, per: list[dict[str, Any]], errors: list[str], repe
 
     rr = _finite(d["replan_ratio"] for d in per)
     vr = _finite(d["validate_ratio"] for d in per)
+    fr = _finite(d["validate_fine_ratio"] for d in per)
     return {
         "scenario": name, "seeds": [d["seed"] for d in per], "repeats": repeats,
         "recovery_s": med("recovery_s"), "replan_s": med("replan_s"), "validate_s": med("validate_s"),
@@ -843,6 +856,9 @@ def _speed_summary(name: str, per: list[dict[str, Any]], errors: list[str], repe
         "replan_ratio_min": float(min(rr)) if rr else math.nan,
         "validate_ratio": float(statistics.median(vr)) if vr else math.nan,
         "validate_ratio_max": float(max(vr)) if vr else math.nan,
+        "validate_fine_s": med("validate_fine_s"),
+        "validate_fine_ratio": float(statistics.median(fr)) if fr else math.nan,
+        "validate_fine_ratio_max": float(max(fr)) if fr else math.nan,
         "states_per_s": med("states_per_s"), "recovery_checks": med("recovery_checks"),
         "replan_solved": sum(d["replan_solved"] for d in per), "replan_tries": sum(d["replan_tries"] for d in per),
         "methods": sorted({d["method"] for d in per}), "errors": errors, "per_seed": per,
@@ -875,7 +891,9 @@ def speed_benchmark(args: argparse.Namespace) -> dict[str, Any]:
     * RRTConnect re-planning the changed problem from scratch with the same changed
       checker (median over ``repeats`` seeds; a DNF counts as the time limit, so the ratio
       is then a lower bound);
-    * ``checker.path_valid(result.path)`` (median over ``repeats``);
+    * ``checker.path_valid(result.path)`` (median over ``repeats``), and the same plus
+      ``checker.midpoints_valid`` of its segments: the check at half the resolution that
+      recovery makes before it returns a path, so its lower bound;
     * the checker's states/s on uniform samples of the changed C-space (best of 3).
 
     Args:
@@ -885,8 +903,10 @@ def speed_benchmark(args: argparse.Namespace) -> dict[str, Any]:
 
     Returns:
         ``{"scenarios": [per-scenario dict], "targets": SPEED_TARGETS, "settings": {...}}``;
-        per scenario: ``recovery_s``, ``replan_s``, ``validate_s`` (medians over seeds),
-        ``replan_ratio`` = replan / recovery and ``validate_ratio`` = recovery / validate
+        per scenario: ``recovery_s``, ``replan_s``, ``validate_s``, ``validate_fine_s``
+        (validation with the midpoints too: the guarantee a recovered path gets)
+        (medians over seeds), ``replan_ratio`` = replan / recovery, ``validate_ratio`` =
+        recovery / validate and ``validate_fine_ratio`` = recovery / validate_fine
         (medians of the per-seed ratios, with their minimum / maximum), ``states_per_s``,
         ``replan_solved``, ``methods``, ``seeds``.
 
@@ -942,11 +962,13 @@ def speed_markdown(d: dict[str, Any]) -> str:
 
     rows, notes = [], []
     for s in d["scenarios"]:
-        rr, vr = s["replan_ratio"], s["validate_ratio"]
+        rr, vr, fr = s["replan_ratio"], s["validate_ratio"], s.get("validate_fine_ratio", math.nan)
         rows.append([
             scenario_label(s["scenario"]), ms(s["recovery_s"]), ms(s["replan_s"], 1),
             ratio(rr, s["replan_ratio_min"], "min", rr >= t["replan_ratio"]),
             ms(s["validate_s"]), ratio(vr, s["validate_ratio_max"], "max", vr <= t["validate_ratio"]),
+            ms(s.get("validate_fine_s", math.nan)),
+            ratio(fr, s.get("validate_fine_ratio_max", math.nan), "max", fr <= t["validate_ratio"]),
             f"{s['states_per_s']:,.0f}" if math.isfinite(s["states_per_s"]) else "-",
             f"{s['replan_solved']}/{s['replan_tries']}", ", ".join(s["methods"]) or "-",
         ])
@@ -956,11 +978,15 @@ def speed_markdown(d: dict[str, Any]) -> str:
             f"(ratios: median over seeds, with the worst seed), RRTConnect time limit {st['time_limit_s']:g} s "
             f"(a DNF counts as the limit), roadmap samples {st['samples'] or 'scenario'}. "
             f"Targets: re-plan / recovery ≥ {t['replan_ratio']:g}×, recovery / validation ≤ "
-            f"{t['validate_ratio']:g}×. Recovery starts from unknown roadmap marks; validation is "
-            f"`checker.path_valid` of the returned path. Measured in one process on a shared machine.\n")
+            f"{t['validate_ratio']:g}×. Recovery starts from unknown roadmap marks. Validation is "
+            f"`checker.path_valid` of the returned path (every state at the checker's resolution r); "
+            f"validation at r/2 adds the midpoints between those states, which is what recovery verifies "
+            f"before it returns a path (so that it stays valid re-checked at half the resolution). "
+            f"Measured in one process on a shared machine.\n")
     table = _md_table(
         ["Environments", "Recovery [ms]", "RRTConnect re-plan [ms]", "Re-plan / recovery", "Validate path [ms]",
-         "Recovery / validation", "Checker [states/s]", "RRTConnect solved", "Recovery method"], rows)
+         "Recovery / validation", "Validate at r/2 [ms]", "Recovery / validation at r/2", "Checker [states/s]",
+         "RRTConnect solved", "Recovery method"], rows)
     return head + "\n" + table + ("\n\nErrors:\n" + "\n".join(notes) if notes else "")
 
 

@@ -16,12 +16,17 @@ import math
 import struct
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
 from mpv_planner import experiments as ex
+from mpv_planner.collision import CheckerSettings, CollisionChecker
+from mpv_planner.cspace import ConfigurationSpace
 from mpv_planner.errors import MpvError, PlanningError, ScenarioError
 from mpv_planner.resources import scenario_path
+from mpv_planner.robot import RobotModel
+from mpv_planner.world import Obstacle, World
 
 QUICK = dict(scenario="cluttered", runs=1, samples=300, planners="mpv,RRTConnect", time_limit=2.0, progress=False)
 
@@ -224,7 +229,8 @@ def test_speed_benchmark_quick(tmp_path, capsys):
                                               repeats=2, out=str(tmp_path)))
     (s,) = d["scenarios"]
     assert s["scenario"] == "cluttered" and s["seeds"] == [1] and not s["errors"]
-    for k in ("replan_ratio", "validate_ratio", "recovery_s", "replan_s", "validate_s", "states_per_s"):
+    for k in ("replan_ratio", "validate_ratio", "recovery_s", "replan_s", "validate_s", "states_per_s",
+              "validate_fine_s", "validate_fine_ratio"):
         assert math.isfinite(s[k]) and s[k] > 0, k
     assert d["targets"] == ex.SPEED_TARGETS
     assert (tmp_path / "speed.md").read_text().startswith("# MPV speed benchmark")
@@ -232,3 +238,18 @@ def test_speed_benchmark_quick(tmp_path, capsys):
     assert data["scenarios"][0]["replan_ratio"] == pytest.approx(s["replan_ratio"])
     ex.print_speed(d)
     assert "Re-plan / recovery" in capsys.readouterr().out
+
+
+def test_half_resolution_validation_rejects_a_path_whose_midpoint_collides():
+    # a thin wall that a coarse step jumps over but its midpoint hits
+    robot = RobotModel.from_name("planar_3dof")
+    cs = ConfigurationSpace.from_robot(robot)
+    wall = Obstacle("wall", "box", (0.02, 0.2, 1.0), (0.0, 0.9, 0.3))
+    checker = CollisionChecker(robot, World.from_obstacles([wall], frame=robot.root_link), cs,
+                               CheckerSettings(resolution=1.0))
+    a, b = np.array([1.1, 0.0, 0.0]), np.array([2.04, 0.0, 0.0])  # one step; its midpoint points along +y
+    path = np.stack([a, b])
+    assert checker.path_valid(path), "the coarse check misses the wall"
+    assert not ex._valid_at_half_resolution(checker, path)
+    clear = np.stack([a, np.array([0.3, 0.0, 0.0])])
+    assert ex._valid_at_half_resolution(checker, clear)
