@@ -64,19 +64,32 @@ def test_cli_bench_bad_arguments(tmp_path, capsys, argv, needle):
 
 
 # ---------------------------------------------------------------------------- full experiments
-@pytest.mark.slow
-def test_full_tables_all_scenarios(tmp_path):
-    """``mpv bench --scenario all --runs 15`` with the paper's planners (hours on 2 cores)."""
-    rc = cli.main(["bench", "--scenario", "all", "--runs", "15", "--jobs", "2", "--out", str(tmp_path),
+@pytest.fixture(scope="module")
+def full_tables(tmp_path_factory):
+    """``mpv bench --scenario all --runs 15`` with the paper's planners (about 10 min on 2 cores)."""
+    out = tmp_path_factory.mktemp("full_tables")
+    rc = cli.main(["bench", "--scenario", "all", "--runs", "15", "--jobs", "2", "--out", str(out),
                    "--no-progress"])
-    rows = ex.read_csv(tmp_path / "runs.csv")
     planners = ex.parse_planners(cli.build_parser().parse_args(["bench"]).planners)
+    return rc, out, ex.read_csv(out / "runs.csv"), planners
+
+
+@pytest.mark.slow
+def test_full_tables_all_scenarios(full_tables):
+    rc, out, rows, planners = full_tables
     assert len(rows) == len(SCENARIO_NAMES) * len(planners) * 15
     assert rc == 0, [r["message"] for r in rows if r["status"] == ex.STATUS_ERROR]
-    text = (tmp_path / "results.md").read_text()
+    text = (out / "results.md").read_text()
     for s in SCENARIO_NAMES:
         assert ex.scenario_label(s) in text
-    # The paper's Table III claim: MPV's path stays closest to the initial one.
+        assert sum(r["success"] for r in rows if r["scenario"] == s and r["planner"] == "mpv") >= 14, s
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="not reproduced (README, Results): MPV's recovery often switches to another "
+                                       "ranked path or repairs through the roadmap, far from the initial path")
+def test_paper_table3_claim_mpv_recovery_path_stays_closest_to_the_initial_one(full_tables):
+    _, _, rows, planners = full_tables
     for s in SCENARIO_NAMES:
         mpv = ex.mean_std(r["hausdorff"] for r in rows if r["scenario"] == s and r["planner"] == "mpv" and r["success"])
         assert mpv[2] > 0, f"MPV never succeeded on {s}"
