@@ -23,9 +23,12 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from . import kernels
 from .errors import ConfigurationError, CSpaceError, UnknownJointError, unknown_name
 
 TWO_PI = 2.0 * math.pi
+_BOUNDS_TOL = 1e-9
+"""Slack of :meth:`ConfigurationSpace.within_bounds` [rad or m]."""
 
 
 def wrap_angle(x: np.ndarray) -> np.ndarray:
@@ -364,13 +367,16 @@ class ConfigurationSpace:
         return self.check_full(q)
 
     # ------------------------------------------------------------------ geometry
-    def within_bounds(self, q_full: np.ndarray, tol: float = 1e-9) -> np.ndarray:
-        """Whether each configuration lies inside the current bounds (locks included)."""
+    def within_bounds(self, q_full: np.ndarray, tol: float = _BOUNDS_TOL) -> np.ndarray:
+        """Whether each configuration lies inside the current bounds (locks included).
+
+        Continuous joints (unless range-limited) count modulo 2 pi. Compiled
+        (:func:`kernels.within_bounds`): one OMPL callback checks one state, and a dozen
+        small numpy operations cost more than the check.
+        """
         q = np.asarray(q_full, dtype=float)
-        if np.any(self._wrap_mask):
-            q = q.copy()
-            q[..., self._wrap_mask] = wrap_angle(q[..., self._wrap_mask])
-        return np.all((q >= self._lo - tol) & (q <= self._hi + tol), axis=-1)
+        Q = np.ascontiguousarray(q.reshape(-1, self.dim))
+        return kernels.within_bounds(Q, self._lo, self._hi, self._wrap_mask, float(tol)).reshape(q.shape[:-1])[()]
 
     def out_of_bounds_joints(self, q_full: np.ndarray) -> list[str]:
         """Names of the joints of a single configuration outside the current bounds."""

@@ -492,6 +492,24 @@ def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source):
     return dist, pred
 
 
+@njit(**_OPTS)
+def within_bounds(Q, lo, hi, wrap, tol):
+    """Per row of Q (B, n): every value inside [lo - tol, hi + tol], the ``wrap``
+    columns (continuous joints) compared after wrapping to [-pi, pi)."""
+    B, n = Q.shape
+    out = np.ones(B, dtype=np.bool_)
+    two_pi = 2.0 * np.pi
+    for b in range(B):
+        for i in range(n):
+            x = Q[b, i]
+            if wrap[i]:
+                x = (x + np.pi) % two_pi - np.pi
+            if not (x >= lo[i] - tol and x <= hi[i] + tol):
+                out[b] = False
+                break
+    return out
+
+
 _WARM = False
 
 
@@ -517,6 +535,7 @@ def warm_up() -> None:
                 np.ones(1, dtype=np.bool_), np.eye(3)[None].copy(), np.array([[0.0, 0.0, 0.1]]), h,
                 np.ones(1, dtype=i64) * CYLINDER, np.zeros(0, dtype=i64), np.zeros(0, dtype=i64),
                 np.zeros(0, dtype=np.bool_), f64(1e-9), f64(1e-6))
+    within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     masked_dijkstra(np.array([0, 1, 2], dtype=i64), np.array([1, 0], dtype=i64), np.ones(2), np.zeros(2, dtype=i64),
                     np.ones(2, dtype=np.bool_), np.ones(1, dtype=np.bool_), i64(0))
     _WARM = True

@@ -137,3 +137,39 @@ def test_copy_keeps_faults_and_is_independent():
     c = cs.copy()
     c.clear("a")
     assert cs.locked == {"a": 0.2} and c.locked == {}
+
+
+def _within_bounds_reference(cs, q, tol=1e-9):
+    """Per joint, written out: continuous joints (not range-limited) count modulo 2 pi."""
+    out = []
+    for row in np.atleast_2d(q):
+        ok = True
+        for i, name in enumerate(cs.joint_names):
+            x = row[i]
+            if cs.continuous[i] and name not in cs.limited:
+                x = (x + math.pi) % (2 * math.pi) - math.pi
+            lo, hi = cs.bounds()
+            ok &= bool(lo[i] - tol <= x <= hi[i] + tol)
+        out.append(ok)
+    return np.array(out)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.sampled_from(["none", "lock", "limit"]), st.sampled_from(["none", "lock", "limit"]),
+       st.integers(0, 2**31 - 1))
+def test_within_bounds_agrees_with_a_per_joint_reference_under_locks_and_limits(fault_b, fault_d, seed):
+    cs = _cs()
+    rng = np.random.default_rng(seed)
+    for name, fault in (("b", fault_b), ("d", fault_d)):
+        if fault == "lock":
+            cs.lock(name, float(rng.uniform(-1.0, 1.0)))
+        elif fault == "limit":
+            cs.limit(name, -0.5, 0.8)
+    # inside the nominal ranges give or take 0.3, and the continuous joint over several turns
+    Q = rng.uniform(cs.nominal_lower - 0.3, cs.nominal_upper + 0.3, size=(200, cs.dim))
+    Q[:, 3] = np.concatenate([rng.uniform(-1.2, 1.2, size=100), rng.uniform(-8.0, 8.0, size=100)])
+    # states exactly at the lock values, and a full turn away from them
+    Q[:50] = cs.constrain(Q[:50])
+    Q[25:50, 3] += 2 * math.pi
+    np.testing.assert_array_equal(cs.within_bounds(Q), _within_bounds_reference(cs, Q))
+    np.testing.assert_array_equal(cs.within_bounds(Q, tol=1e-6), _within_bounds_reference(cs, Q, tol=1e-6))

@@ -142,10 +142,14 @@ def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
     assert disjoint > 100 and decided / disjoint > 0.8
 
 
+_KERNELS = (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.masked_dijkstra,
+            kernels.within_bounds)
+
+
 def test_warm_up_compiles_the_production_signatures_once():
     kernels.warm_up()
     before = {f.__name__: len(f.signatures) for f in
-              (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.masked_dijkstra)}
+              _KERNELS}
     assert all(n >= 1 for n in before.values())
     # a real check afterwards adds no new specialisation (warm-up used the same types)
     from mpv_planner.scenario import load_scenario
@@ -156,5 +160,5 @@ def test_warm_up_compiles_the_production_signatures_once():
     CollisionChecker(st_.robot, st_.world, st_.cspace).are_valid(st_.start[None])
     masked_shortest_paths(arcs(3, np.array([[0, 1], [1, 2]]), np.ones(2)), 0)
     after = {f.__name__: len(f.signatures) for f in
-             (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.masked_dijkstra)}
+             _KERNELS}
     assert after == before
