@@ -510,6 +510,57 @@ def within_bounds(Q, lo, hi, wrap, tol):
     return out
 
 
+@njit(**_OPTS)
+def cheapest_motions(da, db, tail, head, weight, motion_ok, node_ok, lo, hi, k):
+    """The ``k`` usable motions in ``[lo, hi)`` that the shortest paths through them make
+    cheapest: smallest ``min(da[u] + db[v], da[v] + db[u]) + weight``, ties by index.
+
+    Args:
+        da, db: (N,) distances from the two ends of the search (inf: unreachable).
+        tail, head: (M,) end vertices of each motion.
+        weight: (M,) motion lengths.
+        motion_ok, node_ok: (M,), (N,) bool: a motion may be picked when it and both
+            its ends are ok.
+        lo, hi: the index range searched.
+        k: how many to return.
+
+    Returns:
+        (<= k,) int64 motion indices in increasing cost (motions of infinite cost are
+        never picked).
+
+    Notes:
+        One pass with a sorted buffer of size k: O((hi - lo) k), for the few motions a
+        lazy search's lookahead checks per round (in numpy: several passes over all
+        motions and a sort per round).
+    """
+    best = np.empty(k, dtype=np.int64)
+    cost = np.empty(k)
+    n = 0
+    for m in range(lo, hi):
+        if not motion_ok[m]:
+            continue
+        u = tail[m]
+        v = head[m]
+        if not (node_ok[u] and node_ok[v]):
+            continue
+        f = min(da[u] + db[v], da[v] + db[u]) + weight[m]
+        if not f < np.inf:
+            continue
+        if n == k and f >= cost[n - 1]:
+            continue
+        # insert after every entry of cost <= f (ties keep index order)
+        i = n if n < k else k - 1
+        while i > 0 and cost[i - 1] > f:
+            best[i] = best[i - 1]
+            cost[i] = cost[i - 1]
+            i -= 1
+        best[i] = m
+        cost[i] = f
+        if n < k:
+            n += 1
+    return best[:n].copy()
+
+
 _WARM = False
 
 
@@ -536,6 +587,8 @@ def warm_up() -> None:
                 np.ones(1, dtype=i64) * CYLINDER, np.zeros(0, dtype=i64), np.zeros(0, dtype=i64),
                 np.zeros(0, dtype=np.bool_), f64(1e-9), f64(1e-6))
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
+    cheapest_motions(np.zeros(2), np.zeros(2), one, one + 1, np.ones(1), np.ones(1, dtype=np.bool_),
+                     np.ones(2, dtype=np.bool_), 0, 1, 1)
     masked_dijkstra(np.array([0, 1, 2], dtype=i64), np.array([1, 0], dtype=i64), np.ones(2), np.zeros(2, dtype=i64),
                     np.ones(2, dtype=np.bool_), np.ones(1, dtype=np.bool_), i64(0))
     _WARM = True

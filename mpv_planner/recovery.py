@@ -33,6 +33,7 @@ from .collision import CollisionChecker
 from .cspace import ConfigurationSpace
 from .errors import PlanningError
 from .graph import arcs, arcs_indptr, masked_shortest_paths
+from .kernels import cheapest_motions
 from .roadmap import INVALID, UNKNOWN, Roadmap, VALID
 
 METHODS = ("ranked", "repaired", "fallback", "failed")
@@ -273,6 +274,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
     lengths = cs.distance(P[rm.edges[:, 0]], P[rm.edges[:, 1]]) if E else np.zeros(0)
     weights = np.concatenate([lengths, a_d, b_d])
     skeleton = arcs(N + 2, ends, np.maximum(weights, 1e-12))
+    tail, head = np.ascontiguousarray(ends[:, 0]), np.ascontiguousarray(ends[:, 1])
     X = np.vstack([P, q.Sa[None], q.Sb[None]])  # configuration of every graph vertex
     node_mark = np.concatenate([rm.node_mark, [VALID, VALID]]).astype(rm.node_mark.dtype)
     motion_mark = np.concatenate([rm.edge_mark, np.full(a_nodes.size + b_nodes.size, UNKNOWN,
@@ -349,21 +351,18 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
             rm.mark_nodes(q.checker, cs, batch)
             node_mark[batch] = rm.node_mark[batch]
             continue
-        u, v = ends[:, 0], ends[:, 1]
-        f = np.minimum(da[u] + db[v], da[v] + db[u]) + weights
-        pool = np.flatnonzero((motion_mark == UNKNOWN) & offered & (node_mark[u] == VALID) & (node_mark[v] == VALID)
-                              & np.isfinite(f))
-        ranked_pool = pool[np.argsort(f[pool], kind="stable")]
-        pick = [ranked_pool[: max(_LOOKAHEAD_EDGES, unknown_motions.size)], unknown_motions]
+        # the few cheapest unknown motions, in one compiled pass over all of them
+        field = (da, db, tail, head, weights, (motion_mark == UNKNOWN) & offered, node_mark == VALID)
+        pick = [cheapest_motions(*field, 0, len(ends), max(_LOOKAHEAD_EDGES, unknown_motions.size)),
+                unknown_motions]
         # an unknown attachment on the path: its end's next candidates in the same batch
         # (when the nearest fail, many usually do)
         for lo, hi in ((E, E + a_nodes.size), (E + a_nodes.size, len(ends))):
             if np.any((unknown_motions >= lo) & (unknown_motions < hi)):
-                side = ranked_pool[(ranked_pool >= lo) & (ranked_pool < hi)]
-                pick.append(side[:_LOOKAHEAD_ATTACH])
+                pick.append(cheapest_motions(*field, lo, hi, _LOOKAHEAD_ATTACH))
         batch = np.unique(np.concatenate(pick))
         # all or nothing for the path: stop at the first round that breaks a motion
-        # (the lookahead's unfinished motions stay unknown)
+        # (the lookahead's unfinished motions stay unknown, with their progress kept)
         progress = motion_verified[batch]
         ok, decided = q.checker.motions_status(X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True,
                                                stop_at_first_invalid=True, verified=progress)

@@ -143,7 +143,7 @@ def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
 
 
 _KERNELS = (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.masked_dijkstra,
-            kernels.within_bounds)
+            kernels.within_bounds, kernels.cheapest_motions)
 
 
 def test_warm_up_compiles_the_production_signatures_once():
@@ -162,3 +162,24 @@ def test_warm_up_compiles_the_production_signatures_once():
     after = {f.__name__: len(f.signatures) for f in
              _KERNELS}
     assert after == before
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(1, 12), st.integers(0, 40), st.integers(0, 40))
+def test_cheapest_motions_equal_a_stable_sort_of_all_usable_motions(seed, k, lo, span):
+    rng = np.random.default_rng(seed)
+    N, M = 12, 40
+    # few distinct values, so that ties are common
+    da = rng.integers(0, 4, N).astype(float)
+    db = rng.integers(0, 4, N).astype(float)
+    da[rng.random(N) < 0.2] = np.inf
+    tail, head = rng.integers(0, N, M), rng.integers(0, N, M)
+    weight = rng.integers(1, 3, M).astype(float)
+    motion_ok, node_ok = rng.random(M) < 0.7, rng.random(N) < 0.8
+    hi = min(M, lo + span)
+    got = kernels.cheapest_motions(da, db, tail, head, weight, motion_ok, node_ok, lo, hi, k)
+    f = np.minimum(da[tail] + db[head], da[head] + db[tail]) + weight
+    idx = np.arange(M)
+    pool = idx[(idx >= lo) & (idx < hi) & motion_ok & node_ok[tail] & node_ok[head] & np.isfinite(f)]
+    expected = pool[np.argsort(f[pool], kind="stable")][:k]
+    assert got.tolist() == expected.tolist()
