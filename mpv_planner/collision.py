@@ -19,7 +19,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from typing import Iterable
+from typing import Iterable, NamedTuple
 
 import fcl
 import numpy as np
@@ -156,6 +156,94 @@ def allowed_pairs(robot: RobotModel, samples: int = 2000, seed: int = 0) -> froz
     return _ALLOWED_CACHE[key]
 
 
+class _RobotTables(NamedTuple):
+    """What the broad phase reads about a robot, shared by every checker of the same
+    robot and allowed pairs (each change of world or C-space builds a new checker).
+    Never written after it is built."""
+
+    prim_radius: np.ndarray
+    prim_half: np.ndarray
+    prim_shape: np.ndarray
+    self_a: np.ndarray
+    self_b: np.ndarray
+    lp_a: np.ndarray
+    lp_b: np.ndarray
+    glinks: np.ndarray
+    glink_c: np.ndarray
+    glink_r: np.ndarray
+    glink_box_c: np.ndarray
+    glink_box_h: np.ndarray
+    glink_prims: np.ndarray
+    lp_ga: np.ndarray
+    lp_gb: np.ndarray
+
+
+_TABLES_CACHE: dict[tuple, _RobotTables] = {}
+
+
+def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -> _RobotTables:
+    """:class:`_RobotTables` of ``robot``, cached per URDF text, allowed pairs and option.
+
+    Notes:
+        O(P^2) for P primitives (the candidate self-collision pairs); 10-20 ms on the
+        PR2, paid once instead of at every change.
+    """
+    key = (robot.digest, allowed, bool(self_collision))
+    if key in _TABLES_CACHE:
+        return _TABLES_CACHE[key]
+    prims = robot.primitives
+    prim_radius = np.array([p.bounding_radius for p in prims])
+    prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
+    prim_shape = np.array([_SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
+    link_of = np.array([p.link for p in prims], dtype=int)
+    n_links = len(robot.link_names)
+    if self_collision and len(prims) > 1:
+        pa, pb = np.triu_indices(len(prims), 1)
+        la, lb = link_of[pa], link_of[pb]
+        pair_key = np.minimum(la, lb) * n_links + np.maximum(la, lb)
+        allowed_keys = np.array([a * n_links + b for a, b in allowed], dtype=int)
+        keep = (la != lb) & ~np.isin(pair_key, allowed_keys)
+        pa, pb = pa[keep], pb[keep]
+    else:
+        pa = pb = np.zeros(0, dtype=int)
+    # the checked link pairs (each once, lower link first): the allowed set is per
+    # link pair, so the broad phase pairs every primitive of one with every
+    # primitive of the other, after link-level tests discard most of them
+    lp_key = np.unique(np.minimum(link_of[pa], link_of[pb]) * n_links + np.maximum(link_of[pa], link_of[pb]))
+    lp_a, lp_b = lp_key // n_links, lp_key % n_links
+    geom_links = sorted(set(link_of.tolist()))
+    glinks = np.array(geom_links, dtype=int)
+    glink_pos = {l: i for i, l in enumerate(geom_links)}
+    centre, radius = [], []
+    for l in geom_links:
+        members = np.flatnonzero(link_of == l)
+        pts = np.array([prims[m].origin[:3, 3] for m in members])
+        c = pts.mean(axis=0)
+        centre.append(c)
+        radius.append(max(np.linalg.norm(prims[m].origin[:3, 3] - c) + prim_radius[m] for m in members))
+    glink_c = np.array(centre).reshape(-1, 3)
+    glink_r = np.array(radius)
+    # link boxes: the link-frame box around all of a link's primitives
+    box_c, box_h = [], []
+    for l in geom_links:
+        pts = np.vstack([_primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
+        box_c.append((pts.max(0) + pts.min(0)) / 2)
+        box_h.append((pts.max(0) - pts.min(0)) / 2)
+    glink_box_c = np.array(box_c).reshape(-1, 3)
+    glink_box_h = np.array(box_h).reshape(-1, 3)
+    members = [np.flatnonzero(link_of == l) for l in geom_links]
+    width = max((len(m) for m in members), default=1)
+    glink_prims = np.full((len(geom_links), width), -1, dtype=int)
+    for i, m in enumerate(members):
+        glink_prims[i, : len(m)] = m
+    lp_ga = np.array([glink_pos[l] for l in lp_a.tolist()], dtype=int)
+    lp_gb = np.array([glink_pos[l] for l in lp_b.tolist()], dtype=int)
+    tables = _RobotTables(prim_radius, prim_half, prim_shape, pa.astype(np.int64), pb.astype(np.int64), lp_a, lp_b,
+                          glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, lp_ga, lp_gb)
+    _TABLES_CACHE[key] = tables
+    return tables
+
+
 @dataclass(frozen=True)
 class CheckerSettings:
     """Settings of a :class:`CollisionChecker`."""
@@ -201,67 +289,23 @@ class CollisionChecker:
         self.settings = settings or CheckerSettings()
         self.stats = CollisionStats()
         prims = robot.primitives
-        self._prim_radius = np.array([p.bounding_radius for p in prims])
-        self._prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
-        self._prim_shape = np.array([_SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
         self._prim_objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
         self._prim_objs2 = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
         if allowed is None:
             allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
         self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
-        link_of = np.array([p.link for p in prims], dtype=int)
-        n_links = len(robot.link_names)
-        if self.settings.self_collision and len(prims) > 1:
-            pa, pb = np.triu_indices(len(prims), 1)
-            la, lb = link_of[pa], link_of[pb]
-            key = np.minimum(la, lb) * n_links + np.maximum(la, lb)
-            allowed_keys = np.array([a * n_links + b for a, b in self.allowed], dtype=int)
-            keep = (la != lb) & ~np.isin(key, allowed_keys)
-            pa, pb = pa[keep], pb[keep]
-        else:
-            pa = pb = np.zeros(0, dtype=int)
-        self._self_a = pa.astype(np.int64)
-        self._self_b = pb.astype(np.int64)
-        # the checked link pairs (each once, lower link first): the allowed set is per
-        # link pair, so the broad phase pairs every primitive of one with every
-        # primitive of the other, after link-level tests discard most of them
-        lp = np.unique(np.stack([np.minimum(link_of[pa], link_of[pb]), np.maximum(link_of[pa], link_of[pb])], 1),
-                       axis=0).reshape(-1, 2)
-        self._lp_a = lp[:, 0]
-        self._lp_b = lp[:, 1]
-        geom_links = sorted(set(link_of.tolist()))
-        self._glinks = np.array(geom_links, dtype=int)
-        self._glink_pos = {l: i for i, l in enumerate(geom_links)}
-        centre, radius = [], []
-        for l in geom_links:
-            members = np.flatnonzero(link_of == l)
-            pts = np.array([prims[m].origin[:3, 3] for m in members])
-            c = pts.mean(axis=0)
-            centre.append(c)
-            radius.append(max(np.linalg.norm(prims[m].origin[:3, 3] - c) + self._prim_radius[m] for m in members))
-        self._glink_c = np.array(centre).reshape(-1, 3)
-        self._glink_r = np.array(radius)
-        # link boxes: the link-frame box around all of a link's primitives
-        box_c, box_h = [], []
-        for l in geom_links:
-            pts = np.vstack([_primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
-            box_c.append((pts.max(0) + pts.min(0)) / 2)
-            box_h.append((pts.max(0) - pts.min(0)) / 2)
-        self._glink_box_c = np.array(box_c).reshape(-1, 3)
-        self._glink_box_h = np.array(box_h).reshape(-1, 3)
-        members = [np.flatnonzero(link_of == l) for l in geom_links]
-        width = max((len(m) for m in members), default=1)
-        self._glink_prims = np.full((len(geom_links), width), -1, dtype=int)
-        for i, m in enumerate(members):
-            self._glink_prims[i, : len(m)] = m
-        self._lp_ga = np.array([self._glink_pos[l] for l in self._lp_a.tolist()], dtype=int)
-        self._lp_gb = np.array([self._glink_pos[l] for l in self._lp_b.tolist()], dtype=int)
+        t = _robot_tables(robot, self.allowed, self.settings.self_collision)
+        self._prim_radius, self._prim_half, self._prim_shape = t.prim_radius, t.prim_half, t.prim_shape
+        self._self_a, self._self_b, self._lp_a, self._lp_b = t.self_a, t.self_b, t.lp_a, t.lp_b
+        self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
+        self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
+        self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
         self._req = fcl.CollisionRequest()
         self._dreq = fcl.DistanceRequest()
         # pairs and links whose verdict cannot change in the current C-space (see
         # _refresh_static); all checked until the first query says otherwise
         self._lp_active = np.ones(len(self._lp_a), dtype=bool)
-        self._glink_world = np.ones(len(geom_links), dtype=bool)
+        self._glink_world = np.ones(len(self._glinks), dtype=bool)
         self._static_for: tuple | None = None
         self.set_world(world)
 

@@ -260,3 +260,15 @@ def test_coarse_to_fine_visits_every_state_once_endpoints_first():
         assert sorted(order.tolist()) == list(range(n))
         if n >= 2:
             assert set(order[:2].tolist()) == {0, n - 1}
+
+
+def test_checkers_of_one_robot_share_its_tables_and_allowed_pairs_change_them():
+    st = load_scenario("pick_and_place").setup()
+    a = CollisionChecker(st.robot, st.world, st.cspace)
+    b = CollisionChecker(st.robot, World.from_obstacles([], frame=st.robot.root_link), st.cspace.copy(),
+                         allowed=a.allowed)
+    assert b._lp_a is a._lp_a and b._glink_prims is a._glink_prims  # built once per robot
+    dropped = next(p for p in sorted(a.allowed) if p not in st.robot.adjacent_links)
+    c = CollisionChecker(st.robot, st.world, st.cspace, allowed=a.allowed - {dropped})
+    pairs = set(zip(c._lp_a.tolist(), c._lp_b.tolist()))
+    assert dropped in pairs and pairs - {dropped} == set(zip(a._lp_a.tolist(), a._lp_b.tolist()))
