@@ -545,6 +545,16 @@ def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_i
     stopping = node_mod._YieldingChecker(chk, lambda: True)
     with pytest.raises(node_mod._GiveWay):
         stopping.motions_valid(Q[:-1], Q[1:])
+    # a lazy search's progress goes through the batches into the caller's array
+    got, expected = np.zeros(40, dtype=np.int64), np.zeros(40, dtype=np.int64)
+    ok, decided = view.motions_status(Q[:-1], Q[1:], stop_at_first_invalid=True, verified=got)
+    A, B = Q[:-1], Q[1:]
+    parts = [chk.motions_status(A[i:i + 3], B[i:i + 3], stop_at_first_invalid=True, verified=expected[i:i + 3])
+             for i in range(0, 40, 3)]
+    np.testing.assert_array_equal(ok, np.concatenate([v for v, _ in parts]))
+    np.testing.assert_array_equal(decided, np.concatenate([d for _, d in parts]))
+    np.testing.assert_array_equal(got, expected)
+    assert got.any(), "some batch stopped early and left progress"
 
 
 def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(ros):
