@@ -243,7 +243,7 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         only). Batching the lookahead makes the number of checker calls (each with a
         fixed cost) a few instead of one per search, at the price of some checks off
         the final path; a motion a round leaves unfinished keeps how far its
-        coarse-to-fine check got, so no state is checked twice.
+        coarse-to-fine check got, so no state of a motion is checked twice.
     """
     rm, cs = q.roadmap, q.cspace
     N, E = rm.n_nodes, rm.n_edges
