@@ -563,9 +563,9 @@ class CollisionChecker:
         # priority of every state of every motion: its position in the coarse-to-fine
         # order of its motion (0, 1 = endpoints)
         counts = steps + 1
-        offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        offsets = np.cumsum(counts) - counts
         edge_of = np.repeat(np.arange(E), counts)
-        index = np.arange(counts.sum()) - offsets[edge_of]
+        index = np.arange(edge_of.size) - offsets[edge_of]
         prio = _priorities(counts)
         ok = np.ones(E, dtype=bool)
         first = np.full(E, 2 if ends_known_valid else 0, dtype=np.int64)
@@ -587,6 +587,8 @@ class CollisionChecker:
             e = edge_of[sel]
             bad = ~self.are_valid(self._along(A, diff, e, index[sel] / steps[e]))
             ok[e[bad]] = False
+            if hi == np.inf:
+                break
             if not ok.any() or (stop_at_first_invalid and bad.any()):
                 unfinished = np.bincount(edge_of[(prio >= lo) & todo & ok[edge_of]], minlength=E) > 0
                 if verified is not None:
@@ -738,6 +740,8 @@ def _coarse_to_fine_rank(n: int) -> np.ndarray:
 
 def _priorities(counts: np.ndarray) -> np.ndarray:
     """Concatenated :func:`_coarse_to_fine_rank` of many motions (one per distinct count)."""
+    if counts.size <= 64:  # a lazy round's few motions: a unique() costs more than the lookups
+        return np.concatenate([_coarse_to_fine_rank(c) for c in counts.tolist()])
     uniq, inv = np.unique(counts, return_inverse=True)
     ranks = [_coarse_to_fine_rank(int(c)) for c in uniq]
     return np.concatenate([ranks[i] for i in inv.tolist()])
