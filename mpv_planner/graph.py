@@ -311,8 +311,9 @@ def arcs_csr(a: Arcs, node_mask: np.ndarray | None = None, edge_mask: np.ndarray
 
 
 def masked_shortest_paths(a: Arcs, source: int, node_mask: np.ndarray | None = None,
-                          edge_mask: np.ndarray | None = None, indptr: np.ndarray | None = None
-                          ) -> tuple[np.ndarray, np.ndarray]:
+                          edge_mask: np.ndarray | None = None, indptr: np.ndarray | None = None,
+                          target: int | None = None, heuristic: np.ndarray | None = None,
+                          slack: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Dijkstra from ``source`` over the usable subgraph, without building a matrix.
 
     The same distances as ``dijkstra(arcs_csr(a, node_mask, edge_mask), indices=source)``
@@ -325,6 +326,13 @@ def masked_shortest_paths(a: Arcs, source: int, node_mask: np.ndarray | None = N
         node_mask: optional ``(N,)`` bool, True = usable.
         edge_mask: optional ``(E,)`` bool, True = usable.
         indptr: ``arcs_indptr(a)``, to skip recomputing it in a loop.
+        target: with ``heuristic``, search towards this vertex (A*) and stop once
+            every vertex with dist + heuristic <= (1 + slack) dist(target) is settled;
+            only those get exact distances, the others an upper bound or inf.
+        heuristic: ``(N,)`` consistent lower bound of the distance to ``target``
+            (h(u) <= w(u, v) + h(v) for every usable arc; inf where the target is
+            unreachable), e.g. exact distances in a graph with more usable edges.
+        slack: how far past the target's distance the search keeps settling [relative].
 
     Returns:
         ``(dist, pred)``, each ``(N,)``: inf where unreachable,
@@ -338,7 +346,17 @@ def masked_shortest_paths(a: Arcs, source: int, node_mask: np.ndarray | None = N
     nm = np.ones(a.n_nodes, dtype=bool) if node_mask is None else np.asarray(node_mask, dtype=bool)
     em = np.ones(n_edges, dtype=bool) if edge_mask is None else np.asarray(edge_mask, dtype=bool)
     ptr = arcs_indptr(a) if indptr is None else indptr
-    return kernels.masked_dijkstra(ptr, a.head, a.weight, a.edge_id, nm, em, np.int64(source))
+    if (target is None) != (heuristic is None):
+        raise RoadmapError("target and heuristic go together (A*), or neither (all shortest paths)")
+    if target is None:
+        stop, h = -1, np.zeros(a.n_nodes)
+    else:
+        stop = validate_node(a.n_nodes, target, "target")
+        h = np.asarray(heuristic, dtype=float)
+        if h.shape != (a.n_nodes,):
+            raise RoadmapError(f"heuristic must have one value per vertex ({a.n_nodes}), got shape {h.shape}")
+    return kernels.masked_dijkstra(ptr, a.head, a.weight, a.edge_id, nm, em, np.int64(source), np.int64(stop), h,
+                                   float(slack))
 
 
 def arcs_indptr(a: Arcs) -> np.ndarray:

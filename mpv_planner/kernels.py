@@ -411,8 +411,9 @@ def broad_phase(RL, pL, Rw, Cw, todo,
 
 
 @njit(**_OPTS)
-def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source):
-    """Single-source shortest paths over the usable part of a CSR graph.
+def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source, target, h, slack):
+    """Single-source shortest paths over the usable part of a CSR graph, optionally
+    guided towards a target (A*).
 
     Args:
         indptr, head, weight, edge_id: CSR arcs (tail-sorted); ``edge_id`` maps an arc
@@ -420,14 +421,21 @@ def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source):
         node_ok: (N,) bool; arcs touching an unusable node are ignored.
         edge_ok: (E,) bool per undirected edge.
         source: start vertex.
+        target: -1 for all shortest paths; else the search is ordered by dist + h and
+            stops once every vertex with dist + h <= (1 + slack) dist(target) is
+            settled (those have exact distances, the others an upper bound or inf).
+        h: (N,) consistent lower bound of each vertex's distance to the target
+            (h(u) <= w(u, v) + h(v)); inf prunes a vertex; zeros for plain Dijkstra.
+        slack: how far past the target's distance to keep settling (relative).
 
     Returns:
-        ``(dist, pred)``: (N,) distances (inf when unreachable) and predecessors
-        (-1 where none).
+        ``(dist, pred)``: (N,) distances (inf when unreachable or not reached) and
+        predecessors (-1 where none).
 
     Notes:
-        Indexed binary-heap Dijkstra, O((N + A) log N); the masks are read in place, so a
-        lazy search that invalidates a few edges per round rebuilds nothing.
+        Indexed binary heap, O((N + A) log N); the masks are read in place, so a lazy
+        search that invalidates a few edges per round rebuilds nothing. With a target
+        and a tight heuristic it settles little more than the near-shortest paths.
     """
     n = indptr.shape[0] - 1
     dist = np.full(n, np.inf)
@@ -435,6 +443,67 @@ def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source):
     dist[source] = 0.0
     if not node_ok[source]:
         return dist, pred
+    # indexed binary heap keyed by dist + h: heap[i] a vertex, pos[v] its slot (-1
+    # never queued, -2 settled); decrease-key in place instead of duplicate entries
+    heap = np.empty(n, dtype=np.int64)
+    pos = np.full(n, -1, dtype=np.int64)
+    size = 1
+    heap[0] = source
+    pos[source] = 0
+    bound = np.inf
+    while size:
+        u = heap[0]
+        if dist[u] + h[u] > bound:
+            break
+        pos[u] = -2
+        if u == target:
+            bound = dist[u] * (1.0 + slack) + 1e-12
+        size -= 1
+        if size:
+            # move the last entry to the root and sift it down
+            x = heap[size]
+            kx = dist[x] + h[x]
+            i = 0
+            while True:
+                c = 2 * i + 1
+                if c >= size:
+                    break
+                if c + 1 < size and dist[heap[c + 1]] + h[heap[c + 1]] < dist[heap[c]] + h[heap[c]]:
+                    c += 1
+                if dist[heap[c]] + h[heap[c]] < kx:
+                    heap[i] = heap[c]
+                    pos[heap[i]] = i
+                    i = c
+                else:
+                    break
+            heap[i] = x
+            pos[x] = i
+        du = dist[u]
+        for k in range(indptr[u], indptr[u + 1]):
+            v = head[k]
+            if pos[v] == -2 or not node_ok[v] or not edge_ok[edge_id[k]] or not h[v] < np.inf:
+                continue
+            nd = du + weight[k]
+            if nd < dist[v]:
+                dist[v] = nd
+                pred[v] = u
+                i = pos[v]
+                if i == -1:
+                    i = size
+                    size += 1
+                # sift up from its slot
+                key = nd + h[v]
+                while i > 0:
+                    par = (i - 1) // 2
+                    if dist[heap[par]] + h[heap[par]] > key:
+                        heap[i] = heap[par]
+                        pos[heap[i]] = i
+                        i = par
+                    else:
+                        break
+                heap[i] = v
+                pos[v] = i
+    return dist, pred
     # indexed binary heap keyed by dist: heap[i] a vertex, pos[v] its slot (-1 never
     # queued, -2 settled); decrease-key in place instead of duplicate entries
     heap = np.empty(n, dtype=np.int64)
@@ -590,5 +659,5 @@ def warm_up() -> None:
     cheapest_motions(np.zeros(2), np.zeros(2), one, one + 1, np.ones(1), np.ones(1, dtype=np.bool_),
                      np.ones(2, dtype=np.bool_), 0, 1, 1)
     masked_dijkstra(np.array([0, 1, 2], dtype=i64), np.array([1, 0], dtype=i64), np.ones(2), np.zeros(2, dtype=i64),
-                    np.ones(2, dtype=np.bool_), np.ones(1, dtype=np.bool_), i64(0))
+                    np.ones(2, dtype=np.bool_), np.ones(1, dtype=np.bool_), i64(0), i64(-1), np.zeros(2), f64(0.0))
     _WARM = True

@@ -215,6 +215,9 @@ shortest paths through them."""
 _LOOKAHEAD_EDGES = 4
 """Unknown motions checked per repair batch: those on the shortest paths through them."""
 _LOOKAHEAD_ATTACH = 4
+_SEARCH_SLACK = 0.2
+"""How far past the shortest path's length the guided search of a repair round keeps
+exact distances [relative]: the lookahead ranks motions by the paths through them."""
 """Start or goal attachments checked per repair batch once one on the path is unknown."""
 _ATTACH_CANDIDATES = 200
 """Nearest usable nodes offered as attachments of the start and the goal (checked lazily)."""
@@ -288,9 +291,9 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
 
     indptr = arcs_indptr(skeleton)
 
-    def distances(source: int) -> tuple[np.ndarray, np.ndarray]:
+    def distances(source: int, toward_b: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         return masked_shortest_paths(skeleton, source, node_mark != INVALID, (motion_mark != INVALID) & offered,
-                                     indptr)
+                                     indptr, None if toward_b is None else vb, toward_b, _SEARCH_SLACK)
 
     # attachments are offered nearest first, in a window that widens only when the
     # graph is disconnected: far attachments are straight-line shortcuts that the search
@@ -313,7 +316,10 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         if q.expired():
             return None, "query time limit reached while repairing through the roadmap"
         q.attempts += 1
-        da, pred = distances(va)
+        # guided by the distance field from S_b once there is one (A*: a field of the
+        # same window is a consistent lower bound, since marks only remove edges); it
+        # settles the near-shortest paths, which is all the path and the lookahead use
+        da, pred = distances(va, db)
         if not np.isfinite(da[vb]):
             if window >= max(a_nodes.size, b_nodes.size):
                 return None, "the roadmap is disconnected in the changed C-space"

@@ -231,6 +231,47 @@ def test_masked_shortest_paths_match_scipy_dijkstra_on_the_masked_csr(seed):
     assert np.all(pred[~np.isfinite(dist)] == NO_PREDECESSOR)
 
 
+@pytest.mark.parametrize("seed", range(12))
+def test_guided_search_is_exact_wherever_it_settles_and_at_the_target(seed):
+    # the heuristic of a repair round: exact distances to the target with every edge
+    # usable, a consistent lower bound once masks remove edges
+    rng = np.random.default_rng(100 + seed)
+    n = int(rng.integers(2, 60))
+    edges, w = random_graph(rng, n, float(rng.uniform(0.05, 0.3)))
+    if len(edges) == 0:
+        return
+    sk = arcs(n, edges, w)
+    source, target = (int(x) for x in rng.choice(n, 2, replace=n < 2))
+    h = scipy_dijkstra(arcs_csr(sk), directed=True, indices=target)
+    node_mask = rng.random(n) > 0.15
+    edge_mask = rng.random(len(edges)) > 0.15
+    node_mask[[source, target]] = True
+    ref = scipy_dijkstra(arcs_csr(sk, node_mask, edge_mask), directed=True, indices=source)
+    slack = float(rng.choice([0.0, 0.2, 1.0]))
+    dist, pred = masked_shortest_paths(sk, source, node_mask, edge_mask, target=target, heuristic=h, slack=slack)
+    assert dist[target] == pytest.approx(ref[target]) if np.isfinite(ref[target]) else np.isinf(dist[target])
+    assert np.all(dist >= ref - 1e-9), "never below the true distance"
+    # settled: reachable, not pruned (h = inf: the target is out of reach from there)
+    near = np.isfinite(ref) & np.isfinite(h) & (ref + h <= (1 + slack) * ref[target] - 1e-9)
+    np.testing.assert_allclose(dist[near], ref[near])
+    if np.isfinite(ref[target]):  # the predecessors trace a shortest path
+        v, length = target, 0.0
+        while v != source:
+            u = pred[v]
+            k = np.flatnonzero(((edges[:, 0] == u) & (edges[:, 1] == v)) | ((edges[:, 0] == v) & (edges[:, 1] == u)))
+            assert k.size == 1 and edge_mask[k[0]] and node_mask[u]
+            length, v = length + w[k[0]], u
+        assert length == pytest.approx(ref[target])
+
+
+def test_a_guided_search_needs_both_target_and_heuristic():
+    sk = arcs(4, SQUARE[:4], SQUARE_W[:4])
+    with pytest.raises(RoadmapError, match="together"):
+        masked_shortest_paths(sk, 0, target=3)
+    with pytest.raises(RoadmapError, match="one value per vertex"):
+        masked_shortest_paths(sk, 0, target=3, heuristic=np.zeros(2))
+
+
 def test_masked_shortest_paths_from_a_masked_source_reach_nothing():
     sk = arcs(4, SQUARE[:4], SQUARE_W[:4])
     dist, _ = masked_shortest_paths(sk, 0, np.array([False, True, True, True]))
