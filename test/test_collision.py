@@ -118,13 +118,20 @@ def test_batched_coarse_to_fine_motions_agree_with_checking_every_state():
     assert checker.motions_valid(A, B).tolist() == brute
 
 
-def test_stopping_at_the_first_invalid_motion_leaves_the_rest_undecided_never_wrong():
+def _random_motions_past_a_post(seed: int, n: int):
+    """A planar checker with one post, n random motions and their full-check verdicts
+    (some valid, some not)."""
     checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
-    rng = np.random.default_rng(13)
-    A = checker.cspace.sample(rng, 40)
-    B = checker.cspace.sample(rng, 40)
+    rng = np.random.default_rng(seed)
+    A = checker.cspace.sample(rng, n)
+    B = checker.cspace.sample(rng, n)
     truth = checker.motions_valid(A, B)
     assert not truth.all() and truth.any()
+    return checker, A, B, truth
+
+
+def test_stopping_at_the_first_invalid_motion_leaves_the_rest_undecided_never_wrong():
+    checker, A, B, truth = _random_motions_past_a_post(13, 40)
     n0 = checker.stats.states
     valid, decided = checker.motions_status(A, B, stop_at_first_invalid=True)
     n1 = checker.stats.states
@@ -137,12 +144,7 @@ def test_stopping_at_the_first_invalid_motion_leaves_the_rest_undecided_never_wr
 
 
 def test_resumed_motion_checks_agree_with_full_checks_and_skip_verified_states():
-    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3))], resolution=0.01)
-    rng = np.random.default_rng(14)
-    A = checker.cspace.sample(rng, 60)
-    B = checker.cspace.sample(rng, 60)
-    truth = checker.motions_valid(A, B)
-    assert not truth.all() and truth.any()
+    checker, A, B, truth = _random_motions_past_a_post(14, 60)
 
     def decide_all(resume: bool) -> tuple[np.ndarray, int]:
         verdict = np.zeros(len(A), dtype=bool)
