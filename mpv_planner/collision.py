@@ -18,10 +18,12 @@ from __future__ import annotations
 
 import functools
 import math
+import threading
 from dataclasses import dataclass
 from typing import Iterable, NamedTuple
 
 import fcl
+import numba
 import numpy as np
 
 from . import kernels
@@ -35,6 +37,24 @@ _SAT_MARGIN = 1e-6
 """Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
+_PARALLEL_MIN = 16
+"""Smallest batch split across threads: below it a parallel launch costs more than it saves."""
+_NO_PAIRS = np.zeros((0, 3), dtype=np.int64)
+_LAUNCH_LOCK = threading.Lock()
+_SERIALIZE_LAUNCHES: bool | None = None  # None until the first launch names numba's threading layer
+
+
+def _parallel(kernel, *args):
+    """Call a ``parallel=True`` kernel, one launch at a time if numba's threading layer
+    needs it (its "workqueue" fallback aborts on concurrent launches from several
+    threads; the OpenMP and TBB layers do not)."""
+    global _SERIALIZE_LAUNCHES
+    if _SERIALIZE_LAUNCHES is False:
+        return kernel(*args)
+    with _LAUNCH_LOCK:
+        out = kernel(*args)
+        _SERIALIZE_LAUNCHES = numba.threading_layer() == "workqueue"
+    return out
 _SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
 
 
@@ -254,10 +274,15 @@ class CheckerSettings:
     """Check link pairs against each other (outside the allowed set)."""
     allowed_samples: int = 2000
     """Random configurations used to compute the allowed self-collision pairs."""
+    threads: int = 0
+    """Threads a batch of at least 16 states is split across; 0 for numba's thread count
+    (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
 
     def __post_init__(self) -> None:
         if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
             raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
+        if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
+            raise MpvError(f"threads must be a non-negative integer (0 for every core), got {self.threads!r}")
 
 
 class CollisionChecker:
@@ -313,6 +338,10 @@ class CollisionChecker:
     def resolution(self) -> float:
         """C-space step between the checked states of a motion [rad]."""
         return self.settings.resolution
+
+    def _threads(self) -> int:
+        # numba's count is per calling thread (numba.set_num_threads), so it is read per batch
+        return self.settings.threads or numba.get_num_threads()
 
     @property
     def self_pairs(self) -> list[tuple[int, int]]:
@@ -447,15 +476,28 @@ class CollisionChecker:
         if lp_active is None or glink_world is None:
             self._refresh_static()
             lp_active, glink_world = self._lp_active, self._glink_world
-        RL, pL = self.robot.fk_rp(self.cspace.to_robot(Q_full))
-        Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-        colliding, world, pairs, exact = kernels.broad_phase(
-            RL, pL, Rw, Cw, np.ones(B, dtype=bool),
-            self._prim_half, self._prim_radius, self._prim_shape,
-            self._glinks, self._glink_c, self._glink_r, self._glink_box_c, self._glink_box_h, self._glink_prims,
-            glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_shape,
-            self._lp_ga, self._lp_gb, lp_active,
-            _MARGIN, _SAT_MARGIN)
+        tables = (self._prim_half, self._prim_radius, self._prim_shape,
+                  self._glinks, self._glink_c, self._glink_r, self._glink_box_c, self._glink_box_h, self._glink_prims,
+                  glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_shape,
+                  self._lp_ga, self._lp_gb, lp_active, _MARGIN, _SAT_MARGIN)
+        threads = self._threads()
+        if threads > 1 and B >= _PARALLEL_MIN:
+            status, exact, RL, pL, Rw, Cw = _parallel(
+                kernels.check_batch, np.ascontiguousarray(self.cspace.to_robot(Q_full)),
+                *self.robot._fk_table, len(self.robot.link_names), *self.robot._prim_arrays, *tables,
+                min(threads, B // (_PARALLEL_MIN // 2)))
+            colliding = status == kernels.COLLIDING
+            todo = status == kernels.UNDECIDED
+            world = pairs = _NO_PAIRS
+            if todo.any():
+                # the few states with pairs only FCL decides: collect them serially
+                again, world, pairs, more = kernels.broad_phase(RL, pL, Rw, Cw, todo, *tables)
+                colliding |= again
+                exact += more
+        else:
+            RL, pL = self.robot.fk_rp(self.cspace.to_robot(Q_full))
+            Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+            colliding, world, pairs, exact = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(B, dtype=bool), *tables)
         self.stats.exact += exact
         if len(world) or len(pairs):
             self._narrow(world, pairs, Rw, Cw, colliding)

@@ -458,6 +458,14 @@ def _run_task_quiet(task: RunTask) -> dict[str, Any]:
     return run_task(task)
 
 
+def _share_cores(workers: int) -> None:
+    """Worker initializer: split the cores among the workers, so that the checker's
+    threads (:attr:`CheckerSettings.threads`) of parallel runs do not oversubscribe them."""
+    import numba
+
+    numba.set_num_threads(max(1, numba.config.NUMBA_NUM_THREADS // workers))
+
+
 def collect_runs(
     tasks: Sequence[RunTask],
     jobs: int = 1,
@@ -493,7 +501,9 @@ def collect_runs(
             done(i, _run_task_quiet(t))
     else:
         ctx = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)), mp_context=ctx) as ex:
+        workers = min(jobs, len(tasks))
+        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_share_cores,
+                                 initargs=(workers,)) as ex:
             futures = {ex.submit(_run_task_quiet, t): i for i, t in enumerate(tasks)}
             for f in as_completed(futures):
                 i = futures[f]

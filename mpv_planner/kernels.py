@@ -18,15 +18,64 @@ while a check does.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from numba import njit, prange, types
+from numba.typed import List
 
 FIXED, REVOLUTE, PRISMATIC = 0, 1, 2
 """Joint kinds of the kinematic table (continuous joints are revolute)."""
+FREE, COLLIDING, UNDECIDED = 0, 1, 2
+"""Broad-phase verdicts of a state (undecided: pairs left that only FCL can decide)."""
+_TRIPLE = types.UniTuple(types.int64, 3)
 BOX, SPHERE, CYLINDER = 0, 1, 2
 """Shape codes of primitives and obstacles (half extents: box (x, y, z); sphere
 (r, r, r); cylinder (r, r, length / 2) along its local z axis)."""
 
 _OPTS = dict(cache=True, nogil=True, fastmath=False, boundscheck=False)
+
+
+@njit(inline="always", **_OPTS)
+def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot):
+    """Forward kinematics of state ``b`` into ``R[b]``, ``p[b]`` (``A``, ``Rot``: (3, 3) scratch)."""
+    J = parent.shape[0]
+    R[b, 0, 0, 0] = 1.0
+    R[b, 0, 1, 1] = 1.0
+    R[b, 0, 2, 2] = 1.0
+    for j in range(J):
+        pa = parent[j]
+        ch = child[j]
+        for r in range(3):
+            acc = p[b, pa, r]
+            for c in range(3):
+                acc += R[b, pa, r, c] * jp[j, c]
+                A[r, c] = R[b, pa, r, 0] * jR[j, 0, c] + R[b, pa, r, 1] * jR[j, 1, c] + R[b, pa, r, 2] * jR[j, 2, c]
+            p[b, ch, r] = acc
+        k = kind[j]
+        if k == REVOLUTE:
+            q = Q[b, qidx[j]]
+            s = np.sin(q)
+            v = 1.0 - np.cos(q)
+            x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
+            # I + s K + v K^2, K the cross-product matrix of the axis
+            Rot[0, 0] = 1.0 - v * (y * y + z * z)
+            Rot[0, 1] = -s * z + v * x * y
+            Rot[0, 2] = s * y + v * x * z
+            Rot[1, 0] = s * z + v * x * y
+            Rot[1, 1] = 1.0 - v * (x * x + z * z)
+            Rot[1, 2] = -s * x + v * y * z
+            Rot[2, 0] = -s * y + v * x * z
+            Rot[2, 1] = s * x + v * y * z
+            Rot[2, 2] = 1.0 - v * (x * x + y * y)
+            for r in range(3):
+                for c in range(3):
+                    R[b, ch, r, c] = A[r, 0] * Rot[0, c] + A[r, 1] * Rot[1, c] + A[r, 2] * Rot[2, c]
+        else:
+            for r in range(3):
+                for c in range(3):
+                    R[b, ch, r, c] = A[r, c]
+            if k == PRISMATIC:
+                q = Q[b, qidx[j]]
+                for r in range(3):
+                    p[b, ch, r] += (A[r, 0] * axis[j, 0] + A[r, 1] * axis[j, 1] + A[r, 2] * axis[j, 2]) * q
 
 
 @njit(**_OPTS)
@@ -50,52 +99,27 @@ def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, n_links):
         formula.
     """
     B = Q.shape[0]
-    J = parent.shape[0]
     R = np.zeros((B, n_links, 3, 3))
     p = np.zeros((B, n_links, 3))
     A = np.empty((3, 3))
     Rot = np.empty((3, 3))
     for b in range(B):
-        R[b, 0, 0, 0] = 1.0
-        R[b, 0, 1, 1] = 1.0
-        R[b, 0, 2, 2] = 1.0
-        for j in range(J):
-            pa = parent[j]
-            ch = child[j]
-            for r in range(3):
-                acc = p[b, pa, r]
-                for c in range(3):
-                    acc += R[b, pa, r, c] * jp[j, c]
-                    A[r, c] = R[b, pa, r, 0] * jR[j, 0, c] + R[b, pa, r, 1] * jR[j, 1, c] + R[b, pa, r, 2] * jR[j, 2, c]
-                p[b, ch, r] = acc
-            k = kind[j]
-            if k == REVOLUTE:
-                q = Q[b, qidx[j]]
-                s = np.sin(q)
-                v = 1.0 - np.cos(q)
-                x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
-                # I + s K + v K^2, K the cross-product matrix of the axis
-                Rot[0, 0] = 1.0 - v * (y * y + z * z)
-                Rot[0, 1] = -s * z + v * x * y
-                Rot[0, 2] = s * y + v * x * z
-                Rot[1, 0] = s * z + v * x * y
-                Rot[1, 1] = 1.0 - v * (x * x + z * z)
-                Rot[1, 2] = -s * x + v * y * z
-                Rot[2, 0] = -s * y + v * x * z
-                Rot[2, 1] = s * x + v * y * z
-                Rot[2, 2] = 1.0 - v * (x * x + y * y)
-                for r in range(3):
-                    for c in range(3):
-                        R[b, ch, r, c] = A[r, 0] * Rot[0, c] + A[r, 1] * Rot[1, c] + A[r, 2] * Rot[2, c]
-            else:
-                for r in range(3):
-                    for c in range(3):
-                        R[b, ch, r, c] = A[r, c]
-                if k == PRISMATIC:
-                    q = Q[b, qidx[j]]
-                    for r in range(3):
-                        p[b, ch, r] += (A[r, 0] * axis[j, 0] + A[r, 1] * axis[j, 1] + A[r, 2] * axis[j, 2]) * q
+        _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot)
     return R, p
+
+
+@njit(inline="always", **_OPTS)
+def _primitive_state(b, RL, pL, link, oR, op, Rw, Cw):
+    """World poses of the primitives of state ``b`` into ``Rw[b]``, ``Cw[b]``."""
+    for m in range(link.shape[0]):
+        li = link[m]
+        for r in range(3):
+            acc = pL[b, li, r]
+            for c in range(3):
+                acc += RL[b, li, r, c] * op[m, c]
+                Rw[b, m, r, c] = RL[b, li, r, 0] * oR[m, 0, c] + RL[b, li, r, 1] * oR[m, 1, c] \
+                    + RL[b, li, r, 2] * oR[m, 2, c]
+            Cw[b, m, r] = acc
 
 
 @njit(**_OPTS)
@@ -106,15 +130,7 @@ def primitive_poses(RL, pL, link, oR, op):
     Rw = np.empty((B, P, 3, 3))
     Cw = np.empty((B, P, 3))
     for b in range(B):
-        for m in range(P):
-            li = link[m]
-            for r in range(3):
-                acc = pL[b, li, r]
-                for c in range(3):
-                    acc += RL[b, li, r, c] * op[m, c]
-                    Rw[b, m, r, c] = RL[b, li, r, 0] * oR[m, 0, c] + RL[b, li, r, 1] * oR[m, 1, c] \
-                        + RL[b, li, r, 2] * oR[m, 2, c]
-                Cw[b, m, r] = acc
+        _primitive_state(b, RL, pL, link, oR, op, Rw, Cw)
     return Rw, Cw
 
 
@@ -239,6 +255,140 @@ def _separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, margin):
 
 
 @njit(**_OPTS)
+def _broad_state(s, RL, pL, Rw, Cw,
+                 prim_half, prim_radius, prim_shape,
+                 glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
+                 obs_R, obs_c, obs_half, obs_shape,
+                 lp_ga, lp_gb, lp_active,
+                 margin, sat_margin,
+                 Cl, sR, sA, st, near_a, near_b, ca, cb, world, pairs, collect):
+    """The broad phase of state ``s`` (see :func:`broad_phase`).
+
+    ``Cl`` .. ``cb`` are scratch space. With ``collect`` the pairs only FCL can decide
+    are appended to ``world`` and ``pairs``; without, the first such pair ends the state
+    undecided (a caller collects them in a second pass).
+
+    Returns:
+        ``(status, exact)``: ``FREE``, ``COLLIDING`` or ``UNDECIDED`` (FCL pairs
+        collected or pending, no exact collision found), and the number of exact
+        box–box tests.
+    """
+    G = glinks.shape[0]
+    O = obs_R.shape[0]
+    K = lp_ga.shape[0]
+    W = glink_prims.shape[1]
+    exact = 0
+    undecided = False
+    for g in range(G):
+        li = glinks[g]
+        for r in range(3):
+            Cl[g, r] = pL[s, li, r] + RL[s, li, r, 0] * glink_c[g, 0] + RL[s, li, r, 1] * glink_c[g, 1] \
+                + RL[s, li, r, 2] * glink_c[g, 2]
+    # ---- robot against the world
+    for g in range(G):
+        if not glink_world[g]:
+            continue
+        for o in range(O):
+            if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                continue
+            for w in range(W):
+                m = glink_prims[g, w]
+                if m < 0:
+                    break
+                if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                    continue
+                if not _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o],
+                                    sat_margin, sR, sA, st):
+                    continue
+                if prim_shape[m] == BOX and obs_shape[o] == BOX:
+                    exact += 1
+                    if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0,
+                                    sR, sA, st):
+                        return COLLIDING, exact
+                elif not _separating_axis_found(prim_shape[m], Rw[s, m], Cw[s, m], prim_half[m], obs_shape[o],
+                                                obs_R[o], obs_c[o], obs_half[o], sat_margin):
+                    if not collect:
+                        return UNDECIDED, exact
+                    world.append((s, m, o))
+                    undecided = True
+    # ---- self-collision
+    for k in range(K):
+        if not lp_active[k]:
+            continue
+        ga = lp_ga[k]
+        gb = lp_gb[k]
+        dx = Cl[ga, 0] - Cl[gb, 0]
+        dy = Cl[ga, 1] - Cl[gb, 1]
+        dz = Cl[ga, 2] - Cl[gb, 2]
+        reach = glink_r[ga] + glink_r[gb] + margin
+        if dx * dx + dy * dy + dz * dz > reach * reach:
+            continue
+        la = glinks[ga]
+        lb = glinks[gb]
+        Ra = RL[s, la]
+        Rb = RL[s, lb]
+        for r in range(3):
+            ca[r] = pL[s, la, r] + Ra[r, 0] * glink_box_c[ga, 0] + Ra[r, 1] * glink_box_c[ga, 1] \
+                + Ra[r, 2] * glink_box_c[ga, 2]
+            cb[r] = pL[s, lb, r] + Rb[r, 0] * glink_box_c[gb, 0] + Rb[r, 1] * glink_box_c[gb, 1] \
+                + Rb[r, 2] * glink_box_c[gb, 2]
+        if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
+            continue
+        # primitives of each link that reach the other link's box, then their pairs
+        # (the two loops are written out: as one inlined helper they
+        # measured 4-10% slower on the PR2, and this is the innermost hot path)
+        na = 0
+        for w in range(W):
+            a = glink_prims[ga, w]
+            if a < 0:
+                break
+            if _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
+                near_a[na] = a
+                na += 1
+        if na == 0:
+            continue
+        nb = 0
+        for w in range(W):
+            b = glink_prims[gb, w]
+            if b < 0:
+                break
+            if _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
+                near_b[nb] = b
+                nb += 1
+        for ia in range(na):
+            a = near_a[ia]
+            for ib in range(nb):
+                b = near_b[ib]
+                dx = Cw[s, a, 0] - Cw[s, b, 0]
+                dy = Cw[s, a, 1] - Cw[s, b, 1]
+                dz = Cw[s, a, 2] - Cw[s, b, 2]
+                reach = prim_radius[a] + prim_radius[b] + margin
+                if dx * dx + dy * dy + dz * dz > reach * reach:
+                    continue
+                # each one's sphere against the other's box: a few operations that
+                # spare most pairs the 15-axis test
+                if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rw[s, b], Cw[s, b], prim_half[b]):
+                    continue
+                if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Rw[s, a], Cw[s, a], prim_half[a]):
+                    continue
+                if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b],
+                                    sat_margin, sR, sA, st):
+                    continue
+                if prim_shape[a] == BOX and prim_shape[b] == BOX:
+                    exact += 1
+                    if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0,
+                                    sR, sA, st):
+                        return COLLIDING, exact
+                elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],
+                                                Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
+                    if not collect:
+                        return UNDECIDED, exact
+                    pairs.append((s, a, b))
+                    undecided = True
+    return (UNDECIDED if undecided else FREE), exact
+
+
+@njit(**_OPTS)
 def broad_phase(RL, pL, Rw, Cw, todo,
                 prim_half, prim_radius, prim_shape,
                 glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
@@ -271,12 +421,10 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     """
     B = RL.shape[0]
     G = glinks.shape[0]
-    O = obs_R.shape[0]
-    K = lp_ga.shape[0]
     W = glink_prims.shape[1]
     colliding = np.zeros(B, dtype=np.bool_)
-    world = []
-    pairs = []
+    world = List.empty_list(_TRIPLE)
+    pairs = List.empty_list(_TRIPLE)
     exact = 0
     Cl = np.empty((G, 3))
     sR = np.empty((3, 3))
@@ -289,118 +437,19 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     for s in range(B):
         if not todo[s]:
             continue
-        for g in range(G):
-            li = glinks[g]
-            for r in range(3):
-                Cl[g, r] = pL[s, li, r] + RL[s, li, r, 0] * glink_c[g, 0] + RL[s, li, r, 1] * glink_c[g, 1] \
-                    + RL[s, li, r, 2] * glink_c[g, 2]
-        hit = False
-        # ---- robot against the world
-        for g in range(G):
-            if hit:
-                break
-            if not glink_world[g]:
-                continue
-            for o in range(O):
-                if hit:
-                    break
-                if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
-                    continue
-                for w in range(W):
-                    m = glink_prims[g, w]
-                    if m < 0:
-                        break
-                    if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
-                        continue
-                    if not _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o],
-                                        sat_margin, sR, sA, st):
-                        continue
-                    if prim_shape[m] == BOX and obs_shape[o] == BOX:
-                        exact += 1
-                        if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0,
-                                        sR, sA, st):
-                            hit = True
-                            break
-                    elif not _separating_axis_found(prim_shape[m], Rw[s, m], Cw[s, m], prim_half[m], obs_shape[o],
-                                                    obs_R[o], obs_c[o], obs_half[o], sat_margin):
-                        world.append((s, m, o))
-        # ---- self-collision
-        for k in range(K):
-            if hit:
-                break
-            if not lp_active[k]:
-                continue
-            ga = lp_ga[k]
-            gb = lp_gb[k]
-            dx = Cl[ga, 0] - Cl[gb, 0]
-            dy = Cl[ga, 1] - Cl[gb, 1]
-            dz = Cl[ga, 2] - Cl[gb, 2]
-            reach = glink_r[ga] + glink_r[gb] + margin
-            if dx * dx + dy * dy + dz * dz > reach * reach:
-                continue
-            la = glinks[ga]
-            lb = glinks[gb]
-            Ra = RL[s, la]
-            Rb = RL[s, lb]
-            for r in range(3):
-                ca[r] = pL[s, la, r] + Ra[r, 0] * glink_box_c[ga, 0] + Ra[r, 1] * glink_box_c[ga, 1] \
-                    + Ra[r, 2] * glink_box_c[ga, 2]
-                cb[r] = pL[s, lb, r] + Rb[r, 0] * glink_box_c[gb, 0] + Rb[r, 1] * glink_box_c[gb, 1] \
-                    + Rb[r, 2] * glink_box_c[gb, 2]
-            if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
-                continue
-            # primitives of each link that reach the other link's box, then their pairs
-            # (the two loops are written out: as one inlined helper they
-            # measured 4-10% slower on the PR2, and this is the innermost hot path)
-            na = 0
-            for w in range(W):
-                a = glink_prims[ga, w]
-                if a < 0:
-                    break
-                if _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
-                    near_a[na] = a
-                    na += 1
-            if na == 0:
-                continue
-            nb = 0
-            for w in range(W):
-                b = glink_prims[gb, w]
-                if b < 0:
-                    break
-                if _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
-                    near_b[nb] = b
-                    nb += 1
-            for ia in range(na):
-                if hit:
-                    break
-                a = near_a[ia]
-                for ib in range(nb):
-                    b = near_b[ib]
-                    dx = Cw[s, a, 0] - Cw[s, b, 0]
-                    dy = Cw[s, a, 1] - Cw[s, b, 1]
-                    dz = Cw[s, a, 2] - Cw[s, b, 2]
-                    reach = prim_radius[a] + prim_radius[b] + margin
-                    if dx * dx + dy * dy + dz * dz > reach * reach:
-                        continue
-                    # each one's sphere against the other's box: a few operations that
-                    # spare most pairs the 15-axis test
-                    if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rw[s, b], Cw[s, b], prim_half[b]):
-                        continue
-                    if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Rw[s, a], Cw[s, a], prim_half[a]):
-                        continue
-                    if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b],
-                                        sat_margin, sR, sA, st):
-                        continue
-                    if prim_shape[a] == BOX and prim_shape[b] == BOX:
-                        exact += 1
-                        if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0,
-                                        sR, sA, st):
-                            hit = True
-                            break
-                    elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],
-                                                    Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
-                        pairs.append((s, a, b))
-        colliding[s] = hit
+        nw, np_ = len(world), len(pairs)
+        status, n = _broad_state(s, RL, pL, Rw, Cw, prim_half, prim_radius, prim_shape,
+                                 glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
+                                 obs_R, obs_c, obs_half, obs_shape, lp_ga, lp_gb, lp_active, margin, sat_margin,
+                                 Cl, sR, sA, st, near_a, near_b, ca, cb, world, pairs, True)
+        exact += n
+        if status == COLLIDING:
+            colliding[s] = True
+            # an exact collision decides the state: FCL need not see its pairs
+            while len(world) > nw:
+                world.pop()
+            while len(pairs) > np_:
+                pairs.pop()
     world_arr = np.empty((len(world), 3), dtype=np.int64)
     for i in range(len(world)):
         world_arr[i, 0], world_arr[i, 1], world_arr[i, 2] = world[i]
@@ -408,6 +457,70 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     for i in range(len(pairs)):
         pair_arr[i, 0], pair_arr[i, 1], pair_arr[i, 2] = pairs[i]
     return colliding, world_arr, pair_arr, exact
+
+
+@njit(parallel=True, **_OPTS)
+def check_batch(Q, parent, child, kind, jR, jp, axis, qidx, n_links,
+                link, oR, op,
+                prim_half, prim_radius, prim_shape,
+                glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
+                obs_R, obs_c, obs_half, obs_shape,
+                lp_ga, lp_gb, lp_active,
+                margin, sat_margin, n_chunks):
+    """Forward kinematics, primitive poses and broad phase of a batch on several threads.
+
+    The batch is split into ``n_chunks`` contiguous chunks run in parallel (numba's
+    thread pool), each with its own scratch space; per state the arithmetic is that
+    of :func:`fk_rp`, :func:`primitive_poses` and :func:`broad_phase`. A state with a
+    pair only FCL can decide stops there as ``UNDECIDED``: the caller runs
+    :func:`broad_phase` on those few states to collect their pairs.
+
+    Returns:
+        ``(status, exact, R, p, Rw, Cw)``: (B,) int8 ``FREE`` / ``COLLIDING`` /
+        ``UNDECIDED``; exact box–box tests; link and primitive poses as
+        :func:`fk_rp` and :func:`primitive_poses` return them.
+
+    Notes:
+        O(B (J + P + G O + K)) work over ``n_chunks`` threads; one parallel launch
+        (tens of microseconds) per call, so small batches go through the serial
+        kernels.
+    """
+    B = Q.shape[0]
+    P = link.shape[0]
+    G = glinks.shape[0]
+    W = glink_prims.shape[1]
+    R = np.zeros((B, n_links, 3, 3))
+    p = np.zeros((B, n_links, 3))
+    Rw = np.empty((B, P, 3, 3))
+    Cw = np.empty((B, P, 3))
+    status = np.zeros(B, dtype=np.int8)
+    exact = np.zeros(n_chunks, dtype=np.int64)
+    size = (B + n_chunks - 1) // n_chunks
+    for c in prange(n_chunks):
+        A = np.empty((3, 3))
+        Rot = np.empty((3, 3))
+        Cl = np.empty((G, 3))
+        sR = np.empty((3, 3))
+        sA = np.empty((3, 3))
+        st = np.empty(3)
+        near_a = np.empty(W, dtype=np.int64)
+        near_b = np.empty(W, dtype=np.int64)
+        ca = np.empty(3)
+        cb = np.empty(3)
+        world = List.empty_list(_TRIPLE)
+        pairs = List.empty_list(_TRIPLE)
+        n = 0
+        for s in range(c * size, min(B, (c + 1) * size)):
+            _fk_state(s, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot)
+            _primitive_state(s, R, p, link, oR, op, Rw, Cw)
+            code, e = _broad_state(s, R, p, Rw, Cw, prim_half, prim_radius, prim_shape,
+                                   glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
+                                   obs_R, obs_c, obs_half, obs_shape, lp_ga, lp_gb, lp_active, margin, sat_margin,
+                                   Cl, sR, sA, st, near_a, near_b, ca, cb, world, pairs, False)
+            status[s] = code
+            n += e
+        exact[c] = n
+    return status, exact.sum(), R, p, Rw, Cw
 
 
 @njit(**_OPTS)
@@ -650,11 +763,13 @@ def warm_up() -> None:
                  np.array([[0.0, 0.0, 1.0]]), one, 2)
     Rw, Cw = primitive_poses(R, p, one + 1, np.eye(3)[None].copy(), np.zeros((1, 3)))
     h = np.full((1, 3), 0.1)
-    broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), h, np.full(1, 0.2), one,
-                one + 1, np.zeros((1, 3)), np.full(1, 0.2), np.zeros((1, 3)), h, np.zeros((1, 1), dtype=i64),
-                np.ones(1, dtype=np.bool_), np.eye(3)[None].copy(), np.array([[0.0, 0.0, 0.1]]), h,
-                np.ones(1, dtype=i64) * CYLINDER, np.zeros(0, dtype=i64), np.zeros(0, dtype=i64),
-                np.zeros(0, dtype=np.bool_), f64(1e-9), f64(1e-6))
+    tables = (h, np.full(1, 0.2), one, one + 1, np.zeros((1, 3)), np.full(1, 0.2), np.zeros((1, 3)), h,
+              np.zeros((1, 1), dtype=i64), np.ones(1, dtype=np.bool_), np.eye(3)[None].copy(),
+              np.array([[0.0, 0.0, 0.1]]), h, np.ones(1, dtype=i64) * CYLINDER, np.zeros(0, dtype=i64),
+              np.zeros(0, dtype=i64), np.zeros(0, dtype=np.bool_), f64(1e-9), f64(1e-6))
+    broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), *tables)
+    check_batch(np.zeros((2, 1)), one, one + 1, np.ones(1, dtype=i64), np.eye(3)[None].copy(), np.zeros((1, 3)),
+                np.array([[0.0, 0.0, 1.0]]), one, 2, one + 1, np.eye(3)[None].copy(), np.zeros((1, 3)), *tables, 2)
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cheapest_motions(np.zeros(2), np.zeros(2), one, one + 1, np.ones(1), np.ones(1, dtype=np.bool_),
                      np.ones(2, dtype=np.bool_), 0, 1, 1)

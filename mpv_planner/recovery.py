@@ -215,10 +215,10 @@ shortest paths through them."""
 _LOOKAHEAD_EDGES = 4
 """Unknown motions checked per repair batch: those on the shortest paths through them."""
 _LOOKAHEAD_ATTACH = 4
+"""Start or goal attachments checked per repair batch once one on the path is unknown."""
 _SEARCH_SLACK = 0.2
 """How far past the shortest path's length the guided search of a repair round keeps
 exact distances [relative]: the lookahead ranks motions by the paths through them."""
-"""Start or goal attachments checked per repair batch once one on the path is unknown."""
 _ATTACH_CANDIDATES = 200
 """Nearest usable nodes offered as attachments of the start and the goal (checked lazily)."""
 

@@ -5,7 +5,7 @@ import pytest
 from mpv_planner.changes import apply_changes
 from mpv_planner.collision import CheckerSettings, CollisionChecker, _coarse_to_fine, _fcl_geometry
 from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import ConfigurationError
+from mpv_planner.errors import ConfigurationError, MpvError
 from mpv_planner.robot import RobotModel
 from mpv_planner.scenario import load_scenario
 from mpv_planner.world import Obstacle, World
@@ -34,7 +34,10 @@ def _brute_force_valid(checker: CollisionChecker, q: np.ndarray) -> bool:
 def scenario_checker(request):
     sc = load_scenario(request.param)
     st = sc.setup()
-    return CollisionChecker(st.robot, st.world, st.cspace, CheckerSettings(resolution=sc.settings.resolution)), st
+    # two threads whatever the machine, so that the brute-force comparisons cover the
+    # threaded batches (test_threaded_batches_give_the_single_threaded_verdicts covers one)
+    settings = CheckerSettings(resolution=sc.settings.resolution, threads=2)
+    return CollisionChecker(st.robot, st.world, st.cspace, settings), st
 
 
 def test_are_valid_agrees_with_brute_force_fcl_on_random_configurations(scenario_checker):
@@ -70,6 +73,34 @@ def test_checks_skipped_after_a_lock_leave_every_verdict_as_brute_force_fcl(name
     assert 0 < fast.sum() < len(Q)
     if name == "object_displacement":
         assert not changed._lp_active.all(), "the held left arm's internal pairs should be skipped"
+
+
+def test_threaded_batches_give_the_single_threaded_verdicts(scenario_checker):
+    checker, st = scenario_checker
+    cs = checker.cspace
+    one = CollisionChecker(st.robot, checker.world, cs, CheckerSettings(resolution=checker.resolution, threads=1),
+                           allowed=checker.allowed)
+    three = CollisionChecker(st.robot, checker.world, cs, CheckerSettings(resolution=checker.resolution, threads=3),
+                             allowed=checker.allowed)
+    rng = np.random.default_rng(21)
+    Q = np.clip(np.vstack([cs.sample(rng, 300),
+                           cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 300)) + rng.normal(0, 0.05, (300, cs.dim))]),
+                *cs.bounds())
+    Q = Q[rng.permutation(len(Q))]
+    start = 0
+    for size in (1, 15, 16, 17, 33, 118, 400):  # below, at and above the threaded batch size
+        part = Q[start : start + size]
+        start += size
+        np.testing.assert_array_equal(three.are_valid(part), one.are_valid(part))
+    assert three.stats.states == one.stats.states == len(Q)
+    # the states only FCL decides reach FCL either way, pair for pair
+    assert three.stats.narrow == one.stats.narrow
+
+
+def test_negative_or_non_integer_thread_counts_are_refused():
+    for bad in (-1, 1.5, True, "2"):
+        with pytest.raises(MpvError, match="threads"):
+            CheckerSettings(threads=bad)
 
 
 def test_is_valid_matches_batched_verdicts(scenario_checker):

@@ -1,5 +1,6 @@
 import fcl
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -142,8 +143,8 @@ def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
     assert disjoint > 100 and decided / disjoint > 0.8
 
 
-_KERNELS = (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.masked_dijkstra,
-            kernels.within_bounds, kernels.cheapest_motions)
+_KERNELS = (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.check_batch,
+            kernels.masked_dijkstra, kernels.within_bounds, kernels.cheapest_motions)
 
 
 def test_warm_up_compiles_the_production_signatures_once():
@@ -153,11 +154,13 @@ def test_warm_up_compiles_the_production_signatures_once():
     assert all(n >= 1 for n in before.values())
     # a real check afterwards adds no new specialisation (warm-up used the same types)
     from mpv_planner.scenario import load_scenario
-    from mpv_planner.collision import CollisionChecker
+    from mpv_planner.collision import CheckerSettings, CollisionChecker
     from mpv_planner.graph import arcs, masked_shortest_paths
 
     st_ = load_scenario("pick_and_place").setup()
-    CollisionChecker(st_.robot, st_.world, st_.cspace).are_valid(st_.start[None])
+    checker = CollisionChecker(st_.robot, st_.world, st_.cspace, CheckerSettings(threads=2))
+    checker.are_valid(st_.start[None])
+    checker.are_valid(np.repeat(st_.start[None], 40, axis=0))  # a threaded batch
     masked_shortest_paths(arcs(3, np.array([[0, 1], [1, 2]]), np.ones(2)), 0)
     after = {f.__name__: len(f.signatures) for f in
              _KERNELS}
@@ -183,3 +186,41 @@ def test_cheapest_motions_equal_a_stable_sort_of_all_usable_motions(seed, k, lo,
     pool = idx[(idx >= lo) & (idx < hi) & motion_ok & node_ok[tail] & node_ok[head] & np.isfinite(f)]
     expected = pool[np.argsort(f[pool], kind="stable")][:k]
     assert got.tolist() == expected.tolist()
+
+
+@pytest.mark.parametrize("chunks", [1, 2, 3, 7])
+def test_threaded_batch_check_gives_the_serial_kernels_poses_and_verdicts(chunks):
+    from mpv_planner.collision import _MARGIN, _SAT_MARGIN, CollisionChecker
+    from mpv_planner.scenario import load_scenario
+
+    st_ = load_scenario("object_displacement").setup()
+    c = CollisionChecker(st_.robot, st_.world, st_.cspace)
+    rng = np.random.default_rng(chunks)
+    cs = c.cspace
+    Q = np.clip(cs.interpolate(st_.start, st_.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.2, (200, cs.dim)),
+                *cs.bounds())
+    c._refresh_static()
+    tables = (c._prim_half, c._prim_radius, c._prim_shape, c._glinks, c._glink_c, c._glink_r, c._glink_box_c,
+              c._glink_box_h, c._glink_prims, c._glink_world, c._obs_R, c._obs_c, c._obs_half, c._obs_shape,
+              c._lp_ga, c._lp_gb, c._lp_active, _MARGIN, _SAT_MARGIN)
+    Qr = np.ascontiguousarray(cs.to_robot(Q))
+    status, _, R, p, Rw, Cw = kernels.check_batch(Qr, *c.robot._fk_table, len(c.robot.link_names),
+                                                  *c.robot._prim_arrays, *tables, chunks)
+    R1, p1 = c.robot.fk_rp(Qr)
+    Rw1, Cw1 = c.robot._primitive_poses_from(R1, p1)
+    np.testing.assert_array_equal(R, R1)
+    np.testing.assert_array_equal(p, p1)
+    np.testing.assert_array_equal(Rw, Rw1)
+    np.testing.assert_array_equal(Cw, Cw1)
+    colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), *tables)
+    for_fcl = np.zeros(len(Q), dtype=bool)
+    for_fcl[np.concatenate([world[:, 0], pairs[:, 0]])] = True
+    free, hit, open_ = (status == kernels.FREE), (status == kernels.COLLIDING), (status == kernels.UNDECIDED)
+    assert (free | hit | open_).all()
+    # free: the serial pass finds no collision and leaves nothing for FCL
+    assert not (colliding[free] | for_fcl[free]).any()
+    # colliding: an exact collision, found by the serial pass too
+    assert colliding[hit].all()
+    # undecided (stopped at its first pair for FCL): the serial pass collides or asks FCL
+    assert (colliding[open_] | for_fcl[open_]).all()
+    assert free.any() and hit.any()
