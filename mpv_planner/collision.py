@@ -38,7 +38,11 @@ _SAT_MARGIN = 1e-6
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
 _PARALLEL_MIN = 16
-"""Smallest batch split across threads: below it a parallel launch costs more than it saves."""
+_PARALLEL_WORK = 4096
+"""A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
+primitive-states (states times robot primitives) on: below that a parallel launch
+(20-30 µs here) costs more than it saves. Measured on this 2-core machine: PR2 (197
+primitives) gains from 16 states, the youBot (42) from about 128."""
 _NO_PAIRS = np.zeros((0, 3), dtype=np.int64)
 _LAUNCH_LOCK = threading.Lock()
 _SERIALIZE_LAUNCHES: bool | None = None  # None until the first launch names numba's threading layer
@@ -275,8 +279,8 @@ class CheckerSettings:
     allowed_samples: int = 2000
     """Random configurations used to compute the allowed self-collision pairs."""
     threads: int = 0
-    """Threads a batch of at least 16 states is split across; 0 for numba's thread count
-    (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
+    """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
+    for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
 
     def __post_init__(self) -> None:
         if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
@@ -468,7 +472,9 @@ class CollisionChecker:
             (:func:`kernels.broad_phase`); two boxes are decided there by the exact
             separating-axis test, and FCL is called only for the pairs with a cylinder
             or a sphere that survive the filters and that no separating axis of their
-            true shapes splits.
+            true shapes splits. A large batch goes through
+            :func:`kernels.check_batch` (on ``settings.threads`` threads, poses kept a
+            block at a time) and only its undecided states through the serial kernels.
         """
         B = len(Q_full)
         if B == 0 or not self.robot.primitives:
@@ -481,23 +487,28 @@ class CollisionChecker:
                   glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_shape,
                   self._lp_ga, self._lp_gb, lp_active, _MARGIN, _SAT_MARGIN)
         threads = self._threads()
-        if threads > 1 and B >= _PARALLEL_MIN:
-            status, exact, RL, pL, Rw, Cw = _parallel(
-                kernels.check_batch, np.ascontiguousarray(self.cspace.to_robot(Q_full)),
-                *self.robot._fk_table, len(self.robot.link_names), *self.robot._prim_arrays, *tables,
-                min(threads, B // (_PARALLEL_MIN // 2)))
+        Q_robot = self.cspace.to_robot(Q_full)
+        if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
+            status, exact = _parallel(kernels.check_batch, np.ascontiguousarray(Q_robot),
+                                      *self.robot._fk_table, len(self.robot.link_names), *self.robot._prim_arrays,
+                                      *tables, max(1, min(threads, B // (_PARALLEL_MIN // 2))))
             colliding = status == kernels.COLLIDING
-            todo = status == kernels.UNDECIDED
-            world = pairs = _NO_PAIRS
-            if todo.any():
-                # the few states with pairs only FCL decides: collect them serially
-                again, world, pairs, more = kernels.broad_phase(RL, pL, Rw, Cw, todo, *tables)
-                colliding |= again
+            todo = np.flatnonzero(status == kernels.UNDECIDED)
+            if todo.size:
+                # the few states with pairs only FCL decides: their poses again, and the pairs
+                RL, pL = self.robot.fk_rp(Q_robot[todo])
+                Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+                again, world, pairs, more = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(todo.size, dtype=bool),
+                                                                *tables)
                 exact += more
-        else:
-            RL, pL = self.robot.fk_rp(self.cspace.to_robot(Q_full))
-            Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-            colliding, world, pairs, exact = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(B, dtype=bool), *tables)
+                if len(world) or len(pairs):
+                    self._narrow(world, pairs, Rw, Cw, again)
+                colliding[todo] = again
+            self.stats.exact += exact
+            return ~colliding
+        RL, pL = self.robot.fk_rp(Q_robot)
+        Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+        colliding, world, pairs, exact = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(B, dtype=bool), *tables)
         self.stats.exact += exact
         if len(world) or len(pairs):
             self._narrow(world, pairs, Rw, Cw, colliding)

@@ -255,137 +255,173 @@ def _separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, margin):
 
 
 @njit(**_OPTS)
-def _broad_state(s, RL, pL, Rw, Cw,
+def _broad_range(lo, hi, todo, RL, pL, Rw, Cw,
                  prim_half, prim_radius, prim_shape,
                  glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
                  obs_R, obs_c, obs_half, obs_shape,
                  lp_ga, lp_gb, lp_active,
-                 margin, sat_margin,
-                 Cl, sR, sA, st, near_a, near_b, ca, cb, world, pairs, collect):
-    """The broad phase of state ``s`` (see :func:`broad_phase`).
+                 margin, sat_margin, world, pairs, collect, status):
+    """The broad phase of states ``lo .. hi - 1`` with ``todo`` set (see :func:`broad_phase`).
 
-    ``Cl`` .. ``cb`` are scratch space. With ``collect`` the pairs only FCL can decide
-    are appended to ``world`` and ``pairs``; without, the first such pair ends the state
-    undecided (a caller collects them in a second pass).
+    Writes ``status[s]``: ``FREE``, ``COLLIDING`` or ``UNDECIDED`` (pairs left that only
+    FCL decides, no exact collision found). With ``collect`` those pairs are appended
+    to ``world`` and ``pairs`` (and dropped again for a state that turns out
+    colliding); without, a state stops undecided at its first such pair (a caller
+    collects them in a second pass). One call per range, not per state: a call passes
+    some thirty arrays, which costs a youBot state's whole broad phase.
 
     Returns:
-        ``(status, exact)``: ``FREE``, ``COLLIDING`` or ``UNDECIDED`` (FCL pairs
-        collected or pending, no exact collision found), and the number of exact
-        box–box tests.
+        The number of exact box–box tests.
     """
     G = glinks.shape[0]
     O = obs_R.shape[0]
     K = lp_ga.shape[0]
     W = glink_prims.shape[1]
     exact = 0
-    undecided = False
-    for g in range(G):
-        li = glinks[g]
-        for r in range(3):
-            Cl[g, r] = pL[s, li, r] + RL[s, li, r, 0] * glink_c[g, 0] + RL[s, li, r, 1] * glink_c[g, 1] \
-                + RL[s, li, r, 2] * glink_c[g, 2]
-    # ---- robot against the world
-    for g in range(G):
-        if not glink_world[g]:
+    Cl = np.empty((G, 3))
+    sR = np.empty((3, 3))
+    sA = np.empty((3, 3))
+    st = np.empty(3)
+    near_a = np.empty(W, dtype=np.int64)
+    near_b = np.empty(W, dtype=np.int64)
+    ca = np.empty(3)
+    cb = np.empty(3)
+    for s in range(lo, hi):
+        if not todo[s]:
             continue
-        for o in range(O):
-            if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
+        nw = len(world)
+        npairs = len(pairs)
+        for g in range(G):
+            li = glinks[g]
+            for r in range(3):
+                Cl[g, r] = pL[s, li, r] + RL[s, li, r, 0] * glink_c[g, 0] + RL[s, li, r, 1] * glink_c[g, 1] \
+                    + RL[s, li, r, 2] * glink_c[g, 2]
+        hit = False
+        pending = False  # a pair left for FCL
+        stop = False  # hit, or pending without collect
+        # ---- robot against the world
+        for g in range(G):
+            if stop:
+                break
+            if not glink_world[g]:
                 continue
-            for w in range(W):
-                m = glink_prims[g, w]
-                if m < 0:
+            for o in range(O):
+                if stop:
                     break
-                if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
                     continue
-                if not _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o],
-                                    sat_margin, sR, sA, st):
-                    continue
-                if prim_shape[m] == BOX and obs_shape[o] == BOX:
-                    exact += 1
-                    if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0,
-                                    sR, sA, st):
-                        return COLLIDING, exact
-                elif not _separating_axis_found(prim_shape[m], Rw[s, m], Cw[s, m], prim_half[m], obs_shape[o],
-                                                obs_R[o], obs_c[o], obs_half[o], sat_margin):
-                    if not collect:
-                        return UNDECIDED, exact
-                    world.append((s, m, o))
-                    undecided = True
-    # ---- self-collision
-    for k in range(K):
-        if not lp_active[k]:
-            continue
-        ga = lp_ga[k]
-        gb = lp_gb[k]
-        dx = Cl[ga, 0] - Cl[gb, 0]
-        dy = Cl[ga, 1] - Cl[gb, 1]
-        dz = Cl[ga, 2] - Cl[gb, 2]
-        reach = glink_r[ga] + glink_r[gb] + margin
-        if dx * dx + dy * dy + dz * dz > reach * reach:
-            continue
-        la = glinks[ga]
-        lb = glinks[gb]
-        Ra = RL[s, la]
-        Rb = RL[s, lb]
-        for r in range(3):
-            ca[r] = pL[s, la, r] + Ra[r, 0] * glink_box_c[ga, 0] + Ra[r, 1] * glink_box_c[ga, 1] \
-                + Ra[r, 2] * glink_box_c[ga, 2]
-            cb[r] = pL[s, lb, r] + Rb[r, 0] * glink_box_c[gb, 0] + Rb[r, 1] * glink_box_c[gb, 1] \
-                + Rb[r, 2] * glink_box_c[gb, 2]
-        if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
-            continue
-        # primitives of each link that reach the other link's box, then their pairs
-        # (the two loops are written out: as one inlined helper they
-        # measured 4-10% slower on the PR2, and this is the innermost hot path)
-        na = 0
-        for w in range(W):
-            a = glink_prims[ga, w]
-            if a < 0:
+                for w in range(W):
+                    m = glink_prims[g, w]
+                    if m < 0:
+                        break
+                    if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                        continue
+                    if not _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o],
+                                        sat_margin, sR, sA, st):
+                        continue
+                    if prim_shape[m] == BOX and obs_shape[o] == BOX:
+                        exact += 1
+                        if _obb_overlap(Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0,
+                                        sR, sA, st):
+                            hit = stop = True
+                            break
+                    elif not _separating_axis_found(prim_shape[m], Rw[s, m], Cw[s, m], prim_half[m], obs_shape[o],
+                                                    obs_R[o], obs_c[o], obs_half[o], sat_margin):
+                        pending = True
+                        if not collect:
+                            stop = True
+                            break
+                        world.append((s, m, o))
+        # ---- self-collision
+        for k in range(K):
+            if stop:
                 break
-            if _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
-                near_a[na] = a
-                na += 1
-        if na == 0:
-            continue
-        nb = 0
-        for w in range(W):
-            b = glink_prims[gb, w]
-            if b < 0:
-                break
-            if _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
-                near_b[nb] = b
-                nb += 1
-        for ia in range(na):
-            a = near_a[ia]
-            for ib in range(nb):
-                b = near_b[ib]
-                dx = Cw[s, a, 0] - Cw[s, b, 0]
-                dy = Cw[s, a, 1] - Cw[s, b, 1]
-                dz = Cw[s, a, 2] - Cw[s, b, 2]
-                reach = prim_radius[a] + prim_radius[b] + margin
-                if dx * dx + dy * dy + dz * dz > reach * reach:
-                    continue
-                # each one's sphere against the other's box: a few operations that
-                # spare most pairs the 15-axis test
-                if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rw[s, b], Cw[s, b], prim_half[b]):
-                    continue
-                if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Rw[s, a], Cw[s, a], prim_half[a]):
-                    continue
-                if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b],
-                                    sat_margin, sR, sA, st):
-                    continue
-                if prim_shape[a] == BOX and prim_shape[b] == BOX:
-                    exact += 1
-                    if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0,
-                                    sR, sA, st):
-                        return COLLIDING, exact
-                elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],
-                                                Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
-                    if not collect:
-                        return UNDECIDED, exact
-                    pairs.append((s, a, b))
-                    undecided = True
-    return (UNDECIDED if undecided else FREE), exact
+            if not lp_active[k]:
+                continue
+            ga = lp_ga[k]
+            gb = lp_gb[k]
+            dx = Cl[ga, 0] - Cl[gb, 0]
+            dy = Cl[ga, 1] - Cl[gb, 1]
+            dz = Cl[ga, 2] - Cl[gb, 2]
+            reach = glink_r[ga] + glink_r[gb] + margin
+            if dx * dx + dy * dy + dz * dz > reach * reach:
+                continue
+            la = glinks[ga]
+            lb = glinks[gb]
+            Ra = RL[s, la]
+            Rb = RL[s, lb]
+            for r in range(3):
+                ca[r] = pL[s, la, r] + Ra[r, 0] * glink_box_c[ga, 0] + Ra[r, 1] * glink_box_c[ga, 1] \
+                    + Ra[r, 2] * glink_box_c[ga, 2]
+                cb[r] = pL[s, lb, r] + Rb[r, 0] * glink_box_c[gb, 0] + Rb[r, 1] * glink_box_c[gb, 1] \
+                    + Rb[r, 2] * glink_box_c[gb, 2]
+            if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
+                continue
+            # primitives of each link that reach the other link's box, then their pairs
+            # (the two loops are written out: as one inlined helper they
+            # measured 4-10% slower on the PR2, and this is the innermost hot path)
+            na = 0
+            for w in range(W):
+                a = glink_prims[ga, w]
+                if a < 0:
+                    break
+                if _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
+                    near_a[na] = a
+                    na += 1
+            if na == 0:
+                continue
+            nb = 0
+            for w in range(W):
+                b = glink_prims[gb, w]
+                if b < 0:
+                    break
+                if _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
+                    near_b[nb] = b
+                    nb += 1
+            for ia in range(na):
+                if stop:
+                    break
+                a = near_a[ia]
+                for ib in range(nb):
+                    b = near_b[ib]
+                    dx = Cw[s, a, 0] - Cw[s, b, 0]
+                    dy = Cw[s, a, 1] - Cw[s, b, 1]
+                    dz = Cw[s, a, 2] - Cw[s, b, 2]
+                    reach = prim_radius[a] + prim_radius[b] + margin
+                    if dx * dx + dy * dy + dz * dz > reach * reach:
+                        continue
+                    # each one's sphere against the other's box: a few operations that
+                    # spare most pairs the 15-axis test
+                    if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rw[s, b], Cw[s, b], prim_half[b]):
+                        continue
+                    if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Rw[s, a], Cw[s, a], prim_half[a]):
+                        continue
+                    if not _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b],
+                                        sat_margin, sR, sA, st):
+                        continue
+                    if prim_shape[a] == BOX and prim_shape[b] == BOX:
+                        exact += 1
+                        if _obb_overlap(Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0,
+                                        sR, sA, st):
+                            hit = stop = True
+                            break
+                    elif not _separating_axis_found(prim_shape[a], Rw[s, a], Cw[s, a], prim_half[a], prim_shape[b],
+                                                    Rw[s, b], Cw[s, b], prim_half[b], sat_margin):
+                        pending = True
+                        if not collect:
+                            stop = True
+                            break
+                        pairs.append((s, a, b))
+        if hit:
+            status[s] = COLLIDING
+            # an exact collision decides the state: FCL need not see its pairs
+            while len(world) > nw:
+                world.pop()
+            while len(pairs) > npairs:
+                pairs.pop()
+        else:
+            status[s] = UNDECIDED if pending else FREE
+    return exact
 
 
 @njit(**_OPTS)
@@ -420,36 +456,14 @@ def broad_phase(RL, pL, Rw, Cw, todo,
         is dropped.
     """
     B = RL.shape[0]
-    G = glinks.shape[0]
-    W = glink_prims.shape[1]
-    colliding = np.zeros(B, dtype=np.bool_)
     world = List.empty_list(_TRIPLE)
     pairs = List.empty_list(_TRIPLE)
-    exact = 0
-    Cl = np.empty((G, 3))
-    sR = np.empty((3, 3))
-    sA = np.empty((3, 3))
-    st = np.empty(3)
-    near_a = np.empty(W, dtype=np.int64)
-    near_b = np.empty(W, dtype=np.int64)
-    ca = np.empty(3)
-    cb = np.empty(3)
-    for s in range(B):
-        if not todo[s]:
-            continue
-        nw, np_ = len(world), len(pairs)
-        status, n = _broad_state(s, RL, pL, Rw, Cw, prim_half, prim_radius, prim_shape,
-                                 glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
-                                 obs_R, obs_c, obs_half, obs_shape, lp_ga, lp_gb, lp_active, margin, sat_margin,
-                                 Cl, sR, sA, st, near_a, near_b, ca, cb, world, pairs, True)
-        exact += n
-        if status == COLLIDING:
-            colliding[s] = True
-            # an exact collision decides the state: FCL need not see its pairs
-            while len(world) > nw:
-                world.pop()
-            while len(pairs) > np_:
-                pairs.pop()
+    status = np.zeros(B, dtype=np.int8)
+    exact = _broad_range(0, B, todo, RL, pL, Rw, Cw, prim_half, prim_radius, prim_shape,
+                         glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
+                         obs_R, obs_c, obs_half, obs_shape, lp_ga, lp_gb, lp_active, margin, sat_margin,
+                         world, pairs, True, status)
+    colliding = status == COLLIDING
     world_arr = np.empty((len(world), 3), dtype=np.int64)
     for i in range(len(world)):
         world_arr[i, 0], world_arr[i, 1], world_arr[i, 2] = world[i]
@@ -457,6 +471,12 @@ def broad_phase(RL, pL, Rw, Cw, todo,
     for i in range(len(pairs)):
         pair_arr[i, 0], pair_arr[i, 1], pair_arr[i, 2] = pairs[i]
     return colliding, world_arr, pair_arr, exact
+
+
+_BLOCK = 32
+"""States whose poses :func:`check_batch` keeps at once per thread: small enough to stay
+in cache (the PR2's 32 states of link and primitive poses are 0.7 MB), large enough
+that the broad phase's call overhead is spread over many states."""
 
 
 @njit(parallel=True, **_OPTS)
@@ -467,60 +487,58 @@ def check_batch(Q, parent, child, kind, jR, jp, axis, qidx, n_links,
                 obs_R, obs_c, obs_half, obs_shape,
                 lp_ga, lp_gb, lp_active,
                 margin, sat_margin, n_chunks):
-    """Forward kinematics, primitive poses and broad phase of a batch on several threads.
+    """Forward kinematics, primitive poses and broad phase of a large batch, on threads.
 
     The batch is split into ``n_chunks`` contiguous chunks run in parallel (numba's
-    thread pool), each with its own scratch space; per state the arithmetic is that
-    of :func:`fk_rp`, :func:`primitive_poses` and :func:`broad_phase`. A state with a
-    pair only FCL can decide stops there as ``UNDECIDED``: the caller runs
-    :func:`broad_phase` on those few states to collect their pairs.
+    thread pool). Each chunk goes through its states in blocks of ``_BLOCK``, with the
+    block's link and primitive poses in buffers of its own: a batch's poses are never
+    held at once (4000 PR2 states would take 100 MB, and writing that much cost more
+    than the checks). Per state the arithmetic is that of :func:`fk_rp`,
+    :func:`primitive_poses` and :func:`broad_phase`. A state with a pair only FCL can
+    decide stops there as ``UNDECIDED``: the caller runs the serial kernels on those
+    few states to collect their pairs.
 
     Returns:
-        ``(status, exact, R, p, Rw, Cw)``: (B,) int8 ``FREE`` / ``COLLIDING`` /
-        ``UNDECIDED``; exact box–box tests; link and primitive poses as
-        :func:`fk_rp` and :func:`primitive_poses` return them.
+        ``(status, exact)``: (B,) int8 ``FREE`` / ``COLLIDING`` / ``UNDECIDED``, and the
+        number of exact box–box tests.
 
     Notes:
         O(B (J + P + G O + K)) work over ``n_chunks`` threads; one parallel launch
-        (tens of microseconds) per call, so small batches go through the serial
+        (20-30 µs on a small machine) per call, so small batches go through the serial
         kernels.
     """
     B = Q.shape[0]
     P = link.shape[0]
-    G = glinks.shape[0]
-    W = glink_prims.shape[1]
-    R = np.zeros((B, n_links, 3, 3))
-    p = np.zeros((B, n_links, 3))
-    Rw = np.empty((B, P, 3, 3))
-    Cw = np.empty((B, P, 3))
     status = np.zeros(B, dtype=np.int8)
     exact = np.zeros(n_chunks, dtype=np.int64)
     size = (B + n_chunks - 1) // n_chunks
     for c in prange(n_chunks):
+        lo = c * size
+        hi = min(B, (c + 1) * size)
+        R = np.zeros((_BLOCK, n_links, 3, 3))
+        p = np.zeros((_BLOCK, n_links, 3))
+        Rw = np.empty((_BLOCK, P, 3, 3))
+        Cw = np.empty((_BLOCK, P, 3))
+        todo = np.ones(_BLOCK, dtype=np.bool_)
+        part = np.zeros(_BLOCK, dtype=np.int8)
         A = np.empty((3, 3))
         Rot = np.empty((3, 3))
-        Cl = np.empty((G, 3))
-        sR = np.empty((3, 3))
-        sA = np.empty((3, 3))
-        st = np.empty(3)
-        near_a = np.empty(W, dtype=np.int64)
-        near_b = np.empty(W, dtype=np.int64)
-        ca = np.empty(3)
-        cb = np.empty(3)
         world = List.empty_list(_TRIPLE)
         pairs = List.empty_list(_TRIPLE)
         n = 0
-        for s in range(c * size, min(B, (c + 1) * size)):
-            _fk_state(s, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot)
-            _primitive_state(s, R, p, link, oR, op, Rw, Cw)
-            code, e = _broad_state(s, R, p, Rw, Cw, prim_half, prim_radius, prim_shape,
-                                   glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
-                                   obs_R, obs_c, obs_half, obs_shape, lp_ga, lp_gb, lp_active, margin, sat_margin,
-                                   Cl, sR, sA, st, near_a, near_b, ca, cb, world, pairs, False)
-            status[s] = code
-            n += e
+        for first in range(lo, hi, _BLOCK):
+            m = min(_BLOCK, hi - first)
+            block = Q[first:first + m]
+            for i in range(m):
+                _fk_state(i, block, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot)
+                _primitive_state(i, R, p, link, oR, op, Rw, Cw)
+            n += _broad_range(0, m, todo, R, p, Rw, Cw, prim_half, prim_radius, prim_shape,
+                              glinks, glink_c, glink_r, glink_box_c, glink_box_h, glink_prims, glink_world,
+                              obs_R, obs_c, obs_half, obs_shape, lp_ga, lp_gb, lp_active, margin, sat_margin,
+                              world, pairs, False, part)
+            status[first:first + m] = part[:m]
         exact[c] = n
-    return status, exact.sum(), R, p, Rw, Cw
+    return status, exact.sum()
 
 
 @njit(**_OPTS)

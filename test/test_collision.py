@@ -83,12 +83,14 @@ def test_threaded_batches_give_the_single_threaded_verdicts(scenario_checker):
     three = CollisionChecker(st.robot, checker.world, cs, CheckerSettings(resolution=checker.resolution, threads=3),
                              allowed=checker.allowed)
     rng = np.random.default_rng(21)
-    Q = np.clip(np.vstack([cs.sample(rng, 300),
-                           cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 300)) + rng.normal(0, 0.05, (300, cs.dim))]),
+    Q = np.clip(np.vstack([cs.sample(rng, 850),
+                           cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 850)) + rng.normal(0, 0.05, (850, cs.dim))]),
                 *cs.bounds())
     Q = Q[rng.permutation(len(Q))]
     start = 0
-    for size in (1, 15, 16, 17, 33, 118, 400):  # below, at and above the threaded batch size
+    # below, at and above the threaded batch size of each robot (16 states and 4096
+    # primitive-states: the PR2 from 16 states, the youBot from 98, the planar arm from 1024)
+    for size in (1, 15, 16, 17, 33, 118, 400, 1100):
         part = Q[start : start + size]
         start += size
         np.testing.assert_array_equal(three.are_valid(part), one.are_valid(part))

@@ -189,7 +189,7 @@ def test_cheapest_motions_equal_a_stable_sort_of_all_usable_motions(seed, k, lo,
 
 
 @pytest.mark.parametrize("chunks", [1, 2, 3, 7])
-def test_threaded_batch_check_gives_the_serial_kernels_poses_and_verdicts(chunks):
+def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
     from mpv_planner.collision import _MARGIN, _SAT_MARGIN, CollisionChecker
     from mpv_planner.scenario import load_scenario
 
@@ -204,14 +204,10 @@ def test_threaded_batch_check_gives_the_serial_kernels_poses_and_verdicts(chunks
               c._glink_box_h, c._glink_prims, c._glink_world, c._obs_R, c._obs_c, c._obs_half, c._obs_shape,
               c._lp_ga, c._lp_gb, c._lp_active, _MARGIN, _SAT_MARGIN)
     Qr = np.ascontiguousarray(cs.to_robot(Q))
-    status, _, R, p, Rw, Cw = kernels.check_batch(Qr, *c.robot._fk_table, len(c.robot.link_names),
-                                                  *c.robot._prim_arrays, *tables, chunks)
+    status, _ = kernels.check_batch(Qr, *c.robot._fk_table, len(c.robot.link_names), *c.robot._prim_arrays,
+                                    *tables, chunks)
     R1, p1 = c.robot.fk_rp(Qr)
     Rw1, Cw1 = c.robot._primitive_poses_from(R1, p1)
-    np.testing.assert_array_equal(R, R1)
-    np.testing.assert_array_equal(p, p1)
-    np.testing.assert_array_equal(Rw, Rw1)
-    np.testing.assert_array_equal(Cw, Cw1)
     colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), *tables)
     for_fcl = np.zeros(len(Q), dtype=bool)
     for_fcl[np.concatenate([world[:, 0], pairs[:, 0]])] = True
