@@ -8,7 +8,8 @@ per state in compiled loops: forward kinematics over the joint table, primitive
 poses, and the conservative filters and exact box–box tests of
 :class:`~mpv_planner.collision.CollisionChecker`. Pairs with a cylinder or a sphere
 that no separating axis of their true shapes splits are returned as index lists for
-FCL.
+FCL. :func:`check_batch` runs all three for a large batch on numba's threads
+(``parallel=True``), block by block, and leaves the states that need FCL undecided.
 
 Compiled once per machine (``cache=True`` keeps the machine code next to this file)
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
