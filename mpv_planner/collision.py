@@ -303,6 +303,9 @@ class CollisionChecker:
 
     Attributes:
         stats: :class:`CollisionStats` counting the checks made.
+
+    A checker is for one thread at a time (its FCL objects are posed in place per
+    query); different checkers may check at the same time, threaded batches included.
     """
 
     def __init__(

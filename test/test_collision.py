@@ -99,6 +99,32 @@ def test_threaded_batches_give_the_single_threaded_verdicts(scenario_checker):
     assert three.stats.narrow == one.stats.narrow
 
 
+def test_threaded_checks_launched_from_two_python_threads_at_once_agree_with_serial_ones():
+    # two checkers (a checker is used by one thread at a time: the node serialises its
+    # planner) whose threaded batches run at the same time, as a ranking worker's and
+    # an embedding program's would
+    from concurrent.futures import ThreadPoolExecutor
+
+    st = load_scenario("object_displacement").setup()
+    cs = st.cspace
+    serial = CollisionChecker(st.robot, st.world, cs, CheckerSettings(threads=1))
+    threaded = [CollisionChecker(st.robot, st.world, cs, CheckerSettings(threads=2), allowed=serial.allowed)
+                for _ in range(2)]
+    rng = np.random.default_rng(31)
+    batches = [np.clip(cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.1, (200, cs.dim)),
+                       *cs.bounds()) for _ in range(8)]
+    expected = [serial.are_valid(Q) for Q in batches]
+
+    def check(i: int) -> list[np.ndarray]:
+        return [threaded[i].are_valid(Q) for Q in batches[i::2]]
+
+    with ThreadPoolExecutor(2) as pool:
+        got = list(pool.map(check, range(2)))
+    for i in range(2):
+        for a, b in zip(got[i], expected[i::2]):
+            np.testing.assert_array_equal(a, b)
+
+
 def test_negative_or_non_integer_thread_counts_are_refused():
     for bad in (-1, 1.5, True, "2"):
         with pytest.raises(MpvError, match="threads"):
