@@ -37,13 +37,14 @@ _SAT_MARGIN = 1e-6
 """Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
+_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
 _PARALLEL_MIN = 16
 _PARALLEL_WORK = 4096
 """A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
 primitive-states (states times robot primitives) on: below that a parallel launch
-(20-30 µs here) costs more than it saves. Measured on this 2-core machine: PR2 (197
-primitives) gains from 16 states, the youBot (42) from about 128."""
-_NO_PAIRS = np.zeros((0, 3), dtype=np.int64)
+(20-30 µs here) costs more than it saves. Measured on this 2-core machine: the PR2 (197
+primitives, threaded from 16 states) gains from 16 states, the youBot (42, threaded from
+98) from about 128."""
 _LAUNCH_LOCK = threading.Lock()
 _SERIALIZE_LAUNCHES: bool | None = None  # None until the first launch names numba's threading layer
 
@@ -59,7 +60,6 @@ def _parallel(kernel, *args):
         out = kernel(*args)
         _SERIALIZE_LAUNCHES = numba.threading_layer() == "workqueue"
     return out
-_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
 
 
 def _fcl_geometry(shape: str, size: tuple[float, ...]):

@@ -125,6 +125,25 @@ def test_threaded_checks_launched_from_two_python_threads_at_once_agree_with_ser
             np.testing.assert_array_equal(a, b)
 
 
+def test_parallel_launches_are_serialised_only_under_numba_workqueue_layer(monkeypatch):
+    from mpv_planner import collision
+
+    seen = []
+
+    def kernel(x):
+        seen.append(collision._LAUNCH_LOCK.locked())
+        return x + 1
+
+    for layer, serialise in (("workqueue", True), ("omp", False)):
+        monkeypatch.setattr(collision, "_SERIALIZE_LAUNCHES", None)
+        monkeypatch.setattr(collision.numba, "threading_layer", lambda layer=layer: layer)
+        seen.clear()
+        assert collision._parallel(kernel, 1) == 2 and collision._parallel(kernel, 2) == 3
+        assert collision._SERIALIZE_LAUNCHES is serialise
+        # the first launch always holds the lock (the layer is unknown before it)
+        assert seen == [True, serialise]
+
+
 def test_negative_or_non_integer_thread_counts_are_refused():
     for bad in (-1, 1.5, True, "2"):
         with pytest.raises(MpvError, match="threads"):
