@@ -489,12 +489,12 @@ class CollisionChecker:
                   self._glinks, self._glink_c, self._glink_r, self._glink_box_c, self._glink_box_h, self._glink_prims,
                   glink_world, self._obs_R, self._obs_c, self._obs_half, self._obs_shape,
                   self._lp_ga, self._lp_gb, lp_active, _MARGIN, _SAT_MARGIN)
-        threads = self._threads()
         Q_robot = self.cspace.to_robot(Q_full)
         if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
+            chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
             status, exact = _parallel(kernels.check_batch, np.ascontiguousarray(Q_robot),
                                       *self.robot._fk_table, len(self.robot.link_names), *self.robot._prim_arrays,
-                                      *tables, max(1, min(threads, B // (_PARALLEL_MIN // 2))))
+                                      *tables, chunks)
             colliding = status == kernels.COLLIDING
             todo = np.flatnonzero(status == kernels.UNDECIDED)
             if todo.size:

@@ -636,61 +636,6 @@ def masked_dijkstra(indptr, head, weight, edge_id, node_ok, edge_ok, source, tar
                 heap[i] = v
                 pos[v] = i
     return dist, pred
-    # indexed binary heap keyed by dist: heap[i] a vertex, pos[v] its slot (-1 never
-    # queued, -2 settled); decrease-key in place instead of duplicate entries
-    heap = np.empty(n, dtype=np.int64)
-    pos = np.full(n, -1, dtype=np.int64)
-    size = 1
-    heap[0] = source
-    pos[source] = 0
-    while size:
-        u = heap[0]
-        pos[u] = -2
-        size -= 1
-        if size:
-            # move the last entry to the root and sift it down
-            x = heap[size]
-            dx = dist[x]
-            i = 0
-            while True:
-                c = 2 * i + 1
-                if c >= size:
-                    break
-                if c + 1 < size and dist[heap[c + 1]] < dist[heap[c]]:
-                    c += 1
-                if dist[heap[c]] < dx:
-                    heap[i] = heap[c]
-                    pos[heap[i]] = i
-                    i = c
-                else:
-                    break
-            heap[i] = x
-            pos[x] = i
-        du = dist[u]
-        for k in range(indptr[u], indptr[u + 1]):
-            v = head[k]
-            if pos[v] == -2 or not node_ok[v] or not edge_ok[edge_id[k]]:
-                continue
-            nd = du + weight[k]
-            if nd < dist[v]:
-                dist[v] = nd
-                pred[v] = u
-                i = pos[v]
-                if i == -1:
-                    i = size
-                    size += 1
-                # sift up from its slot
-                while i > 0:
-                    par = (i - 1) // 2
-                    if dist[heap[par]] > nd:
-                        heap[i] = heap[par]
-                        pos[heap[i]] = i
-                        i = par
-                    else:
-                        break
-                heap[i] = v
-                pos[v] = i
-    return dist, pred
 
 
 @njit(**_OPTS)

@@ -244,10 +244,11 @@ def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, 
         One compiled search from S_a over the masks in place per round, O(E log N)
         at worst, and one full Dijkstra from S_b per attachment window: its field
         ranks the lookahead and guides the rounds' searches (A*, settling only the
-        paths within ``_SEARCH_SLACK`` of the shortest). Batching the lookahead makes the number of checker calls (each with a
-        fixed cost) a few instead of one per search, at the price of some checks off
-        the final path; a motion a round leaves unfinished keeps how far its
-        coarse-to-fine check got, so no state of a motion is checked twice.
+        paths within ``_SEARCH_SLACK`` of the shortest). Batching the lookahead makes
+        the number of checker calls (each with a fixed cost) a few instead of one per
+        search, at the price of some checks off the final path; a motion a round
+        leaves unfinished keeps how far its coarse-to-fine check got, so no state of
+        a motion is checked twice.
     """
     rm, cs = q.roadmap, q.cspace
     N, E = rm.n_nodes, rm.n_edges
