@@ -41,7 +41,7 @@ setup(
     entry_points={
         "console_scripts": [
             "mpv = mpv_planner.cli:main",
-            "mpv_planner_node = mpv_planner.node:main",
+            "mpv_planner_node = mpv_planner.ros.node:main",
         ],
     },
 )

@@ -1,7 +1,7 @@
 """Joint states, joint trajectories and shared helpers: messages <-> numpy.
 
 Functions come in read/create pairs. ``read_*`` validates a received message and
-raises :class:`~mpv_planner.errors.MessageError` (naming the bad value) instead of
+raises :class:`~mpv_planner.model.errors.MessageError` (naming the bad value) instead of
 returning anything partial; ``create_*`` validates its arguments the same way, so a
 message we publish is always one we would accept.
 
@@ -13,14 +13,14 @@ type is then serialised silently as garbage instead of raising.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Duration, Time
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from mpv_planner.errors import MessageError
+from mpv_planner.model.errors import MessageError
 
 _NS_PER_S = 1_000_000_000
 _INT32_MAX = 2**31 - 1
@@ -133,9 +133,7 @@ def read_joint_state(msg: JointState, joint_names: Sequence[str]) -> np.ndarray:
     names = list(msg.name)
     positions = list(msg.position)
     if len(positions) != len(names):
-        raise MessageError(
-            f"JointState has {len(names)} names but {len(positions)} positions; they must match"
-        )
+        raise MessageError(f"JointState has {len(names)} names but {len(positions)} positions; they must match")
     index: dict[str, int] = {}
     for i, n in enumerate(names):
         if n in index:
@@ -143,9 +141,7 @@ def read_joint_state(msg: JointState, joint_names: Sequence[str]) -> np.ndarray:
         index[n] = i
     missing = [n for n in wanted if n not in index]
     if missing:
-        raise MessageError(
-            f"JointState lacks joint(s) {missing}; it has: {', '.join(names) or '(none)'}"
-        )
+        raise MessageError(f"JointState lacks joint(s) {missing}; it has: {', '.join(names) or '(none)'}")
     out = np.array([float(positions[index[n]]) for n in wanted], dtype=float)
     for n, v in zip(wanted, out):
         if not math.isfinite(v):
@@ -194,7 +190,7 @@ def create_joint_trajectory(
 
     ``joint_trajectory_controller`` interpolates linearly with positions only, with
     cubic splines when velocities are given and quintic ones when accelerations are
-    given too. For a :func:`mpv_planner.trajectory.time_parameterize` result, pass
+    given too. For a :func:`mpv_planner.planning.trajectory.time_parameterize` result, pass
     positions and velocities and leave ``accelerations`` out: cubic interpolation
     between its samples reproduces the planned motion exactly (see that module).
 
@@ -256,9 +252,7 @@ def _read_points(msg: JointTrajectory) -> tuple[tuple[str, ...], np.ndarray, np.
     prev_ns = -1
     for k, p in enumerate(msg.points):
         if len(p.positions) != n:
-            raise MessageError(
-                f"JointTrajectory point {k} has {len(p.positions)} positions for {n} joints"
-            )
+            raise MessageError(f"JointTrajectory point {k} has {len(p.positions)} positions for {n} joints")
         rows.append([float(x) for x in p.positions])
         d = p.time_from_start
         t_ns = int(d.sec) * _NS_PER_S + int(d.nanosec)

@@ -11,14 +11,15 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Mapping, NamedTuple, Sequence, Union
+from collections.abc import Mapping, Sequence
+from typing import NamedTuple
 
 import numpy as np
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
-from mpv_planner.changes import ClearJoint, LimitJoint, LockJoint
-from mpv_planner.errors import MessageError, unknown_name
+from mpv_planner.model.changes import ClearJoint, LimitJoint, LockJoint
+from mpv_planner.model.errors import MessageError, unknown_name
 
 from .conversions import stamp_or_zero
 
@@ -27,7 +28,7 @@ LEVELS = ("OK", "WARN", "ERROR", "STALE")
 FAULT_MODES = ("locked", "limited")
 """Values of the ``mode`` key of a joint fault."""
 
-JointFault = Union[LockJoint, LimitJoint, ClearJoint]
+JointFault = LockJoint | LimitJoint | ClearJoint
 """A change :func:`read_joint_faults` produces."""
 
 

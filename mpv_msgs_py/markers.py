@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 import re
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Time
@@ -22,9 +22,9 @@ from geometry_msgs.msg import Point
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from mpv_planner.changes import Change, ClearObstacles, PutObstacle, RemoveObstacle
-from mpv_planner.errors import MessageError, WorldError
-from mpv_planner.world import Obstacle
+from mpv_planner.model.changes import Change, ClearObstacles, PutObstacle, RemoveObstacle
+from mpv_planner.model.errors import MessageError, WorldError
+from mpv_planner.model.world import Obstacle
 
 from .conversions import stamp_or_zero
 
@@ -441,8 +441,12 @@ def simplify_trace(trace: Sequence[Sequence[float]] | np.ndarray, tolerance: flo
             non-finite tolerance.
     """
     pts = _trace(trace, 0)
-    if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float, np.floating, np.integer)) \
-            or not math.isfinite(tolerance) or tolerance < 0:
+    if (
+        isinstance(tolerance, bool)
+        or not isinstance(tolerance, (int, float, np.floating, np.integer))
+        or not math.isfinite(tolerance)
+        or tolerance < 0
+    ):
         raise MessageError(f"trace tolerance must be a finite number >= 0 [m], got {tolerance!r}")
     n = len(pts)
     keep = np.zeros(n, dtype=bool)
@@ -477,8 +481,15 @@ def _rank_color(k: int, count: int) -> tuple[float, float, float, float]:
     return (0.2 + 0.4 * f, 0.4 - 0.1 * f, 1.0 - 0.4 * f, 0.8 - 0.4 * f)
 
 
-def _line_strip(frame: str, stamp: Time | None, ns: str, id: int, points: np.ndarray,  # noqa: A002
-                width: float, rgba: Sequence[float]) -> Marker:
+def _line_strip(
+    frame: str,
+    stamp: Time | None,
+    ns: str,
+    id: int,
+    points: np.ndarray,  # noqa: A002
+    width: float,
+    rgba: Sequence[float],
+) -> Marker:
     m = _header_marker(frame, stamp)
     m.ns, m.id = ns, int(id)
     m.type = Marker.LINE_STRIP

@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.baselines: one interface over OMPL planners and our LazyPRM*."""
+"""Tests of mpv_planner.baselines.planners: one interface over OMPL planners and our LazyPRM*."""
 
 from __future__ import annotations
 
@@ -6,16 +6,18 @@ import math
 
 import numpy as np
 import pytest
-
-from mpv_planner import baselines as BL
-from mpv_planner.errors import PlanningError
-from mpv_planner.ompl_bridge import PlanResult
-from mpv_planner.world import Obstacle
 from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
+
+from mpv_planner.baselines import planners as BL
+from mpv_planner.baselines.ompl_bridge import PlanResult
+from mpv_planner.model.errors import PlanningError
+from mpv_planner.model.world import Obstacle
 
 
 def test_every_baseline_constructs():
-    assert {"LazyPRMstar", "RRTConnect", "PRMstar", "RRTstar", "InformedRRTstar", "AORRTC", "BITstar"} <= set(BL.BASELINES)
+    assert {"LazyPRMstar", "RRTConnect", "PRMstar", "RRTstar", "InformedRRTstar", "AORRTC", "BITstar"} <= set(
+        BL.BASELINES
+    )
     for name in BL.BASELINES:
         b = BL.get_baseline(name)
         assert b.name == name
@@ -41,8 +43,7 @@ def test_prm_star_radius_and_k():
     r2 = BL.prm_star_radius(1000, 3, 100.0)
     assert 0 < r2 < r1
     # gamma for d = 2, mu = pi (unit disc volume): 2 (3/2)^(1/2)
-    assert BL.prm_star_radius(2, 2, math.pi) == pytest.approx(
-        2 * math.sqrt(1.5) * math.sqrt(math.log(2) / 2))
+    assert BL.prm_star_radius(2, 2, math.pi) == pytest.approx(2 * math.sqrt(1.5) * math.sqrt(math.log(2) / 2))
     assert BL.prm_star_k(1000, 2) == math.ceil(math.e * 1.5 * math.log(1000))
 
 
@@ -84,8 +85,9 @@ def test_lazy_prm_star_dnf_when_disconnected(robot):
     assert r.tree_nodes > 52  # the roadmap was densified
 
 
-@pytest.mark.parametrize("name, options", [("LazyPRMstar", {}), ("RRTConnect", {}),
-                                           ("AORRTC", {"stop_at_first": True})])
+@pytest.mark.parametrize(
+    "name, options", [("LazyPRMstar", {}), ("RRTConnect", {}), ("AORRTC", {"stop_at_first": True})]
+)
 def test_replan_respects_lock(robot, name, options):
     changed = make_checker(robot, edit=lambda cs: cs.lock("j3", -0.3))
     b = BL.get_baseline(name, **options)

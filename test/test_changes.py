@@ -1,13 +1,21 @@
 import numpy as np
 import pytest
 
-from mpv_planner.changes import (
-    AddObstacle, ClearJoint, ClearObstacles, LimitJoint, LockJoint, MoveObstacle, PutObstacle, QueryTimeLimit,
-    RemoveObstacle, apply_changes,
+from mpv_planner.model.changes import (
+    AddObstacle,
+    ClearJoint,
+    ClearObstacles,
+    LimitJoint,
+    LockJoint,
+    MoveObstacle,
+    PutObstacle,
+    QueryTimeLimit,
+    RemoveObstacle,
+    apply_changes,
 )
-from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import CSpaceError, MpvError, UnknownJointError, WorldError
-from mpv_planner.world import Obstacle, World
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import CSpaceError, MpvError, UnknownJointError, WorldError
+from mpv_planner.model.world import Obstacle, World
 
 
 def _setup():
@@ -18,9 +26,18 @@ def _setup():
 
 def test_changes_apply_in_order_to_copies():
     w, cs = _setup()
-    out = apply_changes(w, cs, [AddObstacle(Obstacle("p", "box", (1, 1, 1))), MoveObstacle("p", (1, 0, 0)),
-                                RemoveObstacle("o"), LockJoint("a", 0.2), LimitJoint("b", -0.5, 0.5),
-                                QueryTimeLimit(10.0)])
+    out = apply_changes(
+        w,
+        cs,
+        [
+            AddObstacle(Obstacle("p", "box", (1, 1, 1))),
+            MoveObstacle("p", (1, 0, 0)),
+            RemoveObstacle("o"),
+            LockJoint("a", 0.2),
+            LimitJoint("b", -0.5, 0.5),
+            QueryTimeLimit(10.0),
+        ],
+    )
     assert out.world.names == ("p",) and out.world.get("p").xyz == (1.0, 0.0, 0.0)
     assert out.cspace.locked == {"a": 0.2} and out.cspace.limited == {"b": (-0.5, 0.5)}
     assert out.time_limit == 10.0
@@ -48,8 +65,13 @@ def test_lock_without_value_or_current_configuration_raises():
         ([AddObstacle(Obstacle("o", "box", (1, 1, 1)))], WorldError),
         ([LimitJoint("a", 0.5, -0.5)], CSpaceError),
     ],
-    ids=["unknown_joint_after_a_good_change", "unknown_obstacle", "lock_outside_limits", "duplicate_obstacle",
-         "lower_gt_upper"],
+    ids=[
+        "unknown_joint_after_a_good_change",
+        "unknown_obstacle",
+        "lock_outside_limits",
+        "duplicate_obstacle",
+        "lower_gt_upper",
+    ],
 )
 def test_a_bad_change_anywhere_in_the_sequence_changes_nothing(changes, error):
     w, cs = _setup()

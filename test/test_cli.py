@@ -2,7 +2,7 @@ import json
 import subprocess
 import sys
 
-from mpv_planner.cli import main
+from mpv_planner.cli.commands import main
 
 
 def test_check_prints_every_scenario_with_valid_endpoints_and_an_invalid_straight_motion(capsys):
@@ -31,13 +31,16 @@ def test_unknown_scenario_is_a_clear_error_with_exit_status_2(capsys):
 
 
 def test_the_core_library_imports_without_rclpy():
-    code = ("import sys, importlib\n"
-            "mods = ['robot', 'world', 'cspace', 'changes', 'collision', 'roadmap', 'topology', 'diverse',\n"
-            "        'ranking', 'recovery', 'metrics', 'trajectory', 'scenario', 'planner', 'experiment',\n"
-            "        'baselines', 'ompl_bridge', 'experiments', 'bench', 'cli', 'plotting']\n"
-            "for m in mods: importlib.import_module('mpv_planner.' + m)\n"
-            "bad = [m for m in sys.modules if m.startswith(('rclpy', 'visualization_msgs', 'std_msgs'))]\n"
-            "print(bad)\n"
-            "assert not bad, bad\n")
+    code = (
+        "import sys, importlib, pkgutil\n"
+        "import mpv_planner\n"
+        "mods = [m.name for m in pkgutil.walk_packages(mpv_planner.__path__, 'mpv_planner.')\n"
+        "        if not m.name.startswith('mpv_planner.ros')]\n"
+        "assert len(mods) > 30, mods\n"
+        "for m in mods: importlib.import_module(m)\n"
+        "bad = [m for m in sys.modules if m.startswith(('rclpy', 'visualization_msgs', 'std_msgs'))]\n"
+        "print(bad)\n"
+        "assert not bad, bad\n"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr

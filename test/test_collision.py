@@ -2,13 +2,13 @@ import fcl
 import numpy as np
 import pytest
 
-from mpv_planner.changes import apply_changes
-from mpv_planner.collision import CheckerSettings, CollisionChecker, _coarse_to_fine, _fcl_geometry
-from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import ConfigurationError, MpvError
-from mpv_planner.robot import RobotModel
-from mpv_planner.scenario import load_scenario
-from mpv_planner.world import Obstacle, World
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker, _coarse_to_fine, _fcl_geometry
+from mpv_planner.model.changes import apply_changes
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import ConfigurationError, MpvError
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.scenario import load_scenario
+from mpv_planner.model.world import Obstacle, World
 
 
 def _brute_force_valid(checker: CollisionChecker, q: np.ndarray) -> bool:
@@ -17,8 +17,10 @@ def _brute_force_valid(checker: CollisionChecker, q: np.ndarray) -> bool:
     if not cs.within_bounds(q):
         return False
     R, C = robot.primitive_poses(cs.to_robot(q[None]))
-    objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
-            for i, p in enumerate(robot.primitives)]
+    objs = [
+        fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
+        for i, p in enumerate(robot.primitives)
+    ]
     for o in checker.world:
         ob = fcl.CollisionObject(_fcl_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz)))
         for po in objs:
@@ -45,8 +47,12 @@ def test_are_valid_agrees_with_brute_force_fcl_on_random_configurations(scenario
     rng = np.random.default_rng(11)
     cs = checker.cspace
     # half uniform, half near the start/goal segment so both verdicts are well represented
-    Q = np.vstack([cs.sample(rng, 150),
-                   cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 150)) + rng.normal(0, 0.05, (150, cs.dim))])
+    Q = np.vstack(
+        [
+            cs.sample(rng, 150),
+            cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 150)) + rng.normal(0, 0.05, (150, cs.dim)),
+        ]
+    )
     Q = np.clip(Q, *cs.bounds())
     fast = checker.are_valid(Q)
     slow = np.array([_brute_force_valid(checker, q) for q in Q])
@@ -61,11 +67,19 @@ def test_checks_skipped_after_a_lock_leave_every_verdict_as_brute_force_fcl(name
     sc = load_scenario(name)
     st = sc.setup()
     applied = apply_changes(st.world, st.cspace, list(sc.changes), st.start, None)
-    changed = CollisionChecker(st.robot, applied.world, applied.cspace, CheckerSettings(resolution=sc.settings.resolution))
+    changed = CollisionChecker(
+        st.robot, applied.world, applied.cspace, CheckerSettings(resolution=sc.settings.resolution)
+    )
     rng = np.random.default_rng(12)
     cs = changed.cspace
-    Q = cs.constrain(np.vstack([cs.sample(rng, 100),
-                                cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 100)) + rng.normal(0, 0.05, (100, cs.dim))]))
+    Q = cs.constrain(
+        np.vstack(
+            [
+                cs.sample(rng, 100),
+                cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 100)) + rng.normal(0, 0.05, (100, cs.dim)),
+            ]
+        )
+    )
     Q = np.clip(Q, *cs.bounds())
     fast = changed.are_valid(Q)
     slow = np.array([_brute_force_valid(changed, q) for q in Q])
@@ -78,14 +92,22 @@ def test_checks_skipped_after_a_lock_leave_every_verdict_as_brute_force_fcl(name
 def test_threaded_batches_give_the_single_threaded_verdicts(scenario_checker):
     checker, st = scenario_checker
     cs = checker.cspace
-    one = CollisionChecker(st.robot, checker.world, cs, CheckerSettings(resolution=checker.resolution, threads=1),
-                           allowed=checker.allowed)
-    three = CollisionChecker(st.robot, checker.world, cs, CheckerSettings(resolution=checker.resolution, threads=3),
-                             allowed=checker.allowed)
+    one = CollisionChecker(
+        st.robot, checker.world, cs, CheckerSettings(resolution=checker.resolution, threads=1), allowed=checker.allowed
+    )
+    three = CollisionChecker(
+        st.robot, checker.world, cs, CheckerSettings(resolution=checker.resolution, threads=3), allowed=checker.allowed
+    )
     rng = np.random.default_rng(21)
-    Q = np.clip(np.vstack([cs.sample(rng, 850),
-                           cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 850)) + rng.normal(0, 0.05, (850, cs.dim))]),
-                *cs.bounds())
+    Q = np.clip(
+        np.vstack(
+            [
+                cs.sample(rng, 850),
+                cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 850)) + rng.normal(0, 0.05, (850, cs.dim)),
+            ]
+        ),
+        *cs.bounds(),
+    )
     Q = Q[rng.permutation(len(Q))]
     start = 0
     # below, at and above the threaded batch size of each robot (16 states and 4096
@@ -108,11 +130,16 @@ def test_threaded_checks_launched_from_two_python_threads_at_once_agree_with_ser
     st = load_scenario("object_displacement").setup()
     cs = st.cspace
     serial = CollisionChecker(st.robot, st.world, cs, CheckerSettings(threads=1))
-    threaded = [CollisionChecker(st.robot, st.world, cs, CheckerSettings(threads=2), allowed=serial.allowed)
-                for _ in range(2)]
+    threaded = [
+        CollisionChecker(st.robot, st.world, cs, CheckerSettings(threads=2), allowed=serial.allowed) for _ in range(2)
+    ]
     rng = np.random.default_rng(31)
-    batches = [np.clip(cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.1, (200, cs.dim)),
-                       *cs.bounds()) for _ in range(8)]
+    batches = [
+        np.clip(
+            cs.interpolate(st.start, st.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.1, (200, cs.dim)), *cs.bounds()
+        )
+        for _ in range(8)
+    ]
     expected = [serial.are_valid(Q) for Q in batches]
 
     def check(i: int) -> list[np.ndarray]:
@@ -126,7 +153,7 @@ def test_threaded_checks_launched_from_two_python_threads_at_once_agree_with_ser
 
 
 def test_parallel_launches_are_serialised_only_under_numba_workqueue_layer(monkeypatch):
-    from mpv_planner import collision
+    from mpv_planner.collision import checker as collision
 
     seen = []
 
@@ -159,8 +186,9 @@ def test_is_valid_matches_batched_verdicts(scenario_checker):
 def _planar_checker(obstacles, resolution=0.01):
     robot = RobotModel.from_name("planar_3dof")
     cs = ConfigurationSpace.from_robot(robot)
-    return CollisionChecker(robot, World.from_obstacles(obstacles, frame=robot.root_link), cs,
-                            CheckerSettings(resolution=resolution))
+    return CollisionChecker(
+        robot, World.from_obstacles(obstacles, frame=robot.root_link), cs, CheckerSettings(resolution=resolution)
+    )
 
 
 def test_motion_valid_catches_a_thin_obstacle_between_two_valid_states():
@@ -186,8 +214,13 @@ def test_motions_valid_matches_single_motion_checks():
 
 def test_batched_coarse_to_fine_motions_agree_with_checking_every_state():
     # long and short motions mixed, so several rounds run and some motions stop early
-    checker = _planar_checker([Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3)),
-                               Obstacle("q", "box", (0.05, 0.5, 1.0), (-0.5, 0.5, 0.3))], resolution=0.01)
+    checker = _planar_checker(
+        [
+            Obstacle("p", "cylinder", (0.1, 1.0), (0.6, 0.3, 0.3)),
+            Obstacle("q", "box", (0.05, 0.5, 1.0), (-0.5, 0.5, 0.3)),
+        ],
+        resolution=0.01,
+    )
     rng = np.random.default_rng(11)
     A = checker.cspace.sample(rng, 80)
     B = np.where(rng.random((80, 1)) < 0.5, A + rng.normal(0, 0.05, A.shape), checker.cspace.sample(rng, 80))
@@ -232,8 +265,9 @@ def test_resumed_motion_checks_agree_with_full_checks_and_skip_verified_states()
         while open_.any():  # a lazy search asks again about what it left unfinished
             idx = np.flatnonzero(open_)
             progress = verified[idx]
-            ok, decided = checker.motions_status(A[idx], B[idx], stop_at_first_invalid=True,
-                                                 verified=progress if resume else None)
+            ok, decided = checker.motions_status(
+                A[idx], B[idx], stop_at_first_invalid=True, verified=progress if resume else None
+            )
             verified[idx] = progress
             verdict[idx[decided]] = ok[decided]
             open_[idx[decided]] = False
@@ -301,9 +335,11 @@ def test_clearance_is_the_exact_distance_and_zero_in_collision():
 
 
 def test_clearances_agree_with_brute_force_fcl_distance():
-    obs = [Obstacle("b", "box", (0.2, 0.3, 1.0), (0.9, 0.5, 0.1), (0, 0, 0.4)),
-           Obstacle("c", "cylinder", (0.1, 1.0), (-0.7, 0.4, 0.2)),
-           Obstacle("s", "sphere", (0.15,), (0.2, -0.9, 0.1))]
+    obs = [
+        Obstacle("b", "box", (0.2, 0.3, 1.0), (0.9, 0.5, 0.1), (0, 0, 0.4)),
+        Obstacle("c", "cylinder", (0.1, 1.0), (-0.7, 0.4, 0.2)),
+        Obstacle("s", "sphere", (0.15,), (0.2, -0.9, 0.1)),
+    ]
     checker = _planar_checker(obs)
     rng = np.random.default_rng(2)
     Q = checker.cspace.sample(rng, 40)
@@ -345,8 +381,9 @@ def test_coarse_to_fine_visits_every_state_once_endpoints_first():
 def test_checkers_of_one_robot_share_its_tables_and_allowed_pairs_change_them():
     st = load_scenario("pick_and_place").setup()
     a = CollisionChecker(st.robot, st.world, st.cspace)
-    b = CollisionChecker(st.robot, World.from_obstacles([], frame=st.robot.root_link), st.cspace.copy(),
-                         allowed=a.allowed)
+    b = CollisionChecker(
+        st.robot, World.from_obstacles([], frame=st.robot.root_link), st.cspace.copy(), allowed=a.allowed
+    )
     assert b._lp_a is a._lp_a and b._glink_prims is a._glink_prims  # built once per robot
     dropped = next(p for p in sorted(a.allowed) if p not in st.robot.adjacent_links)
     c = CollisionChecker(st.robot, st.world, st.cspace, allowed=a.allowed - {dropped})

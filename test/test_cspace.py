@@ -2,10 +2,11 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from mpv_planner.cspace import ConfigurationSpace, wrap_angle
-from mpv_planner.errors import ConfigurationError, CSpaceError, UnknownJointError
+from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
+from mpv_planner.model.errors import ConfigurationError, CSpaceError, UnknownJointError
 
 
 def _cs():
@@ -155,8 +156,9 @@ def _within_bounds_reference(cs, q, tol=1e-9):
 
 
 @settings(max_examples=80, deadline=None)
-@given(st.sampled_from(["none", "lock", "limit"]), st.sampled_from(["none", "lock", "limit"]),
-       st.integers(0, 2**31 - 1))
+@given(
+    st.sampled_from(["none", "lock", "limit"]), st.sampled_from(["none", "lock", "limit"]), st.integers(0, 2**31 - 1)
+)
 def test_within_bounds_agrees_with_a_per_joint_reference_under_locks_and_limits(fault_b, fault_d, seed):
     cs = _cs()
     rng = np.random.default_rng(seed)

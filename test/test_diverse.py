@@ -1,23 +1,23 @@
-"""Tests of mpv_planner.diverse: Fréchet distance, loop removal, coarsely diverse paths."""
+"""Tests of mpv_planner.planning.diverse: Fréchet distance, loop removal, coarsely diverse paths."""
 
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mpv_planner.diverse import (
+from mpv_planner.model.errors import ConfigurationError, PlanningError
+from mpv_planner.planning.diverse import (
     DiverseSettings,
     coarsely_diverse_paths,
     discrete_frechet,
     remove_loops,
 )
-from mpv_planner.errors import ConfigurationError, PlanningError
-from mpv_planner.graph import edge_index, path_edges
+from mpv_planner.planning.graph import edge_index, path_edges
 
 # ----------------------------------------------------------------------------------
 # discrete Fréchet
@@ -26,7 +26,7 @@ from mpv_planner.graph import edge_index, path_edges
 def frechet_reference(P: np.ndarray, Q: np.ndarray) -> float:
     """Eiter & Mannila's memoised recursion (small inputs only)."""
 
-    @lru_cache(maxsize=None)
+    @cache
     def c(i: int, j: int) -> float:
         d = float(np.linalg.norm(P[i] - Q[j]))
         if i == 0 and j == 0:
@@ -40,9 +40,9 @@ def frechet_reference(P: np.ndarray, Q: np.ndarray) -> float:
     return c(len(P) - 1, len(Q) - 1)
 
 
-points = st.lists(
-    st.tuples(st.integers(-5, 5), st.integers(-5, 5)), min_size=1, max_size=7
-).map(lambda xs: np.array(xs, dtype=float))
+points = st.lists(st.tuples(st.integers(-5, 5), st.integers(-5, 5)), min_size=1, max_size=7).map(
+    lambda xs: np.array(xs, dtype=float)
+)
 
 
 @settings(max_examples=300, deadline=None, derandomize=True)
@@ -184,7 +184,9 @@ def test_ball_avoidance_alone_finds_the_other_side_of_the_hole():
 
 
 def test_default_tau_is_a_tenth_of_the_start_goal_distance_or_one_edge():
-    res = coarsely_diverse_paths(NODES, EDGES, WEIGHTS, START, GOAL, [], DiverseSettings(ball_attempts=0), node_mask=MASK)
+    res = coarsely_diverse_paths(
+        NODES, EDGES, WEIGHTS, START, GOAL, [], DiverseSettings(ball_attempts=0), node_mask=MASK
+    )
     assert res.tau == pytest.approx(max(0.1 * 10.0, 1.0))
     assert res.ball_radius == res.tau
     res = coarsely_diverse_paths(
@@ -194,15 +196,23 @@ def test_default_tau_is_a_tenth_of_the_start_goal_distance_or_one_edge():
 
 
 def test_frechet_filter_rejects_near_duplicates_of_the_shortest_path():
-    first = coarsely_diverse_paths(NODES, EDGES, WEIGHTS, START, GOAL, [], DiverseSettings(ball_attempts=0), node_mask=MASK)
+    first = coarsely_diverse_paths(
+        NODES, EDGES, WEIGHTS, START, GOAL, [], DiverseSettings(ball_attempts=0), node_mask=MASK
+    )
     sp = first.paths[0]
     assert side(sp) == "below"  # hugs the hole along y = 2 (ties resolved by lowest id)
     on_path = sp[len(sp) // 2]
     assert NODES[on_path].tolist() == [5.0, 2.0]
     beside = on_path - N_GRID  # (5, 1): one row further from the hole
     res = coarsely_diverse_paths(
-        NODES, EDGES, WEIGHTS, START, GOAL, [on_path, beside],
-        DiverseSettings(tau=2.0, ball_attempts=0), node_mask=MASK,
+        NODES,
+        EDGES,
+        WEIGHTS,
+        START,
+        GOAL,
+        [on_path, beside],
+        DiverseSettings(tau=2.0, ball_attempts=0),
+        node_mask=MASK,
     )
     assert res.paths == [sp]
     assert res.candidates_tried == 3 and res.rejected == 2
@@ -239,7 +249,9 @@ def test_critical_points_object_and_unreachable_points_are_accepted():
     class Critical:
         indices = np.array([TOP, int(np.flatnonzero(HOLE)[0])])  # second one is masked
 
-    res = coarsely_diverse_paths(NODES, EDGES, WEIGHTS, START, GOAL, Critical(), DiverseSettings(ball_attempts=0), node_mask=MASK)
+    res = coarsely_diverse_paths(
+        NODES, EDGES, WEIGHTS, START, GOAL, Critical(), DiverseSettings(ball_attempts=0), node_mask=MASK
+    )
     assert res.candidates_tried == 2
 
 

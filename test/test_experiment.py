@@ -5,17 +5,18 @@ import json
 import numpy as np
 import pytest
 
-from mpv_planner.collision import CheckerSettings, CollisionChecker
-from mpv_planner.experiment import recovery_json, run_scenario
-from mpv_planner.resources import SCENARIO_NAMES
+from mpv_planner.cli.demo import recovery_json, run_scenario
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.resources import SCENARIO_NAMES
 
 
 def _check_run(run):
     p, r = run.planner, run.result
     assert not run.initial_valid_after_change, "the scenario's change must break the top-ranked path"
     assert r.success, r.reason
-    half = CollisionChecker(p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2),
-                            allowed=p.checker.allowed)
+    half = CollisionChecker(
+        p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2), allowed=p.checker.allowed
+    )
     assert half.path_valid(r.path), "recovery path invalid at half the checker's resolution"
     for joint, value in p.cspace.locked.items():
         np.testing.assert_allclose(r.path[:, p.cspace.index(joint)], value, atol=0)
@@ -40,9 +41,31 @@ def test_same_seed_gives_the_same_json_path_twice():
 
 def test_recovery_json_has_every_design_field():
     d = recovery_json(run_scenario("cluttered", seed=1))
-    for key in ("scenario", "robot", "urdf", "resolution", "joint_names", "locked", "limits", "initial_joint_names",
-                "initial_path", "path", "obstacles", "method", "reason", "cost", "reconfigurations", "nodes",
-                "ranked_paths", "valid_paths", "time_s", "rank_time_s", "checks", "mpv_bound", "feasible"):
+    for key in (
+        "scenario",
+        "robot",
+        "urdf",
+        "resolution",
+        "joint_names",
+        "locked",
+        "limits",
+        "initial_joint_names",
+        "initial_path",
+        "path",
+        "obstacles",
+        "method",
+        "reason",
+        "cost",
+        "reconfigurations",
+        "nodes",
+        "ranked_paths",
+        "valid_paths",
+        "time_s",
+        "rank_time_s",
+        "checks",
+        "mpv_bound",
+        "feasible",
+    ):
         assert key in d
     assert "joint3" not in d["joint_names"] and d["locked"] == {"joint3": 0.0}
     assert all(len(q) == len(d["joint_names"]) for q in d["path"])

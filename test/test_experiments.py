@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.experiments: tables, CSV, Fig. 6, parallel runs, speed benchmark.
+"""Tests of mpv_planner.bench.campaign: tables, CSV, Fig. 6, parallel runs, speed benchmark.
 
 The default suite runs one small benchmark (cluttered, 300 roadmap samples, mpv and
 RRTConnect, one seed) in this process and once more with ``jobs=2``, plus a one-seed
@@ -20,13 +20,13 @@ import numpy as np
 import pytest
 import yaml
 
-from mpv_planner import experiments as ex
-from mpv_planner.collision import CheckerSettings, CollisionChecker
-from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import MpvError, PlanningError, ScenarioError
-from mpv_planner.resources import scenario_path
-from mpv_planner.robot import RobotModel
-from mpv_planner.world import Obstacle, World
+from mpv_planner.bench import campaign as ex
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import MpvError, PlanningError, ScenarioError
+from mpv_planner.model.resources import scenario_path
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.world import Obstacle, World
 
 QUICK = dict(scenario="cluttered", runs=1, samples=300, planners="mpv,RRTConnect", time_limit=2.0, progress=False)
 
@@ -45,8 +45,13 @@ def png_size(path: Path) -> tuple[int, int]:
 def non_timing(rows: list[dict]) -> list[dict]:
     out = []
     for r in rows:
-        out.append({k: ("nan" if isinstance(v, float) and math.isnan(v) else v)
-                    for k, v in r.items() if k not in ex.TIMING_COLUMNS})
+        out.append(
+            {
+                k: ("nan" if isinstance(v, float) and math.isnan(v) else v)
+                for k, v in r.items()
+                if k not in ex.TIMING_COLUMNS
+            }
+        )
     return out
 
 
@@ -59,15 +64,44 @@ def quick_bench(tmp_path_factory) -> tuple[Path, int]:
 # ---------------------------------------------------------------------------- helpers (synthetic rows)
 def row(scenario="cluttered", planner="mpv", seed=1, success=True, **kw) -> dict:
     r = {c: math.nan for c in ex.COLUMNS}
-    r.update(scenario=scenario, planner=planner, run=seed, seed=seed, success=success,
-             status="solved" if success else "DNF", method="ranked" if planner == "mpv" else "plan+replan",
-             message="", samples="")
-    for k in ("time_s", "time_initial_s", "time_new_s", "cost", "nodes", "clearance", "smoothness", "path_nodes",
-              "hausdorff", "initial_cost", "new_cost", "initial_path_nodes", "new_path_nodes", "reconfigurations"):
+    r.update(
+        scenario=scenario,
+        planner=planner,
+        run=seed,
+        seed=seed,
+        success=success,
+        status="solved" if success else "DNF",
+        method="ranked" if planner == "mpv" else "plan+replan",
+        message="",
+        samples="",
+    )
+    for k in (
+        "time_s",
+        "time_initial_s",
+        "time_new_s",
+        "cost",
+        "nodes",
+        "clearance",
+        "smoothness",
+        "path_nodes",
+        "hausdorff",
+        "initial_cost",
+        "new_cost",
+        "initial_path_nodes",
+        "new_path_nodes",
+        "reconfigurations",
+    ):
         r[k] = float(seed) if success or k.startswith("time") else math.nan
     if planner == "mpv":
-        r.update(ranked_paths=10 + seed, ranked_cost_min=1.0, ranked_cost_max=2.0 + seed, ranked_nodes_min=5,
-                 ranked_nodes_max=9, ranked_edges_min=4, ranked_edges_max=8)
+        r.update(
+            ranked_paths=10 + seed,
+            ranked_cost_min=1.0,
+            ranked_cost_max=2.0 + seed,
+            ranked_nodes_min=5,
+            ranked_nodes_max=9,
+            ranked_edges_min=4,
+            ranked_edges_max=8,
+        )
     r.update(kw)
     return r
 
@@ -90,8 +124,11 @@ def test_cell_dnf_annotations():
 
 def test_parse_planners():
     assert ex.parse_planners("MPV, LazyPRMstar,AORRTC,mpv") == ["mpv", "LazyPRMstar", "AORRTC"]
-    assert ex.parse_planners(["LazyPRM*", "RRT*-Connect", "Informed RRT*-Connect"]) == \
-        ["LazyPRMstar", "AORRTC", "InformedRRTstar"]
+    assert ex.parse_planners(["LazyPRM*", "RRT*-Connect", "Informed RRT*-Connect"]) == [
+        "LazyPRMstar",
+        "AORRTC",
+        "InformedRRTstar",
+    ]
     with pytest.raises(PlanningError, match="unknown planner 'nope'.*valid planners: mpv"):
         ex.parse_planners("mpv,nope")
     with pytest.raises(PlanningError):
@@ -99,12 +136,23 @@ def test_parse_planners():
 
 
 def test_markdown_layout_synthetic():
-    rows = [row(seed=1), row(seed=2), row(planner="AORRTC", seed=1), row(planner="AORRTC", seed=2, success=False),
-            row(planner="InformedRRTstar", seed=1, success=False), row(planner="InformedRRTstar", seed=2, success=False),
-            row(scenario="pick_and_place", seed=1)]
+    rows = [
+        row(seed=1),
+        row(seed=2),
+        row(planner="AORRTC", seed=1),
+        row(planner="AORRTC", seed=2, success=False),
+        row(planner="InformedRRTstar", seed=1, success=False),
+        row(planner="InformedRRTstar", seed=2, success=False),
+        row(scenario="pick_and_place", seed=1),
+    ]
     md = ex.results_markdown(rows, {"runs": 2})
-    for head in ("## Table I: Ranked coarsely diverse paths", "## Table II: MPV solution in new C-space",
-                 "## Table III: Distance b/w initial and re-planned paths", "## Fig. 6:", "## Timing breakdown"):
+    for head in (
+        "## Table I: Ranked coarsely diverse paths",
+        "## Table II: MPV solution in new C-space",
+        "## Table III: Distance b/w initial and re-planned paths",
+        "## Fig. 6:",
+        "## Timing breakdown",
+    ):
         assert head in md
     table3 = md.split("## Table III")[1].split("##")[0]
     assert "| Environments | Our approach (MPV) | AORRTC (RRT*-Connect) | Informed RRT* |" in table3
@@ -119,7 +167,7 @@ def test_markdown_layout_synthetic():
 
 
 def test_csv_round_trip(tmp_path):
-    rows = [row(seed=1, clearance=math.inf, message="a, \"quoted\" message"), row(planner="AORRTC", success=False)]
+    rows = [row(seed=1, clearance=math.inf, message='a, "quoted" message'), row(planner="AORRTC", success=False)]
     p = ex.write_csv(rows, tmp_path / "runs.csv")
     with p.open() as f:
         reader = csv.reader(f)
@@ -128,13 +176,18 @@ def test_csv_round_trip(tmp_path):
     back = ex.read_csv(p)
     assert back[0]["success"] is True and back[1]["success"] is False
     assert back[0]["clearance"] == math.inf and math.isnan(back[1]["hausdorff"])
-    assert back[0]["message"] == "a, \"quoted\" message"
+    assert back[0]["message"] == 'a, "quoted" message'
     assert back[0]["cost"] == 1.0 and back[0]["planner"] == "mpv"
 
 
 def test_fig6_png_with_dnf(tmp_path):
-    rows = [row(seed=1), row(seed=2), row(planner="AORRTC", success=False), row(scenario="pick_and_place"),
-            row(scenario="pick_and_place", planner="AORRTC", seed=3)]
+    rows = [
+        row(seed=1),
+        row(seed=2),
+        row(planner="AORRTC", success=False),
+        row(scenario="pick_and_place"),
+        row(scenario="pick_and_place", planner="AORRTC", seed=3),
+    ]
     p = ex.plot_fig6(rows, tmp_path / "fig6.png")
     w, h = png_size(p)
     assert w > 500 and h > 300
@@ -162,8 +215,9 @@ def test_bad_arguments(tmp_path):
     with pytest.raises(PlanningError, match="--time-limit"):
         ex.run_tables(quick_args(tmp_path, time_limit=-1.0))
     with pytest.raises(MpvError):
-        ex.speed_benchmark(argparse.Namespace(scenario="no_such_scenario", runs=1, samples=300, time_limit=1.0,
-                                              out=None))
+        ex.speed_benchmark(
+            argparse.Namespace(scenario="no_such_scenario", runs=1, samples=300, time_limit=1.0, out=None)
+        )
     assert not any(tmp_path.iterdir())  # nothing written on bad input
 
 
@@ -196,8 +250,10 @@ def test_quick_bench_outputs(quick_bench):
         header = next(csv.reader(f))
     assert tuple(header) == ex.COLUMNS
     rows = ex.read_csv(runs)
-    assert [(r["scenario"], r["planner"], r["run"]) for r in rows] == [("cluttered", "mpv", 1.0),
-                                                                        ("cluttered", "RRTConnect", 1.0)]
+    assert [(r["scenario"], r["planner"], r["run"]) for r in rows] == [
+        ("cluttered", "mpv", 1.0),
+        ("cluttered", "RRTConnect", 1.0),
+    ]
     w, h = png_size(png)
     assert w > 0 and h > 0
 
@@ -225,12 +281,21 @@ def test_quick_bench_jobs2_matches_jobs1(quick_bench, tmp_path):
 
 
 def test_speed_benchmark_quick(tmp_path, capsys):
-    d = ex.speed_benchmark(argparse.Namespace(scenario="cluttered", runs=1, samples=300, time_limit=2.0,
-                                              repeats=2, out=str(tmp_path)))
+    d = ex.speed_benchmark(
+        argparse.Namespace(scenario="cluttered", runs=1, samples=300, time_limit=2.0, repeats=2, out=str(tmp_path))
+    )
     (s,) = d["scenarios"]
     assert s["scenario"] == "cluttered" and s["seeds"] == [1] and not s["errors"]
-    for k in ("replan_ratio", "validate_ratio", "recovery_s", "replan_s", "validate_s", "states_per_s",
-              "validate_fine_s", "validate_fine_ratio"):
+    for k in (
+        "replan_ratio",
+        "validate_ratio",
+        "recovery_s",
+        "replan_s",
+        "validate_s",
+        "states_per_s",
+        "validate_fine_s",
+        "validate_fine_ratio",
+    ):
         assert math.isfinite(s[k]) and s[k] > 0, k
     assert d["targets"] == ex.SPEED_TARGETS
     assert (tmp_path / "speed.md").read_text().startswith("# MPV speed benchmark")
@@ -245,8 +310,9 @@ def test_half_resolution_validation_rejects_a_path_whose_midpoint_collides():
     robot = RobotModel.from_name("planar_3dof")
     cs = ConfigurationSpace.from_robot(robot)
     wall = Obstacle("wall", "box", (0.02, 0.2, 1.0), (0.0, 0.9, 0.3))
-    checker = CollisionChecker(robot, World.from_obstacles([wall], frame=robot.root_link), cs,
-                               CheckerSettings(resolution=1.0))
+    checker = CollisionChecker(
+        robot, World.from_obstacles([wall], frame=robot.root_link), cs, CheckerSettings(resolution=1.0)
+    )
     a, b = np.array([1.1, 0.0, 0.0]), np.array([2.04, 0.0, 0.0])  # one step; its midpoint points along +y
     path = np.stack([a, b])
     assert checker.path_valid(path), "the coarse check misses the wall"

@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.graph: CSR construction, masks, Dijkstra, edge lookup."""
+"""Tests of mpv_planner.planning.graph: CSR construction, masks, Dijkstra, edge lookup."""
 
 from __future__ import annotations
 
@@ -7,14 +7,14 @@ import pytest
 from scipy.sparse.csgraph import dijkstra as scipy_dijkstra
 from scipy.sparse.csgraph import shortest_path as scipy_all_pairs
 
-from mpv_planner.errors import MpvError, PlanningError, RoadmapError
-from mpv_planner.graph import (
+from mpv_planner.model.errors import MpvError, PlanningError, RoadmapError
+from mpv_planner.planning.graph import (
     NO_PREDECESSOR,
     arcs,
     arcs_csr,
-    masked_shortest_paths,
     csr_graph,
     edge_index,
+    masked_shortest_paths,
     neighbours,
     path_edges,
     path_from_predecessors,

@@ -5,7 +5,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from mpv_planner import kernels
-from mpv_planner.robot import RobotModel
+from mpv_planner.kernels import collide
+from mpv_planner.model.robot import RobotModel
 
 
 def _rotation(rng: np.random.Generator) -> np.ndarray:
@@ -71,7 +72,7 @@ def test_exact_box_test_agrees_with_fcl_on_random_boxes(seed, spread):
     if abs(d) < 1e-6:  # touching within rounding: either verdict is right
         return
     expected = fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
-    assert kernels._obb_overlap(Ra, ca, ha, Rb, cb, hb, 0.0, *_scratch()) == expected
+    assert collide._obb_overlap(Ra, ca, ha, Rb, cb, hb, 0.0, *_scratch()) == expected
 
 
 @settings(max_examples=200, deadline=None)
@@ -81,8 +82,8 @@ def test_box_filter_with_margin_never_separates_boxes_that_touch(seed):
     Ra, Rb = _rotation(rng), _rotation(rng)
     ha, hb = rng.uniform(0.02, 0.5, 3), rng.uniform(0.02, 0.5, 3)
     cb = rng.normal(0, 0.6, 3)
-    if kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 0.0, *_scratch()):
-        assert kernels._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 1e-6, *_scratch())
+    if collide._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 0.0, *_scratch()):
+        assert collide._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 1e-6, *_scratch())
 
 
 def test_sphere_reaches_box_is_the_exact_point_box_distance():
@@ -93,7 +94,7 @@ def test_sphere_reaches_box_is_the_exact_point_box_distance():
         local = Rb.T @ (c - cb)
         dist = np.linalg.norm(np.maximum(np.abs(local) - hb, 0.0))
         if abs(dist - r) > 1e-9:
-            assert kernels._sphere_reaches_box(c, r, Rb, cb, hb) == (dist <= r)
+            assert collide._sphere_reaches_box(c, r, Rb, cb, hb) == (dist <= r)
 
 
 _SHAPES = {kernels.BOX: "box", kernels.SPHERE: "sphere", kernels.CYLINDER: "cylinder"}
@@ -111,8 +112,12 @@ def _random_shape(rng: np.random.Generator, code: int):
 
 
 @settings(max_examples=600, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), sa=st.sampled_from(list(_SHAPES)), sb=st.sampled_from(list(_SHAPES)),
-       spread=st.floats(0.0, 1.0))
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    sa=st.sampled_from(list(_SHAPES)),
+    sb=st.sampled_from(list(_SHAPES)),
+    spread=st.floats(0.0, 1.0),
+)
 def test_a_separating_axis_is_found_only_for_shapes_fcl_finds_disjoint(seed, sa, sb, spread):
     rng = np.random.default_rng(seed)
     Ra, Rb = _rotation(rng), _rotation(rng)
@@ -121,7 +126,7 @@ def test_a_separating_axis_is_found_only_for_shapes_fcl_finds_disjoint(seed, sa,
     ca, cb = np.zeros(3), rng.normal(0, spread, 3)
     a = fcl.CollisionObject(ga, fcl.Transform(Ra, ca))
     b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
-    if kernels._separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, 1e-6):
+    if collide._separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, 1e-6):
         assert fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0
 
 
@@ -138,32 +143,38 @@ def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
         b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
         if fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0:
             disjoint += 1
-            decided += kernels._separating_axis_found(kernels.CYLINDER, Ra, np.zeros(3), ha, kernels.CYLINDER, Rb, cb,
-                                                      hb, 1e-6)
+            decided += collide._separating_axis_found(
+                kernels.CYLINDER, Ra, np.zeros(3), ha, kernels.CYLINDER, Rb, cb, hb, 1e-6
+            )
     assert disjoint > 100 and decided / disjoint > 0.8
 
 
-_KERNELS = (kernels.fk_rp, kernels.primitive_poses, kernels.broad_phase, kernels.check_batch,
-            kernels.masked_dijkstra, kernels.within_bounds, kernels.cheapest_motions)
+_KERNELS = (
+    kernels.fk_rp,
+    kernels.primitive_poses,
+    kernels.broad_phase,
+    kernels.check_batch,
+    kernels.masked_dijkstra,
+    kernels.within_bounds,
+    kernels.cheapest_motions,
+)
 
 
 def test_warm_up_compiles_the_production_signatures_once():
     kernels.warm_up()
-    before = {f.__name__: len(f.signatures) for f in
-              _KERNELS}
+    before = {f.__name__: len(f.signatures) for f in _KERNELS}
     assert all(n >= 1 for n in before.values())
     # a real check afterwards adds no new specialisation (warm-up used the same types)
-    from mpv_planner.scenario import load_scenario
-    from mpv_planner.collision import CheckerSettings, CollisionChecker
-    from mpv_planner.graph import arcs, masked_shortest_paths
+    from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+    from mpv_planner.model.scenario import load_scenario
+    from mpv_planner.planning.graph import arcs, masked_shortest_paths
 
     st_ = load_scenario("pick_and_place").setup()
     checker = CollisionChecker(st_.robot, st_.world, st_.cspace, CheckerSettings(threads=2))
     checker.are_valid(st_.start[None])
     checker.are_valid(np.repeat(st_.start[None], 40, axis=0))  # a threaded batch
     masked_shortest_paths(arcs(3, np.array([[0, 1], [1, 2]]), np.ones(2)), 0)
-    after = {f.__name__: len(f.signatures) for f in
-             _KERNELS}
+    after = {f.__name__: len(f.signatures) for f in _KERNELS}
     assert after == before
 
 
@@ -190,22 +201,42 @@ def test_cheapest_motions_equal_a_stable_sort_of_all_usable_motions(seed, k, lo,
 
 @pytest.mark.parametrize("chunks", [1, 2, 3, 7])
 def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
-    from mpv_planner.collision import _MARGIN, _SAT_MARGIN, CollisionChecker
-    from mpv_planner.scenario import load_scenario
+    from mpv_planner.collision.checker import _MARGIN, _SAT_MARGIN, CollisionChecker
+    from mpv_planner.model.scenario import load_scenario
 
     st_ = load_scenario("object_displacement").setup()
     c = CollisionChecker(st_.robot, st_.world, st_.cspace)
     rng = np.random.default_rng(chunks)
     cs = c.cspace
-    Q = np.clip(cs.interpolate(st_.start, st_.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.2, (200, cs.dim)),
-                *cs.bounds())
+    Q = np.clip(
+        cs.interpolate(st_.start, st_.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.2, (200, cs.dim)), *cs.bounds()
+    )
     c._refresh_static()
-    tables = (c._prim_half, c._prim_radius, c._prim_shape, c._glinks, c._glink_c, c._glink_r, c._glink_box_c,
-              c._glink_box_h, c._glink_prims, c._glink_world, c._obs_R, c._obs_c, c._obs_half, c._obs_shape,
-              c._lp_ga, c._lp_gb, c._lp_active, _MARGIN, _SAT_MARGIN)
+    tables = (
+        c._prim_half,
+        c._prim_radius,
+        c._prim_shape,
+        c._glinks,
+        c._glink_c,
+        c._glink_r,
+        c._glink_box_c,
+        c._glink_box_h,
+        c._glink_prims,
+        c._glink_world,
+        c._obs_R,
+        c._obs_c,
+        c._obs_half,
+        c._obs_shape,
+        c._lp_ga,
+        c._lp_gb,
+        c._lp_active,
+        _MARGIN,
+        _SAT_MARGIN,
+    )
     Qr = np.ascontiguousarray(cs.to_robot(Q))
-    status, _ = kernels.check_batch(Qr, *c.robot._fk_table, len(c.robot.link_names), *c.robot._prim_arrays,
-                                    *tables, chunks)
+    status, _ = kernels.check_batch(
+        Qr, *c.robot._fk_table, len(c.robot.link_names), *c.robot._prim_arrays, *tables, chunks
+    )
     R1, p1 = c.robot.fk_rp(Qr)
     Rw1, Cw1 = c.robot._primitive_poses_from(R1, p1)
     colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), *tables)

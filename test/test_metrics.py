@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.metrics: Section VI path metrics."""
+"""Tests of mpv_planner.planning.metrics: Section VI path metrics."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mpv_planner.cspace import wrap_angle
-from mpv_planner.errors import ConfigurationError, PlanningError
-from mpv_planner.metrics import (
+from mpv_planner.model.cspace import wrap_angle
+from mpv_planner.model.errors import ConfigurationError, PlanningError
+from mpv_planner.planning.metrics import (
     PathMetrics,
     densify,
     hausdorff,
@@ -39,9 +39,9 @@ def brute_hausdorff(P: np.ndarray, Q: np.ndarray) -> float:
     return max(directed(P, Q), directed(Q, P))
 
 
-paths = st.lists(
-    st.tuples(st.floats(-10, 10), st.floats(-10, 10), st.floats(-10, 10)), min_size=1, max_size=8
-).map(lambda xs: np.array(xs, dtype=float))
+paths = st.lists(st.tuples(st.floats(-10, 10), st.floats(-10, 10), st.floats(-10, 10)), min_size=1, max_size=8).map(
+    lambda xs: np.array(xs, dtype=float)
+)
 
 
 # ----------------------------------------------------------------------------------

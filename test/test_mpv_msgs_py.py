@@ -26,12 +26,17 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint  # noqa: E
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 import mpv_msgs_py as mm  # noqa: E402
-from mpv_planner.changes import (  # noqa: E402
-    ClearJoint, ClearObstacles, LimitJoint, LockJoint, PutObstacle, RemoveObstacle,
+from mpv_planner.model.changes import (  # noqa: E402
+    ClearJoint,
+    ClearObstacles,
+    LimitJoint,
+    LockJoint,
+    PutObstacle,
+    RemoveObstacle,
 )
-from mpv_planner.errors import MessageError  # noqa: E402
-from mpv_planner.trajectory import TimingLimits, time_parameterize  # noqa: E402
-from mpv_planner.world import Obstacle, rpy_to_matrix  # noqa: E402
+from mpv_planner.model.errors import MessageError  # noqa: E402
+from mpv_planner.model.world import Obstacle, rpy_to_matrix  # noqa: E402
+from mpv_planner.planning.trajectory import TimingLimits, time_parameterize  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -69,7 +74,9 @@ finite = st.floats(-100.0, 100.0, allow_nan=False, allow_infinity=False)
 sizes = st.floats(1e-3, 10.0, allow_nan=False, allow_infinity=False)
 joint_names = st.lists(
     st.text(st.characters(codec="ascii", categories=("L", "N", "Pc")), min_size=1, max_size=12),
-    min_size=1, max_size=6, unique=True,
+    min_size=1,
+    max_size=6,
+    unique=True,
 )
 
 
@@ -127,7 +134,10 @@ def fault(joint, level, **values) -> DiagnosticArray:
 def test_names_are_the_design_names():
     assert mm.NODE_NAME == "mpv_planner"
     assert (mm.OBSTACLES_TOPIC, mm.JOINT_FAULTS_TOPIC, mm.JOINT_STATES_TOPIC) == (
-        "~/obstacles", "~/joint_faults", "/joint_states")
+        "~/obstacles",
+        "~/joint_faults",
+        "/joint_states",
+    )
     assert (mm.TRAJECTORY_TOPIC, mm.STATUS_TOPIC, mm.MARKERS_TOPIC) == ("~/trajectory", "~/status", "~/markers")
     assert (mm.RANK_SERVICE, mm.QUERY_SERVICE) == ("~/rank", "~/query")
 
@@ -210,9 +220,7 @@ def test_each_shape_marker_round_trips_to_the_same_obstacle(shape, data):
 
 
 @settings(max_examples=50, deadline=None)
-@given(
-    st.floats(-math.pi, math.pi), st.sampled_from([-math.pi / 2, math.pi / 2]), st.floats(-math.pi, math.pi)
-)
+@given(st.floats(-math.pi, math.pi), st.sampled_from([-math.pi / 2, math.pi / 2]), st.floats(-math.pi, math.pi))
 def test_orientation_survives_gimbal_lock(roll, pitch, yaw):
     ob = Obstacle("g", "box", (1.0, 2.0, 3.0), rpy=(roll, pitch, yaw))
     (change,) = mm.read_obstacle_markers(mm.create_obstacle_markers([ob], FRAME), FRAME)
@@ -248,11 +256,13 @@ def test_marker_quaternion_is_normalised_and_read_as_urdf_rpy():
 def test_quaternion_of_rpy_gives_the_urdf_rotation_matrix():
     rpy = (0.3, -0.7, 2.1)
     x, y, z, w = mm.rpy_to_quaternion(*rpy)
-    r = np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
+    r = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
     np.testing.assert_allclose(r, rpy_to_matrix(rpy), atol=1e-12)
 
 
@@ -481,9 +491,11 @@ def test_only_joint_changes_can_be_written_as_faults():
 
 
 @settings(max_examples=50, deadline=None)
-@given(joint_names.flatmap(
-    lambda names: st.tuples(st.just(names), st.lists(finite, min_size=len(names), max_size=len(names)))
-))
+@given(
+    joint_names.flatmap(
+        lambda names: st.tuples(st.just(names), st.lists(finite, min_size=len(names), max_size=len(names)))
+    )
+)
 def test_joint_states_round_trip(names_positions):
     names, positions = names_positions
     msg = wire(mm.create_joint_state(names, positions))
@@ -583,7 +595,8 @@ def test_trajectory_with_decreasing_time_from_start_is_rejected():
 
 
 @pytest.mark.parametrize(
-    "times", [[0.0, 1.0, 1.0], [0.0, 2.0, 1.0], [0.0, 1.0, 1.0 + 1e-11], [-1.0, 0.0, 1.0]],
+    "times",
+    [[0.0, 1.0, 1.0], [0.0, 2.0, 1.0], [0.0, 1.0, 1.0 + 1e-11], [-1.0, 0.0, 1.0]],
     ids=["equal", "decreasing", "equal-at-nanoseconds", "negative"],
 )
 def test_creating_a_trajectory_with_bad_times_is_rejected(times):
@@ -633,12 +646,31 @@ def test_status_round_trips(es):
 
 
 def test_status_entry_stringifies_values():
-    e = mm.status_entry("recovery", "ok", "done", cost=0.1, ok=True, bad=False, n=3, path=[1, 2],
-                        info={"a": 1.5}, none=None, arr=np.array([1.0, 2.0]), method="roadmap")
+    e = mm.status_entry(
+        "recovery",
+        "ok",
+        "done",
+        cost=0.1,
+        ok=True,
+        bad=False,
+        n=3,
+        path=[1, 2],
+        info={"a": 1.5},
+        none=None,
+        arr=np.array([1.0, 2.0]),
+        method="roadmap",
+    )
     assert e.level == "OK"
     assert e.values == {
-        "cost": "0.1", "ok": "true", "bad": "false", "n": "3", "path": "[1, 2]",
-        "info": '{"a": 1.5}', "none": "null", "arr": "[1.0, 2.0]", "method": "roadmap",
+        "cost": "0.1",
+        "ok": "true",
+        "bad": "false",
+        "n": "3",
+        "path": "[1, 2]",
+        "info": '{"a": 1.5}',
+        "none": "null",
+        "arr": "[1.0, 2.0]",
+        "method": "roadmap",
     }
     assert json.loads(e.values["info"]) == {"a": 1.5}
     assert float(mm.status_entry("x", "WARN", "", v=1 / 3).values["v"]) == 1 / 3
@@ -689,7 +721,8 @@ def test_path_markers_start_with_delete_all_and_highlight_the_active_path():
     first, *rest = msg.markers
     assert first.action == Marker.DELETEALL
     assert [(m.ns, m.id, m.type) for m in rest] == [
-        ("ranked_paths", 0, Marker.LINE_STRIP), ("ranked_paths", 1, Marker.LINE_STRIP),
+        ("ranked_paths", 0, Marker.LINE_STRIP),
+        ("ranked_paths", 1, Marker.LINE_STRIP),
         ("active_path", 1, Marker.LINE_STRIP),
     ]
     assert rest[2].scale.x > rest[1].scale.x
@@ -719,7 +752,7 @@ def _simplify_recursively(pts: np.ndarray, tol: float) -> np.ndarray:
     k = int(np.argmax(d)) + 1
     if d[k - 1] <= tol:
         return pts[[0, -1]]
-    return np.vstack([_simplify_recursively(pts[:k + 1], tol)[:-1], _simplify_recursively(pts[k:], tol)])
+    return np.vstack([_simplify_recursively(pts[: k + 1], tol)[:-1], _simplify_recursively(pts[k:], tol)])
 
 
 @settings(max_examples=60, deadline=None)
@@ -731,7 +764,7 @@ def test_simplified_trace_keeps_its_ends_and_every_dropped_point_within_the_tole
     assert kept == sorted(kept) and kept[0] == 0 and kept[-1] == m - 1, "an ordered subset with both ends"
     for i, j in zip(kept, kept[1:]):
         if j > i + 1:
-            assert _segment_distances(trace[i + 1:j], trace[i], trace[j]).max() <= tol
+            assert _segment_distances(trace[i + 1 : j], trace[i], trace[j]).max() <= tol
     np.testing.assert_array_equal(out, _simplify_recursively(trace, tol))
 
 

@@ -21,9 +21,10 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Any, Callable, Iterator
+from typing import Any
 
 import numpy as np
 import pytest
@@ -42,14 +43,16 @@ from trajectory_msgs.msg import JointTrajectory  # noqa: E402
 from visualization_msgs.msg import MarkerArray  # noqa: E402
 
 import mpv_msgs_py as mm  # noqa: E402
-from mpv_planner import node as node_mod  # noqa: E402
-from mpv_planner.changes import AddObstacle, LockJoint, apply_changes  # noqa: E402
-from mpv_planner.collision import CheckerSettings, CollisionChecker  # noqa: E402
-from mpv_planner.settings import SettingsError  # noqa: E402
-from mpv_planner.node import MPVPlannerNode  # noqa: E402
-from mpv_planner.scenario import load_scenario  # noqa: E402
-from mpv_planner.settings import PlannerSettings  # noqa: E402
-from mpv_planner.world import Obstacle  # noqa: E402
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker  # noqa: E402
+from mpv_planner.model.changes import AddObstacle, LockJoint, apply_changes  # noqa: E402
+from mpv_planner.model.scenario import load_scenario  # noqa: E402
+from mpv_planner.model.settings import (
+    PlannerSettings,  # noqa: E402
+    SettingsError,  # noqa: E402
+)
+from mpv_planner.model.world import Obstacle  # noqa: E402
+from mpv_planner.ros import node as node_mod  # noqa: E402
+from mpv_planner.ros.node import MPVPlannerNode  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -58,9 +61,29 @@ FRAME = "base_link"
 TIMEOUT = 30.0
 REPO = Path(__file__).resolve().parent.parent
 DESIGN_FIELDS = {
-    "scenario", "robot", "urdf", "resolution", "joint_names", "locked", "limits", "initial_joint_names",
-    "initial_path", "path", "obstacles", "method", "reason", "cost", "reconfigurations", "nodes", "ranked_paths",
-    "valid_paths", "time_s", "rank_time_s", "checks", "mpv_bound", "feasible",
+    "scenario",
+    "robot",
+    "urdf",
+    "resolution",
+    "joint_names",
+    "locked",
+    "limits",
+    "initial_joint_names",
+    "initial_path",
+    "path",
+    "obstacles",
+    "method",
+    "reason",
+    "cost",
+    "reconfigurations",
+    "nodes",
+    "ranked_paths",
+    "valid_paths",
+    "time_s",
+    "rank_time_s",
+    "checks",
+    "mpv_bound",
+    "feasible",
 }
 _ns = itertools.count(1)
 
@@ -78,11 +101,15 @@ class Client(Node):
         self.trajectories: list[JointTrajectory] = []
         self.statuses: list[dict[str, mm.StatusEntry]] = []
         self.markers: list[MarkerArray] = []
-        self.create_subscription(JointTrajectory, f"{target}/trajectory", self._store(self.trajectories),
-                                 mm.LATCHED_QOS)
-        self.create_subscription(DiagnosticArray, f"{target}/status",
-                                 self._store(self.statuses, lambda m: {e.name: e for e in mm.read_status(m)}),
-                                 mm.LATCHED_QOS)
+        self.create_subscription(
+            JointTrajectory, f"{target}/trajectory", self._store(self.trajectories), mm.LATCHED_QOS
+        )
+        self.create_subscription(
+            DiagnosticArray,
+            f"{target}/status",
+            self._store(self.statuses, lambda m: {e.name: e for e in mm.read_status(m)}),
+            mm.LATCHED_QOS,
+        )
         self.create_subscription(MarkerArray, f"{target}/markers", self._store(self.markers), mm.LATCHED_QOS)
         self.obstacles = self.create_publisher(MarkerArray, f"{target}/obstacles", mm.INPUT_QOS)
         self.faults = self.create_publisher(DiagnosticArray, f"{target}/joint_faults", mm.INPUT_QOS)
@@ -98,6 +125,7 @@ class Client(Node):
             with self.cv:
                 into.append(value)
                 self.cv.notify_all()
+
         return callback
 
     def wait(self, predicate: Callable[[], Any], timeout: float = TIMEOUT) -> Any:
@@ -181,8 +209,12 @@ class Ros:
         ns = f"/t{next(_ns)}"
         values = {"scenario": "cluttered", "roadmap__samples": SAMPLES, **params}
         overrides = [Parameter(k.replace("__", "."), value=v) for k, v in values.items()]
-        node = MPVPlannerNode(context=self.context, namespace=ns, parameter_overrides=overrides,
-                              cli_args=["--ros-args", "-r", f"/joint_states:={ns}/joint_states"])
+        node = MPVPlannerNode(
+            context=self.context,
+            namespace=ns,
+            parameter_overrides=overrides,
+            cli_args=["--ros-args", "-r", f"/joint_states:={ns}/joint_states"],
+        )
         self.add(node)
         client = self.add(Client(self.context, node.get_fully_qualified_name(), f"{ns}/joint_states"))
         client.status()
@@ -315,9 +347,15 @@ def test_effective_settings_keep_scenario_values_unless_a_parameter_is_set():
 
 
 def test_check_parameter_rejects_out_of_range_values_with_a_reason():
-    for name, value in [("trajectory.velocity_scaling", 0.0), ("trajectory.velocity_scaling", 1.5),
-                        ("trajectory.acceleration_limit", 0.0), ("fallback.planner", "Dijkstra"),
-                        ("roadmap.samples", -1), ("goal", [0.0, float("nan")]), ("planning_joints", ["a", "a"])]:
+    for name, value in [
+        ("trajectory.velocity_scaling", 0.0),
+        ("trajectory.velocity_scaling", 1.5),
+        ("trajectory.acceleration_limit", 0.0),
+        ("fallback.planner", "Dijkstra"),
+        ("roadmap.samples", -1),
+        ("goal", [0.0, float("nan")]),
+        ("planning_joints", ["a", "a"]),
+    ]:
         with pytest.raises(SettingsError, match=name.replace(".", r"\.")):
             node_mod.check_parameter(name, value)
     node_mod.check_parameter("trajectory.velocity_scaling", 1.0)
@@ -436,12 +474,22 @@ def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(
         client.obstacles.publish(mm.create_obstacle_markers(obstacles, FRAME))
         client.faults.publish(mm.create_joint_faults([LockJoint("joint3")]))  # no position: the joint state's
         triggers = ("joint_faults", "obstacles, joint_faults")
-        status = client.status_after(0, lambda s: s["world"].values["locked"] == '{"joint3": 0.1}'
-                                     and s["world"].values["obstacle_count"] == str(len(setup.world) + 2)
-                                     and s["recovery"].values.get("trigger") in triggers)
+        status = client.status_after(
+            0,
+            lambda s: (
+                s["world"].values["locked"] == '{"joint3": 0.1}'
+                and s["world"].values["obstacle_count"] == str(len(setup.world) + 2)
+                and s["recovery"].values.get("trigger") in triggers
+            ),
+        )
         assert status is not None, client.status()
-        msg = client.wait(lambda: len(client.trajectories) > n and list(client.trajectories[-1].joint_names)
-                          == ["joint1", "joint2"] and client.trajectories[-1])
+        msg = client.wait(
+            lambda: (
+                len(client.trajectories) > n
+                and list(client.trajectories[-1].joint_names) == ["joint1", "joint2"]
+                and client.trajectories[-1]
+            )
+        )
         assert msg, "a trajectory without the locked joint is republished"
         assert status["trajectory"].level == "OK"
         assert_well_timed(msg, node.robot)
@@ -460,14 +508,21 @@ def test_burst_of_obstacle_messages_is_fully_applied_and_last_trajectory_is_vali
     with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
         n_traj, n_stat = len(client.trajectories), len(client.statuses)
-        burst = [sphere(f"burst/{i + 1}", (1.05 * math.cos(a), 1.05 * math.sin(a), 0.1))
-                 for i, a in enumerate((-2.6, -1.9, -0.4, 2.2, 3.0))]
+        burst = [
+            sphere(f"burst/{i + 1}", (1.05 * math.cos(a), 1.05 * math.sin(a), 0.1))
+            for i, a in enumerate((-2.6, -1.9, -0.4, 2.2, 3.0))
+        ]
         for ob in burst:
             client.obstacles.publish(mm.create_obstacle_markers([ob], FRAME))
         total = str(len(scenario.obstacles) + len(burst))
-        status = client.status_after(n_stat, lambda s: s["world"].values["obstacle_count"] == total
-                                     and s["recovery"].values.get("recoveries", "0") != "0"
-                                     and s["recovery"].values.get("trigger", "") != "~/query")
+        status = client.status_after(
+            n_stat,
+            lambda s: (
+                s["world"].values["obstacle_count"] == total
+                and s["recovery"].values.get("recoveries", "0") != "0"
+                and s["recovery"].values.get("trigger", "") != "~/query"
+            ),
+        )
         assert status is not None, client.status()
         assert set(json.loads(status["world"].values["obstacles"])) >= {o.name for o in burst}
         time.sleep(0.3)
@@ -483,9 +538,11 @@ def record_publications(node: MPVPlannerNode) -> list[tuple[str, Any]]:
     """``(output, message)`` of every later publication of the node, in publishing order."""
     published: list[tuple[str, Any]] = []
     for name, pub in (("trajectory", node._traj_pub), ("status", node._status_pub), ("markers", node._markers_pub)):
+
         def publish(msg: Any, _name: str = name, _publish: Callable[[Any], None] = pub.publish) -> None:
             published.append((_name, msg))
             _publish(msg)
+
         pub.publish = publish
     return published
 
@@ -506,8 +563,11 @@ def test_trajectory_is_published_before_its_status_and_census_and_markers_come_l
         assert status["recovery"].values["trigger"] == "obstacles"
         assert status["trajectory"].level == "OK" and status["trajectory"].values["valid"] == "true"
         assert status["recovery"].values["valid_paths"] == "-1", "the census is not in the way of the status"
-        counted = next(k for k, (name, msg) in enumerate(published) if name == "status"
-                       and {e.name: e for e in mm.read_status(msg)}["recovery"].values["valid_paths"] != "-1")
+        counted = next(
+            k
+            for k, (name, msg) in enumerate(published)
+            if name == "status" and {e.name: e for e in mm.read_status(msg)}["recovery"].values["valid_paths"] != "-1"
+        )
         assert 1 < counted < names.index("markers"), names
         markers = published[names.index("markers")][1]
         assert mm.read_active_path(markers) is not None
@@ -549,8 +609,10 @@ def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_i
     got, expected = np.zeros(40, dtype=np.int64), np.zeros(40, dtype=np.int64)
     ok, decided = view.motions_status(Q[:-1], Q[1:], stop_at_first_invalid=True, verified=got)
     A, B = Q[:-1], Q[1:]
-    parts = [chk.motions_status(A[i:i + 3], B[i:i + 3], stop_at_first_invalid=True, verified=expected[i:i + 3])
-             for i in range(0, 40, 3)]
+    parts = [
+        chk.motions_status(A[i : i + 3], B[i : i + 3], stop_at_first_invalid=True, verified=expected[i : i + 3])
+        for i in range(0, 40, 3)
+    ]
     np.testing.assert_array_equal(ok, np.concatenate([v for v, _ in parts]))
     np.testing.assert_array_equal(decided, np.concatenate([d for _, d in parts]))
     np.testing.assert_array_equal(got, expected)
@@ -570,8 +632,11 @@ def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(r
             assert node._census(state, stop=lambda: False) is True
             expected = p.recover(node._start()[0], node._goal(), census=True)
         got = node._last_census
-        assert (got.valid_paths, got.feasible, got.mpv_bound) == (expected.valid_paths, expected.feasible,
-                                                                 expected.mpv_bound)
+        assert (got.valid_paths, got.feasible, got.mpv_bound) == (
+            expected.valid_paths,
+            expected.feasible,
+            expected.mpv_bound,
+        )
         assert got.valid_paths >= 1
         ((name, msg),) = published
         status = {e.name: e for e in mm.read_status(msg)}
@@ -600,8 +665,14 @@ def test_failed_recovery_keeps_the_last_trajectory_and_reports_it_invalid(ros, s
         assert len(client.trajectories) == n_traj and client.trajectories[-1] is last, "nothing published"
         client.obstacles.publish(mm.create_obstacle_deletions(["on_goal"], FRAME))  # cleared: plan again
         assert client.wait(lambda: len(client.trajectories) > n_traj)
-        status = client.status_after(n_stat, lambda s: s["trajectory"].level == "OK" and s["recovery"].level != "ERROR"
-                                     and "on_goal" not in s["world"].values["obstacles"])
+        status = client.status_after(
+            n_stat,
+            lambda s: (
+                s["trajectory"].level == "OK"
+                and s["recovery"].level != "ERROR"
+                and "on_goal" not in s["world"].values["obstacles"]
+            ),
+        )
         assert status is not None, client.status()
 
 
@@ -654,8 +725,11 @@ def test_roadmap_cache_is_loaded_when_its_key_matches_and_ignored_otherwise(ros,
 
 def test_unknown_joint_fault_is_rejected(ranked):
     _, client = ranked
-    expect_rejected(client, lambda: client.faults.publish(mm.create_joint_faults([LockJoint("joint9", 0.0)])),
-                    ("joint_faults", "unknown joint", "joint9"))
+    expect_rejected(
+        client,
+        lambda: client.faults.publish(mm.create_joint_faults([LockJoint("joint9", 0.0)])),
+        ("joint_faults", "unknown joint", "joint9"),
+    )
 
 
 def test_nan_fault_position_is_rejected(ranked):
@@ -669,8 +743,11 @@ def test_nan_fault_position_is_rejected(ranked):
 
 def test_lock_outside_the_joint_limits_is_rejected(ranked):
     _, client = ranked
-    expect_rejected(client, lambda: client.faults.publish(mm.create_joint_faults([LockJoint("joint2", 3.0)])),
-                    ("joint_faults", "outside", "joint2"))
+    expect_rejected(
+        client,
+        lambda: client.faults.publish(mm.create_joint_faults([LockJoint("joint2", 3.0)])),
+        ("joint_faults", "outside", "joint2"),
+    )
 
 
 def test_negative_marker_size_is_rejected(ranked):
@@ -699,8 +776,9 @@ def test_goal_in_collision_is_rejected_by_the_parameter_callback(ranked, scenari
 
 def test_zero_velocity_scaling_is_rejected_by_the_parameter_callback(ranked):
     _, client = ranked
-    out = expect_rejected(client, lambda: client.set_params(trajectory__velocity_scaling=0.0),
-                          ("parameters", "velocity_scaling"))
+    out = expect_rejected(
+        client, lambda: client.set_params(trajectory__velocity_scaling=0.0), ("parameters", "velocity_scaling")
+    )
     (result,) = out["result"]
     assert not result.successful and "(0, 1]" in result.reason
     assert client.get_params("trajectory.velocity_scaling") == [1.0]
@@ -712,13 +790,27 @@ def test_zero_velocity_scaling_is_rejected_by_the_parameter_callback(ranked):
 def test_node_process_ranks_queries_publishes_and_exits_cleanly_on_sigint(tmp_path, monkeypatch):
     domain = random.randint(30, 200)
     env = os.environ.copy()  # keeps LD_LIBRARY_PATH (the ROS wheels need it)
-    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain),
-               PYTHONPATH=os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")])))
+    env.update(
+        ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+        ROS_DOMAIN_ID=str(domain),
+        PYTHONPATH=os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")])),
+    )
     log = open(tmp_path / "node.log", "w+")
     proc = subprocess.Popen(
-        [sys.executable, "-m", "mpv_planner.node", "--ros-args", "-p", "scenario:=cluttered",
-         "-p", "roadmap.samples:=400"],
-        env=env, stdout=log, stderr=subprocess.STDOUT, cwd=str(tmp_path),
+        [
+            sys.executable,
+            "-m",
+            "mpv_planner.ros.node",
+            "--ros-args",
+            "-p",
+            "scenario:=cluttered",
+            "-p",
+            "roadmap.samples:=400",
+        ],
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        cwd=str(tmp_path),
     )
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     ros = Ros(domain_id=domain)

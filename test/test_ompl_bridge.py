@@ -1,7 +1,8 @@
-"""Tests of mpv_planner.ompl_bridge: OMPL planning in the reduced C-space, our validity."""
+"""Tests of mpv_planner.baselines.ompl_bridge: OMPL planning in the reduced C-space, our validity."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import subprocess
@@ -11,14 +12,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from mpv_planner import ompl_bridge as B
-from mpv_planner.cspace import wrap_angle
-from mpv_planner.errors import PlanningError
-from mpv_planner.world import Obstacle
+from ompl import geometric as og
 from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
 
-from ompl import geometric as og
+from mpv_planner.baselines import ompl_bridge as B
+from mpv_planner.model.cspace import wrap_angle
+from mpv_planner.model.errors import PlanningError
+from mpv_planner.model.world import Obstacle
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -42,7 +42,7 @@ def test_rrtconnect_around_obstacle(checker):
     np.testing.assert_allclose(r.reduced_path, checker.cspace.project(r.path))
     assert r.cost == pytest.approx(checker.cspace.path_length(r.path))
     assert r.tree_nodes > 0 and r.checks > 0 and r.time_s > 0
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         r.success = False  # frozen
 
 
@@ -142,11 +142,11 @@ def test_dnf_when_goal_walled_off(robot):
 def test_no_nanobind_leak_warnings_in_subprocess():
     script = textwrap.dedent(f"""
         import numpy as np
-        from mpv_planner import ompl_bridge as B
-        from mpv_planner.robot import RobotModel
-        from mpv_planner.world import World, Obstacle
-        from mpv_planner.cspace import ConfigurationSpace
-        from mpv_planner.collision import CollisionChecker, CheckerSettings
+        from mpv_planner.baselines import ompl_bridge as B
+        from mpv_planner.model.robot import RobotModel
+        from mpv_planner.model.world import World, Obstacle
+        from mpv_planner.model.cspace import ConfigurationSpace
+        from mpv_planner.collision.checker import CollisionChecker, CheckerSettings
         robot = RobotModel.from_xml({TOY_XML!r})
         cs = ConfigurationSpace.from_robot(robot)
         ch = CollisionChecker(robot, World.from_obstacles([Obstacle("b", "box", (0.2, 0.2, 1.0), (0.7, 0.0, 0.0))]),

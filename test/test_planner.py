@@ -1,17 +1,20 @@
 import numpy as np
 import pytest
 
-from mpv_planner.changes import AddObstacle, LockJoint, RemoveObstacle
-from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import MpvError, PlanningError, RoadmapError, UnknownJointError, WorldError
-from mpv_planner.planner import MPVPlanner
-from mpv_planner.robot import RobotModel
-from mpv_planner.settings import PlannerSettings
-from mpv_planner.world import Obstacle, World
+from mpv_planner.model.changes import AddObstacle, LockJoint, RemoveObstacle
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import MpvError, PlanningError, RoadmapError, UnknownJointError, WorldError
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning.planner import MPVPlanner
 
 START = np.array([0.0, 0.0, 0.0])
 GOAL = np.array([2.9, 0.0, 0.0])
-PILLARS = [Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)), Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3))]
+PILLARS = [
+    Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)),
+    Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3)),
+]
 
 
 @pytest.fixture(scope="module")
@@ -57,8 +60,11 @@ def test_same_seed_gives_the_same_ranking(robot, ranked):
 
 @pytest.mark.parametrize(
     "start,goal,what",
-    [(np.array([1.35, 0.0, 0.0]), GOAL, "start"), (START, np.array([9.0, 0.0, 0.0]), "goal"),
-     (START, np.array([np.nan, 0, 0]), "goal")],
+    [
+        (np.array([1.35, 0.0, 0.0]), GOAL, "start"),
+        (START, np.array([9.0, 0.0, 0.0]), "goal"),
+        (START, np.array([np.nan, 0, 0]), "goal"),
+    ],
     ids=["start_in_collision", "goal_outside_limits", "goal_nan"],
 )
 def test_rank_rejects_bad_start_or_goal_naming_it(robot, start, goal, what):
@@ -72,8 +78,9 @@ def _sparse(robot, growth_steps):
     # 5 samples cannot link start and goal around the pillars on this seed
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(PILLARS, frame=robot.root_link)
-    return MPVPlanner(robot, world, cs, PlannerSettings(seed=1, samples=5, resolution=0.02, max_paths=3,
-                                                        growth_steps=growth_steps))
+    return MPVPlanner(
+        robot, world, cs, PlannerSettings(seed=1, samples=5, resolution=0.02, max_paths=3, growth_steps=growth_steps)
+    )
 
 
 def test_rank_grows_a_roadmap_that_leaves_start_and_goal_unconnected(robot):
@@ -92,9 +99,11 @@ def test_recover_before_rank_raises(robot):
 
 @pytest.mark.parametrize(
     "changes,error",
-    [([LockJoint("joint2", 0.1), LockJoint("wrist9", 0.0)], UnknownJointError),
-     ([RemoveObstacle("nope")], WorldError),
-     ([AddObstacle(Obstacle("a", "box", (1, 1, 1)))], WorldError)],
+    [
+        ([LockJoint("joint2", 0.1), LockJoint("wrist9", 0.0)], UnknownJointError),
+        ([RemoveObstacle("nope")], WorldError),
+        ([AddObstacle(Obstacle("a", "box", (1, 1, 1)))], WorldError),
+    ],
     ids=["unknown_joint", "unknown_obstacle", "duplicate_obstacle"],
 )
 def test_a_bad_change_leaves_the_planner_unchanged(ranked, changes, error):

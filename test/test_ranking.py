@@ -1,12 +1,12 @@
-"""Tests of mpv_planner.ranking: Algorithm 1, Propositions 1-3."""
+"""Tests of mpv_planner.planning.ranking: Algorithm 1, Propositions 1-3."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from mpv_planner.errors import PlanningError, RoadmapError
-from mpv_planner.ranking import expansive_edges, rank_paths, visibility_scores
+from mpv_planner.model.errors import PlanningError, RoadmapError
+from mpv_planner.planning.ranking import expansive_edges, rank_paths, visibility_scores
 
 K = 5
 D = 2.0

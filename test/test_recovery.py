@@ -3,16 +3,16 @@ import math
 import numpy as np
 import pytest
 
-from mpv_planner.changes import AddObstacle, LockJoint
-from mpv_planner.collision import CheckerSettings, CollisionChecker
-from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import PlanningError
-from mpv_planner.planner import MPVPlanner
-from mpv_planner.recovery import RankedSet, theorem1_log_bound
-from mpv_planner.roadmap import UNKNOWN
-from mpv_planner.robot import RobotModel
-from mpv_planner.settings import PlannerSettings
-from mpv_planner.world import Obstacle, World
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.changes import AddObstacle, LockJoint
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import PlanningError
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.planning.recovery import RankedSet, theorem1_log_bound
+from mpv_planner.planning.roadmap import UNKNOWN
 
 START = np.array([0.0, 0.0, 0.0])
 GOAL = np.array([2.9, 0.0, 0.0])
@@ -31,12 +31,16 @@ def _planner(robot, obstacles, samples=500, seed=2, **kw):
     return p
 
 
-PILLARS = [Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)), Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3))]
+PILLARS = [
+    Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)),
+    Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3)),
+]
 
 
 def _half_resolution_checker(p):
-    return CollisionChecker(p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2),
-                            allowed=p.checker.allowed)
+    return CollisionChecker(
+        p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2), allowed=p.checker.allowed
+    )
 
 
 def test_unchanged_c_space_recovers_the_top_ranked_path(robot):

@@ -1,13 +1,13 @@
 import numpy as np
 import pytest
 
-from mpv_planner.changes import AddObstacle, apply_changes
-from mpv_planner.collision import CheckerSettings, CollisionChecker
-from mpv_planner.cspace import ConfigurationSpace
-from mpv_planner.errors import RoadmapError
-from mpv_planner.roadmap import INVALID, UNKNOWN, VALID, Roadmap, kdtree_coordinates
-from mpv_planner.robot import RobotModel
-from mpv_planner.world import Obstacle, World
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.changes import AddObstacle, apply_changes
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import RoadmapError
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap, kdtree_coordinates
 
 START = np.array([0.0, 0.0, 0.0])
 GOAL = np.array([2.9, 0.0, 0.0])

@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 import yourdfpy
 
-from mpv_planner.errors import MpvError, RobotModelError, UnknownJointError
-from mpv_planner.resources import ROBOT_NAMES, robot_path
-from mpv_planner.robot import RobotModel, load_robot
+from mpv_planner.model.errors import MpvError, RobotModelError, UnknownJointError
+from mpv_planner.model.resources import ROBOT_NAMES, robot_path
+from mpv_planner.model.robot import RobotModel, load_robot
 
 EXPECTED_DOF = {"planar_3dof": 3, "youbot": 10, "pr2": 28}
 
@@ -48,7 +48,7 @@ def test_model_loads_from_an_xml_string_like_robot_description(robot):
 
 
 def test_allowed_pairs_include_every_adjacent_link_pair(robot):
-    from mpv_planner.collision import allowed_pairs
+    from mpv_planner.collision.checker import allowed_pairs
 
     allowed = allowed_pairs(robot, samples=300)
     assert robot.adjacent_links <= allowed
@@ -65,7 +65,10 @@ def test_malformed_urdf_raises_robot_model_error(xml):
 
 
 def test_mesh_geometry_is_rejected_with_the_link_name():
-    xml = """<robot name='m'><link name='a'><collision><geometry><mesh filename='x.stl'/></geometry></collision></link></robot>"""
+    xml = (
+        "<robot name='m'><link name='a'><collision><geometry><mesh filename='x.stl'/></geometry>"
+        "</collision></link></robot>"
+    )
     with pytest.raises(RobotModelError, match="link 'a'"):
         RobotModel.from_xml(xml)
 
@@ -91,5 +94,9 @@ def test_unknown_robot_name_raises():
 
 def test_xml_with_an_encoding_declaration_loads():
     robot = RobotModel.from_name("planar_3dof")
-    xml = '<?xml version="1.0" encoding="utf-8"?>\n' + robot.urdf_xml.split("?>", 1)[-1] if robot.urdf_xml.startswith("<?xml") else '<?xml version="1.0" encoding="utf-8"?>\n' + robot.urdf_xml
+    xml = (
+        '<?xml version="1.0" encoding="utf-8"?>\n' + robot.urdf_xml.split("?>", 1)[-1]
+        if robot.urdf_xml.startswith("<?xml")
+        else '<?xml version="1.0" encoding="utf-8"?>\n' + robot.urdf_xml
+    )
     assert RobotModel.from_xml(xml).joint_names == robot.joint_names

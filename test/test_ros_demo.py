@@ -15,9 +15,9 @@ pytest.importorskip("rclpy")
 
 from rclpy.executors import Executor  # noqa: E402
 
-from mpv_planner import ros_demo  # noqa: E402
-from mpv_planner.node import HandOffExecutor  # noqa: E402
-from mpv_planner.scenario import load_scenario  # noqa: E402
+from mpv_planner.model.scenario import load_scenario  # noqa: E402
+from mpv_planner.ros import demo as ros_demo  # noqa: E402
+from mpv_planner.ros.node import HandOffExecutor  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

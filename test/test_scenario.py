@@ -2,11 +2,11 @@ import textwrap
 
 import pytest
 
-from mpv_planner.changes import AddObstacle, LimitJoint, LockJoint, QueryTimeLimit
-from mpv_planner.collision import CheckerSettings, CollisionChecker
-from mpv_planner.errors import ScenarioError
-from mpv_planner.resources import SCENARIO_NAMES
-from mpv_planner.scenario import all_scenarios, load_scenario
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.changes import AddObstacle, LimitJoint, LockJoint, QueryTimeLimit
+from mpv_planner.model.errors import ScenarioError
+from mpv_planner.model.resources import SCENARIO_NAMES
+from mpv_planner.model.scenario import all_scenarios, load_scenario
 
 EXPECTED = {
     "cluttered": ("planar_3dof", 3, 2),
@@ -42,7 +42,7 @@ def test_straight_start_goal_motion_is_invalid(loaded):
 
 
 def test_changes_leave_the_designed_recovery_dof_and_valid_endpoints(loaded):
-    from mpv_planner.changes import apply_changes
+    from mpv_planner.model.changes import apply_changes
 
     sc, st, checker = loaded
     applied = apply_changes(st.world, st.cspace, sc.changes, current=st.start)
@@ -109,9 +109,20 @@ def test_a_user_scenario_file_loads(tmp_path):
         ("world_frame: base_link", "world_frame: map", "root link"),
         ("- {lock_joint: {joint: joint2, value: 0.0}}", "- {query_time_limit: -1}", "positive"),
     ],
-    ids=["missing_key", "unknown_key", "negative_size", "unknown_type", "missing_size", "unknown_joint_in_change",
-         "unknown_change", "unknown_robot", "unknown_joint_in_goal", "goal_outside_limits", "wrong_frame",
-         "negative_time_limit"],
+    ids=[
+        "missing_key",
+        "unknown_key",
+        "negative_size",
+        "unknown_type",
+        "missing_size",
+        "unknown_joint_in_change",
+        "unknown_change",
+        "unknown_robot",
+        "unknown_joint_in_goal",
+        "goal_outside_limits",
+        "wrong_frame",
+        "negative_time_limit",
+    ],
 )
 def test_malformed_scenario_raises_scenario_error_naming_the_key_and_file(tmp_path, old, new, match):
     assert old in GOOD
@@ -119,10 +130,10 @@ def test_malformed_scenario_raises_scenario_error_naming_the_key_and_file(tmp_pa
     with pytest.raises(Exception) as info:
         sc = load_scenario(str(f))
         st = sc.setup()
-        from mpv_planner.changes import apply_changes
+        from mpv_planner.model.changes import apply_changes
 
         apply_changes(st.world, st.cspace, sc.changes)
-    from mpv_planner.errors import MpvError
+    from mpv_planner.model.errors import MpvError
 
     assert isinstance(info.value, MpvError)
     if match:

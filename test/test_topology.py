@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.topology: strong collapse, Morse function, critical points."""
+"""Tests of mpv_planner.planning.topology: strong collapse, Morse function, critical points."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mpv_planner.errors import RoadmapError
-from mpv_planner.topology import (
+from mpv_planner.model.errors import RoadmapError
+from mpv_planner.planning.topology import (
     critical_points,
     morse_function,
     neighbour_counts,

@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given, seed, settings
 from hypothesis import strategies as st
 
-from mpv_planner.errors import MpvError
-from mpv_planner.trajectory import (
+from mpv_planner.model.errors import MpvError
+from mpv_planner.planning.trajectory import (
     TimingLimits,
     Trajectory,
     TrajectoryError,
@@ -215,9 +215,17 @@ def test_trajectory_arrays_are_read_only():
         dict(velocity=[1.0], acceleration=[1.0], acceleration_scaling=2.0),
     ],
     ids=[
-        "zero-velocity", "negative-velocity", "nan-acceleration", "infinite-velocity", "length-mismatch",
-        "empty", "velocity-scaling-0", "velocity-scaling-above-1", "velocity-scaling-nan",
-        "acceleration-scaling-0", "acceleration-scaling-above-1",
+        "zero-velocity",
+        "negative-velocity",
+        "nan-acceleration",
+        "infinite-velocity",
+        "length-mismatch",
+        "empty",
+        "velocity-scaling-0",
+        "velocity-scaling-above-1",
+        "velocity-scaling-nan",
+        "acceleration-scaling-0",
+        "acceleration-scaling-above-1",
     ],
 )
 def test_bad_limits_raise_trajectory_error(kwargs):
@@ -282,7 +290,7 @@ def test_trajectory_module_imports_neither_rclpy_nor_messages():
     import sys
 
     code = (
-        "import sys, mpv_planner.trajectory; "
+        "import sys, mpv_planner.planning.trajectory; "
         "bad = [m for m in sys.modules if m.split('.')[0] in ('rclpy', 'rosidl_runtime_py') or '_msgs' in m]; "
         "assert not bad, bad"
     )

@@ -3,8 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from mpv_planner.errors import MpvError, WorldError
-from mpv_planner.world import Obstacle, World, rpy_to_matrix
+from mpv_planner.model.errors import MpvError, WorldError
+from mpv_planner.model.world import Obstacle, World, rpy_to_matrix
 
 
 def _world():
@@ -99,4 +99,11 @@ def test_copy_is_independent():
 
 def test_to_list_has_the_json_contract_fields():
     d = World.from_obstacles([Obstacle("c", "cylinder", (0.1, 2.0), (1, 2, 3))]).to_list()[0]
-    assert d == {"name": "c", "type": "cylinder", "radius": 0.1, "length": 2.0, "xyz": [1.0, 2.0, 3.0], "rpy": [0.0, 0.0, 0.0]}
+    assert d == {
+        "name": "c",
+        "type": "cylinder",
+        "radius": 0.1,
+        "length": 2.0,
+        "xyz": [1.0, 2.0, 3.0],
+        "rpy": [0.0, 0.0, 0.0],
+    }

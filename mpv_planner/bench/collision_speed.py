@@ -1,0 +1,98 @@
+"""Benchmarks behind ``mpv bench``.
+
+* ``--collision``: states per second of batched FK and ``are_valid`` per robot in its
+  scenario world;
+* ``--speed``: recovery time against re-planning the changed problem from scratch with
+  RRTConnect, and against validating the returned path alone, in one run;
+* default: the paper's Tables I-III and Fig. 6 (see :mod:`mpv_planner.bench.campaign`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from mpv_planner.model.resources import SCENARIO_NAMES
+
+
+def _rate(fn, Q: np.ndarray, repeat: int = 3) -> float:
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn(Q)
+        best = min(best, time.perf_counter() - t0)
+    return len(Q) / best
+
+
+def collision_benchmark(batch: int = 20000, seed: int = 0) -> list[dict]:
+    """States/s of ``fk`` and ``are_valid`` for each scenario's robot in its world.
+
+    ``are_valid`` runs on uniform samples of the C-space (the roadmap's workload) and on
+    samples near the start-goal segment (denser contact).
+    """
+    from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+    from mpv_planner.model.scenario import load_scenario
+
+    rows = []
+    for name in SCENARIO_NAMES:
+        sc = load_scenario(name)
+        st = sc.setup()
+        chk = CollisionChecker(st.robot, st.world, st.cspace, CheckerSettings(resolution=sc.settings.resolution))
+        rng = np.random.default_rng(seed)
+        Q = st.cspace.sample(rng, batch)
+        Qr = st.cspace.to_robot(Q)
+        chk.are_valid(Q[:100])  # warm-up
+        fk = _rate(st.robot.fk_rp, Qr)
+        chk.stats.reset()
+        valid_rate = _rate(chk.are_valid, Q)
+        narrow = chk.stats.narrow / (3 * batch)
+        near = st.cspace.interpolate(st.start, st.goal, rng.uniform(0, 1, batch))
+        near = np.clip(near + rng.normal(0, 0.05, near.shape), *st.cspace.bounds())
+        near_rate = _rate(chk.are_valid, near)
+        rows.append(
+            {
+                "scenario": name,
+                "robot": st.robot.name,
+                "dof": st.cspace.dim,
+                "primitives": len(st.robot.primitives),
+                "self_pairs": len(chk.self_pairs),
+                "obstacles": len(st.world),
+                "fk_states_per_s": fk,
+                "are_valid_states_per_s": valid_rate,
+                "are_valid_near_path_states_per_s": near_rate,
+                "fcl_calls_per_state": narrow,
+                "valid_fraction": float(chk.are_valid(Q[:2000]).mean()),
+            }
+        )
+    return rows
+
+
+def print_collision(rows: list[dict]) -> None:
+    """Print the collision benchmark as a table."""
+    print(
+        f"{'scenario':<21}{'robot':<13}{'DOF':>4}{'prims':>6}{'self':>6}{'obst':>5}"
+        f"{'fk [states/s]':>15}{'are_valid [st/s]':>18}{'near path':>12}{'FCL/state':>10}{'valid':>7}"
+    )
+    for r in rows:
+        print(
+            f"{r['scenario']:<21}{r['robot']:<13}{r['dof']:>4}{r['primitives']:>6}{r['self_pairs']:>6}"
+            f"{r['obstacles']:>5}{r['fk_states_per_s']:>15,.0f}{r['are_valid_states_per_s']:>18,.0f}"
+            f"{r['are_valid_near_path_states_per_s']:>12,.0f}{r['fcl_calls_per_state']:>10.2f}{r['valid_fraction']:>7.2f}"
+        )
+
+
+def main(args: argparse.Namespace) -> int:
+    """Dispatch ``mpv bench``."""
+    if args.collision:
+        print_collision(collision_benchmark())
+        return 0
+    if args.speed:
+        from mpv_planner.bench.campaign import print_speed, speed_benchmark
+
+        print_speed(speed_benchmark(args))
+        return 0
+    from mpv_planner.bench.campaign import run_tables
+
+    return run_tables(args)

@@ -1,0 +1,5 @@
+"""The ``mpv`` command: check, demo, recover, bench."""
+
+from mpv_planner.cli.commands import main
+
+__all__ = ["main"]

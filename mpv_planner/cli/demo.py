@@ -1,0 +1,71 @@
+"""Run a scenario end to end: rank, apply its changes, recover. Shared by the CLI,
+the benchmarks and the tests."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from mpv_planner.model.scenario import Scenario, ScenarioSetup, load_scenario
+from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.planning.planner import MPVPlanner, RankResult
+from mpv_planner.planning.recovery import RecoveryResult
+
+
+@dataclass
+class ScenarioRun:
+    """A ranked planner, the scenario's changes applied, and the recovery result."""
+
+    scenario: Scenario
+    """The scenario."""
+    setup: ScenarioSetup
+    """Robot, initial world and C-space, start and goal."""
+    planner: MPVPlanner
+    """The planner, in the changed C-space."""
+    rank: RankResult
+    """Ranking sizes and times."""
+    initial_path: np.ndarray
+    """Top-ranked initial path (full configurations)."""
+    initial_valid_after_change: bool
+    """Whether the top-ranked initial path is still valid after the change (it should not be)."""
+    result: RecoveryResult
+    """Recovery outcome."""
+
+
+def run_scenario(
+    scenario: Scenario | str, seed: int | None = None, settings: PlannerSettings | None = None, census: bool = True
+) -> ScenarioRun:
+    """Rank, apply every change of ``scenario``, recover.
+
+    Args:
+        scenario: a Scenario or a name/file for :func:`load_scenario`.
+        seed: overrides the scenario's planner seed.
+        settings: overrides the scenario's planner settings entirely.
+        census: count valid ranked paths after recovery.
+    """
+    sc = load_scenario(scenario) if isinstance(scenario, str) else scenario
+    setup = sc.setup()
+    s = settings or sc.settings
+    if seed is not None:
+        s = s.replace(seed=int(seed))
+    planner = MPVPlanner(setup.robot, setup.world, setup.cspace, s)
+    rank = planner.rank(setup.start, setup.goal)
+    initial = planner.initial_path().copy()
+    planner.apply(list(sc.changes))
+    still_valid = planner.checker.path_valid(planner.cspace.constrain(initial))
+    result = planner.recover(census=census)
+    return ScenarioRun(sc, setup, planner, rank, initial, bool(still_valid), result)
+
+
+def recovery_json(run: ScenarioRun) -> dict[str, Any]:
+    """The DESIGN §6 JSON object of a scenario run."""
+    return run.result.to_dict(
+        run.planner,
+        scenario=run.scenario.name,
+        robot=run.setup.robot.name,
+        urdf=str(run.scenario.urdf_path),
+        initial_path=run.initial_path,
+        rank_time_s=run.rank.time_s,
+    )

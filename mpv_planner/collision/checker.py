@@ -1,0 +1,862 @@
+"""Collision checking with python-fcl, batched over configurations.
+
+:class:`CollisionChecker` decides validity of configurations of a
+:class:`~mpv_planner.model.cspace.ConfigurationSpace`: inside the current joint bounds
+(locks and restricted ranges included), no robot primitive touching an obstacle, and
+no self-collision between link pairs outside the allowed set.
+
+The batched path runs compiled forward kinematics and a conservative broad phase for
+the whole batch (:mod:`mpv_planner.kernels`: link and primitive bounding spheres
+against boxes, then the separating-axis test of the boxes), decides box–box pairs
+exactly by the separating-axis test, tries the other pairs on the separating axes of
+their true shapes, and calls FCL only for the pairs with a cylinder or a sphere that
+survive all of it. The broad phase never discards a colliding pair,
+so the verdicts are those of FCL (or the exact box test) on every pair.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import threading
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import fcl
+import numba
+import numpy as np
+
+from mpv_planner import kernels
+from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
+from mpv_planner.model.errors import ConfigurationError, MpvError
+from mpv_planner.model.robot import Primitive, RobotModel
+from mpv_planner.model.world import World
+
+_MARGIN = 1e-9
+_SAT_MARGIN = 1e-6
+"""Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
+so rounding never drops a colliding pair (the exact box-box test uses none)."""
+_CHUNK = 4096
+_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
+_PARALLEL_MIN = 16
+_PARALLEL_WORK = 4096
+"""A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
+primitive-states (states times robot primitives) on: below that a parallel launch
+(20-30 µs here) costs more than it saves. Measured on this 2-core machine: the PR2 (197
+primitives, threaded from 16 states) gains from 16 states, the youBot (42, threaded from
+98) from about 128."""
+_LAUNCH_LOCK = threading.Lock()
+_SERIALIZE_LAUNCHES: bool | None = None  # None until the first launch names numba's threading layer
+
+
+def _parallel(kernel, *args):
+    """Call a ``parallel=True`` kernel, one launch at a time if numba's threading layer
+    needs it (its "workqueue" fallback aborts on concurrent launches from several
+    threads; the OpenMP and TBB layers do not)."""
+    global _SERIALIZE_LAUNCHES
+    if _SERIALIZE_LAUNCHES is False:
+        return kernel(*args)
+    with _LAUNCH_LOCK:
+        out = kernel(*args)
+        _SERIALIZE_LAUNCHES = numba.threading_layer() == "workqueue"
+    return out
+
+
+def _fcl_geometry(shape: str, size: tuple[float, ...]):
+    if shape == "box":
+        return fcl.Box(*size)
+    if shape == "sphere":
+        return fcl.Sphere(size[0])
+    return fcl.Cylinder(size[0], size[1])
+
+
+def _local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
+    if shape == "box":
+        return np.asarray(size, dtype=float) / 2.0
+    if shape == "sphere":
+        return np.full(3, size[0])
+    return np.array([size[0], size[0], size[1] / 2.0])
+
+
+def _primitive_corners(p: Primitive) -> np.ndarray:
+    """Corners (8, 3) of a primitive's box in its link frame."""
+    h = _local_half_extents(p.shape, p.size)
+    c = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
+    return c @ p.origin[:3, :3].T + p.origin[:3, 3]
+
+
+class CollisionStats:
+    """Counters of the work a checker did (reset with :meth:`reset`)."""
+
+    __slots__ = ("states", "motions", "narrow", "exact", "distance")
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        """Set every counter to zero."""
+        self.states = 0
+        self.motions = 0
+        self.narrow = 0
+        self.exact = 0
+        self.distance = 0
+
+    def as_dict(self) -> dict[str, int]:
+        """Counters as a dict."""
+        return {
+            "states": self.states,
+            "motions": self.motions,
+            "narrow": self.narrow,
+            "exact": self.exact,
+            "distance": self.distance,
+        }
+
+
+def compute_allowed_pairs(
+    robot: RobotModel, samples: int = 2000, seed: int = 0, always_fraction: float = 0.95
+) -> frozenset[tuple[int, int]]:
+    """Link pairs whose self-collision is not checked, as MoveIt's setup assistant computes them.
+
+    A pair is allowed when the links are adjacent (share a joint, geometry-less links
+    skipped), collide in the default configuration, never collide over ``samples``
+    seeded random configurations, or collide in at least ``always_fraction`` of them.
+
+    Args:
+        robot: the robot.
+        samples: number of random configurations.
+        seed: seed of the sample.
+        always_fraction: fraction of samples above which a pair counts as always colliding.
+
+    Returns:
+        Pairs (i < j) of link indices.
+
+    Notes:
+        Bounding-sphere tests in numpy decide most pairs; FCL runs only where the
+        spheres overlap. O(samples * P^2) numpy work.
+    """
+    prims = robot.primitives
+    links = sorted({p.link for p in prims})
+    allowed = set(robot.adjacent_links)
+    if len(links) < 2:
+        return frozenset(allowed)
+    rng = np.random.default_rng(seed)
+    lo, hi = robot.lower, robot.upper
+    Q = rng.uniform(lo, hi, size=(samples, robot.dof))
+    Q = np.vstack([robot.default_configuration()[None], Q])
+    Rw, Cw = robot.primitive_poses(Q)
+    radius = np.array([p.bounding_radius for p in prims])
+    objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+    req = fcl.CollisionRequest()
+    plink = np.array([p.link for p in prims])
+    pair_hits: dict[tuple[int, int], np.ndarray] = {}
+    for a in range(len(prims)):
+        for b in range(a + 1, len(prims)):
+            la, lb = int(plink[a]), int(plink[b])
+            if la == lb:
+                continue
+            key = (min(la, lb), max(la, lb))
+            if key in allowed:
+                continue
+            d = np.linalg.norm(Cw[:, a] - Cw[:, b], axis=-1)
+            near = np.flatnonzero(d <= radius[a] + radius[b] + _MARGIN)
+            hits = pair_hits.setdefault(key, np.zeros(len(Q), dtype=bool))
+            for s in near:
+                if hits[s]:
+                    continue
+                objs[a].setRotation(Rw[s, a])
+                objs[a].setTranslation(Cw[s, a])
+                objs[b].setRotation(Rw[s, b])
+                objs[b].setTranslation(Cw[s, b])
+                if fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) > 0:
+                    hits[s] = True
+    for key, hits in pair_hits.items():
+        frac = hits[1:].mean()
+        if hits[0] or not hits[1:].any() or frac >= always_fraction:
+            allowed.add(key)
+    return frozenset(allowed)
+
+
+_ALLOWED_CACHE: dict[tuple[str, int, int], frozenset] = {}
+
+
+def allowed_pairs(robot: RobotModel, samples: int = 2000, seed: int = 0) -> frozenset[tuple[int, int]]:
+    """:func:`compute_allowed_pairs`, cached per URDF text, sample size and seed."""
+    key = (robot.digest, samples, seed)
+    if key not in _ALLOWED_CACHE:
+        _ALLOWED_CACHE[key] = compute_allowed_pairs(robot, samples, seed)
+    return _ALLOWED_CACHE[key]
+
+
+class _RobotTables(NamedTuple):
+    """What the broad phase reads about a robot, shared by every checker of the same
+    robot and allowed pairs (each change of world or C-space builds a new checker).
+    Never written after it is built."""
+
+    prim_radius: np.ndarray
+    prim_half: np.ndarray
+    prim_shape: np.ndarray
+    self_a: np.ndarray
+    self_b: np.ndarray
+    lp_a: np.ndarray
+    lp_b: np.ndarray
+    glinks: np.ndarray
+    glink_c: np.ndarray
+    glink_r: np.ndarray
+    glink_box_c: np.ndarray
+    glink_box_h: np.ndarray
+    glink_prims: np.ndarray
+    lp_ga: np.ndarray
+    lp_gb: np.ndarray
+
+
+_TABLES_CACHE: dict[tuple, _RobotTables] = {}
+
+
+def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -> _RobotTables:
+    """:class:`_RobotTables` of ``robot``, cached per URDF text, allowed pairs and option.
+
+    Notes:
+        O(P^2) for P primitives (the candidate self-collision pairs); 10-20 ms on the
+        PR2, paid once instead of at every change.
+    """
+    key = (robot.digest, allowed, bool(self_collision))
+    if key in _TABLES_CACHE:
+        return _TABLES_CACHE[key]
+    prims = robot.primitives
+    prim_radius = np.array([p.bounding_radius for p in prims])
+    prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
+    prim_shape = np.array([_SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
+    link_of = np.array([p.link for p in prims], dtype=int)
+    n_links = len(robot.link_names)
+    if self_collision and len(prims) > 1:
+        pa, pb = np.triu_indices(len(prims), 1)
+        la, lb = link_of[pa], link_of[pb]
+        pair_key = np.minimum(la, lb) * n_links + np.maximum(la, lb)
+        allowed_keys = np.array([a * n_links + b for a, b in allowed], dtype=int)
+        keep = (la != lb) & ~np.isin(pair_key, allowed_keys)
+        pa, pb = pa[keep], pb[keep]
+    else:
+        pa = pb = np.zeros(0, dtype=int)
+    # the checked link pairs (each once, lower link first): the allowed set is per
+    # link pair, so the broad phase pairs every primitive of one with every
+    # primitive of the other, after link-level tests discard most of them
+    lp_key = np.unique(np.minimum(link_of[pa], link_of[pb]) * n_links + np.maximum(link_of[pa], link_of[pb]))
+    lp_a, lp_b = lp_key // n_links, lp_key % n_links
+    geom_links = sorted(set(link_of.tolist()))
+    glinks = np.array(geom_links, dtype=int)
+    glink_pos = {l: i for i, l in enumerate(geom_links)}
+    centre, radius = [], []
+    for l in geom_links:
+        members = np.flatnonzero(link_of == l)
+        pts = np.array([prims[m].origin[:3, 3] for m in members])
+        c = pts.mean(axis=0)
+        centre.append(c)
+        radius.append(max(np.linalg.norm(prims[m].origin[:3, 3] - c) + prim_radius[m] for m in members))
+    glink_c = np.array(centre).reshape(-1, 3)
+    glink_r = np.array(radius)
+    # link boxes: the link-frame box around all of a link's primitives
+    box_c, box_h = [], []
+    for l in geom_links:
+        pts = np.vstack([_primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
+        box_c.append((pts.max(0) + pts.min(0)) / 2)
+        box_h.append((pts.max(0) - pts.min(0)) / 2)
+    glink_box_c = np.array(box_c).reshape(-1, 3)
+    glink_box_h = np.array(box_h).reshape(-1, 3)
+    members = [np.flatnonzero(link_of == l) for l in geom_links]
+    width = max((len(m) for m in members), default=1)
+    glink_prims = np.full((len(geom_links), width), -1, dtype=int)
+    for i, m in enumerate(members):
+        glink_prims[i, : len(m)] = m
+    lp_ga = np.array([glink_pos[l] for l in lp_a.tolist()], dtype=int)
+    lp_gb = np.array([glink_pos[l] for l in lp_b.tolist()], dtype=int)
+    tables = _RobotTables(
+        prim_radius,
+        prim_half,
+        prim_shape,
+        pa.astype(np.int64),
+        pb.astype(np.int64),
+        lp_a,
+        lp_b,
+        glinks,
+        glink_c,
+        glink_r,
+        glink_box_c,
+        glink_box_h,
+        glink_prims,
+        lp_ga,
+        lp_gb,
+    )
+    _TABLES_CACHE[key] = tables
+    return tables
+
+
+@dataclass(frozen=True)
+class CheckerSettings:
+    """Settings of a :class:`CollisionChecker`."""
+
+    resolution: float = 0.05
+    """C-space step between checked states of a motion [rad (or m for prismatic joints)]."""
+    self_collision: bool = True
+    """Check link pairs against each other (outside the allowed set)."""
+    allowed_samples: int = 2000
+    """Random configurations used to compute the allowed self-collision pairs."""
+    threads: int = 0
+    """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
+    for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
+            raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
+        if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
+            raise MpvError(f"threads must be a non-negative integer (0 for every core), got {self.threads!r}")
+
+
+class CollisionChecker:
+    """State, batch and motion validity and clearance in one C-space and world.
+
+    Args:
+        robot: the robot model.
+        world: obstacles (read when the checker is built: build a new checker, or call
+            :meth:`set_world`, after the world changes).
+        cspace: the C-space whose bounds, locks and restrictions define validity
+            (read live: edits of the C-space apply at once).
+        settings: resolution and self-collision options.
+        allowed: allowed self-collision link pairs; computed (and cached) by default.
+
+    Attributes:
+        stats: :class:`CollisionStats` counting the checks made.
+
+    A checker is for one thread at a time (its FCL objects are posed in place per
+    query); different checkers may check at the same time, threaded batches included.
+    """
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        world: World,
+        cspace: ConfigurationSpace,
+        settings: CheckerSettings | None = None,
+        allowed: Iterable[tuple[int, int]] | None = None,
+    ) -> None:
+        self.robot = robot
+        self.cspace = cspace
+        self.settings = settings or CheckerSettings()
+        self.stats = CollisionStats()
+        prims = robot.primitives
+        self._prim_objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+        self._prim_objs2 = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+        if allowed is None:
+            allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
+        self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
+        t = _robot_tables(robot, self.allowed, self.settings.self_collision)
+        self._prim_radius, self._prim_half, self._prim_shape = t.prim_radius, t.prim_half, t.prim_shape
+        self._self_a, self._self_b, self._lp_a, self._lp_b = t.self_a, t.self_b, t.lp_a, t.lp_b
+        self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
+        self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
+        self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
+        self._req = fcl.CollisionRequest()
+        self._dreq = fcl.DistanceRequest()
+        # pairs and links whose verdict cannot change in the current C-space (see
+        # _refresh_static); all checked until the first query says otherwise
+        self._lp_active = np.ones(len(self._lp_a), dtype=bool)
+        self._glink_world = np.ones(len(self._glinks), dtype=bool)
+        self._static_for: tuple | None = None
+        self.set_world(world)
+
+    @property
+    def resolution(self) -> float:
+        """C-space step between the checked states of a motion [rad]."""
+        return self.settings.resolution
+
+    def _threads(self) -> int:
+        # numba's count is per calling thread (numba.set_num_threads), so it is read per batch
+        return self.settings.threads or numba.get_num_threads()
+
+    @property
+    def self_pairs(self) -> list[tuple[int, int]]:
+        """Primitive index pairs checked for self-collision."""
+        return list(zip(self._self_a.tolist(), self._self_b.tolist()))
+
+    def set_world(self, world: World) -> None:
+        """Use the obstacles of ``world`` from now on."""
+        self.world = world
+        self.world_version = world.version
+        obs = world.obstacles
+        self._obstacles = obs
+        self._obs_objs = []
+        for o in obs:
+            tf = fcl.Transform(o.rotation, np.asarray(o.xyz))
+            self._obs_objs.append(fcl.CollisionObject(_fcl_geometry(o.shape, o.size), tf))
+        self._obs_R = np.array([o.rotation for o in obs]).reshape(-1, 3, 3)
+        self._obs_c = np.array([o.xyz for o in obs], dtype=float).reshape(-1, 3)
+        self._obs_radius = np.array([o.bounding_radius for o in obs], dtype=float)
+        self._obs_shapes = [(o.shape, _local_half_extents(o.shape, o.size), o.size) for o in obs]
+        self._obs_half = np.array([h for _, h, _ in self._obs_shapes], dtype=float).reshape(-1, 3)
+        self._obs_R_cat = np.concatenate(list(self._obs_R), axis=1) if len(obs) else np.zeros((3, 0))
+        self._obs_c_local = np.einsum("oj,oji->oi", self._obs_c, self._obs_R)  # R_o^T c_o
+        self._obs_is_cyl = np.array([o.shape == "cylinder" for o in obs], dtype=bool)
+        self._obs_is_sph = np.array([o.shape == "sphere" for o in obs], dtype=bool)
+        self._obs_shape = np.array([_SHAPE_CODE[o.shape] for o in obs], dtype=np.int64)
+        self._obs_round = self._obs_is_cyl | self._obs_is_sph
+
+    def _refresh_static(self) -> None:
+        """Skip the checks whose verdict is the same for every configuration.
+
+        With joints locked, two links whose kinematic paths differ only by locked (or
+        non-planning) joints keep their relative pose, and a link moved by no free joint
+        keeps its pose in the world: their verdict is one and the same for every state
+        of the C-space. They are evaluated once, at one configuration; when all of them
+        are free there they are skipped from then on, otherwise (every state would
+        collide) they stay checked. Exact: no verdict changes. Recomputed when the
+        C-space (locks) or the world changes.
+        """
+        sig = (id(self.cspace), self.cspace.version, self.world_version, len(self._obstacles))
+        if sig == self._static_for:
+            return
+        self._static_for = sig
+        self._lp_active[:] = True
+        self._glink_world[:] = True
+        free = set(self.cspace.free_joints)
+        lj = self.robot.link_joints
+        const_lp = np.array(
+            [not ((lj[a] ^ lj[b]) & free) for a, b in zip(self._lp_a.tolist(), self._lp_b.tolist())], dtype=bool
+        )
+        static = np.array([not (lj[g] & free) for g in self._glinks.tolist()], dtype=bool)
+        if not len(self._obstacles):
+            static[:] = False
+        if not (const_lp.any() or static.any()):
+            return
+        q0 = self.cspace.constrain((self.cspace.lower + self.cspace.upper) / 2.0)
+        if self._collision_free(q0[None], lp_active=const_lp, glink_world=static)[0]:
+            self._lp_active[const_lp] = False
+            self._glink_world[static] = False
+
+    # ------------------------------------------------------------------ broad phase
+    def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper bounds on primitive–obstacle distances, each (B, P, O).
+
+        The upper bound is the exact distance from the primitive's centre (inside it)
+        to the obstacle; the lower bound subtracts the primitive's bounding radius and
+        is tightened with the obstacle bounding sphere against the primitive's box.
+        """
+        # every obstacle at once: primitive centres in the obstacle frames (B, P, O, 3)
+        B, P = Cw.shape[:2]
+        O = len(self._obstacles)
+        # R_o^T (c - c_o) for every obstacle o as one GEMM: (B P, 3) x (3, 3 O)
+        local = (Cw.reshape(-1, 3) @ self._obs_R_cat).reshape(B, P, O, 3) - self._obs_c_local
+        half = self._obs_half
+        ex = np.maximum(np.abs(local) - half, 0.0)
+        upper = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex, ex))
+        if self._obs_round.any():
+            radial = np.maximum(np.hypot(local[..., 0], local[..., 1]) - half[:, 0], 0.0)
+            cyl = np.hypot(radial, ex[..., 2])
+            sph = np.maximum(np.linalg.norm(local, axis=-1) - half[:, 0], 0.0)
+            upper = np.where(self._obs_is_cyl, cyl, np.where(self._obs_is_sph, sph, upper))
+        # obstacle centres in each primitive's frame, against the primitive's box
+        oc = self._obs_c @ Rw - (Cw[:, :, None, :] @ Rw)  # (B, P, O, 3): R_p^T (c_o - c_p)
+        ex2 = np.maximum(np.abs(oc) - self._prim_half[:, None, :], 0.0)
+        d2 = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex2, ex2)) - self._obs_radius
+        lower = np.maximum(upper - self._prim_radius[:, None], d2)
+        return lower, upper
+
+    def _narrow(self, world: np.ndarray, pairs: np.ndarray, Rw, Cw, colliding: np.ndarray) -> None:
+        """FCL on the pairs the broad phase left open, skipping states already colliding."""
+        objs, objs2, obs, req = self._prim_objs, self._prim_objs2, self._obs_objs, self._req
+        n = 0
+        for s, p, o in world.tolist():
+            if colliding[s]:
+                continue
+            ob = objs[p]
+            ob.setRotation(Rw[s, p])
+            ob.setTranslation(Cw[s, p])
+            n += 1
+            if fcl.collide(ob, obs[o], req, fcl.CollisionResult()) > 0:
+                colliding[s] = True
+        for s, a, b in pairs.tolist():
+            if colliding[s]:
+                continue
+            oa, ob = objs[a], objs2[b]
+            oa.setRotation(Rw[s, a])
+            oa.setTranslation(Cw[s, a])
+            ob.setRotation(Rw[s, b])
+            ob.setTranslation(Cw[s, b])
+            n += 1
+            if fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0:
+                colliding[s] = True
+        self.stats.narrow += n
+
+    def _collision_free(
+        self, Q_full: np.ndarray, lp_active: np.ndarray | None = None, glink_world: np.ndarray | None = None
+    ) -> np.ndarray:
+        """Collision verdicts (True = free) for full configurations, bounds ignored.
+
+        Args:
+            Q_full: (B, n) full configurations.
+            lp_active: link pairs to check for self-collision; default those whose
+                verdict can change (:meth:`_refresh_static`).
+            glink_world: geometry links to check against the world; default likewise.
+
+        Notes:
+            Forward kinematics and every filter run compiled
+            (:func:`kernels.broad_phase`); two boxes are decided there by the exact
+            separating-axis test, and FCL is called only for the pairs with a cylinder
+            or a sphere that survive the filters and that no separating axis of their
+            true shapes splits. A large batch goes through
+            :func:`kernels.check_batch` (on ``settings.threads`` threads, poses kept a
+            block at a time) and only its undecided states through the serial kernels.
+        """
+        B = len(Q_full)
+        if B == 0 or not self.robot.primitives:
+            return np.ones(B, dtype=bool)
+        if lp_active is None or glink_world is None:
+            self._refresh_static()
+            lp_active, glink_world = self._lp_active, self._glink_world
+        tables = (
+            self._prim_half,
+            self._prim_radius,
+            self._prim_shape,
+            self._glinks,
+            self._glink_c,
+            self._glink_r,
+            self._glink_box_c,
+            self._glink_box_h,
+            self._glink_prims,
+            glink_world,
+            self._obs_R,
+            self._obs_c,
+            self._obs_half,
+            self._obs_shape,
+            self._lp_ga,
+            self._lp_gb,
+            lp_active,
+            _MARGIN,
+            _SAT_MARGIN,
+        )
+        Q_robot = self.cspace.to_robot(Q_full)
+        if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
+            chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
+            status, exact = _parallel(
+                kernels.check_batch,
+                np.ascontiguousarray(Q_robot),
+                *self.robot._fk_table,
+                len(self.robot.link_names),
+                *self.robot._prim_arrays,
+                *tables,
+                chunks,
+            )
+            colliding = status == kernels.COLLIDING
+            todo = np.flatnonzero(status == kernels.UNDECIDED)
+            if todo.size:
+                # the few states with pairs only FCL decides: their poses again, and the pairs
+                RL, pL = self.robot.fk_rp(Q_robot[todo])
+                Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+                again, world, pairs, more = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(todo.size, dtype=bool), *tables)
+                exact += more
+                if len(world) or len(pairs):
+                    self._narrow(world, pairs, Rw, Cw, again)
+                colliding[todo] = again
+            self.stats.exact += exact
+            return ~colliding
+        RL, pL = self.robot.fk_rp(Q_robot)
+        Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+        colliding, world, pairs, exact = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(B, dtype=bool), *tables)
+        self.stats.exact += exact
+        if len(world) or len(pairs):
+            self._narrow(world, pairs, Rw, Cw, colliding)
+        return ~colliding
+
+    # ------------------------------------------------------------------ public API
+    def are_valid(self, Q: np.ndarray) -> np.ndarray:
+        """Validity of a batch of full configurations.
+
+        Args:
+            Q: (B, n) full configurations (planning joints).
+
+        Returns:
+            (B,) bool: inside the current bounds and collision-free.
+
+        Raises:
+            ConfigurationError: wrong shape or non-finite values.
+        """
+        Q = self.cspace.check_full(np.atleast_2d(np.asarray(Q, dtype=float)))
+        out = self.cspace.within_bounds(Q)
+        self.stats.states += len(Q)
+        idx = np.flatnonzero(out)
+        for start in range(0, idx.size, _CHUNK):
+            part = idx[start : start + _CHUNK]
+            out[part] = self._collision_free(Q[part])
+        return out
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        """Validity of one full configuration (see :meth:`are_valid`)."""
+        q = np.asarray(q, dtype=float)
+        if q.ndim != 1:
+            raise ConfigurationError(f"is_valid takes one configuration, got shape {q.shape}")
+        return bool(self.are_valid(q[None])[0])
+
+    def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
+        """The states a motion check visits: endpoints included, at most ``resolution`` apart."""
+        return self.cspace.discretize(q1, q2, self.resolution)
+
+    def motion_valid(self, q1: np.ndarray, q2: np.ndarray) -> bool:
+        """Whether the straight motion q1 -> q2 is valid at every interpolated state.
+
+        States are checked coarse-to-fine in batches, so an invalid motion usually
+        stops after the first batch.
+        """
+        states = self.motion_states(q1, q2)
+        self.stats.motions += 1
+        order = _coarse_to_fine(len(states))
+        for start in range(0, len(order), 256):
+            if not np.all(self.are_valid(states[order[start : start + 256]])):
+                return False
+        return True
+
+    def motions_valid(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
+        """Validity of many straight motions A[i] -> B[i] at once: (E,) bool.
+
+        Every state of every motion is decided; see :meth:`motions_status`.
+        """
+        return self.motions_status(A, B, ends_known_valid=ends_known_valid)[0]
+
+    def motions_status(
+        self,
+        A: np.ndarray,
+        B: np.ndarray,
+        *,
+        ends_known_valid: bool = False,
+        stop_at_first_invalid: bool = False,
+        verified: np.ndarray | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Validity of many straight motions A[i] -> B[i] at once, possibly undecided.
+
+        Every motion is checked at every state at most ``resolution`` apart (the same
+        states as :meth:`motion_states`), but coarse-to-fine and in a few batched rounds
+        over all motions at once: endpoints and midpoints first, then ever finer
+        bisection levels, each round only for the motions with no invalid state yet.
+        An invalid motion usually stops after a handful of states, a valid one costs
+        exactly its states; the verdicts are those of checking every state.
+
+        Args:
+            A, B: (E, n) start and end configurations.
+            ends_known_valid: the caller has already checked every A[i] and B[i] (e.g.
+                roadmap nodes with valid marks); they are not checked again.
+            stop_at_first_invalid: the caller needs all motions valid or none (a
+                path): rounds run whatever the batch size, and checking stops after
+                the first round that finds an invalid motion.
+            verified: optional (E,) int array, read and updated in place: the states
+                of motion i whose coarse-to-fine position is below ``verified[i]`` are
+                known valid (from an earlier call on the same motion that left it
+                unfinished) and are not checked again; on return an unfinished
+                motion's entry says how far this call got. Positions depend only on
+                the number of states, so the entry stays meaningful for the same
+                motion in the same C-space and world.
+
+        Returns:
+            ``(valid, decided)``, (E,) bool each: ``valid`` is True for a motion
+            checked at every state and found valid; ``decided`` is False only for
+            motions left unfinished by ``stop_at_first_invalid``.
+
+        Raises:
+            ConfigurationError: ``verified`` of the wrong shape.
+
+        Notes:
+            O(total states) checks in at most ``len(_ROUNDS) + 1`` batches; the round
+            sizes trade the fixed cost of a batch against the states an early failure
+            saves.
+        """
+        A, diff, steps = self._motions(A, B)
+        E = len(A)
+        if E == 0:
+            return np.zeros(0, dtype=bool), np.ones(0, dtype=bool)
+        self.stats.motions += E
+        # priority of every state of every motion: its position in the coarse-to-fine
+        # order of its motion (0, 1 = endpoints)
+        counts = steps + 1
+        offsets = np.cumsum(counts) - counts
+        edge_of = np.repeat(np.arange(E), counts)
+        index = np.arange(edge_of.size) - offsets[edge_of]
+        prio = _priorities(counts)
+        ok = np.ones(E, dtype=bool)
+        first = np.full(E, 2 if ends_known_valid else 0, dtype=np.int64)
+        if verified is not None:
+            if not (isinstance(verified, np.ndarray) and verified.shape == (E,)):
+                raise ConfigurationError(
+                    f"verified must be an ({E},) int array, got {getattr(verified, 'shape', type(verified).__name__)}"
+                )
+            np.maximum(first, verified, out=first)
+        todo = prio >= first[edge_of]
+        lo = 0
+        for hi in (*_ROUNDS, np.inf):
+            rest = (prio >= lo) & todo & ok[edge_of]
+            if np.count_nonzero(rest) <= _ONE_BATCH and not stop_at_first_invalid:
+                hi = np.inf  # a batch has a fixed cost: finish small remainders at once
+            sel = np.flatnonzero(rest & (prio < hi))
+            lo = hi
+            if sel.size == 0:
+                continue
+            e = edge_of[sel]
+            bad = ~self.are_valid(self._along(A, diff, e, index[sel] / steps[e]))
+            ok[e[bad]] = False
+            if hi == np.inf:
+                break
+            if not ok.any() or (stop_at_first_invalid and bad.any()):
+                unfinished = np.bincount(edge_of[(prio >= lo) & todo & ok[edge_of]], minlength=E) > 0
+                if verified is not None:
+                    verified[unfinished] = np.maximum(first[unfinished], lo)
+                return ok & ~unfinished, ~ok | ~unfinished
+        return ok, np.ones(E, dtype=bool)
+
+    def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """Validity of the states halfway between the states :meth:`motions_valid` checks.
+
+        Together with :meth:`motions_valid`, every motion is checked at states at most
+        ``resolution / 2`` apart: the verification a returned path gets at twice the
+        checker's resolution, at the cost of one more state per step.
+
+        Args:
+            A, B: (E, n) start and end configurations.
+
+        Returns:
+            (E,) bool.
+        """
+        A, diff, steps = self._motions(A, B)
+        E = len(A)
+        if E == 0:
+            return np.zeros(0, dtype=bool)
+        offsets = np.concatenate([[0], np.cumsum(steps)[:-1]])
+        edge_of = np.repeat(np.arange(E), steps)
+        t = (np.arange(steps.sum()) - offsets[edge_of] + 0.5) / steps[edge_of]
+        return np.logical_and.reduceat(self.are_valid(self._along(A, diff, edge_of, t)), offsets)
+
+    def _motions(self, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(A, B - A, steps)`` of straight motions: the difference respects continuous
+        joints, ``steps`` is the number of intervals at most ``resolution`` long."""
+        A = np.atleast_2d(np.asarray(A, dtype=float))
+        diff = self.cspace.difference(A, np.atleast_2d(np.asarray(B, dtype=float)))
+        steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
+        return A, diff, steps
+
+    def _along(self, A: np.ndarray, diff: np.ndarray, motion: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """States at fractions ``t`` of motions ``motion``, continuous joints wrapped."""
+        states = A[motion] + t[:, None] * diff[motion]
+        cs = self.cspace
+        if np.any(cs.continuous):
+            states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
+        return states
+
+    def path_valid(self, path: np.ndarray) -> bool:
+        """Whether every node and every segment of a full-configuration path is valid."""
+        path = np.atleast_2d(np.asarray(path, dtype=float))
+        if len(path) == 1:
+            return self.is_valid(path[0])
+        return bool(np.all(self.motions_valid(path[:-1], path[1:])))
+
+    def clearances(self, Q: np.ndarray) -> np.ndarray:
+        """Minimum robot–obstacle distance per configuration [m].
+
+        0 where the robot touches an obstacle, ``inf`` in an empty world. Exact FCL
+        distances are computed only for the primitive–obstacle pairs whose lower bound
+        can beat the best upper bound (exact centre-to-obstacle distance).
+        """
+        Q = self.cspace.check_full(np.atleast_2d(np.asarray(Q, dtype=float)))
+        out = np.full(len(Q), np.inf)
+        if not len(self._obstacles) or not self.robot.primitives:
+            return out
+        objs, obs, dreq = self._prim_objs, self._obs_objs, self._dreq
+        for start in range(0, len(Q), _CHUNK):
+            part = slice(start, start + _CHUNK)
+            Rw, Cw = self.robot.primitive_poses(self.cspace.to_robot(Q[part]))
+            lower, upper = self._obstacle_distance_lb(Rw, Cw)
+            best = upper.reshape(len(upper), -1).min(axis=1)
+            cand = lower <= best[:, None, None] + _MARGIN
+            s_idx, p_idx, o_idx = np.nonzero(cand)
+            res = best.copy()
+            order = np.argsort(lower[s_idx, p_idx, o_idx], kind="stable")
+            for i in order.tolist():
+                s, p, o = int(s_idx[i]), int(p_idx[i]), int(o_idx[i])
+                if lower[s, p, o] >= res[s] or res[s] <= 0.0:
+                    continue
+                ob = objs[p]
+                ob.setRotation(Rw[s, p])
+                ob.setTranslation(Cw[s, p])
+                d = fcl.distance(ob, obs[o], dreq, fcl.DistanceResult())
+                self.stats.distance += 1
+                res[s] = min(res[s], max(d, 0.0))
+            out[part] = res
+        return out
+
+    def clearance(self, q: np.ndarray) -> float:
+        """Minimum robot–obstacle distance of one configuration [m] (see :meth:`clearances`)."""
+        return float(self.clearances(np.asarray(q, dtype=float)[None])[0])
+
+    def explain(self, q: np.ndarray) -> str:
+        """Why one configuration is invalid (for error messages), or ``"valid"``."""
+        q = self.cspace.check_full(np.asarray(q, dtype=float))
+        out = self.cspace.out_of_bounds_joints(q)
+        if out:
+            return f"joints outside their current limits: {out}"
+        Rw, Cw = self.robot.primitive_poses(self.cspace.to_robot(q[None]))
+        names = self.robot.link_names
+        hits = []
+        for p, prim in enumerate(self.robot.primitives):
+            ob = self._prim_objs[p]
+            ob.setRotation(Rw[0, p])
+            ob.setTranslation(Cw[0, p])
+            for o, obst in enumerate(self._obstacles):
+                if fcl.collide(ob, self._obs_objs[o], self._req, fcl.CollisionResult()) > 0:
+                    hits.append(f"link {names[prim.link]} hits obstacle {obst.name}")
+        for a, b in self.self_pairs:
+            oa, ob = self._prim_objs[a], self._prim_objs2[b]
+            oa.setRotation(Rw[0, a])
+            oa.setTranslation(Cw[0, a])
+            ob.setRotation(Rw[0, b])
+            ob.setTranslation(Cw[0, b])
+            if fcl.collide(oa, ob, self._req, fcl.CollisionResult()) > 0:
+                prims = self.robot.primitives
+                hits.append(f"self-collision {names[prims[a].link]} / {names[prims[b].link]}")
+        return "; ".join(sorted(set(hits))) if hits else "valid"
+
+
+def _coarse_to_fine(n: int) -> np.ndarray:
+    """Indices 0..n-1: endpoints first, then every 2^k-th state for decreasing k."""
+    if n <= 2:
+        return np.arange(n)
+    seen = np.zeros(n, dtype=bool)
+    seen[[0, n - 1]] = True
+    order = [np.array([0, n - 1])]
+    stride = 1 << int(math.ceil(math.log2(n - 1)))
+    while stride >= 1:
+        idx = np.arange(0, n, stride)
+        new = idx[~seen[idx]]
+        seen[new] = True
+        order.append(new)
+        stride //= 2
+    return np.concatenate(order)
+
+
+_ROUNDS = (3, 8, 32)
+"""Coarse-to-fine rounds of :meth:`CollisionChecker.motions_valid`: a round checks the
+states whose priority is below the bound (0, 1 endpoints, 2 the midpoint, ...)."""
+_ONE_BATCH = 512
+"""Remaining states of :meth:`CollisionChecker.motions_valid` checked in one last batch:
+below this a batch's fixed cost outweighs the states an early failure could save."""
+
+
+@functools.lru_cache(maxsize=4096)
+def _coarse_to_fine_rank(n: int) -> np.ndarray:
+    """Position of each state 0..n-1 in :func:`_coarse_to_fine` order (read-only, cached)."""
+    rank = np.empty(n, dtype=np.int64)
+    rank[_coarse_to_fine(n)] = np.arange(n)
+    rank.setflags(write=False)
+    return rank
+
+
+def _priorities(counts: np.ndarray) -> np.ndarray:
+    """Concatenated :func:`_coarse_to_fine_rank` of many motions (one per distinct count)."""
+    if counts.size <= 64:  # a lazy round's few motions: a unique() costs more than the lookups
+        return np.concatenate([_coarse_to_fine_rank(c) for c in counts.tolist()])
+    uniq, inv = np.unique(counts, return_inverse=True)
+    ranks = [_coarse_to_fine_rank(int(c)) for c in uniq]
+    return np.concatenate([ranks[i] for i in inv.tolist()])

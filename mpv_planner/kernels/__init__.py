@@ -1,0 +1,141 @@
+"""Compiled (numba) kernels: forward kinematics (:mod:`.kinematics`), the collision
+broad phase and the threaded batch check (:mod:`.collide`), and the repair search's
+graph and bounds kernels (:mod:`.search`).
+
+Compiled once per machine (``cache=True`` keeps the machine code next to the modules,
+or under ``NUMBA_CACHE_DIR``) and released from the GIL (``nogil=True``), so a ROS
+executor thread keeps running while a check does. :func:`warm_up` loads them all.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from mpv_planner.kernels.codes import (
+    BOX,
+    COLLIDING,
+    CYLINDER,
+    FIXED,
+    FREE,
+    PRISMATIC,
+    REVOLUTE,
+    SPHERE,
+    UNDECIDED,
+)
+from mpv_planner.kernels.collide import broad_phase, check_batch
+from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
+from mpv_planner.kernels.search import cheapest_motions, masked_dijkstra, within_bounds
+
+__all__ = [
+    "BOX",
+    "COLLIDING",
+    "CYLINDER",
+    "FIXED",
+    "FREE",
+    "PRISMATIC",
+    "REVOLUTE",
+    "SPHERE",
+    "UNDECIDED",
+    "broad_phase",
+    "check_batch",
+    "cheapest_motions",
+    "fk_rp",
+    "masked_dijkstra",
+    "primitive_poses",
+    "warm_up",
+    "within_bounds",
+]
+
+_WARM = False
+
+
+def warm_up() -> None:
+    """Load (or compile) every kernel now, on tiny inputs of the production types.
+
+    A kernel's first call in a process costs up to a few hundred milliseconds even
+    with its machine code cached on disk; a node calls this at start-up so that the
+    first fault message does not pay it. Idempotent and cheap after the first call.
+    """
+    global _WARM
+    if _WARM:
+        return
+    i64, f64 = np.int64, np.float64
+    one = np.zeros(1, dtype=i64)
+    Q = np.zeros((1, 1))
+    R, p = fk_rp(
+        Q,
+        one,
+        one + 1,
+        np.ones(1, dtype=i64),
+        np.eye(3)[None].copy(),
+        np.zeros((1, 3)),
+        np.array([[0.0, 0.0, 1.0]]),
+        one,
+        2,
+    )
+    Rw, Cw = primitive_poses(R, p, one + 1, np.eye(3)[None].copy(), np.zeros((1, 3)))
+    h = np.full((1, 3), 0.1)
+    tables = (
+        h,
+        np.full(1, 0.2),
+        one,
+        one + 1,
+        np.zeros((1, 3)),
+        np.full(1, 0.2),
+        np.zeros((1, 3)),
+        h,
+        np.zeros((1, 1), dtype=i64),
+        np.ones(1, dtype=np.bool_),
+        np.eye(3)[None].copy(),
+        np.array([[0.0, 0.0, 0.1]]),
+        h,
+        np.ones(1, dtype=i64) * CYLINDER,
+        np.zeros(0, dtype=i64),
+        np.zeros(0, dtype=i64),
+        np.zeros(0, dtype=np.bool_),
+        f64(1e-9),
+        f64(1e-6),
+    )
+    broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), *tables)
+    check_batch(
+        np.zeros((2, 1)),
+        one,
+        one + 1,
+        np.ones(1, dtype=i64),
+        np.eye(3)[None].copy(),
+        np.zeros((1, 3)),
+        np.array([[0.0, 0.0, 1.0]]),
+        one,
+        2,
+        one + 1,
+        np.eye(3)[None].copy(),
+        np.zeros((1, 3)),
+        *tables,
+        2,
+    )
+    within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
+    cheapest_motions(
+        np.zeros(2),
+        np.zeros(2),
+        one,
+        one + 1,
+        np.ones(1),
+        np.ones(1, dtype=np.bool_),
+        np.ones(2, dtype=np.bool_),
+        0,
+        1,
+        1,
+    )
+    masked_dijkstra(
+        np.array([0, 1, 2], dtype=i64),
+        np.array([1, 0], dtype=i64),
+        np.ones(2),
+        np.zeros(2, dtype=i64),
+        np.ones(2, dtype=np.bool_),
+        np.ones(1, dtype=np.bool_),
+        i64(0),
+        i64(-1),
+        np.zeros(2),
+        f64(0.0),
+    )
+    _WARM = True

@@ -1,0 +1,603 @@
+"""Compiled (numba) kernels: forward kinematics, the collision broad phase, and the
+the check of a whole batch on threads.
+
+A batch of one state through numpy costs a few hundred microseconds of array
+overhead (forward kinematics alone runs two small products per joint), and recovery
+and the OMPL planners check many small batches. These kernels do the same arithmetic
+per state in compiled loops: forward kinematics over the joint table, primitive
+poses, and the conservative filters and exact box–box tests of
+:class:`~mpv_planner.collision.checker.CollisionChecker`. Pairs with a cylinder or a sphere
+that no separating axis of their true shapes splits are returned as index lists for
+FCL. :func:`check_batch` runs all three for a large batch on numba's threads
+(``parallel=True``), block by block, and leaves the states that need FCL undecided.
+
+Compiled once per machine (``cache=True`` keeps the machine code next to this file)
+and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
+while a check does.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit, prange
+from numba.typed import List
+
+from mpv_planner.kernels.codes import BOX, COLLIDING, CYLINDER, FREE, SPHERE, UNDECIDED  # noqa: F401
+from mpv_planner.kernels.codes import OPTS as _OPTS
+from mpv_planner.kernels.codes import TRIPLE as _TRIPLE
+from mpv_planner.kernels.kinematics import _fk_state, _primitive_state
+
+
+@njit(inline="always", **_OPTS)
+def _obb_overlap(Ra, ca, ha, Rb, cb, hb, margin, R, A, t):
+    """Separating-axis test of two oriented boxes (Gottschalk et al., OBBTree, 1996).
+
+    False when one of the 15 axes separates the boxes by more than ``margin``.
+    ``R``, ``A`` (3, 3) and ``t`` (3,) are scratch space (allocating them per call
+    would cost more than the test).
+    """
+    d0 = cb[0] - ca[0]
+    d1 = cb[1] - ca[1]
+    d2 = cb[2] - ca[2]
+    for i in range(3):
+        t[i] = Ra[0, i] * d0 + Ra[1, i] * d1 + Ra[2, i] * d2
+        for j in range(3):
+            R[i, j] = Ra[0, i] * Rb[0, j] + Ra[1, i] * Rb[1, j] + Ra[2, i] * Rb[2, j]
+            A[i, j] = abs(R[i, j]) + 1e-9
+    for i in range(3):
+        if abs(t[i]) > ha[i] + A[i, 0] * hb[0] + A[i, 1] * hb[1] + A[i, 2] * hb[2] + margin:
+            return False
+    for j in range(3):
+        tb = t[0] * R[0, j] + t[1] * R[1, j] + t[2] * R[2, j]
+        if abs(tb) > ha[0] * A[0, j] + ha[1] * A[1, j] + ha[2] * A[2, j] + hb[j] + margin:
+            return False
+    for i in range(3):
+        i1 = (i + 1) % 3
+        i2 = (i + 2) % 3
+        for j in range(3):
+            j1 = (j + 1) % 3
+            j2 = (j + 2) % 3
+            lhs = abs(t[i2] * R[i1, j] - t[i1] * R[i2, j])
+            rhs = ha[i1] * A[i2, j] + ha[i2] * A[i1, j] + hb[j1] * A[i, j2] + hb[j2] * A[i, j1] + margin
+            if lhs > rhs:
+                return False
+    return True
+
+
+@njit(inline="always", **_OPTS)
+def _sphere_reaches_box(c, r, Rb, cb, hb):
+    """Whether a sphere (centre c, radius r) reaches the oriented box (Rb, cb, hb)."""
+    d0 = c[0] - cb[0]
+    d1 = c[1] - cb[1]
+    d2 = c[2] - cb[2]
+    acc = 0.0
+    for i in range(3):
+        x = abs(Rb[0, i] * d0 + Rb[1, i] * d1 + Rb[2, i] * d2) - hb[i]
+        if x > 0.0:
+            acc += x * x
+    return acc <= r * r
+
+
+@njit(**_OPTS)
+def _support_radius(shape, R, h, nx, ny, nz):
+    """Half-width of a shape's projection on the unit direction n (its support value).
+
+    Exact for the three shapes: a box projects to sum_i h_i |n . R_i|; a cylinder of
+    radius r and half length l about axis a to r sqrt(1 - (n . a)^2) + l |n . a|; a
+    sphere to r.
+    """
+    if shape == SPHERE:
+        return h[0]
+    if shape == CYLINDER:
+        c = abs(R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
+        return h[0] * np.sqrt(max(0.0, 1.0 - c * c)) + h[2] * c
+    return (
+        h[0] * abs(R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz)
+        + h[1] * abs(R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz)
+        + h[2] * abs(R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
+    )
+
+
+@njit(**_OPTS)
+def _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, nx, ny, nz, margin):
+    """Whether the direction n (any length) separates shape a from shape b (centre b -
+    centre a = d) by more than ``margin``."""
+    nn = nx * nx + ny * ny + nz * nz
+    if nn < 1e-18:
+        return False
+    inv = 1.0 / np.sqrt(nn)
+    nx *= inv
+    ny *= inv
+    nz *= inv
+    return (
+        abs(dx * nx + dy * ny + dz * nz)
+        > _support_radius(sa, Ra, ha, nx, ny, nz) + _support_radius(sb, Rb, hb, nx, ny, nz) + margin
+    )
+
+
+@njit(**_OPTS)
+def _separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, margin):
+    """A conservative disjointness proof for two convex shapes of any kind.
+
+    Tries the candidate axes a separating plane of boxes, cylinders and spheres
+    usually has: the centre line, each shape's axes, their pairwise cross products,
+    and the centre line made perpendicular to each cylinder's axis. True means
+    disjoint (a plane separates them); False means undecided (FCL decides).
+    """
+    dx = cb[0] - ca[0]
+    dy = cb[1] - ca[1]
+    dz = cb[2] - ca[2]
+    if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, dx, dy, dz, margin):
+        return True
+    for i in range(3):
+        if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, Ra[0, i], Ra[1, i], Ra[2, i], margin):
+            return True
+        if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, Rb[0, i], Rb[1, i], Rb[2, i], margin):
+            return True
+    for i in range(3):
+        for j in range(3):
+            nx = Ra[1, i] * Rb[2, j] - Ra[2, i] * Rb[1, j]
+            ny = Ra[2, i] * Rb[0, j] - Ra[0, i] * Rb[2, j]
+            nz = Ra[0, i] * Rb[1, j] - Ra[1, i] * Rb[0, j]
+            if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, nx, ny, nz, margin):
+                return True
+    for side in range(2):
+        if (sa if side == 0 else sb) != CYLINDER:
+            continue
+        R = Ra if side == 0 else Rb
+        t = dx * R[0, 2] + dy * R[1, 2] + dz * R[2, 2]
+        if _separated_on(
+            sa, Ra, ha, sb, Rb, hb, dx, dy, dz, dx - t * R[0, 2], dy - t * R[1, 2], dz - t * R[2, 2], margin
+        ):
+            return True
+    return False
+
+
+@njit(**_OPTS)
+def _broad_range(
+    lo,
+    hi,
+    todo,
+    RL,
+    pL,
+    Rw,
+    Cw,
+    prim_half,
+    prim_radius,
+    prim_shape,
+    glinks,
+    glink_c,
+    glink_r,
+    glink_box_c,
+    glink_box_h,
+    glink_prims,
+    glink_world,
+    obs_R,
+    obs_c,
+    obs_half,
+    obs_shape,
+    lp_ga,
+    lp_gb,
+    lp_active,
+    margin,
+    sat_margin,
+    world,
+    pairs,
+    collect,
+    status,
+):
+    """The broad phase of states ``lo .. hi - 1`` with ``todo`` set (see :func:`broad_phase`).
+
+    Writes ``status[s]``: ``FREE``, ``COLLIDING`` or ``UNDECIDED`` (pairs left that only
+    FCL decides, no exact collision found). With ``collect`` those pairs are appended
+    to ``world`` and ``pairs`` (and dropped again for a state that turns out
+    colliding); without, a state stops undecided at its first such pair (a caller
+    collects them in a second pass). One call per range, not per state: a call passes
+    some thirty arrays, which costs a youBot state's whole broad phase.
+
+    Returns:
+        The number of exact box–box tests.
+    """
+    G = glinks.shape[0]
+    O = obs_R.shape[0]
+    K = lp_ga.shape[0]
+    W = glink_prims.shape[1]
+    exact = 0
+    Cl = np.empty((G, 3))
+    sR = np.empty((3, 3))
+    sA = np.empty((3, 3))
+    st = np.empty(3)
+    near_a = np.empty(W, dtype=np.int64)
+    near_b = np.empty(W, dtype=np.int64)
+    ca = np.empty(3)
+    cb = np.empty(3)
+    for s in range(lo, hi):
+        if not todo[s]:
+            continue
+        nw = len(world)
+        npairs = len(pairs)
+        for g in range(G):
+            li = glinks[g]
+            for r in range(3):
+                Cl[g, r] = (
+                    pL[s, li, r]
+                    + RL[s, li, r, 0] * glink_c[g, 0]
+                    + RL[s, li, r, 1] * glink_c[g, 1]
+                    + RL[s, li, r, 2] * glink_c[g, 2]
+                )
+        hit = False
+        pending = False  # a pair left for FCL
+        stop = False  # hit, or pending without collect
+        # ---- robot against the world
+        for g in range(G):
+            if stop:
+                break
+            if not glink_world[g]:
+                continue
+            for o in range(O):
+                if stop:
+                    break
+                if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                    continue
+                for w in range(W):
+                    m = glink_prims[g, w]
+                    if m < 0:
+                        break
+                    if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                        continue
+                    if not _obb_overlap(
+                        Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], sat_margin, sR, sA, st
+                    ):
+                        continue
+                    if prim_shape[m] == BOX and obs_shape[o] == BOX:
+                        exact += 1
+                        if _obb_overlap(
+                            Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0, sR, sA, st
+                        ):
+                            hit = stop = True
+                            break
+                    elif not _separating_axis_found(
+                        prim_shape[m],
+                        Rw[s, m],
+                        Cw[s, m],
+                        prim_half[m],
+                        obs_shape[o],
+                        obs_R[o],
+                        obs_c[o],
+                        obs_half[o],
+                        sat_margin,
+                    ):
+                        pending = True
+                        if not collect:
+                            stop = True
+                            break
+                        world.append((s, m, o))
+        # ---- self-collision
+        for k in range(K):
+            if stop:
+                break
+            if not lp_active[k]:
+                continue
+            ga = lp_ga[k]
+            gb = lp_gb[k]
+            dx = Cl[ga, 0] - Cl[gb, 0]
+            dy = Cl[ga, 1] - Cl[gb, 1]
+            dz = Cl[ga, 2] - Cl[gb, 2]
+            reach = glink_r[ga] + glink_r[gb] + margin
+            if dx * dx + dy * dy + dz * dz > reach * reach:
+                continue
+            la = glinks[ga]
+            lb = glinks[gb]
+            Ra = RL[s, la]
+            Rb = RL[s, lb]
+            for r in range(3):
+                ca[r] = (
+                    pL[s, la, r]
+                    + Ra[r, 0] * glink_box_c[ga, 0]
+                    + Ra[r, 1] * glink_box_c[ga, 1]
+                    + Ra[r, 2] * glink_box_c[ga, 2]
+                )
+                cb[r] = (
+                    pL[s, lb, r]
+                    + Rb[r, 0] * glink_box_c[gb, 0]
+                    + Rb[r, 1] * glink_box_c[gb, 1]
+                    + Rb[r, 2] * glink_box_c[gb, 2]
+                )
+            if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
+                continue
+            # primitives of each link that reach the other link's box, then their pairs
+            # (the two loops are written out: as one inlined helper they
+            # measured 4-10% slower on the PR2, and this is the innermost hot path)
+            na = 0
+            for w in range(W):
+                a = glink_prims[ga, w]
+                if a < 0:
+                    break
+                if _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
+                    near_a[na] = a
+                    na += 1
+            if na == 0:
+                continue
+            nb = 0
+            for w in range(W):
+                b = glink_prims[gb, w]
+                if b < 0:
+                    break
+                if _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
+                    near_b[nb] = b
+                    nb += 1
+            for ia in range(na):
+                if stop:
+                    break
+                a = near_a[ia]
+                for ib in range(nb):
+                    b = near_b[ib]
+                    dx = Cw[s, a, 0] - Cw[s, b, 0]
+                    dy = Cw[s, a, 1] - Cw[s, b, 1]
+                    dz = Cw[s, a, 2] - Cw[s, b, 2]
+                    reach = prim_radius[a] + prim_radius[b] + margin
+                    if dx * dx + dy * dy + dz * dz > reach * reach:
+                        continue
+                    # each one's sphere against the other's box: a few operations that
+                    # spare most pairs the 15-axis test
+                    if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rw[s, b], Cw[s, b], prim_half[b]):
+                        continue
+                    if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Rw[s, a], Cw[s, a], prim_half[a]):
+                        continue
+                    if not _obb_overlap(
+                        Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], sat_margin, sR, sA, st
+                    ):
+                        continue
+                    if prim_shape[a] == BOX and prim_shape[b] == BOX:
+                        exact += 1
+                        if _obb_overlap(
+                            Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0, sR, sA, st
+                        ):
+                            hit = stop = True
+                            break
+                    elif not _separating_axis_found(
+                        prim_shape[a],
+                        Rw[s, a],
+                        Cw[s, a],
+                        prim_half[a],
+                        prim_shape[b],
+                        Rw[s, b],
+                        Cw[s, b],
+                        prim_half[b],
+                        sat_margin,
+                    ):
+                        pending = True
+                        if not collect:
+                            stop = True
+                            break
+                        pairs.append((s, a, b))
+        if hit:
+            status[s] = COLLIDING
+            # an exact collision decides the state: FCL need not see its pairs
+            while len(world) > nw:
+                world.pop()
+            while len(pairs) > npairs:
+                pairs.pop()
+        else:
+            status[s] = UNDECIDED if pending else FREE
+    return exact
+
+
+@njit(**_OPTS)
+def broad_phase(
+    RL,
+    pL,
+    Rw,
+    Cw,
+    todo,
+    prim_half,
+    prim_radius,
+    prim_shape,
+    glinks,
+    glink_c,
+    glink_r,
+    glink_box_c,
+    glink_box_h,
+    glink_prims,
+    glink_world,
+    obs_R,
+    obs_c,
+    obs_half,
+    obs_shape,
+    lp_ga,
+    lp_gb,
+    lp_active,
+    margin,
+    sat_margin,
+):
+    """Collision verdicts of a batch, up to the pairs only FCL can decide.
+
+    For each state (``todo`` True): robot links against obstacles (link sphere against
+    the obstacle's box, then each primitive's sphere against it, then the separating
+    axis test of the two boxes), then the link pairs checked for self-collision (link
+    spheres, link boxes, each primitive's sphere against the other link's box, then
+    the pairs of the primitives that reach it: spheres, sphere against box, boxes).
+    Every primitive pair of a checked link pair is a checked pair (the allowed set is
+    per link pair). A surviving pair of two boxes is decided exactly by the
+    separating-axis test without margin; any other surviving pair is tried on the
+    separating axes of its true shapes (:func:`_separating_axis_found`) and returned
+    for FCL when none separates. A state stops at its first exact collision.
+
+    Returns:
+        ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
+        primitive, obstacle) and (M, 3) rows (state, primitive a, primitive b) for FCL;
+        the number of exact box–box tests.
+
+    Notes:
+        O(B (G O + K)) for G geometry links, O obstacles and K link pairs, plus the
+        primitive pairs of the links that are near; every filter is conservative (a
+        primitive lies inside its bounding sphere and its box), so no colliding pair
+        is dropped.
+    """
+    B = RL.shape[0]
+    world = List.empty_list(_TRIPLE)
+    pairs = List.empty_list(_TRIPLE)
+    status = np.zeros(B, dtype=np.int8)
+    exact = _broad_range(
+        0,
+        B,
+        todo,
+        RL,
+        pL,
+        Rw,
+        Cw,
+        prim_half,
+        prim_radius,
+        prim_shape,
+        glinks,
+        glink_c,
+        glink_r,
+        glink_box_c,
+        glink_box_h,
+        glink_prims,
+        glink_world,
+        obs_R,
+        obs_c,
+        obs_half,
+        obs_shape,
+        lp_ga,
+        lp_gb,
+        lp_active,
+        margin,
+        sat_margin,
+        world,
+        pairs,
+        True,
+        status,
+    )
+    colliding = status == COLLIDING
+    world_arr = np.empty((len(world), 3), dtype=np.int64)
+    for i in range(len(world)):
+        world_arr[i, 0], world_arr[i, 1], world_arr[i, 2] = world[i]
+    pair_arr = np.empty((len(pairs), 3), dtype=np.int64)
+    for i in range(len(pairs)):
+        pair_arr[i, 0], pair_arr[i, 1], pair_arr[i, 2] = pairs[i]
+    return colliding, world_arr, pair_arr, exact
+
+
+_BLOCK = 32
+"""States whose poses :func:`check_batch` keeps at once per thread: small enough to stay
+in cache (the PR2's 32 states of link and primitive poses are 0.7 MB), large enough
+that the broad phase's call overhead is spread over many states."""
+
+
+@njit(parallel=True, **_OPTS)
+def check_batch(
+    Q,
+    parent,
+    child,
+    kind,
+    jR,
+    jp,
+    axis,
+    qidx,
+    n_links,
+    link,
+    oR,
+    op,
+    prim_half,
+    prim_radius,
+    prim_shape,
+    glinks,
+    glink_c,
+    glink_r,
+    glink_box_c,
+    glink_box_h,
+    glink_prims,
+    glink_world,
+    obs_R,
+    obs_c,
+    obs_half,
+    obs_shape,
+    lp_ga,
+    lp_gb,
+    lp_active,
+    margin,
+    sat_margin,
+    n_chunks,
+):
+    """Forward kinematics, primitive poses and broad phase of a large batch, on threads.
+
+    The batch is split into ``n_chunks`` contiguous chunks run in parallel (numba's
+    thread pool). Each chunk goes through its states in blocks of ``_BLOCK``, with the
+    block's link and primitive poses in buffers of its own: a batch's poses are never
+    held at once (4000 PR2 states would take 100 MB, and writing that much cost more
+    than the checks). Per state the arithmetic is that of :func:`fk_rp`,
+    :func:`primitive_poses` and :func:`broad_phase`. A state with a pair only FCL can
+    decide stops there as ``UNDECIDED``: the caller runs the serial kernels on those
+    few states to collect their pairs.
+
+    Returns:
+        ``(status, exact)``: (B,) int8 ``FREE`` / ``COLLIDING`` / ``UNDECIDED``, and the
+        number of exact box–box tests.
+
+    Notes:
+        O(B (J + P + G O + K)) work over ``n_chunks`` threads; one parallel launch
+        (20-30 µs on a small machine) per call, so small batches go through the serial
+        kernels.
+    """
+    B = Q.shape[0]
+    P = link.shape[0]
+    status = np.zeros(B, dtype=np.int8)
+    exact = np.zeros(n_chunks, dtype=np.int64)
+    size = (B + n_chunks - 1) // n_chunks
+    for c in prange(n_chunks):
+        lo = c * size
+        hi = min(B, (c + 1) * size)
+        R = np.zeros((_BLOCK, n_links, 3, 3))
+        p = np.zeros((_BLOCK, n_links, 3))
+        Rw = np.empty((_BLOCK, P, 3, 3))
+        Cw = np.empty((_BLOCK, P, 3))
+        todo = np.ones(_BLOCK, dtype=np.bool_)
+        part = np.zeros(_BLOCK, dtype=np.int8)
+        A = np.empty((3, 3))
+        Rot = np.empty((3, 3))
+        world = List.empty_list(_TRIPLE)
+        pairs = List.empty_list(_TRIPLE)
+        n = 0
+        for first in range(lo, hi, _BLOCK):
+            m = min(_BLOCK, hi - first)
+            block = Q[first : first + m]
+            for i in range(m):
+                _fk_state(i, block, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot)
+                _primitive_state(i, R, p, link, oR, op, Rw, Cw)
+            n += _broad_range(
+                0,
+                m,
+                todo,
+                R,
+                p,
+                Rw,
+                Cw,
+                prim_half,
+                prim_radius,
+                prim_shape,
+                glinks,
+                glink_c,
+                glink_r,
+                glink_box_c,
+                glink_box_h,
+                glink_prims,
+                glink_world,
+                obs_R,
+                obs_c,
+                obs_half,
+                obs_shape,
+                lp_ga,
+                lp_gb,
+                lp_active,
+                margin,
+                sat_margin,
+                world,
+                pairs,
+                False,
+                part,
+            )
+            status[first : first + m] = part[:m]
+        exact[c] = n
+    return status, exact.sum()

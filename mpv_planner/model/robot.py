@@ -1,0 +1,410 @@
+"""Robot model: joints, limits and primitive collision geometry from a URDF, with
+batched, compiled forward kinematics.
+
+yourdfpy parses the URDF; per-state FK through yourdfpy costs hundreds of
+microseconds, so :meth:`RobotModel.fk` evaluates the kinematic tree for a whole batch
+of configurations in one compiled call (:mod:`mpv_planner.kernels`), about a
+microsecond per state.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import math
+import os
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from mpv_planner import kernels
+from mpv_planner.model.errors import RobotModelError, UnknownJointError, unknown_name
+from mpv_planner.model.resources import ROBOT_NAMES, robot_path
+
+MOVABLE = ("revolute", "continuous", "prismatic")
+
+
+class Primitive(NamedTuple):
+    """One collision primitive attached to a link."""
+
+    link: int
+    """Index of the link in ``RobotModel.link_names``."""
+    shape: str
+    """``"box"``, ``"sphere"`` or ``"cylinder"``."""
+    size: tuple[float, ...]
+    """Box full extents (x, y, z) [m]; sphere (radius,) [m]; cylinder (radius, length) [m]."""
+    origin: np.ndarray
+    """Pose (4, 4) of the primitive in its link frame."""
+
+    @property
+    def bounding_radius(self) -> float:
+        """Radius of the sphere about the primitive's centre that contains it [m]."""
+        if self.shape == "sphere":
+            return self.size[0]
+        if self.shape == "box":
+            return 0.5 * math.sqrt(sum(s * s for s in self.size))
+        r, length = self.size
+        return math.sqrt(r * r + 0.25 * length * length)
+
+
+@dataclass(frozen=True)
+class _Joint:
+    name: str
+    kind: str
+    parent: int
+    child: int
+    R: np.ndarray  # origin rotation (3, 3)
+    p: np.ndarray  # origin translation (3,)
+    axis: np.ndarray  # unit axis (3,)
+    q_index: int  # index into the robot configuration, -1 for fixed
+
+
+class RobotModel:
+    """Kinematics and collision geometry of a robot described by a URDF.
+
+    Build one with :meth:`from_file`, :meth:`from_xml` or :meth:`from_name`.
+
+    Attributes:
+        name: robot name from the URDF.
+        joint_names: movable joints (revolute, continuous, prismatic) in URDF order.
+        lower, upper: position limits per movable joint [rad or m]; continuous joints
+            get [-pi, pi].
+        continuous: True where the joint is continuous (wrapped, no limits).
+        velocity_limits: per movable joint [rad/s or m/s].
+        link_names: every link, in kinematic (breadth-first) order; index 0 is the root.
+        primitives: collision primitives of all links.
+        urdf_xml: the URDF text the model was built from.
+        source: the file it came from, or ``None`` for XML given as a string.
+    """
+
+    def __init__(self, urdf_xml: str, source: str | None = None) -> None:
+        import yourdfpy  # deferred: parsing only
+
+        self.urdf_xml = urdf_xml
+        self.source = source
+        try:
+            urdf = yourdfpy.URDF.load(
+                # bytes: lxml refuses str input that carries an encoding declaration,
+                # which robot_description strings often do
+                io.BytesIO(urdf_xml.encode("utf-8")),
+                build_scene_graph=False,
+                load_meshes=False,
+                build_collision_scene_graph=False,
+            )
+        except Exception as e:  # yourdfpy raises many types (lxml, ValueError, ...)
+            raise RobotModelError(f"cannot parse URDF{' ' + source if source else ''}: {e}") from e
+        robot = urdf.robot
+        if robot is None or not robot.links:
+            raise RobotModelError(f"URDF{' ' + source if source else ''} has no links")
+        self.name = robot.name or "robot"
+        self._parse(robot)
+
+    # ------------------------------------------------------------------ construction
+    @classmethod
+    def from_file(cls, path: str | os.PathLike) -> RobotModel:
+        """Load a URDF file.
+
+        Raises:
+            RobotModelError: the file is missing or malformed.
+        """
+        p = Path(path)
+        try:
+            xml = p.read_text()
+        except OSError as e:
+            raise RobotModelError(f"cannot read URDF {p}: {e}") from e
+        return cls(xml, source=str(p.resolve()))
+
+    @classmethod
+    def from_xml(cls, xml: str) -> RobotModel:
+        """Parse URDF XML text (the ``robot_description`` parameter).
+
+        Raises:
+            RobotModelError: malformed XML or URDF.
+        """
+        if not isinstance(xml, str) or not xml.strip():
+            raise RobotModelError("robot_description is empty")
+        return cls(xml)
+
+    @classmethod
+    def from_name(cls, name: str) -> RobotModel:
+        """Load a bundled robot: one of ``planar_3dof``, ``youbot``, ``pr2``.
+
+        Raises:
+            RobotModelError: unknown name.
+        """
+        return cls.from_file(robot_path(name))
+
+    def _parse(self, robot) -> None:
+        links = [lk.name for lk in robot.links]
+        if len(set(links)) != len(links):
+            raise RobotModelError("URDF has duplicate link names")
+        children = {j.child for j in robot.joints}
+        roots = [lk for lk in links if lk not in children]
+        if len(roots) != 1:
+            raise RobotModelError(f"URDF must form one tree; root candidates: {roots}")
+        by_parent: dict[str, list] = {}
+        for j in robot.joints:
+            if j.parent not in links or j.child not in links:
+                raise RobotModelError(f"joint {j.name!r} connects unknown links {j.parent!r} -> {j.child!r}")
+            by_parent.setdefault(j.parent, []).append(j)
+        order = [roots[0]]
+        joints_bfs = []
+        i = 0
+        while i < len(order):
+            for j in by_parent.get(order[i], []):
+                order.append(j.child)
+                joints_bfs.append(j)
+            i += 1
+        if len(order) != len(links):
+            raise RobotModelError("URDF has links not connected to the root")
+        self.link_names = tuple(order)
+        self.root_link = order[0]
+        link_index = {n: k for k, n in enumerate(order)}
+
+        # movable joints in URDF document order (as yourdfpy's actuated joints)
+        movable = [j for j in robot.joints if j.type in MOVABLE and j.mimic is None]
+        mimics = [j.name for j in robot.joints if j.type in MOVABLE and j.mimic is not None]
+        if mimics:
+            raise RobotModelError(f"mimic joints are not supported (make them independent): {mimics}")
+        bad = [f"{j.name} ({j.type})" for j in robot.joints if j.type not in MOVABLE + ("fixed",)]
+        if bad:
+            raise RobotModelError(f"unsupported joint types (use revolute, continuous, prismatic, fixed): {bad}")
+        self.joint_names = tuple(j.name for j in movable)
+        q_index = {n: k for k, n in enumerate(self.joint_names)}
+        lower, upper, vel, cont = [], [], [], []
+        for j in movable:
+            lim = j.limit
+            if j.type == "continuous":
+                lo, hi = -math.pi, math.pi
+            else:
+                if lim is None or lim.lower is None or lim.upper is None:
+                    raise RobotModelError(f"joint {j.name!r} ({j.type}) needs <limit lower upper>")
+                lo, hi = float(lim.lower), float(lim.upper)
+                if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
+                    raise RobotModelError(f"joint {j.name!r} has invalid limits [{lo}, {hi}]")
+            v = float(lim.velocity) if lim is not None and lim.velocity else float("nan")
+            if not (math.isfinite(v) and v > 0):
+                raise RobotModelError(f"joint {j.name!r} needs a positive velocity limit, got {v}")
+            lower.append(lo)
+            upper.append(hi)
+            vel.append(v)
+            cont.append(j.type == "continuous")
+        self.lower = np.array(lower, dtype=float)
+        self.upper = np.array(upper, dtype=float)
+        self.velocity_limits = np.array(vel, dtype=float)
+        self.continuous = np.array(cont, dtype=bool)
+
+        self._joints: list[_Joint] = []
+        for j in joints_bfs:
+            T = np.eye(4) if j.origin is None else np.asarray(j.origin, dtype=float)
+            axis = np.array([1.0, 0.0, 0.0]) if j.axis is None else np.asarray(j.axis, dtype=float)
+            nrm = np.linalg.norm(axis)
+            if j.type in MOVABLE and not nrm > 0:
+                raise RobotModelError(f"joint {j.name!r} has a zero axis")
+            self._joints.append(
+                _Joint(
+                    name=j.name,
+                    kind=j.type,
+                    parent=link_index[j.parent],
+                    child=link_index[j.child],
+                    R=T[:3, :3].copy(),
+                    p=T[:3, 3].copy(),
+                    axis=axis / (nrm if nrm > 0 else 1.0),
+                    q_index=q_index.get(j.name, -1),
+                )
+            )
+        self._parent_link = {jt.child: jt.parent for jt in self._joints}
+
+        prims: list[Primitive] = []
+        for lk in robot.links:
+            for c in lk.collisions:
+                g = c.geometry
+                origin = np.eye(4) if c.origin is None else np.asarray(c.origin, dtype=float)
+                if g.box is not None:
+                    shape, size = "box", tuple(float(s) for s in g.box.size)
+                elif g.sphere is not None:
+                    shape, size = "sphere", (float(g.sphere.radius),)
+                elif g.cylinder is not None:
+                    shape, size = "cylinder", (float(g.cylinder.radius), float(g.cylinder.length))
+                else:
+                    raise RobotModelError(
+                        f"link {lk.name!r}: only box, sphere and cylinder collision geometry is supported"
+                    )
+                if any(not (math.isfinite(s) and s > 0) for s in size):
+                    raise RobotModelError(f"link {lk.name!r}: collision sizes must be positive, got {size}")
+                prims.append(Primitive(link_index[lk.name], shape, size, origin))
+        self.primitives = tuple(prims)
+
+    # ------------------------------------------------------------------ properties
+    @property
+    def dof(self) -> int:
+        """Number of movable joints."""
+        return len(self.joint_names)
+
+    @cached_property
+    def digest(self) -> str:
+        """SHA-256 of the URDF text (identifies the model in cache keys)."""
+        return hashlib.sha256(self.urdf_xml.encode()).hexdigest()
+
+    def joint_index(self, name: str) -> int:
+        """Index of a movable joint.
+
+        Raises:
+            UnknownJointError: not a movable joint of this robot.
+        """
+        try:
+            return self.joint_names.index(name)
+        except ValueError:
+            raise UnknownJointError(unknown_name("joint", name, self.joint_names)) from None
+
+    def link_index(self, name: str) -> int:
+        """Index of a link.
+
+        Raises:
+            RobotModelError: unknown link (message lists the links).
+        """
+        try:
+            return self.link_names.index(name)
+        except ValueError:
+            raise RobotModelError(unknown_name("link", name, self.link_names)) from None
+
+    @cached_property
+    def adjacent_links(self) -> frozenset[tuple[int, int]]:
+        """Pairs (i < j) of links with geometry that touch through a joint.
+
+        As MoveIt's setup assistant does, links without geometry are skipped: a link is
+        adjacent to its nearest ancestor that has geometry.
+        """
+        has_geom = {p.link for p in self.primitives}
+        pairs = set()
+        for child in range(1, len(self.link_names)):
+            if child not in has_geom:
+                continue
+            a = self._parent_link.get(child)
+            while a is not None and a not in has_geom:
+                a = self._parent_link.get(a)
+            if a is not None:
+                pairs.add((min(a, child), max(a, child)))
+        return frozenset(pairs)
+
+    @cached_property
+    def link_joints(self) -> tuple[frozenset[str], ...]:
+        """Per link (by index), the movable joints on its path from the root: the joints
+        that move it relative to the root frame."""
+        by_child = {jt.child: jt for jt in self._joints}
+        out: list[frozenset[str]] = []
+        for link in range(len(self.link_names)):
+            names = set()
+            while link in by_child:
+                jt = by_child[link]
+                if jt.kind in MOVABLE:
+                    names.add(jt.name)
+                link = jt.parent
+            out.append(frozenset(names))
+        return tuple(out)
+
+    def default_configuration(self) -> np.ndarray:
+        """Zeros clipped into the joint limits."""
+        return np.clip(np.zeros(self.dof), self.lower, self.upper)
+
+    # ------------------------------------------------------------------ kinematics
+    def fk_rp(self, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Batched forward kinematics as rotations and positions.
+
+        Args:
+            Q: robot configurations, shape (B, dof) or (dof,).
+
+        Returns:
+            ``(R, p)`` with R of shape (B, L, 3, 3) and p of shape (B, L, 3): the pose of
+            every link (``link_names`` order) in the root frame.
+
+        Notes:
+            One compiled pass over the joints in breadth-first order per state
+            (:func:`kernels.fk_rp`): O(B L), about a microsecond per state and a few
+            microseconds per call.
+        """
+        Q = np.atleast_2d(np.asarray(Q, dtype=float))
+        if Q.ndim != 2 or Q.shape[-1] != self.dof:
+            raise RobotModelError(f"expected configurations with {self.dof} joints, got shape {Q.shape}")
+        return kernels.fk_rp(np.ascontiguousarray(Q), *self._fk_table, len(self.link_names))
+
+    @cached_property
+    def _fk_table(self) -> tuple[np.ndarray, ...]:
+        """The joint table :func:`kernels.fk_rp` walks (breadth-first joint order)."""
+        kinds = {"revolute": kernels.REVOLUTE, "continuous": kernels.REVOLUTE, "prismatic": kernels.PRISMATIC}
+        js = self._joints
+        return (
+            np.array([j.parent for j in js], dtype=np.int64),
+            np.array([j.child for j in js], dtype=np.int64),
+            np.array([kinds.get(j.kind, kernels.FIXED) for j in js], dtype=np.int64),
+            np.array([j.R for j in js], dtype=float).reshape(-1, 3, 3),
+            np.array([j.p for j in js], dtype=float).reshape(-1, 3),
+            np.array([j.axis for j in js], dtype=float).reshape(-1, 3),
+            np.array([max(j.q_index, 0) for j in js], dtype=np.int64),
+        )
+
+    def fk(self, Q: np.ndarray) -> np.ndarray:
+        """Batched forward kinematics as homogeneous transforms.
+
+        Args:
+            Q: robot configurations, shape (B, dof) or (dof,).
+
+        Returns:
+            Link poses in the root frame, shape (B, L, 4, 4), ``link_names`` order.
+        """
+        R, p = self.fk_rp(Q)
+        T = np.zeros(R.shape[:2] + (4, 4))
+        T[..., :3, :3] = R
+        T[..., :3, 3] = p
+        T[..., 3, 3] = 1.0
+        return T
+
+    def link_positions(self, Q: np.ndarray, link: str) -> np.ndarray:
+        """Positions (B, 3) of one link's origin for a batch of configurations."""
+        k = self.link_index(link)
+        return self.fk_rp(Q)[1][:, k]
+
+    @cached_property
+    def end_effector_link(self) -> str:
+        """A default end-effector link: the deepest link of the first (or only) chain.
+
+        Bundled robots name theirs ``tool_link`` (planar, youBot) and
+        ``r_gripper_tool_frame`` (PR2); those are preferred when present.
+        """
+        for name in ("tool_link", "r_gripper_tool_frame", "tool0", "ee_link"):
+            if name in self.link_names:
+                return name
+        return self.link_names[-1]
+
+    def primitive_poses(self, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World poses of every collision primitive: R (B, P, 3, 3), centre (B, P, 3)."""
+        R, p = self.fk_rp(Q)
+        return self._primitive_poses_from(R, p)
+
+    @cached_property
+    def _prim_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        links = np.array([pr.link for pr in self.primitives], dtype=np.int64)
+        oR = np.array([pr.origin[:3, :3] for pr in self.primitives], dtype=float).reshape(-1, 3, 3)
+        op = np.array([pr.origin[:3, 3] for pr in self.primitives], dtype=float).reshape(-1, 3)
+        return links, oR, op
+
+    def _primitive_poses_from(self, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return kernels.primitive_poses(R, p, *self._prim_arrays)
+
+
+def load_robot(name_or_path: str) -> RobotModel:
+    """A bundled robot by name, or a URDF file by path.
+
+    Raises:
+        RobotModelError: neither a bundled name nor a readable URDF.
+    """
+    if name_or_path in ROBOT_NAMES:
+        return RobotModel.from_name(name_or_path)
+    if os.path.exists(name_or_path):
+        return RobotModel.from_file(name_or_path)
+    raise RobotModelError(
+        f"unknown robot {name_or_path!r}: not a file and not a bundled robot ({', '.join(ROBOT_NAMES)})"
+    )

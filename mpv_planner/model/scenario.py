@@ -1,0 +1,337 @@
+"""Scenarios: robot, world, start, goal, planner settings and the ordered changes.
+
+A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
+
+    name: cluttered
+    description: ...
+    robot: planar_3dof            # bundled robot, or a URDF path relative to the file
+    world_frame: base_link        # the URDF root frame the obstacles are given in
+    planning_joints: [joint1, joint2, joint3]   # optional, default every movable joint
+    start: {joint1: 0.0, ...}     # a mapping over the planning joints, or a list
+    goal: {joint1: 2.5, ...}
+    obstacles:
+      - {name: a, type: box, size: [x, y, z], xyz: [...], rpy: [...]}
+      - {name: b, type: cylinder, radius: r, length: l, xyz: [...]}
+      - {name: c, type: sphere, radius: r, xyz: [...]}
+    planner: {seed: 1, samples: 1500, ...}      # PlannerSettings fields
+    changes:
+      - {add_obstacle: {name: ..., type: ..., ...}}
+      - {move_obstacle: {name: a, xyz: [...], rpy: [...]}}
+      - {remove_obstacle: {name: a}}
+      - {lock_joint: {joint: joint2, value: 0.3}}
+      - {limit_joint: {joint: j, lower: ..., upper: ...}}
+      - {query_time_limit: 10.0}
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import numpy as np
+import yaml
+
+from mpv_planner.model.changes import (
+    AddObstacle,
+    Change,
+    ClearJoint,
+    LimitJoint,
+    LockJoint,
+    MoveObstacle,
+    QueryTimeLimit,
+    RemoveObstacle,
+)
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import MpvError, ScenarioError
+from mpv_planner.model.resources import ROBOT_NAMES, SCENARIO_NAMES, scenario_path
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.world import Obstacle, World
+
+_TOP_KEYS = {
+    "name",
+    "description",
+    "robot",
+    "world_frame",
+    "planning_joints",
+    "start",
+    "goal",
+    "obstacles",
+    "planner",
+    "changes",
+}
+_REQUIRED = ("robot", "world_frame", "start", "goal")
+_OBSTACLE_KEYS = {"name", "type", "size", "radius", "length", "xyz", "rpy"}
+_CHANGE_KEYS = {
+    "add_obstacle": _OBSTACLE_KEYS,
+    "move_obstacle": {"name", "xyz", "rpy"},
+    "remove_obstacle": {"name"},
+    "lock_joint": {"joint", "value"},
+    "limit_joint": {"joint", "lower", "upper"},
+    "clear_joint": {"joint"},
+    "query_time_limit": None,
+}
+
+
+def obstacle_from_dict(d: Mapping[str, Any], where: str) -> Obstacle:
+    """An obstacle from its YAML/JSON form (DESIGN §6 ``obstacles`` entries).
+
+    Raises:
+        ScenarioError: missing or unknown key, or an invalid value, naming ``where``.
+    """
+    if not isinstance(d, Mapping):
+        raise ScenarioError(f"{where}: an obstacle must be a mapping, got {d!r}")
+    unknown = set(d) - _OBSTACLE_KEYS
+    if unknown:
+        raise ScenarioError(
+            f"{where}: unknown obstacle key {sorted(unknown)[0]!r}; valid keys: {', '.join(sorted(_OBSTACLE_KEYS))}"
+        )
+    for key in ("name", "type"):
+        if key not in d:
+            raise ScenarioError(f"{where}: obstacle is missing key {key!r}")
+    shape = d["type"]
+    try:
+        if shape == "box":
+            if "size" not in d:
+                raise ScenarioError(f"{where}: box obstacle {d['name']!r} is missing key 'size'")
+            size = tuple(d["size"])
+        elif shape == "sphere":
+            if "radius" not in d:
+                raise ScenarioError(f"{where}: sphere obstacle {d['name']!r} is missing key 'radius'")
+            size = (d["radius"],)
+        elif shape == "cylinder":
+            for key in ("radius", "length"):
+                if key not in d:
+                    raise ScenarioError(f"{where}: cylinder obstacle {d['name']!r} is missing key {key!r}")
+            size = (d["radius"], d["length"])
+        else:
+            raise ScenarioError(
+                f"{where}: obstacle {d['name']!r} has unknown type {shape!r}; valid types: box, sphere, cylinder"
+            )
+        return Obstacle(str(d["name"]), shape, size, tuple(d.get("xyz", (0, 0, 0))), tuple(d.get("rpy", (0, 0, 0))))
+    except ScenarioError:
+        raise
+    except (MpvError, TypeError, ValueError) as e:
+        raise ScenarioError(f"{where}: {e}") from e
+
+
+def _change_from_dict(d: Any, where: str) -> Change:
+    if not isinstance(d, Mapping) or len(d) != 1:
+        raise ScenarioError(
+            f"{where}: a change must be a mapping with one key out of {', '.join(_CHANGE_KEYS)}, got {d!r}"
+        )
+    ((kind, body),) = d.items()
+    if kind not in _CHANGE_KEYS:
+        raise ScenarioError(f"{where}: unknown change {kind!r}; valid changes: {', '.join(_CHANGE_KEYS)}")
+    if kind == "query_time_limit":
+        try:
+            return QueryTimeLimit(float(body))
+        except (MpvError, TypeError, ValueError) as e:
+            raise ScenarioError(f"{where}: query_time_limit: {e}") from e
+    if not isinstance(body, Mapping):
+        raise ScenarioError(f"{where}: {kind} takes a mapping, got {body!r}")
+    if kind == "add_obstacle":
+        return AddObstacle(obstacle_from_dict(body, f"{where} ({kind})"))
+    unknown = set(body) - _CHANGE_KEYS[kind]
+    if unknown:
+        raise ScenarioError(
+            f"{where}: {kind} has unknown key {sorted(unknown)[0]!r}; "
+            f"valid keys: {', '.join(sorted(_CHANGE_KEYS[kind]))}"
+        )
+    required = {
+        "move_obstacle": ("name", "xyz"),
+        "remove_obstacle": ("name",),
+        "lock_joint": ("joint",),
+        "limit_joint": ("joint", "lower", "upper"),
+        "clear_joint": ("joint",),
+    }[kind]
+    for key in required:
+        if key not in body:
+            raise ScenarioError(f"{where}: {kind} is missing key {key!r}")
+    try:
+        if kind == "move_obstacle":
+            rpy = body.get("rpy")
+            return MoveObstacle(
+                str(body["name"]),
+                tuple(float(x) for x in body["xyz"]),
+                None if rpy is None else tuple(float(x) for x in rpy),
+            )
+        if kind == "remove_obstacle":
+            return RemoveObstacle(str(body["name"]))
+        if kind == "lock_joint":
+            v = body.get("value")
+            return LockJoint(str(body["joint"]), None if v is None else float(v))
+        if kind == "limit_joint":
+            return LimitJoint(str(body["joint"]), float(body["lower"]), float(body["upper"]))
+        return ClearJoint(str(body["joint"]))
+    except (TypeError, ValueError) as e:
+        raise ScenarioError(f"{where}: {kind}: {e}") from e
+
+
+class ScenarioSetup(NamedTuple):
+    """Everything a scenario instantiates."""
+
+    robot: RobotModel
+    """The robot model."""
+    world: World
+    """The initial world."""
+    cspace: ConfigurationSpace
+    """The initial C-space (no faults)."""
+    start: np.ndarray
+    """Start, full configuration."""
+    goal: np.ndarray
+    """Goal, full configuration."""
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A parsed scenario file (see the module docstring for the format)."""
+
+    name: str
+    """Scenario name."""
+    path: Path
+    """File it was read from."""
+    description: str
+    """Free text."""
+    robot: str
+    """Bundled robot name or URDF path (absolute)."""
+    world_frame: str
+    """Frame of the obstacles (the URDF root link)."""
+    planning_joints: tuple[str, ...] | None
+    """Planning joints; None for every movable joint."""
+    start: Mapping[str, float] | tuple[float, ...]
+    """Start configuration as given."""
+    goal: Mapping[str, float] | tuple[float, ...]
+    """Goal configuration as given."""
+    obstacles: tuple[Obstacle, ...]
+    """Initial obstacles."""
+    settings: PlannerSettings
+    """Planner settings."""
+    changes: tuple[Change, ...]
+    """Ordered changes of the C-space."""
+
+    @property
+    def urdf_path(self) -> Path:
+        """Path of the URDF file used."""
+        from mpv_planner.model.resources import robot_path
+
+        return robot_path(self.robot) if self.robot in ROBOT_NAMES else Path(self.robot)
+
+    def load_robot(self) -> RobotModel:
+        """The scenario's robot model."""
+        return RobotModel.from_file(self.urdf_path)
+
+    def setup(self, robot: RobotModel | None = None) -> ScenarioSetup:
+        """Instantiate robot, world, C-space, start and goal.
+
+        Raises:
+            ScenarioError: unknown joints, a wrong frame, or an out-of-limits start/goal.
+        """
+        robot = robot or self.load_robot()
+        if self.world_frame != robot.root_link:
+            raise ScenarioError(
+                f"{self.path}: world_frame {self.world_frame!r} must be the URDF root link {robot.root_link!r}"
+            )
+        try:
+            cspace = ConfigurationSpace.from_robot(robot, self.planning_joints)
+            start = self._vector(cspace, self.start, "start")
+            goal = self._vector(cspace, self.goal, "goal")
+            for what, q in (("start", start), ("goal", goal)):
+                bad = cspace.out_of_bounds_joints(q)
+                if bad:
+                    raise ScenarioError(f"{what} is outside the joint limits of {bad}")
+            cspace = ConfigurationSpace.from_robot(robot, self.planning_joints, reference=cspace.to_robot(start))
+        except ScenarioError as e:
+            raise ScenarioError(f"{self.path}: {e}") from e
+        except MpvError as e:
+            raise ScenarioError(f"{self.path}: {e}") from e
+        world = World.from_obstacles(self.obstacles, frame=self.world_frame)
+        return ScenarioSetup(robot, world, cspace, start, goal)
+
+    @staticmethod
+    def _vector(cspace: ConfigurationSpace, value, what: str) -> np.ndarray:
+        if isinstance(value, Mapping):
+            return cspace.from_mapping(value, default=cspace.from_robot_configuration(cspace.reference))
+        arr = np.asarray(value, dtype=float)
+        return cspace.check_full(arr, what)
+
+
+def load_scenario(name_or_file: str | Path) -> Scenario:
+    """Read a bundled scenario by name (``cluttered``, ``pick_and_place``,
+    ``object_displacement``) or a scenario YAML file.
+
+    Raises:
+        ScenarioError: unreadable file, bad YAML, a missing or unknown key, or an invalid
+            value; the message names the key and the file.
+    """
+    path = scenario_path(str(name_or_file))
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as e:
+        raise ScenarioError(f"cannot read scenario {path}: {e}") from e
+    except yaml.YAMLError as e:
+        raise ScenarioError(f"{path}: invalid YAML: {e}") from e
+    if not isinstance(data, Mapping):
+        raise ScenarioError(f"{path}: a scenario must be a YAML mapping")
+    unknown = set(data) - _TOP_KEYS
+    if unknown:
+        raise ScenarioError(f"{path}: unknown key {sorted(unknown)[0]!r}; valid keys: {', '.join(sorted(_TOP_KEYS))}")
+    for key in _REQUIRED:
+        if key not in data:
+            raise ScenarioError(f"{path}: missing key {key!r}")
+    robot = str(data["robot"])
+    if robot not in ROBOT_NAMES:
+        rp = (path.parent / robot).resolve()
+        if not rp.exists():
+            raise ScenarioError(
+                f"{path}: key 'robot': {robot!r} is neither a bundled robot ({', '.join(ROBOT_NAMES)}) nor a URDF file"
+            )
+        robot = str(rp)
+    for key in ("start", "goal"):
+        v = data[key]
+        if not isinstance(v, (Mapping, list)):
+            raise ScenarioError(f"{path}: key {key!r} must be a mapping joint -> value or a list, got {v!r}")
+    pj = data.get("planning_joints")
+    if pj is not None and not (isinstance(pj, list) and all(isinstance(j, str) for j in pj)):
+        raise ScenarioError(f"{path}: key 'planning_joints' must be a list of joint names")
+    obstacles = data.get("obstacles") or []
+    if not isinstance(obstacles, list):
+        raise ScenarioError(f"{path}: key 'obstacles' must be a list")
+    obs = tuple(obstacle_from_dict(o, f"{path}: obstacles[{i}]") for i, o in enumerate(obstacles))
+    names = [o.name for o in obs]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise ScenarioError(f"{path}: key 'obstacles': duplicate obstacle name {dup[0]!r}")
+    planner = data.get("planner") or {}
+    if not isinstance(planner, Mapping):
+        raise ScenarioError(f"{path}: key 'planner' must be a mapping")
+    try:
+        settings = PlannerSettings.from_dict(planner, where=f"{path}: key 'planner'")
+    except MpvError as e:
+        raise ScenarioError(str(e)) from e
+    changes = data.get("changes") or []
+    if not isinstance(changes, list):
+        raise ScenarioError(f"{path}: key 'changes' must be a list")
+    ch = tuple(_change_from_dict(c, f"{path}: changes[{i}]") for i, c in enumerate(changes))
+    start = data["start"] if isinstance(data["start"], Mapping) else tuple(data["start"])
+    goal = data["goal"] if isinstance(data["goal"], Mapping) else tuple(data["goal"])
+    return Scenario(
+        name=str(data.get("name", path.stem)),
+        path=path,
+        description=str(data.get("description", "")),
+        robot=robot,
+        world_frame=str(data["world_frame"]),
+        planning_joints=None if pj is None else tuple(pj),
+        start=start,
+        goal=goal,
+        obstacles=obs,
+        settings=settings,
+        changes=ch,
+    )
+
+
+def all_scenarios() -> list[Scenario]:
+    """Every bundled scenario, in table order."""
+    return [load_scenario(n) for n in SCENARIO_NAMES]

@@ -1,0 +1,464 @@
+"""The MPV planner facade: rank once, apply changes, recover fast.
+
+>>> planner = MPVPlanner(robot, world, cspace, settings)
+>>> planner.rank(start, goal)          # roadmap, topology, diverse paths, Algorithm 1
+>>> planner.apply([LockJoint("joint2", 0.3), AddObstacle(...)])
+>>> result = planner.recover()         # Algorithm 2, valid in the changed C-space
+
+The planner never imports rclpy; the ROS node and the CLI drive it.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.changes import Change, apply_changes
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import PlanningError, RoadmapError
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.world import World
+from mpv_planner.planning.diverse import DiverseSettings, coarsely_diverse_paths
+from mpv_planner.planning.graph import csr_graph, path_edges
+from mpv_planner.planning.ranking import RankedPaths, rank_paths
+from mpv_planner.planning.recovery import RankedSet, RecoveryResult, recover
+from mpv_planner.planning.roadmap import Roadmap, kdtree_coordinates, roadmap_key
+from mpv_planner.planning.topology import critical_points, morse_function, topology_graph
+
+_CLEARANCE_CAP = 10.0  # [m] stand-in for "no obstacle in range" (f must be finite)
+
+
+@dataclass(frozen=True)
+class RankResult:
+    """What :meth:`MPVPlanner.rank` built and how long it took."""
+
+    roadmap_nodes: int
+    """Nodes of the PRM roadmap G (start and goal included)."""
+    roadmap_edges: int
+    """Valid edges of G."""
+    topology_nodes: int
+    """Vertices left by the strong collapse (T)."""
+    critical_points: int
+    """Persistent local minima of the Morse function (M)."""
+    diverse_paths: int
+    """Coarsely diverse paths found (|P|)."""
+    ranked_paths: int
+    """Ranked paths (|R|)."""
+    initial_cost: float
+    """Cost of the top-ranked path [rad]."""
+    initial_nodes: int
+    """Nodes of the top-ranked path."""
+    cost_range: tuple[float, float]
+    """Min and max cost over the ranked paths [rad] (Table I)."""
+    nodes_range: tuple[int, int]
+    """Min and max nodes over the ranked paths (Table I)."""
+    edges_range: tuple[int, int]
+    """Min and max edges over the ranked paths (Table I)."""
+    roadmap_time_s: float
+    """Roadmap construction [s]."""
+    topology_time_s: float
+    """Strong collapse, clearance and critical points [s]."""
+    diverse_time_s: float
+    """Diverse path extraction [s]."""
+    ranking_time_s: float
+    """Algorithm 1 ranking [s]."""
+    time_s: float
+    """Total [s]."""
+    checks: int
+    """States checked by the collision checker."""
+    from_cache: bool = False
+    """Whether the ranking was loaded from a saved file."""
+
+    def as_dict(self) -> dict:
+        """Fields as a JSON-ready dict."""
+        from dataclasses import asdict
+
+        d = asdict(self)
+        d["cost_range"] = list(self.cost_range)
+        d["nodes_range"] = list(self.nodes_range)
+        d["edges_range"] = list(self.edges_range)
+        return d
+
+
+def _connected(roadmap: Roadmap, a: int, b: int) -> bool:
+    """Whether nodes ``a`` and ``b`` are in one connected component of the roadmap."""
+    graph = csr_graph(roadmap.n_nodes, roadmap.edges, np.maximum(roadmap.lengths, 1e-12))
+    _, labels = connected_components(graph, directed=False)
+    return bool(labels[a] == labels[b])
+
+
+class MPVPlanner:
+    """Minimal Path Violation planner over one robot, world and C-space.
+
+    Args:
+        robot: the robot model.
+        world: the initial world (copied).
+        cspace: the initial C-space (copied); its faults define the ranking C-space.
+        settings: planner settings.
+
+    Attributes:
+        world, cspace: the current (possibly changed) world and C-space.
+        checker: collision checker of the current C-space.
+        roadmap: the roadmap after :meth:`rank`.
+        ranked: ranked paths (Algorithm 1) after :meth:`rank`.
+        time_limit: query time limit in force [s], or None.
+    """
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        world: World,
+        cspace: ConfigurationSpace,
+        settings: PlannerSettings | None = None,
+    ) -> None:
+        self.robot = robot
+        self.settings = settings or PlannerSettings()
+        self.world = world.copy()
+        self.cspace = cspace.copy()
+        self._checker_settings = CheckerSettings(resolution=self.settings.resolution)
+        self.checker = CollisionChecker(robot, self.world, self.cspace, self._checker_settings)
+        self.time_limit: float | None = self.settings.query_time_limit or None
+        self.roadmap: Roadmap | None = None
+        self.ranked: RankedPaths | None = None
+        self.ranked_set: RankedSet | None = None
+        self.rank_result: RankResult | None = None
+        self.start: np.ndarray | None = None
+        self.goal: np.ndarray | None = None
+        self._rank_world = self.world.copy()
+        self._rank_cspace = self.cspace.copy()
+
+    # ------------------------------------------------------------------ ranking
+    def key(self, start: np.ndarray, goal: np.ndarray) -> dict:
+        """Identity of a ranking for ``start``/``goal`` in the current world (for caches)."""
+        s = self.settings
+        return roadmap_key(
+            self.robot,
+            self.world,
+            self.cspace,
+            {
+                "seed": s.seed,
+                "samples": s.samples,
+                "k": s.k,
+                "growth_steps": s.growth_steps,
+                "resolution": s.resolution,
+                "max_paths": s.max_paths,
+                "tau": s.tau,
+                "morse_k": s.morse_k,
+                "morse_eps": s.morse_eps,
+                "persistence": s.persistence,
+                "locked": self.cspace.locked,
+                "limited": {j: list(v) for j, v in self.cspace.limited.items()},
+            },
+            start,
+            goal,
+        )
+
+    def rank(self, start: np.ndarray, goal: np.ndarray) -> RankResult:
+        """Build the roadmap, topology, diverse paths and ranking (Algorithm 1).
+
+        Args:
+            start, goal: full configurations.
+
+        Returns:
+            A :class:`RankResult` with sizes and timings.
+
+        Raises:
+            PlanningError: start or goal invalid or outside limits (the message says
+                which and why), or start and goal not connected by the roadmap.
+        """
+        cs, checker, s = self.cspace, self.checker, self.settings
+        start = cs.check_full(start, "start").copy()
+        goal = cs.check_full(goal, "goal").copy()
+        for what, q in (("start", start), ("goal", goal)):
+            if not checker.is_valid(q):
+                raise PlanningError(f"{what} configuration is invalid: {checker.explain(q)}")
+        checks0 = checker.stats.states
+        t0 = time.perf_counter()
+        try:
+            roadmap = Roadmap.build(checker, start, goal, s.samples, s.k, s.seed, key=self.key(start, goal))
+            # a sparse roadmap may miss the passage between start and goal: grow it (PRM
+            # expansion) before giving up, so ranking succeeds on every seed that can
+            for step in range(s.growth_steps):
+                if _connected(roadmap, roadmap.start, roadmap.goal):
+                    break
+                roadmap.grow(checker, max(1, s.samples // 2), seed=s.seed + 7919 * (step + 1))
+        except RoadmapError as e:
+            raise PlanningError(str(e)) from e
+        t1 = time.perf_counter()
+        N = roadmap.n_nodes
+        topo = topology_graph(N, roadmap.edges, keep=(roadmap.start, roadmap.goal))
+        kept_mask = np.zeros(N, dtype=bool)
+        kept_mask[topo.kept] = True
+        clearance = np.zeros(N)
+        c = checker.clearances(roadmap.nodes[topo.kept])
+        clearance[topo.kept] = np.minimum(c, _CLEARANCE_CAP)
+        # density radius: the typical edge length unless set
+        eps = s.morse_eps or (float(np.median(roadmap.lengths)) if roadmap.n_edges else 1.0)
+        X, box = kdtree_coordinates(cs, roadmap.nodes)
+        delta = cKDTree(X, boxsize=box).query_ball_point(X, r=eps, return_length=True) - 1
+        f = morse_function(roadmap.nodes, clearance, eps, s.morse_k, delta=delta)
+        crit = critical_points(N, roadmap.edges, f, s.persistence, node_mask=kept_mask)
+        t2 = time.perf_counter()
+        try:
+            diverse = coarsely_diverse_paths(
+                roadmap.nodes,
+                roadmap.edges,
+                roadmap.lengths,
+                roadmap.start,
+                roadmap.goal,
+                crit.indices,
+                DiverseSettings(max_paths=s.max_paths, tau=s.tau or None, seed=s.seed),
+                distance=cs.distance,
+            )
+        except PlanningError as e:
+            raise PlanningError(f"cannot rank: {e} (try more roadmap samples)") from e
+        t3 = time.perf_counter()
+        D = float(cs.distance(start, goal))
+        ranked = rank_paths(
+            diverse.paths,
+            roadmap.nodes,
+            roadmap.edges,
+            roadmap.lengths,
+            roadmap.visibility,
+            roadmap.k,
+            D,
+            distance=cs.distance,
+        )
+        t4 = time.perf_counter()
+        self._install(roadmap, ranked, start, goal)
+        costs = ranked.cost
+        self.rank_result = RankResult(
+            roadmap_nodes=N,
+            roadmap_edges=roadmap.n_edges,
+            topology_nodes=int(topo.kept.size),
+            critical_points=int(crit.indices.size),
+            diverse_paths=len(diverse.paths),
+            ranked_paths=len(ranked.paths),
+            initial_cost=float(costs[0]),
+            initial_nodes=int(ranked.n_nodes[0]),
+            cost_range=(float(costs.min()), float(costs.max())),
+            nodes_range=(int(ranked.n_nodes.min()), int(ranked.n_nodes.max())),
+            edges_range=(int(ranked.n_edges.min()), int(ranked.n_edges.max())),
+            roadmap_time_s=t1 - t0,
+            topology_time_s=t2 - t1,
+            diverse_time_s=t3 - t2,
+            ranking_time_s=t4 - t3,
+            time_s=t4 - t0,
+            checks=checker.stats.states - checks0,
+        )
+        return self.rank_result
+
+    def _install(self, roadmap: Roadmap, ranked: RankedPaths, start: np.ndarray, goal: np.ndarray) -> None:
+        lookup = roadmap.edge_lookup()
+        paths = [np.asarray(p, dtype=np.int64) for p in ranked.paths]
+        self.roadmap = roadmap
+        self.ranked = ranked
+        self.ranked_set = RankedSet(paths, [path_edges(p.tolist(), lookup) for p in paths], int(ranked.n_nodes[0]))
+        self.start, self.goal = start, goal
+        self._rank_world = self.world.copy()
+        self._rank_cspace = self.cspace.copy()
+        roadmap.reset_marks(valid=True)
+
+    @property
+    def is_ranked(self) -> bool:
+        """Whether a ranking exists."""
+        return self.ranked_set is not None
+
+    def initial_path(self) -> np.ndarray:
+        """The top-ranked path as full configurations.
+
+        Raises:
+            PlanningError: before :meth:`rank`.
+        """
+        self._require_ranking()
+        return self.roadmap.nodes[self.ranked_set.paths[0]]
+
+    def ranked_configurations(self) -> list[np.ndarray]:
+        """Every ranked path as full configurations, in rank order."""
+        self._require_ranking()
+        return [self.roadmap.nodes[p] for p in self.ranked_set.paths]
+
+    def _require_ranking(self) -> tuple[Roadmap, RankedSet, np.ndarray, np.ndarray]:
+        """The roadmap, ranked set, start and goal of the ranking, or PlanningError."""
+        if self.roadmap is None or self.ranked_set is None or self.start is None or self.goal is None:
+            raise PlanningError("no ranking yet: call rank() (the ~/rank service) first")
+        return self.roadmap, self.ranked_set, self.start, self.goal
+
+    # ------------------------------------------------------------------ changes
+    def apply(self, changes: Change | Sequence[Change], current: np.ndarray | None = None) -> None:
+        """Apply C-space changes atomically (all or none).
+
+        Args:
+            changes: one change or a sequence, applied in order.
+            current: the robot's current full configuration (for locks without a value);
+                defaults to the ranking start.
+
+        Raises:
+            MpvError: (a subclass) for an invalid change; the planner is unchanged.
+        """
+        if not isinstance(changes, (list, tuple)):
+            changes = [changes]
+        if current is None:
+            current = self.start
+        applied = apply_changes(self.world, self.cspace, changes, current, self.time_limit)
+        self._set_state(applied.world, applied.cspace, applied.time_limit)
+
+    def reset(self) -> None:
+        """Return to the world and C-space the ranking was built in (no faults since)."""
+        self._set_state(self._rank_world.copy(), self._rank_cspace.copy(), self.settings.query_time_limit or None)
+
+    def _set_state(self, world: World, cspace: ConfigurationSpace, time_limit: float | None) -> None:
+        checker = CollisionChecker(self.robot, world, cspace, self._checker_settings, allowed=self.checker.allowed)
+        self.world, self.cspace, self.checker, self.time_limit = world, cspace, checker, time_limit
+        if self.roadmap is not None:
+            same = (
+                world.to_list() == self._rank_world.to_list()
+                and cspace.locked == self._rank_cspace.locked
+                and cspace.limited == self._rank_cspace.limited
+            )
+            self.roadmap.reset_marks(valid=same)
+
+    # ------------------------------------------------------------------ recovery
+    def recover(
+        self, start: np.ndarray | None = None, goal: np.ndarray | None = None, census: bool = True
+    ) -> RecoveryResult:
+        """Algorithm 2 in the current C-space.
+
+        Args:
+            start: full start configuration (the robot's current one); default the
+                ranking start.
+            goal: full goal; default the ranking goal.
+            census: also count the valid ranked paths (timed separately).
+
+        Returns:
+            A :class:`~mpv_planner.planning.recovery.RecoveryResult`.
+
+        Raises:
+            PlanningError: before :meth:`rank`, or start/goal invalid in the current C-space.
+        """
+        return self._recover(start, goal, self.checker, census=census, fallback=True)
+
+    def census(
+        self, start: np.ndarray | None = None, goal: np.ndarray | None = None, checker: CollisionChecker | None = None
+    ) -> RecoveryResult:
+        """Recovery with the count of valid ranked paths, without the fallback planner.
+
+        For status displays: the roadmap's marks make it quick after a recovery, and
+        ``checker`` may be a wrapper of :attr:`checker` that interrupts the count (the
+        node's yields to new input). A fallback path is not counted (``failed``).
+
+        Raises:
+            PlanningError: before :meth:`rank`, or start/goal invalid in the current C-space.
+        """
+        return self._recover(start, goal, checker or self.checker, census=True, fallback=False)
+
+    def _recover(
+        self,
+        start: np.ndarray | None,
+        goal: np.ndarray | None,
+        checker: CollisionChecker,
+        *,
+        census: bool,
+        fallback: bool,
+    ) -> RecoveryResult:
+        roadmap, ranked_set, s0, g0 = self._require_ranking()
+        s = self.settings
+        return recover(
+            roadmap,
+            ranked_set,
+            checker,
+            s0 if start is None else start,
+            g0 if goal is None else goal,
+            time_limit=self.time_limit,
+            connect_neighbours=s.connect_neighbours,
+            fallback_planner=s.fallback_planner if fallback else None,
+            fallback_time_limit=s.fallback_time_limit,
+            seed=s.seed,
+            census=census,
+        )
+
+    # ------------------------------------------------------------------ persistence
+    def save(self, path: str | Path) -> None:
+        """Save roadmap and ranking to ``path`` (.npz) with their key.
+
+        Raises:
+            PlanningError: before :meth:`rank`.
+        """
+        self._require_ranking()
+        r = self.ranked
+        lengths = np.array([len(p) for p in r.paths], dtype=np.int64)
+        self.roadmap.save(
+            path,
+            extra={
+                "paths": np.concatenate([np.asarray(p, dtype=np.int64) for p in r.paths]),
+                "path_lengths": lengths,
+                "order": r.order,
+                "cost": r.cost,
+                "visibility_score": r.visibility_score,
+                "expansiveness_score": r.expansiveness_score,
+                "n_nodes": r.n_nodes,
+                "n_edges": r.n_edges,
+                "scalars": np.array([r.D, r.K, r.cost_tolerance, r.expansive_min_length]),
+                "start": self.start,
+                "goal": self.goal,
+            },
+        )
+
+    def load(self, path: str | Path, start: np.ndarray, goal: np.ndarray) -> RankResult:
+        """Load a ranking saved by :meth:`save` for ``start``/``goal`` in the current world.
+
+        Raises:
+            RoadmapError: missing file, or a key that differs (robot, world, C-space,
+                settings, start or goal changed): never a silently stale roadmap.
+        """
+        t0 = time.perf_counter()
+        start = self.cspace.check_full(start, "start")
+        goal = self.cspace.check_full(goal, "goal")
+        roadmap, extra = Roadmap.load(path, key=self.key(start, goal))
+        split = np.cumsum(extra["path_lengths"])[:-1]
+        paths = [p.tolist() for p in np.split(extra["paths"], split)]
+        D, K, tol, eml = extra["scalars"].tolist()
+        ranked = RankedPaths(
+            order=extra["order"],
+            paths=paths,
+            cost=extra["cost"],
+            visibility_score=extra["visibility_score"],
+            expansiveness_score=extra["expansiveness_score"],
+            n_nodes=extra["n_nodes"],
+            n_edges=extra["n_edges"],
+            D=D,
+            K=int(K),
+            cost_tolerance=tol,
+            expansive_min_length=eml,
+        )
+        self._install(roadmap, ranked, start, goal)
+        costs = ranked.cost
+        self.rank_result = RankResult(
+            roadmap_nodes=roadmap.n_nodes,
+            roadmap_edges=roadmap.n_edges,
+            topology_nodes=-1,
+            critical_points=-1,
+            diverse_paths=len(paths),
+            ranked_paths=len(paths),
+            initial_cost=float(costs[0]),
+            initial_nodes=int(ranked.n_nodes[0]),
+            cost_range=(float(costs.min()), float(costs.max())),
+            nodes_range=(int(ranked.n_nodes.min()), int(ranked.n_nodes.max())),
+            edges_range=(int(ranked.n_edges.min()), int(ranked.n_edges.max())),
+            roadmap_time_s=roadmap.build_time,
+            topology_time_s=0.0,
+            diverse_time_s=0.0,
+            ranking_time_s=0.0,
+            time_s=time.perf_counter() - t0,
+            checks=0,
+            from_cache=True,
+        )
+        return self.rank_result

@@ -1,0 +1,396 @@
+"""``mpv demo --ros``: drive the planner node over real ROS 2 topics and services.
+
+One process, two nodes, each on its own executor and thread: the planner node
+(:mod:`mpv_planner.ros.node`, on a :class:`~mpv_planner.ros.node.HandOffExecutor`) and a
+scripted fault injector (single-threaded), so the injector's receiving side never
+queues behind the planner's callbacks, as in a deployment where they are separate
+processes. For each scenario the injector sets the node's ``scenario`` parameter,
+calls ``~/rank`` and ``~/query`` (the first trajectory), then sends the scenario's
+changes as real messages — each obstacle edit as a ``MarkerArray`` on
+``~/obstacles``, consecutive joint locks and limits together as one ``DiagnosticArray``
+on ``~/joint_faults`` (a whole arm failing is one report),
+a query time limit as a ``query.time_limit`` parameter set — and measures, for each,
+the time from publishing the message to receiving the republished
+``JointTrajectory`` (the benchmark figure: median per scenario).
+
+Discovery defaults to ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` when unset, so the
+demo never talks to other machines.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import statistics
+import sys
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+_INSTALL_HINT = 'install the ROS 2 Python packages with  pip install ".[ros]"  (or source a ROS 2 Jazzy installation)'
+
+
+@dataclass
+class ScenarioReport:
+    """What the demo measured for one scenario."""
+
+    scenario: str
+    ok: bool = False
+    error: str = ""
+    rank_time_s: float = float("nan")
+    roadmap_nodes: int = 0
+    ranked_paths: int = 0
+    changes: int = 0
+    trajectories: int = 0
+    latencies_ms: list[float] = field(default_factory=list)
+    method: str = "-"
+    nodes: int = 0
+    joints: str = ""
+
+    @property
+    def median_ms(self) -> float:
+        return statistics.median(self.latencies_ms) if self.latencies_ms else float("nan")
+
+
+def _fmt(x: float, spec: str = ".1f") -> str:
+    return "-" if x != x else format(x, spec)
+
+
+def _table(reports: Sequence[ScenarioReport]) -> str:
+    header = [
+        "scenario",
+        "changes",
+        "trajectories",
+        "median [ms]",
+        "max [ms]",
+        "method",
+        "nodes",
+        "joints",
+        "rank [s]",
+        "result",
+    ]
+    rows = [
+        [
+            r.scenario,
+            str(r.changes),
+            str(r.trajectories),
+            _fmt(r.median_ms),
+            _fmt(max(r.latencies_ms) if r.latencies_ms else float("nan")),
+            r.method,
+            str(r.nodes),
+            r.joints,
+            _fmt(r.rank_time_s, ".2f"),
+            "ok" if r.ok else f"FAILED: {r.error}",
+        ]
+        for r in reports
+    ]
+    widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(header)]
+
+    def line(cells: list[str]) -> str:
+        return "  ".join(c.ljust(w) if i in (0, 5, 7, 9) else c.rjust(w) for i, (c, w) in enumerate(zip(cells, widths)))
+
+    return "\n".join([line(header), line(["-" * w for w in widths]), *map(line, rows)])
+
+
+def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
+    """Run the planner node and a fault injector in one process over real topics.
+
+    Args:
+        scenarios: scenario names or YAML files, run in order.
+        seed: overrides the scenarios' planner seed (node parameter ``seed``).
+
+    Returns:
+        0 when every scenario ranked, answered its query and republished a valid
+        trajectory after each change; 1 when something failed; 2 without rclpy.
+    """
+    try:
+        import rclpy  # noqa: F401
+        from rclpy.executors import SingleThreadedExecutor
+
+        from mpv_planner.ros.node import HandOffExecutor, MPVPlannerNode
+    except ImportError as e:
+        print(
+            f"mpv demo --ros: error: rclpy or the ROS 2 message packages are missing ({e}); {_INSTALL_HINT}",
+            file=sys.stderr,
+        )
+        return 2
+    import rclpy
+    from rclpy.logging import LoggingSeverity
+    from rclpy.parameter import Parameter
+
+    from mpv_planner.model.errors import MpvError
+    from mpv_planner.model.scenario import load_scenario
+
+    try:  # fail early, before any ROS set-up, on a bad scenario name
+        loaded = [load_scenario(s) for s in scenarios]
+    except MpvError as e:
+        print(f"mpv demo --ros: error: {e}", file=sys.stderr)
+        return 2
+
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    context = rclpy.Context()
+    rclpy.init(context=context, args=["mpv"])
+    planner = injector = None
+    spinning: list[tuple[Any, threading.Thread]] = []
+    reports: list[ScenarioReport] = []
+    try:
+        overrides = [] if seed is None else [Parameter("seed", value=int(seed))]
+        planner = MPVPlannerNode(context=context, parameter_overrides=overrides)
+        planner.get_logger().set_level(LoggingSeverity.WARN)
+        injector = _make_injector(context, planner.get_fully_qualified_name())
+        for node, executor, name in (
+            (planner, HandOffExecutor(num_threads=4, context=context), "planner"),
+            (injector, SingleThreadedExecutor(context=context), "injector"),
+        ):
+            executor.add_node(node)
+            thread = threading.Thread(target=executor.spin, name=f"mpv_demo_{name}_executor", daemon=True)
+            thread.start()
+            spinning.append((executor, thread))
+        for sc in loaded:
+            reports.append(injector.run_scenario(sc))
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    finally:
+        for executor, thread in spinning:
+            executor.shutdown(timeout_sec=5.0)
+            thread.join(timeout=5.0)
+        for node in (injector, planner):
+            if node is not None:
+                node.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+    print()
+    print(_table(reports))
+    figures = ", ".join(f"{r.scenario} {_fmt(r.median_ms)} ms" for r in reports)
+    print(f"\nmedian fault-message-to-trajectory latency: {figures}")
+    return 0 if reports and all(r.ok for r in reports) else 1
+
+
+def _make_injector(context: Any, target: str):
+    """The scripted fault-injector node (built here so this module imports without rclpy)."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    from rcl_interfaces.srv import SetParameters
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+    from std_srvs.srv import Trigger
+    from trajectory_msgs.msg import JointTrajectory
+    from visualization_msgs.msg import MarkerArray
+
+    import mpv_msgs_py as mm
+    from mpv_planner.model.changes import (
+        AddObstacle,
+        ClearJoint,
+        ClearObstacles,
+        LimitJoint,
+        LockJoint,
+        MoveObstacle,
+        PutObstacle,
+        QueryTimeLimit,
+        RemoveObstacle,
+        apply_changes,
+    )
+    from mpv_planner.model.errors import MpvError
+    from mpv_planner.ros.node import describe_changes
+
+    class FaultInjector(Node):
+        """Publishes a scenario's changes as real messages and times the replies."""
+
+        def __init__(self) -> None:
+            super().__init__("mpv_fault_injector", context=context)
+            self._cv = threading.Condition()
+            self._trajectories: list[tuple[float, Any]] = []
+            self._statuses: list[tuple[float, dict[str, mm.StatusEntry]]] = []
+            self.create_subscription(JointTrajectory, f"{target}/trajectory", self._on_trajectory, mm.LATCHED_QOS)
+            self.create_subscription(DiagnosticArray, f"{target}/status", self._on_status, mm.LATCHED_QOS)
+            self._obstacles = self.create_publisher(MarkerArray, f"{target}/obstacles", mm.INPUT_QOS)
+            self._faults = self.create_publisher(DiagnosticArray, f"{target}/joint_faults", mm.INPUT_QOS)
+            self._rank = self.create_client(Trigger, f"{target}/rank")
+            self._query = self.create_client(Trigger, f"{target}/query")
+            self._params = self.create_client(SetParameters, f"{target}/set_parameters")
+
+        # -------------------------------------------------------------- callbacks
+        def _on_trajectory(self, msg: JointTrajectory) -> None:
+            t = time.perf_counter()
+            with self._cv:
+                self._trajectories.append((t, msg))
+                self._cv.notify_all()
+
+        def _on_status(self, msg: DiagnosticArray) -> None:
+            t = time.perf_counter()
+            try:
+                entries = {e.name: e for e in mm.read_status(msg)}
+            except Exception:  # noqa: BLE001 - a malformed status is just skipped
+                return
+            with self._cv:
+                self._statuses.append((t, entries))
+                self._cv.notify_all()
+
+        # -------------------------------------------------------------- helpers
+        def _wait(self, predicate: Callable[[], Any], timeout: float) -> Any:
+            """``predicate()`` once true (None after ``timeout``); woken by every received message."""
+            deadline = time.monotonic() + timeout
+            with self._cv:
+                while True:
+                    value = predicate()
+                    if value:
+                        return value
+                    left = deadline - time.monotonic()
+                    if left <= 0:
+                        return None
+                    self._cv.wait(left)
+
+        def _call(self, client: Any, request: Any, timeout: float) -> Any:
+            if not client.wait_for_service(timeout_sec=10.0):
+                raise RuntimeError(f"service {client.srv_name} is not available")
+            future = client.call_async(request)
+            done = threading.Event()
+            future.add_done_callback(lambda _f: done.set())
+            if not done.wait(timeout):
+                raise RuntimeError(f"service {client.srv_name} did not answer within {timeout:.0f} s")
+            return future.result()
+
+        def _set(self, values: dict[str, Any]) -> None:
+            req = SetParameters.Request()
+            req.parameters = [Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]
+            res = self._call(self._params, req, 60.0)
+            bad = [r.reason for r in res.results if not r.successful]
+            if bad:
+                raise RuntimeError(f"parameters {sorted(values)} rejected: {'; '.join(bad)}")
+
+        def _recoveries(self) -> int:
+            with self._cv:
+                if not self._statuses:
+                    return 0
+                e = self._statuses[-1][1].get("recovery")
+            return int(e.values.get("recoveries", "0")) if e is not None else 0
+
+        def _status_after(self, recoveries: int) -> dict[str, mm.StatusEntry] | None:
+            """The first status whose recovery counter exceeds ``recoveries``, or None."""
+            for _, entries in self._statuses:
+                e = entries.get("recovery")
+                if e is not None and int(e.values.get("recoveries", "0")) > recoveries:
+                    return entries
+            return None
+
+        # -------------------------------------------------------------- the script
+        def run_scenario(self, sc: Any) -> ScenarioReport:
+            rep = ScenarioReport(sc.name, changes=len(sc.changes))
+            tag = f"[{sc.name}]"
+            try:
+                self._run(sc, rep, tag)
+                rep.ok = not rep.error
+            except (RuntimeError, MpvError, ValueError, KeyError) as e:
+                rep.error = str(e)
+                print(f"{tag} FAILED: {e}", flush=True)
+            return rep
+
+        def _run(self, sc: Any, rep: ScenarioReport, tag: str) -> None:
+            print(f"{tag} configuring the node (scenario parameter) ...", flush=True)
+            # "" first, so that running a scenario twice reloads it (a parameter set to its value is no change)
+            self._set({"scenario": ""})
+            self._set({"scenario": sc.name if sc.path.stem == sc.name else str(sc.path), "query.time_limit": 0.0})
+            print(f"{tag} ~/rank ...", flush=True)
+            res = self._call(self._rank, Trigger.Request(), 600.0)
+            data = json.loads(res.message)
+            if not res.success:
+                raise RuntimeError(f"~/rank failed: {data.get('reason')}")
+            rep.rank_time_s = data["time_s"]
+            rep.roadmap_nodes, rep.ranked_paths = data["roadmap_nodes"], data["ranked_paths"]
+            print(
+                f"{tag} ranked: {rep.roadmap_nodes} roadmap nodes, {rep.ranked_paths} ranked paths "
+                f"in {rep.rank_time_s:.2f} s",
+                flush=True,
+            )
+            with self._cv:
+                n0 = len(self._trajectories)
+            res = self._call(self._query, Trigger.Request(), 120.0)
+            data = json.loads(res.message)
+            if not res.success:
+                raise RuntimeError(f"~/query failed: {data.get('reason')}")
+            got = self._wait(lambda: len(self._trajectories) > n0, 10.0)
+            if not got:
+                raise RuntimeError("~/query succeeded but no trajectory arrived on ~/trajectory")
+            msg = self._trajectories[-1][1]
+            print(
+                f"{tag} first trajectory: {data['method']}, {data['nodes']} nodes, cost {data['cost']:.3f}, "
+                f"{len(msg.points)} points over {list(msg.joint_names)}",
+                flush=True,
+            )
+            rep.method, rep.nodes, rep.joints = data["method"], int(data["nodes"]), ",".join(msg.joint_names)
+
+            setup = sc.setup()
+            world, cspace = setup.world, setup.cspace
+            frame = setup.robot.root_link
+            # consecutive joint faults travel in one DiagnosticArray, as a controller
+            # reports a whole arm failing at once; every other change is its own message
+            groups: list[list] = []
+            for ch in sc.changes:
+                fault = isinstance(ch, (LockJoint, LimitJoint, ClearJoint))
+                if fault and groups and isinstance(groups[-1][0], (LockJoint, LimitJoint, ClearJoint)):
+                    groups[-1].append(ch)
+                else:
+                    groups.append([ch])
+            for k, group in enumerate(groups, 1):
+                ch = group[0]
+                label = f"{tag} message {k}/{len(groups)}"
+                with self._cv:
+                    n0 = len(self._trajectories)
+                r0 = self._recoveries()
+                world, cspace, _ = apply_changes(world, cspace, group, setup.start)
+                if isinstance(ch, (AddObstacle, PutObstacle)):
+                    send = (self._obstacles, mm.create_obstacle_markers([ch.obstacle], frame), "~/obstacles")
+                elif isinstance(ch, MoveObstacle):
+                    send = (self._obstacles, mm.create_obstacle_markers([world.get(ch.name)], frame), "~/obstacles")
+                elif isinstance(ch, RemoveObstacle):
+                    send = (self._obstacles, mm.create_obstacle_deletions([ch.name], frame), "~/obstacles")
+                elif isinstance(ch, ClearObstacles):
+                    send = (self._obstacles, mm.create_delete_all(frame), "~/obstacles")
+                elif isinstance(ch, (LockJoint, LimitJoint, ClearJoint)):
+                    send = (self._faults, mm.create_joint_faults(group), "~/joint_faults")
+                elif isinstance(ch, QueryTimeLimit):
+                    send = None
+                else:
+                    raise RuntimeError(f"cannot send change {ch!r}")
+                t0 = time.perf_counter()
+                if send is None:
+                    self._set({"query.time_limit": float(ch.seconds)})
+                    print(f"{label} sent: query.time_limit = {ch.seconds} s (parameter)", flush=True)
+                else:
+                    pub, message, topic = send
+                    pub.publish(message)
+                    print(f"{label} sent: {describe_changes(group)} on {topic}", flush=True)
+
+                def answered() -> str | None:
+                    if len(self._trajectories) > n0:
+                        return "trajectory"
+                    s = self._status_after(r0)
+                    return "failed" if s is not None and s["recovery"].level == "ERROR" else None
+
+                outcome = self._wait(answered, 60.0)
+                if outcome is None:
+                    raise RuntimeError(f"message {k}: no trajectory and no recovery status within 60 s")
+                status = self._wait(lambda: self._status_after(r0), 10.0)
+                rec = status.get("recovery") if status else None
+                if outcome != "trajectory":
+                    rep.error = f"message {k}: recovery failed: {rec.values.get('reason') if rec else '?'}"
+                    print(f"{label}: recovery FAILED: {rep.error}", flush=True)
+                    continue
+                t1, msg = self._trajectories[n0]
+                ms = 1e3 * (t1 - t0)
+                rep.latencies_ms.append(ms)
+                rep.trajectories += 1
+                if rec is not None:
+                    rep.method, rep.nodes = rec.values.get("method", "-"), int(rec.values.get("nodes", "0"))
+                rep.joints = ",".join(msg.joint_names)
+                print(
+                    f"{label}: trajectory received {ms:.1f} ms after the message: {rep.method}, {rep.nodes} "
+                    f"nodes, {len(msg.points)} points over {list(msg.joint_names)}",
+                    flush=True,
+                )
+                if status is not None and status["trajectory"].level != "OK":
+                    rep.error = f"message {k}: {status['trajectory'].message}"
+
+    return FaultInjector()
