@@ -7,21 +7,28 @@
   <maintainer email="mpv_planner@example.invalid">mpv_planner developers</maintainer>
   <license>BSD-3-Clause</license>
 
+  <!-- ROS interfaces the node (mpv_planner/ros) and mpv_msgs_py import -->
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>builtin_interfaces</exec_depend>
+
+  <!-- Python dependencies of the core (setup.py install_requires), by rosdep key -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-threadpoolctl</exec_depend>
   <exec_depend>python3-numba</exec_depend>
+  <exec_depend>python-fcl-pip</exec_depend>
+  <exec_depend>python3-yourdfpy-pip</exec_depend>
+  <!-- ompl: the Python bindings come from the `ompl` wheel on PyPI (the rosdep key `ompl`
+       is the C++ library only); threadpoolctl has no rosdep key: `pip install ompl threadpoolctl`. -->
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>

@@ -32,7 +32,7 @@ setup(
     ],
     extras_require={
         "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces"],
-        "test": ["pytest>=7", "hypothesis>=6"],
+        "test": ["pytest>=7", "hypothesis>=6", "ruff==0.17.7", "mypy==2.4.1", "types-PyYAML"],
     },
     zip_safe=True,
     maintainer="mpv_planner developers",
