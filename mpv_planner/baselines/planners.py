@@ -53,8 +53,10 @@ __all__ = [
 class Baseline(Protocol):
     """A planner the experiments compare MPV recovery against."""
 
-    name: str
-    """Name in :data:`BASELINES`."""
+    @property
+    def name(self) -> str:
+        """Name in :data:`BASELINES`."""
+        ...
 
     def plan(
         self,
@@ -253,8 +255,9 @@ class LazyPRMstar:
             checker: collision checker of the C-space to plan in.
             start_full, goal_full: (n_full,) configurations; projected (locked joints at
                 their lock values) and checked.
-            time_limit: time budget [s]; checked between batches, so one batch may run
-                over it.
+            time_limit: time budget [s]; checked before every expensive step (each chunk of
+                neighbour queries while connecting the roadmap, building the search graph,
+                every search round), so a plan returns within about one such step of it.
             seed: seed of the samples; None draws fresh entropy.
 
         Returns:
@@ -292,6 +295,8 @@ class LazyPRMstar:
         while True:
             have = len(nodes) - 2
             if samples > have:
+                # the one step that does not check the deadline inside: O(samples * n_full)
+                # numbers, far below the cost of connecting them
                 Q = cs.lift(rng.uniform(lo, hi, size=(samples - have, d)))
                 nodes = np.vstack([nodes, Q])
                 node_mark = np.concatenate([node_mark, np.full(len(Q), UNKNOWN, dtype=np.int8)])
@@ -356,7 +361,9 @@ class LazyPRMstar:
         return self.plan(checker_changed, start_full, goal_full, time_limit, seed)
 
     # ------------------------------------------------------------------ internals
-    def connections(self, checker: CollisionChecker, nodes: np.ndarray, d: int, measure: float) -> np.ndarray:
+    def connections(
+        self, checker: CollisionChecker, nodes: np.ndarray, d: int, measure: float, deadline: float = math.inf
+    ) -> np.ndarray | None:
         """Roadmap edges (E, 2), i < j, sorted: pairs within the PRM* radius (capped).
 
         The start-goal pair (0, 1) is always an edge, so a valid straight line is found
@@ -367,31 +374,41 @@ class LazyPRMstar:
             nodes: (N, n_full) full configurations; node 0 is the start, node 1 the goal.
             d: dimension of the reduced space.
             measure: its volume mu(X).
+            deadline: ``time.perf_counter()`` value after which the neighbour queries stop
+                (checked between chunks of :data:`_QUERY_CHUNK` nodes).
 
         Returns:
-            Unique sorted node pairs.
+            Unique sorted node pairs, or None when the deadline passed first.
         """
         N = len(nodes)
         r = prm_star_radius(N, d, measure, self.radius_factor)
         X, box = kdtree_coordinates(checker.cspace, nodes)
         tree = cKDTree(X, boxsize=box)
         cap = prm_star_k(N, d) if self.max_neighbours is None else self.max_neighbours
-        if cap == 0 or cap >= N - 1:
-            pairs = tree.query_pairs(r, output_type="ndarray").astype(np.int64)
-        else:
-            dist, nbr = tree.query(X, k=cap + 1, distance_upper_bound=r)
-            src = np.repeat(np.arange(N), cap + 1)
-            dst = nbr.reshape(-1)
+        chunks = [np.zeros((0, 2), dtype=np.int64), np.array([[0, 1]], dtype=np.int64)]
+        for lo in range(0, N, _QUERY_CHUNK):
+            if time.perf_counter() >= deadline:
+                return None
+            idx = np.arange(lo, min(lo + _QUERY_CHUNK, N))
+            if cap == 0 or cap >= N - 1:
+                near = tree.query_ball_point(X[idx], r)
+                src = np.repeat(idx, [len(n) for n in near])
+                dst = np.fromiter((j for n in near for j in n), dtype=np.int64, count=len(src))
+            else:
+                _, nbr = tree.query(X[idx], k=cap + 1, distance_upper_bound=r)
+                src = np.repeat(idx, cap + 1)
+                dst = nbr.reshape(-1).astype(np.int64)
             ok = (dst < N) & (dst != src)
-            pairs = np.stack([np.minimum(src[ok], dst[ok]), np.maximum(src[ok], dst[ok])], axis=1)
-        pairs = np.vstack([np.asarray(pairs, dtype=np.int64).reshape(-1, 2), [[0, 1]]])
-        return np.unique(pairs, axis=0)
+            chunks.append(np.stack([np.minimum(src[ok], dst[ok]), np.maximum(src[ok], dst[ok])], axis=1))
+        return np.unique(np.vstack(chunks), axis=0)
 
     def _search(self, checker, nodes, node_mark, known, d, measure, deadline) -> list[int] | None:
         """Lazy shortest-path rounds on the current roadmap; a valid node path or None."""
         cs = checker.cspace
         N = len(nodes)
-        E = self.connections(checker, nodes, d, measure)
+        E = self.connections(checker, nodes, d, measure, deadline)
+        if E is None:
+            return None
         keys = E[:, 0] * N + E[:, 1]
         edge_mark = np.full(len(E), UNKNOWN, dtype=np.int8)
         if known and len(E):
@@ -401,6 +418,8 @@ class LazyPRMstar:
             hit = (pos < len(keys)) & (keys[np.minimum(pos, len(keys) - 1)] == kk)
             edge_mark[pos[hit]] = np.where(kv[hit], VALID, INVALID)
         weights = cs.distance(nodes[E[:, 0]], nodes[E[:, 1]]) if len(E) else np.zeros(0)
+        if time.perf_counter() >= deadline:
+            return None
         skeleton = arcs(N, E, weights)
         while time.perf_counter() < deadline:
             graph = arcs_csr(skeleton, node_mark != INVALID, edge_mark != INVALID)
@@ -427,6 +446,10 @@ class LazyPRMstar:
                     continue
             return path
         return None
+
+
+_QUERY_CHUNK = 2048
+"""Nodes per neighbour query between two deadline checks while connecting the roadmap."""
 
 
 def _check_time_seed(time_limit: float, seed: int | None) -> None:

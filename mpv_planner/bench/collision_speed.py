@@ -4,7 +4,8 @@
   scenario world;
 * ``--speed``: recovery time against re-planning the changed problem from scratch with
   RRTConnect, and against validating the returned path alone, in one run;
-* default: the paper's Tables I-III and Fig. 6 (see :mod:`mpv_planner.bench.campaign`).
+* default: the paper's Tables I-III and Fig. 6 (see :mod:`mpv_planner.bench.campaign`), run
+  serially, or on Dask with ``--jobs`` / ``--scheduler``.
 """
 
 from __future__ import annotations
@@ -89,7 +90,7 @@ def main(args: argparse.Namespace) -> int:
         print_collision(collision_benchmark())
         return 0
     if args.speed:
-        from mpv_planner.bench.campaign import print_speed, speed_benchmark
+        from mpv_planner.bench.speed import print_speed, speed_benchmark
 
         print_speed(speed_benchmark(args))
         return 0

@@ -172,7 +172,12 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--scenario", default="all", help=f"scenario ({names}) or 'all'")
     b.add_argument("--runs", type=int, default=15, help="runs per planner (seeds 1..N)")
     b.add_argument("--planners", default="mpv,LazyPRMstar,AORRTC,InformedRRTstar", help="comma-separated planners")
-    b.add_argument("--jobs", type=int, default=1, help="parallel processes")
+    b.add_argument(
+        "--jobs", type=int, default=1, help="worker processes of a local Dask cluster (1: serial, in this process)"
+    )
+    b.add_argument(
+        "--scheduler", default=None, metavar="tcp://HOST:PORT", help="run on an existing Dask cluster (needs .[bench])"
+    )
     b.add_argument("--time-limit", type=float, default=10.0, help="time limit per baseline plan [s]")
     b.add_argument("--out", default="mpv_out/bench", help="output directory")
     b.add_argument("--samples", type=int, default=None, help="override roadmap samples (quick runs)")
