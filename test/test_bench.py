@@ -246,6 +246,7 @@ def test_cli_bench_speed_quick(tmp_path, capsys):
         (["--runs", "0"], "--runs must be a positive integer"),
         (["--jobs", "0"], "--jobs must be a positive integer"),
         (["--samples", "-3"], "--samples must be a positive integer"),
+        (["--time-limit", "-1"], "--time-limit must be a positive number"),
     ],
 )
 def test_cli_bench_bad_arguments(tmp_path, capsys, argv, needle):

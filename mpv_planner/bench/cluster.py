@@ -118,6 +118,18 @@ def _shares(client: Any) -> dict[str, int]:
     return {addr: max(1, int(cores.get(addr) or 1) // max(per_host[_host(addr)], 1)) for addr in workers}
 
 
+def _result(future: Any, attempts: int = 3) -> dict[str, Any]:
+    """The future's row; when fetching it failed but the run did not (its worker died holding
+    the result), wait for the scheduler to recompute it, up to ``attempts`` times."""
+    for attempt in range(attempts):
+        try:
+            return future.result()
+        except Exception:
+            if future.status == "error" or attempt == attempts - 1:
+                raise
+    raise AssertionError("unreachable")
+
+
 def describe_cluster(jobs: int, scheduler: str | None) -> str:
     """How :func:`collect_runs` runs with these arguments (for the results' header)."""
     if scheduler:
@@ -215,7 +227,7 @@ def _on_cluster(
             for f in as_completed(futures):
                 i = index[f.key]
                 try:
-                    row = f.result()
+                    row = _result(f)
                 except Exception as e:  # noqa: BLE001 (a lost worker or result is one failed run)
                     row = failed_row(tasks[i], STATUS_LOST, f"run lost on the cluster: {type(e).__name__}: {e}")
                 done(i, row)

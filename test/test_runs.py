@@ -1,0 +1,53 @@
+"""Tests of mpv_planner.bench.runs: planner names, one run as a row, failed plans' reported time."""
+
+from __future__ import annotations
+
+import math
+import types
+
+import pytest
+import yaml
+
+from mpv_planner.bench.runs import COLUMNS, STATUS_ERROR, RunTask, parse_planners, reported_time, run_task
+from mpv_planner.model.errors import PlanningError
+from mpv_planner.model.resources import scenario_path
+
+
+def test_parse_planners():
+    assert parse_planners("MPV, LazyPRMstar,AORRTC,mpv") == ["mpv", "LazyPRMstar", "AORRTC"]
+    assert parse_planners(["LazyPRM*", "RRT*-Connect", "Informed RRT*-Connect"]) == [
+        "LazyPRMstar",
+        "AORRTC",
+        "InformedRRTstar",
+    ]
+    with pytest.raises(PlanningError, match="unknown planner 'nope'.*valid planners: mpv"):
+        parse_planners("mpv,nope")
+    with pytest.raises(PlanningError):
+        parse_planners(" , ")
+
+
+def test_run_task_records_errors(tmp_path):
+    # 5 samples and no growth cannot connect start and goal: rank raises inside the run
+    data = yaml.safe_load(scenario_path("cluttered").read_text())
+    data["planner"]["growth_steps"] = 0
+    f = tmp_path / "sparse.yaml"
+    f.write_text(yaml.safe_dump(data))
+    r = run_task(RunTask(str(f), "mpv", 1, 1, 5, 1.0))
+    assert r["status"] == STATUS_ERROR and not r["success"] and "PlanningError" in r["message"]
+    assert set(r) == set(COLUMNS)
+
+
+def test_a_failed_plan_reports_at_most_its_limit_and_a_solved_one_its_real_time():
+    late_fail = types.SimpleNamespace(success=False, time_s=7.5)
+    early_fail = types.SimpleNamespace(success=False, time_s=0.2)
+    late_solve = types.SimpleNamespace(success=True, time_s=5.3)
+    assert reported_time(late_fail, 5.0) == 5.0
+    assert reported_time(early_fail, 5.0) == 0.2
+    assert reported_time(late_solve, 5.0) == 5.3
+
+
+def test_a_baseline_run_reports_plan_times_within_their_limits():
+    r = run_task(RunTask("cluttered", "LazyPRMstar", 1, 1, None, 0.05))
+    assert r["status"] != STATUS_ERROR, r["message"]
+    for k in ("time_initial_s", "time_new_s"):
+        assert math.isfinite(r[k]) and (r[k] <= 0.05 or r["success"]), (k, r[k], r["message"])
