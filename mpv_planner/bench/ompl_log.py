@@ -147,8 +147,8 @@ class Experiment:
     """Enum property column -> its values (the value stored is the index)."""
     planners: list[PlannerRuns]
     """Planner blocks, in campaign order."""
-    hostname: str = field(default_factory=socket.gethostname)
-    """Machine name (no spaces)."""
+    hostname: str = field(default_factory=lambda: (socket.gethostname().split() or ["localhost"])[0])
+    """Machine name (one word: the log's reader takes the line's last word)."""
     date: str = field(default_factory=lambda: datetime.now().strftime("%Y-%m-%d %H:%M:%S"))
     """When the campaign wrote its results."""
     cpuinfo: str = field(default_factory=lambda: f"{platform.processor() or platform.machine()}\n")
@@ -243,7 +243,7 @@ def write_log(exp: Experiment, path: str | Path) -> Path:
     lines = [
         f"MPV version {VERSION}",
         f"Experiment {exp.name}",
-        f"Running on {exp.hostname.split()[0] if exp.hostname.split() else 'localhost'}",
+        f"Running on {exp.hostname}",
         f"Starting at {exp.date}",
         "<<<|",
         exp.setup.rstrip("\n"),
