@@ -31,8 +31,9 @@ setup(
         "numba>=0.60",
     ],
     extras_require={
-        "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces"],
+        "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces", "mcap-ros2-support>=0.5"],
         "test": ["pytest>=7", "hypothesis>=6"],
+        "bench": ["dask[distributed]>=2024.1"],
     },
     zip_safe=True,
     maintainer="mpv_planner developers",

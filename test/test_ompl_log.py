@@ -11,8 +11,8 @@ import math
 import sqlite3
 
 import pytest
-
 from bench_rows import row
+
 from mpv_planner.bench import ompl_log
 from mpv_planner.bench.runs import STATUS_ERROR
 

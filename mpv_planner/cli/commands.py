@@ -49,10 +49,10 @@ def _table(rows: list[list[str]], header: list[str]) -> str:
 
 def cmd_demo(args: argparse.Namespace) -> int:
     """Rank, apply the scenario's changes, recover; print a table; write PNGs."""
-    if args.ros:
+    if args.ros or args.record:
         from mpv_planner.ros.demo import run_ros_demo
 
-        return run_ros_demo(_scenarios(args.scenario), seed=args.seed)
+        return run_ros_demo(_scenarios(args.scenario), seed=args.seed, record=args.record)
     from mpv_planner.cli.demo import run_scenario
     from mpv_planner.cli.plotting import plot_run
     from mpv_planner.planning.metrics import hausdorff
@@ -154,6 +154,12 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--out", default="mpv_out", help="directory for the PNGs (default mpv_out)")
     d.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     d.add_argument("--ros", action="store_true", help="drive the ROS 2 node over real topics and services")
+    d.add_argument(
+        "--record",
+        default=None,
+        metavar="FILE.mcap",
+        help="record the ROS demo (implies --ros) as a ROS 2 MCAP file: messages and the executed /joint_states",
+    )
     d.set_defaults(func=cmd_demo)
 
     c = sub.add_parser("check", help="load scenarios and check start, goal and the straight motion")

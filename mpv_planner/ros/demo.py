@@ -13,6 +13,17 @@ a query time limit as a ``query.time_limit`` parameter set — and measures, for
 the time from publishing the message to receiving the republished
 ``JointTrajectory`` (the benchmark figure: median per scenario).
 
+With ``record`` (``mpv demo --record FILE.mcap``) the injector writes an MCAP recording
+(:class:`~mpv_planner.ros.recording.McapRecorder`): ``/robot_description`` (the scenario's
+URDF, ``std_msgs/String``), every change message as sent on ``~/obstacles`` and
+``~/joint_faults``, every ``~/trajectory``, ``~/status`` and ``~/markers`` message the node
+published, each stamped when it was sent or received, and a ``/joint_states`` stream at
+:data:`JOINT_STATES_HZ` of the executed motion (:func:`sample_execution`): the robot follows
+each trajectory from its arrival, stops where it is when a change message is sent, and
+follows the next trajectory from its first point (the query start) when that arrives. The
+demo sends the changes right after the first trajectory arrives, so the robot stops a few
+milliseconds into it, close to the start.
+
 Discovery defaults to ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` when unset, so the
 demo never talks to other machines.
 """
@@ -28,6 +39,12 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
+
+JOINT_STATES_HZ = 50.0
+"""Rate of the recorded ``/joint_states`` stream [Hz]."""
+
+HOLD_S = 0.5
+"""How long the recorded motion holds at the end of the last trajectory [s]."""
 
 _INSTALL_HINT = 'install the ROS 2 Python packages with  pip install ".[ros]"  (or source a ROS 2 Jazzy installation)'
 
@@ -94,12 +111,83 @@ def _table(reports: Sequence[ScenarioReport]) -> str:
     return "\n".join([line(header), line(["-" * w for w in widths]), *map(line, rows)])
 
 
-def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
+@dataclass(frozen=True)
+class ExecutedTrajectory:
+    """A trajectory as the recorded robot executes it."""
+
+    received_ns: int
+    """When it arrived [ns since the epoch]: the robot starts it then."""
+    joint_names: tuple[str, ...]
+    """Its joints."""
+    times_s: tuple[float, ...]
+    """Time from start of each point [s], non-decreasing."""
+    positions: tuple[tuple[float, ...], ...]
+    """Positions of each point [rad or m], one value per joint."""
+
+
+def _interpolate(tr: ExecutedTrajectory, t: float) -> list[float]:
+    times = tr.times_s
+    if t <= times[0] or len(times) == 1:
+        return list(tr.positions[0])
+    if t >= times[-1]:
+        return list(tr.positions[-1])
+    k = max(i for i in range(len(times) - 1) if times[i] <= t)
+    dt = times[k + 1] - times[k]
+    w = (t - times[k]) / dt if dt > 0 else 1.0
+    return [a + w * (b - a) for a, b in zip(tr.positions[k], tr.positions[k + 1])]
+
+
+def sample_execution(
+    trajectories: Sequence[ExecutedTrajectory],
+    stops_ns: Sequence[int],
+    rate_hz: float = JOINT_STATES_HZ,
+    hold_s: float = HOLD_S,
+) -> list[tuple[int, list[str], list[float]]]:
+    """Joint states along the executed motion: each trajectory from its arrival, halted at each stop.
+
+    Trajectory k runs from its arrival until the next one arrives; a stop (a change message
+    sent) after its arrival freezes it where it is. Joints a trajectory does not move (a
+    locked joint left out) keep their last value. The samples run from the first arrival
+    to the end of the last trajectory plus ``hold_s``.
+
+    Args:
+        trajectories: in arrival order.
+        stops_ns: times of the change messages [ns].
+        rate_hz: sample rate [Hz].
+        hold_s: hold at the end [s].
+
+    Returns:
+        ``(stamp [ns], joint names, positions)`` per sample; names in first-seen order.
+    """
+    trs = [t for t in trajectories if t.times_s]
+    if not trs:
+        return []
+    names: list[str] = list(dict.fromkeys(n for t in trs for n in t.joint_names))
+    state = dict(zip(trs[0].joint_names, trs[0].positions[0]))
+    end = trs[-1].received_ns + int(1e9 * (trs[-1].times_s[-1] + hold_s))
+    step = int(1e9 / rate_hz)
+    out = []
+    k = 0
+    for stamp in range(trs[0].received_ns, end + 1, step):
+        while k + 1 < len(trs) and trs[k + 1].received_ns <= stamp:
+            k += 1
+        tr = trs[k]
+        nxt = trs[k + 1].received_ns if k + 1 < len(trs) else None
+        halted = [s for s in stops_ns if tr.received_ns < s <= stamp and (nxt is None or s < nxt)]
+        t = ((min(halted) if halted else stamp) - tr.received_ns) / 1e9
+        state.update(zip(tr.joint_names, _interpolate(tr, t)))
+        out.append((stamp, names, [float(state.get(n, 0.0)) for n in names]))
+    return out
+
+
+def run_ros_demo(scenarios: list[str], seed: int | None = None, record: str | None = None) -> int:
     """Run the planner node and a fault injector in one process over real topics.
 
     Args:
         scenarios: scenario names or YAML files, run in order.
         seed: overrides the scenarios' planner seed (node parameter ``seed``).
+        record: MCAP file to record the demo's messages and the executed motion into
+            (needs ``mcap-ros2-support``); None records nothing.
 
     Returns:
         0 when every scenario ranked, answered its query and republished a valid
@@ -129,6 +217,16 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
         print(f"mpv demo --ros: error: {e}", file=sys.stderr)
         return 2
 
+    recorder = None
+    if record:
+        try:
+            from mpv_planner.ros.recording import McapRecorder
+
+            recorder = McapRecorder(record)
+        except (ImportError, OSError) as e:
+            print(f"mpv demo --record: error: cannot record to {record!r}: {e}; {_INSTALL_HINT}", file=sys.stderr)
+            return 2
+
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     context = rclpy.Context()
     rclpy.init(context=context, args=["mpv"])
@@ -139,7 +237,7 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
         overrides = [] if seed is None else [Parameter("seed", value=int(seed))]
         planner = MPVPlannerNode(context=context, parameter_overrides=overrides)
         planner.get_logger().set_level(LoggingSeverity.WARN)
-        injector = _make_injector(context, planner.get_fully_qualified_name())
+        injector = _make_injector(context, planner.get_fully_qualified_name(), recorder)
         for node, executor, name in (
             (planner, HandOffExecutor(num_threads=4, context=context), "planner"),
             (injector, SingleThreadedExecutor(context=context), "injector"),
@@ -161,20 +259,32 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
             if node is not None:
                 node.destroy_node()
         rclpy.try_shutdown(context=context)
+        if recorder is not None:
+            recorder.close()
 
     print()
     print(_table(reports))
     figures = ", ".join(f"{r.scenario} {_fmt(r.median_ms)} ms" for r in reports)
     print(f"\nmedian fault-message-to-trajectory latency: {figures}")
+    if recorder is not None:
+        print(f"recorded to {recorder.path}")
     return 0 if reports and all(r.ok for r in reports) else 1
 
 
-def _make_injector(context: Any, target: str):
-    """The scripted fault-injector node (built here so this module imports without rclpy)."""
+def _make_injector(context: Any, target: str, recorder: Any = None):
+    """The scripted fault-injector node (built here so this module imports without rclpy).
+
+    Args:
+        context: the rclpy context.
+        target: fully qualified name of the planner node.
+        recorder: a :class:`~mpv_planner.ros.recording.McapRecorder`, or None.
+    """
     from diagnostic_msgs.msg import DiagnosticArray
     from rcl_interfaces.srv import SetParameters
     from rclpy.node import Node
     from rclpy.parameter import Parameter
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import String
     from std_srvs.srv import Trigger
     from trajectory_msgs.msg import JointTrajectory
     from visualization_msgs.msg import MarkerArray
@@ -203,8 +313,12 @@ def _make_injector(context: Any, target: str):
             self._cv = threading.Condition()
             self._trajectories: list[tuple[float, Any]] = []
             self._statuses: list[tuple[float, dict[str, mm.StatusEntry]]] = []
+            self._executed: list[ExecutedTrajectory] = []
+            self._stops_ns: list[int] = []
             self.create_subscription(JointTrajectory, f"{target}/trajectory", self._on_trajectory, mm.LATCHED_QOS)
             self.create_subscription(DiagnosticArray, f"{target}/status", self._on_status, mm.LATCHED_QOS)
+            if recorder is not None:
+                self.create_subscription(MarkerArray, f"{target}/markers", self._on_markers, mm.LATCHED_QOS)
             self._obstacles = self.create_publisher(MarkerArray, f"{target}/obstacles", mm.INPUT_QOS)
             self._faults = self.create_publisher(DiagnosticArray, f"{target}/joint_faults", mm.INPUT_QOS)
             self._rank = self.create_client(Trigger, f"{target}/rank")
@@ -212,14 +326,30 @@ def _make_injector(context: Any, target: str):
             self._params = self.create_client(SetParameters, f"{target}/set_parameters")
 
         # -------------------------------------------------------------- callbacks
+        def _record(self, topic: str, msg: Any, stamp_ns: int | None = None) -> None:
+            if recorder is not None:
+                recorder.write(topic, msg, time.time_ns() if stamp_ns is None else stamp_ns)
+
         def _on_trajectory(self, msg: JointTrajectory) -> None:
-            t = time.perf_counter()
+            t, ns = time.perf_counter(), time.time_ns()
+            self._record(f"{target}/trajectory", msg, ns)
+            executed = ExecutedTrajectory(
+                ns,
+                tuple(msg.joint_names),
+                tuple(p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in msg.points),
+                tuple(tuple(float(x) for x in p.positions) for p in msg.points),
+            )
             with self._cv:
                 self._trajectories.append((t, msg))
+                self._executed.append(executed)
                 self._cv.notify_all()
+
+        def _on_markers(self, msg: MarkerArray) -> None:
+            self._record(f"{target}/markers", msg)
 
         def _on_status(self, msg: DiagnosticArray) -> None:
             t = time.perf_counter()
+            self._record(f"{target}/status", msg)
             try:
                 entries = {e.name: e for e in mm.read_status(msg)}
             except Exception:  # noqa: BLE001 - a malformed status is just skipped
@@ -279,13 +409,29 @@ def _make_injector(context: Any, target: str):
         def run_scenario(self, sc: Any) -> ScenarioReport:
             rep = ScenarioReport(sc.name, changes=len(sc.changes))
             tag = f"[{sc.name}]"
+            with self._cv:
+                self._executed.clear()
+                self._stops_ns.clear()
+            self._record("/robot_description", String(data=sc.urdf_path.read_text()))
             try:
                 self._run(sc, rep, tag)
                 rep.ok = not rep.error
             except (RuntimeError, MpvError, ValueError, KeyError) as e:
                 rep.error = str(e)
                 print(f"{tag} FAILED: {e}", flush=True)
+            self._record_motion()
             return rep
+
+        def _record_motion(self) -> None:
+            """The executed motion of the scenario so far as a ``/joint_states`` stream."""
+            if recorder is None:
+                return
+            with self._cv:
+                executed, stops = list(self._executed), list(self._stops_ns)
+            for stamp, names, positions in sample_execution(executed, stops):
+                msg = JointState(name=names, position=positions)
+                msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(stamp, 1_000_000_000)
+                self._record("/joint_states", msg, stamp)
 
         def _run(self, sc: Any, rep: ScenarioReport, tag: str) -> None:
             print(f"{tag} configuring the node (scenario parameter) ...", flush=True)
@@ -360,7 +506,11 @@ def _make_injector(context: Any, target: str):
                     print(f"{label} sent: query.time_limit = {ch.seconds} s (parameter)", flush=True)
                 else:
                     pub, message, topic = send
+                    sent_ns = time.time_ns()
                     pub.publish(message)
+                    self._record(topic.replace("~", target, 1), message, sent_ns)
+                    with self._cv:
+                        self._stops_ns.append(sent_ns)
                     print(f"{label} sent: {describe_changes(group)} on {topic}", flush=True)
 
                 def answered() -> str | None:
