@@ -149,3 +149,12 @@ def test_sample_execution_halts_at_a_stop_and_follows_the_next_trajectory():
     assert at[1.1] == pytest.approx([-0.5, 0.5])
     assert at[1.7] == pytest.approx([-1.0, 0.5])  # b's end, held
     assert max(at) == pytest.approx(1.7)
+
+
+def test_recording_plots_as_joint_positions_over_time(demo, tmp_path):
+    pytest.importorskip("mcap_ros2")
+    from mpv_planner.cli.plotting import plot_recording
+
+    png = plot_recording(demo[3], tmp_path / "rec.png")
+    data = png.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000

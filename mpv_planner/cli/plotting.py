@@ -1,4 +1,4 @@
-"""Pictures of scenario runs (matplotlib, headless)."""
+"""Pictures of scenario runs and of their recordings (matplotlib, headless)."""
 
 from __future__ import annotations
 
@@ -43,7 +43,9 @@ def _draw_obstacles(ax, obstacles, color, label) -> None:
         if o.shape == "sphere":
             ax.add_patch(Circle(o.xyz[:2], o.size[0], color=color, alpha=0.5, label=lab))
         else:
-            ax.add_patch(Polygon(_footprint(o), closed=True, color=color, alpha=0.5, label=lab))
+            outline = _footprint(o)
+            if outline is not None:  # shapes without a footprint (meshes) are not drawn
+                ax.add_patch(Polygon(outline, closed=True, color=color, alpha=0.5, label=lab))
 
 
 def plot_run(run: ScenarioRun, path: str | Path) -> Path:
@@ -122,3 +124,56 @@ def _densify(Q: np.ndarray, step: float) -> np.ndarray:
         n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
         parts.append(a + np.linspace(0, 1, n + 1)[1:, None] * (b - a))
     return np.vstack(parts)
+
+
+def plot_recording(mcap_path: str | Path, path: str | Path) -> Path:
+    """Write a PNG of a ``mpv demo --record`` file: the recorded ``/joint_states`` over time.
+
+    One line per joint; dashed vertical lines where a change message was sent (on a topic
+    ending in ``/obstacles`` or ``/joint_faults``), dotted ones where a trajectory arrived.
+
+    Args:
+        mcap_path: the MCAP recording.
+        path: PNG file to write.
+
+    Returns:
+        The path written.
+    """
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
+    t: list[int] = []
+    q: list[list[float]] = []
+    names: list[str] = []
+    changes: list[int] = []
+    arrivals: list[int] = []
+    with open(mcap_path, "rb") as f:
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        for _, channel, message, msg in reader.iter_decoded_messages(log_time_order=True):
+            if channel.topic == "/joint_states":
+                names = list(msg.name)
+                t.append(message.log_time)
+                q.append(list(msg.position))
+            elif channel.topic.endswith(("/obstacles", "/joint_faults")):
+                changes.append(message.log_time)
+            elif channel.topic.endswith("/trajectory"):
+                arrivals.append(message.log_time)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(9, 4))
+    t0 = t[0] if t else 0
+    for j, name in enumerate(names):
+        ax.plot([(x - t0) / 1e9 for x in t], [row[j] for row in q], label=name)
+    for k, x in enumerate(changes):
+        ax.axvline((x - t0) / 1e9, color="k", linestyle="--", linewidth=0.8, label="change sent" if k == 0 else None)
+    for k, x in enumerate(arrivals):
+        ax.axvline((x - t0) / 1e9, color="g", linestyle=":", linewidth=0.8, label="trajectory" if k == 0 else None)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("joint position [rad]")
+    ax.set_title(f"Recorded /joint_states ({Path(mcap_path).name})")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
