@@ -103,3 +103,41 @@ def test_ompl_baseline_dnf(robot):
     ch = make_checker(robot, obstacles=(post,), edit=lambda cs: cs.limit("j1", -1.5, 1.5))
     r = BL.get_baseline("Informed RRT*-Connect").plan(ch, START, GOAL, time_limit=0.2, seed=1)
     assert not r.success and r.status == "DNF" and r.planner == "InformedRRTstar"
+
+
+def _brute_force_pairs(cs, nodes, r, cap):
+    """Reference roadmap edges: every pair within r (periodic metric), each node's cap nearest."""
+    N = len(nodes)
+    D = np.array([[cs.distance(nodes[i], nodes[j]) for j in range(N)] for i in range(N)])
+    out = {(0, 1)}
+    for i in range(N):
+        near = [j for j in np.argsort(D[i], kind="stable") if j != i and D[i, j] <= r]
+        for j in near[: cap if cap else None]:
+            out.add((min(i, j), max(i, j)))
+    return out
+
+
+@pytest.mark.parametrize("cap", [0, 4])
+@pytest.mark.parametrize("chunk", [7, 2048])  # queried in many chunks (deadline checks between) or in one
+def test_lazy_prm_star_connections_match_a_brute_force_reference(checker, cap, chunk, monkeypatch):
+    monkeypatch.setattr(BL, "_QUERY_CHUNK", chunk)
+    cs = checker.cspace
+    rng = np.random.default_rng(7)
+    lo, hi = cs.reduced_bounds()
+    nodes = cs.lift(rng.uniform(lo, hi, size=(60, cs.reduced_dim)))
+    planner = BL.LazyPRMstar(max_neighbours=cap, radius_factor=0.5)
+    d = cs.reduced_dim
+    measure = float(np.prod(hi - lo))
+    E = planner.connections(checker, nodes, d, measure)
+    r = BL.prm_star_radius(len(nodes), d, measure, 0.5)
+    got = {tuple(map(int, e)) for e in E}
+    assert got == _brute_force_pairs(cs, nodes, r, cap)  # random samples: no distance ties
+    assert [tuple(e) for e in E] == sorted(got)
+
+
+def test_lazy_prm_star_connecting_stops_at_a_passed_deadline(checker):
+    cs = checker.cspace
+    lo, hi = cs.reduced_bounds()
+    nodes = cs.lift(np.random.default_rng(1).uniform(lo, hi, size=(50, cs.reduced_dim)))
+    planner = BL.LazyPRMstar()
+    assert planner.connections(checker, nodes, cs.reduced_dim, 1.0, deadline=0.0) is None
