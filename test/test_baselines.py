@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
 
+from mpv_planner.baselines import lazy_prm_star
 from mpv_planner.baselines import planners as BL
 from mpv_planner.baselines.ompl_bridge import PlanResult
 from mpv_planner.model.errors import PlanningError
@@ -120,7 +121,7 @@ def _brute_force_pairs(cs, nodes, r, cap):
 @pytest.mark.parametrize("cap", [0, 4])
 @pytest.mark.parametrize("chunk", [7, 2048])  # queried in many chunks (deadline checks between) or in one
 def test_lazy_prm_star_connections_match_a_brute_force_reference(checker, cap, chunk, monkeypatch):
-    monkeypatch.setattr(BL, "_QUERY_CHUNK", chunk)
+    monkeypatch.setattr(lazy_prm_star, "_QUERY_CHUNK", chunk)
     cs = checker.cspace
     rng = np.random.default_rng(7)
     lo, hi = cs.reduced_bounds()

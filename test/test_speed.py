@@ -100,4 +100,4 @@ def test_speed_markdown_gives_median_and_worst_seed_of_every_ratio_and_the_callb
     assert "2.5× median ok, 3.5× worst seed MISS" in line
     assert "1.2× median ok, 1.5× worst seed ok" in line
     assert "Re-plan / recovery †" in md
-    assert "checks states one at a time through Python callbacks, while recovery batches compiled" in md
+    assert "checks states one at a time through Python callbacks" in md and "recovery batches compiled" in md

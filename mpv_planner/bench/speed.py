@@ -272,8 +272,8 @@ def speed_markdown(d: dict[str, Any]) -> str:
     )
     note = (
         "\n\n† Unlike implementations: the OMPL baseline checks states one at a time through Python "
-        "callbacks, while recovery batches compiled (numba) checks; the ratio measures both the "
-        "algorithm and that difference."
+        "callbacks (one call per sampled state, one batched call per motion), while recovery batches "
+        "compiled (numba) checks over whole paths; the ratio measures both the algorithm and that difference."
     )
     return head + "\n" + table + note + ("\n\nErrors:\n" + "\n".join(notes) if notes else "")
 
