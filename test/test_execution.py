@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mpv_planner.ros.execution import ExecutedTrajectory, sample_execution
 
@@ -23,3 +25,32 @@ def test_sample_execution_halts_at_a_stop_and_follows_the_next_trajectory():
 
 def test_sample_execution_without_trajectories_is_empty():
     assert sample_execution([], stops_ns=[1]) == []
+
+
+@given(
+    st.lists(
+        st.tuples(
+            st.integers(0, 3_000_000_000),  # arrival [ns]
+            st.lists(st.floats(-3, 3), min_size=2, max_size=5),  # positions of one joint
+            st.floats(0.05, 2.0),  # duration [s]
+        ),
+        min_size=1,
+        max_size=4,
+    ),
+    st.lists(st.integers(0, 5_000_000_000), max_size=4),
+)
+@settings(max_examples=60, deadline=None)
+def test_sampled_states_stay_within_the_trajectories_and_stamps_increase(trajs, stops):
+    trajs = sorted(trajs, key=lambda t: t[0])
+    executed = [
+        ExecutedTrajectory(t0, ("j",), tuple(d * k / (len(q) - 1) for k in range(len(q))), tuple((x,) for x in q))
+        for t0, q, d in trajs
+    ]
+    samples = sample_execution(executed, sorted(stops), rate_hz=40.0, hold_s=0.1)
+    lo = min(min(q) for _, q, _ in trajs)
+    hi = max(max(q) for _, q, _ in trajs)
+    stamps = [s for s, _, _ in samples]
+    assert stamps == sorted(set(stamps)) and stamps[0] == executed[0].received_ns
+    assert all(lo - 1e-9 <= pos[0] <= hi + 1e-9 for _, _, pos in samples)
+    if not any(s > executed[-1].received_ns for s in stops):  # no stop halts the last trajectory
+        assert samples[-1][2][0] == pytest.approx(executed[-1].positions[-1][0])  # it ends where that ends
