@@ -10,8 +10,9 @@ and returns their rows in task order:
 
 Each run executes with its worker's share of the cores for numba's threads (the collision
 checker's batches) and for BLAS: ``cores // jobs`` on a local cluster, ``cores of the host //
-threads of the workers on that host`` on an existing one. A run is a pure function of its
-task, so the rows do not depend on where it ran, except the timing columns.
+threads of the workers on that host`` on an existing one. Every worker loads the numba kernels
+before the runs start. A run is a pure function of its task, so the rows do not depend on
+where it ran, except the timing columns.
 
 A run that raised inside :func:`~mpv_planner.bench.runs.run_task` is an ``"error"`` row (it
 never raises); a run whose worker died or whose result could not be fetched is a ``"lost"``
@@ -102,6 +103,14 @@ def run_with_threads(task: RunTask, threads: int | dict[str, int]) -> dict[str, 
     _quiet_ompl()
     with threadpool_limits(limits=int(threads), user_api="blas"):
         return run_task(task)
+
+
+def _prepare_worker() -> None:
+    """Load every numba kernel in the worker process before its first run, as ``mpv`` does in its
+    own process, so that no run's time includes loading (or compiling) machine code."""
+    from mpv_planner import kernels
+
+    kernels.warm_up()
 
 
 def _host(address: str) -> str:
@@ -222,6 +231,7 @@ def _on_cluster(
             client = Client(cluster)
             threads = share
         with client:
+            client.run(_prepare_worker)  # workers that join later load the kernels in their first run
             futures = [client.submit(runner, t, threads, pure=False) for t in tasks]
             index = {f.key: i for i, f in enumerate(futures)}
             for f in as_completed(futures):
