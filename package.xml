@@ -27,11 +27,15 @@
   <exec_depend>python3-numba</exec_depend>
   <exec_depend>python-fcl-pip</exec_depend>
   <exec_depend>python3-yourdfpy-pip</exec_depend>
+  <!-- MCAP recordings (mpv demo --record, the node's record.path) -->
+  <exec_depend>mcap-ros2-support</exec_depend>
   <!-- ompl: the Python bindings come from the `ompl` wheel on PyPI (the rosdep key `ompl`
        is the C++ library only); threadpoolctl has no rosdep key: `pip install ompl threadpoolctl`. -->
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
+  <!-- mpv bench on a cluster: dask[distributed] (setup.py extra `bench`) has no rosdep key:
+       pip install "dask[distributed]" -->
 
   <export>
     <build_type>ament_python</build_type>
