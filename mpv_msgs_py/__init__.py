@@ -58,6 +58,7 @@ from .markers import (
     simplify_trace,
 )
 from .names import (
+    INPUT_DEPTH,
     INPUT_QOS,
     JOINT_FAULTS_TOPIC,
     JOINT_STATES_QOS,
@@ -84,6 +85,7 @@ __all__ = [
     "RANK_SERVICE",
     "QUERY_SERVICE",
     "LATCHED_QOS",
+    "INPUT_DEPTH",
     "INPUT_QOS",
     "JOINT_STATES_QOS",
     # conversions

@@ -81,7 +81,7 @@ def from_duration(duration: Duration) -> float:
     return float(duration.sec) + float(duration.nanosec) * 1e-9
 
 
-def _finite_matrix(value: object, what: str, shape: tuple[int | None, int | None]) -> np.ndarray:
+def _finite_matrix(value: object, what: str, shape: tuple[int | None, ...]) -> np.ndarray:
     """A float array of ``shape`` (None = any) with only finite values, else MessageError."""
     try:
         arr = np.array(value, dtype=float)

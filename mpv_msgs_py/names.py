@@ -12,11 +12,16 @@ QoS choices:
   (RViz, a controller bridge, ``ros2 topic echo``) still gets the latest value. A
   subscriber must ask for transient-local durability to receive the stored sample;
   a volatile subscriber is compatible but only gets later samples.
-* ``INPUT_QOS`` (reliable, volatile, keep last 10) for ``~/obstacles`` and
+* ``INPUT_QOS`` (reliable, transient-local, keep last 1000) for ``~/obstacles`` and
   ``~/joint_faults``: every change message counts (a DELETE lost would leave a ghost
-  obstacle), so delivery is reliable and a burst of up to 10 messages is queued while
-  the node is busy recovering. Volatile, because a late-joining planner must not
-  replay stale edits; publishers may be volatile or transient-local.
+  obstacle), so delivery is reliable and a burst of up to 1000 messages is queued
+  before the node's callback takes them (it only converts and queues them, so the
+  queue empties within milliseconds). Transient-local, so that a node that starts (or
+  restarts after a crash) receives the messages its publishers keep: publishers must
+  be transient-local too ("latched"; a volatile publisher does NOT match a
+  transient-local subscription and its messages never arrive), with a history deep
+  enough to rebuild the world (or a last message that states the whole world:
+  DELETEALL followed by every obstacle).
 * ``JOINT_STATES_QOS`` (best effort, volatile, keep last 10) for ``/joint_states``:
   only the latest state matters and a lost sample is replaced by the next one. A
   best-effort subscription matches both reliable publishers
@@ -57,13 +62,18 @@ LATCHED_QOS = QoSProfile(
 )
 """Outputs (trajectory, markers, status): reliable, transient-local, keep last 1."""
 
+INPUT_DEPTH = 1000
+"""History depth of the change inputs' QoS [messages]."""
+
 INPUT_QOS = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,
-    depth=10,
+    depth=INPUT_DEPTH,
     reliability=ReliabilityPolicy.RELIABLE,
-    durability=DurabilityPolicy.VOLATILE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
-"""Change inputs (obstacles, joint faults): reliable, volatile, keep last 10."""
+"""Change inputs (obstacles, joint faults): reliable, transient-local, keep last 1000.
+
+Use it for the publishers too (they must be transient-local to match)."""
 
 JOINT_STATES_QOS = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,
@@ -85,5 +95,6 @@ __all__ = [
     "QUERY_SERVICE",
     "LATCHED_QOS",
     "INPUT_QOS",
+    "INPUT_DEPTH",
     "JOINT_STATES_QOS",
 ]

@@ -149,11 +149,11 @@ def test_latched_qos_is_reliable_transient_local_depth_one():
     assert q.history == HistoryPolicy.KEEP_LAST and q.depth == 1
 
 
-def test_input_qos_is_reliable_volatile_keeping_bursts_of_ten():
+def test_input_qos_is_reliable_transient_local_keeping_bursts_of_a_thousand():
     q = mm.INPUT_QOS
     assert q.reliability == ReliabilityPolicy.RELIABLE
-    assert q.durability == DurabilityPolicy.VOLATILE
-    assert q.history == HistoryPolicy.KEEP_LAST and q.depth == 10
+    assert q.durability == DurabilityPolicy.TRANSIENT_LOCAL, "a restarted node gets latched inputs back"
+    assert q.history == HistoryPolicy.KEEP_LAST and q.depth == mm.INPUT_DEPTH >= 1000
 
 
 def test_joint_states_qos_is_best_effort_so_any_publisher_matches():

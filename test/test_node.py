@@ -51,7 +51,8 @@ from mpv_planner.model.settings import (
     SettingsError,  # noqa: E402
 )
 from mpv_planner.model.world import Obstacle  # noqa: E402
-from mpv_planner.ros import node as node_mod  # noqa: E402
+from mpv_planner.ros import census, params, worker  # noqa: E402
+from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
 from mpv_planner.ros.node import MPVPlannerNode  # noqa: E402
 
 pytestmark = pytest.mark.ros
@@ -194,7 +195,7 @@ class Ros:
         self.context = rclpy.Context()
         kw = {} if domain_id is None else {"domain_id": domain_id}
         rclpy.init(context=self.context, args=[], **kw)
-        self.executor = node_mod.HandOffExecutor(num_threads=6, context=self.context)
+        self.executor = HandOffExecutor(num_threads=6, context=self.context)
         self.thread = threading.Thread(target=self.executor.spin, daemon=True)
         self.thread.start()
         self.nodes: list[Node] = []
@@ -339,10 +340,10 @@ def sphere(name: str, xyz, r: float = 0.04) -> Obstacle:
 
 def test_effective_settings_keep_scenario_values_unless_a_parameter_is_set():
     base = PlannerSettings(seed=3, samples=1500, k=5, max_paths=40, fallback_planner="RRTConnect")
-    values = node_mod.parameter_defaults()
-    assert node_mod.effective_settings(base, values) == base
+    values = params.parameter_defaults()
+    assert params.effective_settings(base, values) == base
     values.update({"seed": 7, "roadmap.samples": 400, "fallback.planner": "PRM", "query.time_limit": 2.0})
-    s = node_mod.effective_settings(base, values)
+    s = params.effective_settings(base, values)
     assert (s.seed, s.samples, s.k, s.fallback_planner, s.query_time_limit) == (7, 400, 5, "PRM", 2.0)
 
 
@@ -357,25 +358,25 @@ def test_check_parameter_rejects_out_of_range_values_with_a_reason():
         ("planning_joints", ["a", "a"]),
     ]:
         with pytest.raises(SettingsError, match=name.replace(".", r"\.")):
-            node_mod.check_parameter(name, value)
-    node_mod.check_parameter("trajectory.velocity_scaling", 1.0)
-    node_mod.check_parameter("fallback.planner", "")
+            params.check_parameter(name, value)
+    params.check_parameter("trajectory.velocity_scaling", 1.0)
+    params.check_parameter("fallback.planner", "")
 
 
 def test_start_is_the_parameter_then_the_joint_state_then_the_default():
     p, js, d = np.array([1.0]), np.array([2.0]), np.array([3.0])
-    assert node_mod.choose_start(p, js, d)[1] == "parameter"
-    assert node_mod.choose_start(None, js, d)[0][0] == 2.0
-    q, source = node_mod.choose_start(None, None, d)
+    assert params.choose_start(p, js, d)[1] == "parameter"
+    assert params.choose_start(None, js, d)[0][0] == 2.0
+    q, source = params.choose_start(None, None, d)
     assert source == "default" and q[0] == 3.0
 
 
 def test_display_work_waits_for_quiet_input_but_at_most_the_max_delay():
-    assert node_mod.display_wait(since=10.0, now=10.0, quiet=0.05, max_delay=1.0) == 0.05
-    assert node_mod.display_wait(since=10.0, now=10.5, quiet=0.05, max_delay=1.0) == 0.05
-    assert node_mod.display_wait(since=10.0, now=10.98, quiet=0.05, max_delay=1.0) == pytest.approx(0.02)
-    assert node_mod.display_wait(since=10.0, now=11.0, quiet=0.05, max_delay=1.0) == 0.0
-    assert node_mod.display_wait(since=10.0, now=13.0, quiet=0.05, max_delay=1.0) == 0.0
+    assert worker.display_wait(since=10.0, now=10.0, quiet=0.05, max_delay=1.0) == 0.05
+    assert worker.display_wait(since=10.0, now=10.5, quiet=0.05, max_delay=1.0) == 0.05
+    assert worker.display_wait(since=10.0, now=10.98, quiet=0.05, max_delay=1.0) == pytest.approx(0.02)
+    assert worker.display_wait(since=10.0, now=11.0, quiet=0.05, max_delay=1.0) == 0.0
+    assert worker.display_wait(since=10.0, now=13.0, quiet=0.05, max_delay=1.0) == 0.0
 
 
 # --------------------------------------------------------------------------- executor
@@ -384,7 +385,7 @@ def test_display_work_waits_for_quiet_input_but_at_most_the_max_delay():
 def test_hand_off_executor_runs_each_callback_once_and_hands_it_to_its_pool_once(monkeypatch):
     context = rclpy.Context()
     rclpy.init(context=context, args=[])
-    executor = node_mod.HandOffExecutor(num_threads=2, context=context)
+    executor = HandOffExecutor(num_threads=2, context=context)
     pool = executor._executor
     handed = []
     submit = ThreadPoolExecutor.submit
@@ -550,8 +551,8 @@ def record_publications(node: MPVPlannerNode) -> list[tuple[str, Any]]:
 def test_trajectory_is_published_before_its_status_and_census_and_markers_come_later(ros, scenario):
     with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
-        with node._lock:
-            recoveries = node._recoveries
+        with node.session.lock:
+            recoveries = node.session.recoveries
         published = record_publications(node)
         obstacle = next(c.obstacle for c in scenario.changes if isinstance(c, AddObstacle))
         client.obstacles.publish(mm.create_obstacle_markers([obstacle], FRAME))
@@ -580,11 +581,11 @@ def test_markers_give_way_to_waiting_input_and_resume_where_they_stopped(ros):
         assert ok and rank["ranked_paths"] > 3 and client.query()[0]
         published = record_publications(node)
         asked = itertools.count()
-        with node._lock:  # keeps the change worker out meanwhile
-            node._trace_cache = None
-            assert node._publish_markers(stop=lambda: next(asked) >= 3) is False
-            assert published == [] and len(node._trace_cache[1]) == 3, "nothing published, the work done is kept"
-            assert node._publish_markers(stop=lambda: False) is True
+        with node.session.lock:  # keeps the change worker out meanwhile
+            node.session.paths.cache = None
+            assert node.session.publish_markers(stop=lambda: next(asked) >= 3) is False
+            assert published == [] and len(node.session.paths.cache[1]) == 3, "nothing published, the work done is kept"
+            assert node.session.publish_markers(stop=lambda: False) is True
         ((name, msg),) = published
         assert name == "markers" and len(mm.read_path_markers(msg)) == rank["ranked_paths"]
 
@@ -595,15 +596,15 @@ def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_i
     lo, hi = setup.cspace.nominal_lower, setup.cspace.nominal_upper
     Q = rng.uniform(lo, hi, size=(41, len(lo)))
     asked = []
-    view = node_mod._YieldingChecker(chk, lambda: asked.append(1) and False, states=8, motions=3)
+    view = census.YieldingChecker(chk, lambda: asked.append(1) and False, states=8, motions=3)
     np.testing.assert_array_equal(view.are_valid(Q), chk.are_valid(Q))
     np.testing.assert_array_equal(view.motions_valid(Q[:-1], Q[1:]), chk.motions_valid(Q[:-1], Q[1:]))
     assert view.path_valid(Q[:5]) == chk.path_valid(Q[:5]) and view.is_valid(Q[0]) == chk.is_valid(Q[0])
     assert len(view.are_valid(Q[:0])) == 0 and len(view.motions_valid(Q[:0], Q[:0])) == 0
     assert len(asked) >= 41 // 8 + 40 // 3, "asked before every batch"
     assert view.cspace is chk.cspace and view.stats is chk.stats
-    stopping = node_mod._YieldingChecker(chk, lambda: True)
-    with pytest.raises(node_mod._GiveWay):
+    stopping = census.YieldingChecker(chk, lambda: True)
+    with pytest.raises(census.GiveWay):
         stopping.motions_valid(Q[:-1], Q[1:])
     # a lazy search's progress goes through the batches into the caller's array
     got, expected = np.zeros(40, dtype=np.int64), np.zeros(40, dtype=np.int64)
@@ -623,15 +624,15 @@ def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(r
     with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
         published = record_publications(node)
-        with node._lock:  # keeps the change worker out meanwhile
-            p = node._planner
-            state = (p, p.checker, node._active)
-            node._last_census = None
-            assert node._census(state, stop=lambda: True) is False
-            assert node._last_census is None and published == [], "interrupted: nothing counted or published"
-            assert node._census(state, stop=lambda: False) is True
-            expected = p.recover(node._start()[0], node._goal(), census=True)
-        got = node._last_census
+        with node.session.lock:  # keeps the change worker out meanwhile
+            p = node.session.planner
+            state = node.session.census_key()
+            node.session.last_census = None
+            assert node.session.census(state, stop=lambda: True) is False
+            assert node.session.last_census is None and published == [], "interrupted: nothing counted or published"
+            assert node.session.census(state, stop=lambda: False) is True
+            expected = p.recover(node.session.start()[0], node.session.goal(), census=True)
+        got = node.session.last_census
         assert (got.valid_paths, got.feasible, got.mpv_bound) == (
             expected.valid_paths,
             expected.feasible,
@@ -642,9 +643,9 @@ def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(r
         status = {e.name: e for e in mm.read_status(msg)}
         assert name == "status" and status["recovery"].values["valid_paths"] == str(expected.valid_paths)
         assert client.query()[0]  # the same planner and checker, a new trajectory: the old census is moot
-        with node._lock:
-            node._last_census = None
-            assert node._census(state, stop=lambda: False) is True and node._last_census is None
+        with node.session.lock:
+            node.session.last_census = None
+            assert node.session.census(state, stop=lambda: False) is True and node.session.last_census is None
 
 
 def test_failed_recovery_keeps_the_last_trajectory_and_reports_it_invalid(ros, scenario):

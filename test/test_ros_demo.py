@@ -17,7 +17,7 @@ from rclpy.executors import Executor  # noqa: E402
 
 from mpv_planner.model.scenario import load_scenario  # noqa: E402
 from mpv_planner.ros import demo as ros_demo  # noqa: E402
-from mpv_planner.ros.node import HandOffExecutor  # noqa: E402
+from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

@@ -11,10 +11,14 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
+from typing import cast
 
 import numpy as np
 
 from mpv_planner.model.errors import WorldError, unknown_name
+
+Vec3 = tuple[float, float, float]
+"""Three coordinates [m or rad]."""
 
 SHAPES = ("box", "sphere", "cylinder")
 """Obstacle shapes we support (FCL primitives)."""
@@ -196,7 +200,8 @@ class World:
             WorldError: unknown name or non-finite pose.
         """
         old = self.get(name)
-        new = replace(old, xyz=tuple(xyz), rpy=tuple(old.rpy if rpy is None else rpy))
+        # cast: Obstacle.__post_init__ checks that each is three finite numbers
+        new = replace(old, xyz=cast(Vec3, tuple(xyz)), rpy=old.rpy if rpy is None else cast(Vec3, tuple(rpy)))
         self._obstacles[name] = new
         self.version += 1
 

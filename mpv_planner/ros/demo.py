@@ -109,7 +109,8 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None) -> int:
         import rclpy  # noqa: F401
         from rclpy.executors import SingleThreadedExecutor
 
-        from mpv_planner.ros.node import HandOffExecutor, MPVPlannerNode
+        from mpv_planner.ros.executor import HandOffExecutor
+        from mpv_planner.ros.node import MPVPlannerNode
     except ImportError as e:
         print(
             f"mpv demo --ros: error: rclpy or the ROS 2 message packages are missing ({e}); {_INSTALL_HINT}",
@@ -193,7 +194,7 @@ def _make_injector(context: Any, target: str):
         apply_changes,
     )
     from mpv_planner.model.errors import MpvError
-    from mpv_planner.ros.node import describe_changes
+    from mpv_planner.ros.worker import describe_changes
 
     class FaultInjector(Node):
         """Publishes a scenario's changes as real messages and times the replies."""

@@ -1,0 +1,89 @@
+"""A collision checker view that gives way to input, for the node's census of valid ranked paths."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.model.errors import MpvError
+
+
+class GiveWay(MpvError):
+    """Display work stopped because input is waiting (caught in the node, never raised out of it)."""
+
+
+class YieldingChecker(CollisionChecker):
+    """A collision checker that checks in small batches and gives way to input between them.
+
+    The census re-runs the core's recovery with it so that new input interrupts the
+    census within milliseconds (:class:`GiveWay` is raised before a batch once
+    ``stop()`` holds) instead of waiting for all of it (20-100 ms). Results and
+    statistics are the wrapped checker's: validity is per configuration and per
+    motion, so splitting a batch changes nothing, and an interrupted census leaves the
+    roadmap marks consistent (the core writes a batch's marks after its check returns).
+
+    It is a :class:`CollisionChecker` by type (so the planner accepts it) but builds no
+    state of its own: ``__init__`` does not call the base constructor, and every
+    attribute it does not define is read from the wrapped checker.
+
+    Args:
+        checker: the planner's checker (every other attribute is read from it).
+        stop: asked before every batch.
+        states: configurations per :meth:`are_valid` batch.
+        motions: motions per :meth:`motions_valid` batch.
+    """
+
+    def __init__(  # noqa: D107 - documented on the class
+        self, checker: CollisionChecker, stop: Callable[[], bool], states: int = 256, motions: int = 8
+    ) -> None:
+        self._inner, self._stop_asked = checker, stop
+        self._state_batch, self._motion_batch = states, motions
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._inner, name)
+
+    def _give_way(self) -> None:
+        if self._stop_asked():
+            raise GiveWay("input is waiting")
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        self._give_way()
+        return self._inner.is_valid(q)
+
+    def are_valid(self, Q: np.ndarray) -> np.ndarray:
+        Q = np.atleast_2d(np.asarray(Q, dtype=float))
+        parts = []
+        for i in range(0, max(len(Q), 1), self._state_batch):
+            self._give_way()
+            parts.append(self._inner.are_valid(Q[i : i + self._state_batch]))
+        return np.concatenate(parts)
+
+    def _by_motions(self, check: Callable[..., Any], A: np.ndarray, B: np.ndarray, **options: Any) -> list:
+        A, B = np.atleast_2d(np.asarray(A, dtype=float)), np.atleast_2d(np.asarray(B, dtype=float))
+        parts = []
+        verified = options.pop("verified", None)
+        for i in range(0, max(len(A), 1), self._motion_batch):
+            self._give_way()
+            if verified is not None:  # a view: the checker's progress lands in the caller's array
+                options["verified"] = verified[i : i + self._motion_batch]
+            parts.append(check(A[i : i + self._motion_batch], B[i : i + self._motion_batch], **options))
+        return parts
+
+    def motions_status(self, A: np.ndarray, B: np.ndarray, **options: Any) -> tuple[np.ndarray, np.ndarray]:
+        parts = self._by_motions(self._inner.motions_status, A, B, **options)
+        return np.concatenate([v for v, _ in parts]), np.concatenate([d for _, d in parts])
+
+    def motions_valid(self, A: np.ndarray, B: np.ndarray, **options: Any) -> np.ndarray:
+        return np.concatenate(self._by_motions(self._inner.motions_valid, A, B, **options))
+
+    def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        return np.concatenate(self._by_motions(self._inner.midpoints_valid, A, B))
+
+    def path_valid(self, path: np.ndarray) -> bool:
+        path = np.atleast_2d(np.asarray(path, dtype=float))
+        if len(path) == 1:
+            return self.is_valid(path[0])
+        return bool(np.all(self.motions_valid(path[:-1], path[1:])))

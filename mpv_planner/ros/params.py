@@ -1,0 +1,383 @@
+"""Parameters of the ``mpv_planner`` node: specs, descriptors, validation, effective settings.
+
+Everything here is pure except :func:`declare_parameters`, which declares the specs on
+a node with their descriptors (ranges, read-only flags, constraints).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import ConfigurationError, PlanningError
+from mpv_planner.model.resources import ROBOT_NAMES, robot_path
+from mpv_planner.model.robot import RobotModel, load_robot
+from mpv_planner.model.scenario import Scenario, load_scenario
+from mpv_planner.model.settings import FALLBACK_PLANNERS, PlannerSettings, SettingsError
+from mpv_planner.model.world import World
+from mpv_planner.planning.planner import MPVPlanner
+
+_INT32_MAX = 2**31 - 1
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """One node parameter: name, type, default and documentation."""
+
+    name: str
+    type: Parameter.Type
+    default: Any
+    description: str
+    read_only: bool = False
+    int_range: tuple[int, int] | None = None
+    float_range: tuple[float, float] | None = None
+    constraints: str = ""
+
+
+PARAMETERS: tuple[ParamSpec, ...] = (
+    ParamSpec(
+        "robot_description",
+        Parameter.Type.STRING,
+        "",
+        "URDF XML of the robot; when set it is used instead of `robot` and of the scenario's robot",
+        read_only=True,
+    ),
+    ParamSpec(
+        "robot",
+        Parameter.Type.STRING,
+        "planar_3dof",
+        "bundled robot name or URDF file, used when robot_description is empty and no scenario is set",
+        read_only=True,
+        constraints=f"one of {', '.join(ROBOT_NAMES)}, or a URDF file path",
+    ),
+    ParamSpec(
+        "scenario",
+        Parameter.Type.STRING,
+        "",
+        "bundled scenario name or scenario YAML path: robot, world, start, goal and planner settings "
+        "(empty: the robot alone in an empty world). Setting it reloads everything and drops the ranking",
+        constraints="cluttered, pick_and_place, object_displacement, a .yaml file, or empty",
+    ),
+    ParamSpec(
+        "start",
+        Parameter.Type.DOUBLE_ARRAY,
+        [],
+        "start configuration over the planning joints [rad or m]; empty: the latest /joint_states, "
+        "else the scenario's start",
+    ),
+    ParamSpec(
+        "goal",
+        Parameter.Type.DOUBLE_ARRAY,
+        [],
+        "goal configuration over the planning joints [rad or m]; empty: the scenario's goal. "
+        "Must be collision-free in the current C-space",
+    ),
+    ParamSpec(
+        "planning_joints",
+        Parameter.Type.STRING_ARRAY,
+        [],
+        "joints to plan for; empty: the scenario's, else every movable joint",
+        read_only=True,
+    ),
+    ParamSpec(
+        "seed",
+        Parameter.Type.INTEGER,
+        -1,
+        "seed of every random choice; -1: the scenario's",
+        int_range=(-1, _INT32_MAX),
+    ),
+    ParamSpec(
+        "roadmap.samples",
+        Parameter.Type.INTEGER,
+        0,
+        "valid roadmap nodes to sample; 0: the scenario's",
+        int_range=(0, 10_000_000),
+    ),
+    ParamSpec(
+        "roadmap.k",
+        Parameter.Type.INTEGER,
+        0,
+        "connection attempts per roadmap node (K); 0: the scenario's",
+        int_range=(0, 1000),
+    ),
+    ParamSpec(
+        "diverse.max_paths",
+        Parameter.Type.INTEGER,
+        0,
+        "coarsely diverse paths to extract and rank (n); 0: the scenario's",
+        int_range=(0, 100_000),
+    ),
+    ParamSpec(
+        "fallback.planner",
+        Parameter.Type.STRING,
+        "",
+        "OMPL planner used when no ranked or repaired path survives; empty: the scenario's",
+        constraints=", ".join(FALLBACK_PLANNERS),
+    ),
+    ParamSpec(
+        "fallback.time_limit",
+        Parameter.Type.DOUBLE,
+        0.0,
+        "time budget of the fallback planner [s]; 0: the scenario's",
+        float_range=(0.0, 3600.0),
+    ),
+    ParamSpec(
+        "query.time_limit",
+        Parameter.Type.DOUBLE,
+        0.0,
+        "wall-clock limit of one recovery query [s]; 0: none (unless the scenario sets one). "
+        "Applies at once (and re-plans when a trajectory is active)",
+        float_range=(0.0, 3600.0),
+    ),
+    ParamSpec(
+        "trajectory.velocity_scaling",
+        Parameter.Type.DOUBLE,
+        1.0,
+        "factor in (0, 1] applied to the URDF velocity limits of the trajectory",
+        float_range=(0.0, 1.0),
+        constraints="0 < value <= 1",
+    ),
+    ParamSpec(
+        "trajectory.acceleration_limit",
+        Parameter.Type.DOUBLE,
+        2.0,
+        "acceleration limit of every joint for the trajectory [rad/s^2 or m/s^2]",
+        float_range=(0.0, 1000.0),
+        constraints="value > 0",
+    ),
+    ParamSpec(
+        "roadmap.cache",
+        Parameter.Type.STRING,
+        "",
+        "roadmap/ranking file (.npz); empty: none. Loaded at start-up when its key matches the "
+        "problem (ignored with a log message otherwise); written after every successful ~/rank",
+    ),
+)
+"""Every parameter of the node, in declaration order."""
+
+SPECS = {p.name: p for p in PARAMETERS}
+STRUCTURAL = ("robot_description", "robot", "scenario", "planning_joints")
+"""Parameters that define robot, world and C-space (a change reloads them)."""
+
+
+def parameter_defaults() -> dict[str, Any]:
+    """Default value of every parameter."""
+    return {p.name: (list(p.default) if isinstance(p.default, list) else p.default) for p in PARAMETERS}
+
+
+def check_parameter(name: str, value: Any) -> None:
+    """Validate one parameter value on its own.
+
+    Raises:
+        SettingsError: naming the parameter, the bad value and what is allowed.
+    """
+
+    def bad(why: str) -> SettingsError:
+        return SettingsError(f"parameter {name!r}: {why}, got {value!r}")
+
+    if name not in SPECS:
+        raise SettingsError(f"unknown parameter {name!r}; valid parameters: {', '.join(SPECS)}")
+    if name in ("start", "goal"):
+        try:
+            arr = np.asarray(list(value), dtype=float)
+        except (TypeError, ValueError):
+            raise bad("must be an array of numbers") from None
+        if not np.all(np.isfinite(arr)):
+            raise bad("must be finite")
+    elif name == "planning_joints":
+        names = list(value)
+        if any(not isinstance(j, str) or not j for j in names) or len(set(names)) != len(names):
+            raise bad("must be unique, non-empty joint names")
+    elif name == "robot":
+        if not value:
+            raise bad(f"must be one of {', '.join(ROBOT_NAMES)} or a URDF file")
+    elif name == "seed":
+        if not isinstance(value, int) or value < -1:
+            raise bad("must be an integer >= -1 (-1: the scenario's)")
+    elif name in ("roadmap.samples", "roadmap.k", "diverse.max_paths"):
+        if not isinstance(value, int) or value < 0:
+            raise bad("must be an integer >= 0 (0: the scenario's)")
+    elif name == "fallback.planner":
+        if value and value not in FALLBACK_PLANNERS:
+            raise bad(f"must be empty (the scenario's) or one of {', '.join(FALLBACK_PLANNERS)}")
+    elif name in ("fallback.time_limit", "query.time_limit"):
+        if not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+            raise bad("must be a finite number of seconds >= 0")
+    elif name == "trajectory.velocity_scaling":
+        if not isinstance(value, (int, float)) or not (math.isfinite(value) and 0.0 < value <= 1.0):
+            raise bad("must be in (0, 1]")
+    elif name == "trajectory.acceleration_limit":
+        if not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
+            raise bad("must be a positive finite acceleration [rad/s^2]")
+
+
+def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> PlannerSettings:
+    """``base`` (the scenario's settings) with the node parameters that are set applied.
+
+    Raises:
+        SettingsError: an invalid combination.
+    """
+    kw: dict[str, Any] = {}
+    if int(values.get("seed", -1)) >= 0:
+        kw["seed"] = int(values["seed"])
+    for param, field_name in (("roadmap.samples", "samples"), ("roadmap.k", "k"), ("diverse.max_paths", "max_paths")):
+        if int(values.get(param, 0)) > 0:
+            kw[field_name] = int(values[param])
+    if values.get("fallback.planner"):
+        kw["fallback_planner"] = str(values["fallback.planner"])
+    if float(values.get("fallback.time_limit", 0.0)) > 0:
+        kw["fallback_time_limit"] = float(values["fallback.time_limit"])
+    if float(values.get("query.time_limit", 0.0)) > 0:
+        kw["query_time_limit"] = float(values["query.time_limit"])
+    return base.replace(**kw) if kw else base
+
+
+def configuration_vector(value: Sequence[float], cspace: ConfigurationSpace, what: str) -> np.ndarray | None:
+    """A ``start``/``goal`` parameter as a full configuration, or None when empty.
+
+    Raises:
+        ConfigurationError: wrong length, non-finite, or outside the joint limits.
+    """
+    if value is None or len(value) == 0:
+        return None
+    q = cspace.check_full(np.asarray(list(value), dtype=float), what)
+    lo, hi = cspace.nominal_lower, cspace.nominal_upper
+    wrap = cspace.continuous
+    qq = np.where(wrap, (q + math.pi) % (2 * math.pi) - math.pi, q)
+    out = [cspace.joint_names[i] for i in np.flatnonzero((qq < lo - 1e-9) | (qq > hi + 1e-9))]
+    if out:
+        raise ConfigurationError(f"{what} is outside the joint limits of {out}")
+    return q.copy()
+
+
+def choose_start(
+    param: np.ndarray | None, joint_state: np.ndarray | None, default: np.ndarray
+) -> tuple[np.ndarray, str]:
+    """The query start: the ``start`` parameter, else the latest joint state, else ``default``.
+
+    Returns:
+        ``(configuration, source)`` with source ``"parameter"``, ``"joint_states"`` or ``"default"``.
+    """
+    if param is not None:
+        return np.asarray(param, dtype=float), "parameter"
+    if joint_state is not None:
+        return np.asarray(joint_state, dtype=float), "joint_states"
+    return np.asarray(default, dtype=float), "default"
+
+
+@dataclass(frozen=True)
+class NodeConfig:
+    """Robot, C-space, world, default start/goal and base settings of the node."""
+
+    robot: RobotModel
+    cspace: ConfigurationSpace
+    world: World
+    start: np.ndarray
+    """Default start (the scenario's, else the C-space reference)."""
+    goal: np.ndarray | None
+    """Default goal (the scenario's), or None."""
+    settings: PlannerSettings
+    """The scenario's planner settings (or the defaults)."""
+    scenario: Scenario | None
+    scenario_name: str
+    urdf: str
+    """Where the URDF came from (file path, or ``"robot_description"``)."""
+
+    @property
+    def world_frame(self) -> str:
+        """The planning frame: the URDF root link."""
+        return self.robot.root_link
+
+
+def load_configuration(values: Mapping[str, Any]) -> NodeConfig:
+    """Robot, scenario and C-space from the structural parameters.
+
+    The robot is ``robot_description`` when set, else the scenario's robot, else
+    ``robot``. ``planning_joints`` (when non-empty) overrides the scenario's.
+
+    Raises:
+        MpvError: unparsable URDF, unknown robot or scenario, a scenario that does not
+            fit the robot (frame, joints), or a start/goal outside the limits.
+    """
+    xml = str(values.get("robot_description", "") or "")
+    scen = str(values.get("scenario", "") or "")
+    joints = [str(j) for j in (values.get("planning_joints") or [])]
+    given = RobotModel.from_xml(xml) if xml.strip() else None
+    if scen:
+        sc = load_scenario(scen)
+        if joints:
+            sc = replace(sc, planning_joints=tuple(joints))
+        setup = sc.setup(robot=given)
+        urdf = "robot_description" if given is not None else str(sc.urdf_path)
+        return NodeConfig(
+            setup.robot, setup.cspace, setup.world, setup.start, setup.goal, sc.settings, sc, sc.name, urdf
+        )
+    name = str(values.get("robot", "planar_3dof"))
+    robot = given if given is not None else load_robot(name)
+    cspace = ConfigurationSpace.from_robot(robot, joints or None)
+    urdf = "robot_description" if given is not None else str(robot_path(name) if name in ROBOT_NAMES else Path(name))
+    assert cspace.reference is not None  # ConfigurationSpace.__post_init__ sets it
+    start = cspace.from_robot_configuration(cspace.reference)
+    return NodeConfig(robot, cspace, World(frame=robot.root_link), start, None, PlannerSettings(), None, "", urdf)
+
+
+def declare_parameters(node: Node) -> dict[str, Any]:
+    """Declare every parameter of :data:`PARAMETERS` on ``node`` with its descriptor.
+
+    Returns:
+        The value of every parameter after declaration (overrides applied).
+    """
+    values: dict[str, Any] = {}
+    for spec in PARAMETERS:
+        desc = ParameterDescriptor(description=spec.description, additional_constraints=spec.constraints)
+        if spec.int_range is not None:
+            desc.integer_range = [IntegerRange(from_value=spec.int_range[0], to_value=spec.int_range[1], step=1)]
+        if spec.float_range is not None:
+            desc.floating_point_range = [
+                FloatingPointRange(from_value=spec.float_range[0], to_value=spec.float_range[1], step=0.0)
+            ]
+        if spec.type in (Parameter.Type.DOUBLE_ARRAY, Parameter.Type.STRING_ARRAY):
+            # an empty list default would be typed BYTE_ARRAY: declare typed, then set []
+            p = node.declare_parameter(spec.name, spec.type, desc)
+            if p.type_ == Parameter.Type.NOT_SET:
+                node.set_parameters([Parameter(spec.name, spec.type, list(spec.default))])
+            if spec.read_only:  # a new descriptor object: rclpy keeps (and compares with) the old one
+                ro = ParameterDescriptor(
+                    description=spec.description,
+                    additional_constraints=spec.constraints,
+                    read_only=True,
+                    type=spec.type.value,
+                )
+                node.set_descriptor(spec.name, ro)
+        else:
+            desc.read_only = spec.read_only
+            node.declare_parameter(spec.name, spec.default, desc)
+        values[spec.name] = node.get_parameter(spec.name).value
+    return values
+
+
+def check_endpoints(planner: MPVPlanner, configurations: Mapping[str, np.ndarray | None]) -> None:
+    """Reject a ``start``/``goal`` parameter that is invalid (in collision, outside a
+    restricted range) in the planner's current C-space.
+
+    Raises:
+        PlanningError: naming the parameter and why (the checker's explanation).
+    """
+    for name, q in configurations.items():
+        if q is None:
+            continue
+        qc = planner.cspace.constrain(q)
+        if not planner.checker.is_valid(qc):
+            raise PlanningError(
+                f"parameter {name!r}: the {name} configuration is invalid in the current "
+                f"C-space: {planner.checker.explain(qc)}"
+            )

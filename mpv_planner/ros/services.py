@@ -1,0 +1,140 @@
+"""What the node's ``~/rank`` and ``~/query`` services do, as functions of a session.
+
+Each returns ``(success, data)``; the node sends ``data`` as the JSON ``message`` of the
+``std_srvs/Trigger`` response.
+
+* ``~/query``: Algorithm 2 in the current C-space under the session lock; publishes
+  ``~/trajectory`` and makes changes re-plan at once from then on.
+* ``~/rank``: roadmap, diverse paths and ranking on a *new* planner built from a
+  snapshot of the world and C-space, without holding the session lock: the old ranking
+  keeps serving queries and changes until the new one is installed (under the lock,
+  with every change accepted meanwhile replayed onto it). A second ``~/rank`` while one
+  runs is answered at once with "ranking already in progress".
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import Any
+
+from mpv_planner.model.errors import MpvError
+from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.ros.session import PlannerSession
+
+
+def failed(session: PlannerSession, source: str, reason: str) -> tuple[bool, dict[str, Any]]:
+    """Log and report a failed service call."""
+    session.log.error(f"{source} failed: {reason}")
+    with session.lock:
+        session.set_input(source, False, reason)
+        session.publish_status()
+    return False, {"success": False, "reason": reason}
+
+
+def query(session: PlannerSession) -> tuple[bool, dict[str, Any]]:
+    """Serve ``~/query``: recover, publish the trajectory, answer with the recovery JSON."""
+    s = session
+    with s.lock:
+        if not s.planner.is_ranked:
+            reason = "no ranking yet: call ~/rank first" + (" (ranking in progress)" if s.ranking else "")
+            return failed(s, "~/query", reason)
+        result, published = s.recover_and_publish("~/query", census=True)
+        if not published or result is None or s.active is None:
+            data: dict[str, Any] = {"success": False, "reason": s.recovery_error}
+            if result is not None:
+                data = {"success": False, **s.recovery_json(result), "reason": s.recovery_error}
+            s.set_input("~/query", False, s.recovery_error)
+            s.publish_status()
+            return False, data
+        s.serving = True
+        s.set_input("~/query", True, f"{result.method} path published")
+        data = {
+            "success": True,
+            **s.recovery_json(result),
+            "path_rank": int(result.path_rank),
+            "start_source": s.start()[1],
+            "trajectory": {
+                "joint_names": list(s.active.joint_names),
+                "points": s.active.points,
+                "duration_s": s.active.duration,
+            },
+        }
+        s.publish_status()
+        s.publish_markers()
+    return True, data
+
+
+def rank(session: PlannerSession, rank_lock: threading.Lock) -> tuple[bool, dict[str, Any]]:
+    """Serve ``~/rank`` (one at a time: ``rank_lock`` held means one is running)."""
+    s = session
+    if not rank_lock.acquire(blocking=False):
+        s.log.warn("~/rank refused: ranking already in progress")
+        return False, {"success": False, "reason": "ranking already in progress"}
+    try:
+        return _rank(s)
+    finally:
+        with s.lock:
+            s.journal = None
+            if s.ranking:
+                s.ranking = False
+                s.publish_status()
+        rank_lock.release()
+
+
+def _rank(s: PlannerSession) -> tuple[bool, dict[str, Any]]:
+    with s.lock:
+        cfg, generation = s.cfg, s.generation
+        old = s.planner
+        world, cspace = old.world.copy(), old.cspace.copy()
+        settings = s.settings()
+        start, src = s.start()
+        goal = s.goal()
+        if goal is None:
+            return failed(s, "~/rank", "no goal: set the goal parameter or a scenario")
+        start, goal = cspace.constrain(start), cspace.constrain(goal)
+        s.journal = []
+        s.ranking = True
+        s.publish_status()
+    s.log.info(f"ranking: {settings.samples} samples, K={settings.k}, n={settings.max_paths} (start from {src}) ...")
+    try:  # the slow part, without the lock: the old ranking keeps serving
+        planner = MPVPlanner(cfg.robot, world, cspace, settings)
+        rr = planner.rank(start, goal)
+    except MpvError as e:
+        s.ranking = False
+        return failed(s, "~/rank", str(e))
+    with s.lock:
+        s.ranking = False
+        if generation != s.generation:
+            return failed(s, "~/rank", "the robot or scenario changed while ranking; ranking discarded")
+        try:
+            if s.journal:
+                planner.apply(list(s.journal))
+        except MpvError as e:  # cannot happen: the same changes were accepted by the old planner
+            return failed(s, "~/rank", f"cannot replay changes onto the new ranking: {e}")
+        planner.time_limit = old.time_limit
+        planner.settings = planner.settings.replace(
+            fallback_planner=old.settings.fallback_planner, fallback_time_limit=old.settings.fallback_time_limit
+        )
+        s.planner = planner  # atomic switch to the new ranking
+        s.state += 1
+        s.rank_result = rr
+        s.initial_path = planner.initial_path().copy()
+        s.paths.forget()
+        cache = s.cache_path()
+        saved = None
+        if cache:
+            try:
+                planner.save(cache)
+                saved = cache
+                s.cache_note = f"saved {cache}"
+            except (MpvError, OSError) as e:
+                s.cache_note = f"cannot save {cache}: {e}"
+                s.log.error(f"cannot save the roadmap cache {cache}: {e}")
+        s.set_input("~/rank", True, f"{rr.ranked_paths} ranked paths")
+        s.publish_status()
+        s.publish_markers()
+    s.log.info(
+        f"ranked: {rr.roadmap_nodes} roadmap nodes, {rr.ranked_paths} ranked paths in {rr.time_s:.2f} s"
+        + (f"; saved to {saved}" if saved else "")
+    )
+    return True, {"success": True, **rr.as_dict(), "start_source": src, "cache": saved}
