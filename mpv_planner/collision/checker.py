@@ -28,6 +28,7 @@ import numba
 import numpy as np
 
 from mpv_planner import kernels
+from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, MpvError
 from mpv_planner.model.robot import Primitive, RobotModel
@@ -317,8 +318,8 @@ class CollisionChecker:
 
     Args:
         robot: the robot model.
-        world: obstacles (read when the checker is built: build a new checker, or call
-            :meth:`set_world`, after the world changes).
+        world: obstacles (read when the checker is built: call :meth:`set_world`, or
+            build a new checker, after the world changes).
         cspace: the C-space whose bounds, locks and restrictions define validity
             (read live: edits of the C-space apply at once).
         settings: resolution and self-collision options.
@@ -378,26 +379,30 @@ class CollisionChecker:
         """Primitive index pairs checked for self-collision."""
         return list(zip(self._self_a.tolist(), self._self_b.tolist()))
 
-    def set_world(self, world: World) -> None:
-        """Use the obstacles of ``world`` from now on."""
+    def set_world(self, world: World, changed: Iterable[str] | None = None) -> None:
+        """Use the obstacles of ``world`` from now on.
+
+        Args:
+            world: the obstacles.
+            changed: names of the obstacles that differ from the world the checker had
+                (added, moved, replaced or removed); only those are re-read, in
+                O(len(changed)) (:class:`~mpv_planner.collision.obstacles.ObstacleTable`).
+                None re-reads them all.
+        """
         self.world = world
         self.world_version = world.version
-        obs = world.obstacles
-        self._obstacles = obs
-        self._obs_objs = []
-        for o in obs:
-            tf = fcl.Transform(o.rotation, np.asarray(o.xyz))
-            self._obs_objs.append(fcl.CollisionObject(_fcl_geometry(o.shape, o.size), tf))
-        self._obs_R = np.array([o.rotation for o in obs]).reshape(-1, 3, 3)
-        self._obs_c = np.array([o.xyz for o in obs], dtype=float).reshape(-1, 3)
-        self._obs_radius = np.array([o.bounding_radius for o in obs], dtype=float)
-        self._obs_shapes = [(o.shape, _local_half_extents(o.shape, o.size), o.size) for o in obs]
-        self._obs_half = np.array([h for _, h, _ in self._obs_shapes], dtype=float).reshape(-1, 3)
-        self._obs_R_cat = np.concatenate(list(self._obs_R), axis=1) if len(obs) else np.zeros((3, 0))
-        self._obs_c_local = np.einsum("oj,oji->oi", self._obs_c, self._obs_R)  # R_o^T c_o
-        self._obs_is_cyl = np.array([o.shape == "cylinder" for o in obs], dtype=bool)
-        self._obs_is_sph = np.array([o.shape == "sphere" for o in obs], dtype=bool)
-        self._obs_shape = np.array([_SHAPE_CODE[o.shape] for o in obs], dtype=np.int64)
+        table = getattr(self, "_table", None)
+        if table is None:
+            table = self._table = ObstacleTable()
+            changed = None
+        table.sync(world, changed)
+        self._obstacles = table.obstacles
+        self._obs_objs = table.objects
+        self._obs_R, self._obs_c, self._obs_half, self._obs_shape = table.R, table.c, table.half, table.shape
+        self._obs_radius, self._obs_c_local = table.radius, table.c_local
+        self._obs_R_cat = table.R_cat()
+        self._obs_is_cyl = self._obs_shape == kernels.CYLINDER
+        self._obs_is_sph = self._obs_shape == kernels.SPHERE
         self._obs_round = self._obs_is_cyl | self._obs_is_sph
 
     def _refresh_static(self) -> None:

@@ -221,6 +221,13 @@ class World:
         self._obstacles.clear()
         self.version += 1
 
+    def same_obstacles(self, other: World) -> bool:
+        """Whether both worlds hold equal obstacles under the same names (frame and version ignored).
+
+        Cost: O(n) dictionary comparisons, each an identity check for obstacles shared by copies.
+        """
+        return self._obstacles == other._obstacles
+
     def copy(self) -> World:
         """An independent copy (obstacles are immutable, so a shallow copy suffices)."""
         return World(frame=self.frame, _obstacles=dict(self._obstacles), version=self.version)

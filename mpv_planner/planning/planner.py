@@ -20,6 +20,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.obstacles import changed_obstacles
 from mpv_planner.model.changes import Change, apply_changes
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import PlanningError, RoadmapError
@@ -309,18 +310,22 @@ class MPVPlanner:
         if current is None:
             current = self.start
         applied = apply_changes(self.world, self.cspace, changes, current, self.time_limit)
-        self._set_state(applied.world, applied.cspace, applied.time_limit)
+        self._set_state(applied.world, applied.cspace, applied.time_limit, changed_obstacles(changes))
 
     def reset(self) -> None:
         """Return to the world and C-space the ranking was built in (no faults since)."""
         self._set_state(self._rank_world.copy(), self._rank_cspace.copy(), self.settings.query_time_limit or None)
 
-    def _set_state(self, world: World, cspace: ConfigurationSpace, time_limit: float | None) -> None:
-        checker = CollisionChecker(self.robot, world, cspace, self._checker_settings, allowed=self.checker.allowed)
-        self.world, self.cspace, self.checker, self.time_limit = world, cspace, checker, time_limit
+    def _set_state(
+        self, world: World, cspace: ConfigurationSpace, time_limit: float | None, changed: set[str] | None = None
+    ) -> None:
+        """Install a changed world and C-space; the checker re-reads only the ``changed`` obstacles (all: None)."""
+        self.checker.set_world(world, changed)
+        self.checker.cspace = cspace
+        self.world, self.cspace, self.time_limit = world, cspace, time_limit
         if self.roadmap is not None:
             same = (
-                world.to_list() == self._rank_world.to_list()
+                world.same_obstacles(self._rank_world)
                 and cspace.locked == self._rank_cspace.locked
                 and cspace.limited == self._rank_cspace.limited
             )
