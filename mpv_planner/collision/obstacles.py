@@ -78,8 +78,13 @@ class ObstacleTable:
     """
 
     def __init__(self, obstacles: Iterable[Obstacle] = ()) -> None:
-        self._alloc(_MIN_CAPACITY)
         self._n = 0
+        self._R = np.zeros((_MIN_CAPACITY, 3, 3))
+        self._c = np.zeros((_MIN_CAPACITY, 3))
+        self._c_local = np.zeros((_MIN_CAPACITY, 3))
+        self._half = np.zeros((_MIN_CAPACITY, 3))
+        self._radius = np.zeros(_MIN_CAPACITY)
+        self._shape = np.zeros(_MIN_CAPACITY, dtype=np.int64)
         self._slot: dict[str, int] = {}
         self.obstacles: list[Obstacle] = []
         """The obstacle in each slot."""
@@ -88,20 +93,19 @@ class ObstacleTable:
         for o in obstacles:
             self.put(o)
 
-    def _alloc(self, capacity: int) -> None:
-        old = getattr(self, "_R", None)
-        arrays = {
-            "_R": np.zeros((capacity, 3, 3)),
-            "_c": np.zeros((capacity, 3)),
-            "_c_local": np.zeros((capacity, 3)),
-            "_half": np.zeros((capacity, 3)),
-            "_radius": np.zeros(capacity),
-            "_shape": np.zeros(capacity, dtype=np.int64),
-        }
-        for name, arr in arrays.items():
-            if old is not None:
-                arr[: self._n] = getattr(self, name)[: self._n]
-            setattr(self, name, arr)
+    def _arrays(self) -> tuple[np.ndarray, ...]:
+        return (self._R, self._c, self._c_local, self._half, self._radius, self._shape)
+
+    def _grow(self) -> None:
+        """Double the capacity, keeping the live slots."""
+        n = self._n
+
+        def bigger(a: np.ndarray) -> np.ndarray:
+            out = np.zeros((2 * len(a), *a.shape[1:]), dtype=a.dtype)
+            out[:n] = a[:n]
+            return out
+
+        self._R, self._c, self._c_local, self._half, self._radius, self._shape = map(bigger, self._arrays())
 
     def __len__(self) -> int:
         return self._n
@@ -150,7 +154,7 @@ class ObstacleTable:
         k = self._slot.get(o.name)
         if k is None:
             if self._n == len(self._R):
-                self._alloc(2 * len(self._R))
+                self._grow()
             k = self._n
             self._n += 1
             self._slot[o.name] = k
@@ -178,7 +182,7 @@ class ObstacleTable:
             return
         last = self._n - 1
         if k != last:
-            for arr in (self._R, self._c, self._c_local, self._half, self._radius, self._shape):
+            for arr in self._arrays():
                 arr[k] = arr[last]
             moved = self.obstacles[last]
             self.obstacles[k], self.objects[k] = moved, self.objects[last]

@@ -305,12 +305,11 @@ class MPVPlanner:
         Raises:
             MpvError: (a subclass) for an invalid change; the planner is unchanged.
         """
-        if not isinstance(changes, (list, tuple)):
-            changes = [changes]
+        batch: list[Change] = list(changes) if isinstance(changes, Sequence) else [changes]
         if current is None:
             current = self.start
-        applied = apply_changes(self.world, self.cspace, changes, current, self.time_limit)
-        self._set_state(applied.world, applied.cspace, applied.time_limit, changed_obstacles(changes))
+        applied = apply_changes(self.world, self.cspace, batch, current, self.time_limit)
+        self._set_state(applied.world, applied.cspace, applied.time_limit, changed_obstacles(batch))
 
     def reset(self) -> None:
         """Return to the world and C-space the ranking was built in (no faults since)."""
