@@ -8,7 +8,7 @@ from mpv_planner.cli.commands import main
 def test_check_prints_every_scenario_with_valid_endpoints_and_an_invalid_straight_motion(capsys):
     assert main(["check"]) == 0
     out = capsys.readouterr().out.splitlines()
-    rows = [line for line in out[1:] if line.strip()]
+    rows = [line for line in out[2:] if line.strip()]  # under the header and its rule
     assert [r.split()[0] for r in rows] == ["cluttered", "pick_and_place", "object_displacement"]
     for r in rows:
         cells = r.split()

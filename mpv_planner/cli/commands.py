@@ -22,23 +22,100 @@ def _scenarios(arg: str) -> list[str]:
     return list(SCENARIO_NAMES) if arg == "all" else [arg]
 
 
-def cmd_check(args: argparse.Namespace) -> int:
-    """Per scenario: robot, DOF, obstacles, start/goal validity, straight-motion validity."""
+CHECK_HEADER = [
+    "scenario",
+    "robot",
+    "DOF",
+    "obstacles",
+    "start",
+    "goal",
+    "straight s->g",
+    "changes",
+    "start after",
+    "goal after",
+]
+"""Columns of ``mpv check`` ("after": once every change of the scenario is applied)."""
+
+
+def check_scenario(name: str) -> tuple[list[str], list[str]]:
+    """One ``mpv check`` row and the problems found (empty when the scenario is usable).
+
+    The scenario file is validated completely (every key, every change applied in
+    order to a copy of its world and C-space); start and goal must be valid before
+    and after the changes. A straight start-goal motion may be invalid (that is what
+    the planner is for), so it is reported, not counted as a problem.
+
+    Raises:
+        MpvError: the scenario cannot be read or one of its keys or changes is invalid
+            (the message names the file and the key path).
+    """
     from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+    from mpv_planner.model.changes import apply_changes
     from mpv_planner.model.scenario import load_scenario
 
-    print(f"{'scenario':<22}{'robot':<13}{'DOF':>4}{'obst':>6}  {'start':<7}{'goal':<7}{'straight s->g':<14}changes")
+    sc = load_scenario(name)
+    st = sc.setup()  # validates the changes too
+    settings = CheckerSettings(resolution=sc.settings.resolution)
+    chk = CollisionChecker(st.robot, st.world, st.cspace, settings)
+    applied = apply_changes(st.world, st.cspace, sc.changes, st.start)
+    after = CollisionChecker(st.robot, applied.world, applied.cspace, settings, allowed=chk.allowed)
+    problems = []
+    verdicts = []
+    for label, checker, cs in (("", chk, st.cspace), (" after the changes", after, applied.cspace)):
+        for what, q in (("start", st.start), ("goal", st.goal)):
+            qc = cs.constrain(q)
+            ok = checker.is_valid(qc)
+            verdicts.append(ok)
+            if not ok:
+                problems.append(f"{sc.path}: {what} is invalid{label}: {checker.explain(qc)}")
+    word = lambda b: "valid" if b else "INVALID"  # noqa: E731
+    row = [
+        sc.name,
+        st.robot.name,
+        str(st.cspace.dim),
+        str(len(st.world)),
+        word(verdicts[0]),
+        word(verdicts[1]),
+        word(chk.motion_valid(st.start, st.goal)),
+        str(len(sc.changes)),
+        word(verdicts[2]),
+        word(verdicts[3]),
+    ]
+    return row, problems
+
+
+def aligned(rows: Sequence[Sequence[str]], header: Sequence[str], numeric: set[int] = set()) -> str:  # noqa: B006 - read only
+    """A text table: columns padded to their widest cell, ``numeric`` columns right-aligned, the rest left."""
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(header)]
+
+    def line(cells: Sequence[str]) -> str:
+        padded = (c.rjust(w) if i in numeric else c.ljust(w) for i, (c, w) in enumerate(zip(cells, widths)))
+        return "  ".join(padded).rstrip()
+
+    return "\n".join([line(header), line(["-" * w for w in widths]), *map(line, rows)])
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    """Per scenario: robot, DOF, obstacles, start/goal validity before and after the changes, straight motion.
+
+    Returns:
+        0 when every scenario is usable, 1 when a start or goal is invalid (before or
+        after the changes), 2 when a scenario file or one of its changes is invalid.
+    """
+    rows, problems, errors = [], [], []
     for name in _scenarios(args.scenario):
-        sc = load_scenario(name)
-        st = sc.setup()
-        chk = CollisionChecker(st.robot, st.world, st.cspace, CheckerSettings(resolution=sc.settings.resolution))
-        ok = lambda b: "valid" if b else "INVALID"  # noqa: E731
-        print(
-            f"{sc.name:<22}{st.robot.name:<13}{st.cspace.dim:>4}{len(st.world):>6}  "
-            f"{ok(chk.is_valid(st.start)):<7}{ok(chk.is_valid(st.goal)):<7}"
-            f"{ok(chk.motion_valid(st.start, st.goal)):<14}{len(sc.changes)}"
-        )
-    return 0
+        try:
+            row, found = check_scenario(name)
+        except MpvError as e:
+            errors.append(str(e))
+            rows.append([name, "ERROR", *[""] * (len(CHECK_HEADER) - 2)])
+            continue
+        rows.append(row)
+        problems.extend(found)
+    print(aligned(rows, CHECK_HEADER, numeric={2, 3, 7}))
+    for message in errors + problems:
+        print(f"mpv check: error: {message}", file=sys.stderr)
+    return 2 if errors else 1 if problems else 0
 
 
 def _table(rows: list[list[str]], header: list[str]) -> str:
@@ -156,8 +233,10 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--ros", action="store_true", help="drive the ROS 2 node over real topics and services")
     d.set_defaults(func=cmd_demo)
 
-    c = sub.add_parser("check", help="load scenarios and check start, goal and the straight motion")
-    c.add_argument("scenario", nargs="?", default="all", help=f"scenario ({names}) or 'all'")
+    c = sub.add_parser(
+        "check", help="validate scenarios (every key and change) and check start and goal before and after the changes"
+    )
+    c.add_argument("scenario", nargs="?", default="all", help=f"scenario ({names}), a YAML file, or 'all'")
     c.set_defaults(func=cmd_check)
 
     r = sub.add_parser("recover", help="rank and recover one scenario")

@@ -25,6 +25,7 @@ A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -42,9 +43,10 @@ from mpv_planner.model.changes import (
     MoveObstacle,
     QueryTimeLimit,
     RemoveObstacle,
+    apply_changes,
 )
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import MpvError, ScenarioError
+from mpv_planner.model.errors import MpvError, ScenarioError, UnknownJointError, WorldError
 from mpv_planner.model.resources import ROBOT_NAMES, SCENARIO_NAMES, scenario_path
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
@@ -75,6 +77,59 @@ _CHANGE_KEYS = {
 }
 
 
+def _number(value: Any, where: str) -> float:
+    """A YAML number as a float; ``where`` is the key path for the error.
+
+    Raises:
+        ScenarioError: not a number (a string, even ``"nan"``, a bool, a list ...) or not finite.
+    """
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ScenarioError(f"{where}: must be a number, got {value!r} ({type(value).__name__})")
+    if not math.isfinite(value):
+        raise ScenarioError(f"{where}: must be finite, got {value!r}")
+    return float(value)
+
+
+def _numbers(value: Any, n: int, where: str) -> tuple[float, ...]:
+    """A YAML list of ``n`` numbers."""
+    if not isinstance(value, (list, tuple)):
+        raise ScenarioError(f"{where}: must be a list of {n} numbers, got {value!r} ({type(value).__name__})")
+    if len(value) != n:
+        raise ScenarioError(f"{where}: must have {n} values, got {len(value)}: {value!r}")
+    return tuple(_number(x, f"{where}[{i}]") for i, x in enumerate(value))
+
+
+def _vec3(value: Any, where: str) -> tuple[float, float, float]:
+    x, y, z = _numbers(value, 3, where)
+    return (x, y, z)
+
+
+def _string(value: Any, where: str) -> str:
+    """A non-empty YAML string."""
+    if not isinstance(value, str) or not value:
+        raise ScenarioError(f"{where}: must be a non-empty string, got {value!r} ({type(value).__name__})")
+    return value
+
+
+def change_kind(change: Change) -> str:
+    """The YAML key of a change (``LockJoint`` -> ``lock_joint``)."""
+    name = type(change).__name__
+    return "".join("_" + c.lower() if c.isupper() and i else c.lower() for i, c in enumerate(name))
+
+
+def _change_key(change: Change, error: MpvError) -> str:
+    """The key path suffix (``.joint``, ``.name``, ``.value``) of the value a failed change is about."""
+    if isinstance(error, UnknownJointError):
+        return ".joint" if hasattr(change, "joint") else ""
+    if isinstance(error, WorldError) and isinstance(change, (MoveObstacle, RemoveObstacle)):
+        return ".name"
+    if isinstance(error, WorldError) and isinstance(change, AddObstacle):
+        return ".name"
+    if isinstance(change, LockJoint) and change.value is not None:
+        return ".value"
+    return ""
+
+
 def obstacle_from_dict(d: Mapping[str, Any], where: str) -> Obstacle:
     """An obstacle from its YAML/JSON form (DESIGN §6 ``obstacles`` entries).
 
@@ -91,29 +146,30 @@ def obstacle_from_dict(d: Mapping[str, Any], where: str) -> Obstacle:
     for key in ("name", "type"):
         if key not in d:
             raise ScenarioError(f"{where}: obstacle is missing key {key!r}")
+    name = _string(d["name"], f"{where}.name")
     shape = d["type"]
+    if shape == "box":
+        if "size" not in d:
+            raise ScenarioError(f"{where}: box obstacle {name!r} is missing key 'size'")
+        size = _numbers(d["size"], 3, f"{where}.size")
+    elif shape == "sphere":
+        if "radius" not in d:
+            raise ScenarioError(f"{where}: sphere obstacle {name!r} is missing key 'radius'")
+        size = (_number(d["radius"], f"{where}.radius"),)
+    elif shape == "cylinder":
+        for key in ("radius", "length"):
+            if key not in d:
+                raise ScenarioError(f"{where}: cylinder obstacle {name!r} is missing key {key!r}")
+        size = (_number(d["radius"], f"{where}.radius"), _number(d["length"], f"{where}.length"))
+    else:
+        raise ScenarioError(
+            f"{where}.type: obstacle {name!r} has unknown type {shape!r}; valid types: box, sphere, cylinder"
+        )
+    xyz = _vec3(d.get("xyz", [0.0, 0.0, 0.0]), f"{where}.xyz")
+    rpy = _vec3(d.get("rpy", [0.0, 0.0, 0.0]), f"{where}.rpy")
     try:
-        if shape == "box":
-            if "size" not in d:
-                raise ScenarioError(f"{where}: box obstacle {d['name']!r} is missing key 'size'")
-            size = tuple(d["size"])
-        elif shape == "sphere":
-            if "radius" not in d:
-                raise ScenarioError(f"{where}: sphere obstacle {d['name']!r} is missing key 'radius'")
-            size = (d["radius"],)
-        elif shape == "cylinder":
-            for key in ("radius", "length"):
-                if key not in d:
-                    raise ScenarioError(f"{where}: cylinder obstacle {d['name']!r} is missing key {key!r}")
-            size = (d["radius"], d["length"])
-        else:
-            raise ScenarioError(
-                f"{where}: obstacle {d['name']!r} has unknown type {shape!r}; valid types: box, sphere, cylinder"
-            )
-        return Obstacle(str(d["name"]), shape, size, tuple(d.get("xyz", (0, 0, 0))), tuple(d.get("rpy", (0, 0, 0))))
-    except ScenarioError:
-        raise
-    except (MpvError, TypeError, ValueError) as e:
+        return Obstacle(name, shape, size, xyz, rpy)
+    except MpvError as e:
         raise ScenarioError(f"{where}: {e}") from e
 
 
@@ -126,19 +182,20 @@ def _change_from_dict(d: Any, where: str) -> Change:
     if kind not in _CHANGE_KEYS:
         raise ScenarioError(f"{where}: unknown change {kind!r}; valid changes: {', '.join(_CHANGE_KEYS)}")
     if kind == "query_time_limit":
+        seconds = _number(body, f"{where}.query_time_limit")
         try:
-            return QueryTimeLimit(float(body))
-        except (MpvError, TypeError, ValueError) as e:
-            raise ScenarioError(f"{where}: query_time_limit: {e}") from e
+            return QueryTimeLimit(seconds)
+        except MpvError as e:
+            raise ScenarioError(f"{where}.query_time_limit: {e}") from e
     if not isinstance(body, Mapping):
-        raise ScenarioError(f"{where}: {kind} takes a mapping, got {body!r}")
+        raise ScenarioError(f"{where}.{kind}: must be a mapping, got {body!r} ({type(body).__name__})")
     if kind == "add_obstacle":
-        return AddObstacle(obstacle_from_dict(body, f"{where} ({kind})"))
-    unknown = set(body) - _CHANGE_KEYS[kind]
+        return AddObstacle(obstacle_from_dict(body, f"{where}.{kind}"))
+    unknown = set(body) - (_CHANGE_KEYS[kind] or set())
     if unknown:
         raise ScenarioError(
-            f"{where}: {kind} has unknown key {sorted(unknown)[0]!r}; "
-            f"valid keys: {', '.join(sorted(_CHANGE_KEYS[kind]))}"
+            f"{where}.{kind}: unknown key {sorted(unknown)[0]!r}; "
+            f"valid keys: {', '.join(sorted(_CHANGE_KEYS[kind] or ()))}"
         )
     required = {
         "move_obstacle": ("name", "xyz"),
@@ -149,25 +206,24 @@ def _change_from_dict(d: Any, where: str) -> Change:
     }[kind]
     for key in required:
         if key not in body:
-            raise ScenarioError(f"{where}: {kind} is missing key {key!r}")
-    try:
-        if kind == "move_obstacle":
-            rpy = body.get("rpy")
-            return MoveObstacle(
-                str(body["name"]),
-                tuple(float(x) for x in body["xyz"]),
-                None if rpy is None else tuple(float(x) for x in rpy),
-            )
-        if kind == "remove_obstacle":
-            return RemoveObstacle(str(body["name"]))
-        if kind == "lock_joint":
-            v = body.get("value")
-            return LockJoint(str(body["joint"]), None if v is None else float(v))
-        if kind == "limit_joint":
-            return LimitJoint(str(body["joint"]), float(body["lower"]), float(body["upper"]))
-        return ClearJoint(str(body["joint"]))
-    except (TypeError, ValueError) as e:
-        raise ScenarioError(f"{where}: {kind}: {e}") from e
+            raise ScenarioError(f"{where}.{kind}: missing key {key!r}")
+    at = f"{where}.{kind}"
+    if kind == "move_obstacle":
+        rpy = body.get("rpy")
+        return MoveObstacle(
+            _string(body["name"], f"{at}.name"),
+            _vec3(body["xyz"], f"{at}.xyz"),
+            None if rpy is None else _vec3(rpy, f"{at}.rpy"),
+        )
+    if kind == "remove_obstacle":
+        return RemoveObstacle(_string(body["name"], f"{at}.name"))
+    joint = _string(body["joint"], f"{at}.joint")
+    if kind == "lock_joint":
+        v = body.get("value")
+        return LockJoint(joint, None if v is None else _number(v, f"{at}.value"))
+    if kind == "limit_joint":
+        return LimitJoint(joint, _number(body["lower"], f"{at}.lower"), _number(body["upper"], f"{at}.upper"))
+    return ClearJoint(joint)
 
 
 class ScenarioSetup(NamedTuple):
@@ -236,23 +292,40 @@ class Scenario:
             )
         try:
             cspace = ConfigurationSpace.from_robot(robot, self.planning_joints)
-            start = self._vector(cspace, self.start, "start")
-            goal = self._vector(cspace, self.goal, "goal")
-            for what, q in (("start", start), ("goal", goal)):
-                bad = cspace.out_of_bounds_joints(q)
-                if bad:
-                    raise ScenarioError(f"{what} is outside the joint limits of {bad}")
-            cspace = ConfigurationSpace.from_robot(robot, self.planning_joints, reference=cspace.to_robot(start))
-        except ScenarioError as e:
-            raise ScenarioError(f"{self.path}: {e}") from e
         except MpvError as e:
-            raise ScenarioError(f"{self.path}: {e}") from e
+            raise ScenarioError(f"{self.path}: planning_joints: {e}") from e
+        ends = []
+        for what, value in (("start", self.start), ("goal", self.goal)):
+            try:
+                q = self._vector(cspace, value, what)
+            except MpvError as e:
+                raise ScenarioError(f"{self.path}: {what}: {e}") from e
+            bad = cspace.out_of_bounds_joints(q)
+            if bad:
+                raise ScenarioError(f"{self.path}: {what}: {what} is outside the joint limits of {bad}")
+            ends.append(q)
+        start, goal = ends
+        cspace = ConfigurationSpace.from_robot(robot, self.planning_joints, reference=cspace.to_robot(start).tolist())
         world = World.from_obstacles(self.obstacles, frame=self.world_frame)
+        self._check_changes(world, cspace, start)
         return ScenarioSetup(robot, world, cspace, start, goal)
+
+    def _check_changes(self, world: World, cspace: ConfigurationSpace, start: np.ndarray) -> None:
+        """Apply the changes in order to copies, so that a bad one fails before any roadmap is built.
+
+        Raises:
+            ScenarioError: naming the file and the key path (``changes[2].lock_joint.joint``).
+        """
+        for i, ch in enumerate(self.changes):
+            try:
+                world, cspace, _ = apply_changes(world, cspace, [ch], start)
+            except MpvError as e:
+                raise ScenarioError(f"{self.path}: changes[{i}].{change_kind(ch)}{_change_key(ch, e)}: {e}") from e
 
     @staticmethod
     def _vector(cspace: ConfigurationSpace, value, what: str) -> np.ndarray:
         if isinstance(value, Mapping):
+            assert cspace.reference is not None  # ConfigurationSpace.__post_init__ sets it
             return cspace.from_mapping(value, default=cspace.from_robot_configuration(cspace.reference))
         arr = np.asarray(value, dtype=float)
         return cspace.check_full(arr, what)
@@ -291,7 +364,13 @@ def load_scenario(name_or_file: str | Path) -> Scenario:
         robot = str(rp)
     for key in ("start", "goal"):
         v = data[key]
-        if not isinstance(v, (Mapping, list)):
+        if isinstance(v, Mapping):
+            for j, x in v.items():
+                _number(x, f"{path}: {key}.{_string(j, f'{path}: {key} (a joint name)')}")
+        elif isinstance(v, list):
+            for i, x in enumerate(v):
+                _number(x, f"{path}: {key}[{i}]")
+        else:
             raise ScenarioError(f"{path}: key {key!r} must be a mapping joint -> value or a list, got {v!r}")
     pj = data.get("planning_joints")
     if pj is not None and not (isinstance(pj, list) and all(isinstance(j, str) for j in pj)):
