@@ -58,7 +58,7 @@ def check_scenario(name: str) -> tuple[list[str], list[str]]:
     settings = CheckerSettings(resolution=sc.settings.resolution)
     chk = CollisionChecker(st.robot, st.world, st.cspace, settings)
     applied = apply_changes(st.world, st.cspace, sc.changes, st.start)
-    after = CollisionChecker(st.robot, applied.world, applied.cspace, settings, allowed=chk.allowed)
+    after = CollisionChecker(st.robot, applied.world, applied.cspace, settings)  # allowed pairs: cached
     problems = []
     verdicts = []
     for label, checker, cs in (("", chk, st.cspace), (" after the changes", after, applied.cspace)):
