@@ -145,28 +145,30 @@ def quaternion_to_rpy(x: float, y: float, z: float, w: float) -> tuple[float, fl
     Raises:
         MessageError: for a non-finite or zero (norm < 1e-12) quaternion.
     """
-    q = np.array([x, y, z, w], dtype=float)
-    if not np.all(np.isfinite(q)):
-        raise MessageError(f"quaternion must be finite, got (x, y, z, w) = {tuple(float(v) for v in q)}")
-    norm = float(np.linalg.norm(q))
+    x, y, z, w = float(x), float(y), float(z), float(w)
+    if not all(math.isfinite(v) for v in (x, y, z, w)):
+        raise MessageError(f"quaternion must be finite, got (x, y, z, w) = {(x, y, z, w)}")
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
     if norm < 1e-12:
-        raise MessageError(f"quaternion must be non-zero, got (x, y, z, w) = {tuple(float(v) for v in q)}")
-    x, y, z, w = q / norm
+        raise MessageError(f"quaternion must be non-zero, got (x, y, z, w) = {(x, y, z, w)}")
+    if x == y == z == 0.0:  # the usual marker orientation: no trigonometry needed
+        return (0.0, 0.0, 0.0)
+    x, y, z, w = x / norm, y / norm, z / norm, w / norm
+    # plain floats, not numpy: a 10,000-marker message converts 10,000 of these
     r00 = 1 - 2 * (y * y + z * z)
     r10 = 2 * (x * y + w * z)
     yaw = math.atan2(r10, r00)
     # R' = Rz(-yaw) R = Ry(pitch) Rx(roll) = [[cp, sp sr, sp cr], [0, cr, -sr], [-sp, cp sr, cp cr]]
-    r = np.array(
-        [
-            [r00, 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [r10, 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    r11 = 1 - 2 * (x * x + z * z)
+    r02, r12 = 2 * (x * z + w * y), 2 * (y * z - w * x)
+    r01 = 2 * (x * y - w * z)
+    r20 = 2 * (x * z - w * y)
     cy, sy = math.cos(yaw), math.sin(yaw)
-    rp = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]]) @ r
-    pitch = math.atan2(-rp[2, 0], rp[0, 0])
-    roll = math.atan2(-rp[1, 2], rp[1, 1])
+    rp00 = cy * r00 + sy * r10
+    rp11 = -sy * r01 + cy * r11
+    rp12 = -sy * r02 + cy * r12
+    pitch = math.atan2(-r20, rp00)
+    roll = math.atan2(-rp12, rp11)
     return (roll, pitch, yaw)
 
 

@@ -781,3 +781,19 @@ def test_simplify_trace_rejects_a_bad_trace_or_tolerance():
     for tol in (-0.001, float("nan"), float("inf"), "1"):
         with pytest.raises(MessageError, match="tolerance"):
             mm.simplify_trace(np.zeros((3, 3)), tol)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.tuples(*[st.floats(-2.0, 2.0)] * 4).filter(lambda q: math.sqrt(sum(v * v for v in q)) > 1e-3),
+)
+def test_quaternion_to_rpy_reproduces_the_rotation_of_any_quaternion(q):
+    x, y, z, w = np.asarray(q) / np.linalg.norm(q)
+    r = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+    np.testing.assert_allclose(rpy_to_matrix(mm.quaternion_to_rpy(*q)), r, atol=1e-9)

@@ -54,6 +54,31 @@ def local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
     return np.array([size[0], size[0], size[1] / 2.0])
 
 
+_HALF = {
+    "box": lambda size: (size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
+    "sphere": lambda size: (size[0], size[0], size[0]),
+    "cylinder": lambda size: (size[0], size[0], size[1] / 2.0),
+}
+"""Half extents of each shape's local bounding box, as :func:`local_half_extents` (plain tuples: fast)."""
+
+
+def _rotations(rpy: np.ndarray) -> np.ndarray:
+    """URDF roll-pitch-yaw (m, 3) to rotation matrices (m, 3, 3): R = Rz(yaw) Ry(pitch) Rx(roll), vectorised."""
+    cr, cp, cy = np.cos(rpy).T
+    sr, sp, sy = np.sin(rpy).T
+    R = np.empty((len(rpy), 3, 3))
+    R[:, 0, 0] = cy * cp
+    R[:, 0, 1] = cy * sp * sr - sy * cr
+    R[:, 0, 2] = cy * sp * cr + sy * sr
+    R[:, 1, 0] = sy * cp
+    R[:, 1, 1] = sy * sp * sr + cy * cr
+    R[:, 1, 2] = sy * sp * cr - cy * sr
+    R[:, 2, 0] = -sp
+    R[:, 2, 1] = cp * sr
+    R[:, 2, 2] = cp * cr
+    return R
+
+
 def changed_obstacles(changes: Sequence[Change]) -> set[str] | None:
     """Names of the obstacles ``changes`` add, move, replace or remove; None when one clears them all."""
     names: set[str] = set()
@@ -65,6 +90,26 @@ def changed_obstacles(changes: Sequence[Change]) -> set[str] | None:
         elif isinstance(ch, ClearObstacles):
             return None
     return names
+
+
+class _LazyObjects:
+    """The FCL objects of the slots, each made on first use (most obstacles never reach FCL)."""
+
+    def __init__(self, obstacles: list[Obstacle]) -> None:
+        self._obstacles = obstacles
+        self.items: list[fcl.CollisionObject | None] = []
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def __getitem__(self, k: int) -> fcl.CollisionObject:
+        obj = self.items[k]
+        if obj is None:
+            o = self._obstacles[k]
+            obj = self.items[k] = fcl.CollisionObject(
+                fcl_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz, dtype=float))
+            )
+        return obj
 
 
 class ObstacleTable:
@@ -88,10 +133,9 @@ class ObstacleTable:
         self._slot: dict[str, int] = {}
         self.obstacles: list[Obstacle] = []
         """The obstacle in each slot."""
-        self.objects: list[fcl.CollisionObject] = []
-        """The FCL object of each slot, posed in the world frame."""
-        for o in obstacles:
-            self.put(o)
+        self.objects = _LazyObjects(self.obstacles)
+        """The FCL object of each slot (``objects[k]``), posed in the world frame, made on first use."""
+        self.put_many(list(obstacles))
 
     def _arrays(self) -> tuple[np.ndarray, ...]:
         return (self._R, self._c, self._c_local, self._half, self._radius, self._shape)
@@ -150,30 +194,44 @@ class ObstacleTable:
 
     # ------------------------------------------------------------------ edits
     def put(self, o: Obstacle) -> None:
-        """Add ``o``, or replace the obstacle of its name (its FCL object is kept when only the pose changed)."""
-        k = self._slot.get(o.name)
-        if k is None:
-            if self._n == len(self._R):
-                self._grow()
-            k = self._n
-            self._n += 1
-            self._slot[o.name] = k
-            self.obstacles.append(o)
-            self.objects.append(fcl.CollisionObject(fcl_geometry(o.shape, o.size), fcl.Transform()))
-        else:
-            old = self.obstacles[k]
-            self.obstacles[k] = o
-            if (old.shape, old.size) != (o.shape, o.size):
-                self.objects[k] = fcl.CollisionObject(fcl_geometry(o.shape, o.size), fcl.Transform())
-        R = o.rotation
-        c = np.asarray(o.xyz, dtype=float)
-        self.objects[k].setTransform(fcl.Transform(R, c))
-        self._R[k] = R
-        self._c[k] = c
-        self._c_local[k] = c @ R
-        self._half[k] = local_half_extents(o.shape, o.size)
-        self._radius[k] = o.bounding_radius
-        self._shape[k] = _SHAPE_CODE[o.shape]
+        """Add ``o``, or replace the obstacle of its name."""
+        self.put_many([o])
+
+    def put_many(self, obstacles: Sequence[Obstacle]) -> None:
+        """Add or replace ``obstacles`` (unique names); the slot arrays are written in one vectorised step.
+
+        A replaced obstacle keeps its FCL object when only its pose changed (posed anew).
+        """
+        if not obstacles:
+            return
+        slots = []
+        for o in obstacles:
+            k = self._slot.get(o.name)
+            if k is None:
+                if self._n == len(self._R):
+                    self._grow()
+                k = self._n
+                self._n += 1
+                self._slot[o.name] = k
+                self.obstacles.append(o)
+                self.objects.items.append(None)
+            else:
+                old, obj = self.obstacles[k], self.objects.items[k]
+                self.obstacles[k] = o
+                if obj is not None and (old.shape, old.size) == (o.shape, o.size):
+                    obj.setTransform(fcl.Transform(o.rotation, np.asarray(o.xyz, dtype=float)))
+                else:
+                    self.objects.items[k] = None
+            slots.append(k)
+        idx = np.asarray(slots, dtype=np.int64)
+        c = np.array([o.xyz for o in obstacles], dtype=float)
+        R = _rotations(np.array([o.rpy for o in obstacles], dtype=float))
+        self._R[idx] = R
+        self._c[idx] = c
+        self._c_local[idx] = np.einsum("oj,oji->oi", c, R)  # R_o^T c_o
+        self._half[idx] = [_HALF[o.shape](o.size) for o in obstacles]
+        self._radius[idx] = [o.bounding_radius if o.shape != "sphere" else o.size[0] for o in obstacles]
+        self._shape[idx] = [_SHAPE_CODE[o.shape] for o in obstacles]
 
     def remove(self, name: str) -> None:
         """Remove the obstacle called ``name`` (no-op when absent): the last slot moves into its place."""
@@ -185,17 +243,17 @@ class ObstacleTable:
             for arr in self._arrays():
                 arr[k] = arr[last]
             moved = self.obstacles[last]
-            self.obstacles[k], self.objects[k] = moved, self.objects[last]
+            self.obstacles[k], self.objects.items[k] = moved, self.objects.items[last]
             self._slot[moved.name] = k
         self.obstacles.pop()
-        self.objects.pop()
+        self.objects.items.pop()
         self._n = last
 
     def clear(self) -> None:
         """Remove every obstacle."""
         self._slot.clear()
         self.obstacles.clear()
-        self.objects.clear()
+        self.objects.items.clear()
         self._n = 0
 
     def sync(self, world: World, changed: Iterable[str] | None = None) -> None:
@@ -209,14 +267,15 @@ class ObstacleTable:
         """
         if changed is None:
             self.clear()
-            for o in world:
-                self.put(o)
+            self.put_many(world.obstacles)
             return
+        puts = []
         for name in changed:
             if name in world:
                 o = world.get(name)
                 k = self._slot.get(name)
                 if k is None or self.obstacles[k] is not o:
-                    self.put(o)
+                    puts.append(o)
             else:
                 self.remove(name)
+        self.put_many(puts)

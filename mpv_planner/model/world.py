@@ -25,6 +25,8 @@ SHAPES = ("box", "sphere", "cylinder")
 
 
 def _finite_vector(value: Sequence[float], n: int, what: str) -> tuple[float, ...]:
+    if type(value) is tuple and len(value) == n and all(type(x) is float and math.isfinite(x) for x in value):
+        return value  # the common case, without numpy (a 10,000-obstacle message builds 30,000 of these)
     try:
         arr = np.asarray(value, dtype=float).reshape(-1)
     except (TypeError, ValueError) as e:
