@@ -220,6 +220,16 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return bench.main(args)
 
 
+def cmd_soak(args: argparse.Namespace) -> int:
+    """Load and fault test of the node process over real topics (:mod:`mpv_planner.ros.soak`)."""
+    try:
+        from mpv_planner.ros import soak
+    except ImportError as e:
+        print(f"mpv soak: error: rclpy or the ROS 2 message packages are missing ({e})", file=sys.stderr)
+        return 2
+    return soak.main(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``mpv``."""
     p = argparse.ArgumentParser(prog="mpv", description="Fault-tolerant motion planning by Minimal Path Violation")
@@ -244,6 +254,20 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--json", action="store_true", help="print the JSON object of DESIGN §6")
     r.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     r.set_defaults(func=cmd_recover)
+
+    k = sub.add_parser("soak", help="start the node process and drive it with bursts, 10k markers and a restart")
+    k.add_argument("--scenario", default="cluttered", help="scenario of the node (default cluttered)")
+    k.add_argument("--samples", type=int, default=500, help="roadmap samples of the node (default 500)")
+    k.add_argument("--burst", type=int, default=500, help="messages per burst (default 500)")
+    k.add_argument("--rate", type=float, default=100.0, help="send rate of a burst [Hz] (default 100)")
+    k.add_argument("--repeats", type=int, default=3, help="repetitions of the adds burst, for RSS (default 3)")
+    k.add_argument("--markers", type=int, default=10_000, help="markers of the large message (0: skip)")
+    k.add_argument("--flaps", type=int, default=100, help="lock/clear messages at 50 Hz (0: skip)")
+    k.add_argument("--no-restart", action="store_true", help="skip the SIGKILL and restart")
+    k.add_argument("--timeout", type=float, default=60.0, help="longest wait per phase [s] (default 60)")
+    k.add_argument("--seed", type=int, default=0, help="seed of the obstacle positions")
+    k.add_argument("--domain", type=int, default=None, help="ROS domain id (default: a random one in 101-215)")
+    k.set_defaults(func=cmd_soak)
 
     b = sub.add_parser("bench", help="benchmarks (checker speed, recovery speed, Tables I-III)")
     b.add_argument("--collision", action="store_true", help="states/s of fk and are_valid per robot")

@@ -167,6 +167,9 @@ def _world_entry(s: PlannerSession) -> mm.StatusEntry:
         limited={j: list(v) for j, v in cs.limited.items()},
         joint_names=list(cs.free_joints),
         query_time_limit=p.time_limit,
+        applied=s.applied,
+        last_apply_s=s.last_apply_s,
+        last_batch_messages=s.last_batch,
         joint_states=(
             "none" if js.level == "OK" and s.current_joint_state() is None else "ok" if js.level == "OK" else js.message
         ),
@@ -241,6 +244,8 @@ def _trajectory_entry(s: PlannerSession) -> mm.StatusEntry:
         duration_s=a.duration,
         method=a.method,
         joint_names=list(a.joint_names),
+        stamp_ns=a.stamp_ns,
+        applied=a.applied or {},
     )
 
 

@@ -89,6 +89,10 @@ class Active:
     """How the path was found (``ranked``, ``repaired``, ``fallback``)."""
     path_rank: int
     """Rank of the path in the ranking, -1 when not a ranked path."""
+    stamp_ns: int = 0
+    """``header.stamp`` of the trajectory message [ns]: which status entry describes which message."""
+    applied: dict[str, int] | None = None
+    """Input messages accepted per topic when it was planned: the world it is valid in."""
 
 
 class PlannerSession:
@@ -138,8 +142,12 @@ class PlannerSession:
         self.cache_note = ""
         self.dropped = 0
         """Input messages dropped because the change worker's queue was full (``worker.MAX_QUEUED``)."""
-        self.applied_messages = 0
-        """Input messages applied (accepted) since start."""
+        self.applied: dict[str, int] = {"obstacles": 0, "joint_faults": 0}
+        """Input messages accepted since start, per topic (``obstacles``, ``joint_faults``)."""
+        self.last_apply_s = 0.0
+        """Receipt of the oldest message of the last applied batch to the batch applied [s]."""
+        self.last_batch = 0
+        """Messages in the last applied batch."""
         self.input_entry = mm.status_entry("input", "OK", "no input yet", source="")
         self.paths = display.PathMarkers()
         self._valid_memo: tuple[Any, bool] | None = None
@@ -355,7 +363,7 @@ class PlannerSession:
                     self.set_input(ed.source, False, str(e))
                     continue
                 accepted.extend(resolved)
-                self.applied_messages += 1
+                self.applied[ed.source] = self.applied.get(ed.source, 0) + 1
                 self.set_input(ed.source, True, describe_changes(resolved))
                 self.log.info(f"applied {ed.source}: {describe_changes(resolved)}")
             recover = recover or ed.recover
@@ -365,6 +373,8 @@ class PlannerSession:
             if self.journal is not None:
                 self.journal.extend(accepted)
             self.state += 1
+            self.last_apply_s = time.perf_counter() - min(ed.received for ed in batch)
+            self.last_batch = len(batch)
         return bool(accepted), recover, sources
 
     # ------------------------------------------------------------------ recovery
@@ -414,6 +424,7 @@ class PlannerSession:
         except MpvError as e:
             return self._recovery_failed(result, f"cannot time the path: {e}")
         self.out.trajectory(msg)
+        stamp_ns = int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
         self.recovery_error = ""
         self.state += 1
         self.active = Active(
@@ -423,6 +434,8 @@ class PlannerSession:
             float(traj.duration),
             result.method,
             int(result.path_rank),
+            stamp_ns,
+            dict(self.applied),
         )
         self._valid_memo = ((id(self.active), self.state), True)  # recover() checked it: no recheck
         since = "" if received is None else f", {1e3 * (time.perf_counter() - received):.1f} ms after the input arrived"
