@@ -1,0 +1,99 @@
+"""Truthful ``~/status``: joint states outside the limits or rejected, and the trajectory
+entry after a failed recovery (issue 14, "Truthful status")."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+pytest.importorskip("rclpy")
+
+from test_node import FRAME, Ros  # noqa: E402
+
+import mpv_msgs_py as mm  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+JOINTS = ["joint1", "joint2", "joint3"]
+
+
+@pytest.fixture(scope="module")
+def ros():
+    r = Ros()
+    yield r
+    r.close()
+
+
+@pytest.fixture
+def serving(ros):
+    """A ranked node that has published a trajectory (changes re-plan at once)."""
+    with ros.session() as (node, client):
+        assert client.rank()[0] and client.query()[0]
+        yield node, client
+
+
+def _publish_state(client, positions, names=JOINTS):
+    from sensor_msgs.msg import JointState
+
+    # built by hand: create_joint_state refuses the NaN some of these tests send
+    client.joint_states.publish(JointState(name=list(names), position=[float(v) for v in positions]))
+
+
+def test_joint_state_outside_the_limits_gets_a_warning_naming_the_joint(serving):
+    _, client = serving
+    n = len(client.statuses)
+    _publish_state(client, [0.0, 2.9, 0.0])  # joint2 limits: [-2.6, 2.6]
+    status = client.status_after(n, lambda s: s["joint_states"].level == "WARN")
+    assert status is not None, client.status()
+    entry = status["joint_states"]
+    assert "joint2" in entry.message and json.loads(entry.values["joints"]) == ["joint2"]
+    assert "outside" in status["world"].values["joint_states"]
+    n = len(client.statuses)
+    _publish_state(client, [0.0, 0.0, 0.0])
+    status = client.status_after(n, lambda s: s["joint_states"].level == "OK")
+    assert status is not None and status["world"].values["joint_states"] == "ok"
+
+
+def test_rejected_joint_state_gets_an_error_naming_the_joint(serving):
+    _, client = serving
+    n = len(client.statuses)
+    _publish_state(client, [0.0, math.nan, 0.0])
+    status = client.status_after(n, lambda s: s["joint_states"].level == "ERROR")
+    assert status is not None, client.status()
+    assert "joint2" in status["joint_states"].message and "rejected" in status["joint_states"].message
+    n = len(client.statuses)
+    _publish_state(client, [0.0, 0.0], names=["joint1", "joint2"])  # joint3 missing
+    status = client.status_after(n, lambda s: "joint3" in s["joint_states"].message)
+    assert status is not None and status["joint_states"].level == "ERROR", client.status()["joint_states"]
+
+
+def test_trajectory_entry_says_invalid_when_the_last_recovery_failed_for_the_current_state(serving):
+    _, client = serving
+    n_traj, n = len(client.trajectories), len(client.statuses)
+    _publish_state(client, [0.0, 2.9, 0.0])
+    assert client.status_after(n, lambda s: s["joint_states"].level == "WARN")
+    n = len(client.statuses)
+    far = mm.create_obstacle_markers([mm_sphere("far", (0.0, 3.0, 0.1))], FRAME)
+    client.obstacles.publish(far)  # a change: the node re-plans from the joint state, and cannot
+    status = client.status_after(n, lambda s: s["recovery"].level == "ERROR")
+    assert status is not None, client.status()
+    assert "outside" in status["recovery"].message
+    traj = status["trajectory"]
+    assert traj.level == "ERROR" and traj.message.startswith("invalid"), traj.message
+    assert traj.values["valid"] == "false" and traj.values["path_valid"] == "true"
+    assert len(client.trajectories) == n_traj, "nothing published for a state no plan starts from"
+    n = len(client.statuses)
+    _publish_state(client, [0.0, 0.0, 0.0])  # back inside: the next change plans again
+    assert client.status_after(n, lambda s: s["joint_states"].level == "OK")
+    client.obstacles.publish(mm.create_obstacle_deletions(["far"], FRAME))
+    status = client.status_after(n, lambda s: s["trajectory"].level == "OK" and s["recovery"].level != "ERROR")
+    assert status is not None, client.status()
+    assert status["trajectory"].values["valid"] == "true"
+
+
+def mm_sphere(name, xyz, r=0.04):
+    from mpv_planner.model.world import Obstacle
+
+    return Obstacle(name, "sphere", (r,), tuple(xyz))
