@@ -19,6 +19,9 @@ planning state and the work behind every callback) and its
 * ``/joint_states``: the current configuration (query start when ``start`` is empty,
   lock position of a fault that gives none).
 * ``~/trajectory``, ``~/status``, ``~/markers``: latched outputs.
+* ``record.path`` (parameter): when set, every published output and every received
+  ``~/obstacles`` and ``~/joint_faults`` message is written to that MCAP file
+  (:class:`mpv_planner.ros.recording.McapRecorder`, imported only then).
 
 Threading (spin the node with a multi-threaded executor of at least 3 threads; use
 :class:`~mpv_planner.ros.executor.HandOffExecutor`, as :func:`main` does):
@@ -91,14 +94,17 @@ class MPVPlannerNode(Node):
         # few hundred ms, which the first fault message must not pay
         kernels.warm_up()
         values = declare_parameters(self)
+        self._recorder: Any = None
+        self._record_lock = threading.Lock()
+        self._open_recording(str(values.get("record.path", "") or ""))
         latched = mm.LATCHED_QOS
         self._traj_pub = self.create_publisher(JointTrajectory, mm.TRAJECTORY_TOPIC, latched)
         self._status_pub = self.create_publisher(DiagnosticArray, mm.STATUS_TOPIC, latched)
         self._markers_pub = self.create_publisher(MarkerArray, mm.MARKERS_TOPIC, latched)
         outputs = Outputs(
-            trajectory=lambda msg: self._traj_pub.publish(msg),
-            status=lambda msg: self._status_pub.publish(msg),
-            markers=lambda msg: self._markers_pub.publish(msg),
+            trajectory=lambda msg: self._publish(self._traj_pub, msg),
+            status=lambda msg: self._publish(self._status_pub, msg),
+            markers=lambda msg: self._publish(self._markers_pub, msg),
             stamp=lambda: self.get_clock().now().to_msg(),
             logger=self.get_logger(),
         )
@@ -110,10 +116,10 @@ class MPVPlannerNode(Node):
         self._service_group = ReentrantCallbackGroup()
         self._input_group = MutuallyExclusiveCallbackGroup()
         self._state_group = MutuallyExclusiveCallbackGroup()
-        self.create_subscription(
+        self._obstacles_sub = self.create_subscription(
             MarkerArray, mm.OBSTACLES_TOPIC, self._on_obstacles, mm.INPUT_QOS, callback_group=self._input_group
         )
-        self.create_subscription(
+        self._faults_sub = self.create_subscription(
             DiagnosticArray,
             mm.JOINT_FAULTS_TOPIC,
             self._on_joint_faults,
@@ -156,6 +162,45 @@ class MPVPlannerNode(Node):
         """The planning frame (URDF root link): obstacle markers must be given in it."""
         return self.session.cfg.world_frame
 
+    # ------------------------------------------------------------------ recording
+    def _open_recording(self, path: str) -> None:
+        """Start recording to ``path`` (``record.path``; empty: none)."""
+        if not path:
+            return
+        try:  # imported only when asked for: the recorder needs the MCAP writer
+            from mpv_planner.ros.recording import McapRecorder
+
+            self._recorder = McapRecorder(path)
+        except Exception as e:  # ImportError, OSError, a bad path: the node runs on, unrecorded
+            self.get_logger().error(f"record.path {path!r}: cannot record ({type(e).__name__}: {e}); not recording")
+            return
+        self.get_logger().info(f"recording inputs and outputs to {path}")
+
+    def _record(self, topic: str, msg: Any) -> None:
+        """Write one message to the recording, if any (a failure stops the recording, logged)."""
+        if self._recorder is None:
+            return
+        with self._record_lock:
+            if self._recorder is None:
+                return
+            try:
+                self._recorder.write(topic, msg, self.get_clock().now().nanoseconds)
+            except Exception as e:  # a full disk must not stop the planner
+                self.get_logger().error(f"recording stopped: {type(e).__name__}: {e}")
+                self._close_recording()
+
+    def _close_recording(self) -> None:
+        recorder, self._recorder = self._recorder, None
+        if recorder is not None:
+            try:
+                recorder.close()
+            except Exception as e:  # closing is best effort at shutdown
+                self.get_logger().error(f"cannot close the recording: {type(e).__name__}: {e}")
+
+    def _publish(self, publisher: Any, msg: Any) -> None:
+        publisher.publish(msg)
+        self._record(publisher.topic_name, msg)
+
     # ------------------------------------------------------------------ parameters
     def _on_set_parameters(self, params: list[Parameter]) -> SetParametersResult:
         s = self.session
@@ -190,6 +235,7 @@ class MPVPlannerNode(Node):
 
     def _on_obstacles(self, msg: MarkerArray) -> None:
         t = time.perf_counter()
+        self._record(self._obstacles_sub.topic_name, msg)
         try:
             changes = mm.read_obstacle_markers(msg, self.session.cfg.world_frame)
         except MpvError as e:
@@ -199,6 +245,7 @@ class MPVPlannerNode(Node):
 
     def _on_joint_faults(self, msg: DiagnosticArray) -> None:
         t = time.perf_counter()
+        self._record(self._faults_sub.topic_name, msg)
         try:
             changes = mm.read_joint_faults(msg, self.session.cfg.cspace.joint_names)
         except MpvError as e:
@@ -223,6 +270,9 @@ class MPVPlannerNode(Node):
         worker = getattr(self, "worker", None)
         if worker is not None:
             worker.stop()
+        if getattr(self, "_recorder", None) is not None:
+            with self._record_lock:
+                self._close_recording()
         super().destroy_node()
 
 

@@ -161,6 +161,14 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         "roadmap/ranking file (.npz); empty: none. Loaded at start-up when its key matches the "
         "problem (ignored with a log message otherwise); written after every successful ~/rank",
     ),
+    ParamSpec(
+        "record.path",
+        Parameter.Type.STRING,
+        "",
+        "MCAP file that records every published ~/trajectory, ~/status and ~/markers and every received "
+        "~/obstacles and ~/joint_faults message; empty: no recording",
+        read_only=True,
+    ),
 )
 """Every parameter of the node, in declaration order."""
 
