@@ -267,6 +267,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--timeout", type=float, default=60.0, help="longest wait per phase [s] (default 60)")
     k.add_argument("--seed", type=int, default=0, help="seed of the obstacle positions")
     k.add_argument("--domain", type=int, default=None, help="ROS domain id (default: a random one in 101-215)")
+    k.add_argument("--log", default=None, help="file to copy the node's output to")
     k.set_defaults(func=cmd_soak)
 
     b = sub.add_parser("bench", help="benchmarks (checker speed, recovery speed, Tables I-III)")

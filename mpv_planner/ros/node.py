@@ -255,7 +255,7 @@ class MPVPlannerNode(Node):
 
     # ------------------------------------------------------------------ services
     def _on_query(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
-        response.success, data = services.query(self.session)
+        response.success, data = services.query(self.session, self.worker.input_waiting)
         response.message = dumps(data)
         return response
 

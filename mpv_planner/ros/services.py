@@ -4,7 +4,8 @@ Each returns ``(success, data)``; the node sends ``data`` as the JSON ``message`
 ``std_srvs/Trigger`` response.
 
 * ``~/query``: Algorithm 2 in the current C-space under the session lock; publishes
-  ``~/trajectory`` and makes changes re-plan at once from then on.
+  ``~/trajectory`` and makes changes re-plan at once from then on. The count of valid
+  ranked paths in the answer gives way to queued input (then ``valid_paths`` is -1).
 * ``~/rank``: roadmap, diverse paths and ranking on a *new* planner built from a
   snapshot of the world and C-space, without holding the session lock: the old ranking
   keeps serving queries and changes until the new one is installed (under the lock,
@@ -15,10 +16,14 @@ Each returns ``(success, data)``; the node sends ``data`` as the JSON ``message`
 from __future__ import annotations
 
 import threading
+from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 from mpv_planner.model.errors import MpvError
 from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.planning.recovery import RecoveryResult
+from mpv_planner.ros.census import GiveWay, YieldingChecker
 from mpv_planner.ros.session import PlannerSession
 
 
@@ -31,14 +36,47 @@ def failed(session: PlannerSession, source: str, reason: str) -> tuple[bool, dic
     return False, {"success": False, "reason": reason}
 
 
-def query(session: PlannerSession) -> tuple[bool, dict[str, Any]]:
-    """Serve ``~/query``: recover, publish the trajectory, answer with the recovery JSON."""
+def _with_census(s: PlannerSession, result: RecoveryResult, stop: Callable[[], bool]) -> RecoveryResult:
+    """``result`` with the count of valid ranked paths (``valid_paths``, ``feasible``, ``mpv_bound``).
+
+    Counted after the trajectory is published, through a checker that gives way to
+    queued input (:class:`~mpv_planner.ros.census.YieldingChecker`): under a stream of
+    changes the answer comes at once with ``valid_paths`` -1 (not counted) rather than
+    after the count, and the change worker counts later for ``~/status``.
+    """
+    p = s.planner
+    try:
+        c = p.census(s.start()[0], s.goal(), YieldingChecker(p.checker, stop))
+    except GiveWay:
+        return result
+    except MpvError:  # the state is the one just recovered in: cannot happen, and the count is optional
+        return result
+    s.last_census = c
+    return replace(
+        result,
+        valid_paths=c.valid_paths,
+        feasible=c.feasible,
+        mpv_bound=c.mpv_bound,
+        mpv_log10_bound=c.mpv_log10_bound,
+        census_time_s=c.census_time_s,
+    )
+
+
+def query(session: PlannerSession, stop: Callable[[], bool] = lambda: False) -> tuple[bool, dict[str, Any]]:
+    """Serve ``~/query``: recover, publish the trajectory, answer with the recovery JSON.
+
+    Args:
+        session: the node's state.
+        stop: whether input is waiting (the count of valid ranked paths then gives way).
+    """
     s = session
     with s.lock:
         if not s.planner.is_ranked:
             reason = "no ranking yet: call ~/rank first" + (" (ranking in progress)" if s.ranking else "")
             return failed(s, "~/query", reason)
-        result, published = s.recover_and_publish("~/query", census=True)
+        result, published = s.recover_and_publish("~/query", census=False)
+        if published and result is not None:
+            result = _with_census(s, result, stop)
         if not published or result is None or s.active is None:
             data: dict[str, Any] = {"success": False, "reason": s.recovery_error}
             if result is not None:

@@ -373,6 +373,11 @@ def main(args: argparse.Namespace) -> int:
     domain = args.domain if args.domain is not None else random.randint(101, 215)
     print(f"mpv soak: node process on ROS domain {domain}", flush=True)
     with tempfile.TemporaryDirectory(prefix="mpv_soak_") as tmp:
-        report = Soak(settings, Path(tmp), domain).run()
+        soak = Soak(settings, Path(tmp), domain)
+        try:
+            report = soak.run()
+        finally:
+            if args.log:
+                Path(args.log).write_text(soak.node.output())
     print_report(report)
     return 0 if report.ok else 1
