@@ -129,6 +129,11 @@ def _label(marker: Marker) -> str:
 # ---------------------------------------------------------------------------- poses
 
 
+def _all_finite(*values: float) -> bool:
+    # the sum is finite when every value is (one add per value); only an overflow needs the loop
+    return math.isfinite(sum(values)) or all(math.isfinite(v) for v in values)
+
+
 def quaternion_to_rpy(x: float, y: float, z: float, w: float) -> tuple[float, float, float]:
     """URDF roll, pitch, yaw of a quaternion (normalised first): R = Rz(yaw) Ry(pitch) Rx(roll).
 
@@ -146,7 +151,7 @@ def quaternion_to_rpy(x: float, y: float, z: float, w: float) -> tuple[float, fl
         MessageError: for a non-finite or zero (norm < 1e-12) quaternion.
     """
     x, y, z, w = float(x), float(y), float(z), float(w)
-    if not all(math.isfinite(v) for v in (x, y, z, w)):
+    if not _all_finite(x, y, z, w):
         raise MessageError(f"quaternion must be finite, got (x, y, z, w) = {(x, y, z, w)}")
     norm = math.sqrt(x * x + y * y + z * z + w * w)
     if norm < 1e-12:
@@ -197,45 +202,45 @@ def rpy_to_quaternion(roll: float, pitch: float, yaw: float) -> tuple[float, flo
 
 
 def _read_obstacle(marker: Marker, name: str) -> Obstacle:
-    label = _label(marker)
-    if marker.type not in _SHAPE_OF_TYPE:
-        raise MessageError(f"{label}: unknown type {marker.type!r}; valid types: {_VALID_TYPES}")
-    shape = _SHAPE_OF_TYPE[marker.type]
-    s = (float(marker.scale.x), float(marker.scale.y), float(marker.scale.z))
-    if not all(math.isfinite(v) and v > 0.0 for v in s):
-        raise MessageError(f"{label}: scale must be positive and finite, got (x, y, z) = {s}")
-
-    def same(a: float, b: float) -> bool:
-        return abs(a - b) <= _SCALE_TOLERANCE * max(abs(a), abs(b))
-
+    # written for speed (a 10,000-marker message): no label or generator unless there is an error
+    shape = _SHAPE_OF_TYPE.get(marker.type)
+    if shape is None:
+        raise MessageError(f"{_label(marker)}: unknown type {marker.type!r}; valid types: {_VALID_TYPES}")
+    scale = marker.scale
+    sx, sy, sz = float(scale.x), float(scale.y), float(scale.z)
+    if not (_all_finite(sx, sy, sz) and sx > 0.0 and sy > 0.0 and sz > 0.0):
+        raise MessageError(f"{_label(marker)}: scale must be positive and finite, got (x, y, z) = {(sx, sy, sz)}")
+    tol = _SCALE_TOLERANCE
     if shape == "box":
-        size: tuple[float, ...] = s
+        size: tuple[float, ...] = (sx, sy, sz)
     elif shape == "sphere":
-        if not (same(s[0], s[1]) and same(s[0], s[2])):
+        if abs(sx - sy) > tol * max(sx, sy) or abs(sx - sz) > tol * max(sx, sz):
             raise MessageError(
-                f"{label}: a SPHERE needs scale x = y = z (the diameter), got (x, y, z) = {s}; "
+                f"{_label(marker)}: a SPHERE needs scale x = y = z (the diameter), got (x, y, z) = {(sx, sy, sz)}; "
                 f"use a CUBE or equal scales"
             )
-        size = (s[0] / 2.0,)
+        size = (sx / 2.0,)
     else:
-        if not same(s[0], s[1]):
+        if abs(sx - sy) > tol * max(sx, sy):
             raise MessageError(
-                f"{label}: a CYLINDER needs scale x = y (the diameter) and z = length, got (x, y, z) = {s}"
+                f"{_label(marker)}: a CYLINDER needs scale x = y (the diameter) and z = length, "
+                f"got (x, y, z) = {(sx, sy, sz)}"
             )
-        size = (s[0] / 2.0, s[2])
-    p = marker.pose.position
+        size = (sx / 2.0, sz)
+    pose = marker.pose
+    p = pose.position
     xyz = (float(p.x), float(p.y), float(p.z))
-    if not all(math.isfinite(v) for v in xyz):
-        raise MessageError(f"{label}: position must be finite, got (x, y, z) = {xyz}")
-    o = marker.pose.orientation
+    if not _all_finite(*xyz):
+        raise MessageError(f"{_label(marker)}: position must be finite, got (x, y, z) = {xyz}")
+    o = pose.orientation
     try:
         rpy = quaternion_to_rpy(o.x, o.y, o.z, o.w)
     except MessageError as e:
-        raise MessageError(f"{label}: {e}") from e
+        raise MessageError(f"{_label(marker)}: {e}") from e
     try:
-        return Obstacle(name=name, shape=shape, size=size, xyz=xyz, rpy=rpy)
+        return Obstacle(name, shape, size, xyz, rpy)
     except WorldError as e:  # not expected after the checks above
-        raise MessageError(f"{label}: {e}") from e
+        raise MessageError(f"{_label(marker)}: {e}") from e
 
 
 def _check_frame(marker: Marker, world_frame: str, required: bool) -> None:

@@ -24,9 +24,19 @@ SHAPES = ("box", "sphere", "cylinder")
 """Obstacle shapes we support (FCL primitives)."""
 
 
-def _finite_vector(value: Sequence[float], n: int, what: str) -> tuple[float, ...]:
-    if type(value) is tuple and len(value) == n and all(type(x) is float and math.isfinite(x) for x in value):
-        return value  # the common case, without numpy (a 10,000-obstacle message builds 30,000 of these)
+_SIZE_VALUES = {"box": 3, "sphere": 1, "cylinder": 2}
+
+
+def _finite_vector(value: Sequence[float], n: int, name: str, field_name: str) -> tuple[float, ...]:
+    """``value`` as a tuple of ``n`` finite floats (the error names obstacle ``name`` and its field)."""
+    if type(value) is tuple and len(value) == n:
+        try:  # the common case without numpy: a 10,000-obstacle message builds 30,000 of these
+            t = tuple(map(float, value))
+        except (TypeError, ValueError):
+            t = None
+        if t is not None and math.isfinite(sum(t)):  # a NaN or an infinity makes the sum non-finite
+            return t  # (a sum that overflows falls through to the exact check below)
+    what = f"obstacle {name!r} {field_name}"
     try:
         arr = np.asarray(value, dtype=float).reshape(-1)
     except (TypeError, ValueError) as e:
@@ -62,13 +72,12 @@ class Obstacle:
             raise WorldError(f"obstacle name must be a non-empty string, got {self.name!r}")
         if self.shape not in SHAPES:
             raise WorldError(f"obstacle {self.name!r}: unknown shape {self.shape!r}; valid shapes: {', '.join(SHAPES)}")
-        n = {"box": 3, "sphere": 1, "cylinder": 2}[self.shape]
-        size = _finite_vector(self.size, n, f"obstacle {self.name!r} size")
-        if any(s <= 0.0 for s in size):
+        size = _finite_vector(self.size, _SIZE_VALUES[self.shape], self.name, "size")
+        if min(size) <= 0.0:
             raise WorldError(f"obstacle {self.name!r}: sizes must be positive, got {size}")
         object.__setattr__(self, "size", size)
-        object.__setattr__(self, "xyz", _finite_vector(self.xyz, 3, f"obstacle {self.name!r} xyz"))
-        object.__setattr__(self, "rpy", _finite_vector(self.rpy, 3, f"obstacle {self.name!r} rpy"))
+        object.__setattr__(self, "xyz", _finite_vector(self.xyz, 3, self.name, "xyz"))
+        object.__setattr__(self, "rpy", _finite_vector(self.rpy, 3, self.name, "rpy"))
 
     @property
     def rotation(self) -> np.ndarray:

@@ -169,6 +169,7 @@ def _world_entry(s: PlannerSession) -> mm.StatusEntry:
         query_time_limit=p.time_limit,
         applied=s.applied,
         last_apply_s=s.last_apply_s,
+        last_apply_parts=s.last_apply_parts,
         last_batch_messages=s.last_batch,
         joint_states=(
             "none" if js.level == "OK" and s.current_joint_state() is None else "ok" if js.level == "OK" else js.message

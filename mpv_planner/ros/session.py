@@ -148,6 +148,8 @@ class PlannerSession:
         """Receipt of the oldest message of the last applied batch to the batch applied [s]."""
         self.last_batch = 0
         """Messages in the last applied batch."""
+        self.last_apply_parts: dict[str, float] = {}
+        """``last_apply_s`` in parts: message conversion, wait for the worker, apply [s]."""
         self.input_entry = mm.status_entry("input", "OK", "no input yet", source="")
         self.paths = display.PathMarkers()
         self._valid_memo: tuple[Any, bool] | None = None
@@ -338,6 +340,7 @@ class PlannerSession:
             input asks for a recovery, and the sources of the accepted input.
         """
         p = self.planner
+        t_start = time.perf_counter()
         world, cspace, limit = p.world, p.cspace, p.time_limit
         accepted: list[Change] = []
         recover, sources = False, []
@@ -373,7 +376,14 @@ class PlannerSession:
             if self.journal is not None:
                 self.journal.extend(accepted)
             self.state += 1
-            self.last_apply_s = time.perf_counter() - min(ed.received for ed in batch)
+            now = time.perf_counter()
+            first = min(batch, key=lambda ed: ed.received)
+            self.last_apply_s = now - first.received
+            self.last_apply_parts = {
+                "convert_s": max(0.0, first.queued - first.received),
+                "wait_s": max(0.0, t_start - (first.queued or first.received)),
+                "apply_s": now - t_start,
+            }
             self.last_batch = len(batch)
         return bool(accepted), recover, sources
 

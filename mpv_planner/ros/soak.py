@@ -197,6 +197,9 @@ class Soak:
             "query": latencies,
             "receipt_to_applied": applied_s,
             "applied_at_catch_up_s": float(done[1]["world"].values.get("last_apply_s", "nan")) if done else math.nan,
+            "apply_parts_at_catch_up": json.loads(done[1]["world"].values.get("last_apply_parts", "{}"))
+            if done
+            else {},
             "rss_mib": self.node.rss_mib(),
         }
         self.report.phases[name] = out
@@ -343,7 +346,10 @@ def print_report(report: SoakReport) -> None:
             continue
         extra = f", all {p['messages']} in the world: {p['all_in_world']}" if "all_in_world" in p else ""
         if "markers" in p:
-            extra += f"; {p['markers']} markers applied {1e3 * p['applied_at_catch_up_s']:.0f} ms after receipt"
+            parts = ", ".join(f"{k[:-2]} {1e3 * v:.0f} ms" for k, v in p["apply_parts_at_catch_up"].items())
+            extra += (
+                f"; {p['markers']} markers applied {1e3 * p['applied_at_catch_up_s']:.0f} ms after receipt ({parts})"
+            )
         print(
             f"{name}: {p['messages']} messages in {p['send_s']:.2f} s; caught up {p['catch_up_s']:.3f} s after the "
             f"last{extra}; receipt->applied {_stats(p['receipt_to_applied'])}; ~/query {_stats(p['query'])}; "

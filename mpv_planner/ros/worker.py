@@ -54,6 +54,8 @@ class Edit:
     """Why the message was rejected, or None."""
     received: float = 0.0
     """When it arrived [s, ``time.perf_counter``]."""
+    queued: float = 0.0
+    """When it was converted and queued [s, ``time.perf_counter``] (0: not recorded)."""
     recover: bool = True
     """Whether it asks for a recovery."""
     generation: int = -1
@@ -173,6 +175,7 @@ class ChangeWorker:
         s = self.session
         if edit.generation < 0:
             edit.generation = s.generation
+        edit.queued = time.perf_counter()
         with self._cv:
             if len(self._queue) < self.max_queued:
                 self._queue.append(edit)
