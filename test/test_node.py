@@ -535,8 +535,15 @@ def test_burst_of_obstacle_messages_is_fully_applied_and_last_trajectory_is_vali
         assert chk.path_valid(setup.cspace.lift(q)), "the last trajectory is valid in the final world"
 
 
-def record_publications(node: MPVPlannerNode) -> list[tuple[str, Any]]:
-    """``(output, message)`` of every later publication of the node, in publishing order."""
+def record_publications(node: MPVPlannerNode, client: Client) -> list[tuple[str, Any]]:
+    """``(output, message)`` of every later publication of the node, in publishing order.
+
+    First waits until the markers a query leaves to the change worker are drawn, so that
+    only what the test does next is recorded.
+    """
+    assert client.wait(lambda: client.markers and mm.read_active_path(client.markers[-1]))
+    assert client.wait(lambda: not node.session.markers_owed)
+    time.sleep(0.2)
     published: list[tuple[str, Any]] = []
     for name, pub in (("trajectory", node._traj_pub), ("status", node._status_pub), ("markers", node._markers_pub)):
 
@@ -553,7 +560,7 @@ def test_trajectory_is_published_before_its_status_and_census_and_markers_come_l
         assert client.rank()[0] and client.query()[0]
         with node.session.lock:
             recoveries = node.session.recoveries
-        published = record_publications(node)
+        published = record_publications(node, client)
         obstacle = next(c.obstacle for c in scenario.changes if isinstance(c, AddObstacle))
         client.obstacles.publish(mm.create_obstacle_markers([obstacle], FRAME))
         assert client.wait(lambda: any(name == "markers" for name, _ in published)), "markers follow"
@@ -579,7 +586,7 @@ def test_markers_give_way_to_waiting_input_and_resume_where_they_stopped(ros):
     with ros.session() as (node, client):
         ok, rank = client.rank()
         assert ok and rank["ranked_paths"] > 3 and client.query()[0]
-        published = record_publications(node)
+        published = record_publications(node, client)
         asked = itertools.count()
         with node.session.lock:  # keeps the change worker out meanwhile
             node.session.paths.cache = None
@@ -623,14 +630,14 @@ def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_i
 def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(ros):
     with ros.session() as (node, client):
         assert client.rank()[0] and client.query()[0]
-        published = record_publications(node)
+        published = record_publications(node, client)
         with node.session.lock:  # keeps the change worker out meanwhile
             p = node.session.planner
             state = node.session.census_key()
             node.session.last_census = None
-            assert node.session.census(state, stop=lambda: True) is False
+            assert census.run_census(node.session, state, stop=lambda: True) is False
             assert node.session.last_census is None and published == [], "interrupted: nothing counted or published"
-            assert node.session.census(state, stop=lambda: False) is True
+            assert census.run_census(node.session, state, stop=lambda: False) is True
             expected = p.recover(node.session.start()[0], node.session.goal(), census=True)
         got = node.session.last_census
         assert (got.valid_paths, got.feasible, got.mpv_bound) == (
@@ -645,7 +652,9 @@ def test_census_gives_way_to_waiting_input_and_then_counts_as_the_planner_does(r
         assert client.query()[0]  # the same planner and checker, a new trajectory: the old census is moot
         with node.session.lock:
             node.session.last_census = None
-            assert node.session.census(state, stop=lambda: False) is True and node.session.last_census is None
+            assert (
+                census.run_census(node.session, state, stop=lambda: False) is True and node.session.last_census is None
+            )
 
 
 def test_failed_recovery_keeps_the_last_trajectory_and_reports_it_invalid(ros, scenario):

@@ -1,14 +1,24 @@
-"""A collision checker view that gives way to input, for the node's census of valid ranked paths."""
+"""The node's census of valid ranked paths, done so that it gives way to input.
+
+The census (how many ranked paths are valid in the current C-space: ``valid_paths``,
+``feasible`` and Theorem 1's bound) is display work: it runs after the trajectory is
+published, through a :class:`YieldingChecker` that stops as soon as input is queued.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.model.errors import MpvError
+from mpv_planner.planning.recovery import RecoveryResult
+
+if TYPE_CHECKING:
+    from mpv_planner.ros.session import PlannerSession
 
 
 class GiveWay(MpvError):
@@ -87,3 +97,56 @@ class YieldingChecker(CollisionChecker):
         if len(path) == 1:
             return self.is_valid(path[0])
         return bool(np.all(self.motions_valid(path[:-1], path[1:])))
+
+
+def run_census(s: PlannerSession, census_of: tuple, stop: Callable[[], bool]) -> bool:
+    """Count the valid ranked paths for the status of the publication ``census_of`` (caller holds ``s.lock``).
+
+    The recovery is re-run (the roadmap marks make that quick) with the census, through
+    a :class:`YieldingChecker` so that ``stop`` can interrupt it, and without the fallback
+    planner: a fallback path is not counted (re-planning for display only could take
+    seconds), its status keeps ``valid_paths`` -1.
+
+    Args:
+        s: the node's session.
+        census_of: :meth:`PlannerSession.census_key` of the publication to count for.
+        stop: asked before every checker batch.
+
+    Returns:
+        False when ``stop`` interrupted it, else True (counted, moot, or failed).
+    """
+    p = s.planner
+    if census_of != s.census_key() or s.active is None or s.active.method == "fallback":
+        return True  # the state changed since (its own census is owed), or not countable
+    try:
+        s.last_census = p.census(s.start()[0], s.goal(), YieldingChecker(p.checker, stop))
+    except GiveWay:
+        return False
+    except MpvError:
+        s.last_census = None
+    s.publish_status()
+    return True
+
+
+def with_census(s: PlannerSession, result: RecoveryResult, stop: Callable[[], bool]) -> RecoveryResult:
+    """``result`` with the count of valid ranked paths (``valid_paths``, ``feasible``, ``mpv_bound``).
+
+    For ``~/query``: counted after the trajectory is published, giving way to queued
+    input; under a stream of changes the answer comes at once with ``valid_paths`` -1
+    (not counted) rather than after the count, and the change worker counts later for
+    ``~/status``.
+    """
+    p = s.planner
+    try:
+        c = p.census(s.start()[0], s.goal(), YieldingChecker(p.checker, stop))
+    except (GiveWay, MpvError):  # input waits; or (not expected: the state just recovered in) the count fails
+        return result
+    s.last_census = c
+    return replace(
+        result,
+        valid_paths=c.valid_paths,
+        feasible=c.feasible,
+        mpv_bound=c.mpv_bound,
+        mpv_log10_bound=c.mpv_log10_bound,
+        census_time_s=c.census_time_s,
+    )

@@ -198,7 +198,12 @@ class MPVPlannerNode(Node):
                 self.get_logger().error(f"cannot close the recording: {type(e).__name__}: {e}")
 
     def _publish(self, publisher: Any, msg: Any) -> None:
-        publisher.publish(msg)
+        try:
+            publisher.publish(msg)
+        except Exception:
+            if self.context.ok():
+                raise
+            return  # shutting down (SIGINT): display work still owed has nobody to go to
         self._record(publisher.topic_name, msg)
 
     # ------------------------------------------------------------------ parameters
@@ -257,6 +262,7 @@ class MPVPlannerNode(Node):
     def _on_query(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         response.success, data = services.query(self.session, self.worker.input_waiting)
         response.message = dumps(data)
+        self.worker.wake()  # the markers of the new trajectory
         return response
 
     def _on_rank(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:

@@ -17,13 +17,11 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable
-from dataclasses import replace
 from typing import Any
 
 from mpv_planner.model.errors import MpvError
 from mpv_planner.planning.planner import MPVPlanner
-from mpv_planner.planning.recovery import RecoveryResult
-from mpv_planner.ros.census import GiveWay, YieldingChecker
+from mpv_planner.ros.census import with_census
 from mpv_planner.ros.session import PlannerSession
 
 
@@ -36,32 +34,6 @@ def failed(session: PlannerSession, source: str, reason: str) -> tuple[bool, dic
     return False, {"success": False, "reason": reason}
 
 
-def _with_census(s: PlannerSession, result: RecoveryResult, stop: Callable[[], bool]) -> RecoveryResult:
-    """``result`` with the count of valid ranked paths (``valid_paths``, ``feasible``, ``mpv_bound``).
-
-    Counted after the trajectory is published, through a checker that gives way to
-    queued input (:class:`~mpv_planner.ros.census.YieldingChecker`): under a stream of
-    changes the answer comes at once with ``valid_paths`` -1 (not counted) rather than
-    after the count, and the change worker counts later for ``~/status``.
-    """
-    p = s.planner
-    try:
-        c = p.census(s.start()[0], s.goal(), YieldingChecker(p.checker, stop))
-    except GiveWay:
-        return result
-    except MpvError:  # the state is the one just recovered in: cannot happen, and the count is optional
-        return result
-    s.last_census = c
-    return replace(
-        result,
-        valid_paths=c.valid_paths,
-        feasible=c.feasible,
-        mpv_bound=c.mpv_bound,
-        mpv_log10_bound=c.mpv_log10_bound,
-        census_time_s=c.census_time_s,
-    )
-
-
 def query(session: PlannerSession, stop: Callable[[], bool] = lambda: False) -> tuple[bool, dict[str, Any]]:
     """Serve ``~/query``: recover, publish the trajectory, answer with the recovery JSON.
 
@@ -70,13 +42,13 @@ def query(session: PlannerSession, stop: Callable[[], bool] = lambda: False) -> 
         stop: whether input is waiting (the count of valid ranked paths then gives way).
     """
     s = session
-    with s.lock:
+    with s.service_lock():
         if not s.planner.is_ranked:
             reason = "no ranking yet: call ~/rank first" + (" (ranking in progress)" if s.ranking else "")
             return failed(s, "~/query", reason)
         result, published = s.recover_and_publish("~/query", census=False)
         if published and result is not None:
-            result = _with_census(s, result, stop)
+            result = with_census(s, result, stop)
         if not published or result is None or s.active is None:
             data: dict[str, Any] = {"success": False, "reason": s.recovery_error}
             if result is not None:
@@ -86,6 +58,7 @@ def query(session: PlannerSession, stop: Callable[[], bool] = lambda: False) -> 
             return False, data
         s.serving = True
         s.set_input("~/query", True, f"{result.method} path published")
+        s.markers_owed = True  # drawn by the change worker, after the answer
         data = {
             "success": True,
             **s.recovery_json(result),
@@ -98,7 +71,6 @@ def query(session: PlannerSession, stop: Callable[[], bool] = lambda: False) -> 
             },
         }
         s.publish_status()
-        s.publish_markers()
     return True, data
 
 

@@ -15,9 +15,10 @@ trajectory is left as it is and ``~/status`` reports an ERROR.
 
 from __future__ import annotations
 
+import contextlib
 import threading
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol
@@ -35,7 +36,6 @@ from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult
 from mpv_planner.ros import display
-from mpv_planner.ros.census import GiveWay, YieldingChecker
 from mpv_planner.ros.params import (
     STRUCTURAL,
     NodeConfig,
@@ -109,6 +109,8 @@ class PlannerSession:
     def __init__(self, values: Mapping[str, Any], outputs: Outputs) -> None:
         self.lock = threading.RLock()
         """Serialises everything that touches the planner."""
+        self._wanted = 0
+        self._wanted_lock = threading.Lock()
         self._js_lock = threading.Lock()
         self.out = outputs
         self.log = outputs.logger
@@ -152,7 +154,28 @@ class PlannerSession:
         """``last_apply_s`` in parts: message conversion, wait for the worker, apply [s]."""
         self.input_entry = mm.status_entry("input", "OK", "no input yet", source="")
         self.paths = display.PathMarkers()
+        self.markers_owed = False
+        """Whether ``~/markers`` must be redrawn (after a query) by the change worker."""
         self._valid_memo: tuple[Any, bool] | None = None
+
+    @contextlib.contextmanager
+    def service_lock(self) -> Iterator[None]:
+        """:attr:`lock` for a service call: display work in progress gives way to it (see :meth:`lock_wanted`)."""
+        with self._wanted_lock:
+            self._wanted += 1
+        try:
+            self.lock.acquire()
+        finally:
+            with self._wanted_lock:
+                self._wanted -= 1
+        try:
+            yield
+        finally:
+            self.lock.release()
+
+    def lock_wanted(self) -> bool:
+        """Whether a service call waits for :attr:`lock` (the census and the markers then stop and stay owed)."""
+        return self._wanted > 0
 
     # ------------------------------------------------------------------ start / goal
     def current_joint_state(self) -> np.ndarray | None:
@@ -488,31 +511,6 @@ class PlannerSession:
     def census_key(self) -> tuple:
         """What a census counts for: the planner, the state and the published trajectory."""
         return (self.planner, self.state, self.active)
-
-    def census(self, census_of: tuple, stop: Callable[[], bool]) -> bool:
-        """Count the valid ranked paths for the status of the publication ``census_of`` (caller holds :attr:`lock`).
-
-        The recovery is re-run (the roadmap marks make that quick) with the census,
-        through a :class:`~mpv_planner.ros.census.YieldingChecker` so that ``stop`` can
-        interrupt it, and without the fallback planner: a fallback path is not counted
-        (re-planning for display only could take seconds), its status keeps
-        ``valid_paths`` -1.
-
-        Returns:
-            False when ``stop`` interrupted it, else True (counted, moot, or failed).
-        """
-        p = self.planner
-        if census_of != self.census_key() or self.active is None or self.active.method == "fallback":
-            return True  # the state changed since (its own census is owed), or not countable
-        try:
-            start, _ = self.start()
-            self.last_census = p.census(start, self.goal(), YieldingChecker(p.checker, stop))
-        except GiveWay:
-            return False
-        except MpvError:
-            self.last_census = None
-        self.publish_status()
-        return True
 
     def recovery_json(self, result: RecoveryResult) -> dict[str, Any]:
         """The JSON of a recovery result (``~/query``'s response)."""

@@ -30,6 +30,7 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.planning.recovery import RecoveryResult
 from mpv_planner.planning.trajectory import TimingLimits, Trajectory, time_parameterize, unwrap_path
+from mpv_planner.ros.census import run_census
 
 if TYPE_CHECKING:
     from mpv_planner.ros.session import PlannerSession
@@ -197,9 +198,19 @@ class ChangeWorker:
             return len(self._queue)
 
     def input_waiting(self) -> bool:
-        """Whether input is queued (or the worker is stopping): display work gives way to it."""
+        """Whether input is queued, a service call waits for the lock, or the worker is stopping.
+
+        Display work (census, markers) gives way when this holds.
+        """
+        if self.session.lock_wanted():
+            return True
         with self._cv:
             return bool(self._queue) or self._stopping
+
+    def wake(self) -> None:
+        """Make the worker look for owed display work (``session.markers_owed``)."""
+        with self._cv:
+            self._cv.notify()
 
     def _loop(self) -> None:
         """Drain the queue; do the display work owed after changes once input is quiet.
@@ -214,7 +225,7 @@ class ChangeWorker:
         while True:
             with self._cv:
                 if owed is None:
-                    while not self._queue and not self._stopping:
+                    while not self._queue and not self._stopping and not self.session.markers_owed:
                         self._cv.wait()
                 elif not self._queue and not self._stopping:
                     self._cv.wait(display_wait(owed.since, time.perf_counter()))
@@ -222,6 +233,9 @@ class ChangeWorker:
                     return
                 batch = list(self._queue)
                 self._queue.clear()
+            if self.session.markers_owed:  # asked for by a service call: drawn with the display work
+                self.session.markers_owed = False
+                owed = owed or Display(time.perf_counter(), None)
             try:
                 if batch:
                     owed = self.process(batch, owed)
@@ -272,7 +286,7 @@ class ChangeWorker:
         s, waiting = self.session, self.input_waiting
         if owed.census_of is not None and not waiting():
             with s.lock:
-                if s.census(owed.census_of, waiting):
+                if run_census(s, owed.census_of, waiting):
                     owed = replace(owed, census_of=None)
         if owed.markers and (overdue or not waiting()):
             with s.lock:
