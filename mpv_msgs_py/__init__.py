@@ -10,10 +10,12 @@ Modules:
     conversions: joint states, joint trajectories, time helpers.
     markers: obstacle edits and path traces (MarkerArray).
     diagnostics: joint faults and planner status (DiagnosticArray).
+    cdr: a fast reader of serialized MarkerArray messages (raw subscriptions).
 """
 
 from __future__ import annotations
 
+from .cdr import MarkerArrayView, read_marker_array_cdr
 from .conversions import (
     create_joint_state,
     create_joint_trajectory,
@@ -116,6 +118,8 @@ __all__ = [
     "simplify_trace",
     "read_path_markers",
     "read_active_path",
+    "read_marker_array_cdr",
+    "MarkerArrayView",
     # diagnostics
     "LEVELS",
     "FAULT_MODES",

@@ -22,6 +22,7 @@ from geometry_msgs.msg import Point
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from mpv_msgs_py.cdr import MarkerArrayView, MarkerView
 from mpv_planner.model.changes import Change, ClearObstacles, PutObstacle, RemoveObstacle
 from mpv_planner.model.errors import MessageError, WorldError
 from mpv_planner.model.world import Obstacle
@@ -122,7 +123,7 @@ def marker_identity(name: str) -> tuple[str, int]:
     return split if split is not None else (name, 0)
 
 
-def _label(marker: Marker) -> str:
+def _label(marker: Marker | MarkerView) -> str:
     return f"marker (ns={marker.ns!r}, id={marker.id})"
 
 
@@ -201,7 +202,7 @@ def rpy_to_quaternion(roll: float, pitch: float, yaw: float) -> tuple[float, flo
 # ------------------------------------------------------------------------ obstacles
 
 
-def _read_obstacle(marker: Marker, name: str) -> Obstacle:
+def _read_obstacle(marker: Marker | MarkerView, name: str) -> Obstacle:
     # written for speed (a 10,000-marker message): no label or generator unless there is an error
     shape = _SHAPE_OF_TYPE.get(marker.type)
     if shape is None:
@@ -243,7 +244,7 @@ def _read_obstacle(marker: Marker, name: str) -> Obstacle:
         raise MessageError(f"{_label(marker)}: {e}") from e
 
 
-def _check_frame(marker: Marker, world_frame: str, required: bool) -> None:
+def _check_frame(marker: Marker | MarkerView, world_frame: str, required: bool) -> None:
     frame = marker.header.frame_id
     if frame == world_frame or (not required and frame == ""):
         return
@@ -253,7 +254,7 @@ def _check_frame(marker: Marker, world_frame: str, required: bool) -> None:
     )
 
 
-def read_obstacle_markers(msg: MarkerArray, world_frame: str) -> list[Change]:
+def read_obstacle_markers(msg: MarkerArray | MarkerArrayView, world_frame: str) -> list[Change]:
     """The obstacle changes of a ``visualization_msgs/MarkerArray``, in array order.
 
     * ADD/MODIFY (0) -> :class:`PutObstacle`: CUBE (scale = full extents x, y, z),
@@ -269,7 +270,7 @@ def read_obstacle_markers(msg: MarkerArray, world_frame: str) -> list[Change]:
     any other must still be ``world_frame``. Colour, lifetime and the rest are ignored.
 
     Args:
-        msg: the received array.
+        msg: the received array, or its :func:`~mpv_msgs_py.cdr.read_marker_array_cdr` view.
         world_frame: the planning world frame (URDF root link).
 
     Returns:

@@ -797,3 +797,75 @@ def test_quaternion_to_rpy_reproduces_the_rotation_of_any_quaternion(q):
         ]
     )
     np.testing.assert_allclose(rpy_to_matrix(mm.quaternion_to_rpy(*q)), r, atol=1e-9)
+
+
+_text = st.text(alphabet=st.characters(codec="utf-8", exclude_categories=["Cs", "Cc"]), max_size=7)
+
+
+@st.composite
+def _marker(draw) -> Marker:
+    from geometry_msgs.msg import Point
+    from std_msgs.msg import ColorRGBA
+
+    m = Marker()
+    m.header.frame_id = draw(_text)
+    m.header.stamp.sec, m.header.stamp.nanosec = draw(st.integers(0, 2**31 - 1)), draw(st.integers(0, 10**9 - 1))
+    m.ns = draw(_text)
+    m.id = draw(st.integers(-(2**31), 2**31 - 1))
+    m.type = draw(st.integers(0, 12))
+    m.action = draw(st.integers(0, 3))
+    f = st.floats(-1e3, 1e3, allow_nan=False)
+    p = m.pose
+    p.position.x, p.position.y, p.position.z = draw(f), draw(f), draw(f)
+    p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w = draw(f), draw(f), draw(f), draw(f)
+    m.scale.x, m.scale.y, m.scale.z = draw(f), draw(f), draw(f)
+    m.frame_locked = draw(st.booleans())
+    m.points = [Point(x=draw(f)) for _ in range(draw(st.integers(0, 3)))]
+    m.colors = [ColorRGBA(r=0.5) for _ in range(draw(st.integers(0, 2)))]
+    m.texture_resource, m.text, m.mesh_resource = draw(_text), draw(_text), draw(_text)
+    m.texture.header.frame_id, m.texture.format = draw(_text), draw(_text)
+    m.texture.data = draw(st.lists(st.integers(0, 255), max_size=5))
+    m.mesh_file.filename = draw(_text)
+    m.mesh_file.data = draw(st.lists(st.integers(0, 255), max_size=5))
+    m.mesh_use_embedded_materials = draw(st.booleans())
+    return m
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(_marker(), max_size=6))
+def test_cdr_reader_gives_the_fields_rclpy_deserialises(markers):
+    from rclpy.serialization import deserialize_message, serialize_message
+
+    msg = MarkerArray(markers=markers)
+    data = serialize_message(msg)
+    view = mm.read_marker_array_cdr(data)
+    back = deserialize_message(data, MarkerArray)
+    assert view is not None and len(view.markers) == len(back.markers)
+    for v, m in zip(view.markers, back.markers):
+        assert (v.header.frame_id, v.ns, v.id, v.type, v.action) == (m.header.frame_id, m.ns, m.id, m.type, m.action)
+        p, o = m.pose.position, m.pose.orientation
+        assert tuple(v.pose.position) == (p.x, p.y, p.z) and tuple(v.pose.orientation) == (o.x, o.y, o.z, o.w)
+        assert tuple(v.scale) == (m.scale.x, m.scale.y, m.scale.z)
+
+
+def test_cdr_reader_declines_truncated_bytes_and_other_encodings():
+    from rclpy.serialization import serialize_message
+
+    data = serialize_message(mm.create_obstacle_markers([Obstacle("a", "sphere", (0.1,), (1, 2, 3))], FRAME))
+    assert mm.read_marker_array_cdr(data) is not None
+    assert mm.read_marker_array_cdr(data[:-20]) is None, "bytes that end early"
+    assert mm.read_marker_array_cdr(b"\x00\x07" + data[2:]) is None, "XCDR2 is left to rclpy"
+
+
+def test_obstacles_read_from_cdr_equal_those_read_from_the_message():
+    from rclpy.serialization import serialize_message
+
+    rng = np.random.default_rng(5)
+    obstacles = [
+        Obstacle(f"o{i}", shape, size, tuple(rng.uniform(-1, 1, 3)), tuple(rng.uniform(-3, 3, 3)))
+        for i, (shape, size) in enumerate([("box", (0.1, 0.2, 0.3)), ("sphere", (0.1,)), ("cylinder", (0.1, 0.5))] * 5)
+    ]
+    msg = mm.create_obstacle_markers(obstacles, FRAME)
+    msg.markers.append(mm.create_obstacle_deletions(["o3"], FRAME).markers[0])
+    view = mm.read_marker_array_cdr(serialize_message(msg))
+    assert mm.read_obstacle_markers(view, FRAME) == mm.read_obstacle_markers(msg, FRAME)

@@ -50,6 +50,7 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallb
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
@@ -116,8 +117,15 @@ class MPVPlannerNode(Node):
         self._service_group = ReentrantCallbackGroup()
         self._input_group = MutuallyExclusiveCallbackGroup()
         self._state_group = MutuallyExclusiveCallbackGroup()
+        # raw: the serialized bytes are read by mpv_msgs_py.read_marker_array_cdr, which is
+        # ten times faster than rclpy's deserialization on large arrays (10,000 markers: 2.4 s)
         self._obstacles_sub = self.create_subscription(
-            MarkerArray, mm.OBSTACLES_TOPIC, self._on_obstacles, mm.INPUT_QOS, callback_group=self._input_group
+            MarkerArray,
+            mm.OBSTACLES_TOPIC,
+            self._on_obstacles,
+            mm.INPUT_QOS,
+            callback_group=self._input_group,
+            raw=True,
         )
         self._faults_sub = self.create_subscription(
             DiagnosticArray,
@@ -238,9 +246,12 @@ class MPVPlannerNode(Node):
             with s.lock:
                 s.publish_status()
 
-    def _on_obstacles(self, msg: MarkerArray) -> None:
+    def _on_obstacles(self, data: bytes) -> None:
         t = time.perf_counter()
-        self._record(self._obstacles_sub.topic_name, msg)
+        msg: Any = mm.read_marker_array_cdr(data)
+        if msg is None or self._recorder is not None:  # another encoding; or the recorder wants the message
+            msg = deserialize_message(data, MarkerArray)
+            self._record(self._obstacles_sub.topic_name, msg)
         try:
             changes = mm.read_obstacle_markers(msg, self.session.cfg.world_frame)
         except MpvError as e:
