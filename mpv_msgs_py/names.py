@@ -1,6 +1,6 @@
 """Topic, service and node names and QoS profiles of the mpv_planner ROS interface.
 
-Every name of DESIGN §5 is defined here once; the node, the tests and any tool use
+Every name of the ROS interface (docs/design.md) is defined here once; the node, the tests and any tool use
 these constants instead of string literals. Names starting with ``~/`` are private to
 the node (``/<namespace>/mpv_planner/obstacles`` ...), so namespacing and remapping
 work as usual.

@@ -131,7 +131,7 @@ def _change_key(change: Change, error: MpvError) -> str:
 
 
 def obstacle_from_dict(d: Mapping[str, Any], where: str) -> Obstacle:
-    """An obstacle from its YAML/JSON form (DESIGN §6 ``obstacles`` entries).
+    """An obstacle from its YAML/JSON form (the ``obstacles`` entries of :meth:`Obstacle.to_dict`).
 
     Raises:
         ScenarioError: missing or unknown key, or an invalid value, naming ``where``.

@@ -102,7 +102,7 @@ class Obstacle:
         return float(np.linalg.norm(self.half_extents))
 
     def to_dict(self) -> dict:
-        """The DESIGN §6 JSON form: name, type, size or radius (+ length), xyz, rpy."""
+        """The JSON form (docs/design.md, JSON contract): name, type, size or radius (+ length), xyz, rpy."""
         d: dict = {"name": self.name, "type": self.shape}
         if self.shape == "box":
             d["size"] = list(self.size)
@@ -244,5 +244,5 @@ class World:
         return World(frame=self.frame, _obstacles=dict(self._obstacles), version=self.version)
 
     def to_list(self) -> list[dict]:
-        """Obstacles in the DESIGN §6 JSON form."""
+        """Obstacles in the JSON form of :meth:`Obstacle.to_dict`."""
         return [o.to_dict() for o in self]
