@@ -97,3 +97,22 @@ def mm_sphere(name, xyz, r=0.04):
     from mpv_planner.model.world import Obstacle
 
     return Obstacle(name, "sphere", (r,), tuple(xyz))
+
+
+def test_input_dropped_to_bound_memory_is_counted_logged_and_reported(serving):
+    node, client = serving
+    node.worker.max_queued = 1
+    try:
+        n = len(client.statuses)
+        with node.session.lock:  # the worker cannot apply meanwhile: the queue fills
+            for i in range(3):
+                client.obstacles.publish(
+                    mm.create_obstacle_markers([mm_sphere(f"drop{i}", (0.0, 3.0 + i, 0.1))], FRAME)
+                )
+            assert client.wait(lambda: node.session.dropped >= 1, 10.0), "a message beyond the bound is dropped"
+        status = client.status_after(n, lambda s: "dropped" in s["input"].values)
+        assert status is not None, client.status()
+        assert status["input"].level == "ERROR" and "DROPPED" in status["input"].message
+        assert int(status["input"].values["dropped"]) == node.session.dropped >= 1
+    finally:
+        node.worker.max_queued = 100_000
