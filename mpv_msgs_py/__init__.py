@@ -10,10 +10,12 @@ Modules:
     conversions: joint states, joint trajectories, time helpers.
     markers: obstacle edits and path traces (MarkerArray).
     diagnostics: joint faults and planner status (DiagnosticArray).
+    cdr: a fast reader of serialized MarkerArray messages (raw subscriptions).
 """
 
 from __future__ import annotations
 
+from .cdr import MarkerArrayView, read_marker_array_cdr
 from .conversions import (
     create_joint_state,
     create_joint_trajectory,
@@ -58,6 +60,7 @@ from .markers import (
     simplify_trace,
 )
 from .names import (
+    INPUT_DEPTH,
     INPUT_QOS,
     JOINT_FAULTS_TOPIC,
     JOINT_STATES_QOS,
@@ -84,6 +87,7 @@ __all__ = [
     "RANK_SERVICE",
     "QUERY_SERVICE",
     "LATCHED_QOS",
+    "INPUT_DEPTH",
     "INPUT_QOS",
     "JOINT_STATES_QOS",
     # conversions
@@ -114,6 +118,8 @@ __all__ = [
     "simplify_trace",
     "read_path_markers",
     "read_active_path",
+    "read_marker_array_cdr",
+    "MarkerArrayView",
     # diagnostics
     "LEVELS",
     "FAULT_MODES",

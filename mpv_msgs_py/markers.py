@@ -22,6 +22,7 @@ from geometry_msgs.msg import Point
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from mpv_msgs_py.cdr import MarkerArrayView, MarkerView
 from mpv_planner.model.changes import Change, ClearObstacles, PutObstacle, RemoveObstacle
 from mpv_planner.model.errors import MessageError, WorldError
 from mpv_planner.model.world import Obstacle
@@ -122,11 +123,16 @@ def marker_identity(name: str) -> tuple[str, int]:
     return split if split is not None else (name, 0)
 
 
-def _label(marker: Marker) -> str:
+def _label(marker: Marker | MarkerView) -> str:
     return f"marker (ns={marker.ns!r}, id={marker.id})"
 
 
 # ---------------------------------------------------------------------------- poses
+
+
+def _all_finite(*values: float) -> bool:
+    # the sum is finite when every value is (one add per value); only an overflow needs the loop
+    return math.isfinite(sum(values)) or all(math.isfinite(v) for v in values)
 
 
 def quaternion_to_rpy(x: float, y: float, z: float, w: float) -> tuple[float, float, float]:
@@ -145,28 +151,30 @@ def quaternion_to_rpy(x: float, y: float, z: float, w: float) -> tuple[float, fl
     Raises:
         MessageError: for a non-finite or zero (norm < 1e-12) quaternion.
     """
-    q = np.array([x, y, z, w], dtype=float)
-    if not np.all(np.isfinite(q)):
-        raise MessageError(f"quaternion must be finite, got (x, y, z, w) = {tuple(float(v) for v in q)}")
-    norm = float(np.linalg.norm(q))
+    x, y, z, w = float(x), float(y), float(z), float(w)
+    if not _all_finite(x, y, z, w):
+        raise MessageError(f"quaternion must be finite, got (x, y, z, w) = {(x, y, z, w)}")
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
     if norm < 1e-12:
-        raise MessageError(f"quaternion must be non-zero, got (x, y, z, w) = {tuple(float(v) for v in q)}")
-    x, y, z, w = q / norm
+        raise MessageError(f"quaternion must be non-zero, got (x, y, z, w) = {(x, y, z, w)}")
+    if x == y == z == 0.0:  # the usual marker orientation: no trigonometry needed
+        return (0.0, 0.0, 0.0)
+    x, y, z, w = x / norm, y / norm, z / norm, w / norm
+    # plain floats, not numpy: a 10,000-marker message converts 10,000 of these
     r00 = 1 - 2 * (y * y + z * z)
     r10 = 2 * (x * y + w * z)
     yaw = math.atan2(r10, r00)
     # R' = Rz(-yaw) R = Ry(pitch) Rx(roll) = [[cp, sp sr, sp cr], [0, cr, -sr], [-sp, cp sr, cp cr]]
-    r = np.array(
-        [
-            [r00, 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [r10, 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    r11 = 1 - 2 * (x * x + z * z)
+    r02, r12 = 2 * (x * z + w * y), 2 * (y * z - w * x)
+    r01 = 2 * (x * y - w * z)
+    r20 = 2 * (x * z - w * y)
     cy, sy = math.cos(yaw), math.sin(yaw)
-    rp = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]]) @ r
-    pitch = math.atan2(-rp[2, 0], rp[0, 0])
-    roll = math.atan2(-rp[1, 2], rp[1, 1])
+    rp00 = cy * r00 + sy * r10
+    rp11 = -sy * r01 + cy * r11
+    rp12 = -sy * r02 + cy * r12
+    pitch = math.atan2(-r20, rp00)
+    roll = math.atan2(-rp12, rp11)
     return (roll, pitch, yaw)
 
 
@@ -194,49 +202,49 @@ def rpy_to_quaternion(roll: float, pitch: float, yaw: float) -> tuple[float, flo
 # ------------------------------------------------------------------------ obstacles
 
 
-def _read_obstacle(marker: Marker, name: str) -> Obstacle:
-    label = _label(marker)
-    if marker.type not in _SHAPE_OF_TYPE:
-        raise MessageError(f"{label}: unknown type {marker.type!r}; valid types: {_VALID_TYPES}")
-    shape = _SHAPE_OF_TYPE[marker.type]
-    s = (float(marker.scale.x), float(marker.scale.y), float(marker.scale.z))
-    if not all(math.isfinite(v) and v > 0.0 for v in s):
-        raise MessageError(f"{label}: scale must be positive and finite, got (x, y, z) = {s}")
-
-    def same(a: float, b: float) -> bool:
-        return abs(a - b) <= _SCALE_TOLERANCE * max(abs(a), abs(b))
-
+def _read_obstacle(marker: Marker | MarkerView, name: str) -> Obstacle:
+    # written for speed (a 10,000-marker message): no label or generator unless there is an error
+    shape = _SHAPE_OF_TYPE.get(marker.type)
+    if shape is None:
+        raise MessageError(f"{_label(marker)}: unknown type {marker.type!r}; valid types: {_VALID_TYPES}")
+    scale = marker.scale
+    sx, sy, sz = float(scale.x), float(scale.y), float(scale.z)
+    if not (_all_finite(sx, sy, sz) and sx > 0.0 and sy > 0.0 and sz > 0.0):
+        raise MessageError(f"{_label(marker)}: scale must be positive and finite, got (x, y, z) = {(sx, sy, sz)}")
+    tol = _SCALE_TOLERANCE
     if shape == "box":
-        size: tuple[float, ...] = s
+        size: tuple[float, ...] = (sx, sy, sz)
     elif shape == "sphere":
-        if not (same(s[0], s[1]) and same(s[0], s[2])):
+        if abs(sx - sy) > tol * max(sx, sy) or abs(sx - sz) > tol * max(sx, sz):
             raise MessageError(
-                f"{label}: a SPHERE needs scale x = y = z (the diameter), got (x, y, z) = {s}; "
+                f"{_label(marker)}: a SPHERE needs scale x = y = z (the diameter), got (x, y, z) = {(sx, sy, sz)}; "
                 f"use a CUBE or equal scales"
             )
-        size = (s[0] / 2.0,)
+        size = (sx / 2.0,)
     else:
-        if not same(s[0], s[1]):
+        if abs(sx - sy) > tol * max(sx, sy):
             raise MessageError(
-                f"{label}: a CYLINDER needs scale x = y (the diameter) and z = length, got (x, y, z) = {s}"
+                f"{_label(marker)}: a CYLINDER needs scale x = y (the diameter) and z = length, "
+                f"got (x, y, z) = {(sx, sy, sz)}"
             )
-        size = (s[0] / 2.0, s[2])
-    p = marker.pose.position
+        size = (sx / 2.0, sz)
+    pose = marker.pose
+    p = pose.position
     xyz = (float(p.x), float(p.y), float(p.z))
-    if not all(math.isfinite(v) for v in xyz):
-        raise MessageError(f"{label}: position must be finite, got (x, y, z) = {xyz}")
-    o = marker.pose.orientation
+    if not _all_finite(*xyz):
+        raise MessageError(f"{_label(marker)}: position must be finite, got (x, y, z) = {xyz}")
+    o = pose.orientation
     try:
         rpy = quaternion_to_rpy(o.x, o.y, o.z, o.w)
     except MessageError as e:
-        raise MessageError(f"{label}: {e}") from e
+        raise MessageError(f"{_label(marker)}: {e}") from e
     try:
-        return Obstacle(name=name, shape=shape, size=size, xyz=xyz, rpy=rpy)
+        return Obstacle(name, shape, size, xyz, rpy)
     except WorldError as e:  # not expected after the checks above
-        raise MessageError(f"{label}: {e}") from e
+        raise MessageError(f"{_label(marker)}: {e}") from e
 
 
-def _check_frame(marker: Marker, world_frame: str, required: bool) -> None:
+def _check_frame(marker: Marker | MarkerView, world_frame: str, required: bool) -> None:
     frame = marker.header.frame_id
     if frame == world_frame or (not required and frame == ""):
         return
@@ -246,7 +254,7 @@ def _check_frame(marker: Marker, world_frame: str, required: bool) -> None:
     )
 
 
-def read_obstacle_markers(msg: MarkerArray, world_frame: str) -> list[Change]:
+def read_obstacle_markers(msg: MarkerArray | MarkerArrayView, world_frame: str) -> list[Change]:
     """The obstacle changes of a ``visualization_msgs/MarkerArray``, in array order.
 
     * ADD/MODIFY (0) -> :class:`PutObstacle`: CUBE (scale = full extents x, y, z),
@@ -262,7 +270,7 @@ def read_obstacle_markers(msg: MarkerArray, world_frame: str) -> list[Change]:
     any other must still be ``world_frame``. Colour, lifetime and the rest are ignored.
 
     Args:
-        msg: the received array.
+        msg: the received array, or its :func:`~mpv_msgs_py.cdr.read_marker_array_cdr` view.
         world_frame: the planning world frame (URDF root link).
 
     Returns:

@@ -11,16 +11,32 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field, replace
+from typing import cast
 
 import numpy as np
 
 from mpv_planner.model.errors import WorldError, unknown_name
 
+Vec3 = tuple[float, float, float]
+"""Three coordinates [m or rad]."""
+
 SHAPES = ("box", "sphere", "cylinder")
 """Obstacle shapes we support (FCL primitives)."""
 
 
-def _finite_vector(value: Sequence[float], n: int, what: str) -> tuple[float, ...]:
+_SIZE_VALUES = {"box": 3, "sphere": 1, "cylinder": 2}
+
+
+def _finite_vector(value: Sequence[float], n: int, name: str, field_name: str) -> tuple[float, ...]:
+    """``value`` as a tuple of ``n`` finite floats (the error names obstacle ``name`` and its field)."""
+    if type(value) is tuple and len(value) == n:
+        try:  # the common case without numpy: a 10,000-obstacle message builds 30,000 of these
+            t = tuple(map(float, value))
+        except (TypeError, ValueError):
+            t = None
+        if t is not None and math.isfinite(sum(t)):  # a NaN or an infinity makes the sum non-finite
+            return t  # (a sum that overflows falls through to the exact check below)
+    what = f"obstacle {name!r} {field_name}"
     try:
         arr = np.asarray(value, dtype=float).reshape(-1)
     except (TypeError, ValueError) as e:
@@ -56,13 +72,12 @@ class Obstacle:
             raise WorldError(f"obstacle name must be a non-empty string, got {self.name!r}")
         if self.shape not in SHAPES:
             raise WorldError(f"obstacle {self.name!r}: unknown shape {self.shape!r}; valid shapes: {', '.join(SHAPES)}")
-        n = {"box": 3, "sphere": 1, "cylinder": 2}[self.shape]
-        size = _finite_vector(self.size, n, f"obstacle {self.name!r} size")
-        if any(s <= 0.0 for s in size):
+        size = _finite_vector(self.size, _SIZE_VALUES[self.shape], self.name, "size")
+        if min(size) <= 0.0:
             raise WorldError(f"obstacle {self.name!r}: sizes must be positive, got {size}")
         object.__setattr__(self, "size", size)
-        object.__setattr__(self, "xyz", _finite_vector(self.xyz, 3, f"obstacle {self.name!r} xyz"))
-        object.__setattr__(self, "rpy", _finite_vector(self.rpy, 3, f"obstacle {self.name!r} rpy"))
+        object.__setattr__(self, "xyz", _finite_vector(self.xyz, 3, self.name, "xyz"))
+        object.__setattr__(self, "rpy", _finite_vector(self.rpy, 3, self.name, "rpy"))
 
     @property
     def rotation(self) -> np.ndarray:
@@ -87,7 +102,7 @@ class Obstacle:
         return float(np.linalg.norm(self.half_extents))
 
     def to_dict(self) -> dict:
-        """The DESIGN §6 JSON form: name, type, size or radius (+ length), xyz, rpy."""
+        """The JSON form (docs/design.md, JSON contract): name, type, size or radius (+ length), xyz, rpy."""
         d: dict = {"name": self.name, "type": self.shape}
         if self.shape == "box":
             d["size"] = list(self.size)
@@ -196,7 +211,8 @@ class World:
             WorldError: unknown name or non-finite pose.
         """
         old = self.get(name)
-        new = replace(old, xyz=tuple(xyz), rpy=tuple(old.rpy if rpy is None else rpy))
+        # cast: Obstacle.__post_init__ checks that each is three finite numbers
+        new = replace(old, xyz=cast(Vec3, tuple(xyz)), rpy=old.rpy if rpy is None else cast(Vec3, tuple(rpy)))
         self._obstacles[name] = new
         self.version += 1
 
@@ -216,10 +232,17 @@ class World:
         self._obstacles.clear()
         self.version += 1
 
+    def same_obstacles(self, other: World) -> bool:
+        """Whether both worlds hold equal obstacles under the same names (frame and version ignored).
+
+        Cost: O(n) dictionary comparisons, each an identity check for obstacles shared by copies.
+        """
+        return self._obstacles == other._obstacles
+
     def copy(self) -> World:
         """An independent copy (obstacles are immutable, so a shallow copy suffices)."""
         return World(frame=self.frame, _obstacles=dict(self._obstacles), version=self.version)
 
     def to_list(self) -> list[dict]:
-        """Obstacles in the DESIGN §6 JSON form."""
+        """Obstacles in the JSON form of :meth:`Obstacle.to_dict`."""
         return [o.to_dict() for o in self]
