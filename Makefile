@@ -8,7 +8,7 @@ STAMP := $(VENV)/.mpv-installed
 
 $(STAMP): setup.py setup.cfg package.xml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[ros,test]"
+	$(PY) -m pip install --quiet --disable-pip-version-check -e ".[ros,test,robots]"
 	@touch $(STAMP)
 
 demo: $(STAMP)

@@ -22,9 +22,12 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-threadpoolctl</exec_depend>
   <exec_depend>python3-numba</exec_depend>
+  <exec_depend>python3-trimesh</exec_depend>
+  <exec_depend>python3-collada</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
+  <test_depend>example-robot-data</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -24,6 +24,8 @@ setup(
         "scipy>=1.10",
         "python-fcl>=0.7",
         "yourdfpy>=0.0.56",
+        "trimesh>=4",
+        "pycollada>=0.8",
         "ompl>=2.0",
         "pyyaml>=6",
         "matplotlib>=3.7",
@@ -33,6 +35,7 @@ setup(
     extras_require={
         "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces"],
         "test": ["pytest>=7", "hypothesis>=6"],
+        "robots": ["example-robot-data>=4"],
     },
     zip_safe=True,
     maintainer="mpv_planner developers",

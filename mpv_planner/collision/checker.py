@@ -28,9 +28,11 @@ import numba
 import numpy as np
 
 from mpv_planner import kernels
+from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
+from mpv_planner.collision.geometry import fcl_geometry, local_half_extents, primitive_corners, shape_geometry
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, MpvError
-from mpv_planner.model.robot import Primitive, RobotModel
+from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import World
 
 _MARGIN = 1e-9
@@ -38,7 +40,7 @@ _SAT_MARGIN = 1e-6
 """Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
-_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
+_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER, "mesh": kernels.MESH}
 _PARALLEL_MIN = 16
 _PARALLEL_WORK = 4096
 """A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
@@ -63,27 +65,8 @@ def _parallel(kernel, *args):
     return out
 
 
-def _fcl_geometry(shape: str, size: tuple[float, ...]):
-    if shape == "box":
-        return fcl.Box(*size)
-    if shape == "sphere":
-        return fcl.Sphere(size[0])
-    return fcl.Cylinder(size[0], size[1])
-
-
-def _local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
-    if shape == "box":
-        return np.asarray(size, dtype=float) / 2.0
-    if shape == "sphere":
-        return np.full(3, size[0])
-    return np.array([size[0], size[0], size[1] / 2.0])
-
-
-def _primitive_corners(p: Primitive) -> np.ndarray:
-    """Corners (8, 3) of a primitive's box in its link frame."""
-    h = _local_half_extents(p.shape, p.size)
-    c = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
-    return c @ p.origin[:3, :3].T + p.origin[:3, 3]
+_fcl_geometry = shape_geometry
+_local_half_extents = local_half_extents
 
 
 class CollisionStats:
@@ -111,81 +94,6 @@ class CollisionStats:
             "exact": self.exact,
             "distance": self.distance,
         }
-
-
-def compute_allowed_pairs(
-    robot: RobotModel, samples: int = 2000, seed: int = 0, always_fraction: float = 0.95
-) -> frozenset[tuple[int, int]]:
-    """Link pairs whose self-collision is not checked, as MoveIt's setup assistant computes them.
-
-    A pair is allowed when the links are adjacent (share a joint, geometry-less links
-    skipped), collide in the default configuration, never collide over ``samples``
-    seeded random configurations, or collide in at least ``always_fraction`` of them.
-
-    Args:
-        robot: the robot.
-        samples: number of random configurations.
-        seed: seed of the sample.
-        always_fraction: fraction of samples above which a pair counts as always colliding.
-
-    Returns:
-        Pairs (i < j) of link indices.
-
-    Notes:
-        Bounding-sphere tests in numpy decide most pairs; FCL runs only where the
-        spheres overlap. O(samples * P^2) numpy work.
-    """
-    prims = robot.primitives
-    links = sorted({p.link for p in prims})
-    allowed = set(robot.adjacent_links)
-    if len(links) < 2:
-        return frozenset(allowed)
-    rng = np.random.default_rng(seed)
-    lo, hi = robot.lower, robot.upper
-    Q = rng.uniform(lo, hi, size=(samples, robot.dof))
-    Q = np.vstack([robot.default_configuration()[None], Q])
-    Rw, Cw = robot.primitive_poses(Q)
-    radius = np.array([p.bounding_radius for p in prims])
-    objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
-    req = fcl.CollisionRequest()
-    plink = np.array([p.link for p in prims])
-    pair_hits: dict[tuple[int, int], np.ndarray] = {}
-    for a in range(len(prims)):
-        for b in range(a + 1, len(prims)):
-            la, lb = int(plink[a]), int(plink[b])
-            if la == lb:
-                continue
-            key = (min(la, lb), max(la, lb))
-            if key in allowed:
-                continue
-            d = np.linalg.norm(Cw[:, a] - Cw[:, b], axis=-1)
-            near = np.flatnonzero(d <= radius[a] + radius[b] + _MARGIN)
-            hits = pair_hits.setdefault(key, np.zeros(len(Q), dtype=bool))
-            for s in near:
-                if hits[s]:
-                    continue
-                objs[a].setRotation(Rw[s, a])
-                objs[a].setTranslation(Cw[s, a])
-                objs[b].setRotation(Rw[s, b])
-                objs[b].setTranslation(Cw[s, b])
-                if fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) > 0:
-                    hits[s] = True
-    for key, hits in pair_hits.items():
-        frac = hits[1:].mean()
-        if hits[0] or not hits[1:].any() or frac >= always_fraction:
-            allowed.add(key)
-    return frozenset(allowed)
-
-
-_ALLOWED_CACHE: dict[tuple[str, int, int], frozenset] = {}
-
-
-def allowed_pairs(robot: RobotModel, samples: int = 2000, seed: int = 0) -> frozenset[tuple[int, int]]:
-    """:func:`compute_allowed_pairs`, cached per URDF text, sample size and seed."""
-    key = (robot.digest, samples, seed)
-    if key not in _ALLOWED_CACHE:
-        _ALLOWED_CACHE[key] = compute_allowed_pairs(robot, samples, seed)
-    return _ALLOWED_CACHE[key]
 
 
 class _RobotTables(NamedTuple):
@@ -258,15 +166,15 @@ def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -
     # link boxes: the link-frame box around all of a link's primitives
     box_c, box_h = [], []
     for l in geom_links:
-        pts = np.vstack([_primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
+        pts = np.vstack([primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
         box_c.append((pts.max(0) + pts.min(0)) / 2)
         box_h.append((pts.max(0) - pts.min(0)) / 2)
     glink_box_c = np.array(box_c).reshape(-1, 3)
     glink_box_h = np.array(box_h).reshape(-1, 3)
-    members = [np.flatnonzero(link_of == l) for l in geom_links]
-    width = max((len(m) for m in members), default=1)
+    link_members = [np.flatnonzero(link_of == l) for l in geom_links]
+    width = max((len(m) for m in link_members), default=1)
     glink_prims = np.full((len(geom_links), width), -1, dtype=int)
-    for i, m in enumerate(members):
+    for i, m in enumerate(link_members):
         glink_prims[i, : len(m)] = m
     lp_ga = np.array([glink_pos[l] for l in lp_a.tolist()], dtype=int)
     lp_gb = np.array([glink_pos[l] for l in lp_b.tolist()], dtype=int)
@@ -344,8 +252,8 @@ class CollisionChecker:
         self.settings = settings or CheckerSettings()
         self.stats = CollisionStats()
         prims = robot.primitives
-        self._prim_objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
-        self._prim_objs2 = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+        self._prim_objs = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
+        self._prim_objs2 = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
         if allowed is None:
             allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
         self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
@@ -355,6 +263,7 @@ class CollisionChecker:
         self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
         self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
         self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
+        self._prim_is_mesh = self._prim_shape == kernels.MESH
         self._req = fcl.CollisionRequest()
         self._dreq = fcl.DistanceRequest()
         # pairs and links whose verdict cannot change in the current C-space (see
@@ -453,6 +362,10 @@ class CollisionChecker:
             cyl = np.hypot(radial, ex[..., 2])
             sph = np.maximum(np.linalg.norm(local, axis=-1) - half[:, 0], 0.0)
             upper = np.where(self._obs_is_cyl, cyl, np.where(self._obs_is_sph, sph, upper))
+        if self._prim_is_mesh.any():
+            # a mesh piece's box centre need not lie on the mesh: its points are within
+            # the bounding radius of it, so that much more is an upper bound
+            upper = upper + np.where(self._prim_is_mesh, self._prim_radius, 0.0)[:, None]
         # obstacle centres in each primitive's frame, against the primitive's box
         oc = self._obs_c @ Rw - (Cw[:, :, None, :] @ Rw)  # (B, P, O, 3): R_p^T (c_o - c_p)
         ex2 = np.maximum(np.abs(oc) - self._prim_half[:, None, :], 0.0)
@@ -687,7 +600,8 @@ class CollisionChecker:
                 )
             np.maximum(first, verified, out=first)
         todo = prio >= first[edge_of]
-        lo = 0
+        lo: float = 0
+        hi: float
         for hi in (*_ROUNDS, np.inf):
             rest = (prio >= lo) & todo & ok[edge_of]
             if np.count_nonzero(rest) <= _ONE_BATCH and not stop_at_first_invalid:

@@ -17,6 +17,7 @@ from mpv_planner.kernels.codes import (
     CYLINDER,
     FIXED,
     FREE,
+    MESH,
     PRISMATIC,
     REVOLUTE,
     SPHERE,
@@ -32,6 +33,7 @@ __all__ = [
     "CYLINDER",
     "FIXED",
     "FREE",
+    "MESH",
     "PRISMATIC",
     "REVOLUTE",
     "SPHERE",
@@ -71,6 +73,8 @@ def warm_up() -> None:
         np.zeros((1, 3)),
         np.array([[0.0, 0.0, 1.0]]),
         one,
+        np.ones(1),
+        np.zeros(1),
         2,
     )
     Rw, Cw = primitive_poses(R, p, one + 1, np.eye(3)[None].copy(), np.zeros((1, 3)))
@@ -106,6 +110,8 @@ def warm_up() -> None:
         np.zeros((1, 3)),
         np.array([[0.0, 0.0, 1.0]]),
         one,
+        np.ones(1),
+        np.zeros(1),
         2,
         one + 1,
         np.eye(3)[None].copy(),

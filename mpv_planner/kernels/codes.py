@@ -11,8 +11,10 @@ FIXED, REVOLUTE, PRISMATIC = 0, 1, 2
 FREE, COLLIDING, UNDECIDED = 0, 1, 2
 """Broad-phase verdicts of a state (undecided: pairs left that only FCL can decide)."""
 TRIPLE = types.UniTuple(types.int64, 3)
-BOX, SPHERE, CYLINDER = 0, 1, 2
+BOX, SPHERE, CYLINDER, MESH = 0, 1, 2, 3
 """Shape codes of primitives and obstacles (half extents: box (x, y, z); sphere
-(r, r, r); cylinder (r, r, length / 2) along its local z axis)."""
+(r, r, r); cylinder (r, r, length / 2) along its local z axis; mesh piece: the half
+extents of its bounding box, which the kernels test in its place and never decide
+exactly)."""
 
 OPTS: Any = dict(cache=True, nogil=True, fastmath=False, boundscheck=False)

@@ -496,6 +496,8 @@ def check_batch(
     jp,
     axis,
     qidx,
+    qmul,
+    qoff,
     n_links,
     link,
     oR,
@@ -564,7 +566,7 @@ def check_batch(
             m = min(_BLOCK, hi - first)
             block = Q[first : first + m]
             for i in range(m):
-                _fk_state(i, block, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot)
+                _fk_state(i, block, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A, Rot)
                 _primitive_state(i, R, p, link, oR, op, Rw, Cw)
             n += _broad_range(
                 0,

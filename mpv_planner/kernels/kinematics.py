@@ -14,7 +14,7 @@ from mpv_planner.kernels.codes import PRISMATIC, REVOLUTE  # noqa: F401
 
 
 @njit(inline="always", **_OPTS)
-def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot):
+def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A, Rot):
     """Forward kinematics of state ``b`` into ``R[b]``, ``p[b]`` (``A``, ``Rot``: (3, 3) scratch)."""
     J = parent.shape[0]
     R[b, 0, 0, 0] = 1.0
@@ -31,7 +31,7 @@ def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot):
             p[b, ch, r] = acc
         k = kind[j]
         if k == REVOLUTE:
-            q = Q[b, qidx[j]]
+            q = qmul[j] * Q[b, qidx[j]] + qoff[j]
             s = np.sin(q)
             v = 1.0 - np.cos(q)
             x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
@@ -53,13 +53,13 @@ def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot):
                 for c in range(3):
                     R[b, ch, r, c] = A[r, c]
             if k == PRISMATIC:
-                q = Q[b, qidx[j]]
+                q = qmul[j] * Q[b, qidx[j]] + qoff[j]
                 for r in range(3):
                     p[b, ch, r] += (A[r, 0] * axis[j, 0] + A[r, 1] * axis[j, 1] + A[r, 2] * axis[j, 2]) * q
 
 
 @njit(**_OPTS)
-def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, n_links):
+def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, n_links):
     """Link poses of a batch of robot configurations.
 
     Args:
@@ -68,7 +68,9 @@ def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, n_links):
         kind: (J,) FIXED, REVOLUTE or PRISMATIC.
         jR, jp: (J, 3, 3), (J, 3) joint origin in the parent link frame.
         axis: (J, 3) unit joint axis in the joint frame.
-        qidx: (J,) index into Q (ignored for fixed joints).
+        qidx: (J,) index into Q (ignored for fixed joints; a mimic joint's leader).
+        qmul, qoff: (J,) the joint value is ``qmul * Q[:, qidx] + qoff`` (1 and 0 except
+            for mimic joints).
         n_links: number of links.
 
     Returns:
@@ -84,7 +86,7 @@ def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, n_links):
     A = np.empty((3, 3))
     Rot = np.empty((3, 3))
     for b in range(B):
-        _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, R, p, A, Rot)
+        _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A, Rot)
     return R, p
 
 

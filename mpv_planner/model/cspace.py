@@ -31,7 +31,7 @@ _BOUNDS_TOL = 1e-9
 """Slack of :meth:`ConfigurationSpace.within_bounds` [rad or m]."""
 
 
-def wrap_angle(x: np.ndarray) -> np.ndarray:
+def wrap_angle(x: np.ndarray | float) -> np.ndarray:
     """Wrap angles to [-pi, pi)."""
     return (np.asarray(x) + math.pi) % TWO_PI - math.pi
 
@@ -215,7 +215,7 @@ class ConfigurationSpace:
             "joint_names": list(self.joint_names),
             "lower": [round(float(x), 9) for x in self.nominal_lower],
             "upper": [round(float(x), 9) for x in self.nominal_upper],
-            "reference": [round(float(x), 9) for x in self.reference],
+            "reference": [round(float(x), 9) for x in np.asarray(self.reference)],
         }
 
     # ------------------------------------------------------------------ edits
@@ -339,7 +339,8 @@ class ConfigurationSpace:
     def to_robot(self, q_full: np.ndarray) -> np.ndarray:
         """Full configuration(s) -> robot configuration(s) (non-planned joints at reference)."""
         q = np.asarray(q_full, dtype=float)
-        out = np.broadcast_to(self.reference, q.shape[:-1] + (self.reference.size,)).copy()
+        ref = np.asarray(self.reference)  # set in __post_init__, never None after it
+        out = np.broadcast_to(ref, q.shape[:-1] + (ref.size,)).copy()
         out[..., self._robot_index] = q
         return out
 

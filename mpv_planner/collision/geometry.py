@@ -1,0 +1,65 @@
+"""FCL geometry and bounding boxes of the robot's collision primitives.
+
+A mesh piece becomes an FCL BVH model (OBBRSS) of its triangles, built once per piece
+and shared by every collision object posed from it (python-fcl keeps the geometry
+alive with the object and never frees it twice). FCL treats a BVH model as its
+triangles: two meshes, or a mesh and a shape, collide when a triangle touches the
+other geometry, as in MoveIt; a shape entirely inside a closed mesh without touching
+a triangle does not count.
+"""
+
+from __future__ import annotations
+
+import weakref
+
+import fcl
+import numpy as np
+
+from mpv_planner.model.meshes import MeshPiece
+from mpv_planner.model.robot import Primitive
+
+_BVH: weakref.WeakKeyDictionary[MeshPiece, fcl.BVHModel] = weakref.WeakKeyDictionary()
+
+
+def mesh_bvh(piece: MeshPiece) -> fcl.BVHModel:
+    """The (cached) FCL BVH model of a mesh piece, in the piece's frame."""
+    m = _BVH.get(piece)
+    if m is None:
+        m = fcl.BVHModel()
+        m.beginModel(len(piece.vertices), len(piece.faces))
+        m.addSubModel(piece.vertices, piece.faces)
+        m.endModel()
+        _BVH[piece] = m
+    return m
+
+
+def shape_geometry(shape: str, size: tuple[float, ...]):
+    """FCL geometry of a box, sphere or cylinder (``size`` as :class:`Primitive`'s)."""
+    if shape == "box":
+        return fcl.Box(*size)
+    if shape == "sphere":
+        return fcl.Sphere(size[0])
+    return fcl.Cylinder(size[0], size[1])
+
+
+def fcl_geometry(p: Primitive):
+    """FCL geometry of a robot primitive (a BVH model for a mesh piece)."""
+    if p.mesh is not None:
+        return mesh_bvh(p.mesh)
+    return shape_geometry(p.shape, p.size)
+
+
+def local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
+    """Half extents of the box the kernels test for a shape, in its frame [m]."""
+    if shape in ("box", "mesh"):
+        return np.asarray(size, dtype=float) / 2.0
+    if shape == "sphere":
+        return np.full(3, size[0])
+    return np.array([size[0], size[0], size[1] / 2.0])
+
+
+def primitive_corners(p: Primitive) -> np.ndarray:
+    """Corners (8, 3) of a primitive's box in its link frame."""
+    h = local_half_extents(p.shape, p.size)
+    c = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
+    return c @ p.origin[:3, :3].T + p.origin[:3, 3]
