@@ -345,9 +345,10 @@ class CollisionChecker:
     def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lower and upper bounds on primitive–obstacle distances, each (B, P, O).
 
-        The upper bound is the exact distance from the primitive's centre (inside it)
-        to the obstacle; the lower bound subtracts the primitive's bounding radius and
-        is tightened with the obstacle bounding sphere against the primitive's box.
+        The upper bound is the exact distance from the primitive's centre (inside it;
+        for a mesh piece, plus its bounding radius) to the obstacle; the lower bound
+        subtracts the primitive's bounding radius from that distance and is tightened
+        with the obstacle bounding sphere against the primitive's box.
         """
         # every obstacle at once: primitive centres in the obstacle frames (B, P, O, 3)
         B, P = Cw.shape[:2]
@@ -362,15 +363,15 @@ class CollisionChecker:
             cyl = np.hypot(radial, ex[..., 2])
             sph = np.maximum(np.linalg.norm(local, axis=-1) - half[:, 0], 0.0)
             upper = np.where(self._obs_is_cyl, cyl, np.where(self._obs_is_sph, sph, upper))
-        if self._prim_is_mesh.any():
-            # a mesh piece's box centre need not lie on the mesh: its points are within
-            # the bounding radius of it, so that much more is an upper bound
-            upper = upper + np.where(self._prim_is_mesh, self._prim_radius, 0.0)[:, None]
         # obstacle centres in each primitive's frame, against the primitive's box
         oc = self._obs_c @ Rw - (Cw[:, :, None, :] @ Rw)  # (B, P, O, 3): R_p^T (c_o - c_p)
         ex2 = np.maximum(np.abs(oc) - self._prim_half[:, None, :], 0.0)
         d2 = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex2, ex2)) - self._obs_radius
         lower = np.maximum(upper - self._prim_radius[:, None], d2)
+        if self._prim_is_mesh.any():
+            # a mesh piece's box centre need not lie on the mesh: its points are within
+            # the bounding radius of it, so that much more is an upper bound
+            upper = upper + np.where(self._prim_is_mesh, self._prim_radius, 0.0)[:, None]
         return lower, upper
 
     def _narrow(self, world: np.ndarray, pairs: np.ndarray, Rw, Cw, colliding: np.ndarray) -> None:
@@ -399,6 +400,30 @@ class CollisionChecker:
                 colliding[s] = True
         self.stats.narrow += n
 
+    def _broad_tables(self, lp_active: np.ndarray, glink_world: np.ndarray) -> tuple:
+        """The arguments of :func:`kernels.broad_phase` after the poses and ``todo``."""
+        return (
+            self._prim_half,
+            self._prim_radius,
+            self._prim_shape,
+            self._glinks,
+            self._glink_c,
+            self._glink_r,
+            self._glink_box_c,
+            self._glink_box_h,
+            self._glink_prims,
+            glink_world,
+            self._obs_R,
+            self._obs_c,
+            self._obs_half,
+            self._obs_shape,
+            self._lp_ga,
+            self._lp_gb,
+            lp_active,
+            _MARGIN,
+            _SAT_MARGIN,
+        )
+
     def _collision_free(
         self, Q_full: np.ndarray, lp_active: np.ndarray | None = None, glink_world: np.ndarray | None = None
     ) -> np.ndarray:
@@ -425,27 +450,7 @@ class CollisionChecker:
         if lp_active is None or glink_world is None:
             self._refresh_static()
             lp_active, glink_world = self._lp_active, self._glink_world
-        tables = (
-            self._prim_half,
-            self._prim_radius,
-            self._prim_shape,
-            self._glinks,
-            self._glink_c,
-            self._glink_r,
-            self._glink_box_c,
-            self._glink_box_h,
-            self._glink_prims,
-            glink_world,
-            self._obs_R,
-            self._obs_c,
-            self._obs_half,
-            self._obs_shape,
-            self._lp_ga,
-            self._lp_gb,
-            lp_active,
-            _MARGIN,
-            _SAT_MARGIN,
-        )
+        tables = self._broad_tables(lp_active, glink_world)
         Q_robot = self.cspace.to_robot(Q_full)
         if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
             chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
