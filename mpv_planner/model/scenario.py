@@ -4,9 +4,10 @@ A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
 
     name: cluttered
     description: ...
-    robot: planar_3dof            # bundled robot, or a URDF path relative to the file
+    robot: planar_3dof            # bundled robot, a URDF path relative to the file, or a package:// URI
+    srdf: package://.../x.srdf    # optional SRDF (path or URI): disabled pairs, groups
     world_frame: base_link        # the URDF root frame the obstacles are given in
-    planning_joints: [joint1, joint2, joint3]   # optional, default every movable joint
+    planning_joints: [joint1, joint2, joint3]   # optional, default every movable joint; SRDF group names too
     start: {joint1: 0.0, ...}     # a mapping over the planning joints, or a list
     goal: {joint1: 2.5, ...}
     obstacles:
@@ -48,12 +49,14 @@ from mpv_planner.model.errors import MpvError, ScenarioError
 from mpv_planner.model.resources import ROBOT_NAMES, SCENARIO_NAMES, scenario_path
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.uris import resolve_uri
 from mpv_planner.model.world import Obstacle, World
 
 _TOP_KEYS = {
     "name",
     "description",
     "robot",
+    "srdf",
     "world_frame",
     "planning_joints",
     "start",
@@ -211,6 +214,8 @@ class Scenario:
     """Planner settings."""
     changes: tuple[Change, ...]
     """Ordered changes of the C-space."""
+    srdf: str | None = None
+    """SRDF file (absolute path) used with the robot, or None."""
 
     @property
     def urdf_path(self) -> Path:
@@ -221,7 +226,7 @@ class Scenario:
 
     def load_robot(self) -> RobotModel:
         """The scenario's robot model."""
-        return RobotModel.from_file(self.urdf_path)
+        return RobotModel.from_file(self.urdf_path, srdf=self.srdf)
 
     def setup(self, robot: RobotModel | None = None) -> ScenarioSetup:
         """Instantiate robot, world, C-space, start and goal.
@@ -230,19 +235,20 @@ class Scenario:
             ScenarioError: unknown joints, a wrong frame, or an out-of-limits start/goal.
         """
         robot = robot or self.load_robot()
+        joints = None if self.planning_joints is None else robot.resolve_joints(self.planning_joints)
         if self.world_frame != robot.root_link:
             raise ScenarioError(
                 f"{self.path}: world_frame {self.world_frame!r} must be the URDF root link {robot.root_link!r}"
             )
         try:
-            cspace = ConfigurationSpace.from_robot(robot, self.planning_joints)
+            cspace = ConfigurationSpace.from_robot(robot, joints)
             start = self._vector(cspace, self.start, "start")
             goal = self._vector(cspace, self.goal, "goal")
             for what, q in (("start", start), ("goal", goal)):
                 bad = cspace.out_of_bounds_joints(q)
                 if bad:
                     raise ScenarioError(f"{what} is outside the joint limits of {bad}")
-            cspace = ConfigurationSpace.from_robot(robot, self.planning_joints, reference=cspace.to_robot(start))
+            cspace = ConfigurationSpace.from_robot(robot, joints, reference=cspace.to_robot(start))
         except ScenarioError as e:
             raise ScenarioError(f"{self.path}: {e}") from e
         except MpvError as e:
@@ -283,12 +289,13 @@ def load_scenario(name_or_file: str | Path) -> Scenario:
             raise ScenarioError(f"{path}: missing key {key!r}")
     robot = str(data["robot"])
     if robot not in ROBOT_NAMES:
-        rp = (path.parent / robot).resolve()
+        rp = _resolve_file(robot, path, "robot")
         if not rp.exists():
             raise ScenarioError(
                 f"{path}: key 'robot': {robot!r} is neither a bundled robot ({', '.join(ROBOT_NAMES)}) nor a URDF file"
             )
         robot = str(rp)
+    srdf = None if data.get("srdf") is None else str(_resolve_file(str(data["srdf"]), path, "srdf"))
     for key in ("start", "goal"):
         v = data[key]
         if not isinstance(v, (Mapping, list)):
@@ -329,7 +336,16 @@ def load_scenario(name_or_file: str | Path) -> Scenario:
         obstacles=obs,
         settings=settings,
         changes=ch,
+        srdf=srdf,
     )
+
+
+def _resolve_file(value: str, path: Path, key: str) -> Path:
+    """A scenario's file reference: a ``package://`` / ``file://`` URI, or a path relative to it."""
+    try:
+        return resolve_uri(value, path.parent).resolve()
+    except MpvError as e:
+        raise ScenarioError(f"{path}: key {key!r}: {e}") from e
 
 
 def all_scenarios() -> list[Scenario]:
