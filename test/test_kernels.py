@@ -126,8 +126,50 @@ def test_a_separating_axis_is_found_only_for_shapes_fcl_finds_disjoint(seed, sa,
     ca, cb = np.zeros(3), rng.normal(0, spread, 3)
     a = fcl.CollisionObject(ga, fcl.Transform(Ra, ca))
     b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
-    if collide._separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, 1e-6):
+    if collide._separating_axis_found(sa, Ra, ca, ha, 0, 0, sb, Rb, cb, hb, 0, 0, _NO_HULL, 1e-6):
         assert fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0
+
+
+_NO_HULL = np.zeros((0, 3))
+
+
+def _random_mesh(rng: np.random.Generator):
+    """A mesh piece like the loader makes: a random convex hull of points, about its
+    box centre: ``(half extents, hull vertices, fcl BVH of its triangles)``."""
+    import trimesh
+
+    pts = rng.normal(0, 1, (30, 3)) * rng.uniform(0.02, 0.3, 3)
+    mesh = trimesh.convex.convex_hull(pts)
+    v = np.asarray(mesh.vertices)
+    centre = (v.max(0) + v.min(0)) / 2
+    v = v - centre
+    bvh = fcl.BVHModel()
+    bvh.beginModel(len(v), len(mesh.faces))
+    bvh.addSubModel(v, np.asarray(mesh.faces))
+    bvh.endModel()
+    return np.abs(v).max(0), v, bvh
+
+
+@settings(max_examples=300, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), sb=st.sampled_from([*_SHAPES, kernels.MESH]), spread=st.floats(0.0, 0.8))
+def test_hull_separation_and_vertices_inside_agree_with_fcl_for_mesh_pieces(seed, sb, spread):
+    rng = np.random.default_rng(seed)
+    Ra, Rb = _rotation(rng), _rotation(rng)
+    ha, va, ga = _random_mesh(rng)
+    if sb == kernels.MESH:
+        hb, vb, gb = _random_mesh(rng)
+    else:
+        (hb, gb), vb = _random_shape(rng, sb), _NO_HULL
+    hv = np.ascontiguousarray(np.vstack([va, vb]))
+    ca, cb = np.zeros(3), rng.normal(0, spread, 3)
+    a = fcl.CollisionObject(ga, fcl.Transform(Ra, ca))
+    b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
+    hit = fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
+    na, nb = len(va), len(va) + len(vb)
+    if collide._separating_axis_found(kernels.MESH, Ra, ca, ha, 0, na, sb, Rb, cb, hb, na, nb, hv, 1e-6):
+        assert not hit
+    if sb != kernels.MESH and collide._vertex_inside(hv, 0, na, Ra, ca, sb, Rb, cb, hb, 1e-6):
+        assert hit
 
 
 def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
@@ -144,7 +186,7 @@ def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
         if fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0:
             disjoint += 1
             decided += collide._separating_axis_found(
-                kernels.CYLINDER, Ra, np.zeros(3), ha, kernels.CYLINDER, Rb, cb, hb, 1e-6
+                kernels.CYLINDER, Ra, np.zeros(3), ha, 0, 0, kernels.CYLINDER, Rb, cb, hb, 0, 0, _NO_HULL, 1e-6
             )
     assert disjoint > 100 and decided / disjoint > 0.8
 
@@ -201,7 +243,7 @@ def test_cheapest_motions_equal_a_stable_sort_of_all_usable_motions(seed, k, lo,
 
 @pytest.mark.parametrize("chunks", [1, 2, 3, 7])
 def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
-    from mpv_planner.collision.checker import _MARGIN, _SAT_MARGIN, CollisionChecker
+    from mpv_planner.collision.checker import CollisionChecker
     from mpv_planner.model.scenario import load_scenario
 
     st_ = load_scenario("object_displacement").setup()
@@ -212,27 +254,7 @@ def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
         cs.interpolate(st_.start, st_.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.2, (200, cs.dim)), *cs.bounds()
     )
     c._refresh_static()
-    tables = (
-        c._prim_half,
-        c._prim_radius,
-        c._prim_shape,
-        c._glinks,
-        c._glink_c,
-        c._glink_r,
-        c._glink_box_c,
-        c._glink_box_h,
-        c._glink_prims,
-        c._glink_world,
-        c._obs_R,
-        c._obs_c,
-        c._obs_half,
-        c._obs_shape,
-        c._lp_ga,
-        c._lp_gb,
-        c._lp_active,
-        _MARGIN,
-        _SAT_MARGIN,
-    )
+    tables = c._broad_tables(c._lp_active, c._glink_world)
     Qr = np.ascontiguousarray(cs.to_robot(Q))
     status, _ = kernels.check_batch(
         Qr, *c.robot._fk_table, len(c.robot.link_names), *c.robot._prim_arrays, *tables, chunks

@@ -1,7 +1,9 @@
 """Benchmarks behind ``mpv bench``.
 
 * ``--collision``: states per second of batched FK and ``are_valid`` per robot in its
-  scenario world;
+  scenario world, on one thread and on every thread, for the bundled scenarios and,
+  when the ``robots`` extra (example-robot-data) is installed, the mesh robots'
+  scenarios in ``config/`` (:data:`MESH_SCENARIOS`);
 * ``--speed``: recovery time against re-planning the changed problem from scratch with
   RRTConnect, and against validating the returned path alone, in one run;
 * default: the paper's Tables I-III and Fig. 6 (see :mod:`mpv_planner.bench.campaign`).
@@ -14,7 +16,23 @@ import time
 
 import numpy as np
 
-from mpv_planner.model.resources import SCENARIO_NAMES
+from mpv_planner.model.errors import MpvError
+from mpv_planner.model.resources import SCENARIO_NAMES, data_dir
+
+MESH_SCENARIOS = ("panda_locked", "ur5_range_cut", "pr2_displacement", "baxter_arm_locked")
+"""Scenarios of the example-robot-data robots (collision meshes), in ``config/``."""
+
+
+def benchmark_scenarios() -> list[str]:
+    """The bundled scenarios, then the mesh robots' scenarios whose robot files are installed."""
+    from mpv_planner.model.uris import find_package
+
+    names = list(SCENARIO_NAMES)
+    try:
+        find_package("example-robot-data")
+    except MpvError:
+        return names
+    return names + [str(data_dir("config") / f"{n}.yaml") for n in MESH_SCENARIOS]
 
 
 def _rate(fn, Q: np.ndarray, repeat: int = 3) -> float:
@@ -26,58 +44,65 @@ def _rate(fn, Q: np.ndarray, repeat: int = 3) -> float:
     return len(Q) / best
 
 
-def collision_benchmark(batch: int = 20000, seed: int = 0) -> list[dict]:
+def collision_benchmark(
+    batch: int = 20000, seed: int = 0, scenarios: list[str] | None = None, threads: tuple[int, ...] = (1, 0)
+) -> list[dict]:
     """States/s of ``fk`` and ``are_valid`` for each scenario's robot in its world.
 
     ``are_valid`` runs on uniform samples of the C-space (the roadmap's workload) and on
-    samples near the start-goal segment (denser contact).
+    samples near the start-goal segment (denser contact), once per entry of
+    ``threads`` (1: one thread; 0: numba's thread count), best of three runs each.
     """
     from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
     from mpv_planner.model.scenario import load_scenario
 
     rows = []
-    for name in SCENARIO_NAMES:
+    for name in scenarios or benchmark_scenarios():
         sc = load_scenario(name)
         st = sc.setup()
-        chk = CollisionChecker(st.robot, st.world, st.cspace, CheckerSettings(resolution=sc.settings.resolution))
         rng = np.random.default_rng(seed)
         Q = st.cspace.sample(rng, batch)
         Qr = st.cspace.to_robot(Q)
-        chk.are_valid(Q[:100])  # warm-up
-        fk = _rate(st.robot.fk_rp, Qr)
-        chk.stats.reset()
-        valid_rate = _rate(chk.are_valid, Q)
-        narrow = chk.stats.narrow / (3 * batch)
         near = st.cspace.interpolate(st.start, st.goal, rng.uniform(0, 1, batch))
         near = np.clip(near + rng.normal(0, 0.05, near.shape), *st.cspace.bounds())
-        near_rate = _rate(chk.are_valid, near)
-        rows.append(
-            {
-                "scenario": name,
-                "robot": st.robot.name,
-                "dof": st.cspace.dim,
-                "primitives": len(st.robot.primitives),
-                "self_pairs": len(chk.self_pairs),
-                "obstacles": len(st.world),
-                "fk_states_per_s": fk,
-                "are_valid_states_per_s": valid_rate,
-                "are_valid_near_path_states_per_s": near_rate,
-                "fcl_calls_per_state": narrow,
-                "valid_fraction": float(chk.are_valid(Q[:2000]).mean()),
-            }
-        )
+        fk = _rate(st.robot.fk_rp, Qr)
+        for t in threads:
+            settings = CheckerSettings(resolution=sc.settings.resolution, threads=t)
+            chk = CollisionChecker(st.robot, st.world, st.cspace, settings)
+            chk.are_valid(Q[:100])  # warm-up
+            chk.stats.reset()
+            valid_rate = _rate(chk.are_valid, Q)
+            narrow = chk.stats.narrow / (3 * batch)
+            near_rate = _rate(chk.are_valid, near)
+            rows.append(
+                {
+                    "scenario": sc.name,
+                    "robot": st.robot.name,
+                    "threads": t or chk._threads(),
+                    "dof": st.cspace.dim,
+                    "primitives": len(st.robot.primitives),
+                    "meshes": st.robot.has_meshes,
+                    "self_pairs": len(chk.self_pairs),
+                    "obstacles": len(st.world),
+                    "fk_states_per_s": fk,
+                    "are_valid_states_per_s": valid_rate,
+                    "are_valid_near_path_states_per_s": near_rate,
+                    "fcl_calls_per_state": narrow,
+                    "valid_fraction": float(chk.are_valid(Q[:2000]).mean()),
+                }
+            )
     return rows
 
 
 def print_collision(rows: list[dict]) -> None:
     """Print the collision benchmark as a table."""
     print(
-        f"{'scenario':<21}{'robot':<13}{'DOF':>4}{'prims':>6}{'self':>6}{'obst':>5}"
+        f"{'scenario':<21}{'robot':<9}{'thr':>4}{'DOF':>4}{'prims':>6}{'self':>6}{'obst':>5}"
         f"{'fk [states/s]':>15}{'are_valid [st/s]':>18}{'near path':>12}{'FCL/state':>10}{'valid':>7}"
     )
     for r in rows:
         print(
-            f"{r['scenario']:<21}{r['robot']:<13}{r['dof']:>4}{r['primitives']:>6}{r['self_pairs']:>6}"
+            f"{r['scenario']:<21}{r['robot']:<9}{r['threads']:>4}{r['dof']:>4}{r['primitives']:>6}{r['self_pairs']:>6}"
             f"{r['obstacles']:>5}{r['fk_states_per_s']:>15,.0f}{r['are_valid_states_per_s']:>18,.0f}"
             f"{r['are_valid_near_path_states_per_s']:>12,.0f}{r['fcl_calls_per_state']:>10.2f}{r['valid_fraction']:>7.2f}"
         )

@@ -29,7 +29,14 @@ import numpy as np
 
 from mpv_planner import kernels
 from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
-from mpv_planner.collision.geometry import fcl_geometry, local_half_extents, primitive_corners, shape_geometry
+from mpv_planner.collision.geometry import (
+    fcl_geometry,
+    hull_vertices,
+    link_meshes,
+    local_half_extents,
+    primitive_corners,
+    shape_geometry,
+)
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, MpvError
 from mpv_planner.model.robot import RobotModel
@@ -104,6 +111,8 @@ class _RobotTables(NamedTuple):
     prim_radius: np.ndarray
     prim_half: np.ndarray
     prim_shape: np.ndarray
+    hull_v: np.ndarray
+    hull_off: np.ndarray
     self_a: np.ndarray
     self_b: np.ndarray
     lp_a: np.ndarray
@@ -135,6 +144,11 @@ def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -
     prim_radius = np.array([p.bounding_radius for p in prims])
     prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
     prim_shape = np.array([_SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
+    # convex hull vertices of the mesh pieces, concatenated; primitive m owns
+    # hull_v[hull_off[m]:hull_off[m + 1]] (none for the other shapes)
+    hulls = [hull_vertices(p.mesh) if p.mesh is not None else np.zeros((0, 3)) for p in prims]
+    hull_off = np.concatenate([[0], np.cumsum([len(h) for h in hulls])]).astype(np.int64)
+    hull_v = np.ascontiguousarray(np.vstack(hulls) if hulls else np.zeros((0, 3)), dtype=float)
     link_of = np.array([p.link for p in prims], dtype=int)
     n_links = len(robot.link_names)
     if self_collision and len(prims) > 1:
@@ -182,6 +196,8 @@ def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -
         prim_radius,
         prim_half,
         prim_shape,
+        hull_v,
+        hull_off,
         pa.astype(np.int64),
         pb.astype(np.int64),
         lp_a,
@@ -254,11 +270,19 @@ class CollisionChecker:
         prims = robot.primitives
         self._prim_objs = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
         self._prim_objs2 = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
+        # links made of mesh pieces only: FCL decides such a link once per state and
+        # partner, on all its triangles, instead of once per pair of pieces
+        meshes = link_meshes(robot)
+        self._link_objs = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
+        self._link_objs2 = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
+        self._prim_link = [p.link for p in prims]
+        self._prim_inv = [(p.origin[:3, :3].T.copy(), p.origin[:3, 3].copy()) for p in prims]
         if allowed is None:
             allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
         self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
         t = _robot_tables(robot, self.allowed, self.settings.self_collision)
         self._prim_radius, self._prim_half, self._prim_shape = t.prim_radius, t.prim_half, t.prim_shape
+        self._hull_v, self._hull_off = t.hull_v, t.hull_off
         self._self_a, self._self_b, self._lp_a, self._lp_b = t.self_a, t.self_b, t.lp_a, t.lp_b
         self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
         self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
@@ -374,27 +398,51 @@ class CollisionChecker:
             upper = upper + np.where(self._prim_is_mesh, self._prim_radius, 0.0)[:, None]
         return lower, upper
 
+    def _pose(self, p: int, R: np.ndarray, c: np.ndarray, which: int):
+        """The FCL object that stands for primitive ``p`` posed at (R, c), and the key that
+        identifies what it covers: its whole link's triangles for a mesh-only link."""
+        link = self._prim_link[p]
+        if link in self._link_objs:
+            ob = (self._link_objs if which == 0 else self._link_objs2)[link]
+            oRt, op = self._prim_inv[p]
+            RL = R @ oRt  # the link pose from the primitive's: T_link = T_prim T_origin^-1
+            ob.setRotation(RL)
+            ob.setTranslation(c - RL @ op)
+            return ob, ("link", link)
+        ob = (self._prim_objs if which == 0 else self._prim_objs2)[p]
+        ob.setRotation(R)
+        ob.setTranslation(c)
+        return ob, ("prim", p)
+
     def _narrow(self, world: np.ndarray, pairs: np.ndarray, Rw, Cw, colliding: np.ndarray) -> None:
-        """FCL on the pairs the broad phase left open, skipping states already colliding."""
-        objs, objs2, obs, req = self._prim_objs, self._prim_objs2, self._obs_objs, self._req
+        """FCL on the pairs the broad phase left open, skipping states already colliding
+        and pairs whose link-level check was already made."""
+        obs, req = self._obs_objs, self._req
         n = 0
+        done: set = set()
         for s, p, o in world.tolist():
             if colliding[s]:
                 continue
-            ob = objs[p]
-            ob.setRotation(Rw[s, p])
-            ob.setTranslation(Cw[s, p])
+            link = self._prim_link[p]
+            if link in self._link_objs:
+                if (s, link, o) in done:
+                    continue
+                done.add((s, link, o))
+            ob, _ = self._pose(p, Rw[s, p], Cw[s, p], 0)
             n += 1
             if fcl.collide(ob, obs[o], req, fcl.CollisionResult()) > 0:
                 colliding[s] = True
         for s, a, b in pairs.tolist():
             if colliding[s]:
                 continue
-            oa, ob = objs[a], objs2[b]
-            oa.setRotation(Rw[s, a])
-            oa.setTranslation(Cw[s, a])
-            ob.setRotation(Rw[s, b])
-            ob.setTranslation(Cw[s, b])
+            la, lb = self._prim_link[a], self._prim_link[b]
+            ka = la if la in self._link_objs else -1 - a
+            kb = lb if lb in self._link_objs else -1 - b
+            if (s, ka, kb) in done:
+                continue
+            done.add((s, ka, kb))
+            oa, _ = self._pose(a, Rw[s, a], Cw[s, a], 0)
+            ob, _ = self._pose(b, Rw[s, b], Cw[s, b], 1)
             n += 1
             if fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0:
                 colliding[s] = True
@@ -406,6 +454,8 @@ class CollisionChecker:
             self._prim_half,
             self._prim_radius,
             self._prim_shape,
+            self._hull_v,
+            self._hull_off,
             self._glinks,
             self._glink_c,
             self._glink_r,

@@ -16,9 +16,26 @@ import fcl
 import numpy as np
 
 from mpv_planner.model.meshes import MeshPiece
-from mpv_planner.model.robot import Primitive
+from mpv_planner.model.robot import Primitive, RobotModel
 
 _BVH: weakref.WeakKeyDictionary[MeshPiece, fcl.BVHModel] = weakref.WeakKeyDictionary()
+_HULL: weakref.WeakKeyDictionary[MeshPiece, np.ndarray] = weakref.WeakKeyDictionary()
+
+
+def hull_vertices(piece: MeshPiece) -> np.ndarray:
+    """The vertices (H, 3) of a mesh piece's convex hull, in the piece's frame (cached;
+    every vertex when the piece is flat and has no 3-D hull)."""
+    h = _HULL.get(piece)
+    if h is None:
+        from scipy.spatial import ConvexHull, QhullError
+
+        try:
+            h = piece.vertices[ConvexHull(piece.vertices).vertices]
+        except (QhullError, ValueError):
+            h = piece.vertices
+        h = np.ascontiguousarray(h, dtype=float)
+        _HULL[piece] = h
+    return h
 
 
 def mesh_bvh(piece: MeshPiece) -> fcl.BVHModel:
@@ -63,3 +80,38 @@ def primitive_corners(p: Primitive) -> np.ndarray:
     h = local_half_extents(p.shape, p.size)
     c = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
     return c @ p.origin[:3, :3].T + p.origin[:3, 3]
+
+
+_LINK_BVH: weakref.WeakKeyDictionary[RobotModel, dict[int, fcl.BVHModel]] = weakref.WeakKeyDictionary()
+
+
+def link_meshes(robot: RobotModel) -> dict[int, fcl.BVHModel]:
+    """Per link whose collision geometry is two or more mesh pieces and nothing else, one
+    FCL BVH model of all its triangles in the link frame (cached per robot).
+
+    One FCL call on two such links decides what the calls on each pair of their pieces
+    would: the triangles are the same.
+    """
+    out = _LINK_BVH.get(robot)
+    if out is None:
+        out = {}
+        by_link: dict[int, list[Primitive]] = {}
+        for p in robot.primitives:
+            by_link.setdefault(p.link, []).append(p)
+        for link, prims in by_link.items():
+            if len(prims) < 2 or any(p.mesh is None for p in prims):
+                continue
+            verts, faces, base = [], [], 0
+            for p in prims:
+                assert p.mesh is not None
+                verts.append(p.mesh.vertices @ p.origin[:3, :3].T + p.origin[:3, 3])
+                faces.append(p.mesh.faces + base)
+                base += len(p.mesh.vertices)
+            v, f = np.vstack(verts), np.vstack(faces)
+            m = fcl.BVHModel()
+            m.beginModel(len(v), len(f))
+            m.addSubModel(v, f)
+            m.endModel()
+            out[link] = m
+        _LINK_BVH[robot] = out
+    return out

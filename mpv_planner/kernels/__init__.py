@@ -83,6 +83,8 @@ def warm_up() -> None:
         h,
         np.full(1, 0.2),
         one,
+        np.zeros((0, 3)),
+        np.zeros(2, dtype=i64),
         one + 1,
         np.zeros((1, 3)),
         np.full(1, 0.2),

@@ -22,7 +22,7 @@ import numpy as np
 from numba import njit, prange
 from numba.typed import List
 
-from mpv_planner.kernels.codes import BOX, COLLIDING, CYLINDER, FREE, SPHERE, UNDECIDED  # noqa: F401
+from mpv_planner.kernels.codes import BOX, COLLIDING, CYLINDER, FREE, MESH, SPHERE, UNDECIDED  # noqa: F401
 from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.codes import TRIPLE as _TRIPLE
 from mpv_planner.kernels.kinematics import _fk_state, _primitive_state
@@ -79,18 +79,32 @@ def _sphere_reaches_box(c, r, Rb, cb, hb):
 
 
 @njit(**_OPTS)
-def _support_radius(shape, R, h, nx, ny, nz):
+def _support_radius(shape, R, h, hv, lo, hi, nx, ny, nz):
     """Half-width of a shape's projection on the unit direction n (its support value).
 
     Exact for the three shapes: a box projects to sum_i h_i |n . R_i|; a cylinder of
     radius r and half length l about axis a to r sqrt(1 - (n . a)^2) + l |n . a|; a
-    sphere to r.
+    sphere to r. A mesh piece projects within max_v |n . v| over the vertices
+    ``hv[lo:hi]`` of its convex hull (in its frame, about its centre): the half-width
+    of the symmetric slab that holds the hull, so a separation found with it is one
+    of the hull, hence of the triangles. Without hull vertices (``lo == hi``) a mesh
+    piece is its bounding box.
     """
     if shape == SPHERE:
         return h[0]
     if shape == CYLINDER:
         c = abs(R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
         return h[0] * np.sqrt(max(0.0, 1.0 - c * c)) + h[2] * c
+    if shape == MESH and hi > lo:
+        lx = R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz
+        ly = R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz
+        lz = R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz
+        best = 0.0
+        for v in range(lo, hi):
+            x = abs(lx * hv[v, 0] + ly * hv[v, 1] + lz * hv[v, 2])
+            if x > best:
+                best = x
+        return best
     return (
         h[0] * abs(R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz)
         + h[1] * abs(R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz)
@@ -99,7 +113,7 @@ def _support_radius(shape, R, h, nx, ny, nz):
 
 
 @njit(**_OPTS)
-def _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, nx, ny, nz, margin):
+def _separated_on(sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, nx, ny, nz, margin):
     """Whether the direction n (any length) separates shape a from shape b (centre b -
     centre a = d) by more than ``margin``."""
     nn = nx * nx + ny * ny + nz * nz
@@ -111,35 +125,42 @@ def _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, nx, ny, nz, margin):
     nz *= inv
     return (
         abs(dx * nx + dy * ny + dz * nz)
-        > _support_radius(sa, Ra, ha, nx, ny, nz) + _support_radius(sb, Rb, hb, nx, ny, nz) + margin
+        > _support_radius(sa, Ra, ha, hv, alo, ahi, nx, ny, nz)
+        + _support_radius(sb, Rb, hb, hv, blo, bhi, nx, ny, nz)
+        + margin
     )
 
 
 @njit(**_OPTS)
-def _separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, margin):
+def _separating_axis_found(sa, Ra, ca, ha, alo, ahi, sb, Rb, cb, hb, blo, bhi, hv, margin):
     """A conservative disjointness proof for two convex shapes of any kind.
 
-    Tries the candidate axes a separating plane of boxes, cylinders and spheres
-    usually has: the centre line, each shape's axes, their pairwise cross products,
-    and the centre line made perpendicular to each cylinder's axis. True means
-    disjoint (a plane separates them); False means undecided (FCL decides).
+    Tries the candidate axes a separating plane of boxes, cylinders, spheres and
+    convex hulls usually has: the centre line, each shape's axes, their pairwise cross
+    products, and the centre line made perpendicular to each cylinder's axis. True
+    means disjoint (a plane separates them); False means undecided (FCL decides).
+    ``alo:ahi`` and ``blo:bhi`` index the hull vertices ``hv`` of mesh pieces.
     """
     dx = cb[0] - ca[0]
     dy = cb[1] - ca[1]
     dz = cb[2] - ca[2]
-    if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, dx, dy, dz, margin):
+    if _separated_on(sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, dx, dy, dz, margin):
         return True
     for i in range(3):
-        if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, Ra[0, i], Ra[1, i], Ra[2, i], margin):
+        if _separated_on(
+            sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, Ra[0, i], Ra[1, i], Ra[2, i], margin
+        ):
             return True
-        if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, Rb[0, i], Rb[1, i], Rb[2, i], margin):
+        if _separated_on(
+            sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, Rb[0, i], Rb[1, i], Rb[2, i], margin
+        ):
             return True
     for i in range(3):
         for j in range(3):
             nx = Ra[1, i] * Rb[2, j] - Ra[2, i] * Rb[1, j]
             ny = Ra[2, i] * Rb[0, j] - Ra[0, i] * Rb[2, j]
             nz = Ra[0, i] * Rb[1, j] - Ra[1, i] * Rb[0, j]
-            if _separated_on(sa, Ra, ha, sb, Rb, hb, dx, dy, dz, nx, ny, nz, margin):
+            if _separated_on(sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, nx, ny, nz, margin):
                 return True
     for side in range(2):
         if (sa if side == 0 else sb) != CYLINDER:
@@ -147,8 +168,49 @@ def _separating_axis_found(sa, Ra, ca, ha, sb, Rb, cb, hb, margin):
         R = Ra if side == 0 else Rb
         t = dx * R[0, 2] + dy * R[1, 2] + dz * R[2, 2]
         if _separated_on(
-            sa, Ra, ha, sb, Rb, hb, dx, dy, dz, dx - t * R[0, 2], dy - t * R[1, 2], dz - t * R[2, 2], margin
+            sa,
+            Ra,
+            ha,
+            alo,
+            ahi,
+            sb,
+            Rb,
+            hb,
+            blo,
+            bhi,
+            hv,
+            dx,
+            dy,
+            dz,
+            dx - t * R[0, 2],
+            dy - t * R[1, 2],
+            dz - t * R[2, 2],
+            margin,
         ):
+            return True
+    return False
+
+
+@njit(**_OPTS)
+def _vertex_inside(hv, lo, hi, R, c, shape, Ro, co, ho, margin):
+    """Whether a hull vertex of a mesh piece (pose R, c) lies deeper than ``margin``
+    inside an obstacle: then the triangles at that vertex cross the obstacle, an exact
+    collision."""
+    for v in range(lo, hi):
+        # the vertex in the world, then in the obstacle's frame
+        wx = c[0] + R[0, 0] * hv[v, 0] + R[0, 1] * hv[v, 1] + R[0, 2] * hv[v, 2] - co[0]
+        wy = c[1] + R[1, 0] * hv[v, 0] + R[1, 1] * hv[v, 1] + R[1, 2] * hv[v, 2] - co[1]
+        wz = c[2] + R[2, 0] * hv[v, 0] + R[2, 1] * hv[v, 1] + R[2, 2] * hv[v, 2] - co[2]
+        x = Ro[0, 0] * wx + Ro[1, 0] * wy + Ro[2, 0] * wz
+        y = Ro[0, 1] * wx + Ro[1, 1] * wy + Ro[2, 1] * wz
+        z = Ro[0, 2] * wx + Ro[1, 2] * wy + Ro[2, 2] * wz
+        if shape == SPHERE:
+            inside = x * x + y * y + z * z < (ho[0] - margin) ** 2 and ho[0] > margin
+        elif shape == CYLINDER:
+            inside = x * x + y * y < (ho[0] - margin) ** 2 and ho[0] > margin and abs(z) < ho[2] - margin
+        else:
+            inside = abs(x) < ho[0] - margin and abs(y) < ho[1] - margin and abs(z) < ho[2] - margin
+        if inside:
             return True
     return False
 
@@ -165,6 +227,8 @@ def _broad_range(
     prim_half,
     prim_radius,
     prim_shape,
+    hull_v,
+    hull_off,
     glinks,
     glink_c,
     glink_r,
@@ -261,12 +325,32 @@ def _broad_range(
                         Rw[s, m],
                         Cw[s, m],
                         prim_half[m],
+                        hull_off[m],
+                        hull_off[m + 1],
                         obs_shape[o],
                         obs_R[o],
                         obs_c[o],
                         obs_half[o],
+                        0,
+                        0,
+                        hull_v,
                         sat_margin,
                     ):
+                        if prim_shape[m] == MESH and _vertex_inside(
+                            hull_v,
+                            hull_off[m],
+                            hull_off[m + 1],
+                            Rw[s, m],
+                            Cw[s, m],
+                            obs_shape[o],
+                            obs_R[o],
+                            obs_c[o],
+                            obs_half[o],
+                            sat_margin,
+                        ):
+                            exact += 1
+                            hit = stop = True
+                            break
                         pending = True
                         if not collect:
                             stop = True
@@ -360,10 +444,15 @@ def _broad_range(
                         Rw[s, a],
                         Cw[s, a],
                         prim_half[a],
+                        hull_off[a],
+                        hull_off[a + 1],
                         prim_shape[b],
                         Rw[s, b],
                         Cw[s, b],
                         prim_half[b],
+                        hull_off[b],
+                        hull_off[b + 1],
+                        hull_v,
                         sat_margin,
                     ):
                         pending = True
@@ -393,6 +482,8 @@ def broad_phase(
     prim_half,
     prim_radius,
     prim_shape,
+    hull_v,
+    hull_off,
     glinks,
     glink_c,
     glink_r,
@@ -449,6 +540,8 @@ def broad_phase(
         prim_half,
         prim_radius,
         prim_shape,
+        hull_v,
+        hull_off,
         glinks,
         glink_c,
         glink_r,
@@ -505,6 +598,8 @@ def check_batch(
     prim_half,
     prim_radius,
     prim_shape,
+    hull_v,
+    hull_off,
     glinks,
     glink_c,
     glink_r,
@@ -579,6 +674,8 @@ def check_batch(
                 prim_half,
                 prim_radius,
                 prim_shape,
+                hull_v,
+                hull_off,
                 glinks,
                 glink_c,
                 glink_r,

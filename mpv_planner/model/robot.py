@@ -153,6 +153,7 @@ class RobotModel:
         *,
         package_paths: tuple[str, ...] | list[str] = (),
         srdf: Srdf | str | os.PathLike | None = None,
+        mesh_pieces: int = MESH_PIECES,
     ) -> RobotModel:
         """Load a URDF file (relative mesh paths are relative to its directory).
 
@@ -164,7 +165,7 @@ class RobotModel:
             xml = p.read_text()
         except OSError as e:
             raise RobotModelError(f"cannot read URDF {p}: {e}") from e
-        return cls(xml, source=str(p.resolve()), package_paths=package_paths, srdf=srdf)
+        return cls(xml, source=str(p.resolve()), package_paths=package_paths, srdf=srdf, mesh_pieces=mesh_pieces)
 
     @classmethod
     def from_xml(
@@ -173,6 +174,7 @@ class RobotModel:
         *,
         package_paths: tuple[str, ...] | list[str] = (),
         srdf: Srdf | str | os.PathLike | None = None,
+        mesh_pieces: int = MESH_PIECES,
     ) -> RobotModel:
         """Parse URDF XML text (the ``robot_description`` parameter); ``package://`` mesh
         URIs are resolved through ``package_paths``, ``AMENT_PREFIX_PATH`` and
@@ -183,7 +185,7 @@ class RobotModel:
         """
         if not isinstance(xml, str) or not xml.strip():
             raise RobotModelError("robot_description is empty")
-        return cls(xml, package_paths=package_paths, srdf=srdf)
+        return cls(xml, package_paths=package_paths, srdf=srdf, mesh_pieces=mesh_pieces)
 
     @classmethod
     def from_name(cls, name: str) -> RobotModel:
