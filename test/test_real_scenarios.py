@@ -63,3 +63,13 @@ def test_robot_description_xml_with_package_uris_loads_through_ament_prefix_path
     # a search path of its own also serves, ahead of the environment
     viaparam = RobotModel.from_xml(xml, package_paths=[str(prefix / "share")])
     assert viaparam.digest == again.digest
+
+
+def test_a_robot_description_without_srdf_gets_the_scenarios_srdf():
+    require_example_robot_data()
+    sc = load_scenario(CONFIG / "panda_locked.yaml")
+    given = RobotModel.from_xml(Path(sc.urdf_path).read_text())
+    assert given.srdf is None
+    st = sc.setup(robot=given)
+    assert st.robot.srdf is not None and "arm" in st.robot.srdf.groups
+    assert st.cspace.joint_names == tuple(f"panda_joint{i}" for i in range(1, 8))

@@ -235,6 +235,8 @@ class Scenario:
             ScenarioError: unknown joints, a wrong frame, or an out-of-limits start/goal.
         """
         robot = robot or self.load_robot()
+        if self.srdf is not None and robot.srdf is None:  # a robot_description without its SRDF
+            robot = RobotModel(robot.urdf_xml, robot.source, package_paths=robot.package_paths, srdf=self.srdf)
         joints = None if self.planning_joints is None else robot.resolve_joints(self.planning_joints)
         if self.world_frame != robot.root_link:
             raise ScenarioError(
