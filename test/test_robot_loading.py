@@ -229,7 +229,7 @@ def test_generated_acm_is_moveits_and_cached_on_disk_by_urdf_digest(package, tmp
     ref = acm.compute(robot, samples=300, seed=1)
     assert got.pairs == ref.pairs and got.reasons == ref.reasons
     assert set(got.reasons.values()) <= set(acm.REASONS)
-    files = list((tmp_path / "cache" / "acm").glob(f"{robot.digest[:32]}-300-1.json"))
+    files = list((tmp_path / "cache" / "acm").glob(f"{robot.digest[:32]}-300-1-v*.json"))
     assert len(files) == 1
     data = json.loads(files[0].read_text())
     assert {(a, b) for a, b, _ in data["pairs"]} == {(names[i], names[j]) for i, j in got.pairs}

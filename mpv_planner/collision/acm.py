@@ -5,8 +5,8 @@ links. Without one they are computed as MoveIt's setup assistant does: adjacent
 links, pairs colliding in the default configuration, pairs colliding in nearly every
 random sample ("always") and pairs colliding in none of them ("never"). The computed
 matrix is kept in memory and on disk (``$MPV_PLANNER_CACHE_DIR/acm`` or
-``~/.cache/mpv_planner/acm``, one JSON file per URDF digest, sample count and seed),
-so a robot's first checker pays the sampling once per machine.
+``~/.cache/mpv_planner/acm``, one JSON file per URDF digest, sample count, seed and
+format version), so a robot's first checker pays the sampling once per machine.
 """
 
 from __future__ import annotations
@@ -182,6 +182,9 @@ def _store(path: Path, acm: AllowedCollisions, robot: RobotModel) -> None:
 
 
 _MEMORY: dict[tuple[str, int, int], AllowedCollisions] = {}
+_FORMAT = 1
+"""Version of :func:`compute` and of the cache files (part of their names: a change of
+the algorithm never reads an older file)."""
 
 
 def allowed_collisions(robot: RobotModel, samples: int = 2000, seed: int = 0) -> AllowedCollisions:
@@ -192,7 +195,7 @@ def allowed_collisions(robot: RobotModel, samples: int = 2000, seed: int = 0) ->
     key = (robot.digest, samples, seed)
     if key in _MEMORY:
         return _MEMORY[key]
-    path = cache_dir() / f"{robot.digest[:32]}-{samples}-{seed}.json"
+    path = cache_dir() / f"{robot.digest[:32]}-{samples}-{seed}-v{_FORMAT}.json"
     acm = _load(path, robot)
     if acm is None:
         acm = compute(robot, samples, seed)
