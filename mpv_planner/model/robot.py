@@ -12,6 +12,10 @@ scale; :mod:`mpv_planner.model.meshes`), their files named by ``package://``,
 follow their leader (value = multiplier * leader + offset) and are not planning
 joints. An optional SRDF (:mod:`mpv_planner.model.srdf`) supplies planning groups and
 disabled collision pairs.
+
+The module is longer than most (about 600 lines): the tree, its joints, its collision
+elements and the kinematic tables are one model; resolving, reading and splitting
+files lives in the modules above.
 """
 
 from __future__ import annotations
@@ -31,7 +35,7 @@ from mpv_planner import kernels
 from mpv_planner.model.errors import RobotModelError, UnknownJointError, unknown_name
 from mpv_planner.model.meshes import MESH_PIECES, MeshPiece, mesh_pieces, read_mesh
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
-from mpv_planner.model.srdf import Srdf
+from mpv_planner.model.srdf import Srdf, load_srdf
 from mpv_planner.model.uris import resolve_uri
 
 MOVABLE = ("revolute", "continuous", "prismatic")
@@ -143,7 +147,7 @@ class RobotModel:
             raise RobotModelError(f"URDF{' ' + source if source else ''} has no links")
         self.name = robot.name or "robot"
         self._parse(robot)
-        self.srdf = _load_srdf(_srdf_arg(srdf, self.package_paths))
+        self.srdf = load_srdf(srdf, self.package_paths)
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -571,26 +575,6 @@ def load_robot(
     raise RobotModelError(
         f"unknown robot {name_or_path!r}: not a file and not a bundled robot ({', '.join(ROBOT_NAMES)})"
     )
-
-
-def _srdf_arg(srdf, package_paths) -> Srdf | str | os.PathLike | None:
-    """An SRDF given as a URI, resolved to its path."""
-    if isinstance(srdf, str) and "://" in srdf and not srdf.lstrip().startswith("<"):
-        return resolve_uri(srdf, None, package_paths)
-    return srdf
-
-
-def _load_srdf(srdf: Srdf | str | os.PathLike | None) -> Srdf | None:
-    """An :class:`Srdf` from an object, XML text or a file path."""
-    if srdf is None or isinstance(srdf, Srdf):
-        return srdf
-    text = str(srdf)
-    if text.lstrip().startswith("<"):
-        return Srdf.from_xml(text)
-    try:
-        return Srdf.from_xml(Path(text).read_text(), source=text)
-    except OSError as e:
-        raise RobotModelError(f"cannot read SRDF {text}: {e}") from e
 
 
 def _mimic_table(robot) -> dict[str, tuple[str, float, float]]:

@@ -9,11 +9,15 @@ in URDF order; fixed and mimic joints of a group are dropped.
 
 from __future__ import annotations
 
+import os
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Protocol
 
 from mpv_planner.model.errors import RobotModelError, unknown_name
+from mpv_planner.model.uris import resolve_uri
 
 
 class _Tree(Protocol):
@@ -117,3 +121,22 @@ class Srdf:
             found.update(robot.link_chain_joints(base, tip))
         for sub in g.subgroups:
             self._collect(sub, robot, found, stack + (name,))
+
+
+def load_srdf(srdf: Srdf | str | os.PathLike | None, package_paths: Sequence[str | os.PathLike] = ()) -> Srdf | None:
+    """An :class:`Srdf` from an object, XML text, a file path or a ``package://`` /
+    ``file://`` URI (None stays None).
+
+    Raises:
+        RobotModelError: an unreadable file or malformed SRDF.
+    """
+    if srdf is None or isinstance(srdf, Srdf):
+        return srdf
+    text = str(srdf)
+    if text.lstrip().startswith("<"):
+        return Srdf.from_xml(text)
+    path = resolve_uri(text, None, package_paths) if "://" in text else Path(text)
+    try:
+        return Srdf.from_xml(path.read_text(), source=str(path))
+    except OSError as e:
+        raise RobotModelError(f"cannot read SRDF {path}: {e}") from e
