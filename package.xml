@@ -27,6 +27,8 @@
   <exec_depend>python3-numba</exec_depend>
   <exec_depend>python-fcl-pip</exec_depend>
   <exec_depend>python3-yourdfpy-pip</exec_depend>
+  <exec_depend>python3-trimesh-pip</exec_depend>
+  <exec_depend>python3-collada</exec_depend>
   <!-- MCAP recordings (mpv demo --record, the node's record.path) -->
   <exec_depend>mcap-ros2-support</exec_depend>
   <!-- ompl: the Python bindings come from the `ompl` wheel on PyPI (the rosdep key `ompl`
@@ -34,8 +36,9 @@
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
-  <!-- mpv bench on a cluster: dask[distributed] (setup.py extra `bench`) has no rosdep key:
-       pip install "dask[distributed]" -->
+  <!-- No rosdep keys: dask[distributed] for `mpv bench` on a cluster (setup.py extra `bench`),
+       and the example-robot-data wheel the real-robot tests load (extra `robots`):
+       pip install "dask[distributed]" example-robot-data -->
 
   <export>
     <build_type>ament_python</build_type>

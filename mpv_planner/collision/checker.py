@@ -28,10 +28,19 @@ import numba
 import numpy as np
 
 from mpv_planner import kernels
+from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
+from mpv_planner.collision.geometry import (
+    fcl_geometry,
+    hull_vertices,
+    link_meshes,
+    local_half_extents,
+    primitive_corners,
+    shape_geometry,
+)
 from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, MpvError
-from mpv_planner.model.robot import Primitive, RobotModel
+from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import World
 
 _MARGIN = 1e-9
@@ -39,7 +48,7 @@ _SAT_MARGIN = 1e-6
 """Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
-_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
+_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER, "mesh": kernels.MESH}
 _PARALLEL_MIN = 16
 _PARALLEL_WORK = 4096
 """A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
@@ -64,27 +73,8 @@ def _parallel(kernel, *args):
     return out
 
 
-def _fcl_geometry(shape: str, size: tuple[float, ...]):
-    if shape == "box":
-        return fcl.Box(*size)
-    if shape == "sphere":
-        return fcl.Sphere(size[0])
-    return fcl.Cylinder(size[0], size[1])
-
-
-def _local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
-    if shape == "box":
-        return np.asarray(size, dtype=float) / 2.0
-    if shape == "sphere":
-        return np.full(3, size[0])
-    return np.array([size[0], size[0], size[1] / 2.0])
-
-
-def _primitive_corners(p: Primitive) -> np.ndarray:
-    """Corners (8, 3) of a primitive's box in its link frame."""
-    h = _local_half_extents(p.shape, p.size)
-    c = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
-    return c @ p.origin[:3, :3].T + p.origin[:3, 3]
+_fcl_geometry = shape_geometry
+_local_half_extents = local_half_extents
 
 
 class CollisionStats:
@@ -114,81 +104,6 @@ class CollisionStats:
         }
 
 
-def compute_allowed_pairs(
-    robot: RobotModel, samples: int = 2000, seed: int = 0, always_fraction: float = 0.95
-) -> frozenset[tuple[int, int]]:
-    """Link pairs whose self-collision is not checked, as MoveIt's setup assistant computes them.
-
-    A pair is allowed when the links are adjacent (share a joint, geometry-less links
-    skipped), collide in the default configuration, never collide over ``samples``
-    seeded random configurations, or collide in at least ``always_fraction`` of them.
-
-    Args:
-        robot: the robot.
-        samples: number of random configurations.
-        seed: seed of the sample.
-        always_fraction: fraction of samples above which a pair counts as always colliding.
-
-    Returns:
-        Pairs (i < j) of link indices.
-
-    Notes:
-        Bounding-sphere tests in numpy decide most pairs; FCL runs only where the
-        spheres overlap. O(samples * P^2) numpy work.
-    """
-    prims = robot.primitives
-    links = sorted({p.link for p in prims})
-    allowed = set(robot.adjacent_links)
-    if len(links) < 2:
-        return frozenset(allowed)
-    rng = np.random.default_rng(seed)
-    lo, hi = robot.lower, robot.upper
-    Q = rng.uniform(lo, hi, size=(samples, robot.dof))
-    Q = np.vstack([robot.default_configuration()[None], Q])
-    Rw, Cw = robot.primitive_poses(Q)
-    radius = np.array([p.bounding_radius for p in prims])
-    objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
-    req = fcl.CollisionRequest()
-    plink = np.array([p.link for p in prims])
-    pair_hits: dict[tuple[int, int], np.ndarray] = {}
-    for a in range(len(prims)):
-        for b in range(a + 1, len(prims)):
-            la, lb = int(plink[a]), int(plink[b])
-            if la == lb:
-                continue
-            key = (min(la, lb), max(la, lb))
-            if key in allowed:
-                continue
-            d = np.linalg.norm(Cw[:, a] - Cw[:, b], axis=-1)
-            near = np.flatnonzero(d <= radius[a] + radius[b] + _MARGIN)
-            hits = pair_hits.setdefault(key, np.zeros(len(Q), dtype=bool))
-            for s in near:
-                if hits[s]:
-                    continue
-                objs[a].setRotation(Rw[s, a])
-                objs[a].setTranslation(Cw[s, a])
-                objs[b].setRotation(Rw[s, b])
-                objs[b].setTranslation(Cw[s, b])
-                if fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) > 0:
-                    hits[s] = True
-    for key, hits in pair_hits.items():
-        frac = hits[1:].mean()
-        if hits[0] or not hits[1:].any() or frac >= always_fraction:
-            allowed.add(key)
-    return frozenset(allowed)
-
-
-_ALLOWED_CACHE: dict[tuple[str, int, int], frozenset] = {}
-
-
-def allowed_pairs(robot: RobotModel, samples: int = 2000, seed: int = 0) -> frozenset[tuple[int, int]]:
-    """:func:`compute_allowed_pairs`, cached per URDF text, sample size and seed."""
-    key = (robot.digest, samples, seed)
-    if key not in _ALLOWED_CACHE:
-        _ALLOWED_CACHE[key] = compute_allowed_pairs(robot, samples, seed)
-    return _ALLOWED_CACHE[key]
-
-
 class _RobotTables(NamedTuple):
     """What the broad phase reads about a robot, shared by every checker of the same
     robot and allowed pairs (each change of world or C-space builds a new checker).
@@ -197,6 +112,8 @@ class _RobotTables(NamedTuple):
     prim_radius: np.ndarray
     prim_half: np.ndarray
     prim_shape: np.ndarray
+    hull_v: np.ndarray
+    hull_off: np.ndarray
     self_a: np.ndarray
     self_b: np.ndarray
     lp_a: np.ndarray
@@ -228,6 +145,11 @@ def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -
     prim_radius = np.array([p.bounding_radius for p in prims])
     prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
     prim_shape = np.array([_SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
+    # convex hull vertices of the mesh pieces, concatenated; primitive m owns
+    # hull_v[hull_off[m]:hull_off[m + 1]] (none for the other shapes)
+    hulls = [hull_vertices(p.mesh) if p.mesh is not None else np.zeros((0, 3)) for p in prims]
+    hull_off = np.concatenate([[0], np.cumsum([len(h) for h in hulls])]).astype(np.int64)
+    hull_v = np.ascontiguousarray(np.vstack(hulls) if hulls else np.zeros((0, 3)), dtype=float)
     link_of = np.array([p.link for p in prims], dtype=int)
     n_links = len(robot.link_names)
     if self_collision and len(prims) > 1:
@@ -259,15 +181,15 @@ def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -
     # link boxes: the link-frame box around all of a link's primitives
     box_c, box_h = [], []
     for l in geom_links:
-        pts = np.vstack([_primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
+        pts = np.vstack([primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
         box_c.append((pts.max(0) + pts.min(0)) / 2)
         box_h.append((pts.max(0) - pts.min(0)) / 2)
     glink_box_c = np.array(box_c).reshape(-1, 3)
     glink_box_h = np.array(box_h).reshape(-1, 3)
-    members = [np.flatnonzero(link_of == l) for l in geom_links]
-    width = max((len(m) for m in members), default=1)
+    link_members = [np.flatnonzero(link_of == l) for l in geom_links]
+    width = max((len(m) for m in link_members), default=1)
     glink_prims = np.full((len(geom_links), width), -1, dtype=int)
-    for i, m in enumerate(members):
+    for i, m in enumerate(link_members):
         glink_prims[i, : len(m)] = m
     lp_ga = np.array([glink_pos[l] for l in lp_a.tolist()], dtype=int)
     lp_gb = np.array([glink_pos[l] for l in lp_b.tolist()], dtype=int)
@@ -275,6 +197,8 @@ def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -
         prim_radius,
         prim_half,
         prim_shape,
+        hull_v,
+        hull_off,
         pa.astype(np.int64),
         pb.astype(np.int64),
         lp_a,
@@ -345,17 +269,26 @@ class CollisionChecker:
         self.settings = settings or CheckerSettings()
         self.stats = CollisionStats()
         prims = robot.primitives
-        self._prim_objs = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
-        self._prim_objs2 = [fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform()) for p in prims]
+        self._prim_objs = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
+        self._prim_objs2 = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
+        # links made of mesh pieces only: FCL decides such a link once per state and
+        # partner, on all its triangles, instead of once per pair of pieces
+        meshes = link_meshes(robot)
+        self._link_objs = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
+        self._link_objs2 = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
+        self._prim_link = [p.link for p in prims]
+        self._prim_inv = [(p.origin[:3, :3].T.copy(), p.origin[:3, 3].copy()) for p in prims]
         if allowed is None:
             allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
         self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
         t = _robot_tables(robot, self.allowed, self.settings.self_collision)
         self._prim_radius, self._prim_half, self._prim_shape = t.prim_radius, t.prim_half, t.prim_shape
+        self._hull_v, self._hull_off = t.hull_v, t.hull_off
         self._self_a, self._self_b, self._lp_a, self._lp_b = t.self_a, t.self_b, t.lp_a, t.lp_b
         self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
         self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
         self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
+        self._prim_is_mesh = self._prim_shape == kernels.MESH
         self._req = fcl.CollisionRequest()
         self._dreq = fcl.DistanceRequest()
         # pairs and links whose verdict cannot change in the current C-space (see
@@ -441,9 +374,10 @@ class CollisionChecker:
     def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Lower and upper bounds on primitive–obstacle distances, each (B, P, O).
 
-        The upper bound is the exact distance from the primitive's centre (inside it)
-        to the obstacle; the lower bound subtracts the primitive's bounding radius and
-        is tightened with the obstacle bounding sphere against the primitive's box.
+        The upper bound is the exact distance from the primitive's centre (inside it;
+        for a mesh piece, plus its bounding radius) to the obstacle; the lower bound
+        subtracts the primitive's bounding radius from that distance and is tightened
+        with the obstacle bounding sphere against the primitive's box.
         """
         # every obstacle at once: primitive centres in the obstacle frames (B, P, O, 3)
         B, P = Cw.shape[:2]
@@ -463,33 +397,87 @@ class CollisionChecker:
         ex2 = np.maximum(np.abs(oc) - self._prim_half[:, None, :], 0.0)
         d2 = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex2, ex2)) - self._obs_radius
         lower = np.maximum(upper - self._prim_radius[:, None], d2)
+        if self._prim_is_mesh.any():
+            # a mesh piece's box centre need not lie on the mesh: its points are within
+            # the bounding radius of it, so that much more is an upper bound
+            upper = upper + np.where(self._prim_is_mesh, self._prim_radius, 0.0)[:, None]
         return lower, upper
 
+    def _pose(self, p: int, R: np.ndarray, c: np.ndarray, which: int):
+        """The FCL object that stands for primitive ``p`` posed at (R, c), and the key that
+        identifies what it covers: its whole link's triangles for a mesh-only link."""
+        link = self._prim_link[p]
+        if link in self._link_objs:
+            ob = (self._link_objs if which == 0 else self._link_objs2)[link]
+            oRt, op = self._prim_inv[p]
+            RL = R @ oRt  # the link pose from the primitive's: T_link = T_prim T_origin^-1
+            ob.setRotation(RL)
+            ob.setTranslation(c - RL @ op)
+            return ob, ("link", link)
+        ob = (self._prim_objs if which == 0 else self._prim_objs2)[p]
+        ob.setRotation(R)
+        ob.setTranslation(c)
+        return ob, ("prim", p)
+
     def _narrow(self, world: np.ndarray, pairs: np.ndarray, Rw, Cw, colliding: np.ndarray) -> None:
-        """FCL on the pairs the broad phase left open, skipping states already colliding."""
-        objs, objs2, obs, req = self._prim_objs, self._prim_objs2, self._obs_objs, self._req
+        """FCL on the pairs the broad phase left open, skipping states already colliding
+        and pairs whose link-level check was already made."""
+        obs, req = self._obs_objs, self._req
         n = 0
+        done: set = set()
         for s, p, o in world.tolist():
             if colliding[s]:
                 continue
-            ob = objs[p]
-            ob.setRotation(Rw[s, p])
-            ob.setTranslation(Cw[s, p])
+            link = self._prim_link[p]
+            if link in self._link_objs:
+                if (s, link, o) in done:
+                    continue
+                done.add((s, link, o))
+            ob, _ = self._pose(p, Rw[s, p], Cw[s, p], 0)
             n += 1
             if fcl.collide(ob, obs[o], req, fcl.CollisionResult()) > 0:
                 colliding[s] = True
         for s, a, b in pairs.tolist():
             if colliding[s]:
                 continue
-            oa, ob = objs[a], objs2[b]
-            oa.setRotation(Rw[s, a])
-            oa.setTranslation(Cw[s, a])
-            ob.setRotation(Rw[s, b])
-            ob.setTranslation(Cw[s, b])
+            la, lb = self._prim_link[a], self._prim_link[b]
+            ka = la if la in self._link_objs else -1 - a
+            kb = lb if lb in self._link_objs else -1 - b
+            if (s, ka, kb) in done:
+                continue
+            done.add((s, ka, kb))
+            oa, _ = self._pose(a, Rw[s, a], Cw[s, a], 0)
+            ob, _ = self._pose(b, Rw[s, b], Cw[s, b], 1)
             n += 1
             if fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0:
                 colliding[s] = True
         self.stats.narrow += n
+
+    def _broad_tables(self, lp_active: np.ndarray, glink_world: np.ndarray) -> tuple:
+        """The arguments of :func:`kernels.broad_phase` after the poses and ``todo``."""
+        return (
+            self._prim_half,
+            self._prim_radius,
+            self._prim_shape,
+            self._hull_v,
+            self._hull_off,
+            self._glinks,
+            self._glink_c,
+            self._glink_r,
+            self._glink_box_c,
+            self._glink_box_h,
+            self._glink_prims,
+            glink_world,
+            self._obs_R,
+            self._obs_c,
+            self._obs_half,
+            self._obs_shape,
+            self._lp_ga,
+            self._lp_gb,
+            lp_active,
+            _MARGIN,
+            _SAT_MARGIN,
+        )
 
     def _collision_free(
         self, Q_full: np.ndarray, lp_active: np.ndarray | None = None, glink_world: np.ndarray | None = None
@@ -517,27 +505,7 @@ class CollisionChecker:
         if lp_active is None or glink_world is None:
             self._refresh_static()
             lp_active, glink_world = self._lp_active, self._glink_world
-        tables = (
-            self._prim_half,
-            self._prim_radius,
-            self._prim_shape,
-            self._glinks,
-            self._glink_c,
-            self._glink_r,
-            self._glink_box_c,
-            self._glink_box_h,
-            self._glink_prims,
-            glink_world,
-            self._obs_R,
-            self._obs_c,
-            self._obs_half,
-            self._obs_shape,
-            self._lp_ga,
-            self._lp_gb,
-            lp_active,
-            _MARGIN,
-            _SAT_MARGIN,
-        )
+        tables = self._broad_tables(lp_active, glink_world)
         Q_robot = self.cspace.to_robot(Q_full)
         if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
             chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
@@ -692,7 +660,8 @@ class CollisionChecker:
                 )
             np.maximum(first, verified, out=first)
         todo = prio >= first[edge_of]
-        lo = 0
+        lo: float = 0
+        hi: float
         for hi in (*_ROUNDS, np.inf):
             rest = (prio >= lo) & todo & ok[edge_of]
             if np.count_nonzero(rest) <= _ONE_BATCH and not stop_at_first_invalid:
