@@ -116,3 +116,26 @@ def test_input_dropped_to_bound_memory_is_counted_logged_and_reported(serving):
         assert int(status["input"].values["dropped"]) == node.session.dropped >= 1
     finally:
         node.worker.max_queued = 100_000
+
+
+def test_node_loads_a_mesh_urdf_with_its_srdf_from_robot_description_parameters(tmp_path):
+    """robot_description and robot_description_semantic of an example-robot-data robot load as a user's would."""
+    from real_robots import require_example_robot_data
+
+    from mpv_planner.model.uris import resolve_uri
+    from mpv_planner.ros.params import load_configuration
+
+    require_example_robot_data()
+    urdf = resolve_uri("package://example-robot-data/robots/panda_description/urdf/panda.urdf")
+    srdf = resolve_uri("package://example-robot-data/robots/panda_description/srdf/panda.srdf")
+    cfg = load_configuration(
+        {
+            "robot_description": urdf.read_text(),
+            "robot_description_semantic": srdf.read_text(),
+            "package_paths": [str(tmp_path)],
+            "planning_joints": ["arm"],
+        }
+    )
+    assert cfg.robot.has_meshes
+    assert len(cfg.cspace.joint_names) == 7
+    assert cfg.robot.srdf is not None

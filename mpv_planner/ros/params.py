@@ -52,6 +52,23 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         read_only=True,
     ),
     ParamSpec(
+        "robot_description_semantic",
+        Parameter.Type.STRING,
+        "",
+        "SRDF XML of the robot (MoveIt's name): its disable_collisions pairs and its groups, so that "
+        "planning_joints may name a group; empty: the scenario's srdf, else an allowed-collision matrix "
+        "computed from the URDF",
+        read_only=True,
+    ),
+    ParamSpec(
+        "package_paths",
+        Parameter.Type.STRING_ARRAY,
+        [],
+        "directories searched first for package:// mesh URIs (each holding <package>/ or being the "
+        "package itself), before AMENT_PREFIX_PATH and ROS_PACKAGE_PATH",
+        read_only=True,
+    ),
+    ParamSpec(
         "robot",
         Parameter.Type.STRING,
         "planar_3dof",
@@ -173,7 +190,14 @@ PARAMETERS: tuple[ParamSpec, ...] = (
 """Every parameter of the node, in declaration order."""
 
 SPECS = {p.name: p for p in PARAMETERS}
-STRUCTURAL = ("robot_description", "robot", "scenario", "planning_joints")
+STRUCTURAL = (
+    "robot_description",
+    "robot_description_semantic",
+    "package_paths",
+    "robot",
+    "scenario",
+    "planning_joints",
+)
 """Parameters that define robot, world and C-space (a change reloads them)."""
 
 
@@ -205,6 +229,9 @@ def check_parameter(name: str, value: Any) -> None:
         names = list(value)
         if any(not isinstance(j, str) or not j for j in names) or len(set(names)) != len(names):
             raise bad("must be unique, non-empty joint names")
+    elif name == "package_paths":
+        if any(not isinstance(p, str) or not p for p in value):
+            raise bad("must be non-empty directory paths")
     elif name == "robot":
         if not value:
             raise bad(f"must be one of {', '.join(ROBOT_NAMES)} or a URDF file")
@@ -319,7 +346,9 @@ def load_configuration(values: Mapping[str, Any]) -> NodeConfig:
     xml = str(values.get("robot_description", "") or "")
     scen = str(values.get("scenario", "") or "")
     joints = [str(j) for j in (values.get("planning_joints") or [])]
-    given = RobotModel.from_xml(xml) if xml.strip() else None
+    paths = [str(p) for p in (values.get("package_paths") or [])]
+    semantic = str(values.get("robot_description_semantic", "") or "")
+    given = RobotModel.from_xml(xml, package_paths=paths, srdf=semantic or None) if xml.strip() else None
     if scen:
         sc = load_scenario(scen)
         if joints:
@@ -330,8 +359,8 @@ def load_configuration(values: Mapping[str, Any]) -> NodeConfig:
             setup.robot, setup.cspace, setup.world, setup.start, setup.goal, sc.settings, sc, sc.name, urdf
         )
     name = str(values.get("robot", "planar_3dof"))
-    robot = given if given is not None else load_robot(name)
-    cspace = ConfigurationSpace.from_robot(robot, joints or None)
+    robot = given if given is not None else load_robot(name, package_paths=paths, srdf=semantic or None)
+    cspace = ConfigurationSpace.from_robot(robot, robot.resolve_joints(joints) if joints else None)
     urdf = "robot_description" if given is not None else str(robot_path(name) if name in ROBOT_NAMES else Path(name))
     assert cspace.reference is not None  # ConfigurationSpace.__post_init__ sets it
     start = cspace.from_robot_configuration(cspace.reference)
