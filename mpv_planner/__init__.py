@@ -20,7 +20,9 @@ metrics), :mod:`.baselines` (OMPL and LazyPRM*), :mod:`.bench`, :mod:`.cli` and
 :mod:`.ros` (the node; the only part that imports rclpy). See ``docs/design.md``.
 """
 
+from mpv_planner.collision.acm import AllowedCollisions, allowed_collisions
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.model.changes import (
     AddObstacle,
     Change,
@@ -50,6 +52,8 @@ from mpv_planner.model.errors import (
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.scenario import Scenario, ScenarioSetup, load_scenario
 from mpv_planner.model.settings import PlannerSettings, SettingsError
+from mpv_planner.model.srdf import Srdf, load_srdf
+from mpv_planner.model.uris import find_package, resolve_uri
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.metrics import PathMetrics, hausdorff, path_metrics
 from mpv_planner.planning.planner import MPVPlanner, RankResult
@@ -60,6 +64,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "AddObstacle",
+    "AllowedCollisions",
     "CSpaceError",
     "Change",
     "CheckerSettings",
@@ -75,6 +80,7 @@ __all__ = [
     "MoveObstacle",
     "MpvError",
     "Obstacle",
+    "ObstacleTable",
     "PathMetrics",
     "PlannerSettings",
     "PlanningError",
@@ -90,17 +96,22 @@ __all__ = [
     "ScenarioError",
     "ScenarioSetup",
     "SettingsError",
+    "Srdf",
     "TimingLimits",
     "Trajectory",
     "TrajectoryError",
     "UnknownJointError",
     "World",
     "WorldError",
-    "__version__",
+    "allowed_collisions",
     "apply_changes",
+    "find_package",
     "hausdorff",
     "load_robot",
     "load_scenario",
+    "load_srdf",
     "path_metrics",
+    "resolve_uri",
     "time_parameterize",
+    "__version__",
 ]

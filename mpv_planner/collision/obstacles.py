@@ -22,6 +22,7 @@ import fcl
 import numpy as np
 
 from mpv_planner import kernels
+from mpv_planner.collision.geometry import shape_geometry
 from mpv_planner.model.changes import (
     AddObstacle,
     Change,
@@ -36,30 +37,13 @@ _SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels
 _MIN_CAPACITY = 16
 
 
-def fcl_geometry(shape: str, size: tuple[float, ...]):
-    """The FCL primitive of a shape (box: full extents; sphere: radius; cylinder: radius, length)."""
-    if shape == "box":
-        return fcl.Box(*size)
-    if shape == "sphere":
-        return fcl.Sphere(size[0])
-    return fcl.Cylinder(size[0], size[1])
-
-
-def local_half_extents(shape: str, size: tuple[float, ...]) -> np.ndarray:
-    """Half extents (3,) of a shape's bounding box in its own frame [m]."""
-    if shape == "box":
-        return np.asarray(size, dtype=float) / 2.0
-    if shape == "sphere":
-        return np.full(3, size[0])
-    return np.array([size[0], size[0], size[1] / 2.0])
-
-
 _HALF = {
     "box": lambda size: (size[0] / 2.0, size[1] / 2.0, size[2] / 2.0),
     "sphere": lambda size: (size[0], size[0], size[0]),
     "cylinder": lambda size: (size[0], size[0], size[1] / 2.0),
 }
-"""Half extents of each shape's local bounding box, as :func:`local_half_extents` (plain tuples: fast)."""
+"""Half extents of each shape's local bounding box, as
+:func:`mpv_planner.collision.geometry.local_half_extents` (plain tuples: fast)."""
 
 
 def _rotations(rpy: np.ndarray) -> np.ndarray:
@@ -107,7 +91,7 @@ class _LazyObjects:
         if obj is None:
             o = self._obstacles[k]
             obj = self.items[k] = fcl.CollisionObject(
-                fcl_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz, dtype=float))
+                shape_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz, dtype=float))
             )
         return obj
 
