@@ -198,7 +198,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def cmd_recover(args: argparse.Namespace) -> int:
-    """Rank and recover one scenario; print the DESIGN §6 JSON (or a summary)."""
+    """Rank and recover one scenario; print its JSON object (docs/design.md, "JSON contract") or a summary."""
     from mpv_planner.cli.demo import recovery_json, run_scenario
 
     run = run_scenario(args.scenario, seed=args.seed)
@@ -257,7 +257,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     r = sub.add_parser("recover", help="rank and recover one scenario")
     r.add_argument("--scenario", required=True, help=f"scenario name ({names}) or YAML file")
-    r.add_argument("--json", action="store_true", help="print the JSON object of DESIGN §6")
+    r.add_argument(
+        "--json", action="store_true", help='print the recovery as one JSON object (docs/design.md, "JSON contract")'
+    )
     r.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     r.set_defaults(func=cmd_recover)
 

@@ -60,7 +60,7 @@ def run_scenario(
 
 
 def recovery_json(run: ScenarioRun) -> dict[str, Any]:
-    """The DESIGN §6 JSON object of a scenario run."""
+    """The JSON object of a scenario run (docs/design.md, "JSON contract")."""
     return run.result.to_dict(
         run.planner,
         scenario=run.scenario.name,
