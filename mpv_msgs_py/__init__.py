@@ -40,24 +40,15 @@ from .diagnostics import (
     status_entry,
 )
 from .markers import (
-    ACTIVE_PATH_COLOR,
-    ACTIVE_PATH_NS,
-    ACTIVE_PATH_WIDTH,
     OBSTACLE_COLOR,
-    RANKED_PATH_WIDTH,
-    RANKED_PATHS_NS,
     create_delete_all,
     create_obstacle_deletions,
     create_obstacle_markers,
-    create_path_markers,
     marker_identity,
     obstacle_name,
     quaternion_to_rpy,
-    read_active_path,
     read_obstacle_markers,
-    read_path_markers,
     rpy_to_quaternion,
-    simplify_trace,
 )
 from .names import (
     INPUT_DEPTH,
@@ -73,6 +64,17 @@ from .names import (
     RANK_SERVICE,
     STATUS_TOPIC,
     TRAJECTORY_TOPIC,
+)
+from .traces import (
+    ACTIVE_PATH_COLOR,
+    ACTIVE_PATH_NS,
+    ACTIVE_PATH_WIDTH,
+    RANKED_PATH_WIDTH,
+    RANKED_PATHS_NS,
+    create_path_markers,
+    read_active_path,
+    read_path_markers,
+    simplify_trace,
 )
 
 __all__ = [
