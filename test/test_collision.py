@@ -2,7 +2,8 @@ import fcl
 import numpy as np
 import pytest
 
-from mpv_planner.collision.checker import CheckerSettings, CollisionChecker, _coarse_to_fine, _fcl_geometry
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker, _coarse_to_fine
+from mpv_planner.collision.geometry import shape_geometry
 from mpv_planner.model.changes import apply_changes
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import ConfigurationError, MpvError
@@ -18,11 +19,11 @@ def _brute_force_valid(checker: CollisionChecker, q: np.ndarray) -> bool:
         return False
     R, C = robot.primitive_poses(cs.to_robot(q[None]))
     objs = [
-        fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
+        fcl.CollisionObject(shape_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
         for i, p in enumerate(robot.primitives)
     ]
     for o in checker.world:
-        ob = fcl.CollisionObject(_fcl_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz)))
+        ob = fcl.CollisionObject(shape_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz)))
         for po in objs:
             if fcl.collide(po, ob, fcl.CollisionRequest(), fcl.CollisionResult()) > 0:
                 return False
@@ -349,9 +350,9 @@ def test_clearances_agree_with_brute_force_fcl_distance():
         R, C = robot.primitive_poses(q[None])
         best = np.inf
         for i, p in enumerate(robot.primitives):
-            po = fcl.CollisionObject(_fcl_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
+            po = fcl.CollisionObject(shape_geometry(p.shape, p.size), fcl.Transform(R[0, i], C[0, i]))
             for o in obs:
-                ob = fcl.CollisionObject(_fcl_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz)))
+                ob = fcl.CollisionObject(shape_geometry(o.shape, o.size), fcl.Transform(o.rotation, np.asarray(o.xyz)))
                 best = min(best, max(fcl.distance(po, ob, fcl.DistanceRequest(), fcl.DistanceResult()), 0.0))
         assert f == pytest.approx(best, abs=1e-6)
 

@@ -12,6 +12,12 @@ exactly by the separating-axis test, tries the other pairs on the separating axe
 their true shapes, and calls FCL only for the pairs with a cylinder or a sphere that
 survive all of it. The broad phase never discards a colliding pair,
 so the verdicts are those of FCL (or the exact box test) on every pair.
+
+The module is longer than most (about 700 lines) because it is one class: state,
+batch, motion and path checks and clearances all pose the same FCL objects and read
+the same tables, and splitting them would pass that state between modules. The robot's
+tables are in :mod:`.tables`, the obstacles in :mod:`.obstacles`, FCL geometry in
+:mod:`.geometry` and the allowed pairs in :mod:`.acm`.
 """
 
 from __future__ import annotations
@@ -21,7 +27,6 @@ import math
 import threading
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import fcl
 import numba
@@ -31,13 +36,10 @@ from mpv_planner import kernels
 from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
 from mpv_planner.collision.geometry import (
     fcl_geometry,
-    hull_vertices,
     link_meshes,
-    local_half_extents,
-    primitive_corners,
-    shape_geometry,
 )
 from mpv_planner.collision.obstacles import ObstacleTable
+from mpv_planner.collision.tables import robot_tables
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, MpvError
 from mpv_planner.model.robot import RobotModel
@@ -48,7 +50,6 @@ _SAT_MARGIN = 1e-6
 """Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
-_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER, "mesh": kernels.MESH}
 _PARALLEL_MIN = 16
 _PARALLEL_WORK = 4096
 """A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
@@ -71,10 +72,6 @@ def _parallel(kernel, *args):
         out = kernel(*args)
         _SERIALIZE_LAUNCHES = numba.threading_layer() == "workqueue"
     return out
-
-
-_fcl_geometry = shape_geometry
-_local_half_extents = local_half_extents
 
 
 class CollisionStats:
@@ -102,118 +99,6 @@ class CollisionStats:
             "exact": self.exact,
             "distance": self.distance,
         }
-
-
-class _RobotTables(NamedTuple):
-    """What the broad phase reads about a robot, shared by every checker of the same
-    robot and allowed pairs (each change of world or C-space builds a new checker).
-    Never written after it is built."""
-
-    prim_radius: np.ndarray
-    prim_half: np.ndarray
-    prim_shape: np.ndarray
-    hull_v: np.ndarray
-    hull_off: np.ndarray
-    self_a: np.ndarray
-    self_b: np.ndarray
-    lp_a: np.ndarray
-    lp_b: np.ndarray
-    glinks: np.ndarray
-    glink_c: np.ndarray
-    glink_r: np.ndarray
-    glink_box_c: np.ndarray
-    glink_box_h: np.ndarray
-    glink_prims: np.ndarray
-    lp_ga: np.ndarray
-    lp_gb: np.ndarray
-
-
-_TABLES_CACHE: dict[tuple, _RobotTables] = {}
-
-
-def _robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) -> _RobotTables:
-    """:class:`_RobotTables` of ``robot``, cached per URDF text, allowed pairs and option.
-
-    Notes:
-        O(P^2) for P primitives (the candidate self-collision pairs); 10-20 ms on the
-        PR2, paid once instead of at every change.
-    """
-    key = (robot.digest, allowed, bool(self_collision))
-    if key in _TABLES_CACHE:
-        return _TABLES_CACHE[key]
-    prims = robot.primitives
-    prim_radius = np.array([p.bounding_radius for p in prims])
-    prim_half = np.array([_local_half_extents(p.shape, p.size) for p in prims]).reshape(-1, 3)
-    prim_shape = np.array([_SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
-    # convex hull vertices of the mesh pieces, concatenated; primitive m owns
-    # hull_v[hull_off[m]:hull_off[m + 1]] (none for the other shapes)
-    hulls = [hull_vertices(p.mesh) if p.mesh is not None else np.zeros((0, 3)) for p in prims]
-    hull_off = np.concatenate([[0], np.cumsum([len(h) for h in hulls])]).astype(np.int64)
-    hull_v = np.ascontiguousarray(np.vstack(hulls) if hulls else np.zeros((0, 3)), dtype=float)
-    link_of = np.array([p.link for p in prims], dtype=int)
-    n_links = len(robot.link_names)
-    if self_collision and len(prims) > 1:
-        pa, pb = np.triu_indices(len(prims), 1)
-        la, lb = link_of[pa], link_of[pb]
-        pair_key = np.minimum(la, lb) * n_links + np.maximum(la, lb)
-        allowed_keys = np.array([a * n_links + b for a, b in allowed], dtype=int)
-        keep = (la != lb) & ~np.isin(pair_key, allowed_keys)
-        pa, pb = pa[keep], pb[keep]
-    else:
-        pa = pb = np.zeros(0, dtype=int)
-    # the checked link pairs (each once, lower link first): the allowed set is per
-    # link pair, so the broad phase pairs every primitive of one with every
-    # primitive of the other, after link-level tests discard most of them
-    lp_key = np.unique(np.minimum(link_of[pa], link_of[pb]) * n_links + np.maximum(link_of[pa], link_of[pb]))
-    lp_a, lp_b = lp_key // n_links, lp_key % n_links
-    geom_links = sorted(set(link_of.tolist()))
-    glinks = np.array(geom_links, dtype=int)
-    glink_pos = {l: i for i, l in enumerate(geom_links)}
-    centre, radius = [], []
-    for l in geom_links:
-        members = np.flatnonzero(link_of == l)
-        pts = np.array([prims[m].origin[:3, 3] for m in members])
-        c = pts.mean(axis=0)
-        centre.append(c)
-        radius.append(max(np.linalg.norm(prims[m].origin[:3, 3] - c) + prim_radius[m] for m in members))
-    glink_c = np.array(centre).reshape(-1, 3)
-    glink_r = np.array(radius)
-    # link boxes: the link-frame box around all of a link's primitives
-    box_c, box_h = [], []
-    for l in geom_links:
-        pts = np.vstack([primitive_corners(prims[m]) for m in np.flatnonzero(link_of == l)])
-        box_c.append((pts.max(0) + pts.min(0)) / 2)
-        box_h.append((pts.max(0) - pts.min(0)) / 2)
-    glink_box_c = np.array(box_c).reshape(-1, 3)
-    glink_box_h = np.array(box_h).reshape(-1, 3)
-    link_members = [np.flatnonzero(link_of == l) for l in geom_links]
-    width = max((len(m) for m in link_members), default=1)
-    glink_prims = np.full((len(geom_links), width), -1, dtype=int)
-    for i, m in enumerate(link_members):
-        glink_prims[i, : len(m)] = m
-    lp_ga = np.array([glink_pos[l] for l in lp_a.tolist()], dtype=int)
-    lp_gb = np.array([glink_pos[l] for l in lp_b.tolist()], dtype=int)
-    tables = _RobotTables(
-        prim_radius,
-        prim_half,
-        prim_shape,
-        hull_v,
-        hull_off,
-        pa.astype(np.int64),
-        pb.astype(np.int64),
-        lp_a,
-        lp_b,
-        glinks,
-        glink_c,
-        glink_r,
-        glink_box_c,
-        glink_box_h,
-        glink_prims,
-        lp_ga,
-        lp_gb,
-    )
-    _TABLES_CACHE[key] = tables
-    return tables
 
 
 @dataclass(frozen=True)
@@ -281,7 +166,7 @@ class CollisionChecker:
         if allowed is None:
             allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
         self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
-        t = _robot_tables(robot, self.allowed, self.settings.self_collision)
+        t = robot_tables(robot, self.allowed, self.settings.self_collision)
         self._prim_radius, self._prim_half, self._prim_shape = t.prim_radius, t.prim_half, t.prim_shape
         self._hull_v, self._hull_off = t.hull_v, t.hull_off
         self._self_a, self._self_b, self._lp_a, self._lp_b = t.self_a, t.self_b, t.lp_a, t.lp_b

@@ -21,8 +21,8 @@ from collections.abc import Iterable, Sequence
 import fcl
 import numpy as np
 
-from mpv_planner import kernels
 from mpv_planner.collision.geometry import shape_geometry
+from mpv_planner.collision.tables import SHAPE_CODE
 from mpv_planner.model.changes import (
     AddObstacle,
     Change,
@@ -33,7 +33,6 @@ from mpv_planner.model.changes import (
 )
 from mpv_planner.model.world import Obstacle, World
 
-_SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER}
 _MIN_CAPACITY = 16
 
 
@@ -215,7 +214,7 @@ class ObstacleTable:
         self._c_local[idx] = np.einsum("oj,oji->oi", c, R)  # R_o^T c_o
         self._half[idx] = [_HALF[o.shape](o.size) for o in obstacles]
         self._radius[idx] = [o.bounding_radius if o.shape != "sphere" else o.size[0] for o in obstacles]
-        self._shape[idx] = [_SHAPE_CODE[o.shape] for o in obstacles]
+        self._shape[idx] = [SHAPE_CODE[o.shape] for o in obstacles]
 
     def remove(self, name: str) -> None:
         """Remove the obstacle called ``name`` (no-op when absent): the last slot moves into its place."""

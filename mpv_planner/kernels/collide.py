@@ -14,6 +14,10 @@ FCL. :func:`check_batch` runs all three for a large batch on numba's threads
 Compiled once per machine (``cache=True`` keeps the machine code next to this file)
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
 while a check does.
+
+The module is about 700 lines: the broad phase's helpers are inlined into its range
+loop (``inline="always"``), which numba does across one module's functions, and the
+formatter writes each of the kernels' thirty-odd table arguments on a line of its own.
 """
 
 from __future__ import annotations

@@ -11,6 +11,10 @@ Safety: a trajectory is published only when ``planner.checker.path_valid`` holds
 path in the current C-space (``recover()`` checks every motion, and the midpoints of a
 ranked or repaired path, before it returns a path). When recovery fails the last
 trajectory is left as it is and ``~/status`` reports an ERROR.
+
+The module is a little over 500 lines: it is the one object that holds the node's
+planning state under its lock; the work that runs on other threads is in
+:mod:`.worker`, :mod:`.services` and :mod:`.census`.
 """
 
 from __future__ import annotations
