@@ -15,9 +15,11 @@ Compiled once per machine (``cache=True`` keeps the machine code next to this fi
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
 while a check does.
 
-The module is about 700 lines: the broad phase's helpers are inlined into its range
-loop (``inline="always"``), which numba does across one module's functions, and the
-formatter writes each of the kernels' thirty-odd table arguments on a line of its own.
+The module is about 700 lines: the broad phase's range loop and the helpers it
+inlines are one kernel, kept in one file because numba's on-disk cache of a kernel is
+invalidated by changes to its own file only, not to functions it calls from other
+files; and the formatter writes each of the kernels' thirty-odd table arguments on a
+line of its own.
 """
 
 from __future__ import annotations
