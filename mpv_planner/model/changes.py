@@ -102,6 +102,27 @@ class QueryTimeLimit:
             raise CSpaceError(f"query time limit must be a positive number of seconds, got {self.seconds!r}")
 
 
+@dataclass(frozen=True)
+class SetGoal:
+    """The task changes: a new goal for some joints (e.g. the free arm's), the others kept.
+
+    :func:`apply_changes` leaves the world and the C-space as they are; the planner
+    applies it to its goal (:func:`changed_goal`).
+    """
+
+    values: tuple[tuple[str, float], ...]
+    """``(joint, position)`` pairs of the new goal [rad or m]."""
+
+    def __post_init__(self) -> None:
+        for item in self.values:
+            if not (isinstance(item, tuple) and len(item) == 2 and isinstance(item[0], str)):
+                raise CSpaceError(f"set_goal takes (joint, position) pairs, got {item!r}")
+            if not (isinstance(item[1], (int, float)) and math.isfinite(item[1])):
+                raise CSpaceError(f"set_goal: position of joint {item[0]!r} must be a finite number, got {item[1]!r}")
+        if not self.values:
+            raise CSpaceError("set_goal needs at least one joint")
+
+
 Change = (
     AddObstacle
     | PutObstacle
@@ -112,6 +133,7 @@ Change = (
     | LimitJoint
     | ClearJoint
     | QueryTimeLimit
+    | SetGoal
 )
 """Any change of the C-space."""
 
@@ -177,6 +199,23 @@ def apply_changes(
             c.clear(ch.joint)
         elif isinstance(ch, QueryTimeLimit):
             time_limit = float(ch.seconds)
+        elif isinstance(ch, SetGoal):
+            for joint, _ in ch.values:
+                c.index(joint)  # an unknown joint is an error here, with the others
         else:
             raise MpvError(f"unknown change type {type(ch).__name__}")
     return Applied(w, c, time_limit)
+
+
+def changed_goal(goal: np.ndarray, cspace: ConfigurationSpace, changes: Sequence[Change]) -> np.ndarray:
+    """``goal`` (a full configuration) with every :class:`SetGoal` of ``changes`` applied in order.
+
+    Raises:
+        UnknownJointError: a joint that is not a planning joint.
+    """
+    out = np.array(goal, dtype=float, copy=True)
+    for ch in changes:
+        if isinstance(ch, SetGoal):
+            for joint, value in ch.values:
+                out[cspace.index(joint)] = float(value)
+    return out

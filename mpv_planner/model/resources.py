@@ -18,7 +18,24 @@ from mpv_planner.model.errors import MpvError, ScenarioError, unknown_name
 ROBOT_NAMES = ("planar_3dof", "youbot", "pr2")
 """Robots bundled in ``robots/``."""
 SCENARIO_NAMES = ("cluttered", "pick_and_place", "object_displacement")
-"""Scenarios bundled in ``config/``."""
+"""The paper's scenarios bundled in ``config/`` (the benchmark's default set)."""
+EXTRA_SCENARIO_NAMES = (
+    "cluttered_elbow_lock",
+    "cluttered_pillar_moved",
+    "cluttered_pillar_removed",
+    "cluttered_crossing",
+    "youbot_range_cut",
+    "youbot_crate_crossing",
+    "youbot_post_moved",
+    "pr2_right_goal",
+    "pr2_elbow_lock",
+    "pr2_stick_crossing",
+)
+"""More bundled scenarios in ``config/``: one change each of the kinds users meet (a joint
+locked mid-arm, a range cut, an obstacle across the middle of the path, moved or
+removed, a new goal for the free arm)."""
+ALL_SCENARIO_NAMES = SCENARIO_NAMES + EXTRA_SCENARIO_NAMES
+"""Every bundled scenario."""
 
 
 @cache
@@ -64,8 +81,9 @@ def scenario_path(name_or_file: str) -> Path:
     p = Path(name_or_file)
     if p.suffix in (".yaml", ".yml") and p.exists():
         return p
-    if name_or_file in SCENARIO_NAMES:
+    if name_or_file in ALL_SCENARIO_NAMES:
         return data_dir("config") / f"{name_or_file}.yaml"
     raise ScenarioError(
-        f"unknown scenario {name_or_file!r}: not a .yaml file and not a bundled scenario ({', '.join(SCENARIO_NAMES)})"
+        f"unknown scenario {name_or_file!r}: not a .yaml file and not a bundled scenario "
+        f"({', '.join(ALL_SCENARIO_NAMES)})"
     )

@@ -21,6 +21,7 @@ A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
       - {lock_joint: {joint: joint2, value: 0.3}}
       - {limit_joint: {joint: j, lower: ..., upper: ...}}
       - {query_time_limit: 10.0}
+      - {set_goal: {joint2: 0.5}}               # a new goal for some joints
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ from mpv_planner.model.changes import (
     MoveObstacle,
     QueryTimeLimit,
     RemoveObstacle,
+    SetGoal,
 )
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import MpvError, ScenarioError
@@ -72,6 +74,7 @@ _CHANGE_KEYS = {
     "limit_joint": {"joint", "lower", "upper"},
     "clear_joint": {"joint"},
     "query_time_limit": None,
+    "set_goal": None,
 }
 
 
@@ -132,6 +135,11 @@ def _change_from_dict(d: Any, where: str) -> Change:
             raise ScenarioError(f"{where}: query_time_limit: {e}") from e
     if not isinstance(body, Mapping):
         raise ScenarioError(f"{where}: {kind} takes a mapping, got {body!r}")
+    if kind == "set_goal":
+        try:
+            return SetGoal(tuple((str(j), float(v)) for j, v in body.items()))
+        except (MpvError, TypeError, ValueError) as e:
+            raise ScenarioError(f"{where}: set_goal takes {{joint: position}}: {e}") from e
     if kind == "add_obstacle":
         return AddObstacle(obstacle_from_dict(body, f"{where} ({kind})"))
     unknown = set(body) - _CHANGE_KEYS[kind]

@@ -67,6 +67,15 @@ class PlannerSettings:
     """Wall-clock limit of one recovery query [s]; 0 for none."""
     connect_neighbours: int = 10
     """How many nearest path vertices recovery tries when connecting start and goal."""
+    fallback_range: float = 0.0
+    """Tree extension length of the fallback planner [rad]; 0 for ten checker resolutions
+    (at most OMPL's default of a fifth of the reduced space's diagonal)."""
+    detour_penalty: float = 2.0
+    """Weight of the distance from the reference in the detour search [1/rad]: a motion
+    of length l at distance o from the reference weighs l (1 + detour_penalty o)."""
+    cost_bound: float = 1.5
+    """Recovery returns the candidate closest to the reference among those costing at
+    most this times the cheapest (>= 1)."""
 
     def __post_init__(self) -> None:
         def positive_int(name: str) -> None:
@@ -91,11 +100,14 @@ class PlannerSettings:
             positive_int(n)
         if isinstance(self.growth_steps, bool) or not isinstance(self.growth_steps, int) or self.growth_steps < 0:
             raise SettingsError(f"growth_steps must be a non-negative integer, got {self.growth_steps!r}")
-        for n in ("tau", "morse_eps", "persistence", "query_time_limit"):
+        for n in ("tau", "morse_eps", "persistence", "query_time_limit", "fallback_range", "detour_penalty"):
             nonneg(n)
         nonneg("morse_k")
         for n in ("resolution", "fallback_time_limit"):
             nonneg(n, strict=True)
+        nonneg("cost_bound")
+        if self.cost_bound < 1:
+            raise SettingsError(f"cost_bound must be a number >= 1, got {self.cost_bound!r}")
         if self.fallback_planner not in FALLBACK_PLANNERS:
             raise SettingsError(
                 f"unknown fallback_planner {self.fallback_planner!r}; valid planners: {', '.join(FALLBACK_PLANNERS)}"

@@ -4,6 +4,7 @@
 >>> planner.rank(start, goal)          # roadmap, topology, diverse paths, Algorithm 1
 >>> planner.apply([LockJoint("joint2", 0.3), AddObstacle(...)])
 >>> result = planner.recover()         # Algorithm 2, valid in the changed C-space
+>>> planner.reference                  # the path the robot follows: result.path now
 
 The planner never imports rclpy; the ROS node and the CLI drive it.
 """
@@ -20,7 +21,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
-from mpv_planner.model.changes import Change, apply_changes
+from mpv_planner.model.changes import Change, SetGoal, apply_changes, changed_goal
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import PlanningError, RoadmapError
 from mpv_planner.model.robot import RobotModel
@@ -110,6 +111,12 @@ class MPVPlanner:
         roadmap: the roadmap after :meth:`rank`.
         ranked: ranked paths (Algorithm 1) after :meth:`rank`.
         time_limit: query time limit in force [s], or None.
+        reference: the active path (full configurations): the top-ranked path after
+            :meth:`rank`, then the path of the last successful :meth:`recover`; recovery
+            keeps as much of it as the changed C-space allows. Assign a path to make it
+            the active one (e.g. a trajectory executed from elsewhere).
+        query_goal: the goal recovery plans to: the ranking goal with every
+            :class:`SetGoal` applied since.
     """
 
     def __init__(
@@ -132,6 +139,8 @@ class MPVPlanner:
         self.rank_result: RankResult | None = None
         self.start: np.ndarray | None = None
         self.goal: np.ndarray | None = None
+        self.reference: np.ndarray | None = None
+        self.query_goal: np.ndarray | None = None
         self._rank_world = self.world.copy()
         self._rank_cspace = self.cspace.copy()
 
@@ -263,6 +272,8 @@ class MPVPlanner:
         self.ranked = ranked
         self.ranked_set = RankedSet(paths, [path_edges(p.tolist(), lookup) for p in paths], int(ranked.n_nodes[0]))
         self.start, self.goal = start, goal
+        self.reference = roadmap.nodes[paths[0]].copy()
+        self.query_goal = goal.copy()
         self._rank_world = self.world.copy()
         self._rank_cspace = self.cspace.copy()
         roadmap.reset_marks(valid=True)
@@ -278,13 +289,13 @@ class MPVPlanner:
         Raises:
             PlanningError: before :meth:`rank`.
         """
-        self._require_ranking()
-        return self.roadmap.nodes[self.ranked_set.paths[0]]
+        roadmap, ranked_set, _, _ = self._require_ranking()
+        return roadmap.nodes[ranked_set.paths[0]]
 
     def ranked_configurations(self) -> list[np.ndarray]:
         """Every ranked path as full configurations, in rank order."""
-        self._require_ranking()
-        return [self.roadmap.nodes[p] for p in self.ranked_set.paths]
+        roadmap, ranked_set, _, _ = self._require_ranking()
+        return [roadmap.nodes[p] for p in ranked_set.paths]
 
     def _require_ranking(self) -> tuple[Roadmap, RankedSet, np.ndarray, np.ndarray]:
         """The roadmap, ranked set, start and goal of the ranking, or PlanningError."""
@@ -297,22 +308,28 @@ class MPVPlanner:
         """Apply C-space changes atomically (all or none).
 
         Args:
-            changes: one change or a sequence, applied in order.
+            changes: one change or a sequence, applied in order. A :class:`SetGoal`
+                changes :attr:`query_goal`.
             current: the robot's current full configuration (for locks without a value);
                 defaults to the ranking start.
 
         Raises:
             MpvError: (a subclass) for an invalid change; the planner is unchanged.
         """
-        if not isinstance(changes, (list, tuple)):
-            changes = [changes]
+        todo: list[Change] = list(changes) if isinstance(changes, (list, tuple)) else [changes]
         if current is None:
             current = self.start
-        applied = apply_changes(self.world, self.cspace, changes, current, self.time_limit)
+        applied = apply_changes(self.world, self.cspace, todo, current, self.time_limit)
+        if self.query_goal is not None and any(isinstance(c, SetGoal) for c in todo):
+            self.query_goal = changed_goal(self.query_goal, applied.cspace, todo)
         self._set_state(applied.world, applied.cspace, applied.time_limit)
 
     def reset(self) -> None:
-        """Return to the world and C-space the ranking was built in (no faults since)."""
+        """Return to the world, C-space and goal the ranking was built in (no faults since).
+
+        The active path (:attr:`reference`) stays: it is what the robot follows.
+        """
+        self.query_goal = None if self.goal is None else self.goal.copy()
         self._set_state(self._rank_world.copy(), self._rank_cspace.copy(), self.settings.query_time_limit or None)
 
     def _set_state(self, world: World, cspace: ConfigurationSpace, time_limit: float | None) -> None:
@@ -332,10 +349,13 @@ class MPVPlanner:
     ) -> RecoveryResult:
         """Algorithm 2 in the current C-space.
 
+        The reference is :attr:`reference` (the active path), cut at its point nearest
+        ``start``; a successful recovery becomes the new :attr:`reference`.
+
         Args:
             start: full start configuration (the robot's current one); default the
                 ranking start.
-            goal: full goal; default the ranking goal.
+            goal: full goal; default :attr:`query_goal`.
             census: also count the valid ranked paths (timed separately).
 
         Returns:
@@ -344,7 +364,10 @@ class MPVPlanner:
         Raises:
             PlanningError: before :meth:`rank`, or start/goal invalid in the current C-space.
         """
-        return self._recover(start, goal, self.checker, census=census, fallback=True)
+        result = self._recover(start, goal, self.checker, census=census, fallback=True)
+        if result.success:
+            self.reference = result.path.copy()
+        return result
 
     def census(
         self, start: np.ndarray | None = None, goal: np.ndarray | None = None, checker: CollisionChecker | None = None
@@ -353,7 +376,8 @@ class MPVPlanner:
 
         For status displays: the roadmap's marks make it quick after a recovery, and
         ``checker`` may be a wrapper of :attr:`checker` that interrupts the count (the
-        node's yields to new input). A fallback path is not counted (``failed``).
+        node's yields to new input). A fallback path is not counted (``failed``). It
+        leaves :attr:`reference` as it is.
 
         Raises:
             PlanningError: before :meth:`rank`, or start/goal invalid in the current C-space.
@@ -371,16 +395,22 @@ class MPVPlanner:
     ) -> RecoveryResult:
         roadmap, ranked_set, s0, g0 = self._require_ranking()
         s = self.settings
+        if goal is None:
+            goal = g0 if self.query_goal is None else self.query_goal
         return recover(
             roadmap,
             ranked_set,
             checker,
             s0 if start is None else start,
-            g0 if goal is None else goal,
+            goal,
+            reference=self.reference,
             time_limit=self.time_limit,
             connect_neighbours=s.connect_neighbours,
             fallback_planner=s.fallback_planner if fallback else None,
             fallback_time_limit=s.fallback_time_limit,
+            fallback_range=s.fallback_range,
+            detour_penalty=s.detour_penalty,
+            cost_bound=s.cost_bound,
             seed=s.seed,
             census=census,
         )

@@ -1,56 +1,74 @@
-"""Algorithm 2: recovery in a changed C-space from the ranked paths.
+"""Algorithm 2 with minimal violation: repair the path the robot follows only where it breaks.
 
-Order of work, cheapest first:
+Order of work:
 
-1. **ranked**: project every ranked path into the changed C-space (locked joints held
-   at their values, Eq. 1), walk them in rank order and validate each lazily and in
-   batch (nodes first, then edges; marks are shared across paths so nothing is
-   checked twice), stop at the first valid one, and connect the projected start S_a
-   and goal S_b to its nearest reachable vertices with valid straight motions;
-2. **repaired**: when every ranked path is invalid, a lazy shortest path through the
-   whole roadmap with the invalid marks masked, edges weighted by their length in the
-   changed C-space (each candidate validated in batches, newly found invalid nodes and
-   edges masked, search repeated; start and goal attachments offered nearest first);
-3. **fallback**: a complete planner from OMPL in the reduced C-space, within the query
-   time limit.
+1. **reference**: the active path (the top-ranked path, or the last path a recovery
+   returned) is projected into the changed C-space with the locked joints held (Eq. 1)
+   and, when the query starts from the robot's current state, cut at the point of it
+   nearest that state (:mod:`mpv_planner.planning.reference`);
+2. **violation**: every state and motion of the reference is checked once, in batches,
+   at the checker's resolution and at the midpoints between those states; when none is
+   invalid the reference is the recovery (method ``kept``);
+3. **candidates**: the reference with each invalid stretch replaced by a detour close to
+   it (``local``, :mod:`mpv_planner.planning.local_repair`); the first ranked path that
+   survives the change (``ranked``; projected, validated lazily in batches, nodes
+   first, joined to S_a and S_b by valid straight motions); and the shortest path
+   through the roadmap with the invalid marks masked (``repaired``; searched only when
+   it could be within the cost bound). Marks are shared by all three;
+4. **choice**: among the candidates whose cost is at most ``cost_bound`` times the
+   cheapest, the one with the smallest deviation (symmetric Hausdorff distance) from
+   the reference (:mod:`mpv_planner.planning.selection`);
+5. **fallback**: when there is no candidate, a complete planner from OMPL in the reduced
+   C-space, its range scaled to the checker's resolution, within the query time limit.
 
-Motions are checked coarse-to-fine in batches; a ranked or repaired path gets a final
-check at twice the checker's resolution (the midpoints between the states already
-checked), so it stays valid when re-checked at half the resolution. Every returned
-path is re-checked in the changed C-space; a path that fails that check is never
-returned (method ``failed``).
+What is checked before a path is returned: every state of the path, and every motion
+between consecutive states at states at most ``resolution`` apart and at the midpoints
+between them (``kept``, ``local``, ``ranked``, ``repaired``: each motion when it was
+first validated, then every state again at the end); a ``fallback`` path with
+:meth:`CollisionChecker.path_valid` (every motion at ``resolution``) plus the midpoints.
+Locked joints are held at their values in every state. A path that fails the final
+check is never returned (method ``failed``).
 """
 
 from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
-from mpv_planner.kernels import cheapest_motions
-from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import PlanningError
 from mpv_planner.model.jsonable import jsonable
-from mpv_planner.planning.graph import arcs, arcs_indptr, masked_shortest_paths
-from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap
+from mpv_planner.planning.diverse import discrete_frechet
+from mpv_planner.planning.local_repair import local_repair, node_offsets
+from mpv_planner.planning.metrics import densify, hausdorff
+from mpv_planner.planning.reference import Reference, check_reference, make_reference
+from mpv_planner.planning.repair import Query, lazy_route
+from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
+from mpv_planner.planning.selection import Candidate, choose
 
 if TYPE_CHECKING:
     from mpv_planner.planning.planner import MPVPlanner
 
-METHODS = ("ranked", "repaired", "fallback", "failed")
+METHODS = ("kept", "local", "ranked", "repaired", "fallback", "failed")
 """Possible values of :attr:`RecoveryResult.method`."""
+
+_FALLBACK_RANGE_STEPS = 10
+"""Fallback range when not set: this many checker resolutions (one motion check of the
+tree is then about this many states, whatever the dimension)."""
 
 
 @dataclass(frozen=True)
 class RecoveryResult:
-    """Outcome of one recovery query (the fields of the DESIGN §6 JSON)."""
+    """Outcome of one recovery query (the fields of the JSON contract, ``docs/design.md``)."""
 
     method: str
-    """``ranked``, ``repaired``, ``fallback`` or ``failed``."""
+    """``kept`` (the reference is valid), ``local`` (the reference with detours around its
+    invalid stretches), ``ranked`` (a surviving ranked path), ``repaired`` (the shortest
+    path through the roadmap), ``fallback`` (the OMPL planner) or ``failed``."""
     reason: str
     """Why this method was used (or why recovery failed)."""
     path: np.ndarray
@@ -64,13 +82,13 @@ class RecoveryResult:
     nodes: int
     """Configurations in the path."""
     reconfigurations: int
-    """|nodes(p')| - |nodes(p)|: path nodes beyond those of the initial path."""
+    """Definition 1: |nodes(p')| - |nodes(p)|, p the reference (from the query start)."""
     ranked_paths: int
     """Size of the ranked set, n."""
     valid_paths: int
     """Ranked paths valid in the changed C-space (n - t); -1 when not counted."""
     path_rank: int
-    """Rank (0-based) of the ranked path used; -1 for other methods."""
+    """Rank (0-based) of the ranked path used (``ranked`` only); -1 for other methods."""
     time_s: float
     """Wall time of the query up to the returned path [s]."""
     checks: int
@@ -84,7 +102,26 @@ class RecoveryResult:
     census_time_s: float = 0.0
     """Time spent counting valid ranked paths after the path was found [s]."""
     attempts: int = 0
-    """Ranked paths examined (ranked), searches made (repaired)."""
+    """Ranked paths examined and lazy roadmap searches made."""
+    deviation: float = math.nan
+    """Symmetric Hausdorff distance between the path and the reference, both densified
+    at the checker's resolution [rad]; NaN when failed."""
+    frechet: float = math.nan
+    """Discrete Fréchet distance between the same densified paths [rad]; NaN when failed."""
+    kept_fraction: float = math.nan
+    """Share of the reference's states (from its nearest point on) that the path keeps."""
+    violated_stretches: int = -1
+    """Maximal invalid stretches of the reference in the changed C-space."""
+    violated_states: int = -1
+    """Reference states invalid in the changed C-space (|Q'| of Definition 1)."""
+    candidates: tuple[dict[str, Any], ...] = ()
+    """Every candidate offered to the choice: name, cost [rad], deviation [rad], rank and
+    whether it was within the cost bound; empty for ``kept`` and ``fallback``."""
+    margin: float = math.nan
+    """How much closer to the reference the chosen candidate is than the next one within
+    the cost bound [rad]; inf when it was the only one, NaN without a choice."""
+    reference: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    """(k, n) the reference the deviation is measured against (full configurations)."""
 
     @property
     def success(self) -> bool:
@@ -140,6 +177,13 @@ class RecoveryResult:
                 "checks": int(self.checks),
                 "mpv_bound": float(self.mpv_bound),
                 "feasible": bool(self.feasible),
+                "deviation": float(self.deviation),
+                "frechet": float(self.frechet),
+                "kept_fraction": float(self.kept_fraction),
+                "violated_stretches": int(self.violated_stretches),
+                "violated_states": int(self.violated_states),
+                "candidates": [dict(c) for c in self.candidates],
+                "margin": float(self.margin),
             }
         )
 
@@ -166,24 +210,7 @@ class RankedSet:
         return len(self.paths)
 
 
-@dataclass
-class _Query:
-    roadmap: Roadmap
-    checker: CollisionChecker
-    cspace: ConfigurationSpace
-    Sa: np.ndarray
-    Sb: np.ndarray
-    connect: int
-    deadline: float
-    t0: float
-    checks0: int
-    attempts: int = 0
-
-    def expired(self) -> bool:
-        return time.perf_counter() > self.deadline
-
-
-def _attach(q: _Query, x: np.ndarray, cand: np.ndarray) -> int | None:
+def _attach(q: Query, x: np.ndarray, cand: np.ndarray) -> int | None:
     """Index into ``cand`` of the nearest candidate vertex reachable from ``x`` by a valid motion."""
     rm, cs = q.roadmap, q.cspace
     P = cs.constrain(rm.nodes[cand])
@@ -197,7 +224,7 @@ def _attach(q: _Query, x: np.ndarray, cand: np.ndarray) -> int | None:
     return int(order[hit[0]]) if hit.size else None
 
 
-def _with_ends(q: _Query, core: np.ndarray) -> np.ndarray:
+def _with_ends(q: Query, core: np.ndarray) -> np.ndarray:
     """[S_a] + core + [S_b], leaving out an end that ``core`` already starts or ends at."""
     parts = [core]
     if q.cspace.distance(core[0], q.Sa) >= 1e-12:
@@ -207,7 +234,7 @@ def _with_ends(q: _Query, core: np.ndarray) -> np.ndarray:
     return np.vstack(parts)
 
 
-def _assemble(q: _Query, node_path: np.ndarray, edge_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+def _assemble(q: Query, node_path: np.ndarray, edge_ids: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     """[S_a] + path[ia..ib] + [S_b] for the nearest reachable attachment vertices.
 
     Returns:
@@ -227,7 +254,7 @@ def _assemble(q: _Query, node_path: np.ndarray, edge_ids: np.ndarray) -> tuple[n
     return _with_ends(q, core), np.concatenate([head, np.asarray(edge_ids)[ia:ib], tail]).astype(np.int64)
 
 
-def _verified(q: _Query, path: np.ndarray, segment_edges: np.ndarray) -> bool:
+def _verified(q: Query, path: np.ndarray, segment_edges: np.ndarray) -> bool:
     """Final check of a found path at twice the checker's resolution (the midpoints
     between the states already checked); roadmap edges that fail it are marked invalid
     so the search does not offer them again.
@@ -240,7 +267,21 @@ def _verified(q: _Query, path: np.ndarray, segment_edges: np.ndarray) -> bool:
     return bool(ok.all())
 
 
-def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, str]:
+def _after_travelled(p: np.ndarray, e: np.ndarray, travelled: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The part of a ranked path after the last node it shares with the travelled part."""
+    hit = np.flatnonzero(np.isin(p, travelled))
+    if hit.size == 0:
+        return p, e
+    cut = int(hit[-1]) + 1
+    return p[cut:], e[cut:]
+
+
+def _try_ranked(q: Query, ranked: RankedSet, travelled: np.ndarray) -> tuple[np.ndarray | None, int, str]:
+    """The first ranked path valid in the changed C-space, joined to S_a and S_b.
+
+    A ranked path is used only after the last node it shares with the travelled part
+    of the reference, so it never leads the robot back over it.
+    """
     rm = q.roadmap
     n = len(ranked)
     start, group = 0, 1
@@ -251,10 +292,13 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
         # survives), then all the others in one batch: a batch has a fixed cost that
         # dominates a few paths' nodes
         stop = min(n, start + group)
-        rm.mark_nodes(q.checker, q.cspace, np.concatenate(ranked.paths[start:stop]))
+        parts = [_after_travelled(ranked.paths[r], ranked.edge_ids[r], travelled) for r in range(start, stop)]
+        rm.mark_nodes(q.checker, q.cspace, np.concatenate([p for p, _ in parts]))
         for rank in range(start, stop):
-            p, e = ranked.paths[rank], ranked.edge_ids[rank]
+            p, e = parts[rank - start]
             q.attempts += 1
+            if p.size == 0:
+                continue
             if np.any(rm.node_mark[p] != VALID) or np.any(rm.edge_mark[e] == INVALID):
                 continue
             if not rm.mark_edges(q.checker, q.cspace, e, stop_at_first_invalid=True).all():
@@ -266,191 +310,7 @@ def _try_ranked(q: _Query, ranked: RankedSet) -> tuple[np.ndarray | None, int, s
     return None, -1, f"all {n} ranked paths are invalid in the changed C-space"
 
 
-_LOOKAHEAD_NODES = 32
-"""Unknown nodes in the first repair node batch (later ones double): those on the
-shortest paths through them."""
-_LOOKAHEAD_EDGES = 4
-"""Unknown motions checked per repair batch: those on the shortest paths through them."""
-_LOOKAHEAD_ATTACH = 4
-"""Start or goal attachments checked per repair batch once one on the path is unknown."""
-_SEARCH_SLACK = 0.2
-"""How far past the shortest path's length the guided search of a repair round keeps
-exact distances [relative]: the lookahead ranks motions by the paths through them."""
-_ATTACH_CANDIDATES = 200
-"""Nearest usable nodes offered as attachments of the start and the goal (checked lazily)."""
-
-
-def _try_repair(q: _Query, max_searches: int = 500) -> tuple[np.ndarray | None, str]:
-    """Lazy shortest path through the whole roadmap in the changed C-space, in batches.
-
-    The graph is the roadmap with its edges weighted by their length in the changed
-    C-space (projected ends), plus the projected start S_a and goal S_b joined to
-    their nearest usable nodes by candidate straight motions, offered nearest first in
-    a window that doubles whenever the graph is disconnected. Each round takes the
-    shortest path over everything not known to be invalid (LazyPRM). When it has
-    unknown nodes, one batch checks the unknown nodes with the smallest
-    ``d(S_a, x) + d(x, S_b)`` (the shortest paths through them: the nodes the next
-    searches would reach for), batches doubling from ``_LOOKAHEAD_NODES``;
-    when its nodes are valid but motions are unknown, one batch checks its unknown
-    motions and the few with the next smallest ``d(S_a, u) + |uv| + d(v, S_b)``. A
-    path all of whose nodes and motions are valid gets the final check at twice the
-    resolution (:meth:`CollisionChecker.midpoints_valid`) and is returned. Failures
-    are masked and the search repeats; roadmap marks stay for later queries.
-
-    Notes:
-        One compiled search from S_a over the masks in place per round, O(E log N)
-        at worst, and one full Dijkstra from S_b per attachment window: its field
-        ranks the lookahead and guides the rounds' searches (A*, settling only the
-        paths within ``_SEARCH_SLACK`` of the shortest). Batching the lookahead makes
-        the number of checker calls (each with a fixed cost) a few instead of one per
-        search, at the price of some checks off the final path; a motion a round
-        leaves unfinished keeps how far its coarse-to-fine check got, so no state of
-        a motion is checked twice.
-    """
-    rm, cs = q.roadmap, q.cspace
-    N, E = rm.n_nodes, rm.n_edges
-    P = cs.constrain(rm.nodes)
-    # out of a cut range is invalid without a collision check: such nodes are never
-    # searched through, attached to or offered to the lookahead
-    rm.mark_out_of_bounds(cs)
-    usable = np.flatnonzero(rm.node_mark != INVALID)
-    if usable.size == 0:
-        return None, "every roadmap node is invalid in the changed C-space"
-    # attachment candidates: many, since they are checked lazily in distance order; near
-    # a held arm the nearest nodes are often unreachable by a straight motion
-    m = max(3 * q.connect, _ATTACH_CANDIDATES)
-
-    def nearest(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        d = cs.distance(P[usable], x)
-        order = np.argsort(d, kind="stable")[:m]
-        return usable[order], d[order]
-
-    a_nodes, a_d = nearest(q.Sa)
-    b_nodes, b_d = nearest(q.Sb)
-    va, vb = N, N + 1
-    # the motions of the graph: roadmap edges, then the S_a and S_b attachments; only
-    # roadmap edges keep their marks beyond this query
-    ends = np.vstack(
-        [rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1), np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]
-    ).astype(np.int64)
-    # lengths in the changed C-space: with joints locked an edge can be much shorter
-    # than it was, and the repaired path should be short in the reduced space
-    lengths = cs.distance(P[rm.edges[:, 0]], P[rm.edges[:, 1]]) if E else np.zeros(0)
-    weights = np.concatenate([lengths, a_d, b_d])
-    skeleton = arcs(N + 2, ends, np.maximum(weights, 1e-12))
-    tail, head = np.ascontiguousarray(ends[:, 0]), np.ascontiguousarray(ends[:, 1])
-    X = np.vstack([P, q.Sa[None], q.Sb[None]])  # configuration of every graph vertex
-    node_mark = np.concatenate([rm.node_mark, [VALID, VALID]]).astype(rm.node_mark.dtype)
-    motion_mark = np.concatenate(
-        [rm.edge_mark, np.full(a_nodes.size + b_nodes.size, UNKNOWN, dtype=rm.edge_mark.dtype)]
-    )
-    # how far each unfinished motion's coarse-to-fine check got: a motion left
-    # unfinished by one round resumes there in the next instead of starting over
-    motion_verified = np.zeros(len(ends), dtype=np.int64)
-    # motion id of an arc (u, v): the skeleton's arcs are sorted by (tail, head)
-    arc_key = skeleton.tail * (N + 2) + skeleton.head
-
-    indptr = arcs_indptr(skeleton)
-
-    def distances(source: int, toward_b: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-        return masked_shortest_paths(
-            skeleton,
-            source,
-            node_mark != INVALID,
-            (motion_mark != INVALID) & offered,
-            indptr,
-            None if toward_b is None else vb,
-            toward_b,
-            _SEARCH_SLACK,
-        )
-
-    # attachments are offered nearest first, in a window that widens only when the
-    # graph is disconnected: far attachments are straight-line shortcuts that the search
-    # would otherwise try (and usually fail) before any path through the roadmap
-    window = 3 * q.connect
-    offered = np.ones(len(ends), dtype=bool)
-
-    def offer(w: int) -> None:
-        offered[E:] = False
-        offered[E : E + min(w, a_nodes.size)] = True
-        offered[E + a_nodes.size : E + a_nodes.size + min(w, b_nodes.size)] = True
-
-    offer(window)
-    node_batch = _LOOKAHEAD_NODES
-    # distances to S_b only rank the lookahead: the field computed once per attachment
-    # window is a lower bound of the current one (marks only remove edges), ranks as
-    # well in measurements, and saves a Dijkstra run per round
-    db = None
-    for _ in range(max_searches):
-        if q.expired():
-            return None, "query time limit reached while repairing through the roadmap"
-        q.attempts += 1
-        # guided by the distance field from S_b once there is one (A*: a field of the
-        # same window is a consistent lower bound, since marks only remove edges); it
-        # settles the near-shortest paths, which is all the path and the lookahead use
-        da, pred = distances(va, db)
-        if not np.isfinite(da[vb]):
-            if window >= max(a_nodes.size, b_nodes.size):
-                return None, "the roadmap is disconnected in the changed C-space"
-            window *= 2
-            offer(window)
-            db = None
-            continue
-        sp = [vb]
-        while sp[-1] != va:
-            sp.append(int(pred[sp[-1]]))
-        sp.reverse()
-        sp_nodes = np.array(sp, dtype=np.int64)
-        sp_motions = skeleton.edge_id[np.searchsorted(arc_key, sp_nodes[:-1] * (N + 2) + sp_nodes[1:])]
-        unknown_nodes = sp_nodes[node_mark[sp_nodes] == UNKNOWN]
-        unknown_motions = sp_motions[motion_mark[sp_motions] == UNKNOWN]
-        if unknown_nodes.size == 0 and unknown_motions.size == 0:
-            # the final check at twice the resolution, motion by motion of the graph path
-            fine = q.checker.midpoints_valid(X[sp_nodes[:-1]], X[sp_nodes[1:]])
-            if not fine.all():
-                bad = sp_motions[~fine]
-                motion_mark[bad] = INVALID
-                rm.edge_mark[bad[bad < E]] = INVALID
-                continue
-            return _with_ends(q, P[sp_nodes[1:-1]]), "repaired through the roadmap with invalid nodes and edges masked"
-        if db is None:
-            db = distances(vb)[0]
-        if unknown_nodes.size:
-            f = da + db
-            pool = np.flatnonzero((node_mark == UNKNOWN) & np.isfinite(f))
-            # batches grow geometrically: O(log N) calls however many nodes turn out
-            # invalid, at most twice the checks of the last batch
-            size = max(node_batch, 2 * unknown_nodes.size)
-            node_batch *= 2
-            pick = pool[np.argsort(f[pool], kind="stable")[:size]]
-            batch = np.union1d(pick, unknown_nodes)
-            rm.mark_nodes(q.checker, cs, batch)
-            node_mark[batch] = rm.node_mark[batch]
-            continue
-        # the few cheapest unknown motions, in one compiled pass over all of them
-        field = (da, db, tail, head, weights, (motion_mark == UNKNOWN) & offered, node_mark == VALID)
-        pick = [cheapest_motions(*field, 0, len(ends), max(_LOOKAHEAD_EDGES, unknown_motions.size)), unknown_motions]
-        # an unknown attachment on the path: its end's next candidates in the same batch
-        # (when the nearest fail, many usually do)
-        for lo, hi in ((E, E + a_nodes.size), (E + a_nodes.size, len(ends))):
-            if np.any((unknown_motions >= lo) & (unknown_motions < hi)):
-                pick.append(cheapest_motions(*field, lo, hi, _LOOKAHEAD_ATTACH))
-        batch = np.unique(np.concatenate(pick))
-        # all or nothing for the path: stop at the first round that breaks a motion
-        # (the lookahead's unfinished motions stay unknown, with their progress kept)
-        progress = motion_verified[batch]
-        ok, decided = q.checker.motions_status(
-            X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True, stop_at_first_invalid=True, verified=progress
-        )
-        motion_verified[batch] = progress
-        batch, ok = batch[decided], ok[decided]
-        motion_mark[batch] = np.where(ok, VALID, INVALID)
-        roadmap_part = batch < E
-        rm.edge_mark[batch[roadmap_part]] = motion_mark[batch[roadmap_part]]
-    return None, f"no valid roadmap path after {max_searches} lazy searches"
-
-
-def _census(q: _Query, ranked: RankedSet) -> tuple[int, int]:
+def _census(q: Query, ranked: RankedSet) -> tuple[int, int]:
     """(valid paths, valid distinct nodes) of the ranked set in the changed C-space, batched."""
     rm = q.roadmap
     allp = np.unique(np.concatenate(ranked.paths)) if len(ranked) else np.zeros(0, dtype=int)
@@ -466,6 +326,30 @@ def _census(q: _Query, ranked: RankedSet) -> tuple[int, int]:
     return valid, int(node_ok[allp].sum())
 
 
+def _deviation(checker: CollisionChecker, path: np.ndarray, ref: Reference) -> float:
+    """Symmetric Hausdorff distance of ``path`` to the rest of the reference, densified at the resolution."""
+    cs = checker.cspace
+    return hausdorff(path, ref.rest, distance=cs.distance, resolution=checker.resolution, interpolate=cs.interpolate)
+
+
+def _kept_fraction(cs: Any, path: np.ndarray, ref: Reference) -> float:
+    """Share of the reference's remaining vertices that ``path`` passes through."""
+    if len(ref.rest) == 0 or len(path) == 0:
+        return math.nan
+    d = np.stack([cs.distance(path, y) for y in ref.rest])
+    return float((d.min(axis=1) < 1e-9).mean())
+
+
+def _fallback_range(checker: CollisionChecker, setting: float) -> float:
+    """Tree extension length of the fallback [rad]: the setting, or a few checker steps
+    (never more than OMPL's default of a fifth of the reduced space's diagonal)."""
+    if setting > 0:
+        return float(setting)
+    lo, hi = checker.cspace.reduced_bounds
+    extent = float(np.linalg.norm(hi - lo)) if len(lo) else 1.0
+    return float(min(_FALLBACK_RANGE_STEPS * checker.resolution, 0.2 * extent)) or checker.resolution
+
+
 def recover(
     roadmap: Roadmap,
     ranked: RankedSet,
@@ -473,14 +357,19 @@ def recover(
     start: np.ndarray,
     goal: np.ndarray,
     *,
+    reference: np.ndarray | None = None,
     time_limit: float | None = None,
     connect_neighbours: int = 10,
     fallback_planner: str | None = "RRTConnect",
     fallback_time_limit: float = 5.0,
+    fallback_range: float = 0.0,
+    detour_penalty: float = 2.0,
+    cost_bound: float = 1.5,
     seed: int = 1,
     census: bool = True,
 ) -> RecoveryResult:
-    """Algorithm 2: a valid path from ``start`` to ``goal`` in the checker's (changed) C-space.
+    """Algorithm 2 with minimal violation: a valid path from ``start`` to ``goal`` in the
+    checker's (changed) C-space, as close to the reference as the cost bound allows.
 
     Args:
         roadmap: the roadmap; its marks must belong to the checker's C-space (reset them
@@ -488,10 +377,16 @@ def recover(
         ranked: the ranked paths (Algorithm 1).
         checker: collision checker of the changed C-space.
         start, goal: full configurations; projected (locked joints set to their values).
+        reference: (L, n) the path the robot follows (full configurations); None for the
+            top-ranked path. Cut at its point nearest ``start``.
         time_limit: wall-clock limit of the whole query [s]; None for none.
         connect_neighbours: path vertices tried when connecting S_a and S_b.
         fallback_planner: OMPL planner name, or None for no fallback.
         fallback_time_limit: budget of the fallback planner [s] (capped by the time limit).
+        fallback_range: tree extension length of the fallback [rad]; 0 for
+            ``_FALLBACK_RANGE_STEPS`` checker resolutions.
+        detour_penalty: weight of the distance from the reference in the detour search [1/rad].
+        cost_bound: the choice keeps candidates costing at most this times the cheapest (>= 1).
         seed: seed of the fallback planner.
         census: after the path is found, count the valid ranked paths for ``valid_paths``,
             ``feasible`` and Theorem 1 (timed separately, in ``census_time_s``).
@@ -504,9 +399,12 @@ def recover(
         PlanningError: the projected start or goal is invalid in the changed C-space.
 
     Notes:
-        Ranked stage: O(sum over examined paths of their states), batched per path;
-        usually only the first valid path is checked. Repair: lazy Dijkstra,
-        O(E log N) per search. Paper: Algorithm 2 and Theorem 1.
+        Reference check: O(states of the reference) in three batches. Local repair: one
+        lazy search per invalid stretch (more when its re-join points widen), A* over
+        the roadmap, O(E log N) per round. Ranked stage: O(sum over examined paths of
+        their states), usually only the first valid path. Global repair: the same lazy
+        search from S_a to S_b, stopped once its lower bound leaves the cost bound.
+        Paper: Definition 1, Algorithm 2 and Theorem 1.
     """
     t0 = time.perf_counter()
     cs = checker.cspace
@@ -518,34 +416,77 @@ def recover(
         if not ok:
             raise PlanningError(f"{what} is invalid in the changed C-space: {checker.explain(x)}")
     deadline = t0 + time_limit if time_limit else math.inf
-    q = _Query(roadmap, checker, cs, Sa, Sb, max(1, int(connect_neighbours)), deadline, t0, checks0)
-
-    path, rank, reason = _try_ranked(q, ranked)
-    method = "ranked" if path is not None else None
-    if path is None:
-        path, why = _try_repair(q)
-        reason = f"{reason}; {why}"
-        method = "repaired" if path is not None else None
+    q = Query(roadmap, checker, cs, Sa, Sb, max(1, int(connect_neighbours)), deadline)
+    active = roadmap.nodes[ranked.paths[0]] if reference is None else np.asarray(reference, dtype=float)
+    ref = make_reference(cs, active, Sa, Sb, q.P)
+    violation = check_reference(checker, roadmap, ref)
+    path: np.ndarray | None = None
+    method, rank, reason = "failed", -1, ""
+    summaries: tuple[dict[str, Any], ...] = ()
+    margin = math.nan
+    deviation = math.nan
+    if not violation.stretches:
+        path, method = ref.states, "kept"
+        reason = "the reference is valid in the changed C-space"
+    else:
+        reason = f"{len(violation.stretches)} invalid stretch(es) of the reference ({violation.violated_states} states)"
+        allowed = np.ones(roadmap.n_nodes, dtype=bool)
+        allowed[ref.travelled_nodes] = False
+        cands: list[Candidate] = []
+        notes: list[str] = []
+        local, why, _ = local_repair(
+            q, ref, violation, penalty=detour_penalty, offsets=node_offsets(q, ref), allowed=allowed
+        )
+        notes.append(f"local: {why}")
+        if local is not None:
+            cands.append(Candidate("local", local, cs.path_length(local), _deviation(checker, local, ref)))
+        if not q.expired():
+            rp, rrank, why = _try_ranked(q, ranked, ref.travelled_nodes)
+            notes.append(f"ranked: {why}")
+            if rp is not None:
+                cands.append(Candidate("ranked", rp, cs.path_length(rp), _deviation(checker, rp, ref), rrank))
+        if not q.expired():
+            # the shortest path matters only when it can be within the bound of the others
+            cap = cost_bound * min(c.cost for c in cands) if cands else math.inf
+            gp, why = lazy_route(q, Sa, Sb, allowed=allowed, cost_cap=cap)
+            notes.append(f"repaired: {why}")
+            if gp is not None:
+                cands.append(Candidate("repaired", gp, cs.path_length(gp), _deviation(checker, gp, ref)))
+        if cands:
+            best, margin = choose(cands, cost_bound)
+            win = cands[best]
+            path, method, rank, deviation = win.path, win.name, win.rank, win.deviation
+            cheapest = min(c.cost for c in cands)
+            summaries = tuple(c.summary(cheapest, cost_bound) for c in cands)
+            listing = ", ".join(f"{c.name} (cost {c.cost:.3f}, deviation {c.deviation:.3f})" for c in cands)
+            reason = f"{reason}; {'; '.join(notes)}; chose {win.name} of {listing}"
+        else:
+            reason = f"{reason}; {'; '.join(notes)}"
     if path is None and fallback_planner:
         remaining = deadline - time.perf_counter()
         budget = min(fallback_time_limit, remaining) if math.isfinite(remaining) else fallback_time_limit
         if budget > 0:
             from mpv_planner.baselines.ompl_bridge import plan
 
-            res = plan(checker, Sa, Sb, planner=fallback_planner, time_limit=budget, seed=seed)
-            if res.success:
+            step = _fallback_range(checker, fallback_range)
+            res = plan(checker, Sa, Sb, planner=fallback_planner, time_limit=budget, seed=seed, range=step)
+            if res.success and bool(checker.midpoints_valid(res.path[:-1], res.path[1:]).all()):
                 path, method = res.path, "fallback"
-                reason = f"{reason}; {fallback_planner} found a path in the reduced C-space"
+                reason = f"{reason}; {fallback_planner} (range {step:.3f} rad) found a path in the reduced C-space"
+            elif res.success:
+                reason = f"{reason}; the {fallback_planner} path failed the check at the midpoints"
             else:
-                reason = f"{reason}; {fallback_planner}: {res.status}"
+                reason = f"{reason}; {fallback_planner} (range {step:.3f} rad): {res.status}"
         else:
             reason = f"{reason}; no time left for the fallback planner"
     verified = path is not None and (
-        checker.are_valid(path).all() if method in ("ranked", "repaired") else checker.path_valid(path)
+        checker.are_valid(path).all() if method != "fallback" else checker.path_valid(path)
     )
     if path is not None and not verified:
         reason = f"{reason}; the {method} path failed the final validity check"
-        path, method = None, None
+        path, method = None, "failed"
+    if path is not None and math.isnan(deviation):
+        deviation = _deviation(checker, path, ref)
     elapsed = time.perf_counter() - t0
     checks = checker.stats.states - checks0
 
@@ -562,6 +503,14 @@ def recover(
     r = max(len(path) - 2, 1) if len(path) else 1
     logb = theorem1_log_bound(m_valid, r) if m_valid else -math.inf
     bound = math.exp(logb) if math.isfinite(logb) else 0.0
+    frechet = math.nan
+    if len(path):
+        res_ = checker.resolution
+        frechet = discrete_frechet(
+            densify(path, res_, cs.distance, cs.interpolate),
+            densify(ref.rest, res_, cs.distance, cs.interpolate),
+            cs.distance,
+        )
     return RecoveryResult(
         method=method,
         reason=reason,
@@ -570,7 +519,7 @@ def recover(
         joint_names=cs.free_joints,
         cost=cs.path_length(path) if len(path) else math.inf,
         nodes=len(path),
-        reconfigurations=len(path) - ranked.initial_nodes if len(path) else 0,
+        reconfigurations=len(path) - len(ref.states) if len(path) else 0,
         ranked_paths=n,
         valid_paths=valid,
         path_rank=rank if method == "ranked" else -1,
@@ -581,4 +530,12 @@ def recover(
         feasible=bool(feasible),
         census_time_s=census_t,
         attempts=q.attempts,
+        deviation=deviation if len(path) else math.nan,
+        frechet=frechet,
+        kept_fraction=_kept_fraction(cs, path, ref),
+        violated_stretches=len(violation.stretches),
+        violated_states=violation.violated_states,
+        candidates=summaries,
+        margin=margin,
+        reference=ref.rest,
     )

@@ -1,0 +1,175 @@
+"""Local repair: the reference with each invalid stretch replaced by a detour close to it.
+
+For each invalid stretch of the reference (:class:`~mpv_planner.planning.reference.Violation`)
+a detour is searched through the roadmap from the last valid reference state before
+the stretch to the first valid one after it (:func:`~mpv_planner.planning.repair.lazy_route`,
+edges weighted by their length plus a penalty for their distance from the reference).
+When no detour exists, the re-join points are widened along the reference (1, 2, 4, ...
+states each way, merging with neighbouring stretches) until one does or the whole
+reference has been replaced. The rest of the reference is kept as it is.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline
+from mpv_planner.planning.repair import Query, lazy_route
+
+_BEND_SAMPLES = 24
+"""Offset directions tried per bend radius (each as a single via state and as a shifted copy
+of the stretch: 2 x this many candidate detours per radius, checked in one batch)."""
+_BEND_LEVELS = 6
+"""Bend radii tried after 0: 2, 4, 8, ... checker resolutions, this many."""
+
+
+def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | None:
+    """The reference between states ``a`` and ``b`` bent off its obstacle, or None.
+
+    The states strictly between ``a`` and ``b`` (or the midpoint of the stretch when
+    there are none) are clamped into the changed bounds, then shifted together by an
+    offset in the free joints of growing radius (0, then 2, 4, ... checker
+    resolutions); each offset also gives the single via state ``midpoint + offset``.
+    Every state is checked, then every motion at the resolution and at the midpoints,
+    in one batch per radius: the smallest radius with a valid detour wins, the
+    shortest detour within it.
+    """
+    cs, chk = q.cspace, q.checker
+    free = cs.free_index
+    rng = np.random.default_rng(seed)
+    lo, hi = cs.bounds()
+    margin = 1e-6
+    ya, yb = Y[a], Y[b]
+    core = Y[a + 1 : b] if b - a > 1 else cs.interpolate(ya, yb, 0.5)[None]
+    core = np.clip(core, lo + margin, np.maximum(hi - margin, lo + margin))
+    core = cs.constrain(core)
+    mid = cs.interpolate(ya, yb, 0.5)
+    for level in range(_BEND_LEVELS + 1):
+        if q.expired():
+            return None
+        radius = 0.0 if level == 0 else 2.0 * chk.resolution * 2 ** (level - 1)
+        k = 1 if level == 0 else _BEND_SAMPLES
+        u = rng.standard_normal((k, free.size))
+        u /= np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12)
+        offset = np.zeros((k, cs.dim))
+        offset[:, free] = radius * u
+        paths = [np.vstack([ya, core + o, yb]) for o in offset]
+        if level:
+            paths += [np.stack([ya, mid + o, yb]) for o in offset]
+        vias = np.concatenate([p[1:-1] for p in paths])
+        owner = np.concatenate([np.full(len(p) - 2, i) for i, p in enumerate(paths)])
+        vok = chk.are_valid(vias)
+        alive = np.ones(len(paths), dtype=bool)
+        alive[owner[~vok]] = False
+        idx = np.flatnonzero(alive)
+        if idx.size == 0:
+            continue
+        A = np.concatenate([paths[i][:-1] for i in idx])
+        B = np.concatenate([paths[i][1:] for i in idx])
+        seg_owner = np.concatenate([np.full(len(paths[i]) - 1, i) for i in idx])
+        mok = chk.motions_valid(A, B, ends_known_valid=True)
+        alive[seg_owner[~mok]] = False
+        keep = np.flatnonzero(alive[seg_owner])
+        if keep.size:
+            fine = chk.midpoints_valid(A[keep], B[keep])
+            alive[seg_owner[keep][~fine]] = False
+        good = np.flatnonzero(alive)
+        if good.size:
+            best = min(good, key=lambda i: cs.path_length(paths[i]))
+            return paths[best]
+    return None
+
+
+def node_offsets(q: Query, ref: Reference) -> np.ndarray:
+    """(N,) distance of every projected roadmap node from the reference polyline [rad]."""
+    return distance_to_polyline(q.cspace, q.P, ref.states)
+
+
+def local_repair(
+    q: Query,
+    ref: Reference,
+    violation: Violation,
+    *,
+    penalty: float,
+    offsets: np.ndarray,
+    allowed: np.ndarray,
+    bend: bool = True,
+) -> tuple[np.ndarray | None, str, int]:
+    """The reference with every invalid stretch replaced by a detour.
+
+    Args:
+        q: the query.
+        ref: the reference (its states from the query start to the goal).
+        violation: its check (:func:`~mpv_planner.planning.reference.check_reference`).
+        penalty: weight of the distance from the reference in the detour search [1/rad].
+        offsets: :func:`node_offsets` of the reference.
+        allowed: (N,) bool, roadmap nodes a detour may use (not the travelled part).
+        bend: first try a bend of the stretch (:func:`_bend`: one or two new states
+            offset from it) before searching the roadmap for a detour.
+
+    Returns:
+        ``(path, reason, widenings)``: the repaired path (None when no detour exists
+        even around the whole reference, or time ran out), why, and how many times a
+        re-join point was moved.
+
+    Notes:
+        One :func:`lazy_route` per stretch and widening: O(log m) searches per stretch
+        at worst for m reference states. Reference states other than the two re-join
+        points are not offered to a detour, so the path never passes a reference state
+        twice. Paper: Definition 1 (keep the reference's vertices where they are valid).
+    """
+    Y, nodes = ref.states, ref.nodes
+    m = len(Y)
+    pending = list(violation.stretches)
+    done: list[tuple[int, int, np.ndarray]] = []
+    widenings = 0
+    while pending:
+        a, b = pending.pop(0)
+        step = 1
+        while True:
+            ok = allowed.copy()
+            outside = nodes[np.r_[0:a, b + 1 : m]]
+            ok[outside[outside >= 0]] = False
+            for end in (a, b):
+                if nodes[end] >= 0:
+                    ok[nodes[end]] = True
+            path = _bend(q, Y, a, b, seed=a * 7919 + b) if bend else None
+            if path is not None:
+                done.append((a, b, path))
+                break
+            ends_off = distance_to_polyline(q.cspace, Y[[a, b]], Y)
+            path, why = lazy_route(
+                q,
+                Y[a],
+                Y[b],
+                allowed=ok,
+                penalty=penalty,
+                node_offset=offsets,
+                offset_a=ends_off[0],
+                offset_b=ends_off[1],
+            )
+            if path is not None:
+                done.append((a, b, path))
+                break
+            if q.expired() or (a == 0 and b == m - 1):
+                return None, f"no detour for reference states {a}..{b}: {why}", widenings
+            # widen both re-join points, merging the stretches and detours they reach
+            widenings += 1
+            a, b = max(0, a - step), min(m - 1, b + step)
+            step *= 2
+            while done and a <= done[-1][1]:
+                a = min(a, done.pop()[0])
+            while pending and pending[0][0] <= b:
+                b = max(b, pending.pop(0)[1])
+    parts, prev = [], 0
+    for a, b, path in done:
+        parts.append(Y[prev:a])
+        parts.append(path)
+        prev = b + 1
+    parts.append(Y[prev:])
+    n = len(done)
+    return (
+        np.vstack([p for p in parts if len(p)]),
+        f"{len(violation.stretches)} invalid stretch(es) of the reference replaced by {n} detour(s)",
+        widenings,
+    )
