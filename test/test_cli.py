@@ -20,7 +20,7 @@ def test_recover_json_prints_exactly_one_design_object(capsys):
     out = capsys.readouterr().out.strip().splitlines()
     assert len(out) == 1
     data = json.loads(out[0])
-    assert data["scenario"] == "cluttered" and data["method"] in ("ranked", "repaired", "fallback")
+    assert data["scenario"] == "cluttered" and data["method"] in ("kept", "local", "ranked", "repaired", "fallback")
     assert data["joint_names"] == ["joint1", "joint2"] and data["locked"] == {"joint3": 0.0}
 
 

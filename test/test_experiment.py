@@ -28,7 +28,7 @@ def _check_run(run):
 def test_cluttered_recovers_a_valid_path_with_the_wrist_locked(seed):
     run = run_scenario("cluttered", seed=seed)
     _check_run(run)
-    assert run.result.method in ("ranked", "repaired")
+    assert run.result.method in ("kept", "local", "ranked", "repaired")
     assert run.rank.ranked_paths >= 10, "Table I: tens of ranked paths on cluttered"
 
 
@@ -81,5 +81,5 @@ def test_every_scenario_recovers_on_at_least_14_of_15_seeds(name):
         _check_run(run)
         assert run.rank.ranked_paths > 1
         methods.append(run.result.method)
-    good = sum(m in ("ranked", "repaired") for m in methods)
+    good = sum(m in ("kept", "local", "ranked", "repaired") for m in methods)
     assert good >= 14, methods

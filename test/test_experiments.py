@@ -268,7 +268,7 @@ def test_quick_bench_outputs(quick_bench):
         assert r["dof"] == 3 and r["reduced_dof"] == 2
     assert mpv["nodes"] == mpv["nodes_initial"] == mpv["nodes_new"] >= 300
     assert mpv["ranked_paths"] >= 1 and mpv["ranked_cost_min"] <= mpv["initial_cost"] + 1e-9
-    assert mpv["method"] in ("ranked", "repaired", "fallback")
+    assert mpv["method"] in ("kept", "local", "ranked", "repaired", "fallback")
     assert mpv["reconfigurations"] == mpv["new_path_nodes"] - mpv["initial_path_nodes"]
     assert rrt["nodes"] == pytest.approx(0.5 * (rrt["nodes_initial"] + rrt["nodes_new"]))
 

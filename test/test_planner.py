@@ -120,7 +120,9 @@ def test_reset_returns_to_the_ranking_c_space(ranked):
     assert ranked.cspace.locked
     ranked.reset()
     assert not ranked.cspace.locked
-    assert ranked.recover().path_rank == 0
+    r = ranked.recover()
+    assert r.method == "kept"
+    np.testing.assert_allclose(r.path, ranked.initial_path())
 
 
 def test_save_and_load_restore_the_ranking_and_refuse_another_world(robot, ranked, tmp_path):

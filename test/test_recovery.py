@@ -10,6 +10,7 @@ from mpv_planner.model.errors import PlanningError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning import local_repair
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.recovery import RankedSet, theorem1_log_bound
 from mpv_planner.planning.roadmap import UNKNOWN
@@ -43,10 +44,10 @@ def _half_resolution_checker(p):
     )
 
 
-def test_unchanged_c_space_recovers_the_top_ranked_path(robot):
+def test_unchanged_c_space_keeps_the_top_ranked_path(robot):
     p = _planner(robot, PILLARS)
     r = p.recover()
-    assert r.method == "ranked" and r.path_rank == 0
+    assert r.method == "kept" and r.violated_stretches == 0
     np.testing.assert_allclose(r.path, p.initial_path())
     assert r.valid_paths == r.ranked_paths and r.feasible
 
@@ -62,7 +63,7 @@ def test_locked_joint_is_held_constant_on_recovery(robot):
     assert _half_resolution_checker(p).path_valid(r.path)
 
 
-def test_an_obstacle_on_the_top_path_makes_recovery_use_another_ranked_path(robot):
+def test_an_obstacle_on_the_top_path_offers_a_lower_ranked_path_as_a_candidate(robot):
     p = _planner(robot, PILLARS)
     top = p.initial_path()
     # put a pillar where the top path's end effector passes halfway
@@ -70,14 +71,14 @@ def test_an_obstacle_on_the_top_path_makes_recovery_use_another_ranked_path(robo
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
     assert not p.checker.path_valid(top)
     r = p.recover()
-    assert r.method in ("ranked", "repaired", "fallback")
-    assert r.path_rank != 0
+    ranked = [c for c in r.candidates if c["name"] == "ranked"]
+    assert len(ranked) == 1 and ranked[0]["rank"] >= 1
     assert _half_resolution_checker(p).path_valid(r.path)
     np.testing.assert_allclose(r.path[0], START)
     np.testing.assert_allclose(r.path[-1], GOAL)
 
 
-def test_when_every_ranked_path_is_blocked_the_roadmap_repairs(robot):
+def test_when_every_ranked_path_is_blocked_the_reference_is_repaired(robot):
     p = _planner(robot, PILLARS)
     # keep only the top path in the ranked set, then block it
     rs = p.ranked_set
@@ -86,7 +87,7 @@ def test_when_every_ranked_path_is_blocked_the_roadmap_repairs(robot):
     tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
     r = p.recover()
-    assert r.method in ("repaired", "fallback")
+    assert r.method in ("local", "repaired")
     assert r.valid_paths == 0 and not r.feasible
     assert _half_resolution_checker(p).path_valid(r.path)
 
@@ -99,24 +100,26 @@ def test_repair_checks_candidate_paths_not_the_whole_roadmap(robot):
     tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
     r = p.recover(census=False)
-    assert r.method == "repaired"
+    assert r.method in ("local", "repaired")
     checked_nodes = int((p.roadmap.node_mark != UNKNOWN).sum())
     assert checked_nodes < p.roadmap.n_nodes // 2
     assert _half_resolution_checker(p).path_valid(r.path)
 
 
-def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot):
+def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot, monkeypatch):
     p = _planner(robot, PILLARS, samples=30, seed=5)
-    rm = p.roadmap
-    # a C-space change the tiny roadmap cannot route around: every node marked invalid
-    # in the changed state (as if checked), so no repair can use the roadmap
+    monkeypatch.setattr(local_repair, "_BEND_LEVELS", -1)  # no bends of the reference: range(0)
     p.apply(LockJoint("joint3", 0.0))
-    rm.node_mark[:] = 0
+    top = p.initial_path()
+    tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    # every node marked invalid in the changed state (as if checked): no detour, ranked
+    # path or repair can use the roadmap
+    p.roadmap.node_mark[:] = 0
     r = p.recover()
-    assert r.method in ("fallback", "failed")
-    if r.method == "fallback":
-        assert _half_resolution_checker(p).path_valid(r.path)
-        np.testing.assert_allclose(r.path[:, 2], 0.0)
+    assert r.method == "fallback", r.reason
+    assert _half_resolution_checker(p).path_valid(r.path)
+    np.testing.assert_allclose(r.path[:, 2], 0.0)
 
 
 def test_an_unreachable_goal_fails_with_a_reason_and_no_path(robot):

@@ -93,6 +93,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
                 f"{rk.time_s:.2f}",
                 f"{1e3 * r.time_s:.1f}",
                 f"{hd:.3f}",
+                f"{r.deviation:.3f}" if r.success else "-",
                 f"{r.valid_paths}/{r.ranked_paths}",
             ]
         )
@@ -113,6 +114,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
                 "rank [s]",
                 "recover [ms]",
                 "Hausdorff",
+                "deviation",
                 "valid",
             ],
         )

@@ -29,7 +29,7 @@ EXTRA_SCENARIO_NAMES = (
     "youbot_post_moved",
     "pr2_right_goal",
     "pr2_elbow_lock",
-    "pr2_stick_crossing",
+    "pr2_stick_moved",
 )
 """More bundled scenarios in ``config/``: one change each of the kinds users meet (a joint
 locked mid-arm, a range cut, an obstacle across the middle of the path, moved or

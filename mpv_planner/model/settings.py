@@ -75,7 +75,7 @@ class PlannerSettings:
     of length l at distance o from the reference weighs l (1 + detour_penalty o)."""
     cost_bound: float = 1.5
     """Recovery returns the candidate closest to the reference among those costing at
-    most this times the cheapest (>= 1)."""
+    most this times the cheapest, or times the reference's own cost when that is more (>= 1)."""
 
     def __post_init__(self) -> None:
         def positive_int(name: str) -> None:

@@ -11,38 +11,79 @@ reference has been replaced. The rest of the reference is kept as it is.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline
 from mpv_planner.planning.repair import Query, lazy_route
 
-_BEND_SAMPLES = 24
+_BEND_SAMPLES = 16
 """Offset directions tried per bend radius (each as a single via state and as a shifted copy
 of the stretch: 2 x this many candidate detours per radius, checked in one batch)."""
 _BEND_LEVELS = 6
 """Bend radii tried after 0: 2, 4, 8, ... checker resolutions, this many."""
+_BEND_SHARE = 0.5
+"""A stretch is bent only when it is at most this share of the reference's length."""
+_BEND_CORE = 8
+
+"""States the bent part of a stretch is sampled at (about)."""
+
+
+def _dense(cs: Any, Y: np.ndarray, res: float) -> tuple[np.ndarray, np.ndarray]:
+    """The polyline ``Y`` resampled at most ``res`` apart, and the dense index of each vertex."""
+    parts, where, k = [], [], 0
+    for j in range(len(Y) - 1):
+        st = cs.discretize(Y[j], Y[j + 1], res)[:-1]
+        where.append(k)
+        parts.append(st)
+        k += len(st)
+    where.append(k)
+    parts.append(Y[-1:])
+    return np.vstack(parts), np.asarray(where)
+
+
+def _valid_chain(q: Query, X: np.ndarray) -> bool:
+    """Whether every motion of the chain ``X`` is valid at the resolution and the midpoints (ends checked)."""
+    if len(X) < 2:
+        return True
+    ok = q.checker.motions_valid(X[:-1], X[1:], ends_known_valid=True)
+    return bool(ok.all() and q.checker.midpoints_valid(X[:-1], X[1:]).all())
 
 
 def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | None:
     """The reference between states ``a`` and ``b`` bent off its obstacle, or None.
 
-    The states strictly between ``a`` and ``b`` (or the midpoint of the stretch when
-    there are none) are clamped into the changed bounds, then shifted together by an
-    offset in the free joints of growing radius (0, then 2, 4, ... checker
-    resolutions); each offset also gives the single via state ``midpoint + offset``.
-    Every state is checked, then every motion at the resolution and at the midpoints,
-    in one batch per radius: the smallest radius with a valid detour wins, the
-    shortest detour within it.
+    The stretch is resampled at the checker's resolution and its states checked in one
+    batch; the bend replaces only the part from two states before its first invalid
+    state to two after its last (the reference is followed up to there), sampled at
+    a few states, clamped into the changed bounds, and shifted together by an offset
+    in the free joints of growing radius (0, then 2, 4, ... checker resolutions); each
+    offset also gives the single via state ``midpoint + offset``. States, then motions
+    at the resolution and at the midpoints are checked in one batch per radius: the
+    smallest radius with a valid detour wins, the shortest detour within it.
     """
     cs, chk = q.cspace, q.checker
     free = cs.free_index
     rng = np.random.default_rng(seed)
     lo, hi = cs.bounds()
     margin = 1e-6
-    ya, yb = Y[a], Y[b]
-    core = Y[a + 1 : b] if b - a > 1 else cs.interpolate(ya, yb, 0.5)[None]
-    core = np.clip(core, lo + margin, np.maximum(hi - margin, lo + margin))
-    core = cs.constrain(core)
+    D, where = _dense(cs, Y[a : b + 1], chk.resolution)
+    bad = np.flatnonzero(~chk.are_valid(D))
+    f, last = (int(bad[0]), int(bad[-1])) if bad.size else (1, len(D) - 2)
+    i0, i1 = max(f - 2, 0), min(last + 2, len(D) - 1)
+    head = np.vstack([Y[a : a + 1 + int(np.searchsorted(where, i0, side="right")) - 1], D[i0 : i0 + 1]])
+    tail = np.vstack([D[i1 : i1 + 1], Y[a + int(np.searchsorted(where, i1, side="left")) : b + 1]])
+    head, tail = _dedup_states(cs, head), _dedup_states(cs, tail)
+    if not (_valid_chain(q, head) and _valid_chain(q, tail)):
+        head, tail, i0, i1 = Y[a : a + 1], Y[b : b + 1], 0, len(D) - 1
+    ya, yb = head[-1], tail[0]
+    inner = D[i0 + 1 : i1]
+    if len(inner) == 0:
+        inner = cs.interpolate(ya, yb, 0.5)[None]
+    step = max(1, len(inner) // _BEND_CORE)
+    core = inner[np.unique(np.r_[np.arange(0, len(inner), step), len(inner) - 1])]
+    core = cs.constrain(np.clip(core, lo + margin, np.maximum(hi - margin, lo + margin)))
     mid = cs.interpolate(ya, yb, 0.5)
     for level in range(_BEND_LEVELS + 1):
         if q.expired():
@@ -76,8 +117,14 @@ def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | No
         good = np.flatnonzero(alive)
         if good.size:
             best = min(good, key=lambda i: cs.path_length(paths[i]))
-            return paths[best]
+            return np.vstack([head[:-1], paths[best], tail[1:]])
     return None
+
+
+def _dedup_states(cs: Any, X: np.ndarray) -> np.ndarray:
+    if len(X) < 2:
+        return X
+    return X[np.concatenate([[True], cs.distance(X[:-1], X[1:]) >= 1e-12])]
 
 
 def node_offsets(q: Query, ref: Reference) -> np.ndarray:
@@ -104,8 +151,8 @@ def local_repair(
         penalty: weight of the distance from the reference in the detour search [1/rad].
         offsets: :func:`node_offsets` of the reference.
         allowed: (N,) bool, roadmap nodes a detour may use (not the travelled part).
-        bend: first try a bend of the stretch (:func:`_bend`: one or two new states
-            offset from it) before searching the roadmap for a detour.
+        bend: first try a bend of the stretch (:func:`_bend`: its invalid part shifted
+            off the obstacle) before searching the roadmap for a detour.
 
     Returns:
         ``(path, reason, widenings)``: the repaired path (None when no detour exists
@@ -120,6 +167,7 @@ def local_repair(
     """
     Y, nodes = ref.states, ref.nodes
     m = len(Y)
+    total = q.cspace.path_length(Y)
     pending = list(violation.stretches)
     done: list[tuple[int, int, np.ndarray]] = []
     widenings = 0
@@ -133,7 +181,11 @@ def local_repair(
             for end in (a, b):
                 if nodes[end] >= 0:
                     ok[nodes[end]] = True
-            path = _bend(q, Y, a, b, seed=a * 7919 + b) if bend else None
+            # a bend only where the stretch is a minor part of the reference: a stretch
+            # that long is rarely bent off its obstacles by one shift, and the batch of
+            # trial motions costs about as much as the roadmap search
+            short = q.cspace.path_length(Y[a : b + 1]) <= _BEND_SHARE * total
+            path = _bend(q, Y, a, b, seed=a * 7919 + b) if bend and short else None
             if path is not None:
                 done.append((a, b, path))
                 break

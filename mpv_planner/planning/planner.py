@@ -15,6 +15,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 from scipy.sparse.csgraph import connected_components
@@ -316,7 +317,7 @@ class MPVPlanner:
         Raises:
             MpvError: (a subclass) for an invalid change; the planner is unchanged.
         """
-        todo: list[Change] = list(changes) if isinstance(changes, (list, tuple)) else [changes]
+        todo: list[Change] = list(changes) if isinstance(changes, Sequence) else [changes]
         if current is None:
             current = self.start
         applied = apply_changes(self.world, self.cspace, todo, current, self.time_limit)
@@ -333,7 +334,9 @@ class MPVPlanner:
         self._set_state(self._rank_world.copy(), self._rank_cspace.copy(), self.settings.query_time_limit or None)
 
     def _set_state(self, world: World, cspace: ConfigurationSpace, time_limit: float | None) -> None:
-        checker = CollisionChecker(self.robot, world, cspace, self._checker_settings, allowed=self.checker.allowed)
+        # the checker's allowed set holds sorted link-index pairs (typed as tuples of any length)
+        allowed = cast("frozenset[tuple[int, int]]", self.checker.allowed)
+        checker = CollisionChecker(self.robot, world, cspace, self._checker_settings, allowed=allowed)
         self.world, self.cspace, self.checker, self.time_limit = world, cspace, checker, time_limit
         if self.roadmap is not None:
             same = (
@@ -422,10 +425,12 @@ class MPVPlanner:
         Raises:
             PlanningError: before :meth:`rank`.
         """
-        self._require_ranking()
+        roadmap, _, start, goal = self._require_ranking()
         r = self.ranked
+        if r is None:
+            raise PlanningError("no ranking yet: call rank() (the ~/rank service) first")
         lengths = np.array([len(p) for p in r.paths], dtype=np.int64)
-        self.roadmap.save(
+        roadmap.save(
             path,
             extra={
                 "paths": np.concatenate([np.asarray(p, dtype=np.int64) for p in r.paths]),
@@ -437,8 +442,8 @@ class MPVPlanner:
                 "n_nodes": r.n_nodes,
                 "n_edges": r.n_edges,
                 "scalars": np.array([r.D, r.K, r.cost_tolerance, r.expansive_min_length]),
-                "start": self.start,
-                "goal": self.goal,
+                "start": start,
+                "goal": goal,
             },
         )
 

@@ -14,10 +14,13 @@ Order of work:
    survives the change (``ranked``; projected, validated lazily in batches, nodes
    first, joined to S_a and S_b by valid straight motions); and the shortest path
    through the roadmap with the invalid marks masked (``repaired``; searched only when
-   it could be within the cost bound). Marks are shared by all three;
+   the local repair failed, replaced more than half of the reference or costs more than
+   the bound allows, and then only while it can be within the cost bound). Marks are
+   shared by all three;
 4. **choice**: among the candidates whose cost is at most ``cost_bound`` times the
-   cheapest, the one with the smallest deviation (symmetric Hausdorff distance) from
-   the reference (:mod:`mpv_planner.planning.selection`);
+   cheapest (or the reference's own cost, when that is more), the one with the smallest
+   deviation (symmetric Hausdorff distance) from the reference
+   (:mod:`mpv_planner.planning.selection`);
 5. **fallback**: when there is no candidate, a complete planner from OMPL in the reduced
    C-space, its range scaled to the checker's resolution, within the query time limit.
 
@@ -44,8 +47,8 @@ from mpv_planner.model.errors import PlanningError
 from mpv_planner.model.jsonable import jsonable
 from mpv_planner.planning.diverse import discrete_frechet
 from mpv_planner.planning.local_repair import local_repair, node_offsets
-from mpv_planner.planning.metrics import densify, hausdorff
-from mpv_planner.planning.reference import Reference, check_reference, make_reference
+from mpv_planner.planning.metrics import densify
+from mpv_planner.planning.reference import Reference, check_reference, distance_to_polyline, make_reference
 from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
 from mpv_planner.planning.selection import Candidate, choose
@@ -56,6 +59,8 @@ if TYPE_CHECKING:
 METHODS = ("kept", "local", "ranked", "repaired", "fallback", "failed")
 """Possible values of :attr:`RecoveryResult.method`."""
 
+_FRECHET_STEPS = 4
+"""The Fréchet distance is taken between the paths resampled at this many checker resolutions."""
 _FALLBACK_RANGE_STEPS = 10
 """Fallback range when not set: this many checker resolutions (one motion check of the
 tree is then about this many states, whatever the dimension)."""
@@ -104,10 +109,12 @@ class RecoveryResult:
     attempts: int = 0
     """Ranked paths examined and lazy roadmap searches made."""
     deviation: float = math.nan
-    """Symmetric Hausdorff distance between the path and the reference, both densified
-    at the checker's resolution [rad]; NaN when failed."""
+    """Symmetric Hausdorff distance between the path and the reference [rad] (each
+    densified at the checker's resolution against the other's segments: within
+    resolution / 2 of the continuous value); NaN when failed."""
     frechet: float = math.nan
-    """Discrete Fréchet distance between the same densified paths [rad]; NaN when failed."""
+    """Discrete Fréchet distance between the path and the reference, both resampled at
+    ``_FRECHET_STEPS`` checker resolutions [rad]; NaN when failed."""
     kept_fraction: float = math.nan
     """Share of the reference's states (from its nearest point on) that the path keeps."""
     violated_stretches: int = -1
@@ -327,9 +334,19 @@ def _census(q: Query, ranked: RankedSet) -> tuple[int, int]:
 
 
 def _deviation(checker: CollisionChecker, path: np.ndarray, ref: Reference) -> float:
-    """Symmetric Hausdorff distance of ``path`` to the rest of the reference, densified at the resolution."""
+    """Symmetric Hausdorff distance of ``path`` to the rest of the reference [rad].
+
+    Each polyline is densified at the checker's resolution and measured against the
+    other one's segments, so the value is within resolution / 2 of the continuous
+    Hausdorff distance of the polylines, at O((m' k + k' m) n) instead of O(m' k' n) for
+    densified sizes m', k' and vertex counts m, k.
+    """
     cs = checker.cspace
-    return hausdorff(path, ref.rest, distance=cs.distance, resolution=checker.resolution, interpolate=cs.interpolate)
+    res = checker.resolution
+    rest = ref.rest
+    a = distance_to_polyline(cs, densify(path, res, cs.distance, cs.interpolate), rest)
+    b = distance_to_polyline(cs, densify(rest, res, cs.distance, cs.interpolate), path)
+    return float(max(a.max(), b.max()))
 
 
 def _kept_fraction(cs: Any, path: np.ndarray, ref: Reference) -> float:
@@ -340,12 +357,28 @@ def _kept_fraction(cs: Any, path: np.ndarray, ref: Reference) -> float:
     return float((d.min(axis=1) < 1e-9).mean())
 
 
+def _global_needed(
+    cands: list[Candidate], bound: float, floor: float, local: np.ndarray | None, ref: Reference, cs: Any
+) -> bool:
+    """Whether the global repair can change the choice enough to be searched.
+
+    It is skipped when the local repair succeeded, keeps at least half of the
+    reference's states and costs at most ``bound`` times the reference: then no path can
+    put it out of the bound, and the shortest path through the roadmap, which ignores
+    the reference, is not expected to be closer to it.
+    """
+    if local is None:
+        return True
+    cost = cs.path_length(local)
+    return cost > bound * floor or _kept_fraction(cs, local, ref) < 0.5
+
+
 def _fallback_range(checker: CollisionChecker, setting: float) -> float:
     """Tree extension length of the fallback [rad]: the setting, or a few checker steps
     (never more than OMPL's default of a fifth of the reduced space's diagonal)."""
     if setting > 0:
         return float(setting)
-    lo, hi = checker.cspace.reduced_bounds
+    lo, hi = checker.cspace.reduced_bounds()
     extent = float(np.linalg.norm(hi - lo)) if len(lo) else 1.0
     return float(min(_FALLBACK_RANGE_STEPS * checker.resolution, 0.2 * extent)) or checker.resolution
 
@@ -445,18 +478,21 @@ def recover(
             notes.append(f"ranked: {why}")
             if rp is not None:
                 cands.append(Candidate("ranked", rp, cs.path_length(rp), _deviation(checker, rp, ref), rrank))
-        if not q.expired():
+        floor = cs.path_length(ref.states)
+        if not q.expired() and _global_needed(cands, cost_bound, floor, local, ref, cs):
             # the shortest path matters only when it can be within the bound of the others
-            cap = cost_bound * min(c.cost for c in cands) if cands else math.inf
+            cap = cost_bound * max(min(c.cost for c in cands), floor) if cands else math.inf
             gp, why = lazy_route(q, Sa, Sb, allowed=allowed, cost_cap=cap)
             notes.append(f"repaired: {why}")
             if gp is not None:
                 cands.append(Candidate("repaired", gp, cs.path_length(gp), _deviation(checker, gp, ref)))
+        elif not q.expired():
+            notes.append("repaired: not searched (the local repair keeps most of the reference within the bound)")
         if cands:
-            best, margin = choose(cands, cost_bound)
+            best, margin = choose(cands, cost_bound, floor)
             win = cands[best]
             path, method, rank, deviation = win.path, win.name, win.rank, win.deviation
-            cheapest = min(c.cost for c in cands)
+            cheapest = max(min(c.cost for c in cands), floor)
             summaries = tuple(c.summary(cheapest, cost_bound) for c in cands)
             listing = ", ".join(f"{c.name} (cost {c.cost:.3f}, deviation {c.deviation:.3f})" for c in cands)
             reason = f"{reason}; {'; '.join(notes)}; chose {win.name} of {listing}"
@@ -505,7 +541,8 @@ def recover(
     bound = math.exp(logb) if math.isfinite(logb) else 0.0
     frechet = math.nan
     if len(path):
-        res_ = checker.resolution
+        # a coarser resampling than the deviation's: the Fréchet table is quadratic
+        res_ = _FRECHET_STEPS * checker.resolution
         frechet = discrete_frechet(
             densify(path, res_, cs.distance, cs.interpolate),
             densify(ref.rest, res_, cs.distance, cs.interpolate),

@@ -129,8 +129,9 @@ class Roadmap:
     key: dict = field(default_factory=dict)
     build_time: float = 0.0
     checks: int = 0
-    node_mark: np.ndarray = field(default=None)  # type: ignore[assignment]
-    edge_mark: np.ndarray = field(default=None)  # type: ignore[assignment]
+    # None (the default) means every mark VALID, filled in by __post_init__
+    node_mark: np.ndarray = field(default=None)  # type: ignore[arg-type]
+    edge_mark: np.ndarray = field(default=None)  # type: ignore[arg-type]
     start: int = 0
     goal: int = 1
 
@@ -330,7 +331,7 @@ class Roadmap:
     # ------------------------------------------------------------------ persistence
     def save(self, path: str | Path, extra: dict[str, np.ndarray] | None = None) -> None:
         """Write the roadmap (and ``extra`` arrays) to an ``.npz`` file with its key."""
-        arrays = dict(
+        arrays: dict[str, Any] = dict(
             nodes=self.nodes,
             edges=self.edges,
             lengths=self.lengths,

@@ -36,15 +36,18 @@ class Candidate:
         }
 
 
-def choose(candidates: Sequence[Candidate], cost_bound: float) -> tuple[int, float]:
+def choose(candidates: Sequence[Candidate], cost_bound: float, floor: float = 0.0) -> tuple[int, float]:
     """Index of the candidate to return, and its margin.
 
-    Among the candidates whose cost is at most ``cost_bound`` times the cheapest, the one
-    with the smallest deviation from the reference; ties go to the earlier candidate.
+    Among the candidates whose cost is at most ``cost_bound`` times the larger of the
+    cheapest candidate's cost and ``floor`` (the cost of the reference: the robot had
+    accepted that much), the one with the smallest deviation from the reference; ties
+    go to the earlier candidate.
 
     Args:
         candidates: at least one.
         cost_bound: >= 1.
+        floor: cost the bound never goes below [rad].
 
     Returns:
         ``(index, margin)``: margin is how much closer to the reference the winner is
@@ -53,7 +56,7 @@ def choose(candidates: Sequence[Candidate], cost_bound: float) -> tuple[int, flo
     Notes:
         O(k) for k candidates.
     """
-    cheapest = min(c.cost for c in candidates)
+    cheapest = max(min(c.cost for c in candidates), floor)
     eligible = [i for i, c in enumerate(candidates) if c.cost <= cost_bound * cheapest * (1 + 1e-12)]
     best = min(eligible, key=lambda i: (candidates[i].deviation, i))
     others = [candidates[i].deviation for i in eligible if i != best]

@@ -95,7 +95,7 @@ def _collapse(n: int, closed: list[set[int] | None], keep: set[int]) -> int:
         for u in nv:
             if u != v:
                 nu = closed[u]
-                if len(nu) >= size and nv <= nu:  # type: ignore[operator]
+                if nu is not None and len(nu) >= size and nv <= nu:
                     dominated = True
                     break
         if not dominated:

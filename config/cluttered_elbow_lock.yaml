@@ -1,0 +1,25 @@
+name: cluttered_elbow_lock
+description: >
+  The cluttered world of the planar arm; the elbow (joint2, mid-arm) fails and is held straight.
+robot: planar_3dof
+world_frame: base_link
+start: {joint1: 0.0, joint2: 0.0, joint3: 0.0}
+goal: {joint1: 2.9, joint2: 0.0, joint3: 0.0}
+obstacles:
+  - {name: pillar_a, type: cylinder, radius: 0.10, length: 0.6, xyz: [0.35, 1.05, 0.3]}
+  - {name: pillar_b, type: box, size: [0.18, 0.18, 0.6], xyz: [0.95, 0.55, 0.3], rpy: [0, 0, 0.4]}
+  - {name: pillar_c, type: cylinder, radius: 0.09, length: 0.6, xyz: [-0.55, 0.95, 0.3]}
+  - {name: pillar_d, type: box, size: [0.22, 0.14, 0.6], xyz: [0.10, -0.95, 0.3]}
+  - {name: pillar_e, type: cylinder, radius: 0.08, length: 0.6, xyz: [0.85, -0.70, 0.3]}
+  - {name: pillar_f, type: box, size: [0.16, 0.16, 0.6], xyz: [-0.80, -0.75, 0.3], rpy: [0, 0, 0.8]}
+  - {name: pillar_g, type: cylinder, radius: 0.07, length: 0.6, xyz: [-1.05, 0.45, 0.3]}
+planner:
+  seed: 1
+  samples: 1500
+  k: 5
+  resolution: 0.02
+  max_paths: 40
+  fallback_planner: RRTConnect
+  fallback_time_limit: 5.0
+changes:
+  - {lock_joint: {joint: joint2, value: 0.0}}

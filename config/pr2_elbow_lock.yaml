@@ -1,0 +1,28 @@
+name: pr2_elbow_lock
+description: >
+  The PR2 at the table; the right elbow (mid-arm) fails and is held at its start position.
+robot: pr2
+world_frame: base_footprint
+start: {torso_lift_joint: 0.1, head_pan_joint: 0.0,
+        r_shoulder_pan_joint: -1.5, r_shoulder_lift_joint: 0.0, r_upper_arm_roll_joint: -1.5, r_elbow_flex_joint: -1.6, r_forearm_roll_joint: 0.0, r_wrist_flex_joint: -0.5, r_wrist_roll_joint: 0.0,
+        l_shoulder_pan_joint: -0.45, l_shoulder_lift_joint: 0.35, l_upper_arm_roll_joint: 0.0, l_elbow_flex_joint: -0.4, l_forearm_roll_joint: 0.0, l_wrist_flex_joint: -0.3, l_wrist_roll_joint: 0.0}
+goal: {torso_lift_joint: 0.15, head_pan_joint: 0.0,
+        r_shoulder_pan_joint: 0.0, r_shoulder_lift_joint: -0.3, r_upper_arm_roll_joint: 0.0, r_elbow_flex_joint: -0.9, r_forearm_roll_joint: 0.0, r_wrist_flex_joint: -0.6, r_wrist_roll_joint: 0.0,
+        l_shoulder_pan_joint: 1.4, l_shoulder_lift_joint: 0.3, l_upper_arm_roll_joint: 0.0, l_elbow_flex_joint: -1.0, l_forearm_roll_joint: 0.0, l_wrist_flex_joint: -0.6, l_wrist_roll_joint: 0.0}
+obstacles:
+  - {name: table, type: box, size: [0.7, 1.6, 0.05], xyz: [1.05, 0.0, 0.5]}
+  - {name: stick_1, type: cylinder, radius: 0.02, length: 0.3, xyz: [0.95, -0.25, 0.675]}
+  - {name: stick_2, type: cylinder, radius: 0.02, length: 0.3, xyz: [0.95, 0.45, 0.675]}
+  - {name: lamp_post, type: cylinder, radius: 0.04, length: 1.4, xyz: [0.45, 0.72, 0.7]}
+  - {name: shelf, type: box, size: [0.3, 0.32, 0.03], xyz: [0.55, -0.44, 1.2]}
+planner:
+  seed: 1
+  samples: 400
+  k: 5
+  resolution: 0.1
+  max_paths: 10
+  fallback_planner: RRTConnect
+  fallback_time_limit: 5.0
+changes:
+  - {lock_joint: {joint: r_elbow_flex_joint}}
+  - {query_time_limit: 10.0}

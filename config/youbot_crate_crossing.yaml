@@ -1,0 +1,21 @@
+name: youbot_crate_crossing
+description: >
+  The youBot pick and place; a crate appears between the robot and the post, across the arm's sweep.
+robot: youbot
+world_frame: odom
+start: {base_x: 0.0, base_y: 0.0, base_yaw: 0.0, arm_joint_1: 2.95, arm_joint_2: 2.0, arm_joint_3: -1.6, arm_joint_4: 2.8, arm_joint_5: 2.95, gripper_finger_joint_l: 0.01, gripper_finger_joint_r: 0.01}
+goal: {base_x: 0.0, base_y: 0.0, base_yaw: 0.0, arm_joint_1: 1.38, arm_joint_2: 2.0, arm_joint_3: -1.6, arm_joint_4: 2.8, arm_joint_5: 2.95, gripper_finger_joint_l: 0.002, gripper_finger_joint_r: 0.002}
+obstacles:
+  - {name: front_table, type: box, size: [0.3, 0.6, 0.08], xyz: [0.68, 0.0, 0.04]}
+  - {name: side_table, type: box, size: [0.6, 0.3, 0.08], xyz: [0.15, 0.52, 0.04]}
+  - {name: post, type: cylinder, radius: 0.04, length: 0.9, xyz: [0.42, 0.27, 0.45]}
+planner:
+  seed: 1
+  samples: 1000
+  k: 5
+  resolution: 0.05
+  max_paths: 20
+  fallback_planner: RRTConnect
+  fallback_time_limit: 5.0
+changes:
+  - {add_obstacle: {name: crate, type: box, size: [0.18, 0.18, 0.29], xyz: [0.37, 0.22, 0.31]}}

@@ -1,0 +1,324 @@
+"""Minimal-violation recovery: reference, local repair, choice by deviation (issue 13)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.changes import AddObstacle, LockJoint, SetGoal, changed_goal
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.scenario import load_scenario
+from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.planning.recovery import RankedSet, recover
+from mpv_planner.planning.reference import distance_to_polyline, make_reference, nearest_point
+from mpv_planner.planning.repair import Query, lazy_route
+from mpv_planner.planning.roadmap import Roadmap
+from mpv_planner.planning.selection import Candidate, choose
+
+START = np.array([0.0, 0.0, 0.0])
+GOAL = np.array([2.9, 0.0, 0.0])
+PILLARS = [
+    Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)),
+    Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3)),
+]
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return RobotModel.from_name("planar_3dof")
+
+
+class DiscChecker:
+    """A checker of a C-space whose only obstacle is a disc in the (joint1, joint2) plane."""
+
+    def __init__(self, cspace, centre, radius, resolution=0.02):
+        self.cspace, self.c, self.r, self.resolution = cspace, np.asarray(centre), radius, resolution
+
+        class _S:
+            states = 0
+
+        self.stats = _S()
+
+    def are_valid(self, Q):
+        Q = np.atleast_2d(Q)
+        self.stats.states += len(Q)
+        return (np.linalg.norm(Q[:, :2] - self.c, axis=1) > self.r) & self.cspace.within_bounds(Q)
+
+    def _states(self, a, b, half=False):
+        n = max(1, math.ceil(float(self.cspace.distance(a, b)) / self.resolution))
+        t = (np.arange(n) + 0.5) / n if half else np.linspace(0, 1, n + 1)
+        return a + t[:, None] * (b - a)
+
+    def motions_status(self, A, B, *, ends_known_valid=False, stop_at_first_invalid=False, verified=None):
+        ok = np.array([self.are_valid(self._states(a, b)).all() for a, b in zip(A, B, strict=True)], dtype=bool)
+        return ok, np.ones(len(ok), dtype=bool)
+
+    def motions_valid(self, A, B, *, ends_known_valid=False):
+        return self.motions_status(A, B)[0]
+
+    def midpoints_valid(self, A, B):
+        return np.array([self.are_valid(self._states(a, b, True)).all() for a, b in zip(A, B, strict=True)], dtype=bool)
+
+
+def _ladder(cs):
+    """A reference along joint1 at joint2 = 0 through a disc, and two rails around it:
+    a near one (joint2 = 0.3) and a far, shorter-looking one (joint2 = -0.8)."""
+    xs = np.linspace(0.0, 2.0, 5)
+    ref = np.array([[x, 0.0, 0.0] for x in xs])
+    near = np.array([[x, 0.3, 0.0] for x in xs[1:-1]])
+    far = np.array([[x, -0.8, 0.0] for x in xs[1:-1]])
+    nodes = np.vstack([ref, near, far])
+    edges = [(i, i + 1) for i in range(4)]
+    edges += [(0, 5), (5, 6), (6, 7), (7, 4)]  # near rail
+    edges += [(0, 8), (8, 9), (9, 10), (10, 4)]  # far rail
+    edges = np.array(edges)
+    lengths = cs.distance(nodes[edges[:, 0]], nodes[edges[:, 1]])
+    return ref, Roadmap(nodes, edges, lengths, np.full(len(nodes), 2), 5)
+
+
+def _simple_paths(edges, s, t):
+    adj = {}
+    for u, v in edges:
+        adj.setdefault(int(u), []).append(int(v))
+        adj.setdefault(int(v), []).append(int(u))
+    stack = [(s, [s])]
+    while stack:
+        u, path = stack.pop()
+        if u == t:
+            yield path
+            continue
+        for v in adj.get(u, []):
+            if v not in path:
+                stack.append((v, [*path, v]))
+
+
+def _weight(cs, X, ref, penalty):
+    off = distance_to_polyline(cs, X, ref)
+    seg = cs.distance(X[:-1], X[1:])
+    return float(np.sum(seg * (1 + penalty * 0.5 * (off[:-1] + off[1:]))))
+
+
+def test_hand_made_roadmap_detour_takes_the_rail_nearest_the_reference(robot):
+    cs = ConfigurationSpace.from_robot(robot)
+    ref, rm = _ladder(cs)
+    chk = DiscChecker(cs, (1.0, 0.0), 0.15)
+    rm.reset_marks(valid=False)
+    q = Query(rm, chk, cs, ref[0], ref[-1], 3, math.inf)
+    offsets = distance_to_polyline(cs, q.P, ref)
+    allowed = np.ones(rm.n_nodes, dtype=bool)
+    allowed[1:4] = False  # the reference's own inner states are not offered to the detour
+    path, _ = lazy_route(q, ref[0], ref[-1], allowed=allowed, penalty=2.0, node_offset=offsets)
+    assert path is not None
+    # the near rail, exactly: its states are at joint2 = 0.3
+    np.testing.assert_allclose(path[1:-1, 1], 0.3)
+
+
+def test_detour_search_minimises_the_penalised_weight_over_every_simple_path(robot):
+    cs = ConfigurationSpace.from_robot(robot)
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        ref = np.array([[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]])
+        pts = np.column_stack([rng.uniform(0.1, 1.9, 9), rng.uniform(-1.0, 1.0, 9), np.zeros(9)])
+        nodes = np.vstack([ref, pts])
+        near = np.linalg.norm(nodes[:, None, :2] - nodes[None, :, :2], axis=2) < 0.9
+        edges = np.array(
+            [(i, j) for i in range(len(nodes)) for j in range(i + 1, len(nodes)) if near[i, j] and (i, j) != (0, 1)]
+        )
+        lengths = cs.distance(nodes[edges[:, 0]], nodes[edges[:, 1]])
+        rm = Roadmap(nodes, edges, lengths, np.full(len(nodes), 2), 5)
+        rm.reset_marks(valid=False)
+        chk = DiscChecker(cs, (1.0, 0.0), 0.2)
+        q = Query(rm, chk, cs, ref[0], ref[-1], 1, math.inf)
+        offsets = distance_to_polyline(cs, q.P, ref)
+        path, _ = lazy_route(q, ref[0], ref[-1], penalty=1.5, node_offset=offsets)
+        # brute force: every simple roadmap path from node 0 to node 1 whose motions are valid
+        best = math.inf
+        for sp in _simple_paths(edges, 0, 1):
+            X = nodes[sp]
+            if (
+                chk.are_valid(X).all()
+                and chk.motions_valid(X[:-1], X[1:]).all()
+                and chk.midpoints_valid(X[:-1], X[1:]).all()
+            ):
+                best = min(best, _weight(cs, X, ref, 1.5))
+        if math.isinf(best):
+            assert path is None or _weight(cs, path, ref, 1.5) >= 0
+            continue
+        assert path is not None
+        assert _weight(cs, path, ref, 1.5) <= best + 1e-9
+
+
+def test_choice_is_the_smallest_deviation_within_the_cost_bound_by_brute_force():
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        k = int(rng.integers(1, 5))
+        cands = [
+            Candidate(f"c{i}", np.zeros((2, 1)), float(rng.uniform(1, 4)), float(rng.uniform(0, 3))) for i in range(k)
+        ]
+        bound, floor = float(rng.uniform(1, 2)), float(rng.uniform(0, 4))
+        i, margin = choose(cands, bound, floor)
+        cheapest = max(min(c.cost for c in cands), floor)
+        ok = [j for j, c in enumerate(cands) if c.cost <= bound * cheapest * (1 + 1e-12)]
+        assert i in ok
+        assert cands[i].deviation == min(cands[j].deviation for j in ok)
+        rest = [cands[j].deviation for j in ok if j != i]
+        assert margin == (min(rest) - cands[i].deviation if rest else math.inf)
+
+
+def test_nearest_point_is_on_the_polyline_not_just_a_vertex(robot):
+    cs = ConfigurationSpace.from_robot(robot)
+    Y = np.array([[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [2.0, 2.0, 0.0]])
+    i, p = nearest_point(cs, Y, np.array([1.3, 0.2, 0.0]))
+    assert i == 0
+    np.testing.assert_allclose(p, [1.3, 0.0, 0.0])
+    ref = make_reference(cs, Y, np.array([1.3, 0.2, 0.0]), Y[-1], Y)
+    np.testing.assert_allclose(ref.states[:2], [[1.3, 0.2, 0.0], [1.3, 0.0, 0.0]])
+    assert ref.travelled_nodes.tolist() == [0]
+
+
+def _planner(robot, obstacles=PILLARS, samples=500, seed=2, **kw):
+    cs = ConfigurationSpace.from_robot(robot)
+    world = World.from_obstacles(obstacles, frame=robot.root_link)
+    p = MPVPlanner(robot, world, cs, PlannerSettings(seed=seed, samples=samples, resolution=0.02, max_paths=15, **kw))
+    p.rank(START, GOAL)
+    return p
+
+
+def _half(p):
+    return CollisionChecker(
+        p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2), allowed=p.checker.allowed
+    )
+
+
+def _tip(robot, p, q):
+    return robot.fk_rp(p.cspace.to_robot(q[None]))[1][0, robot.link_index("tool_link")]
+
+
+def test_unchanged_c_space_keeps_the_reference_with_zero_deviation(robot):
+    p = _planner(robot)
+    r = p.recover()
+    assert r.method == "kept"
+    assert r.deviation == pytest.approx(0.0, abs=1e-12) and r.kept_fraction == 1.0 and r.violated_stretches == 0
+    np.testing.assert_allclose(r.path, p.initial_path())
+
+
+def test_recovery_from_mid_path_starts_there_rejoins_the_rest_and_never_goes_back(robot):
+    p = _planner(robot)
+    top = p.initial_path()
+    k = max(1, len(top) // 3)
+    current = 0.5 * (top[k - 1] + top[k])  # halfway along a segment
+    ahead = top[(2 * len(top)) // 3]
+    tip = _tip(robot, p, ahead)
+    p.apply(AddObstacle(Obstacle("ahead", "cylinder", (0.05, 0.6), (tip[0], tip[1], 0.3))))
+    assert p.checker.is_valid(current) and not p.checker.path_valid(top)
+    r = p.recover(start=current)
+    assert r.success and r.method != "failed"
+    np.testing.assert_allclose(r.path[0], current)
+    np.testing.assert_allclose(r.path[-1], GOAL)
+    travelled = top[:k]
+    d = np.min(np.linalg.norm(r.path[1:, None, :] - travelled[None], axis=2), axis=1)
+    assert np.all(d > 1e-9)  # no travelled vertex is visited again
+    assert _half(p).path_valid(r.path)
+    # the reference's remaining vertices that are still valid are kept
+    assert r.kept_fraction > 0
+    np.testing.assert_allclose(p.reference, r.path)  # the recovery is the new active path
+
+
+def test_every_returned_path_is_valid_at_half_resolution_and_holds_locked_joints(robot):
+    p = _planner(robot)
+    top = p.initial_path()
+    tip = _tip(robot, p, top[len(top) // 2])
+    p.apply([LockJoint("joint3", 0.0), AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3)))])
+    r = p.recover()
+    assert r.success
+    np.testing.assert_allclose(r.path[:, 2], 0.0)
+    chk = _half(p)
+    assert chk.path_valid(r.path)
+    assert p.checker.path_valid(r.path) and p.checker.midpoints_valid(r.path[:-1], r.path[1:]).all()
+    # the winner is the closest candidate within the bound
+    ok = [c for c in r.candidates if c["within_bound"]]
+    assert r.deviation == pytest.approx(min(c["deviation"] for c in ok))
+
+
+def test_set_goal_changes_the_query_goal_only(robot):
+    p = _planner(robot)
+    p.apply(SetGoal((("joint1", 2.5),)))
+    assert p.query_goal[0] == 2.5 and p.goal[0] == 2.9
+    r = p.recover()
+    assert r.success
+    np.testing.assert_allclose(r.path[-1], [2.5, 0.0, 0.0])
+    np.testing.assert_allclose(changed_goal(GOAL, p.cspace, [SetGoal((("joint2", 0.1),))]), [2.9, 0.1, 0.0])
+    p.reset()
+    assert p.query_goal[0] == 2.9
+
+
+def test_set_goal_parses_from_a_scenario():
+    sc = load_scenario("pr2_right_goal")
+    goals = [c for c in sc.changes if isinstance(c, SetGoal)]
+    assert goals and dict(goals[0].values)["r_shoulder_pan_joint"] == -0.3
+
+
+def test_to_dict_has_the_minimal_violation_fields(robot):
+    p = _planner(robot)
+    r = p.recover()
+    d = r.to_dict(p, scenario="s", robot="r", urdf="u", initial_path=p.initial_path(), rank_time_s=0.0)
+    for k in (
+        "deviation",
+        "frechet",
+        "kept_fraction",
+        "violated_stretches",
+        "reconfigurations",
+        "candidates",
+        "margin",
+    ):
+        assert k in d
+    assert d["method"] == "kept" and d["deviation"] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_ranked_set_of_one_still_recovers_by_local_repair(robot):
+    p = _planner(robot)
+    rs = p.ranked_set
+    p.ranked_set = RankedSet(rs.paths[:1], rs.edge_ids[:1], rs.initial_nodes)
+    top = p.initial_path()
+    tip = _tip(robot, p, top[len(top) // 2])
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, reference=top)
+    assert r.method in ("local", "repaired")
+    assert r.violated_stretches >= 1
+    assert _half(p).path_valid(r.path)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "name",
+    [
+        "cluttered_elbow_lock",
+        "cluttered_pillar_moved",
+        "cluttered_pillar_removed",
+        "cluttered_crossing",
+        "youbot_range_cut",
+        "youbot_crate_crossing",
+        "youbot_post_moved",
+        "pr2_right_goal",
+        "pr2_elbow_lock",
+        "pr2_stick_moved",
+    ],
+)
+def test_every_extra_scenario_is_solved_on_15_seeds(name):
+    from mpv_planner.cli.demo import run_scenario
+
+    for seed in range(1, 16):
+        run = run_scenario(name, seed=seed, census=False)
+        r = run.result
+        assert r.success, (seed, r.reason)
+        limit = run.planner.time_limit
+        if limit:
+            assert r.time_s <= limit + 1.0
+        assert run.planner.checker.path_valid(r.path)
+        assert run.planner.checker.midpoints_valid(r.path[:-1], r.path[1:]).all()
+        for j, v in run.planner.cspace.locked.items():
+            np.testing.assert_allclose(r.path[:, run.planner.cspace.index(j)], v)
