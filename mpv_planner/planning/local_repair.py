@@ -11,6 +11,7 @@ reference has been replaced. The rest of the reference is kept as it is.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -21,7 +22,7 @@ from mpv_planner.planning.repair import Query, lazy_route
 _BEND_SAMPLES = 16
 """Offset directions tried per bend radius (each as a single via state and as a shifted copy
 of the stretch: 2 x this many candidate detours per radius, checked in one batch)."""
-_BEND_LEVELS = 6
+_BEND_LEVELS = 4
 """Bend radii tried after 0: 2, 4, 8, ... checker resolutions, this many."""
 _BEND_SHARE = 0.5
 """A stretch is bent only when it is at most this share of the reference's length."""
@@ -138,7 +139,7 @@ def local_repair(
     violation: Violation,
     *,
     penalty: float,
-    offsets: np.ndarray,
+    offsets: Callable[[], np.ndarray],
     allowed: np.ndarray,
     bend: bool = True,
 ) -> tuple[np.ndarray | None, str, int]:
@@ -149,7 +150,8 @@ def local_repair(
         ref: the reference (its states from the query start to the goal).
         violation: its check (:func:`~mpv_planner.planning.reference.check_reference`).
         penalty: weight of the distance from the reference in the detour search [1/rad].
-        offsets: :func:`node_offsets` of the reference.
+        offsets: returns :func:`node_offsets` of the reference (called once, when a
+            roadmap detour is first searched).
         allowed: (N,) bool, roadmap nodes a detour may use (not the travelled part).
         bend: first try a bend of the stretch (:func:`_bend`: its invalid part shifted
             off the obstacle) before searching the roadmap for a detour.
@@ -168,6 +170,7 @@ def local_repair(
     Y, nodes = ref.states, ref.nodes
     m = len(Y)
     total = q.cspace.path_length(Y)
+    node_off: np.ndarray | None = None
     pending = list(violation.stretches)
     done: list[tuple[int, int, np.ndarray]] = []
     widenings = 0
@@ -189,6 +192,8 @@ def local_repair(
             if path is not None:
                 done.append((a, b, path))
                 break
+            if node_off is None:
+                node_off = offsets()
             ends_off = distance_to_polyline(q.cspace, Y[[a, b]], Y)
             path, why = lazy_route(
                 q,
@@ -196,7 +201,7 @@ def local_repair(
                 Y[b],
                 allowed=ok,
                 penalty=penalty,
-                node_offset=offsets,
+                node_offset=node_off,
                 offset_a=ends_off[0],
                 offset_b=ends_off[1],
             )

@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -122,8 +122,9 @@ class RecoveryResult:
     violated_states: int = -1
     """Reference states invalid in the changed C-space (|Q'| of Definition 1)."""
     candidates: tuple[dict[str, Any], ...] = ()
-    """Every candidate offered to the choice: name, cost [rad], deviation [rad], rank and
-    whether it was within the cost bound; empty for ``kept`` and ``fallback``."""
+    """Every candidate offered to the choice: name, cost [rad], deviation [rad] (inf, not
+    computed, outside the cost bound), rank and whether it was within the cost bound;
+    empty for ``kept`` and ``fallback``."""
     margin: float = math.nan
     """How much closer to the reference the chosen candidate is than the next one within
     the cost bound [rad]; inf when it was the only one, NaN without a choice."""
@@ -468,16 +469,16 @@ def recover(
         cands: list[Candidate] = []
         notes: list[str] = []
         local, why, _ = local_repair(
-            q, ref, violation, penalty=detour_penalty, offsets=node_offsets(q, ref), allowed=allowed
+            q, ref, violation, penalty=detour_penalty, offsets=lambda: node_offsets(q, ref), allowed=allowed
         )
         notes.append(f"local: {why}")
         if local is not None:
-            cands.append(Candidate("local", local, cs.path_length(local), _deviation(checker, local, ref)))
+            cands.append(Candidate("local", local, cs.path_length(local), math.nan))
         if not q.expired():
             rp, rrank, why = _try_ranked(q, ranked, ref.travelled_nodes)
             notes.append(f"ranked: {why}")
             if rp is not None:
-                cands.append(Candidate("ranked", rp, cs.path_length(rp), _deviation(checker, rp, ref), rrank))
+                cands.append(Candidate("ranked", rp, cs.path_length(rp), math.nan, rrank))
         floor = cs.path_length(ref.states)
         if not q.expired() and _global_needed(cands, cost_bound, floor, local, ref, cs):
             # the shortest path matters only when it can be within the bound of the others
@@ -485,10 +486,15 @@ def recover(
             gp, why = lazy_route(q, Sa, Sb, allowed=allowed, cost_cap=cap)
             notes.append(f"repaired: {why}")
             if gp is not None:
-                cands.append(Candidate("repaired", gp, cs.path_length(gp), _deviation(checker, gp, ref)))
+                cands.append(Candidate("repaired", gp, cs.path_length(gp), math.nan))
         elif not q.expired():
             notes.append("repaired: not searched (the local repair keeps most of the reference within the bound)")
         if cands:
+            # deviations only of the candidates within the bound: the others cannot win
+            limit = cost_bound * max(min(c.cost for c in cands), floor) * (1 + 1e-12)
+            cands = [
+                replace(c, deviation=_deviation(checker, c.path, ref) if c.cost <= limit else math.inf) for c in cands
+            ]
             best, margin = choose(cands, cost_bound, floor)
             win = cands[best]
             path, method, rank, deviation = win.path, win.name, win.rank, win.deviation
