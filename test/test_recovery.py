@@ -109,6 +109,7 @@ def test_repair_checks_candidate_paths_not_the_whole_roadmap(robot):
 def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot, monkeypatch):
     p = _planner(robot, PILLARS, samples=30, seed=5)
     monkeypatch.setattr(local_repair, "_BEND_LEVELS", -1)  # no bends of the reference: range(0)
+    monkeypatch.setattr(local_repair, "_PLAN_TIME", 0.0)  # and no planned detours of a stretch
     p.apply(LockJoint("joint3", 0.0))
     top = p.initial_path()
     tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]

@@ -11,12 +11,14 @@ reference has been replaced. The rest of the reference is kept as it is.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
-from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline
+from mpv_planner.planning.metrics import densify
+from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline, nearest_point
 from mpv_planner.planning.repair import Query, lazy_route
 
 _BEND_SAMPLES = 16
@@ -24,6 +26,14 @@ _BEND_SAMPLES = 16
 of the stretch: 2 x this many candidate detours per radius, checked in one batch)."""
 _BEND_LEVELS = 4
 """Bend radii tried after 0: 2, 4, 8, ... checker resolutions, this many."""
+_PLAN_TIME = 0.5
+"""Time budget of the complete planner for one stretch's detour [s]."""
+_PLAN_RANGE_STEPS = 10
+"""Tree extension length of that planner, in checker resolutions."""
+_PULL_ROUNDS = 3
+"""Rounds of :func:`pull` on a detour."""
+_PULL_STEPS = 4
+"""A detour is subdivided at this many checker resolutions before it is pulled."""
 _BEND_SHARE = 0.5
 """A stretch is bent only when it is at most this share of the reference's length."""
 _BEND_CORE = 8
@@ -122,6 +132,93 @@ def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | No
     return None
 
 
+def shortcut(q: Query, X: np.ndarray) -> np.ndarray:
+    """Greedy validated shortcuts of the path ``X``: from each kept state, the farthest
+    later state reachable by one valid motion (at the resolution and the midpoints).
+
+    Notes:
+        One batch of motions per kept state: O(k) batches for k states. A shortcut
+        replaces a polyline by the straight motion between two of its states.
+    """
+    out = [X[0]]
+    i = 0
+    while i < len(X) - 1:
+        if q.expired():
+            return np.vstack([np.array(out), X[i + 1 :]])
+        js = np.arange(len(X) - 1, i + 1, -1)
+        cand = js[q.checker.motions_valid(np.repeat(X[i][None], js.size, axis=0), X[js], ends_known_valid=True)]
+        if cand.size:
+            cand = cand[q.checker.midpoints_valid(np.repeat(X[i][None], cand.size, axis=0), X[cand])]
+        i = int(cand[0]) if cand.size else i + 1
+        out.append(X[i])
+    return np.array(out)
+
+
+def _planned(q: Query, ya: np.ndarray, yb: np.ndarray, seed: int) -> np.ndarray | None:
+    """A detour ``ya -> yb`` by the complete planner (RRTConnect at a range of a few
+    checker resolutions, at most ``_PLAN_TIME`` seconds), shortcut; None when it finds none."""
+    from mpv_planner.baselines.ompl_bridge import plan
+
+    budget = min(_PLAN_TIME, q.deadline - time.perf_counter())
+    if budget <= 0:
+        return None
+    step = _PLAN_RANGE_STEPS * q.checker.resolution
+    res = plan(q.checker, ya, yb, planner="RRTConnect", time_limit=budget, seed=seed, range=step)
+    if not res.success:
+        return None
+    X = _dedup_states(q.cspace, q.cspace.constrain(res.path))
+    if len(X) > 1 and not q.checker.midpoints_valid(X[:-1], X[1:]).all():
+        return None
+    return shortcut(q, X)
+
+
+def pull(q: Query, X: np.ndarray, Y: np.ndarray, rounds: int = _PULL_ROUNDS) -> np.ndarray:
+    """The detour ``X`` (ends fixed) pulled towards the polyline ``Y`` it replaces.
+
+    ``X`` is first subdivided (segments at most ``_PULL_STEPS`` checker resolutions);
+    then, for every other inner state at once, the move to ``t`` of the way to its
+    nearest point of ``Y`` (t = 1, 1/2, 1/4) is kept when the state and both of its
+    motions are valid at the resolution and the midpoints (the largest such t); odd and
+    even states alternate so that no two moved states share a motion. A state only
+    moves closer to ``Y``, so the deviation from ``Y`` never grows.
+
+    Notes:
+        ``rounds`` x 2 x 3 batches of states and motions, O(states of X) each.
+    """
+    cs, chk = q.cspace, q.checker
+    X = densify(X, _PULL_STEPS * chk.resolution, cs.distance, cs.interpolate)
+    for _ in range(rounds):
+        moved = False
+        for parity in (1, 2):
+            if q.expired():
+                return X
+            idx = np.arange(parity, len(X) - 1, 2)
+            if idx.size == 0:
+                continue
+            target = np.stack([nearest_point(cs, Y, x)[1] for x in X[idx]])
+            todo = np.ones(idx.size, dtype=bool)
+            for t in (1.0, 0.5, 0.25):
+                sel = np.flatnonzero(todo)
+                if sel.size == 0:
+                    break
+                cand = cs.interpolate(X[idx[sel]], target[sel], t)
+                ok = chk.are_valid(cand)
+                for nb in (idx[sel] - 1, idx[sel] + 1):
+                    live = np.flatnonzero(ok)
+                    if live.size:
+                        ok[live] &= chk.motions_valid(X[nb[live]], cand[live], ends_known_valid=True)
+                        live = np.flatnonzero(ok)
+                        if live.size:
+                            ok[live] &= chk.midpoints_valid(X[nb[live]], cand[live])
+                hit = sel[ok]
+                X[idx[hit]] = cand[ok]
+                todo[hit] = False
+                moved = moved or hit.size > 0
+        if not moved:
+            break
+    return _dedup_states(cs, X)
+
+
 def _dedup_states(cs: Any, X: np.ndarray) -> np.ndarray:
     if len(X) < 2:
         return X
@@ -142,6 +239,7 @@ def local_repair(
     offsets: Callable[[], np.ndarray],
     allowed: np.ndarray,
     bend: bool = True,
+    plan_detours: bool = True,
 ) -> tuple[np.ndarray | None, str, int]:
     """The reference with every invalid stretch replaced by a detour.
 
@@ -155,6 +253,9 @@ def local_repair(
         allowed: (N,) bool, roadmap nodes a detour may use (not the travelled part).
         bend: first try a bend of the stretch (:func:`_bend`: its invalid part shifted
             off the obstacle) before searching the roadmap for a detour.
+        plan_detours: when no bend serves, ask the complete planner for a detour
+            between the same re-join points (:func:`_planned`) before searching the
+            roadmap, and pull every detour towards the stretch it replaces (:func:`pull`).
 
     Returns:
         ``(path, reason, widenings)``: the repaired path (None when no detour exists
@@ -177,6 +278,7 @@ def local_repair(
     while pending:
         a, b = pending.pop(0)
         step = 1
+        why = ""
         while True:
             ok = allowed.copy()
             outside = nodes[np.r_[0:a, b + 1 : m]]
@@ -192,21 +294,26 @@ def local_repair(
             if path is not None:
                 done.append((a, b, path))
                 break
-            if node_off is None:
-                node_off = offsets()
-            ends_off = distance_to_polyline(q.cspace, Y[[a, b]], Y)
-            path, why = lazy_route(
-                q,
-                Y[a],
-                Y[b],
-                allowed=ok,
-                penalty=penalty,
-                node_offset=node_off,
-                offset_a=ends_off[0],
-                offset_b=ends_off[1],
-            )
+            if path is None and step == 1 and plan_detours and not q.expired():
+                # the complete planner between the re-join points: far closer to the
+                # reference than a sparse roadmap in high dimension, when it succeeds
+                path = _planned(q, Y[a], Y[b], seed=a * 7919 + b)
+            if path is None:
+                if node_off is None:
+                    node_off = offsets()
+                ends_off = distance_to_polyline(q.cspace, Y[[a, b]], Y)
+                path, why = lazy_route(
+                    q,
+                    Y[a],
+                    Y[b],
+                    allowed=ok,
+                    penalty=penalty,
+                    node_offset=node_off,
+                    offset_a=ends_off[0],
+                    offset_b=ends_off[1],
+                )
             if path is not None:
-                done.append((a, b, path))
+                done.append((a, b, pull(q, path, Y[a : b + 1]) if plan_detours else path))
                 break
             if q.expired() or (a == 0 and b == m - 1):
                 return None, f"no detour for reference states {a}..{b}: {why}", widenings
