@@ -26,7 +26,7 @@ _BEND_SAMPLES = 16
 of the stretch: 2 x this many candidate detours per radius, checked in one batch)."""
 _BEND_LEVELS = 4
 """Bend radii tried after 0: 2, 4, 8, ... checker resolutions, this many."""
-_PLAN_TIME = 0.5
+_PLAN_TIME = 0.2
 """Time budget of the complete planner for one stretch's detour [s]."""
 _PLAN_RANGE_STEPS = 10
 """Tree extension length of that planner, in checker resolutions."""
@@ -294,10 +294,6 @@ def local_repair(
             if path is not None:
                 done.append((a, b, path))
                 break
-            if path is None and step == 1 and plan_detours and not q.expired():
-                # the complete planner between the re-join points: far closer to the
-                # reference than a sparse roadmap in high dimension, when it succeeds
-                path = _planned(q, Y[a], Y[b], seed=a * 7919 + b)
             if path is None:
                 if node_off is None:
                     node_off = offsets()
@@ -312,6 +308,9 @@ def local_repair(
                     offset_a=ends_off[0],
                     offset_b=ends_off[1],
                 )
+            if path is None and step == 1 and plan_detours and not q.expired():
+                # no roadmap detour: the complete planner between the same re-join points
+                path = _planned(q, Y[a], Y[b], seed=a * 7919 + b)
             if path is not None:
                 done.append((a, b, pull(q, path, Y[a : b + 1]) if plan_detours else path))
                 break
