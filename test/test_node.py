@@ -440,7 +440,7 @@ def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
         ok, data = client.query()
         assert ok, data
         assert DESIGN_FIELDS <= set(data), DESIGN_FIELDS - set(data)
-        assert data["method"] == "ranked" and data["joint_names"] == ["joint1", "joint2", "joint3"]
+        assert data["method"] == "kept" and data["joint_names"] == ["joint1", "joint2", "joint3"]
         assert data["locked"] == {} and len(data["obstacles"]) == len(scenario.obstacles)
         msg = client.wait(lambda: client.trajectories and client.trajectories[-1])
         assert list(msg.joint_names) == data["joint_names"]
@@ -452,10 +452,11 @@ def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
         np.testing.assert_allclose(rest_points(msg), dedup(data["path"]), atol=1e-12)
         assert chk.path_valid(setup.cspace.lift(q))
         status = client.status()
-        assert status["roadmap"].level == "OK" and status["recovery"].values["method"] == "ranked"
+        assert status["roadmap"].level == "OK" and status["recovery"].values["method"] == "kept"
         assert status["trajectory"].values["valid"] == "true"
         markers = client.wait(lambda: client.markers and mm.read_active_path(client.markers[-1]) and client.markers[-1])
-        assert len(mm.read_path_markers(markers)) == rank["ranked_paths"]
+        # the active path is drawn on its own unless it is a ranked path (kept: the reference)
+        assert len(mm.read_path_markers(markers)) == rank["ranked_paths"] + 1
 
 
 def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(ros, scenario):
@@ -586,7 +587,9 @@ def test_markers_give_way_to_waiting_input_and_resume_where_they_stopped(ros):
             assert published == [] and len(node._trace_cache[1]) == 3, "nothing published, the work done is kept"
             assert node._publish_markers(stop=lambda: False) is True
         ((name, msg),) = published
-        assert name == "markers" and len(mm.read_path_markers(msg)) == rank["ranked_paths"]
+        assert name == "markers" and len(mm.read_path_markers(msg)) == rank["ranked_paths"] + (
+            node._active.method != "ranked"
+        )
 
 
 def test_yielding_checker_gives_the_checkers_answers_in_batches_and_stops_when_input_waits(scenario):
@@ -684,7 +687,7 @@ def test_rank_keeps_the_node_responsive_and_refuses_a_concurrent_rank(ros):
         future, done = client.call_async(client._rank, Trigger.Request())
         assert client.status_after(n_stat, lambda s: s["roadmap"].values.get("ranking") == "true", 10.0)
         ok, data = client.query()  # served by the previous ranking meanwhile
-        assert ok and data["method"] == "ranked"
+        assert ok and data["method"] == "kept"
         assert client.get_params("roadmap.samples") == [1500]
         res = client.call(client._rank, Trigger.Request(), 10.0)
         assert not res.success and json.loads(res.message)["reason"] == "ranking already in progress"
@@ -706,7 +709,7 @@ def test_roadmap_cache_is_loaded_when_its_key_matches_and_ignored_otherwise(ros,
         roadmap = client.status()["roadmap"]
         assert roadmap.values["from_cache"] == "true" and roadmap.values["cache"] == f"loaded {cache}"
         ok, res = client.query()
-        assert ok and res["method"] == "ranked"
+        assert ok and res["method"] == "kept"
 
     text = yaml.safe_load((REPO / "config" / "cluttered.yaml").read_text())
     text["obstacles"][0]["xyz"][0] += 0.05  # a different world
