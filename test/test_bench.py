@@ -134,7 +134,7 @@ def test_quick_bench_rows_hold_consistent_metrics(serial):
         # distance, < 2*pi*sqrt(3) on this arm): it costs the ranked set's minimum, up to that tolerance
         assert mpv["ranked_paths"] >= 1
         assert -1e-9 <= mpv["initial_cost"] - mpv["ranked_cost_min"] <= 1e-3 * 2 * math.pi * math.sqrt(3)
-        assert mpv["method"] in ("ranked", "repaired", "fallback")
+        assert mpv["method"] in ("kept", "local", "ranked", "repaired", "fallback")
     for rrt in rows[2:]:
         assert rrt["nodes"] == pytest.approx(0.5 * (rrt["nodes_initial"] + rrt["nodes_new"]))
 

@@ -22,6 +22,7 @@ A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
       - {lock_joint: {joint: joint2, value: 0.3}}
       - {limit_joint: {joint: j, lower: ..., upper: ...}}
       - {query_time_limit: 10.0}
+      - {set_goal: {joint2: 0.5}}               # a new goal for some joints
 """
 
 from __future__ import annotations
@@ -44,6 +45,7 @@ from mpv_planner.model.changes import (
     MoveObstacle,
     QueryTimeLimit,
     RemoveObstacle,
+    SetGoal,
     apply_changes,
 )
 from mpv_planner.model.cspace import ConfigurationSpace
@@ -77,6 +79,7 @@ _CHANGE_KEYS = {
     "limit_joint": {"joint", "lower", "upper"},
     "clear_joint": {"joint"},
     "query_time_limit": None,
+    "set_goal": None,
 }
 
 
@@ -192,6 +195,14 @@ def _change_from_dict(d: Any, where: str) -> Change:
             raise ScenarioError(f"{where}.query_time_limit: {e}") from e
     if not isinstance(body, Mapping):
         raise ScenarioError(f"{where}.{kind}: must be a mapping, got {body!r} ({type(body).__name__})")
+    if kind == "set_goal":
+        if not body:
+            raise ScenarioError(f"{where}.set_goal: must name at least one joint, as {{joint: position}}")
+        values = tuple((str(j), _number(v, f"{where}.set_goal.{j}")) for j, v in body.items())
+        try:
+            return SetGoal(values)
+        except MpvError as e:
+            raise ScenarioError(f"{where}.set_goal: {e}") from e
     if kind == "add_obstacle":
         return AddObstacle(obstacle_from_dict(body, f"{where}.{kind}"))
     unknown = set(body) - (_CHANGE_KEYS[kind] or set())

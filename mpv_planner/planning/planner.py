@@ -4,6 +4,7 @@
 >>> planner.rank(start, goal)          # roadmap, topology, diverse paths, Algorithm 1
 >>> planner.apply([LockJoint("joint2", 0.3), AddObstacle(...)])
 >>> result = planner.recover()         # Algorithm 2, valid in the changed C-space
+>>> planner.reference                  # the path the robot follows: result.path now
 
 The planner never imports rclpy; the ROS node and the CLI drive it.
 """
@@ -14,6 +15,7 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 from scipy.sparse.csgraph import connected_components
@@ -21,7 +23,7 @@ from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.collision.obstacles import changed_obstacles
-from mpv_planner.model.changes import Change, apply_changes
+from mpv_planner.model.changes import Change, SetGoal, apply_changes, changed_goal
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import PlanningError, RoadmapError
 from mpv_planner.model.robot import RobotModel
@@ -111,6 +113,12 @@ class MPVPlanner:
         roadmap: the roadmap after :meth:`rank`.
         ranked: ranked paths (Algorithm 1) after :meth:`rank`.
         time_limit: query time limit in force [s], or None.
+        reference: the active path (full configurations): the top-ranked path after
+            :meth:`rank`, then the path of the last successful :meth:`recover`; recovery
+            keeps as much of it as the changed C-space allows. Assign a path to make it
+            the active one (e.g. a trajectory executed from elsewhere).
+        query_goal: the goal recovery plans to: the ranking goal with every
+            :class:`SetGoal` applied since.
     """
 
     def __init__(
@@ -133,6 +141,8 @@ class MPVPlanner:
         self.rank_result: RankResult | None = None
         self.start: np.ndarray | None = None
         self.goal: np.ndarray | None = None
+        self.reference: np.ndarray | None = None
+        self.query_goal: np.ndarray | None = None
         self._rank_world = self.world.copy()
         self._rank_cspace = self.cspace.copy()
 
@@ -264,6 +274,8 @@ class MPVPlanner:
         self.ranked = ranked
         self.ranked_set = RankedSet(paths, [path_edges(p.tolist(), lookup) for p in paths], int(ranked.n_nodes[0]))
         self.start, self.goal = start, goal
+        self.reference = roadmap.nodes[paths[0]].copy()
+        self.query_goal = goal.copy()
         self._rank_world = self.world.copy()
         self._rank_cspace = self.cspace.copy()
         roadmap.reset_marks(valid=True)
@@ -279,13 +291,13 @@ class MPVPlanner:
         Raises:
             PlanningError: before :meth:`rank`.
         """
-        self._require_ranking()
-        return self.roadmap.nodes[self.ranked_set.paths[0]]
+        roadmap, ranked_set, _, _ = self._require_ranking()
+        return roadmap.nodes[ranked_set.paths[0]]
 
     def ranked_configurations(self) -> list[np.ndarray]:
         """Every ranked path as full configurations, in rank order."""
-        self._require_ranking()
-        return [self.roadmap.nodes[p] for p in self.ranked_set.paths]
+        roadmap, ranked_set, _, _ = self._require_ranking()
+        return [roadmap.nodes[p] for p in ranked_set.paths]
 
     def _require_ranking(self) -> tuple[Roadmap, RankedSet, np.ndarray, np.ndarray]:
         """The roadmap, ranked set, start and goal of the ranking, or PlanningError."""
@@ -298,7 +310,8 @@ class MPVPlanner:
         """Apply C-space changes atomically (all or none).
 
         Args:
-            changes: one change or a sequence, applied in order.
+            changes: one change or a sequence, applied in order. A :class:`SetGoal`
+                changes :attr:`query_goal`.
             current: the robot's current full configuration (for locks without a value);
                 defaults to the ranking start.
 
@@ -309,10 +322,16 @@ class MPVPlanner:
         if current is None:
             current = self.start
         applied = apply_changes(self.world, self.cspace, batch, current, self.time_limit)
+        if self.query_goal is not None and any(isinstance(c, SetGoal) for c in batch):
+            self.query_goal = changed_goal(self.query_goal, applied.cspace, batch)
         self._set_state(applied.world, applied.cspace, applied.time_limit, changed_obstacles(batch))
 
     def reset(self) -> None:
-        """Return to the world and C-space the ranking was built in (no faults since)."""
+        """Return to the world, C-space and goal the ranking was built in (no faults since).
+
+        The active path (:attr:`reference`) stays: it is what the robot follows.
+        """
+        self.query_goal = None if self.goal is None else self.goal.copy()
         self._set_state(self._rank_world.copy(), self._rank_cspace.copy(), self.settings.query_time_limit or None)
 
     def _set_state(
@@ -336,10 +355,13 @@ class MPVPlanner:
     ) -> RecoveryResult:
         """Algorithm 2 in the current C-space.
 
+        The reference is :attr:`reference` (the active path), cut at its point nearest
+        ``start``; a successful recovery becomes the new :attr:`reference`.
+
         Args:
             start: full start configuration (the robot's current one); default the
                 ranking start.
-            goal: full goal; default the ranking goal.
+            goal: full goal; default :attr:`query_goal`.
             census: also count the valid ranked paths (timed separately).
 
         Returns:
@@ -348,7 +370,10 @@ class MPVPlanner:
         Raises:
             PlanningError: before :meth:`rank`, or start/goal invalid in the current C-space.
         """
-        return self._recover(start, goal, self.checker, census=census, fallback=True)
+        result = self._recover(start, goal, self.checker, census=census, fallback=True)
+        if result.success:
+            self.reference = result.path.copy()
+        return result
 
     def census(
         self, start: np.ndarray | None = None, goal: np.ndarray | None = None, checker: CollisionChecker | None = None
@@ -357,7 +382,8 @@ class MPVPlanner:
 
         For status displays: the roadmap's marks make it quick after a recovery, and
         ``checker`` may be a wrapper of :attr:`checker` that interrupts the count (the
-        node's yields to new input). A fallback path is not counted (``failed``).
+        node's yields to new input). A fallback path is not counted (``failed``). It
+        leaves :attr:`reference` as it is.
 
         Raises:
             PlanningError: before :meth:`rank`, or start/goal invalid in the current C-space.
@@ -375,16 +401,22 @@ class MPVPlanner:
     ) -> RecoveryResult:
         roadmap, ranked_set, s0, g0 = self._require_ranking()
         s = self.settings
+        if goal is None:
+            goal = g0 if self.query_goal is None else self.query_goal
         return recover(
             roadmap,
             ranked_set,
             checker,
             s0 if start is None else start,
-            g0 if goal is None else goal,
+            goal,
+            reference=self.reference,
             time_limit=self.time_limit,
             connect_neighbours=s.connect_neighbours,
             fallback_planner=s.fallback_planner if fallback else None,
             fallback_time_limit=s.fallback_time_limit,
+            fallback_range=s.fallback_range,
+            detour_penalty=s.detour_penalty,
+            cost_bound=s.cost_bound,
             seed=s.seed,
             census=census,
         )
@@ -396,10 +428,12 @@ class MPVPlanner:
         Raises:
             PlanningError: before :meth:`rank`.
         """
-        self._require_ranking()
+        roadmap, _, start, goal = self._require_ranking()
         r = self.ranked
+        if r is None:
+            raise PlanningError("no ranking yet: call rank() (the ~/rank service) first")
         lengths = np.array([len(p) for p in r.paths], dtype=np.int64)
-        self.roadmap.save(
+        roadmap.save(
             path,
             extra={
                 "paths": np.concatenate([np.asarray(p, dtype=np.int64) for p in r.paths]),
@@ -411,8 +445,8 @@ class MPVPlanner:
                 "n_nodes": r.n_nodes,
                 "n_edges": r.n_edges,
                 "scalars": np.array([r.D, r.K, r.cost_tolerance, r.expansive_min_length]),
-                "start": self.start,
-                "goal": self.goal,
+                "start": start,
+                "goal": goal,
             },
         )
 
