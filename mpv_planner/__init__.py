@@ -34,7 +34,9 @@ from mpv_planner.model.changes import (
     PutObstacle,
     QueryTimeLimit,
     RemoveObstacle,
+    SetGoal,
     apply_changes,
+    changed_goal,
 )
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import (
@@ -95,6 +97,7 @@ __all__ = [
     "Scenario",
     "ScenarioError",
     "ScenarioSetup",
+    "SetGoal",
     "SettingsError",
     "Srdf",
     "TimingLimits",
@@ -103,8 +106,10 @@ __all__ = [
     "UnknownJointError",
     "World",
     "WorldError",
+    "__version__",
     "allowed_collisions",
     "apply_changes",
+    "changed_goal",
     "find_package",
     "hausdorff",
     "load_robot",
@@ -113,5 +118,4 @@ __all__ = [
     "path_metrics",
     "resolve_uri",
     "time_parameterize",
-    "__version__",
 ]

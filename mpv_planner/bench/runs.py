@@ -327,7 +327,7 @@ def reported_time(result: Any, limit: float) -> float:
 def _run_baseline(task: RunTask, row: dict[str, Any]) -> None:
     from mpv_planner.baselines.planners import get_baseline
     from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
-    from mpv_planner.model.changes import apply_changes
+    from mpv_planner.model.changes import apply_changes, changed_goal
     from mpv_planner.model.scenario import load_scenario
 
     sc = load_scenario(task.scenario)
@@ -339,7 +339,8 @@ def _run_baseline(task: RunTask, row: dict[str, Any]) -> None:
     base = get_baseline(task.planner)
     limit1 = min(task.time_limit, applied.time_limit) if applied.time_limit else task.time_limit
     r0 = base.plan(chk0, st.start, st.goal, time_limit=task.time_limit, seed=task.seed)
-    r1 = base.replan(chk1, st.start, st.goal, time_limit=limit1, seed=task.seed)
+    goal1 = changed_goal(st.goal, applied.cspace, list(sc.changes))  # a set_goal change moves the goal
+    r1 = base.replan(chk1, st.start, goal1, time_limit=limit1, seed=task.seed)
     ok = bool(r0.success and r1.success)
     status = (
         "solved"

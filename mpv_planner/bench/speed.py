@@ -64,8 +64,13 @@ def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, 
     run = run_scenario(sc, seed=seed, settings=settings, census=False)
     p = run.planner
 
+    reference = None if p.reference is None else p.reference.copy()
+
     def recover_fresh():
+        # every repeat starts where the first did: unknown marks, the initial path as the reference
+        # (a successful recovery becomes the reference, and the next one would keep it)
         p.roadmap.reset_marks(valid=False)
+        p.reference = None if reference is None else reference.copy()
         return p.recover(census=False)
 
     res = recover_fresh()  # warm-up (imports, caches)

@@ -52,8 +52,9 @@ from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.result import METHODS, RecoveryResult
 from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
 
-__all__ = ["METHODS", "RankedSet", "RecoveryResult", "recover", "theorem1_log_bound"]
 from mpv_planner.planning.selection import Candidate, choose
+
+__all__ = ["METHODS", "RankedSet", "RecoveryResult", "recover", "theorem1_log_bound"]
 
 _FRECHET_STEPS = 4
 """The Fréchet distance is taken between the paths resampled at this many checker resolutions."""

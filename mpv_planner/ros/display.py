@@ -202,7 +202,8 @@ def _recovery_entry(s: PlannerSession) -> mm.StatusEntry:
     )
     if error:
         return mm.status_entry("recovery", "ERROR", f"failed: {error}", **vals)
-    level = "OK" if r.method == "ranked" else "WARN"
+    # kept or a ranked path: nothing beyond the ranking was needed; other methods repaired or re-planned
+    level = "OK" if r.method in ("kept", "ranked") else "WARN"
     return mm.status_entry(
         "recovery", level, f"{r.method}: {r.nodes} nodes, cost {r.cost:.3f}, {1e3 * r.time_s:.1f} ms", **vals
     )
