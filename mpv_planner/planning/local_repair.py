@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from mpv_planner.planning.metrics import densify
-from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline, nearest_point
+from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline, nearest_points
 from mpv_planner.planning.repair import Query, lazy_route
 
 _BEND_SAMPLES = 16
@@ -186,6 +186,10 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray, rounds: int = _PULL_ROUNDS) -> 
         ``rounds`` x 2 x 3 batches of states and motions, O(states of X) each.
     """
     cs, chk = q.cspace, q.checker
+
+    def motions(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        return chk.motions_valid(A, B, ends_known_valid=True)
+
     X = densify(X, _PULL_STEPS * chk.resolution, cs.distance, cs.interpolate)
     for _ in range(rounds):
         moved = False
@@ -195,7 +199,7 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray, rounds: int = _PULL_ROUNDS) -> 
             idx = np.arange(parity, len(X) - 1, 2)
             if idx.size == 0:
                 continue
-            target = np.stack([nearest_point(cs, Y, x)[1] for x in X[idx]])
+            target = nearest_points(cs, Y, X[idx])
             todo = np.ones(idx.size, dtype=bool)
             for t in (1.0, 0.5, 0.25):
                 sel = np.flatnonzero(todo)
@@ -203,13 +207,14 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray, rounds: int = _PULL_ROUNDS) -> 
                     break
                 cand = cs.interpolate(X[idx[sel]], target[sel], t)
                 ok = chk.are_valid(cand)
-                for nb in (idx[sel] - 1, idx[sel] + 1):
+                # both motions of every moved state in one batch per check (each checker
+                # call costs tens of microseconds before its first state)
+                for check in (motions, chk.midpoints_valid):
                     live = np.flatnonzero(ok)
                     if live.size:
-                        ok[live] &= chk.motions_valid(X[nb[live]], cand[live], ends_known_valid=True)
-                        live = np.flatnonzero(ok)
-                        if live.size:
-                            ok[live] &= chk.midpoints_valid(X[nb[live]], cand[live])
+                        k = idx[sel[live]]
+                        both = check(np.vstack([X[k - 1], X[k + 1]]), np.vstack([cand[live], cand[live]]))
+                        ok[live] = both[: live.size] & both[live.size :]
                 hit = sel[ok]
                 X[idx[hit]] = cand[ok]
                 todo[hit] = False

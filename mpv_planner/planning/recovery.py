@@ -51,7 +51,6 @@ from mpv_planner.planning.reference import Reference, check_reference, distance_
 from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.result import METHODS, RecoveryResult
 from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
-
 from mpv_planner.planning.selection import Candidate, choose
 
 __all__ = ["METHODS", "RankedSet", "RecoveryResult", "recover", "theorem1_log_bound"]

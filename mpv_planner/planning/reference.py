@@ -92,6 +92,30 @@ def nearest_point(cs: ConfigurationSpace, Y: np.ndarray, x: np.ndarray) -> tuple
     return i, p
 
 
+def nearest_points(cs: ConfigurationSpace, Y: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """(K, n) the point of the polyline ``Y`` nearest each configuration of ``X`` (K, n).
+
+    :func:`nearest_point` of every row at once (same ties: the earliest segment).
+
+    Notes:
+        O(K m n) for m states of ``Y``, in blocks of bounded memory.
+    """
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    if len(Y) == 1:
+        return np.repeat(Y[:1], len(X), axis=0)
+    A, B = Y[:-1], Y[1:]
+    D = cs.difference(A, B)
+    out = np.empty_like(X)
+    step = max(1, _BLOCK // max(1, len(A) * X.shape[1]))
+    for s in range(0, len(X), step):
+        d, t = _point_segment(cs, X[s : s + step], A, B)
+        i = np.argmin(d, axis=1)
+        out[s : s + step] = A[i] + t[np.arange(len(i)), i][:, None] * D[i]
+    if np.any(cs.continuous):
+        out[:, cs.continuous] = wrap_angle(out[:, cs.continuous])
+    return out
+
+
 def _dedup(X: np.ndarray, cs: ConfigurationSpace) -> np.ndarray:
     """``X`` without consecutive repeated states."""
     if len(X) < 2:
