@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.changes import AddObstacle, LockJoint, SetGoal, changed_goal
@@ -14,7 +16,7 @@ from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.recovery import RankedSet, recover
-from mpv_planner.planning.reference import distance_to_polyline, make_reference, nearest_point
+from mpv_planner.planning.reference import distance_to_polyline, make_reference, nearest_point, nearest_points
 from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.roadmap import Roadmap
 from mpv_planner.planning.selection import Candidate, choose
@@ -322,3 +324,14 @@ def test_every_extra_scenario_is_solved_on_15_seeds(name):
         assert run.planner.checker.midpoints_valid(r.path[:-1], r.path[1:]).all()
         for j, v in run.planner.cspace.locked.items():
             np.testing.assert_allclose(r.path[:, run.planner.cspace.index(j)], v)
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), m=st.integers(1, 12), k=st.integers(1, 30))
+def test_nearest_points_of_a_batch_equal_nearest_point_row_by_row(seed, m, k):
+    cs = load_scenario("pick_and_place").setup().cspace  # continuous base yaw and bounded joints
+    rng = np.random.default_rng(seed)
+    Y = rng.uniform(cs.lower, cs.upper, (m, cs.dim))
+    X = rng.uniform(cs.lower, cs.upper, (k, cs.dim))
+    expected = np.stack([nearest_point(cs, Y, x)[1] for x in X])
+    np.testing.assert_array_equal(nearest_points(cs, Y, X), expected)
