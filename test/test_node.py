@@ -596,7 +596,7 @@ def test_markers_give_way_to_waiting_input_and_resume_where_they_stopped(ros):
             assert node.session.publish_markers(stop=lambda: False) is True
         ((name, msg),) = published
         assert name == "markers" and len(mm.read_path_markers(msg)) == rank["ranked_paths"] + (
-            node._active.method != "ranked"
+            node.session.active.method != "ranked"
         )
 
 
