@@ -1,4 +1,4 @@
-"""Coarsely diverse start -> goal paths (GetPath of [15], DESIGN §4).
+"""Coarsely diverse start -> goal paths (GetPath of [15]; docs/design.md, "Coarsely diverse paths").
 
 Candidates, in this order:
 

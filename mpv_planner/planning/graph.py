@@ -9,11 +9,16 @@ A roadmap graph is passed around as
   of its edges);
 * ``edge_mask``: optional ``(E,)`` bool array, True = usable.
 
-Masks are how the roadmap keeps validity marks without deleting anything (DESIGN §4):
-every function here takes them and builds the usable subgraph on the fly.
+Masks are how the roadmap keeps validity marks without deleting anything
+(``docs/design.md``, "Roadmap"): every function here takes them and builds the usable
+subgraph on the fly.
 
 All functions are deterministic. Shortest paths break ties between equally short
 predecessors by the lowest node id (see :func:`csr_shortest_path_tree`).
+
+The module is about 600 lines because it is the one graph layer under every search
+(diverse paths, ranking, topology, repair): its functions share the CSR arrays and the
+masking and tie-breaking rules, and most of the lines are their docstrings.
 """
 
 from __future__ import annotations
