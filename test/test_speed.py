@@ -41,6 +41,9 @@ def test_speed_benchmark_quick(tmp_path, capsys):
     ):
         assert math.isfinite(s[k]) and s[k] > 0, k
     assert d["targets"] == SPEED_TARGETS
+    # every timed recovery starts from the path followed before the change, which the change breaks
+    # (a recovery from the first recovery's own path would be "kept")
+    assert "kept" not in s["methods"], s["methods"]
     assert (tmp_path / "speed.md").read_text().startswith("# MPV speed benchmark")
     data = json.loads((tmp_path / "speed.json").read_text())
     assert data["scenarios"][0]["replan_ratio"] == pytest.approx(s["replan_ratio"])

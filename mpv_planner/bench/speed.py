@@ -64,13 +64,15 @@ def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, 
     run = run_scenario(sc, seed=seed, settings=settings, census=False)
     p = run.planner
 
-    reference = None if p.reference is None else p.reference.copy()
+    # run_scenario has recovered once, so the planner's reference is that recovery's path:
+    # every timed recovery starts from the path the robot followed before the change
+    reference = np.array(run.initial_path, dtype=float, copy=True)
 
     def recover_fresh():
         # every repeat starts where the first did: unknown marks, the initial path as the reference
         # (a successful recovery becomes the reference, and the next one would keep it)
         p.roadmap.reset_marks(valid=False)
-        p.reference = None if reference is None else reference.copy()
+        p.reference = reference.copy()
         return p.recover(census=False)
 
     res = recover_fresh()  # warm-up (imports, caches)
