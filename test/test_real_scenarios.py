@@ -73,3 +73,12 @@ def test_a_robot_description_without_srdf_gets_the_scenarios_srdf():
     st = sc.setup(robot=given)
     assert st.robot.srdf is not None and "arm" in st.robot.srdf.groups
     assert st.cspace.joint_names == tuple(f"panda_joint{i}" for i in range(1, 8))
+
+
+def test_real_robot_scenarios_are_bundled_names_and_load_by_name():
+    from mpv_planner.model.resources import REAL_ROBOT_SCENARIO_NAMES, scenario_path
+    from mpv_planner.model.scenario import load_scenario
+
+    for name in REAL_ROBOT_SCENARIO_NAMES:
+        assert scenario_path(name).is_file()
+        assert load_scenario(name).name == name

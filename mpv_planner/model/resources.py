@@ -34,7 +34,9 @@ EXTRA_SCENARIO_NAMES = (
 """More bundled scenarios in ``config/``: one change each of the kinds users meet (a joint
 locked mid-arm, a range cut, an obstacle across the middle of the path, moved or
 removed, a new goal for the free arm)."""
-ALL_SCENARIO_NAMES = SCENARIO_NAMES + EXTRA_SCENARIO_NAMES
+REAL_ROBOT_SCENARIO_NAMES = ("panda_locked", "ur5_range_cut", "pr2_displacement", "baxter_arm_locked")
+"""Scenarios on the unmodified robots of the ``example-robot-data`` wheel (extra ``robots``)."""
+ALL_SCENARIO_NAMES = SCENARIO_NAMES + EXTRA_SCENARIO_NAMES + REAL_ROBOT_SCENARIO_NAMES
 """Every bundled scenario."""
 
 
