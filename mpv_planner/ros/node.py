@@ -209,9 +209,11 @@ class MPVPlannerNode(Node):
         try:
             publisher.publish(msg)
         except Exception:
-            if self.context.ok():
+            if self.context.ok() and not getattr(self, "_destroying", False):
                 raise
-            return  # shutting down (SIGINT): display work still owed has nobody to go to
+            # shutting down (SIGINT, or destroy_node while an executor thread still runs a
+            # callback): display work still owed has nobody to go to
+            return
         self._record(publisher.topic_name, msg)
 
     # ------------------------------------------------------------------ parameters
@@ -284,6 +286,7 @@ class MPVPlannerNode(Node):
     # ------------------------------------------------------------------ lifecycle
     def destroy_node(self) -> None:
         """Stop the change worker, then destroy the node."""
+        self._destroying = True
         worker = getattr(self, "worker", None)
         if worker is not None:
             worker.stop()
