@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.changes import AddObstacle, LockJoint, SetGoal, changed_goal
 from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.model.settings import PlannerSettings
@@ -295,21 +296,7 @@ def test_a_ranked_set_of_one_still_recovers_by_local_repair(robot):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(
-    "name",
-    [
-        "cluttered_elbow_lock",
-        "cluttered_pillar_moved",
-        "cluttered_pillar_removed",
-        "cluttered_crossing",
-        "youbot_range_cut",
-        "youbot_crate_crossing",
-        "youbot_post_moved",
-        "pr2_right_goal",
-        "pr2_elbow_lock",
-        "pr2_stick_moved",
-    ],
-)
+@pytest.mark.parametrize("name", EXTRA_SCENARIO_NAMES)
 def test_every_extra_scenario_is_solved_on_15_seeds(name):
     from mpv_planner.cli.demo import run_scenario
 

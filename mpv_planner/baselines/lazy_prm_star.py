@@ -140,7 +140,7 @@ class LazyPRMstar:
             the masked CSR graph, O(E log N) Dijkstra, then one batched check.
         """
         t0 = time.perf_counter()
-        _check_time_seed(time_limit, seed)
+        ompl_bridge.check_time_seed(time_limit, seed)
         start, goal = ompl_bridge.endpoints(checker, start_full, goal_full)
         deadline = t0 + float(time_limit)
         checks0 = checker.stats.states
@@ -316,15 +316,3 @@ class LazyPRMstar:
 
 _QUERY_CHUNK = 2048
 """Nodes per neighbour query between two deadline checks while connecting the roadmap."""
-
-
-def _check_time_seed(time_limit: float, seed: int | None) -> None:
-    if (
-        isinstance(time_limit, bool)
-        or not isinstance(time_limit, (int, float))
-        or not math.isfinite(time_limit)
-        or time_limit <= 0
-    ):
-        raise PlanningError(f"time_limit must be a positive number of seconds, got {time_limit!r}")
-    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
-        raise PlanningError(f"seed must be None or a non-negative integer, got {seed!r}")

@@ -410,9 +410,8 @@ class _Callbacks:
 
 
 # ---------------------------------------------------------------------------- plan
-def _check_args(planner: str, time_limit: float, seed: int | None, range: float | None) -> None:
-    if planner not in PLANNERS:
-        raise PlanningError(unknown_name("planner", planner, PLANNERS))
+def check_time_seed(time_limit: float, seed: int | None) -> None:
+    """A planner's time limit (a positive number of seconds) and seed (None or >= 0), else PlanningError."""
     if (
         isinstance(time_limit, bool)
         or not isinstance(time_limit, (int, float))
@@ -422,6 +421,12 @@ def _check_args(planner: str, time_limit: float, seed: int | None, range: float 
         raise PlanningError(f"time_limit must be a positive number of seconds, got {time_limit!r}")
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
         raise PlanningError(f"seed must be None or a non-negative integer, got {seed!r}")
+
+
+def _check_args(planner: str, time_limit: float, seed: int | None, range: float | None) -> None:
+    if planner not in PLANNERS:
+        raise PlanningError(unknown_name("planner", planner, PLANNERS))
+    check_time_seed(time_limit, seed)
     if range is not None and (
         isinstance(range, bool) or not isinstance(range, (int, float)) or not math.isfinite(range) or range <= 0
     ):
