@@ -178,30 +178,18 @@ class LazyPRMstar:
             samples *= 2
         checks = checker.stats.states - checks0
         if best is None:
-            return PlanResult(
-                False,
-                np.zeros((0, cs.dim)),
-                np.zeros((0, d)),
+            return PlanResult.failed(
+                cs,
                 time.perf_counter() - t0,
                 self.name,
                 status,
                 len(nodes),
-                math.inf,
                 checks,
                 f"no valid path within {time_limit} s on {len(nodes)} roadmap nodes",
             )
         if not checker.path_valid(best):
-            return PlanResult(
-                False,
-                np.zeros((0, cs.dim)),
-                np.zeros((0, d)),
-                time.perf_counter() - t0,
-                self.name,
-                STATUS_INVALID,
-                len(nodes),
-                math.inf,
-                checks,
-                "path failed path_valid",
+            return PlanResult.failed(
+                cs, time.perf_counter() - t0, self.name, STATUS_INVALID, len(nodes), checks, "path failed path_valid"
             )
         return PlanResult(
             True,

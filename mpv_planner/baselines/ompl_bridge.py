@@ -88,7 +88,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from mpv_planner.collision.checker import CollisionChecker
-from mpv_planner.model.cspace import TWO_PI, wrap_angle
+from mpv_planner.model.cspace import TWO_PI, ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, PlanningError, unknown_name
 
 __all__ = [
@@ -261,6 +261,31 @@ class PlanResult:
     checks: int
     message: str = field(default="")
     """Human-readable detail (why it failed, which workaround applied)."""
+
+    @classmethod
+    def failed(
+        cls,
+        cspace: ConfigurationSpace,
+        time_s: float,
+        planner: str,
+        status: str,
+        tree_nodes: int,
+        checks: int,
+        message: str,
+    ) -> PlanResult:
+        """A failed query: empty paths of the C-space's widths, infinite cost."""
+        return cls(
+            False,
+            np.zeros((0, cspace.dim)),
+            np.zeros((0, cspace.reduced_dim)),
+            time_s,
+            planner,
+            status,
+            int(tree_nodes),
+            math.inf,
+            int(checks),
+            message,
+        )
 
 
 # ---------------------------------------------------------------------------- geometry
@@ -470,16 +495,13 @@ def endpoints(
 def _result(checker, planner, status, t0, checks0, tree_nodes, reduced=None, message="", checks=None) -> PlanResult:
     cs = checker.cspace
     if reduced is None:
-        return PlanResult(
-            False,
-            np.zeros((0, cs.dim)),
-            np.zeros((0, cs.reduced_dim)),
+        return PlanResult.failed(
+            cs,
             time.perf_counter() - t0,
             planner,
             status,
-            int(tree_nodes),
-            math.inf,
-            int(checker.stats.states - checks0 if checks is None else checks),
+            tree_nodes,
+            checker.stats.states - checks0 if checks is None else checks,
             message,
         )
     path = cs.lift(reduced)
