@@ -4,6 +4,7 @@ import json
 
 import numpy as np
 import pytest
+from json_contract import RECOVERY_JSON_FIELDS
 
 from mpv_planner.cli.demo import recovery_json, run_scenario
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
@@ -41,32 +42,7 @@ def test_same_seed_gives_the_same_json_path_twice():
 
 def test_recovery_json_has_every_design_field():
     d = recovery_json(run_scenario("cluttered", seed=1))
-    for key in (
-        "scenario",
-        "robot",
-        "urdf",
-        "resolution",
-        "joint_names",
-        "locked",
-        "limits",
-        "initial_joint_names",
-        "initial_path",
-        "path",
-        "obstacles",
-        "method",
-        "reason",
-        "cost",
-        "reconfigurations",
-        "nodes",
-        "ranked_paths",
-        "valid_paths",
-        "time_s",
-        "rank_time_s",
-        "checks",
-        "mpv_bound",
-        "feasible",
-    ):
-        assert key in d
+    assert RECOVERY_JSON_FIELDS <= set(d), RECOVERY_JSON_FIELDS - set(d)
     assert "joint3" not in d["joint_names"] and d["locked"] == {"joint3": 0.0}
     assert all(len(q) == len(d["joint_names"]) for q in d["path"])
     assert all(len(q) == len(d["initial_joint_names"]) for q in d["initial_path"])

@@ -33,6 +33,7 @@ import yaml
 rclpy = pytest.importorskip("rclpy")
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
+from json_contract import RECOVERY_JSON_FIELDS  # noqa: E402
 from rcl_interfaces.srv import GetParameters, SetParameters  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
@@ -61,31 +62,6 @@ SAMPLES = 500
 FRAME = "base_link"
 TIMEOUT = 30.0
 REPO = Path(__file__).resolve().parent.parent
-DESIGN_FIELDS = {
-    "scenario",
-    "robot",
-    "urdf",
-    "resolution",
-    "joint_names",
-    "locked",
-    "limits",
-    "initial_joint_names",
-    "initial_path",
-    "path",
-    "obstacles",
-    "method",
-    "reason",
-    "cost",
-    "reconfigurations",
-    "nodes",
-    "ranked_paths",
-    "valid_paths",
-    "time_s",
-    "rank_time_s",
-    "checks",
-    "mpv_bound",
-    "feasible",
-}
 _ns = itertools.count(1)
 
 
@@ -440,7 +416,7 @@ def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
         assert ok and rank["success"] and rank["ranked_paths"] > 0 and not rank["from_cache"]
         ok, data = client.query()
         assert ok, data
-        assert DESIGN_FIELDS <= set(data), DESIGN_FIELDS - set(data)
+        assert RECOVERY_JSON_FIELDS <= set(data), RECOVERY_JSON_FIELDS - set(data)
         assert data["method"] == "kept" and data["joint_names"] == ["joint1", "joint2", "joint3"]
         assert data["locked"] == {} and len(data["obstacles"]) == len(scenario.obstacles)
         msg = client.wait(lambda: client.trajectories and client.trajectories[-1])
