@@ -76,6 +76,11 @@ class PlannerSettings:
     cost_bound: float = 1.5
     """Recovery returns the candidate closest to the reference among those costing at
     most this times the cheapest, or times the reference's own cost when that is more (>= 1)."""
+    shortcut: bool = False
+    """Shortcut the recovered path (:mod:`mpv_planner.planning.shortcut`): only valid
+    straight motions that shorten it without taking it farther from the reference."""
+    shortcut_time: float = 0.25
+    """Time budget of the shortcut pass when ``shortcut`` is on [s] (capped by the query time limit)."""
 
     def __post_init__(self) -> None:
         def positive_int(name: str) -> None:
@@ -103,7 +108,9 @@ class PlannerSettings:
         for n in ("tau", "morse_eps", "persistence", "query_time_limit", "fallback_range", "detour_penalty"):
             nonneg(n)
         nonneg("morse_k")
-        for n in ("resolution", "fallback_time_limit"):
+        if not isinstance(self.shortcut, bool):
+            raise SettingsError(f"shortcut must be true or false, got {self.shortcut!r}")
+        for n in ("resolution", "fallback_time_limit", "shortcut_time"):
             nonneg(n, strict=True)
         nonneg("cost_bound")
         if self.cost_bound < 1:

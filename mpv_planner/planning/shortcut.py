@@ -1,0 +1,267 @@
+"""Shortcutting: a validated, time-bounded pass that replaces sub-paths by straight motions.
+
+A shortcut replaces the states strictly between ``path[i]`` and ``path[j]`` (j >= i + 2)
+by the straight motion ``path[i] -> path[j]``. It is taken only when
+
+* it is shorter than the sub-path it replaces (the cost never increases);
+* the motion is valid at the checker's guarantee: every state at most ``resolution``
+  apart (:meth:`CollisionChecker.motions_status`) and the midpoints between them
+  (:meth:`CollisionChecker.midpoints_valid`), in one batched call each per round;
+* when a reference is given, the path's deviation from it (the symmetric Hausdorff
+  distance of :func:`path_deviation`) does not increase.
+
+Only existing states are kept or dropped; no state is created, so locked joints keep
+their values bit for bit and the endpoints are those of the input. A shortcut motion
+interpolates between two states whose locked coordinates are equal, so every state the
+checker visits on it holds them too. The input path must be valid at the checker's
+guarantee (every path recovery returns is): the output then is too.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.errors import ConfigurationError
+from mpv_planner.planning.metrics import densify
+from mpv_planner.planning.reference import distance_to_polyline
+
+__all__ = ["ShortcutResult", "path_deviation", "shortcut"]
+
+_BATCH = 64
+"""Random (i, j) pairs proposed per round (their motions are checked in one call)."""
+_STALL = 4
+"""Rounds in a row without an accepted shortcut after which the pass stops."""
+_MIN_GAIN = 1e-9
+"""A shortcut must shorten the path by more than this [rad]."""
+_BLOCK = 1 << 20
+"""Point-segment pairs x dimension evaluated at once (bounded memory)."""
+
+
+@dataclass(frozen=True)
+class ShortcutResult:
+    """Outcome of one shortcut pass."""
+
+    path: np.ndarray
+    """(m, n) full configurations: a subsequence of the input's states, same endpoints."""
+    shortcuts: int
+    """Shortcuts taken (sub-paths replaced by one straight motion)."""
+    time_s: float
+    """Wall time of the pass [s]."""
+    deviation_before: float
+    """Deviation of the input path from the reference [rad]; NaN without a reference."""
+    deviation_after: float
+    """Deviation of the returned path from the reference [rad] (<= ``deviation_before``);
+    NaN without a reference."""
+    rounds: int
+    """Rounds of proposals made (each one batched checker call, plus one for the midpoints)."""
+
+
+def _segment_distances(cs: ConfigurationSpace, X: np.ndarray, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """(K, S) distance [rad] of every point of ``X`` (K, n) to every segment A[s] -> B[s].
+
+    Continuous joints are measured along the shorter arc, as the checker moves.
+    """
+    D = cs.difference(A, B)
+    dd = np.einsum("ij,ij->i", D, D)
+    out = np.empty((len(X), len(A)))
+    step = max(1, _BLOCK // max(1, len(A) * X.shape[1]))
+    for s in range(0, len(X), step):
+        V = cs.difference(A[None, :, :], X[s : s + step, None, :])
+        t = np.where(dd > 0, np.einsum("ksn,sn->ks", V, D) / np.where(dd > 0, dd, 1.0), 0.0)
+        t = np.clip(t, 0.0, 1.0)
+        out[s : s + step] = np.linalg.norm(V - t[..., None] * D[None], axis=-1)
+    return out
+
+
+def path_deviation(cs: ConfigurationSpace, path: np.ndarray, reference: np.ndarray, resolution: float) -> float:
+    """Symmetric Hausdorff distance between two polylines [rad].
+
+    Each polyline is densified at ``resolution`` and measured against the other one's
+    segments (the deviation of a recovery), so the value is within resolution / 2 of
+    the continuous Hausdorff distance.
+
+    Notes:
+        O((m' k + k' m) n) for densified sizes m', k' and vertex counts m, k.
+    """
+    a = distance_to_polyline(cs, densify(path, resolution, cs.distance, cs.interpolate), reference)
+    b = distance_to_polyline(cs, densify(reference, resolution, cs.distance, cs.interpolate), path)
+    return float(max(a.max(), b.max()))
+
+
+class _Deviation:
+    """The deviation of a path from a fixed reference, and of the path with shortcuts.
+
+    The reference side is densified once; its distance to every segment of the current
+    path is a (K, S) table, so the reference-to-path distance after replacing segments
+    i..j-1 by one motion is a minimum over the kept columns and the new segment's column.
+    The path-to-reference side of a shortcut only adds the new segment's densified points.
+    """
+
+    def __init__(self, cs: ConfigurationSpace, reference: np.ndarray, resolution: float) -> None:
+        self.cs, self.ref, self.res = cs, reference, resolution
+        self.ref_points = densify(reference, resolution, cs.distance, cs.interpolate)
+
+    def table(self, path: np.ndarray) -> np.ndarray:
+        """(K, S) distance of each densified reference point to each segment of ``path``."""
+        if len(path) == 1:
+            return self.cs.distance(self.ref_points, path[0])[:, None]
+        return _segment_distances(self.cs, self.ref_points, path[:-1], path[1:])
+
+    def forward(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+        """(C,) the largest distance of the densified motions A[c] -> B[c] to the reference."""
+        out = np.empty(len(A))
+        for c, (a, b) in enumerate(zip(A, B, strict=True)):
+            pts = densify(np.stack([a, b]), self.res, self.cs.distance, self.cs.interpolate)
+            out[c] = distance_to_polyline(self.cs, pts, self.ref).max()
+        return out
+
+
+def _pairs(L: int, rng: np.random.Generator) -> np.ndarray:
+    """(C, 2) distinct (i, j), j >= i + 2: every such pair when there are at most
+    ``_BATCH``, else ``_BATCH`` random draws (duplicates removed)."""
+    total = (L - 1) * (L - 2) // 2
+    if total <= _BATCH:
+        i, j = np.triu_indices(L, k=2)
+        return np.column_stack([i, j])
+    i = rng.integers(0, L - 2, size=_BATCH)
+    j = rng.integers(i + 2, L)
+    return np.unique(np.column_stack([i, j]), axis=0)
+
+
+def shortcut(
+    path: np.ndarray,
+    checker: CollisionChecker,
+    *,
+    reference: np.ndarray | None = None,
+    time_limit: float,
+    rng: np.random.Generator,
+    max_rounds: int = 10_000,
+    clock: Callable[[], float] = time.perf_counter,
+) -> ShortcutResult:
+    """Shorten a valid path by straight motions that are valid and keep it near a reference.
+
+    Each round proposes up to ``_BATCH`` random pairs (i, j) (every pair when the path
+    is short), keeps those that shorten the path and, with a reference, do not take it
+    farther from the reference than it is, checks their motions in one batched call and
+    the midpoints of the valid ones in another, then takes the valid shortcuts greedily
+    by length saved, skipping any that overlaps one taken and re-checking the deviation
+    of the path with every shortcut taken so far. A round whose path would deviate more
+    than the path before it (rounding) is undone.
+
+    Args:
+        path: (L, n) full configurations, valid at the checker's guarantee.
+        checker: collision checker of the C-space the path is valid in.
+        reference: (k, n) full configurations the deviation is measured against; None
+            to shortcut by cost alone.
+        time_limit: wall-clock budget [s]; the clock is read before every round, so a
+            pass ends at most one round after it. 0 returns the input.
+        rng: source of the proposals (a seeded generator makes the pass deterministic
+            when it is not cut by the time limit).
+        max_rounds: most rounds made whatever the time left.
+        clock: the clock read against ``time_limit`` [s].
+
+    Returns:
+        A :class:`ShortcutResult`.
+
+    Raises:
+        ConfigurationError: ``path`` or ``reference`` of the wrong shape, or a negative
+            or non-finite ``time_limit``.
+
+    Notes:
+        A round costs one :meth:`~CollisionChecker.motions_status` call over at most
+        ``_BATCH`` motions, one :meth:`~CollisionChecker.midpoints_valid` call, and with
+        a reference O(C K S) for C proposals, K densified reference points and S path
+        segments. The pass stops after ``_STALL`` rounds in a row without a shortcut,
+        after one exhaustive round without one, or when the path is one motion.
+        Random shortcutting of sampling-based paths: Geraerts and Overmars, "Creating
+        high-quality paths for motion planning", IJRR 2007.
+    """
+    t0 = clock()
+    cs = checker.cspace
+    P = np.array(cs.check_full(np.atleast_2d(np.asarray(path, dtype=float)), "path"), copy=True)
+    if not (isinstance(time_limit, (int, float)) and math.isfinite(time_limit) and time_limit >= 0):
+        raise ConfigurationError(f"shortcut time_limit must be a finite number >= 0 [s], got {time_limit!r}")
+    dev: _Deviation | None = None
+    before = math.nan
+    if reference is not None:
+        R = cs.check_full(np.atleast_2d(np.asarray(reference, dtype=float)), "reference")
+        if len(R) == 0:
+            raise ConfigurationError("shortcut reference must hold at least one configuration")
+        dev = _Deviation(cs, R, checker.resolution)
+        before = path_deviation(cs, P, R, checker.resolution) if len(P) else math.nan
+    current, taken, rounds, stall = before, 0, 0, 0
+    while len(P) >= 3 and rounds < max_rounds and stall < _STALL and clock() - t0 < time_limit:
+        rounds += 1
+        pairs = _pairs(len(P), rng)
+        exhaustive = len(pairs) == (len(P) - 1) * (len(P) - 2) // 2
+        seg = cs.distance(P[:-1], P[1:])
+        along = np.concatenate([[0.0], np.cumsum(seg)])
+        I, J = pairs[:, 0], pairs[:, 1]
+        gain = along[J] - along[I] - cs.distance(P[I], P[J])
+        keep = gain > _MIN_GAIN
+        table = None
+        if dev is not None and keep.any():
+            # a necessary test per shortcut on its own before any collision check: its
+            # motion must stay within the current deviation of the reference
+            fwd = np.full(len(pairs), math.inf)
+            fwd[keep] = dev.forward(P[I[keep]], P[J[keep]])
+            keep &= fwd <= current
+        if keep.any():
+            I, J, gain = I[keep], J[keep], gain[keep]
+            # the path's states are valid: only the motions' inner states are checked
+            ok, _ = checker.motions_status(P[I], P[J], ends_known_valid=True)
+            if ok.any():
+                ok[ok] = checker.midpoints_valid(P[I[ok]], P[J[ok]])
+            I, J, gain = I[ok], J[ok], gain[ok]
+        else:
+            I = J = gain = np.zeros(0, dtype=np.int64)
+        chosen: list[tuple[int, int]] = []
+        if len(I):
+            drop = np.zeros(len(P) - 1, dtype=bool)  # segments replaced so far
+            if dev is not None:
+                table = dev.table(P)
+                cols = _segment_distances(cs, dev.ref_points, P[I], P[J])
+                extra = np.full(len(dev.ref_points), math.inf)  # nearest of the new motions
+            for c in np.argsort(-gain, kind="stable"):
+                i, j = int(I[c]), int(J[c])
+                if drop[i:j].any():  # overlaps a shortcut taken (sharing an end is fine)
+                    continue
+                if dev is not None and table is not None:
+                    mask = ~drop
+                    mask[i:j] = False
+                    near = np.minimum(extra, cols[:, c])
+                    if mask.any():
+                        near = np.minimum(near, table[:, mask].min(axis=1))
+                    if near.max() > current:
+                        continue
+                    extra = np.minimum(extra, cols[:, c])
+                drop[i:j] = True
+                chosen.append((i, j))
+        if chosen:
+            inner = np.zeros(len(P), dtype=bool)
+            for i, j in chosen:
+                inner[i + 1 : j] = True
+            Q = P[~inner]
+            after = path_deviation(cs, Q, dev.ref, checker.resolution) if dev is not None else math.nan
+            if dev is not None and after > current:
+                chosen = []  # rounding put it above the current deviation: undo the round
+            else:
+                P, current, taken = Q, after, taken + len(chosen)
+        stall = 0 if chosen else stall + 1
+        if exhaustive and not chosen:
+            break
+    return ShortcutResult(
+        path=P,
+        shortcuts=taken,
+        time_s=clock() - t0,
+        deviation_before=before,
+        deviation_after=current,
+        rounds=rounds,
+    )
