@@ -33,5 +33,7 @@ RECOVERY_JSON_FIELDS = frozenset(
         "violated_states",
         "candidates",
         "margin",
+        "shortcuts",
+        "shortcut_time_s",
     }
 )

@@ -170,3 +170,34 @@ def test_shortcut_settings_are_validated_by_name():
     with pytest.raises(MpvError, match="shortcut_time"):
         PlannerSettings.from_dict({"shortcut_time": "fast"})
     assert PlannerSettings.from_dict({"shortcut": True, "shortcut_time": 1}).shortcut_time == 1.0
+
+
+def _recovery(robot, shortcut_on):
+    from mpv_planner.model.changes import AddObstacle
+    from mpv_planner.planning.planner import MPVPlanner
+
+    cs = ConfigurationSpace.from_robot(robot)
+    world = World.from_obstacles(PILLARS, frame=robot.root_link)
+    s = PlannerSettings(seed=2, samples=500, resolution=0.02, max_paths=15, shortcut=shortcut_on, shortcut_time=5.0)
+    p = MPVPlanner(robot, world, cs, s)
+    start, goal = np.array([0.0, 0.0, 0.0]), np.array([2.9, 0.0, 0.0])
+    p.rank(start, goal)
+    top = p.initial_path()
+    tip = robot.fk_rp(cs.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    return p, p.recover(census=False)
+
+
+def test_recovery_with_shortcut_is_valid_no_longer_and_no_farther_than_without(robot):
+    _, off = _recovery(robot, False)
+    p, on = _recovery(robot, True)
+    assert off.success and on.success and off.method == on.method
+    assert off.shortcuts == 0 and off.shortcut_time_s == 0.0
+    half = CollisionChecker(
+        p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2), allowed=p.checker.allowed
+    )
+    assert half.path_valid(on.path)
+    assert on.cost <= off.cost and on.deviation <= off.deviation
+    np.testing.assert_array_equal(on.path[[0, -1]], off.path[[0, -1]])
+    assert on.deviation == path_deviation(p.cspace, on.path, on.reference, p.checker.resolution)
+    assert (on.shortcuts > 0) == (len(on.path) < len(off.path))

@@ -418,6 +418,7 @@ class MPVPlanner:
             cost_bound=s.cost_bound,
             seed=s.seed,
             census=census,
+            shortcut_time=s.shortcut_time if s.shortcut and fallback else 0.0,
         )
 
     # ------------------------------------------------------------------ persistence

@@ -22,7 +22,11 @@ Order of work:
    deviation (symmetric Hausdorff distance) from the reference
    (:mod:`mpv_planner.planning.selection`);
 5. **fallback**: when there is no candidate, a complete planner from OMPL in the reduced
-   C-space, its range scaled to the checker's resolution, within the query time limit.
+   C-space, its range scaled to the checker's resolution, within the query time limit;
+6. **shortcut** (optional, ``shortcut_time > 0``): the chosen path (not a ``kept`` one)
+   is shortened by valid straight motions that do not take it farther from the
+   reference (:mod:`mpv_planner.planning.shortcut`); ``deviation`` and ``frechet`` are
+   those of the returned path.
 
 What is checked before a path is returned: every state of the path, and every motion
 between consecutive states at states at most ``resolution`` apart and at the midpoints
@@ -52,6 +56,7 @@ from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.result import METHODS, RecoveryResult
 from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
 from mpv_planner.planning.selection import Candidate, choose
+from mpv_planner.planning.shortcut import shortcut
 
 __all__ = ["METHODS", "RankedSet", "RecoveryResult", "recover", "theorem1_log_bound"]
 
@@ -267,6 +272,7 @@ def recover(
     cost_bound: float = 1.5,
     seed: int = 1,
     census: bool = True,
+    shortcut_time: float = 0.0,
 ) -> RecoveryResult:
     """Algorithm 2 with minimal violation: a valid path from ``start`` to ``goal`` in the
     checker's (changed) C-space, as close to the reference as the cost bound allows.
@@ -290,6 +296,8 @@ def recover(
         seed: seed of the fallback planner.
         census: after the path is found, count the valid ranked paths for ``valid_paths``,
             ``feasible`` and Theorem 1 (timed separately, in ``census_time_s``).
+        shortcut_time: budget of the shortcut pass over the chosen path [s] (capped by
+            the time limit); 0 for none.
 
     Returns:
         A :class:`RecoveryResult`; ``method == "failed"`` with a reason when no valid path
@@ -387,6 +395,16 @@ def recover(
                 reason = f"{reason}; {fallback_planner} (range {step:.3f} rad): {res.status}"
         else:
             reason = f"{reason}; no time left for the fallback planner"
+    shortcut_s, shortcuts = 0.0, 0
+    if path is not None and method != "kept" and shortcut_time > 0 and len(path) >= 3 and len(ref.rest):
+        remaining = deadline - time.perf_counter()
+        budget = min(shortcut_time, remaining) if math.isfinite(remaining) else shortcut_time
+        if budget > 0:
+            sc = shortcut(path, checker, reference=ref.rest, time_limit=budget, rng=np.random.default_rng(seed))
+            shortcut_s, shortcuts = sc.time_s, sc.shortcuts
+            if sc.shortcuts:
+                path, deviation = sc.path, math.nan  # measured again on the returned path
+                reason = f"{reason}; {sc.shortcuts} shortcut(s) taken"
     verified = path is not None and (
         checker.are_valid(path).all() if method != "fallback" else checker.path_valid(path)
     )
@@ -447,4 +465,6 @@ def recover(
         candidates=summaries,
         margin=margin,
         reference=ref.rest,
+        shortcuts=shortcuts if len(path) else 0,
+        shortcut_time_s=shortcut_s,
     )

@@ -81,6 +81,10 @@ class RecoveryResult:
     the cost bound [rad]; inf when it was the only one, NaN without a choice."""
     reference: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     """(k, n) the reference the deviation is measured against (full configurations)."""
+    shortcuts: int = 0
+    """Shortcuts taken by the optional shortcut pass (setting ``shortcut``); 0 when off."""
+    shortcut_time_s: float = 0.0
+    """Time the shortcut pass took [s] (part of ``time_s``); 0 when off."""
 
     @property
     def success(self) -> bool:
@@ -143,5 +147,7 @@ class RecoveryResult:
                 "violated_states": int(self.violated_states),
                 "candidates": [dict(c) for c in self.candidates],
                 "margin": float(self.margin),
+                "shortcuts": int(self.shortcuts),
+                "shortcut_time_s": float(self.shortcut_time_s),
             }
         )

@@ -116,11 +116,13 @@ class _Deviation:
 
     def forward(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
         """(C,) the largest distance of the densified motions A[c] -> B[c] to the reference."""
-        out = np.empty(len(A))
-        for c, (a, b) in enumerate(zip(A, B, strict=True)):
-            pts = densify(np.stack([a, b]), self.res, self.cs.distance, self.cs.interpolate)
-            out[c] = distance_to_polyline(self.cs, pts, self.ref).max()
-        return out
+        # every motion's states at most ``res`` apart, ends included, in one array
+        steps = np.maximum(1, np.ceil(self.cs.distance(A, B) / self.res).astype(np.int64))
+        offsets = np.concatenate([[0], np.cumsum(steps + 1)[:-1]])
+        of = np.repeat(np.arange(len(A)), steps + 1)
+        t = (np.arange(of.size) - offsets[of]) / steps[of]
+        pts = self.cs.interpolate(A[of], B[of], t)
+        return np.maximum.reduceat(distance_to_polyline(self.cs, pts, self.ref), offsets)
 
 
 def _pairs(L: int, rng: np.random.Generator) -> np.ndarray:
