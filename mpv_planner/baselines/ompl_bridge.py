@@ -99,7 +99,9 @@ __all__ = [
     "STATUS_DNF",
     "STATUS_INVALID",
     "PlanResult",
+    "SeededPlan",
     "plan",
+    "plan_between",
     "split_motion",
     "split_path",
     "goal_representatives",
@@ -597,7 +599,7 @@ def plan(
         cb,
         lo,
         hi,
-        rs,
+        rs[None],
         goals,
         planner,
         float(time_limit),
@@ -631,10 +633,115 @@ def plan(
     return _result(checker, planner, STATUS_SOLVED, t0, checks0, tree_nodes, reduced, message, checks)
 
 
+@dataclass(frozen=True, eq=False)
+class SeededPlan:
+    """Outcome of :func:`plan_between`: a path between two of the seed states."""
+
+    result: PlanResult
+    """The plan; its path runs from ``starts[start_index]`` to ``goals[goal_index]``."""
+    start_index: int
+    """Row of ``starts`` the path leaves from (0: the query start); -1 on failure."""
+    goal_index: int
+    """Row of ``goals`` the path arrives at (0: the query goal); -1 on failure."""
+
+
+def plan_between(
+    checker: CollisionChecker,
+    starts_full: np.ndarray,
+    goals_full: np.ndarray,
+    planner: str = "RRTConnect",
+    time_limit: float = 5.0,
+    seed: int | None = None,
+    range: float | None = None,
+) -> SeededPlan:
+    """Plan from any of several start states to any of several goal states.
+
+    A tree planner grows its start tree from every start state and its goal tree from
+    the goal states (the goal region is an ``ob.GoalStates``): the caller passes the
+    query's start and goal first, then states it can reach them from by motions it
+    knows are valid (roadmap nodes), so the trees start where the roadmap already
+    reaches and only the gap between them is planned.
+
+    Args:
+        checker: collision checker of the current C-space.
+        starts_full: (a, n_full) start states; row 0 is the query start. Projected.
+        goals_full: (b, n_full) goal states; row 0 is the query goal. Projected.
+        planner: a name from :data:`PLANNERS`; planners of ``_SINGLE_GOAL`` get only
+            the query goal's shorter-arc copy as goal (see the module notes).
+        time_limit: planning time budget [s].
+        seed: seeds OMPL's RNGs for this call (see :func:`seed_ompl`).
+        range: maximum motion length of tree extensions [rad]; OMPL's default when None.
+
+    Returns:
+        A :class:`SeededPlan`; its path (full configurations) passed
+        :meth:`CollisionChecker.path_valid` and its ends are exactly the projected seed
+        rows it joins.
+
+    Raises:
+        PlanningError: as :func:`plan` (bad arguments, invalid query start or goal,
+            every joint locked, a checker exception inside OMPL) and for seed arrays of
+            the wrong shape.
+
+    Notes:
+        OMPL checks every start and goal state itself and drops invalid ones. Each seed
+        of a continuous joint is offered on the shorter arc from the query start; the
+        query goal with every copy :func:`goal_representatives` gives. Costs as
+        :func:`plan`, plus one state check per seed.
+    """
+    t0 = time.perf_counter()
+    _check_args(planner, time_limit, seed, range)
+    cs = checker.cspace
+    A = np.atleast_2d(np.asarray(starts_full, dtype=float))
+    B = np.atleast_2d(np.asarray(goals_full, dtype=float))
+    for what, X in (("starts", A), ("goals", B)):
+        if X.ndim != 2 or X.shape[1] != cs.dim or len(X) == 0 or not np.all(np.isfinite(X)):
+            raise PlanningError(f"{what} must be a non-empty finite (k, {cs.dim}) array, got shape {X.shape}")
+    start, goal = endpoints(checker, A[0], B[0])
+    checks0 = checker.stats.states
+    free = cs.free_index
+    continuous = cs.continuous[free].copy()
+    wrap = continuous & np.array([cs.joint_names[i] not in cs.limited for i in free], dtype=bool)
+    RA, RB = cs.project(cs.constrain(A)), cs.project(cs.constrain(B))
+    RA[0], RB[0] = cs.project(start), cs.project(goal)
+    rs = RA[0]
+    lo, hi = cs.reduced_bounds()
+    lo[wrap], hi[wrap] = rs[wrap] - TWO_PI, rs[wrap] + TWO_PI
+    # OMPL's states: starts and goal seeds on the shorter arc from the query start
+    SA, SB = RA.copy(), RB.copy()
+    SA[:, wrap] = rs[wrap] + wrap_angle(SA[:, wrap] - rs[wrap])
+    SB[:, wrap] = rs[wrap] + wrap_angle(SB[:, wrap] - rs[wrap])
+    single = planner in _SINGLE_GOAL
+    reps = goal_representatives(rs, RB[0], wrap, 1 if single else 16)
+    goals = reps if single else np.vstack([reps, SB[1:]])
+    goal_row = np.concatenate([np.zeros(len(reps), dtype=np.int64), np.arange(1, len(SB))])[: len(goals)]
+    if seed is not None:
+        seed_ompl(int(seed))
+    cb = _Callbacks(checker, free.size, continuous)
+    raw, status, tree_nodes, message = _solve(
+        cb, lo, hi, SA, goals, planner, float(time_limit), False, True, False, range, checker.resolution
+    )
+    gc.collect()
+    if cb.error is not None:
+        raise PlanningError(f"the collision checker failed inside OMPL ({planner}): {cb.error!r}") from cb.error
+    checks = checker.stats.states - checks0
+    if raw is None:
+        return SeededPlan(_result(checker, planner, status, t0, checks0, tree_nodes, None, message, checks), -1, -1)
+    i = int(np.argmin(np.linalg.norm(SA - raw[0], axis=1)))
+    j = int(goal_row[int(np.argmin(np.linalg.norm(goals - raw[-1], axis=1)))])
+    reduced = split_path(raw, continuous)
+    reduced[1:-1, wrap] = wrap_angle(reduced[1:-1, wrap])
+    reduced[0], reduced[-1] = RA[i], RB[j]  # the seeds as given (the tree's copies may be unrolled)
+    if not checker.path_valid(cs.lift(reduced)):
+        bad = "the planner's path failed path_valid at the checker's resolution"
+        return SeededPlan(_result(checker, planner, STATUS_INVALID, t0, checks0, tree_nodes, None, bad, checks), -1, -1)
+    return SeededPlan(_result(checker, planner, STATUS_SOLVED, t0, checks0, tree_nodes, reduced, message, checks), i, j)
+
+
 def _solve(
-    cb: _Callbacks, lo, hi, start, goals, name, time_limit, simplify, objective, stop_at_first, step, resolution
+    cb: _Callbacks, lo, hi, starts, goals, name, time_limit, simplify, objective, stop_at_first, step, resolution
 ) -> tuple[np.ndarray | None, str, int, str]:
-    """Run one OMPL query; every OMPL object is local and released on return."""
+    """Run one OMPL query from any of ``starts`` to any of ``goals`` ((k, d) each); every
+    OMPL object is local and released on return."""
     d = cb.dim
     space = ob.RealVectorStateSpace(d)
     bounds = ob.RealVectorBounds(d)
@@ -651,11 +758,13 @@ def _solve(
     si.setMotionValidator(mv)
     si.setStateValidityCheckingResolution(min(1.0, max(1e-9, resolution / max(space.getMaximumExtent(), 1e-12))))
     si.setup()
-    s = si.allocState()
-    for i in range(d):
-        s[i] = float(start[i])
     pdef = ob.ProblemDefinition(si)
-    pdef.addStartState(s)
+    for q in np.atleast_2d(starts):  # the problem definition keeps copies
+        s = si.allocState()
+        for i in range(d):
+            s[i] = float(q[i])
+        pdef.addStartState(s)
+        del s
     goal = ob.GoalStates(si)
     for q in goals:
         g = si.allocState()
@@ -713,5 +822,5 @@ def _solve(
         p.getPlannerData(pd)
         tree_nodes = int(pd.numVertices())
         del pd
-    del ptc, status, p, obj, goal, pdef, s, mv, si, space, bounds
+    del ptc, status, p, obj, goal, pdef, mv, si, space, bounds
     return raw, text, tree_nodes, message

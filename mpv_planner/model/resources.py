@@ -24,6 +24,7 @@ EXTRA_SCENARIO_NAMES = (
     "cluttered_pillar_moved",
     "cluttered_pillar_removed",
     "cluttered_crossing",
+    "cluttered_bulkhead",
     "youbot_range_cut",
     "youbot_crate_crossing",
     "youbot_post_moved",
@@ -33,7 +34,8 @@ EXTRA_SCENARIO_NAMES = (
 )
 """More bundled scenarios in ``config/``: one change each of the kinds users meet (a joint
 locked mid-arm, a range cut, an obstacle across the middle of the path, moved or
-removed, a new goal for the free arm)."""
+removed, a new goal for the free arm), and one where the ranked set dies and the
+roadmap disconnects (``cluttered_bulkhead``: only the fallback planner solves it)."""
 REAL_ROBOT_SCENARIO_NAMES = ("panda_locked", "ur5_range_cut", "pr2_displacement", "baxter_arm_locked")
 """Scenarios on the unmodified robots of the ``example-robot-data`` wheel (extra ``robots``)."""
 ALL_SCENARIO_NAMES = SCENARIO_NAMES + EXTRA_SCENARIO_NAMES + REAL_ROBOT_SCENARIO_NAMES

@@ -70,6 +70,10 @@ class PlannerSettings:
     fallback_range: float = 0.0
     """Tree extension length of the fallback planner [rad]; 0 for ten checker resolutions
     (at most OMPL's default of a fifth of the reduced space's diagonal)."""
+    fallback_seeded: bool = True
+    """Grow the fallback planner's trees from the roadmap nodes the start and the goal
+    reach through motions known valid (goal region: the goal and its nodes), not from
+    the start and the goal alone."""
     detour_penalty: float = 2.0
     """Weight of the distance from the reference in the detour search [1/rad]: a motion
     of length l at distance o from the reference weighs l (1 + detour_penalty o)."""
@@ -108,8 +112,9 @@ class PlannerSettings:
         for n in ("tau", "morse_eps", "persistence", "query_time_limit", "fallback_range", "detour_penalty"):
             nonneg(n)
         nonneg("morse_k")
-        if not isinstance(self.shortcut, bool):
-            raise SettingsError(f"shortcut must be true or false, got {self.shortcut!r}")
+        for n in ("shortcut", "fallback_seeded"):
+            if not isinstance(getattr(self, n), bool):
+                raise SettingsError(f"{n} must be true or false, got {getattr(self, n)!r}")
         for n in ("resolution", "fallback_time_limit", "shortcut_time"):
             nonneg(n, strict=True)
         nonneg("cost_bound")

@@ -414,6 +414,7 @@ class MPVPlanner:
             fallback_planner=s.fallback_planner if fallback else None,
             fallback_time_limit=s.fallback_time_limit,
             fallback_range=s.fallback_range,
+            fallback_seeded=s.fallback_seeded,
             detour_penalty=s.detour_penalty,
             cost_bound=s.cost_bound,
             seed=s.seed,

@@ -22,7 +22,9 @@ Order of work:
    deviation (symmetric Hausdorff distance) from the reference
    (:mod:`mpv_planner.planning.selection`);
 5. **fallback**: when there is no candidate, a complete planner from OMPL in the reduced
-   C-space, its range scaled to the checker's resolution, within the query time limit;
+   C-space, its range scaled to the checker's resolution, within the query time limit,
+   its trees grown from the parts of the roadmap the start and the goal reach
+   (:mod:`mpv_planner.planning.fallback`);
 6. **shortcut** (optional, ``shortcut_time > 0``): the chosen path (not a ``kept`` one)
    is shortened by valid straight motions that do not take it farther from the
    reference (:mod:`mpv_planner.planning.shortcut`); ``deviation`` and ``frechet`` are
@@ -31,7 +33,8 @@ Order of work:
 What is checked before a path is returned: every state of the path, and every motion
 between consecutive states at states at most ``resolution`` apart and at the midpoints
 between them (``kept``, ``local``, ``ranked``, ``repaired``: each motion when it was
-first validated, then every state again at the end); a ``fallback`` path with
+first validated, then every state again at the end); a ``fallback`` path (the
+planner's, spliced with roadmap routes when seeded) with
 :meth:`CollisionChecker.path_valid` (every motion at ``resolution``) plus the midpoints.
 Locked joints are held at their values in every state. A path that fails the final
 check is never returned (method ``failed``).
@@ -49,6 +52,7 @@ import numpy as np
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.model.errors import PlanningError
 from mpv_planner.planning.diverse import discrete_frechet
+from mpv_planner.planning.fallback import fallback
 from mpv_planner.planning.local_repair import local_repair, node_offsets
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.reference import Reference, check_reference, distance_to_polyline, make_reference
@@ -62,9 +66,6 @@ __all__ = ["METHODS", "RankedSet", "RecoveryResult", "recover", "theorem1_log_bo
 
 _FRECHET_STEPS = 4
 """The Fréchet distance is taken between the paths resampled at this many checker resolutions."""
-_FALLBACK_RANGE_STEPS = 10
-"""Fallback range when not set: this many checker resolutions (one motion check of the
-tree is then about this many states, whatever the dimension)."""
 
 
 def theorem1_log_bound(m: int, r: int) -> float:
@@ -245,16 +246,6 @@ def _global_needed(
     return cost > bound * floor or _kept_fraction(cs, local, ref) < 0.5
 
 
-def _fallback_range(checker: CollisionChecker, setting: float) -> float:
-    """Tree extension length of the fallback [rad]: the setting, or a few checker steps
-    (never more than OMPL's default of a fifth of the reduced space's diagonal)."""
-    if setting > 0:
-        return float(setting)
-    lo, hi = checker.cspace.reduced_bounds()
-    extent = float(np.linalg.norm(hi - lo)) if len(lo) else 1.0
-    return float(min(_FALLBACK_RANGE_STEPS * checker.resolution, 0.2 * extent)) or checker.resolution
-
-
 def recover(
     roadmap: Roadmap,
     ranked: RankedSet,
@@ -268,6 +259,7 @@ def recover(
     fallback_planner: str | None = "RRTConnect",
     fallback_time_limit: float = 5.0,
     fallback_range: float = 0.0,
+    fallback_seeded: bool = True,
     detour_penalty: float = 2.0,
     cost_bound: float = 1.5,
     seed: int = 1,
@@ -290,7 +282,10 @@ def recover(
         fallback_planner: OMPL planner name, or None for no fallback.
         fallback_time_limit: budget of the fallback planner [s] (capped by the time limit).
         fallback_range: tree extension length of the fallback [rad]; 0 for
-            ``_FALLBACK_RANGE_STEPS`` checker resolutions.
+            :data:`~mpv_planner.planning.fallback.RANGE_STEPS` checker resolutions.
+        fallback_seeded: grow the fallback's trees from the roadmap nodes the start and
+            the goal reach by motions known valid (:mod:`mpv_planner.planning.fallback`);
+            False for trees from the start and the goal alone.
         detour_penalty: weight of the distance from the reference in the detour search [1/rad].
         cost_bound: the choice keeps candidates costing at most this times the cheapest (>= 1).
         seed: seed of the fallback planner.
@@ -382,17 +377,11 @@ def recover(
         remaining = deadline - time.perf_counter()
         budget = min(fallback_time_limit, remaining) if math.isfinite(remaining) else fallback_time_limit
         if budget > 0:
-            from mpv_planner.baselines.ompl_bridge import plan
-
-            step = _fallback_range(checker, fallback_range)
-            res = plan(checker, Sa, Sb, planner=fallback_planner, time_limit=budget, seed=seed, range=step)
-            if res.success and bool(checker.midpoints_valid(res.path[:-1], res.path[1:]).all()):
-                path, method = res.path, "fallback"
-                reason = f"{reason}; {fallback_planner} (range {step:.3f} rad) found a path in the reduced C-space"
-            elif res.success:
-                reason = f"{reason}; the {fallback_planner} path failed the check at the midpoints"
-            else:
-                reason = f"{reason}; {fallback_planner} (range {step:.3f} rad): {res.status}"
+            allowed = np.ones(roadmap.n_nodes, dtype=bool)
+            allowed[ref.travelled_nodes] = False
+            path, why = fallback(q, fallback_planner, budget, fallback_range, seed, allowed, seeded=fallback_seeded)
+            method = "fallback" if path is not None else method
+            reason = f"{reason}; {why}"
         else:
             reason = f"{reason}; no time left for the fallback planner"
     shortcut_s, shortcuts = 0.0, 0

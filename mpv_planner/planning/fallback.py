@@ -1,0 +1,221 @@
+"""The fallback of a recovery: a complete planner from OMPL, seeded from the roadmap.
+
+When no candidate survives (the ranked set died and the roadmap repair found no route,
+typically because the start's and the goal's parts of the masked roadmap are
+disconnected), a tree planner solves the query in the reduced C-space. Its trees grow
+from more than the two ends: from the start and every valid roadmap node the start
+reaches through motions known valid, and towards a goal region made of the goal and
+every valid roadmap node that reaches the goal the same way
+(:func:`~mpv_planner.baselines.ompl_bridge.plan_between`). The planner then only has
+to bridge the gap between the two parts of the roadmap; the roadmap routes from the
+start to the node the planner leaves from, and from the node it arrives at to the
+goal, are spliced around its path.
+
+"Known valid" means: roadmap nodes and edges whose marks are ``VALID`` in the changed
+C-space (checked earlier in the query), and the straight motions that join the start
+or the goal to its nearest valid nodes, checked here in one batch at the checker's
+resolution and at the midpoints. The spliced path is returned only after every motion
+of it passed :meth:`CollisionChecker.path_valid` and the midpoints
+(:meth:`CollisionChecker.midpoints_valid`); locked joints are held in every state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from mpv_planner.planning.repair import Query
+from mpv_planner.planning.roadmap import INVALID, VALID
+
+__all__ = ["RANGE_STEPS", "Seeds", "fallback", "fallback_range", "roadmap_seeds", "seeded_fallback"]
+
+RANGE_STEPS = 10
+"""Fallback range when not set: this many checker resolutions (one motion check of the
+tree is then about this many states, whatever the dimension)."""
+_ATTACH = 16
+"""Nearest usable roadmap nodes the start or the goal is joined to (one batch)."""
+_MAX_SEEDS = 256
+"""Most roadmap nodes offered to the planner on each side (nearest the other end first)."""
+_SAME = 1e-12
+"""Consecutive states closer than this [rad] are merged in a spliced path."""
+
+
+def fallback_range(q: Query, setting: float) -> float:
+    """Tree extension length of the fallback [rad]: the setting, or ``RANGE_STEPS`` checker
+    resolutions (never more than OMPL's default of a fifth of the reduced space's diagonal)."""
+    if setting > 0:
+        return float(setting)
+    lo, hi = q.cspace.reduced_bounds()
+    extent = float(np.linalg.norm(hi - lo)) if len(lo) else 1.0
+    res = q.checker.resolution
+    return float(min(RANGE_STEPS * res, 0.2 * extent)) or res
+
+
+@dataclass(frozen=True)
+class Seeds:
+    """Roadmap nodes reachable from one end of the query by motions known valid."""
+
+    nodes: np.ndarray
+    """(s,) roadmap node ids, nearest the other end first."""
+    parent: np.ndarray
+    """(N,) predecessor of each roadmap node on its route towards the end (-9999 at the
+    node the end is joined to, or for nodes not reached)."""
+
+    def route(self, node: int) -> list[int]:
+        """Roadmap nodes from ``node`` to the node the end is joined to, inclusive."""
+        out = [int(node)]
+        while self.parent[out[-1]] >= 0:
+            out.append(int(self.parent[out[-1]]))
+        return out
+
+
+def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarray | None = None) -> Seeds:
+    """The valid roadmap nodes that ``x`` reaches through motions known valid.
+
+    ``x`` is joined to its ``_ATTACH`` nearest usable nodes (their unknown marks are
+    decided in one batch) by straight motions checked in one batch at the checker's
+    resolution and the midpoints; from the joined nodes a multi-source Dijkstra runs over
+    the roadmap edges marked ``VALID`` between ``VALID`` nodes.
+
+    Args:
+        q: the recovery query.
+        x: (n,) the end (projected, valid).
+        other: (n,) the other end: seeds are ordered by their distance from it.
+        allowed: optional (N,) bool: nodes that may be used (the travelled part not).
+
+    Returns:
+        :class:`Seeds`, at most ``_MAX_SEEDS`` nodes.
+
+    Notes:
+        One node batch, one motion batch and one midpoint batch of ``_ATTACH``
+        motions, then O(E log N) for the Dijkstra.
+    """
+    rm, cs = q.roadmap, q.cspace
+    N = rm.n_nodes
+    usable = rm.node_mark != INVALID
+    if allowed is not None:
+        usable = usable & allowed
+    cand = np.flatnonzero(usable)
+    none = Seeds(np.zeros(0, dtype=np.int64), np.full(N, -9999, dtype=np.int64))
+    if cand.size == 0:
+        return none
+    near = cand[np.argsort(cs.distance(q.P[cand], x), kind="stable")[:_ATTACH]]
+    near = near[rm.mark_nodes(q.checker, cs, near)]
+    if near.size == 0:
+        return none
+    X = np.repeat(x[None], near.size, axis=0)
+    ok, _ = q.checker.motions_status(X, q.P[near], ends_known_valid=True)
+    if ok.any():
+        ok[ok] = q.checker.midpoints_valid(X[ok], q.P[near[ok]])
+    joined = near[ok]
+    if joined.size == 0:
+        return none
+    good = (rm.node_mark == VALID) & usable
+    e = rm.edges
+    keep = (rm.edge_mark == VALID) & good[e[:, 0]] & good[e[:, 1]] if len(e) else np.zeros(0, dtype=bool)
+    # a virtual source joined to every joined node by its motion's length
+    src = N
+    rows = np.concatenate([e[keep, 0], e[keep, 1], np.full(joined.size, src)])
+    cols = np.concatenate([e[keep, 1], e[keep, 0], joined])
+    w = np.concatenate([q.lengths[keep], q.lengths[keep], cs.distance(q.P[joined], x)])
+    G = coo_matrix((np.maximum(w, 1e-12), (rows, cols)), shape=(N + 1, N + 1)).tocsr()
+    dist, pred = dijkstra(G, directed=True, indices=src, return_predecessors=True)
+    reached = np.flatnonzero(np.isfinite(dist[:N]))
+    order = np.argsort(cs.distance(q.P[reached], other), kind="stable")[:_MAX_SEEDS]
+    parent = np.asarray(pred[:N], dtype=np.int64).copy()
+    parent[parent == src] = -9999  # the joined nodes end their routes
+    return Seeds(reached[order], parent)
+
+
+def _dedup(X: np.ndarray, cs) -> np.ndarray:
+    keep = np.concatenate([[True], cs.distance(X[:-1], X[1:]) >= _SAME]) if len(X) > 1 else np.ones(len(X), bool)
+    return X[keep]
+
+
+def seeded_fallback(
+    q: Query,
+    planner: str,
+    time_limit: float,
+    step: float,
+    seed: int,
+    allowed: np.ndarray | None = None,
+) -> tuple[np.ndarray | None, str]:
+    """The fallback planner from the start's part of the roadmap to the goal's.
+
+    Args:
+        q: the recovery query (its marks tell which roadmap motions are known valid).
+        planner: OMPL planner name.
+        time_limit: planner budget [s] (the seeds' few batches come on top).
+        step: tree extension length [rad].
+        seed: OMPL seed.
+        allowed: optional (N,) bool: roadmap nodes the path may use.
+
+    Returns:
+        ``(path, reason)``: the spliced (k, n) path, valid at the checker's resolution
+        and at the midpoints, or None; and what happened.
+    """
+    from mpv_planner.baselines.ompl_bridge import plan_between
+
+    cs = q.cspace
+    sa = roadmap_seeds(q, q.Sa, q.Sb, allowed)
+    sb = roadmap_seeds(q, q.Sb, q.Sa, allowed)
+    starts = np.vstack([q.Sa[None], q.P[sa.nodes]])
+    goals = np.vstack([q.Sb[None], q.P[sb.nodes]])
+    res = plan_between(q.checker, starts, goals, planner=planner, time_limit=time_limit, seed=seed, range=step)
+    what = f"{planner} (range {step:.3f} rad, seeded from {sa.nodes.size} + {sb.nodes.size} roadmap nodes)"
+    if not res.result.success:
+        return None, f"{what}: {res.result.status}"
+    head = [q.Sa[None]]
+    if res.start_index > 0:
+        head.append(q.P[sa.route(int(sa.nodes[res.start_index - 1]))[::-1]])
+    tail = []
+    if res.goal_index > 0:
+        tail.append(q.P[sb.route(int(sb.nodes[res.goal_index - 1]))])
+    tail.append(q.Sb[None])
+    path = _dedup(cs.constrain(np.vstack([*head, res.result.path, *tail])), cs)
+    if not (q.checker.path_valid(path) and q.checker.midpoints_valid(path[:-1], path[1:]).all()):
+        return None, f"{what}: the spliced path failed the check at the resolution and the midpoints"
+    return path, f"{what} found a path and joined it to the roadmap"
+
+
+def fallback(
+    q: Query,
+    planner: str,
+    time_limit: float,
+    range_setting: float,
+    seed: int,
+    allowed: np.ndarray | None = None,
+    *,
+    seeded: bool = True,
+) -> tuple[np.ndarray | None, str]:
+    """The fallback of a recovery: :func:`seeded_fallback`, or the planner from the start
+    to the goal alone (``seeded=False``).
+
+    Args:
+        q: the recovery query.
+        planner: OMPL planner name.
+        time_limit: planner budget [s].
+        range_setting: tree extension length [rad]; 0 for :func:`fallback_range`'s default.
+        seed: OMPL seed.
+        allowed: optional (N,) bool: roadmap nodes a seeded path may use.
+        seeded: seed the trees from the roadmap.
+
+    Returns:
+        ``(path, reason)``: a (k, n) path valid at the checker's resolution and at the
+        midpoints, or None; and what happened.
+    """
+    step = fallback_range(q, range_setting)
+    if seeded:
+        return seeded_fallback(q, planner, time_limit, step, seed, allowed)
+    from mpv_planner.baselines.ompl_bridge import plan
+
+    res = plan(q.checker, q.Sa, q.Sb, planner=planner, time_limit=time_limit, seed=seed, range=step)
+    what = f"{planner} (range {step:.3f} rad)"
+    if not res.success:
+        return None, f"{what}: {res.status}"
+    if not q.checker.midpoints_valid(res.path[:-1], res.path[1:]).all():
+        return None, f"the {what} path failed the check at the midpoints"
+    return res.path, f"{what} found a path in the reduced C-space"
