@@ -4,7 +4,7 @@ description: >
   0.52 m out to beyond the arm's reach, and the wrist (joint3) is held straight. The arm can now pass the wall
   only folded at the elbow (|joint2| >= 2.37 rad), a narrow channel of the C-space that the roadmap has no route
   through: every ranked path crosses the wall stretched out, the roadmap disconnects, and the fallback planner
-  solves it.
+  (range 0.6 rad: the reduced space is 2-D and its states are cheap) solves it.
 robot: planar_3dof
 world_frame: base_link
 start: {joint1: 0.0, joint2: 0.0, joint3: 0.0}
@@ -20,6 +20,7 @@ planner:
   max_paths: 40
   fallback_planner: RRTConnect
   fallback_time_limit: 10.0
+  fallback_range: 0.6
 changes:
   - {add_obstacle: {name: wall, type: box, size: [0.78, 0.04, 0.6], xyz: [0.1097, 0.9034, 0.3], rpy: [0, 0, 1.45]}}
   - {lock_joint: {joint: joint3, value: 0.0}}

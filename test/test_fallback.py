@@ -15,7 +15,7 @@ from mpv_planner.model.errors import MpvError
 from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
-from mpv_planner.planning.fallback import fallback, roadmap_seeds
+from mpv_planner.planning.fallback import _ATTACH, fallback, roadmap_seeds
 from mpv_planner.planning.recovery import recover
 from mpv_planner.planning.repair import Query
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap
@@ -75,16 +75,14 @@ def test_seeds_are_the_nodes_reached_through_edges_marked_valid_by_brute_force(s
     x, other = np.array([-0.2, -0.9, 0.0]), np.array([2.7, 0.9, 0.0])
     q = Query(rm, chk, cs, x, other, 3, math.inf)
     s = roadmap_seeds(q, x, other)
-    # brute force: the nodes x reaches by a valid straight motion (and its midpoints),
-    # then breadth-first over VALID edges between VALID nodes
+    # brute force: the nearest nodes x reaches by a valid straight motion, then
+    # breadth-first over VALID edges between VALID nodes
     joined = [
         i
         for i in range(rm.n_nodes)
-        if rm.node_mark[i] == VALID
-        and chk.motions_status(x[None], rm.nodes[i][None])[0][0]
-        and chk.midpoints_valid(x[None], rm.nodes[i][None])[0]
+        if rm.node_mark[i] == VALID and chk.motions_status(x[None], rm.nodes[i][None])[0][0]
     ]
-    near = set(np.argsort(cs.distance(rm.nodes, x), kind="stable")[:16].tolist())
+    near = set(np.argsort(cs.distance(rm.nodes, x), kind="stable")[:_ATTACH].tolist())
     seen, todo = set(), deque(i for i in joined if i in near)
     while todo:
         u = todo.popleft()

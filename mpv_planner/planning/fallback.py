@@ -12,15 +12,17 @@ start to the node the planner leaves from, and from the node it arrives at to th
 goal, are spliced around its path.
 
 "Known valid" means: roadmap nodes and edges whose marks are ``VALID`` in the changed
-C-space (checked earlier in the query), and the straight motions that join the start
-or the goal to its nearest valid nodes, checked here in one batch at the checker's
-resolution and at the midpoints. The spliced path is returned only after every motion
-of it passed :meth:`CollisionChecker.path_valid` and the midpoints
-(:meth:`CollisionChecker.midpoints_valid`); locked joints are held in every state.
+C-space (checked earlier in the query, every state at the checker's resolution), and
+the straight motions that join the start or the goal to its nearest valid nodes,
+checked here in one batch at the resolution. The planner's path passed
+:meth:`CollisionChecker.path_valid`; the spliced path is returned only after the
+midpoints of all its motions passed too (:meth:`CollisionChecker.midpoints_valid`).
+Locked joints are held in every state.
 """
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,12 +37,14 @@ __all__ = ["RANGE_STEPS", "Seeds", "fallback", "fallback_range", "roadmap_seeds"
 RANGE_STEPS = 10
 """Fallback range when not set: this many checker resolutions (one motion check of the
 tree is then about this many states, whatever the dimension)."""
-_ATTACH = 16
+_ATTACH = 8
 """Nearest usable roadmap nodes the start or the goal is joined to (one batch)."""
 _MAX_SEEDS = 256
 """Most roadmap nodes offered to the planner on each side (nearest the other end first)."""
 _SAME = 1e-12
 """Consecutive states closer than this [rad] are merged in a spliced path."""
+_ATTEMPTS = 4
+"""Most planner calls of one fallback (a path failing the midpoints is planned again)."""
 
 
 def fallback_range(q: Query, setting: float) -> float:
@@ -77,8 +81,9 @@ def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarra
 
     ``x`` is joined to its ``_ATTACH`` nearest usable nodes (their unknown marks are
     decided in one batch) by straight motions checked in one batch at the checker's
-    resolution and the midpoints; from the joined nodes a multi-source Dijkstra runs over
-    the roadmap edges marked ``VALID`` between ``VALID`` nodes.
+    resolution (their midpoints are checked with the path that uses them); from the
+    joined nodes a multi-source Dijkstra runs over the roadmap edges marked ``VALID``
+    between ``VALID`` nodes.
 
     Args:
         q: the recovery query.
@@ -90,8 +95,8 @@ def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarra
         :class:`Seeds`, at most ``_MAX_SEEDS`` nodes.
 
     Notes:
-        One node batch, one motion batch and one midpoint batch of ``_ATTACH``
-        motions, then O(E log N) for the Dijkstra.
+        One node batch and one motion batch of ``_ATTACH`` motions, then O(E log N) for
+        the Dijkstra.
     """
     rm, cs = q.roadmap, q.cspace
     N = rm.n_nodes
@@ -106,10 +111,9 @@ def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarra
     near = near[rm.mark_nodes(q.checker, cs, near)]
     if near.size == 0:
         return none
-    X = np.repeat(x[None], near.size, axis=0)
-    ok, _ = q.checker.motions_status(X, q.P[near], ends_known_valid=True)
-    if ok.any():
-        ok[ok] = q.checker.midpoints_valid(X[ok], q.P[near[ok]])
+    # at the checker's resolution only: the midpoints of the one joining motion a
+    # spliced path uses are checked with the rest of that path
+    ok, _ = q.checker.motions_status(np.repeat(x[None], near.size, axis=0), q.P[near], ends_known_valid=True)
     joined = near[ok]
     if joined.size == 0:
         return none
@@ -176,8 +180,11 @@ def seeded_fallback(
         tail.append(q.P[sb.route(int(sb.nodes[res.goal_index - 1]))])
     tail.append(q.Sb[None])
     path = _dedup(cs.constrain(np.vstack([*head, res.result.path, *tail])), cs)
-    if not (q.checker.path_valid(path) and q.checker.midpoints_valid(path[:-1], path[1:]).all()):
-        return None, f"{what}: the spliced path failed the check at the resolution and the midpoints"
+    # every motion of it is valid at the resolution already (the joining motions and the
+    # roadmap edges by their marks, the planner's path by plan_between); the midpoints
+    # of all of them are checked here
+    if not q.checker.midpoints_valid(path[:-1], path[1:]).all():
+        return None, f"{what}: the spliced path failed the check at the midpoints"
     return path, f"{what} found a path and joined it to the roadmap"
 
 
@@ -192,12 +199,13 @@ def fallback(
     seeded: bool = True,
 ) -> tuple[np.ndarray | None, str]:
     """The fallback of a recovery: :func:`seeded_fallback`, or the planner from the start
-    to the goal alone (``seeded=False``).
+    to the goal alone (``seeded=False``), called again (reseeded, ``seed + attempt``) with
+    the budget left when its path fails the midpoints, at most ``_ATTEMPTS`` times.
 
     Args:
         q: the recovery query.
         planner: OMPL planner name.
-        time_limit: planner budget [s].
+        time_limit: budget of all the planner calls [s].
         range_setting: tree extension length [rad]; 0 for :func:`fallback_range`'s default.
         seed: OMPL seed.
         allowed: optional (N,) bool: roadmap nodes a seeded path may use.
@@ -208,6 +216,29 @@ def fallback(
         midpoints, or None; and what happened.
     """
     step = fallback_range(q, range_setting)
+    deadline = time.perf_counter() + time_limit
+    notes: list[str] = []
+    path: np.ndarray | None = None
+    # a planner path can pass every state at the resolution and still fail at a
+    # midpoint (a thin obstacle in a narrow passage): plan again, reseeded, while
+    # budget is left
+    for attempt in range(_ATTEMPTS):
+        left = deadline - time.perf_counter()
+        if left <= 0:
+            break
+        path, why = _once(q, planner, left, step, seed + attempt, allowed, seeded)
+        notes.append(why)
+        if path is not None:
+            break
+    if not notes:
+        return None, "no time left for the fallback planner"
+    return path, "; ".join(notes) if len(notes) < 3 else f"{notes[0]}; ...; {notes[-1]} ({len(notes)} attempts)"
+
+
+def _once(
+    q: Query, planner: str, time_limit: float, step: float, seed: int, allowed: np.ndarray | None, seeded: bool
+) -> tuple[np.ndarray | None, str]:
+    """One planner call of :func:`fallback`."""
     if seeded:
         return seeded_fallback(q, planner, time_limit, step, seed, allowed)
     from mpv_planner.baselines.ompl_bridge import plan

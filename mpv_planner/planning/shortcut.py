@@ -35,7 +35,10 @@ from mpv_planner.planning.reference import distance_to_polyline
 __all__ = ["ShortcutResult", "path_deviation", "shortcut"]
 
 _BATCH = 64
-"""Random (i, j) pairs proposed per round (their motions are checked in one call)."""
+"""Most random (i, j) pairs proposed per round (their motions are checked in one call)."""
+_MIN_BATCH = 4
+"""Fewest pairs proposed per round: a round's size follows the time left and the time
+the previous round took per pair, so the last round ends near the time limit."""
 _STALL = 4
 """Rounds in a row without an accepted shortcut after which the pass stops."""
 _MIN_GAIN = 1e-9
@@ -125,14 +128,14 @@ class _Deviation:
         return np.maximum.reduceat(distance_to_polyline(self.cs, pts, self.ref), offsets)
 
 
-def _pairs(L: int, rng: np.random.Generator) -> np.ndarray:
+def _pairs(L: int, rng: np.random.Generator, size: int) -> np.ndarray:
     """(C, 2) distinct (i, j), j >= i + 2: every such pair when there are at most
-    ``_BATCH``, else ``_BATCH`` random draws (duplicates removed)."""
+    ``size``, else ``size`` random draws (duplicates removed)."""
     total = (L - 1) * (L - 2) // 2
-    if total <= _BATCH:
+    if total <= size:
         i, j = np.triu_indices(L, k=2)
         return np.column_stack([i, j])
-    i = rng.integers(0, L - 2, size=_BATCH)
+    i = rng.integers(0, L - 2, size=size)
     j = rng.integers(i + 2, L)
     return np.unique(np.column_stack([i, j]), axis=0)
 
@@ -150,20 +153,23 @@ def shortcut(
     """Shorten a valid path by straight motions that are valid and keep it near a reference.
 
     Each round proposes up to ``_BATCH`` random pairs (i, j) (every pair when the path
-    is short), keeps those that shorten the path and, with a reference, do not take it
-    farther from the reference than it is, checks their motions in one batched call and
-    the midpoints of the valid ones in another, then takes the valid shortcuts greedily
-    by length saved, skipping any that overlaps one taken and re-checking the deviation
-    of the path with every shortcut taken so far. A round whose path would deviate more
-    than the path before it (rounding) is undone.
+    is short; fewer when the time left is short), keeps those that shorten the path
+    and, with a reference, do not take it farther from the reference than it is,
+    checks their motions in one batched call and the midpoints of the valid ones in
+    another, then takes the valid shortcuts greedily by length saved, skipping any that
+    overlaps one taken and re-checking the deviation of the path with every shortcut
+    taken so far. A round whose path would deviate more than the path before it
+    (rounding) is undone.
 
     Args:
         path: (L, n) full configurations, valid at the checker's guarantee.
         checker: collision checker of the C-space the path is valid in.
         reference: (k, n) full configurations the deviation is measured against; None
             to shortcut by cost alone.
-        time_limit: wall-clock budget [s]; the clock is read before every round, so a
-            pass ends at most one round after it. 0 returns the input.
+        time_limit: wall-clock budget [s]; the clock is read before every round, and a
+            round proposes only as many pairs as the previous round's time per pair
+            says fit in the time left (at least ``_MIN_BATCH``), so a pass ends about
+            when the budget does. 0 returns the input.
         rng: source of the proposals (a seeded generator makes the pass deterministic
             when it is not cut by the time limit).
         max_rounds: most rounds made whatever the time left.
@@ -199,9 +205,18 @@ def shortcut(
         dev = _Deviation(cs, R, checker.resolution)
         before = path_deviation(cs, P, R, checker.resolution) if len(P) else math.nan
     current, taken, rounds, stall = before, 0, 0, 0
-    while len(P) >= 3 and rounds < max_rounds and stall < _STALL and clock() - t0 < time_limit:
+    last: tuple[float, int] | None = None  # (start, pairs) of the previous round
+    while len(P) >= 3 and rounds < max_rounds and stall < _STALL:
+        now = clock()
+        if now - t0 >= time_limit:
+            break
+        size = _BATCH
+        if last is not None and now > last[0]:
+            per_pair = (now - last[0]) / last[1]
+            size = int(min(_BATCH, max(_MIN_BATCH, (time_limit - (now - t0)) / per_pair)))
         rounds += 1
-        pairs = _pairs(len(P), rng)
+        pairs = _pairs(len(P), rng, size)
+        last = (now, len(pairs))
         exhaustive = len(pairs) == (len(P) - 1) * (len(P) - 2) // 2
         seg = cs.distance(P[:-1], P[1:])
         along = np.concatenate([[0.0], np.cumsum(seg)])
