@@ -175,6 +175,6 @@ def test_bulkhead_is_an_extra_scenario():
 
 
 def test_fallback_seeded_setting_is_validated_by_name():
-    assert PlannerSettings().fallback_seeded is True
+    assert PlannerSettings().fallback_seeded is False
     with pytest.raises(MpvError, match="fallback_seeded"):
         PlannerSettings(fallback_seeded="yes")

@@ -70,10 +70,11 @@ class PlannerSettings:
     fallback_range: float = 0.0
     """Tree extension length of the fallback planner [rad]; 0 for ten checker resolutions
     (at most OMPL's default of a fifth of the reduced space's diagonal)."""
-    fallback_seeded: bool = True
+    fallback_seeded: bool = False
     """Grow the fallback planner's trees from the roadmap nodes the start and the goal
     reach through motions known valid (goal region: the goal and its nodes), not from
-    the start and the goal alone."""
+    the start and the goal alone (off: on the bundled problems it is not faster and its
+    spliced paths are longer)."""
     detour_penalty: float = 2.0
     """Weight of the distance from the reference in the detour search [1/rad]: a motion
     of length l at distance o from the reference weighs l (1 + detour_penalty o)."""

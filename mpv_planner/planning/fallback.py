@@ -1,15 +1,20 @@
-"""The fallback of a recovery: a complete planner from OMPL, seeded from the roadmap.
+"""The fallback of a recovery: a complete planner from OMPL, optionally seeded from the roadmap.
 
 When no candidate survives (the ranked set died and the roadmap repair found no route,
 typically because the start's and the goal's parts of the masked roadmap are
-disconnected), a tree planner solves the query in the reduced C-space. Its trees grow
-from more than the two ends: from the start and every valid roadmap node the start
-reaches through motions known valid, and towards a goal region made of the goal and
-every valid roadmap node that reaches the goal the same way
-(:func:`~mpv_planner.baselines.ompl_bridge.plan_between`). The planner then only has
-to bridge the gap between the two parts of the roadmap; the roadmap routes from the
-start to the node the planner leaves from, and from the node it arrives at to the
-goal, are spliced around its path.
+disconnected), a tree planner solves the query in the reduced C-space, its range
+scaled to the checker's resolution (:func:`fallback_range`), called again while budget
+is left when its path fails the check at the midpoints.
+
+Seeded (setting ``fallback_seeded``), its trees grow from more than the two ends: from
+the start and every valid roadmap node the start reaches through motions known valid,
+and towards a goal region made of the goal and every valid roadmap node that reaches
+the goal the same way (:func:`~mpv_planner.baselines.ompl_bridge.plan_between`). The
+planner then only has to bridge the gap between the two parts of the roadmap; the
+roadmap routes from the start to the node the planner leaves from, and from the node
+it arrives at to the goal, are spliced around its path. It is off by default: on the
+bundled problems where the fallback runs it is not faster than trees from the two ends
+alone at the scaled range, and the spliced roadmap routes make the path longer.
 
 "Known valid" means: roadmap nodes and edges whose marks are ``VALID`` in the changed
 C-space (checked earlier in the query, every state at the checker's resolution), and

@@ -23,8 +23,8 @@ Order of work:
    (:mod:`mpv_planner.planning.selection`);
 5. **fallback**: when there is no candidate, a complete planner from OMPL in the reduced
    C-space, its range scaled to the checker's resolution, within the query time limit,
-   its trees grown from the parts of the roadmap the start and the goal reach
-   (:mod:`mpv_planner.planning.fallback`);
+   optionally with its trees grown from the parts of the roadmap the start and the goal
+   reach (:mod:`mpv_planner.planning.fallback`);
 6. **shortcut** (optional, ``shortcut_time > 0``): the chosen path (not a ``kept`` one)
    is shortened by valid straight motions that do not take it farther from the
    reference (:mod:`mpv_planner.planning.shortcut`); ``deviation`` and ``frechet`` are
@@ -259,7 +259,7 @@ def recover(
     fallback_planner: str | None = "RRTConnect",
     fallback_time_limit: float = 5.0,
     fallback_range: float = 0.0,
-    fallback_seeded: bool = True,
+    fallback_seeded: bool = False,
     detour_penalty: float = 2.0,
     cost_bound: float = 1.5,
     seed: int = 1,
