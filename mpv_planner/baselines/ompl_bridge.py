@@ -36,8 +36,9 @@ How validity is wired (``ompl`` 2.0, nanobind bindings):
   space's maximum extent), so OMPL-side interpolation (path simplification,
   ``PathGeometric.interpolate``) uses the same step.
 
-One module of about 700 lines: the space, the validity wiring, planner set-up and path
-conversion are one contract with OMPL's bindings, and they share its private helpers.
+One module of about 830 lines: the space, the validity wiring, planner set-up and path
+conversion are one contract with OMPL's bindings, shared by :func:`plan` and
+:func:`plan_between` (several start and goal states) through its private helpers.
 
 Notes:
     OMPL 2.0.1 Python API facts this module relies on (verified):
