@@ -70,12 +70,22 @@ class PlannerSettings:
     fallback_range: float = 0.0
     """Tree extension length of the fallback planner [rad]; 0 for ten checker resolutions
     (at most OMPL's default of a fifth of the reduced space's diagonal)."""
+    fallback_seeded: bool = False
+    """Grow the fallback planner's trees from the roadmap nodes the start and the goal
+    reach through motions known valid (goal region: the goal and its nodes), not from
+    the start and the goal alone (off: on the bundled problems it is not faster and its
+    spliced paths are longer)."""
     detour_penalty: float = 2.0
     """Weight of the distance from the reference in the detour search [1/rad]: a motion
     of length l at distance o from the reference weighs l (1 + detour_penalty o)."""
     cost_bound: float = 1.5
     """Recovery returns the candidate closest to the reference among those costing at
     most this times the cheapest, or times the reference's own cost when that is more (>= 1)."""
+    shortcut: bool = False
+    """Shortcut the recovered path (:mod:`mpv_planner.planning.shortcut`): only valid
+    straight motions that shorten it without taking it farther from the reference."""
+    shortcut_time: float = 0.25
+    """Time budget of the shortcut pass when ``shortcut`` is on [s] (capped by the query time limit)."""
 
     def __post_init__(self) -> None:
         def positive_int(name: str) -> None:
@@ -103,7 +113,10 @@ class PlannerSettings:
         for n in ("tau", "morse_eps", "persistence", "query_time_limit", "fallback_range", "detour_penalty"):
             nonneg(n)
         nonneg("morse_k")
-        for n in ("resolution", "fallback_time_limit"):
+        for n in ("shortcut", "fallback_seeded"):
+            if not isinstance(getattr(self, n), bool):
+                raise SettingsError(f"{n} must be true or false, got {getattr(self, n)!r}")
+        for n in ("resolution", "fallback_time_limit", "shortcut_time"):
             nonneg(n, strict=True)
         nonneg("cost_bound")
         if self.cost_bound < 1:

@@ -414,10 +414,12 @@ class MPVPlanner:
             fallback_planner=s.fallback_planner if fallback else None,
             fallback_time_limit=s.fallback_time_limit,
             fallback_range=s.fallback_range,
+            fallback_seeded=s.fallback_seeded,
             detour_penalty=s.detour_penalty,
             cost_bound=s.cost_bound,
             seed=s.seed,
             census=census,
+            shortcut_time=s.shortcut_time if s.shortcut and fallback else 0.0,
         )
 
     # ------------------------------------------------------------------ persistence

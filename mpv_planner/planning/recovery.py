@@ -22,12 +22,19 @@ Order of work:
    deviation (symmetric Hausdorff distance) from the reference
    (:mod:`mpv_planner.planning.selection`);
 5. **fallback**: when there is no candidate, a complete planner from OMPL in the reduced
-   C-space, its range scaled to the checker's resolution, within the query time limit.
+   C-space, its range scaled to the checker's resolution, within the query time limit,
+   optionally with its trees grown from the parts of the roadmap the start and the goal
+   reach (:mod:`mpv_planner.planning.fallback`);
+6. **shortcut** (optional, ``shortcut_time > 0``): the chosen path (not a ``kept`` one)
+   is shortened by valid straight motions that do not take it farther from the
+   reference (:mod:`mpv_planner.planning.shortcut`); ``deviation`` and ``frechet`` are
+   those of the returned path.
 
 What is checked before a path is returned: every state of the path, and every motion
 between consecutive states at states at most ``resolution`` apart and at the midpoints
 between them (``kept``, ``local``, ``ranked``, ``repaired``: each motion when it was
-first validated, then every state again at the end); a ``fallback`` path with
+first validated, then every state again at the end); a ``fallback`` path (the
+planner's, spliced with roadmap routes when seeded) with
 :meth:`CollisionChecker.path_valid` (every motion at ``resolution``) plus the midpoints.
 Locked joints are held at their values in every state. A path that fails the final
 check is never returned (method ``failed``).
@@ -45,6 +52,7 @@ import numpy as np
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.model.errors import PlanningError
 from mpv_planner.planning.diverse import discrete_frechet
+from mpv_planner.planning.fallback import fallback
 from mpv_planner.planning.local_repair import local_repair, node_offsets
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.reference import Reference, check_reference, distance_to_polyline, make_reference
@@ -52,14 +60,12 @@ from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.result import METHODS, RecoveryResult
 from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
 from mpv_planner.planning.selection import Candidate, choose
+from mpv_planner.planning.shortcut import shortcut
 
 __all__ = ["METHODS", "RankedSet", "RecoveryResult", "recover", "theorem1_log_bound"]
 
 _FRECHET_STEPS = 4
 """The Fréchet distance is taken between the paths resampled at this many checker resolutions."""
-_FALLBACK_RANGE_STEPS = 10
-"""Fallback range when not set: this many checker resolutions (one motion check of the
-tree is then about this many states, whatever the dimension)."""
 
 
 def theorem1_log_bound(m: int, r: int) -> float:
@@ -240,16 +246,6 @@ def _global_needed(
     return cost > bound * floor or _kept_fraction(cs, local, ref) < 0.5
 
 
-def _fallback_range(checker: CollisionChecker, setting: float) -> float:
-    """Tree extension length of the fallback [rad]: the setting, or a few checker steps
-    (never more than OMPL's default of a fifth of the reduced space's diagonal)."""
-    if setting > 0:
-        return float(setting)
-    lo, hi = checker.cspace.reduced_bounds()
-    extent = float(np.linalg.norm(hi - lo)) if len(lo) else 1.0
-    return float(min(_FALLBACK_RANGE_STEPS * checker.resolution, 0.2 * extent)) or checker.resolution
-
-
 def recover(
     roadmap: Roadmap,
     ranked: RankedSet,
@@ -263,10 +259,12 @@ def recover(
     fallback_planner: str | None = "RRTConnect",
     fallback_time_limit: float = 5.0,
     fallback_range: float = 0.0,
+    fallback_seeded: bool = False,
     detour_penalty: float = 2.0,
     cost_bound: float = 1.5,
     seed: int = 1,
     census: bool = True,
+    shortcut_time: float = 0.0,
 ) -> RecoveryResult:
     """Algorithm 2 with minimal violation: a valid path from ``start`` to ``goal`` in the
     checker's (changed) C-space, as close to the reference as the cost bound allows.
@@ -284,12 +282,17 @@ def recover(
         fallback_planner: OMPL planner name, or None for no fallback.
         fallback_time_limit: budget of the fallback planner [s] (capped by the time limit).
         fallback_range: tree extension length of the fallback [rad]; 0 for
-            ``_FALLBACK_RANGE_STEPS`` checker resolutions.
+            :data:`~mpv_planner.planning.fallback.RANGE_STEPS` checker resolutions.
+        fallback_seeded: grow the fallback's trees from the roadmap nodes the start and
+            the goal reach by motions known valid (:mod:`mpv_planner.planning.fallback`);
+            False for trees from the start and the goal alone.
         detour_penalty: weight of the distance from the reference in the detour search [1/rad].
         cost_bound: the choice keeps candidates costing at most this times the cheapest (>= 1).
         seed: seed of the fallback planner.
         census: after the path is found, count the valid ranked paths for ``valid_paths``,
             ``feasible`` and Theorem 1 (timed separately, in ``census_time_s``).
+        shortcut_time: budget of the shortcut pass over the chosen path [s] (capped by
+            the time limit); 0 for none.
 
     Returns:
         A :class:`RecoveryResult`; ``method == "failed"`` with a reason when no valid path
@@ -374,19 +377,23 @@ def recover(
         remaining = deadline - time.perf_counter()
         budget = min(fallback_time_limit, remaining) if math.isfinite(remaining) else fallback_time_limit
         if budget > 0:
-            from mpv_planner.baselines.ompl_bridge import plan
-
-            step = _fallback_range(checker, fallback_range)
-            res = plan(checker, Sa, Sb, planner=fallback_planner, time_limit=budget, seed=seed, range=step)
-            if res.success and bool(checker.midpoints_valid(res.path[:-1], res.path[1:]).all()):
-                path, method = res.path, "fallback"
-                reason = f"{reason}; {fallback_planner} (range {step:.3f} rad) found a path in the reduced C-space"
-            elif res.success:
-                reason = f"{reason}; the {fallback_planner} path failed the check at the midpoints"
-            else:
-                reason = f"{reason}; {fallback_planner} (range {step:.3f} rad): {res.status}"
+            allowed = np.ones(roadmap.n_nodes, dtype=bool)
+            allowed[ref.travelled_nodes] = False
+            path, why = fallback(q, fallback_planner, budget, fallback_range, seed, allowed, seeded=fallback_seeded)
+            method = "fallback" if path is not None else method
+            reason = f"{reason}; {why}"
         else:
             reason = f"{reason}; no time left for the fallback planner"
+    shortcut_s, shortcuts = 0.0, 0
+    if path is not None and method != "kept" and shortcut_time > 0 and len(path) >= 3 and len(ref.rest):
+        remaining = deadline - time.perf_counter()
+        budget = min(shortcut_time, remaining) if math.isfinite(remaining) else shortcut_time
+        if budget > 0:
+            sc = shortcut(path, checker, reference=ref.rest, time_limit=budget, rng=np.random.default_rng(seed))
+            shortcut_s, shortcuts = sc.time_s, sc.shortcuts
+            if sc.shortcuts:
+                path, deviation = sc.path, math.nan  # measured again on the returned path
+                reason = f"{reason}; {sc.shortcuts} shortcut(s) taken"
     verified = path is not None and (
         checker.are_valid(path).all() if method != "fallback" else checker.path_valid(path)
     )
@@ -447,4 +454,6 @@ def recover(
         candidates=summaries,
         margin=margin,
         reference=ref.rest,
+        shortcuts=shortcuts if len(path) else 0,
+        shortcut_time_s=shortcut_s,
     )
