@@ -44,11 +44,11 @@ def real_robot(name: str) -> RobotModel:
     return load_robot(URDFS[name], srdf=SRDFS.get(name))
 
 
-def near_obstacles(robot: RobotModel, n: int, seed: int) -> list[Obstacle]:
+def near_obstacles(robot: RobotModel, n: int, seed: int, mesh_model: str = "triangles") -> list[Obstacle]:
     """``n`` boxes, spheres and cylinders placed 0.1-0.3 m from the origins of moving
     links in random configurations, so that random states often touch them; one that
-    touches the robot in more than a third of 60 random states (a link that never
-    moves) is drawn again."""
+    touches the robot (its meshes as ``mesh_model``) in more than a third of 60 random
+    states (a link that never moves) is drawn again."""
     from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
     from mpv_planner.model.cspace import ConfigurationSpace
     from mpv_planner.model.world import World
@@ -77,7 +77,9 @@ def near_obstacles(robot: RobotModel, n: int, seed: int) -> list[Obstacle]:
         rpy = tuple(rng.uniform(-np.pi, np.pi, 3))
         ob = Obstacle(f"o{len(out)}", kind, size, tuple(centre), rpy)
         world = World.from_obstacles([ob], frame=robot.root_link)
-        checker = CollisionChecker(robot, world, cspace, CheckerSettings(self_collision=False, threads=1))
+        checker = CollisionChecker(
+            robot, world, cspace, CheckerSettings(self_collision=False, threads=1, mesh_model=mesh_model)
+        )
         if checker.are_valid(probe).mean() >= 2 / 3:
             out.append(ob)
     return out

@@ -79,7 +79,13 @@ def from_srdf(robot: RobotModel) -> AllowedCollisions:
     return AllowedCollisions(frozenset(reasons), reasons, 0)
 
 
-def compute(robot: RobotModel, samples: int = 2000, seed: int = 0, always_fraction: float = 0.95) -> AllowedCollisions:
+def compute(
+    robot: RobotModel,
+    samples: int = 2000,
+    seed: int = 0,
+    always_fraction: float = 0.95,
+    mesh_model: str = "triangles",
+) -> AllowedCollisions:
     """Allowed pairs as MoveIt's setup assistant computes them.
 
     A pair is allowed when the links are adjacent (share a joint, geometry-less links
@@ -91,6 +97,10 @@ def compute(robot: RobotModel, samples: int = 2000, seed: int = 0, always_fracti
         samples: number of random configurations.
         seed: seed of the sample.
         always_fraction: fraction of samples above which a pair counts as always colliding.
+        mesh_model: the meshes' geometry (``"triangles"`` or ``"hulls"``, as
+            :class:`~mpv_planner.collision.checker.CheckerSettings`): convex hulls of
+            neighbouring links often overlap in every configuration where their
+            triangles do not.
 
     Notes:
         Bounding-sphere tests in numpy decide most primitive pairs; FCL (meshes as
@@ -107,7 +117,7 @@ def compute(robot: RobotModel, samples: int = 2000, seed: int = 0, always_fracti
     Q = np.vstack([robot.default_configuration()[None], Q])
     Rw, Cw = robot.primitive_poses(Q)
     radius = np.array([p.bounding_radius for p in prims])
-    objs = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
+    objs = [fcl.CollisionObject(fcl_geometry(p, mesh_model), fcl.Transform()) for p in prims]
     req = fcl.CollisionRequest()
     plink = np.array([p.link for p in prims])
     pair_hits: dict[tuple[int, int], np.ndarray] = {}
@@ -181,24 +191,28 @@ def _store(path: Path, acm: AllowedCollisions, robot: RobotModel) -> None:
         pass  # a read-only home: the matrix stays in memory only
 
 
-_MEMORY: dict[tuple[str, int, int], AllowedCollisions] = {}
+_MEMORY: dict[tuple[str, int, int, str], AllowedCollisions] = {}
 _FORMAT = 1
 """Version of :func:`compute` and of the cache files (part of their names: a change of
 the algorithm never reads an older file)."""
 
 
-def allowed_collisions(robot: RobotModel, samples: int = 2000, seed: int = 0) -> AllowedCollisions:
+def allowed_collisions(
+    robot: RobotModel, samples: int = 2000, seed: int = 0, mesh_model: str = "triangles"
+) -> AllowedCollisions:
     """The robot's allowed-collision matrix: from its SRDF when it has one, else
-    :func:`compute`, cached in memory and on disk per URDF digest, samples and seed."""
+    :func:`compute`, cached in memory and on disk per URDF digest, samples, seed and mesh
+    model."""
     if robot.srdf is not None:
         return from_srdf(robot)
-    key = (robot.digest, samples, seed)
+    key = (robot.digest, samples, seed, mesh_model)
     if key in _MEMORY:
         return _MEMORY[key]
-    path = cache_dir() / f"{robot.digest[:32]}-{samples}-{seed}-v{_FORMAT}.json"
+    model = "" if mesh_model == "triangles" or not robot.has_meshes else f"-{mesh_model}"
+    path = cache_dir() / f"{robot.digest[:32]}-{samples}-{seed}{model}-v{_FORMAT}.json"
     acm = _load(path, robot)
     if acm is None:
-        acm = compute(robot, samples, seed)
+        acm = compute(robot, samples, seed, mesh_model=mesh_model)
         _store(path, acm, robot)
     _MEMORY[key] = acm
     return acm
@@ -211,6 +225,8 @@ def compute_allowed_pairs(
     return compute(robot, samples, seed, always_fraction).pairs
 
 
-def allowed_pairs(robot: RobotModel, samples: int = 2000, seed: int = 0) -> frozenset[tuple[int, int]]:
+def allowed_pairs(
+    robot: RobotModel, samples: int = 2000, seed: int = 0, mesh_model: str = "triangles"
+) -> frozenset[tuple[int, int]]:
     """The pairs of :func:`allowed_collisions`."""
-    return allowed_collisions(robot, samples, seed).pairs
+    return allowed_collisions(robot, samples, seed, mesh_model).pairs

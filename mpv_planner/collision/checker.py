@@ -35,6 +35,7 @@ import numpy as np
 from mpv_planner import kernels
 from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
 from mpv_planner.collision.geometry import (
+    MESH_MODELS,
     fcl_geometry,
     link_meshes,
 )
@@ -115,7 +116,16 @@ class CheckerSettings:
     """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
     for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
 
+    mesh_model: str = "triangles"
+    """What a collision mesh is: ``"triangles"`` (its triangles, FCL BVH models, as MoveIt:
+    the compiled GJK proves pieces free on their convex hulls and FCL decides the pieces
+    whose hulls overlap) or ``"hulls"`` (the convex hull of each of its pieces, decided
+    exactly in the compiled kernels; a conservative cover: states whose triangles are
+    free may collide)."""
+
     def __post_init__(self) -> None:
+        if self.mesh_model not in MESH_MODELS:
+            raise MpvError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
         if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
             raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
         if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
@@ -154,17 +164,23 @@ class CollisionChecker:
         self.settings = settings or CheckerSettings()
         self.stats = CollisionStats()
         prims = robot.primitives
-        self._prim_objs = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
-        self._prim_objs2 = [fcl.CollisionObject(fcl_geometry(p), fcl.Transform()) for p in prims]
+        hulls = self.settings.mesh_model == "hulls"
+        model = self.settings.mesh_model
+        self._prim_objs = [fcl.CollisionObject(fcl_geometry(p, model), fcl.Transform()) for p in prims]
+        self._prim_objs2 = [fcl.CollisionObject(fcl_geometry(p, model), fcl.Transform()) for p in prims]
         # links made of mesh pieces only: FCL decides such a link once per state and
         # partner, on all its triangles, instead of once per pair of pieces
-        meshes = link_meshes(robot)
+        meshes = {} if hulls else link_meshes(robot)
         self._link_objs = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
         self._link_objs2 = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
         self._prim_link = [p.link for p in prims]
         self._prim_inv = [(p.origin[:3, :3].T.copy(), p.origin[:3, 3].copy()) for p in prims]
         if allowed is None:
-            allowed = allowed_pairs(robot, self.settings.allowed_samples) if self.settings.self_collision else ()
+            allowed = (
+                allowed_pairs(robot, self.settings.allowed_samples, mesh_model=model)
+                if self.settings.self_collision
+                else ()
+            )
         self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
         t = robot_tables(robot, self.allowed, self.settings.self_collision)
         self._prim_radius, self._prim_half, self._prim_shape = t.prim_radius, t.prim_half, t.prim_shape
@@ -174,6 +190,9 @@ class CollisionChecker:
         self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
         self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
         self._prim_is_mesh = self._prim_shape == kernels.MESH
+        if hulls:  # the kernels decide a piece with hull vertices exactly, as its hull
+            has_hull = np.diff(self._hull_off) > 0
+            self._prim_shape = np.where(self._prim_is_mesh & has_hull, kernels.HULL, self._prim_shape)
         self._req = fcl.CollisionRequest()
         self._dreq = fcl.DistanceRequest()
         # pairs and links whose verdict cannot change in the current C-space (see

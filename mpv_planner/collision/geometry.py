@@ -5,7 +5,9 @@ and shared by every collision object posed from it (python-fcl keeps the geometr
 alive with the object and never frees it twice). FCL treats a BVH model as its
 triangles: two meshes, or a mesh and a shape, collide when a triangle touches the
 other geometry, as in MoveIt; a shape entirely inside a closed mesh without touching
-a triangle does not count.
+a triangle does not count. Under the checker's ``mesh_model="hulls"`` a piece is
+instead the FCL convex polytope of its hull (:func:`mesh_convex`), which contains
+the triangles.
 """
 
 from __future__ import annotations
@@ -20,6 +22,11 @@ from mpv_planner.model.robot import Primitive, RobotModel
 
 _BVH: weakref.WeakKeyDictionary[MeshPiece, fcl.BVHModel] = weakref.WeakKeyDictionary()
 _HULL: weakref.WeakKeyDictionary[MeshPiece, np.ndarray] = weakref.WeakKeyDictionary()
+_HULL_FACES: weakref.WeakKeyDictionary[MeshPiece, np.ndarray] = weakref.WeakKeyDictionary()
+_CONVEX: weakref.WeakKeyDictionary[MeshPiece, fcl.Convex] = weakref.WeakKeyDictionary()
+MESH_MODELS = ("triangles", "hulls")
+"""What a mesh piece's true geometry is: its triangles (FCL BVH model, as MoveIt), or
+its convex hull (FCL convex polytope, decided exactly by the compiled GJK)."""
 
 
 def hull_vertices(piece: MeshPiece) -> np.ndarray:
@@ -36,6 +43,36 @@ def hull_vertices(piece: MeshPiece) -> np.ndarray:
         h = np.ascontiguousarray(h, dtype=float)
         _HULL[piece] = h
     return h
+
+
+def hull_faces(piece: MeshPiece) -> np.ndarray:
+    """Triangles (T, 3) of a mesh piece's convex hull, as indices into
+    :func:`hull_vertices` (cached with them; a fan over the vertices of a flat piece)."""
+    f = _HULL_FACES.get(piece)
+    if f is None:
+        from scipy.spatial import ConvexHull, QhullError
+
+        v = hull_vertices(piece)
+        try:
+            f = ConvexHull(v).simplices
+        except (QhullError, ValueError):
+            n = len(v)  # flat: FCL's convex support needs only the vertices
+            f = np.array([[0, i, i + 1] for i in range(1, n - 1)] or [[0, 0, 0]])
+        f = np.ascontiguousarray(f, dtype=np.int64)
+        _HULL_FACES[piece] = f
+    return f
+
+
+def mesh_convex(piece: MeshPiece) -> fcl.Convex:
+    """The (cached) FCL convex polytope of a mesh piece's hull, in the piece's frame: the
+    piece's geometry under ``mesh_model="hulls"``."""
+    m = _CONVEX.get(piece)
+    if m is None:
+        v, f = hull_vertices(piece), hull_faces(piece)
+        flat = np.hstack([np.full((len(f), 1), 3, dtype=np.int64), f]).ravel()
+        m = fcl.Convex(v, len(f), flat)
+        _CONVEX[piece] = m
+    return m
 
 
 def mesh_bvh(piece: MeshPiece) -> fcl.BVHModel:
@@ -59,10 +96,11 @@ def shape_geometry(shape: str, size: tuple[float, ...]):
     return fcl.Cylinder(size[0], size[1])
 
 
-def fcl_geometry(p: Primitive):
-    """FCL geometry of a robot primitive (a BVH model for a mesh piece)."""
+def fcl_geometry(p: Primitive, mesh_model: str = "triangles"):
+    """FCL geometry of a robot primitive (for a mesh piece, a BVH model of its triangles,
+    or its convex hull with ``mesh_model="hulls"``)."""
     if p.mesh is not None:
-        return mesh_bvh(p.mesh)
+        return mesh_convex(p.mesh) if mesh_model == "hulls" else mesh_bvh(p.mesh)
     return shape_geometry(p.shape, p.size)
 
 

@@ -31,7 +31,13 @@ from numba.typed import List
 from mpv_planner.kernels.codes import BOX, COLLIDING, CYLINDER, FREE, MESH, SPHERE, UNDECIDED  # noqa: F401
 from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.codes import TRIPLE as _TRIPLE
+from mpv_planner.kernels.gjk import pair_verdict
 from mpv_planner.kernels.kinematics import _fk_state, _primitive_state
+
+_GJK_DIGEST = "c8b8f0cf3e3f5d2ee16af2ec9ad74c23f4d3b1211710e4a7393a24e15e8ac017"
+"""SHA-256 of ``gjk.py``, whose functions the kernels here inline: numba's cache of this
+file's kernels is keyed by this file only, so a change of ``gjk.py`` must come with an
+edit here (``test/test_gjk.py`` checks the digest)."""
 
 
 @njit(inline="always", **_OPTS)
@@ -326,7 +332,8 @@ def _broad_range(
                         ):
                             hit = stop = True
                             break
-                    elif not _separating_axis_found(
+                        continue
+                    verdict = pair_verdict(
                         prim_shape[m],
                         Rw[s, m],
                         Cw[s, m],
@@ -341,7 +348,12 @@ def _broad_range(
                         0,
                         hull_v,
                         sat_margin,
-                    ):
+                    )
+                    if verdict == COLLIDING:
+                        exact += 1
+                        hit = stop = True
+                        break
+                    if verdict == UNDECIDED:
                         if prim_shape[m] == MESH and _vertex_inside(
                             hull_v,
                             hull_off[m],
@@ -445,7 +457,8 @@ def _broad_range(
                         ):
                             hit = stop = True
                             break
-                    elif not _separating_axis_found(
+                        continue
+                    verdict = pair_verdict(
                         prim_shape[a],
                         Rw[s, a],
                         Cw[s, a],
@@ -460,7 +473,12 @@ def _broad_range(
                         hull_off[b + 1],
                         hull_v,
                         sat_margin,
-                    ):
+                    )
+                    if verdict == COLLIDING:
+                        exact += 1
+                        hit = stop = True
+                        break
+                    if verdict == UNDECIDED:
                         pending = True
                         if not collect:
                             stop = True
