@@ -35,7 +35,6 @@ import numpy as np
 from mpv_planner import kernels
 from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
 from mpv_planner.collision.geometry import (
-    MESH_MODELS,
     fcl_geometry,
     link_meshes,
 )
@@ -43,6 +42,7 @@ from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.collision.tables import robot_tables
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, MpvError
+from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import World
 

@@ -17,16 +17,13 @@ import weakref
 import fcl
 import numpy as np
 
-from mpv_planner.model.meshes import MeshPiece
+from mpv_planner.model.meshes import MESH_MODELS, MeshPiece  # noqa: F401 (public here too)
 from mpv_planner.model.robot import Primitive, RobotModel
 
 _BVH: weakref.WeakKeyDictionary[MeshPiece, fcl.BVHModel] = weakref.WeakKeyDictionary()
 _HULL: weakref.WeakKeyDictionary[MeshPiece, np.ndarray] = weakref.WeakKeyDictionary()
 _HULL_FACES: weakref.WeakKeyDictionary[MeshPiece, np.ndarray] = weakref.WeakKeyDictionary()
 _CONVEX: weakref.WeakKeyDictionary[MeshPiece, fcl.Convex] = weakref.WeakKeyDictionary()
-MESH_MODELS = ("triangles", "hulls")
-"""What a mesh piece's true geometry is: its triangles (FCL BVH model, as MoveIt), or
-its convex hull (FCL convex polytope, decided exactly by the compiled GJK)."""
 
 
 def hull_vertices(piece: MeshPiece) -> np.ndarray:

@@ -24,6 +24,11 @@ from mpv_planner.model.errors import RobotModelError
 MESH_PIECES = 4
 """Pieces a mesh is split into (at most; a power of two). More pieces fit the mesh
 more tightly (fewer FCL calls near it) but cost more broad-phase tests per link."""
+MESH_MODELS = ("triangles", "hulls")
+"""What a collision mesh's true geometry is for the collision checker: its triangles
+(FCL BVH models, as MoveIt), or the convex hull of each of its pieces (decided exactly
+by the compiled GJK; a cover of the triangles, so it may call colliding a state whose
+triangles are free)."""
 _MIN_HALF = 1e-6
 """Smallest half extent of a piece's box [m] (a flat mesh still gets a solid box)."""
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass, fields
 from typing import Any
 
 from mpv_planner.model.errors import MpvError
+from mpv_planner.model.meshes import MESH_MODELS
 
 FALLBACK_PLANNERS = (
     "RRTConnect",
@@ -77,6 +78,11 @@ class PlannerSettings:
     """Recovery returns the candidate closest to the reference among those costing at
     most this times the cheapest, or times the reference's own cost when that is more (>= 1)."""
 
+    mesh_model: str = "triangles"
+    """The collision meshes' geometry: ``"triangles"`` (exact, as MoveIt) or ``"hulls"``
+    (each mesh piece's convex hull: faster, a conservative cover; see
+    :class:`~mpv_planner.collision.checker.CheckerSettings`)."""
+
     def __post_init__(self) -> None:
         def positive_int(name: str) -> None:
             v = getattr(self, name)
@@ -108,6 +114,8 @@ class PlannerSettings:
         nonneg("cost_bound")
         if self.cost_bound < 1:
             raise SettingsError(f"cost_bound must be a number >= 1, got {self.cost_bound!r}")
+        if self.mesh_model not in MESH_MODELS:
+            raise SettingsError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
         if self.fallback_planner not in FALLBACK_PLANNERS:
             raise SettingsError(
                 f"unknown fallback_planner {self.fallback_planner!r}; valid planners: {', '.join(FALLBACK_PLANNERS)}"

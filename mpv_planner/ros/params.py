@@ -19,6 +19,7 @@ from rclpy.parameter import Parameter
 
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import ConfigurationError, PlanningError
+from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.scenario import Scenario, load_scenario
@@ -104,6 +105,16 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         [],
         "joints to plan for; empty: the scenario's, else every movable joint",
         read_only=True,
+    ),
+    ParamSpec(
+        "collision.mesh_model",
+        Parameter.Type.STRING,
+        "",
+        "geometry of the robot's collision meshes: triangles (exact, FCL BVH models, as MoveIt) or hulls "
+        "(the convex hull of each mesh piece, decided in the compiled kernels: faster, but a cover that "
+        "may reject states whose triangles are free); empty: the scenario's (default triangles)",
+        read_only=True,
+        constraints="triangles, hulls, or empty",
     ),
     ParamSpec(
         "seed",
@@ -241,6 +252,9 @@ def check_parameter(name: str, value: Any) -> None:
     elif name in ("roadmap.samples", "roadmap.k", "diverse.max_paths"):
         if not isinstance(value, int) or value < 0:
             raise bad("must be an integer >= 0 (0: the scenario's)")
+    elif name == "collision.mesh_model":
+        if value and value not in MESH_MODELS:
+            raise bad(f"must be empty (the scenario's) or one of {', '.join(MESH_MODELS)}")
     elif name == "fallback.planner":
         if value and value not in FALLBACK_PLANNERS:
             raise bad(f"must be empty (the scenario's) or one of {', '.join(FALLBACK_PLANNERS)}")
@@ -267,6 +281,8 @@ def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> Plan
     for param, field_name in (("roadmap.samples", "samples"), ("roadmap.k", "k"), ("diverse.max_paths", "max_paths")):
         if int(values.get(param, 0)) > 0:
             kw[field_name] = int(values[param])
+    if values.get("collision.mesh_model"):
+        kw["mesh_model"] = str(values["collision.mesh_model"])
     if values.get("fallback.planner"):
         kw["fallback_planner"] = str(values["fallback.planner"])
     if float(values.get("fallback.time_limit", 0.0)) > 0:
