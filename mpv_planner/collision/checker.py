@@ -8,10 +8,12 @@ no self-collision between link pairs outside the allowed set.
 The batched path runs compiled forward kinematics and a conservative broad phase for
 the whole batch (:mod:`mpv_planner.kernels`: link and primitive bounding spheres
 against boxes, then the separating-axis test of the boxes), decides box–box pairs
-exactly by the separating-axis test, tries the other pairs on the separating axes of
-their true shapes, and calls FCL only for the pairs with a cylinder or a sphere that
-survive all of it. The broad phase never discards a colliding pair,
-so the verdicts are those of FCL (or the exact box test) on every pair.
+exactly by the separating-axis test and the other pairs by GJK on their true shapes
+(:mod:`mpv_planner.kernels.gjk`), and calls FCL only for the pairs GJK cannot settle:
+shapes within a micrometre of touching, and, under ``mesh_model="triangles"``, mesh
+pieces whose convex hulls overlap (their triangles decide). The broad phase never
+discards a colliding pair, so the verdicts are those of FCL (or of the exact tests) on
+every pair.
 
 The module is longer than most (about 700 lines) because it is one class: state,
 batch, motion and path checks and clearances all pose the same FCL objects and read
@@ -397,9 +399,9 @@ class CollisionChecker:
         Notes:
             Forward kinematics and every filter run compiled
             (:func:`kernels.broad_phase`); two boxes are decided there by the exact
-            separating-axis test, and FCL is called only for the pairs with a cylinder
-            or a sphere that survive the filters and that no separating axis of their
-            true shapes splits. A large batch goes through
+            separating-axis test and other pairs by GJK, and FCL is called only for
+            the pairs GJK leaves undecided (near touching, or mesh pieces whose hulls
+            overlap under the triangle model). A large batch goes through
             :func:`kernels.check_batch` (on ``settings.threads`` threads, poses kept a
             block at a time) and only its undecided states through the serial kernels.
         """

@@ -6,10 +6,13 @@ overhead (forward kinematics alone runs two small products per joint), and recov
 and the OMPL planners check many small batches. These kernels do the same arithmetic
 per state in compiled loops: forward kinematics over the joint table, primitive
 poses, and the conservative filters and exact box–box tests of
-:class:`~mpv_planner.collision.checker.CollisionChecker`. Pairs with a cylinder or a sphere
-that no separating axis of their true shapes splits are returned as index lists for
-FCL. :func:`check_batch` runs all three for a large batch on numba's threads
-(``parallel=True``), block by block, and leaves the states that need FCL undecided.
+:class:`~mpv_planner.collision.checker.CollisionChecker`. Every other pair that
+survives the filters goes through GJK (:func:`mpv_planner.kernels.gjk.pair_verdict`),
+which decides primitives and hull-model mesh pieces exactly; the pairs it leaves
+undecided (within a micrometre of touching, or a triangle-model mesh piece whose hull
+overlaps) are returned as index lists for FCL. :func:`check_batch` runs all three for
+a large batch on numba's threads (``parallel=True``), block by block, and leaves the
+states that need FCL undecided.
 
 Compiled once per machine (``cache=True`` keeps the machine code next to this file)
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
@@ -34,7 +37,7 @@ from mpv_planner.kernels.codes import TRIPLE as _TRIPLE
 from mpv_planner.kernels.gjk import pair_verdict
 from mpv_planner.kernels.kinematics import _fk_state, _primitive_state
 
-_GJK_DIGEST = "c8b8f0cf3e3f5d2ee16af2ec9ad74c23f4d3b1211710e4a7393a24e15e8ac017"
+_GJK_DIGEST = "406383c5a905adb5de7adea9135c6f0f6ef4e8942436095fa46e80945127beac"
 """SHA-256 of ``gjk.py``, whose functions the kernels here inline: numba's cache of this
 file's kernels is keyed by this file only, so a change of ``gjk.py`` must come with an
 edit here (``test/test_gjk.py`` checks the digest)."""
@@ -534,14 +537,15 @@ def broad_phase(
     the pairs of the primitives that reach it: spheres, sphere against box, boxes).
     Every primitive pair of a checked link pair is a checked pair (the allowed set is
     per link pair). A surviving pair of two boxes is decided exactly by the
-    separating-axis test without margin; any other surviving pair is tried on the
-    separating axes of its true shapes (:func:`_separating_axis_found`) and returned
-    for FCL when none separates. A state stops at its first exact collision.
+    separating-axis test without margin; any other surviving pair by GJK
+    (:func:`~mpv_planner.kernels.gjk.pair_verdict`), and returned for FCL when GJK
+    leaves it undecided; a mesh piece (``MESH``) whose hull overlaps is first tested
+    for a hull vertex inside the obstacle. A state stops at its first exact collision.
 
     Returns:
         ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
         primitive, obstacle) and (M, 3) rows (state, primitive a, primitive b) for FCL;
-        the number of exact box–box tests.
+        the number of pairs decided exactly (box–box tests, GJK verdicts).
 
     Notes:
         O(B (G O + K)) for G geometry links, O obstacles and K link pairs, plus the

@@ -15,9 +15,10 @@ how well the iteration went:
   apart (the support points give the exact extent of each shape along ``n``);
 - ``COLLIDING``: four points of the Minkowski difference A - B whose tetrahedron holds
   the origin deeper than ``margin`` inside every face, so the shapes overlap by at least
-  ``margin``; only for shapes that are their own true geometry (box, sphere, cylinder,
-  ``HULL``): the hull of a ``MESH`` piece covers its triangles, and when hulls overlap
-  the triangles decide (FCL);
+  ``margin``; with a sphere (GJK runs on its centre), a point of the difference nearer
+  the origin than the radii less ``margin``. Only for shapes that are their own true
+  geometry (box, sphere, cylinder, ``HULL``): the hull of a ``MESH`` piece covers its
+  triangles, and when hulls overlap the triangles decide (FCL);
 - ``UNDECIDED`` otherwise: shapes within ``margin`` of touching, a degenerate simplex,
   or the iteration cap. The caller then asks FCL.
 
