@@ -273,7 +273,7 @@ def _fill_paths(row: dict[str, Any], chk0, chk1, initial: np.ndarray | None, new
 
 def _run_mpv(task: RunTask, row: dict[str, Any]) -> None:
     from mpv_planner.cli.demo import run_scenario
-    from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+    from mpv_planner.collision.checker import CollisionChecker
     from mpv_planner.model.scenario import load_scenario
 
     sc = load_scenario(task.scenario)
@@ -281,9 +281,7 @@ def _run_mpv(task: RunTask, row: dict[str, Any]) -> None:
     run = run_scenario(sc, seed=task.seed, settings=settings, census=True)
     p, rk, r = run.planner, run.rank, run.result
     st = run.setup
-    chk0 = CollisionChecker(
-        st.robot, st.world, st.cspace, CheckerSettings(resolution=p.checker.resolution), allowed=_pairs(p.checker)
-    )
+    chk0 = CollisionChecker(st.robot, st.world, st.cspace, p.checker.settings, allowed=_pairs(p.checker))
     row.update(
         success=bool(r.success),
         status="solved" if r.success else "DNF",
@@ -332,7 +330,7 @@ def _run_baseline(task: RunTask, row: dict[str, Any]) -> None:
 
     sc = load_scenario(task.scenario)
     st = sc.setup()
-    cs_settings = CheckerSettings(resolution=sc.settings.resolution)
+    cs_settings = CheckerSettings(resolution=sc.settings.resolution, mesh_model=sc.settings.mesh_model)
     chk0 = CollisionChecker(st.robot, st.world, st.cspace, cs_settings)
     applied = apply_changes(st.world, st.cspace, list(sc.changes), st.start, sc.settings.query_time_limit or None)
     chk1 = CollisionChecker(st.robot, applied.world, applied.cspace, cs_settings, allowed=_pairs(chk0))

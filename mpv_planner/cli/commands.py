@@ -55,7 +55,7 @@ def check_scenario(name: str) -> tuple[list[str], list[str]]:
 
     sc = load_scenario(name)
     st = sc.setup()  # validates the changes too
-    settings = CheckerSettings(resolution=sc.settings.resolution)
+    settings = CheckerSettings(resolution=sc.settings.resolution, mesh_model=sc.settings.mesh_model)
     chk = CollisionChecker(st.robot, st.world, st.cspace, settings)
     applied = apply_changes(st.world, st.cspace, sc.changes, st.start)
     after = CollisionChecker(st.robot, applied.world, applied.cspace, settings)  # allowed pairs: cached

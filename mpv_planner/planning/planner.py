@@ -131,7 +131,9 @@ class MPVPlanner:
         self.settings = settings or PlannerSettings()
         self.world = world.copy()
         self.cspace = cspace.copy()
-        self._checker_settings = CheckerSettings(resolution=self.settings.resolution)
+        self._checker_settings = CheckerSettings(
+            resolution=self.settings.resolution, mesh_model=self.settings.mesh_model
+        )
         self.checker = CollisionChecker(robot, self.world, self.cspace, self._checker_settings)
         self.time_limit: float | None = self.settings.query_time_limit or None
         self.roadmap: Roadmap | None = None
