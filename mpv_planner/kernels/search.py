@@ -1,6 +1,8 @@
-"""Compiled graph and bounds kernels of the repair search: the masked A* / Dijkstra over
-the roadmap's CSR arrays, the few cheapest unknown motions of a lazy round, and the
-bounds test every checker call makes.
+"""Compiled graph, bounds and polyline kernels of the repair search: the masked A* /
+Dijkstra over the roadmap's CSR arrays, the few cheapest unknown motions of a lazy round,
+the bounds test every checker call makes, and the distances of recovery's minimal
+violation (nearest point of a polyline, directed Hausdorff and discrete Fréchet
+distances in the C-space metric).
 """
 
 from __future__ import annotations
@@ -174,3 +176,128 @@ def cheapest_motions(da, db, tail, head, weight, motion_ok, node_ok, lo, hi, k):
         if n < k:
             n += 1
     return best[:n].copy()
+
+
+@njit(**_OPTS)
+def _segment_distance(X, k, Y, j, wrap, pair):
+    """Distance of X[k] to the segment Y[j] -> Y[j + 1], and its parameter in [0, 1]
+    (continuous ``wrap`` joints along the shorter arc, as the C-space moves)."""
+    n = X.shape[1]
+    two_pi = 2.0 * np.pi
+    dd = 0.0
+    vd = 0.0
+    for i in range(n):
+        d = Y[j + 1, i] - Y[j, i]
+        v = X[k, i] - Y[j, i]
+        if wrap[i]:
+            d = (d + np.pi) % two_pi - np.pi
+            v = (v + np.pi) % two_pi - np.pi
+        pair[0, i] = d
+        pair[1, i] = v
+        dd += d * d
+        vd += v * d
+    t = 0.0
+    if dd > 0.0:
+        t = min(max(vd / dd, 0.0), 1.0)
+    s = 0.0
+    for i in range(n):
+        r = pair[1, i] - t * pair[0, i]
+        s += r * r
+    return np.sqrt(s), t
+
+
+@njit(**_OPTS)
+def polyline_nearest(X, Y, wrap):
+    """Nearest point of the polyline Y (m >= 2, n) to every row of X (K, n).
+
+    Returns:
+        ``(dist, seg, t)``, (K,) each: the distance, the segment Y[seg] -> Y[seg + 1]
+        of the nearest point (the earliest on ties) and its parameter along it.
+
+    Notes:
+        O(K m n), no temporaries (in numpy: (K, m, n) differences per block).
+    """
+    K = X.shape[0]
+    m = Y.shape[0]
+    dist = np.empty(K)
+    seg = np.zeros(K, dtype=np.int64)
+    par = np.zeros(K)
+    pair = np.empty((2, X.shape[1]))
+    for k in range(K):
+        best = np.inf
+        for j in range(m - 1):
+            d, t = _segment_distance(X, k, Y, j, wrap, pair)
+            if d < best:
+                best = d
+                seg[k] = j
+                par[k] = t
+        dist[k] = best
+    return dist, seg, par
+
+
+@njit(**_OPTS)
+def directed_hausdorff(X, Y, wrap):
+    """``max over rows x of X of the distance of x to the polyline Y`` (m >= 2).
+
+    Notes:
+        Worst case O(K m n); the scan of x's segments stops as soon as one is nearer
+        than the running maximum (x cannot raise it), which on paths that mostly
+        coincide makes it close to O((K + m) n).
+    """
+    K = X.shape[0]
+    m = Y.shape[0]
+    pair = np.empty((2, X.shape[1]))
+    out = 0.0
+    last = 0
+    for k in range(K):
+        # start at the segment that was nearest the previous row: consecutive rows of
+        # a path are near the same part of the other one
+        best = np.inf
+        arg = last
+        for step in range(m - 1):
+            j = (last + step) % (m - 1)
+            d, _ = _segment_distance(X, k, Y, j, wrap, pair)
+            if d < best:
+                best = d
+                arg = j
+            if best <= out:
+                break
+        last = arg
+        if best > out:
+            out = best
+    return out
+
+
+@njit(**_OPTS)
+def discrete_frechet(P, Q, wrap):
+    """Discrete Fréchet distance of the vertex sequences P (m, n) and Q (k, n) (Eiter &
+    Mannila), C-space metric with the ``wrap`` joints along the shorter arc.
+
+    Notes:
+        O(m k n) time, O(k) memory (one row of the coupling table at a time).
+    """
+    m = P.shape[0]
+    k = Q.shape[0]
+    n = P.shape[1]
+    two_pi = 2.0 * np.pi
+    prev = np.empty(k)
+    row = np.empty(k)
+    for a in range(m):
+        for b in range(k):
+            s = 0.0
+            for i in range(n):
+                d = Q[b, i] - P[a, i]
+                if wrap[i]:
+                    d = (d + np.pi) % two_pi - np.pi
+                s += d * d
+            d = np.sqrt(s)
+            if a == 0 and b == 0:
+                row[b] = d
+            elif a == 0:
+                row[b] = max(d, row[b - 1])
+            elif b == 0:
+                row[b] = max(d, prev[b])
+            else:
+                row[b] = max(d, min(prev[b], prev[b - 1], row[b - 1]))
+        prev, row = row, prev
+    return prev[k - 1]

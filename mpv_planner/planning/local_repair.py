@@ -30,8 +30,8 @@ _PLAN_TIME = 0.2
 """Time budget of the complete planner for one stretch's detour [s]."""
 _PLAN_RANGE_STEPS = 10
 """Tree extension length of that planner, in checker resolutions."""
-_PULL_ROUNDS = 3
-"""Rounds of :func:`pull` on a detour."""
+_PULL_LEVELS = (1.0, 0.5, 0.25, 0.125)
+"""Fractions of the way to its nearest reference point that :func:`pull` tries per state."""
 _PULL_STEPS = 4
 """A detour is subdivided at this many checker resolutions before it is pulled."""
 _BEND_SHARE = 0.5
@@ -172,56 +172,76 @@ def _planned(q: Query, ya: np.ndarray, yb: np.ndarray, seed: int) -> np.ndarray 
     return shortcut(q, X)
 
 
-def pull(q: Query, X: np.ndarray, Y: np.ndarray, rounds: int = _PULL_ROUNDS) -> np.ndarray:
+def pull(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     """The detour ``X`` (ends fixed) pulled towards the polyline ``Y`` it replaces.
 
-    ``X`` is first subdivided (segments at most ``_PULL_STEPS`` checker resolutions);
-    then, for every other inner state at once, the move to ``t`` of the way to its
-    nearest point of ``Y`` (t = 1, 1/2, 1/4) is kept when the state and both of its
-    motions are valid at the resolution and the midpoints (the largest such t); odd and
-    even states alternate so that no two moved states share a motion. A state only
-    moves closer to ``Y``, so the deviation from ``Y`` never grows.
+    ``X`` is first subdivided (segments at most ``_PULL_STEPS`` checker resolutions).
+    Every inner state gets the moves to ``t`` of the way to its nearest point of ``Y``
+    for every ``t`` of ``_PULL_LEVELS``, all checked in one batch, and takes its largest
+    valid one. Every motion of the moved path is then checked in one batch (at the
+    resolution, then the midpoints); the states at either end of an invalid motion drop
+    to their next valid move (at last to where they were), and only the motions next to
+    a dropped state are checked again. A state only moves towards its nearest point of
+    ``Y`` (which stays its nearest point), so no state of the detour gets farther from
+    ``Y``. When a motion between two unmoved states fails (the subdivision put states
+    between the checked ones of ``X``), ``X`` is returned as it was.
 
     Notes:
-        ``rounds`` x 2 x 3 batches of states and motions, O(states of X) each.
+        One batch of ``len(_PULL_LEVELS)`` x states, then at most
+        ``2 len(_PULL_LEVELS) + 1`` rounds of two batches over the invalid motions'
+        neighbours (usually one round): O(states of X) checks, instead of a batch per
+        move size and parity.
     """
     cs, chk = q.cspace, q.checker
+    D = densify(X, _PULL_STEPS * chk.resolution, cs.distance, cs.interpolate)
+    k = len(D)
+    if k < 3 or q.expired():
+        return X
+    inner = D[1:-1]
+    T = nearest_points(cs, Y, inner)
+    levels = np.asarray(_PULL_LEVELS)
+    L = len(levels)
+    C = cs.interpolate(inner[None], T[None], levels[:, None])  # (L, k - 2, n)
+    state_ok = chk.are_valid(C.reshape(-1, cs.dim)).reshape(L, k - 2)
+    # lev[i]: index into levels of the move state i takes; L = stays where it was
+    lev = np.full(k - 2, L, dtype=np.int64)
+    far = cs.distance(inner, T) >= 1e-12
+    for i_level in range(L - 1, -1, -1):
+        lev[state_ok[i_level] & far] = i_level
+    cols = np.arange(k - 2)
 
-    def motions(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-        return chk.motions_valid(A, B, ends_known_valid=True)
+    def states() -> np.ndarray:
+        P = D.copy()
+        moved = lev < L
+        P[1:-1][moved] = C[lev[moved], cols[moved]]
+        return P
 
-    X = densify(X, _PULL_STEPS * chk.resolution, cs.distance, cs.interpolate)
-    for _ in range(rounds):
-        moved = False
-        for parity in (1, 2):
-            if q.expired():
-                return X
-            idx = np.arange(parity, len(X) - 1, 2)
-            if idx.size == 0:
-                continue
-            target = nearest_points(cs, Y, X[idx])
-            todo = np.ones(idx.size, dtype=bool)
-            for t in (1.0, 0.5, 0.25):
-                sel = np.flatnonzero(todo)
-                if sel.size == 0:
-                    break
-                cand = cs.interpolate(X[idx[sel]], target[sel], t)
-                ok = chk.are_valid(cand)
-                # both motions of every moved state in one batch per check (each checker
-                # call costs tens of microseconds before its first state)
-                for check in (motions, chk.midpoints_valid):
-                    live = np.flatnonzero(ok)
-                    if live.size:
-                        k = idx[sel[live]]
-                        both = check(np.vstack([X[k - 1], X[k + 1]]), np.vstack([cand[live], cand[live]]))
-                        ok[live] = both[: live.size] & both[live.size :]
-                hit = sel[ok]
-                X[idx[hit]] = cand[ok]
-                todo[hit] = False
-                moved = moved or hit.size > 0
-        if not moved:
-            break
-    return _dedup_states(cs, X)
+    todo = np.arange(k - 1)  # every motion once: the subdivision's states are new
+    for _ in range(2 * L + 2):
+        if q.expired():
+            return X
+        P = states()
+        ok = chk.motions_valid(P[todo], P[todo + 1], ends_known_valid=True)
+        live = np.flatnonzero(ok)
+        if live.size:
+            ok[live] = chk.midpoints_valid(P[todo[live]], P[todo[live] + 1])
+        bad = todo[~ok]
+        if bad.size == 0:
+            return _dedup_states(cs, P)
+        # the inner states at the ends of every invalid motion (indices into inner)
+        ends = np.unique(np.concatenate([bad - 1, bad]))
+        ends = ends[(ends >= 0) & (ends < k - 2)]
+        ends = ends[lev[ends] < L]
+        if ends.size == 0:
+            return X  # an invalid motion between unmoved states
+        for i in ends.tolist():
+            nxt = lev[i] + 1
+            while nxt < L and not state_ok[nxt, i]:
+                nxt += 1
+            lev[i] = nxt
+        # the motions next to a dropped state: i - 1 -> i and i -> i + 1 in path indices
+        todo = np.unique(np.concatenate([ends, ends + 1]))
+    return X
 
 
 def _dedup_states(cs: Any, X: np.ndarray) -> np.ndarray:

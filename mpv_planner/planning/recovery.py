@@ -43,11 +43,11 @@ from typing import Any
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.kernels.search import discrete_frechet
 from mpv_planner.model.errors import PlanningError
-from mpv_planner.planning.diverse import discrete_frechet
 from mpv_planner.planning.local_repair import local_repair, node_offsets
 from mpv_planner.planning.metrics import densify
-from mpv_planner.planning.reference import Reference, check_reference, distance_to_polyline, make_reference
+from mpv_planner.planning.reference import Reference, check_reference, directed_hausdorff, make_reference
 from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.result import METHODS, RecoveryResult
 from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
@@ -211,9 +211,8 @@ def _deviation(checker: CollisionChecker, path: np.ndarray, ref: Reference) -> f
     cs = checker.cspace
     res = checker.resolution
     rest = ref.rest
-    a = distance_to_polyline(cs, densify(path, res, cs.distance, cs.interpolate), rest)
-    b = distance_to_polyline(cs, densify(rest, res, cs.distance, cs.interpolate), path)
-    return float(max(a.max(), b.max()))
+    a = directed_hausdorff(cs, densify(path, res, cs.distance, cs.interpolate), rest)
+    return max(a, directed_hausdorff(cs, densify(rest, res, cs.distance, cs.interpolate), path))
 
 
 def _kept_fraction(cs: Any, path: np.ndarray, ref: Reference) -> float:
@@ -415,10 +414,12 @@ def recover(
     if len(path):
         # a coarser resampling than the deviation's: the Fréchet table is quadratic
         res_ = _FRECHET_STEPS * checker.resolution
-        frechet = discrete_frechet(
-            densify(path, res_, cs.distance, cs.interpolate),
-            densify(ref.rest, res_, cs.distance, cs.interpolate),
-            cs.distance,
+        frechet = float(
+            discrete_frechet(
+                np.ascontiguousarray(densify(path, res_, cs.distance, cs.interpolate)),
+                np.ascontiguousarray(densify(ref.rest, res_, cs.distance, cs.interpolate)),
+                cs.continuous,
+            )
         )
     return RecoveryResult(
         method=method,

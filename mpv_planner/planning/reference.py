@@ -15,13 +15,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.kernels import search as kernels
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap
 
 _SAME = 1e-9
 """Two configurations closer than this [rad] are the same state."""
-_BLOCK = 1 << 20
-"""Point-segment distance pairs x dimension evaluated at once (bounded memory)."""
 
 
 @dataclass(frozen=True)
@@ -42,38 +41,48 @@ class Reference:
     """Roadmap nodes the travelled part passes through (never offered to a search)."""
 
 
-def _point_segment(cs: ConfigurationSpace, X: np.ndarray, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, ...]:
-    """Distance of every point of ``X`` (K, n) to every segment A[j] -> B[j] (S, n).
+def _polyline_nearest(cs: ConfigurationSpace, X: np.ndarray, Y: np.ndarray) -> tuple[np.ndarray, ...]:
+    """:func:`kernels.polyline_nearest` of ``X`` (K, n) and ``Y`` (m >= 2, n) in ``cs``'s metric."""
+    return kernels.polyline_nearest(
+        np.ascontiguousarray(X, dtype=float), np.ascontiguousarray(Y, dtype=float), cs.continuous
+    )
 
-    Returns:
-        ``(dist, t)``, (K, S) each: the distance and the segment parameter of the
-        nearest point (continuous joints along the shorter arc, as the checker moves).
-    """
-    D = cs.difference(A, B)  # (S, n)
-    dd = np.einsum("ij,ij->i", D, D)
-    V = cs.difference(A[None, :, :], X[:, None, :])  # (K, S, n)
-    t = np.where(dd > 0, np.einsum("ksn,sn->ks", V, D) / np.where(dd > 0, dd, 1.0), 0.0)
-    t = np.clip(t, 0.0, 1.0)
-    R = V - t[..., None] * D[None]
-    return np.linalg.norm(R, axis=-1), t
+
+def _points(cs: ConfigurationSpace, Y: np.ndarray, seg: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The points at parameters ``t`` of the segments Y[seg] -> Y[seg + 1], continuous joints wrapped."""
+    out = Y[seg] + t[:, None] * cs.difference(Y[seg], Y[seg + 1])
+    if np.any(cs.continuous):
+        out[:, cs.continuous] = wrap_angle(out[:, cs.continuous])
+    return out
 
 
 def distance_to_polyline(cs: ConfigurationSpace, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     """Distance [rad] of each configuration of ``X`` (K, n) to the polyline ``Y`` (m, n).
 
+    Continuous joints are measured along the shorter arc, as the checker moves.
+
     Notes:
-        O(K m n), in blocks of bounded memory.
+        O(K m n), compiled (:func:`kernels.polyline_nearest`).
     """
     X = np.atleast_2d(np.asarray(X, dtype=float))
     Y = np.atleast_2d(np.asarray(Y, dtype=float))
     if len(Y) == 1:
         return cs.distance(X, Y[0])
-    A, B = Y[:-1], Y[1:]
-    out = np.empty(len(X))
-    step = max(1, _BLOCK // max(1, len(A) * X.shape[1]))
-    for s in range(0, len(X), step):
-        out[s : s + step] = _point_segment(cs, X[s : s + step], A, B)[0].min(axis=1)
-    return out
+    return _polyline_nearest(cs, X, Y)[0]
+
+
+def directed_hausdorff(cs: ConfigurationSpace, X: np.ndarray, Y: np.ndarray) -> float:
+    """``max over x in X of the distance of x to the polyline Y`` [rad].
+
+    Notes:
+        O(K m n) at worst, compiled (:func:`kernels.directed_hausdorff`: a row's scan
+        stops at the first segment nearer than the running maximum).
+    """
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    Y = np.atleast_2d(np.asarray(Y, dtype=float))
+    if len(Y) == 1:
+        return float(cs.distance(X, Y[0]).max())
+    return float(kernels.directed_hausdorff(np.ascontiguousarray(X), np.ascontiguousarray(Y), cs.continuous))
 
 
 def nearest_point(cs: ConfigurationSpace, Y: np.ndarray, x: np.ndarray) -> tuple[int, np.ndarray]:
@@ -83,13 +92,8 @@ def nearest_point(cs: ConfigurationSpace, Y: np.ndarray, x: np.ndarray) -> tuple
     """
     if len(Y) == 1:
         return 0, Y[0].copy()
-    A, B = Y[:-1], Y[1:]
-    d, t = _point_segment(cs, x[None], A, B)
-    i = int(np.argmin(d[0]))
-    p = A[i] + t[0, i] * cs.difference(A[i], B[i])
-    if np.any(cs.continuous):
-        p[cs.continuous] = wrap_angle(p[cs.continuous])
-    return i, p
+    _, seg, t = _polyline_nearest(cs, np.asarray(x, dtype=float)[None], Y)
+    return int(seg[0]), _points(cs, Y, seg, t)[0]
 
 
 def nearest_points(cs: ConfigurationSpace, Y: np.ndarray, X: np.ndarray) -> np.ndarray:
@@ -98,22 +102,13 @@ def nearest_points(cs: ConfigurationSpace, Y: np.ndarray, X: np.ndarray) -> np.n
     :func:`nearest_point` of every row at once (same ties: the earliest segment).
 
     Notes:
-        O(K m n) for m states of ``Y``, in blocks of bounded memory.
+        O(K m n) for m states of ``Y``, compiled.
     """
     X = np.atleast_2d(np.asarray(X, dtype=float))
     if len(Y) == 1:
         return np.repeat(Y[:1], len(X), axis=0)
-    A, B = Y[:-1], Y[1:]
-    D = cs.difference(A, B)
-    out = np.empty_like(X)
-    step = max(1, _BLOCK // max(1, len(A) * X.shape[1]))
-    for s in range(0, len(X), step):
-        d, t = _point_segment(cs, X[s : s + step], A, B)
-        i = np.argmin(d, axis=1)
-        out[s : s + step] = A[i] + t[np.arange(len(i)), i][:, None] * D[i]
-    if np.any(cs.continuous):
-        out[:, cs.continuous] = wrap_angle(out[:, cs.continuous])
-    return out
+    _, seg, t = _polyline_nearest(cs, X, Y)
+    return _points(cs, Y, seg, t)
 
 
 def _dedup(X: np.ndarray, cs: ConfigurationSpace) -> np.ndarray:
