@@ -70,9 +70,10 @@ def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | No
     state to two after its last (the reference is followed up to there), sampled at
     a few states, clamped into the changed bounds, and shifted together by an offset
     in the free joints of growing radius (0, then 2, 4, ... checker resolutions); each
-    offset also gives the single via state ``midpoint + offset``. States, then motions
-    at the resolution and at the midpoints are checked in one batch per radius: the
-    smallest radius with a valid detour wins, the shortest detour within it.
+    offset also gives the single via state ``midpoint + offset``. The via states of every
+    radius, then the motions of the survivors at the resolution and at the midpoints are
+    checked in one batch each: the smallest radius with a valid detour wins, the
+    shortest detour within it.
     """
     cs, chk = q.cspace, q.checker
     free = cs.free_index
@@ -96,40 +97,64 @@ def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | No
     core = inner[np.unique(np.r_[np.arange(0, len(inner), step), len(inner) - 1])]
     core = cs.constrain(np.clip(core, lo + margin, np.maximum(hi - margin, lo + margin)))
     mid = cs.interpolate(ya, yb, 0.5)
-    for level in range(_BEND_LEVELS + 1):
-        if q.expired():
-            return None
-        radius = 0.0 if level == 0 else 2.0 * chk.resolution * 2 ** (level - 1)
-        k = 1 if level == 0 else _BEND_SAMPLES
-        u = rng.standard_normal((k, free.size))
-        u /= np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12)
-        offset = np.zeros((k, cs.dim))
-        offset[:, free] = radius * u
-        paths = [np.vstack([ya, core + o, yb]) for o in offset]
-        if level:
-            paths += [np.stack([ya, mid + o, yb]) for o in offset]
-        vias = np.concatenate([p[1:-1] for p in paths])
-        owner = np.concatenate([np.full(len(p) - 2, i) for i, p in enumerate(paths)])
-        vok = chk.are_valid(vias)
-        alive = np.ones(len(paths), dtype=bool)
-        alive[owner[~vok]] = False
-        idx = np.flatnonzero(alive)
-        if idx.size == 0:
-            continue
-        A = np.concatenate([paths[i][:-1] for i in idx])
-        B = np.concatenate([paths[i][1:] for i in idx])
-        seg_owner = np.concatenate([np.full(len(paths[i]) - 1, i) for i in idx])
-        mok = chk.motions_valid(A, B, ends_known_valid=True)
-        alive[seg_owner[~mok]] = False
-        keep = np.flatnonzero(alive[seg_owner])
-        if keep.size:
-            fine = chk.midpoints_valid(A[keep], B[keep])
-            alive[seg_owner[keep][~fine]] = False
-        good = np.flatnonzero(alive)
-        if good.size:
-            best = min(good, key=lambda i: cs.path_length(paths[i]))
-            return np.vstack([head[:-1], paths[best], tail[1:]])
-    return None
+    if q.expired():
+        return None
+    # every radius at once: the via states of all trial detours in one batch, the motions
+    # of the survivors in one more (each batch has a fixed cost of tens of microseconds,
+    # and a stretch the small radii do not clear is common)
+    radii = np.r_[0.0, 2.0 * chk.resolution * 2.0 ** np.arange(_BEND_LEVELS)]
+    counts = np.r_[1, np.full(_BEND_LEVELS, _BEND_SAMPLES)]
+    u = rng.standard_normal((int(counts.sum()), free.size))
+    u /= np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12)
+    offset = np.zeros((len(u), cs.dim))
+    offset[:, free] = np.repeat(radii, counts)[:, None] * u
+    # the shifted copies of the core (every offset) and the single via states (every offset but 0)
+    shifted = np.concatenate(
+        [
+            np.broadcast_to(ya, (len(offset), 1, cs.dim)),
+            core[None] + offset[:, None],
+            np.broadcast_to(yb, (len(offset), 1, cs.dim)),
+        ],
+        axis=1,
+    )
+    via = np.stack(
+        [
+            np.broadcast_to(ya, (len(offset) - 1, cs.dim)),
+            mid + offset[1:],
+            np.broadcast_to(yb, (len(offset) - 1, cs.dim)),
+        ],
+        axis=1,
+    )
+    groups = (shifted, via)
+    radius = np.r_[np.repeat(radii, counts), np.repeat(radii, counts)[1:]]
+    alive = np.ones(len(radius), dtype=bool)
+    # one batch of every trial detour's inner states, one of its motions, one of their midpoints
+    inner = np.concatenate([g[:, 1:-1].reshape(-1, cs.dim) for g in groups])
+    owner = np.concatenate(
+        [np.repeat(np.arange(len(g)) + o, g.shape[1] - 2) for g, o in zip(groups, (0, len(shifted)))]
+    )
+    alive[owner[~chk.are_valid(inner)]] = False
+    A = np.concatenate([g[:, :-1].reshape(-1, cs.dim) for g in groups])
+    B = np.concatenate([g[:, 1:].reshape(-1, cs.dim) for g in groups])
+    seg_owner = np.concatenate(
+        [np.repeat(np.arange(len(g)) + o, g.shape[1] - 1) for g, o in zip(groups, (0, len(shifted)))]
+    )
+    live = np.flatnonzero(alive[seg_owner])
+    if live.size:
+        alive[seg_owner[live][~chk.motions_valid(A[live], B[live], ends_known_valid=True)]] = False
+    live = np.flatnonzero(alive[seg_owner])
+    if live.size:
+        alive[seg_owner[live][~chk.midpoints_valid(A[live], B[live])]] = False
+    good = np.flatnonzero(alive)
+    if good.size == 0:
+        return None
+
+    def trial(i: int) -> np.ndarray:
+        return shifted[i] if i < len(shifted) else via[i - len(shifted)]
+
+    # the smallest radius with a valid detour, the shortest detour of that radius
+    best = min(good.tolist(), key=lambda i: (radius[i], cs.path_length(trial(i))))
+    return np.vstack([head[:-1], trial(best), tail[1:]])
 
 
 def shortcut(q: Query, X: np.ndarray) -> np.ndarray:
@@ -183,8 +208,8 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     to their next valid move (at last to where they were), and only the motions next to
     a dropped state are checked again. A state only moves towards its nearest point of
     ``Y`` (which stays its nearest point), so no state of the detour gets farther from
-    ``Y``. When a motion between two unmoved states fails (the subdivision put states
-    between the checked ones of ``X``), ``X`` is returned as it was.
+    ``Y``. A motion between two unmoved states is a part of a motion of ``X``, already
+    checked at states at most resolution / 2 apart along it, and is not checked again.
 
     Notes:
         One batch of ``len(_PULL_LEVELS)`` x states, then at most
@@ -216,7 +241,12 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
         P[1:-1][moved] = C[lev[moved], cols[moved]]
         return P
 
-    todo = np.arange(k - 1)  # every motion once: the subdivision's states are new
+    # the motions with a moved end; one between unmoved states is part of a motion of X,
+    # checked at states at most resolution / 2 apart along it (with the midpoints)
+    moved = np.r_[False, lev < L, False]
+    todo = np.flatnonzero(moved[:-1] | moved[1:])
+    if todo.size == 0:
+        return X
     for _ in range(2 * L + 2):
         if q.expired():
             return X
@@ -233,7 +263,7 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
         ends = ends[(ends >= 0) & (ends < k - 2)]
         ends = ends[lev[ends] < L]
         if ends.size == 0:
-            return X  # an invalid motion between unmoved states
+            return X  # not reached: every motion checked has a moved end
         for i in ends.tolist():
             nxt = lev[i] + 1
             while nxt < L and not state_ok[nxt, i]:
