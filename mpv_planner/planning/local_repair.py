@@ -18,7 +18,12 @@ from typing import Any
 import numpy as np
 
 from mpv_planner.planning.metrics import densify
-from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline, nearest_points
+from mpv_planner.planning.reference import (
+    Reference,
+    Violation,
+    distance_to_polyline,
+    nearest_points,
+)
 from mpv_planner.planning.repair import Query, lazy_route
 
 _BEND_SAMPLES = 16
@@ -32,6 +37,8 @@ _PLAN_RANGE_STEPS = 10
 """Tree extension length of that planner, in checker resolutions."""
 _PULL_LEVELS = (1.0, 0.5, 0.25, 0.125)
 """Fractions of the way to its nearest reference point that :func:`pull` tries per state."""
+_PULL_PASSES = 3
+"""Passes of :func:`pull` at most."""
 _PULL_STEPS = 4
 """A detour is subdivided at this many checker resolutions before it is pulled."""
 _BEND_SHARE = 0.5
@@ -197,7 +204,7 @@ def _planned(q: Query, ya: np.ndarray, yb: np.ndarray, seed: int) -> np.ndarray 
     return shortcut(q, X)
 
 
-def pull(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
+def _pull_once(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     """The detour ``X`` (ends fixed) pulled towards the polyline ``Y`` it replaces.
 
     ``X`` is first subdivided (segments at most ``_PULL_STEPS`` checker resolutions).
@@ -227,12 +234,15 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     levels = np.asarray(_PULL_LEVELS)
     L = len(levels)
     C = cs.interpolate(inner[None], T[None], levels[:, None])  # (L, k - 2, n)
-    state_ok = chk.are_valid(C.reshape(-1, cs.dim)).reshape(L, k - 2)
+    far = np.flatnonzero(cs.distance(inner, T) > 1e-12)
+    if far.size == 0:
+        return X
+    state_ok = np.zeros((L, k - 2), dtype=bool)
+    state_ok[:, far] = chk.are_valid(C[:, far].reshape(-1, cs.dim)).reshape(L, far.size)
     # lev[i]: index into levels of the move state i takes; L = stays where it was
     lev = np.full(k - 2, L, dtype=np.int64)
-    far = cs.distance(inner, T) >= 1e-12
     for i_level in range(L - 1, -1, -1):
-        lev[state_ok[i_level] & far] = i_level
+        lev[state_ok[i_level]] = i_level
     cols = np.arange(k - 2)
 
     def states() -> np.ndarray:
@@ -271,6 +281,25 @@ def pull(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
             lev[i] = nxt
         # the motions next to a dropped state: i - 1 -> i and i -> i + 1 in path indices
         todo = np.unique(np.concatenate([ends, ends + 1]))
+    return X
+
+
+def pull(q: Query, X: np.ndarray, Y: np.ndarray, passes: int = _PULL_PASSES) -> np.ndarray:
+    """The detour ``X`` (ends fixed) pulled towards the polyline ``Y`` it replaces:
+    :func:`_pull_once` repeated from where the last pass left the states, at most
+    ``passes`` times and while a pass still moves a state.
+
+    A state that an obstacle kept at a fraction of the way in one pass tries the same
+    fractions of the rest of the way in the next, so the passes bring it up to the
+    obstacle's boundary. Every state moves, not only those that can decide the Hausdorff
+    distance: moving them all also shortens the detour, which keeps it within the cost
+    bound of the choice.
+    """
+    for _ in range(max(1, passes)):
+        Z = _pull_once(q, X, Y)
+        if Z is X or q.expired():
+            return Z
+        X = Z
     return X
 
 
