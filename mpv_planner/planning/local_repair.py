@@ -11,6 +11,7 @@ reference has been replaced. The rest of the reference is kept as it is.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from typing import Any
@@ -284,23 +285,41 @@ def _pull_once(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     return X
 
 
-def pull(q: Query, X: np.ndarray, Y: np.ndarray, passes: int = _PULL_PASSES) -> np.ndarray:
+def pull(
+    q: Query, X: np.ndarray, Y: np.ndarray, passes: int = _PULL_PASSES, max_length: float | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """The detour ``X`` (ends fixed) pulled towards the polyline ``Y`` it replaces:
     :func:`_pull_once` repeated from where the last pass left the states, at most
     ``passes`` times and while a pass still moves a state.
+
+    Returns:
+        ``(pulled, within)``: the detour after every pass, and after the passes before
+        the first one that made it longer than both ``X`` and ``max_length``.
 
     A state that an obstacle kept at a fraction of the way in one pass tries the same
     fractions of the rest of the way in the next, so the passes bring it up to the
     obstacle's boundary. Every state moves, not only those that can decide the Hausdorff
     distance: moving them all also shortens the detour, which keeps it within the cost
-    bound of the choice.
+    bound of the choice. Pulled towards a winding ``Y`` a detour can grow: ``within``
+    stays within ``max_length`` (default: the length of ``Y``) or the length of ``X``,
+    so that the repaired reference has a version within the cost bound its caller
+    gives whenever the unpulled one was.
     """
+    cs = q.cspace
+    longest = max(cs.path_length(X), cs.path_length(Y) if max_length is None else max_length)
+    within, bounded = X, True
     for _ in range(max(1, passes)):
         Z = _pull_once(q, X, Y)
-        if Z is X or q.expired():
-            return Z
+        if Z is X:
+            break
         X = Z
-    return X
+        # the bounded pull stops at the first pass that makes the detour too long
+        bounded = bounded and cs.path_length(Z) <= longest
+        if bounded:
+            within = Z
+        if q.expired():
+            break
+    return X, within
 
 
 def _dedup_states(cs: Any, X: np.ndarray) -> np.ndarray:
@@ -324,7 +343,8 @@ def local_repair(
     allowed: np.ndarray,
     bend: bool = True,
     plan_detours: bool = True,
-) -> tuple[np.ndarray | None, str, int]:
+    max_cost: float = math.inf,
+) -> tuple[np.ndarray | None, str, int, np.ndarray | None]:
     """The reference with every invalid stretch replaced by a detour.
 
     Args:
@@ -340,11 +360,16 @@ def local_repair(
         plan_detours: when no bend serves, ask the complete planner for a detour
             between the same re-join points (:func:`_planned`) before searching the
             roadmap, and pull every detour towards the stretch it replaces (:func:`pull`).
+        max_cost: the cost the repaired reference should stay within [rad]: each of the
+            k stretches' pulled detours may be longer than the stretch (or than the
+            unpulled detour) by at most 1/k of what the reference leaves of it.
 
     Returns:
-        ``(path, reason, widenings)``: the repaired path (None when no detour exists
-        even around the whole reference, or time ran out), why, and how many times a
-        re-join point was moved.
+        ``(path, reason, widenings, within)``: the repaired path (None when no detour
+        exists even around the whole reference, or time ran out), why, how many times a
+        re-join point was moved, and the repaired path with each detour pulled only as
+        far as ``max_cost`` allows (the same as ``path`` when that limit never bound;
+        None with ``path``).
 
     Notes:
         One :func:`lazy_route` per stretch and widening: O(log m) searches per stretch
@@ -357,7 +382,8 @@ def local_repair(
     total = q.cspace.path_length(Y)
     node_off: np.ndarray | None = None
     pending = list(violation.stretches)
-    done: list[tuple[int, int, np.ndarray]] = []
+    slack = max(0.0, max_cost - total) / max(1, len(pending)) if math.isfinite(max_cost) else math.inf
+    done: list[tuple[int, int, np.ndarray, np.ndarray]] = []
     widenings = 0
     while pending:
         a, b = pending.pop(0)
@@ -376,7 +402,7 @@ def local_repair(
             short = q.cspace.path_length(Y[a : b + 1]) <= _BEND_SHARE * total
             path = _bend(q, Y, a, b, seed=a * 7919 + b) if bend and short else None
             if path is not None:
-                done.append((a, b, path))
+                done.append((a, b, path, path))
                 break
             if path is None:
                 if node_off is None:
@@ -396,10 +422,14 @@ def local_repair(
                 # no roadmap detour: the complete planner between the same re-join points
                 path = _planned(q, Y[a], Y[b], seed=a * 7919 + b)
             if path is not None:
-                done.append((a, b, pull(q, path, Y[a : b + 1]) if plan_detours else path))
+                alt = path
+                if plan_detours:
+                    stretch = Y[a : b + 1]
+                    path, alt = pull(q, path, stretch, max_length=q.cspace.path_length(stretch) + slack)
+                done.append((a, b, path, alt))
                 break
             if q.expired() or (a == 0 and b == m - 1):
-                return None, f"no detour for reference states {a}..{b}: {why}", widenings
+                return None, f"no detour for reference states {a}..{b}: {why}", widenings, None
             # widen both re-join points, merging the stretches and detours they reach
             widenings += 1
             a, b = max(0, a - step), min(m - 1, b + step)
@@ -408,15 +438,19 @@ def local_repair(
                 a = min(a, done.pop()[0])
             while pending and pending[0][0] <= b:
                 b = max(b, pending.pop(0)[1])
-    parts, prev = [], 0
-    for a, b, path in done:
-        parts.append(Y[prev:a])
-        parts.append(path)
-        prev = b + 1
-    parts.append(Y[prev:])
-    n = len(done)
+
+    def assemble(which: int) -> np.ndarray:
+        parts, prev = [], 0
+        for entry in done:
+            parts.append(Y[prev : entry[0]])
+            parts.append(entry[which])
+            prev = entry[1] + 1
+        parts.append(Y[prev:])
+        return np.vstack([p for p in parts if len(p)])
+
     return (
-        np.vstack([p for p in parts if len(p)]),
-        f"{len(violation.stretches)} invalid stretch(es) of the reference replaced by {n} detour(s)",
+        assemble(2),
+        f"{len(violation.stretches)} invalid stretch(es) of the reference replaced by {len(done)} detour(s)",
         widenings,
+        assemble(3),
     )

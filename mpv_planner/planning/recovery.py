@@ -239,6 +239,13 @@ def _global_needed(
     return cost > bound * floor or _kept_fraction(cs, local, ref) < 0.5
 
 
+def _cheaper(cs: Any, a: np.ndarray | None, b: np.ndarray | None) -> np.ndarray | None:
+    """The shorter of two paths (either may be None)."""
+    if a is None or b is None:
+        return a if b is None else b
+    return a if cs.path_length(a) <= cs.path_length(b) else b
+
+
 def _fallback_range(checker: CollisionChecker, setting: float) -> float:
     """Tree extension length of the fallback [rad]: the setting, or a few checker steps
     (never more than OMPL's default of a fifth of the reduced space's diagonal)."""
@@ -333,19 +340,29 @@ def recover(
         allowed[ref.travelled_nodes] = False
         cands: list[Candidate] = []
         notes: list[str] = []
-        local, why, _ = local_repair(
-            q, ref, violation, penalty=detour_penalty, offsets=lambda: node_offsets(q, ref), allowed=allowed
+        local, why, _, within = local_repair(
+            q,
+            ref,
+            violation,
+            penalty=detour_penalty,
+            offsets=lambda: node_offsets(q, ref),
+            allowed=allowed,
+            max_cost=cost_bound * cs.path_length(ref.states),
         )
         notes.append(f"local: {why}")
         if local is not None:
             cands.append(Candidate("local", local, cs.path_length(local), math.nan))
+            if within is not None and within is not local and not np.array_equal(within, local):
+                # the detours pulled only as far as keeps the reference's cost bound: in
+                # the choice when the fully pulled ones are too long
+                cands.append(Candidate("local", within, cs.path_length(within), math.nan))
         if not q.expired():
             rp, rrank, why = _try_ranked(q, ranked, ref.travelled_nodes)
             notes.append(f"ranked: {why}")
             if rp is not None:
                 cands.append(Candidate("ranked", rp, cs.path_length(rp), math.nan, rrank))
         floor = cs.path_length(ref.states)
-        if not q.expired() and _global_needed(cands, cost_bound, floor, local, ref, cs):
+        if not q.expired() and _global_needed(cands, cost_bound, floor, _cheaper(cs, local, within), ref, cs):
             # the shortest path matters only when it can be within the bound of the others
             cap = cost_bound * max(min(c.cost for c in cands), floor) if cands else math.inf
             gp, why = lazy_route(q, Sa, Sb, allowed=allowed, cost_cap=cap)
