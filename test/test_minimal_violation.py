@@ -322,3 +322,27 @@ def test_nearest_points_of_a_batch_equal_nearest_point_row_by_row(seed, m, k):
     X = rng.uniform(cs.lower, cs.upper, (k, cs.dim))
     expected = np.stack([nearest_point(cs, Y, x)[1] for x in X])
     np.testing.assert_array_equal(nearest_points(cs, Y, X), expected)
+
+
+def test_pull_brings_a_far_detour_to_the_obstacle_keeping_it_valid_and_no_state_farther(robot):
+    from mpv_planner.planning.local_repair import pull
+    from mpv_planner.planning.metrics import densify
+
+    cs = ConfigurationSpace.from_robot(robot)
+    ref, rm = _ladder(cs)
+    chk = DiscChecker(cs, (1.0, 0.0), 0.15)
+    q = Query(rm, chk, cs, ref[0], ref[-1], 3, math.inf)
+    far = np.array([[0.0, 0.0, 0.0], [0.5, 0.9, 0.0], [1.5, 0.9, 0.0], [2.0, 0.0, 0.0]])  # 0.9 rad off, the disc 0.15
+    assert chk.motions_valid(far[:-1], far[1:]).all()
+    pulled, within = pull(q, far, ref)
+    for X in (pulled, within):
+        np.testing.assert_allclose(X[[0, -1]], far[[0, -1]])
+        assert chk.are_valid(X).all()
+        assert chk.motions_valid(X[:-1], X[1:]).all() and chk.midpoints_valid(X[:-1], X[1:]).all()
+    off = distance_to_polyline(cs, pulled, ref)
+    before = distance_to_polyline(cs, densify(far, 4 * chk.resolution, cs.distance, cs.interpolate), ref).max()
+    assert off.max() <= before + 1e-9
+    # up against the disc: nothing of it stays much farther off than the disc's radius
+    assert 0.15 <= off.max() < 0.3
+    # the bounded version never grows past the longer of the detour and the reference
+    assert cs.path_length(within) <= max(cs.path_length(far), cs.path_length(ref)) + 1e-9

@@ -10,8 +10,10 @@ Order of work:
    at the checker's resolution and at the midpoints between those states; when none is
    invalid the reference is the recovery (method ``kept``);
 3. **candidates**: the reference with each invalid stretch replaced by a detour close to
-   it (``local``, :mod:`mpv_planner.planning.local_repair`); the first ranked path that
-   survives the change (``ranked``; projected, validated lazily in batches, nodes
+   it (``local``, :mod:`mpv_planner.planning.local_repair`; a second ``local`` when
+   pulling the detours towards a winding reference made them longer than the
+   reference's cost bound allows: the same detours pulled only as far as keeps it); the
+   first ranked path that survives the change (``ranked``; projected, validated lazily in batches, nodes
    first, joined to S_a and S_b by valid straight motions); and the shortest path
    through the roadmap with the invalid marks masked (``repaired``; searched only when
    the local repair failed, replaced more than half of the reference or costs more than
