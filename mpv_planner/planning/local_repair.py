@@ -439,18 +439,19 @@ def local_repair(
             while pending and pending[0][0] <= b:
                 b = max(b, pending.pop(0)[1])
 
-    def assemble(which: int) -> np.ndarray:
-        parts, prev = [], 0
-        for entry in done:
-            parts.append(Y[prev : entry[0]])
-            parts.append(entry[which])
-            prev = entry[1] + 1
+    def assemble(bounded: bool) -> np.ndarray:
+        parts: list[np.ndarray] = []
+        prev = 0
+        for a, b, pulled, within in done:
+            parts.append(Y[prev:a])
+            parts.append(within if bounded else pulled)
+            prev = b + 1
         parts.append(Y[prev:])
         return np.vstack([p for p in parts if len(p)])
 
     return (
-        assemble(2),
+        assemble(False),
         f"{len(violation.stretches)} invalid stretch(es) of the reference replaced by {len(done)} detour(s)",
         widenings,
-        assemble(3),
+        assemble(True),
     )
