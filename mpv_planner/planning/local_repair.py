@@ -11,6 +11,7 @@ reference has been replaced. The rest of the reference is kept as it is.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from typing import Any
@@ -18,7 +19,12 @@ from typing import Any
 import numpy as np
 
 from mpv_planner.planning.metrics import densify
-from mpv_planner.planning.reference import Reference, Violation, distance_to_polyline, nearest_points
+from mpv_planner.planning.reference import (
+    Reference,
+    Violation,
+    distance_to_polyline,
+    nearest_points,
+)
 from mpv_planner.planning.repair import Query, lazy_route
 
 _BEND_SAMPLES = 16
@@ -30,8 +36,10 @@ _PLAN_TIME = 0.2
 """Time budget of the complete planner for one stretch's detour [s]."""
 _PLAN_RANGE_STEPS = 10
 """Tree extension length of that planner, in checker resolutions."""
-_PULL_ROUNDS = 3
-"""Rounds of :func:`pull` on a detour."""
+_PULL_LEVELS = (1.0, 0.5, 0.25, 0.125)
+"""Fractions of the way to its nearest reference point that :func:`pull` tries per state."""
+_PULL_PASSES = 3
+"""Passes of :func:`pull` at most."""
 _PULL_STEPS = 4
 """A detour is subdivided at this many checker resolutions before it is pulled."""
 _BEND_SHARE = 0.5
@@ -70,9 +78,10 @@ def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | No
     state to two after its last (the reference is followed up to there), sampled at
     a few states, clamped into the changed bounds, and shifted together by an offset
     in the free joints of growing radius (0, then 2, 4, ... checker resolutions); each
-    offset also gives the single via state ``midpoint + offset``. States, then motions
-    at the resolution and at the midpoints are checked in one batch per radius: the
-    smallest radius with a valid detour wins, the shortest detour within it.
+    offset also gives the single via state ``midpoint + offset``. The via states of every
+    radius, then the motions of the survivors at the resolution and at the midpoints are
+    checked in one batch each: the smallest radius with a valid detour wins, the
+    shortest detour within it.
     """
     cs, chk = q.cspace, q.checker
     free = cs.free_index
@@ -96,40 +105,64 @@ def _bend(q: Query, Y: np.ndarray, a: int, b: int, seed: int) -> np.ndarray | No
     core = inner[np.unique(np.r_[np.arange(0, len(inner), step), len(inner) - 1])]
     core = cs.constrain(np.clip(core, lo + margin, np.maximum(hi - margin, lo + margin)))
     mid = cs.interpolate(ya, yb, 0.5)
-    for level in range(_BEND_LEVELS + 1):
-        if q.expired():
-            return None
-        radius = 0.0 if level == 0 else 2.0 * chk.resolution * 2 ** (level - 1)
-        k = 1 if level == 0 else _BEND_SAMPLES
-        u = rng.standard_normal((k, free.size))
-        u /= np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12)
-        offset = np.zeros((k, cs.dim))
-        offset[:, free] = radius * u
-        paths = [np.vstack([ya, core + o, yb]) for o in offset]
-        if level:
-            paths += [np.stack([ya, mid + o, yb]) for o in offset]
-        vias = np.concatenate([p[1:-1] for p in paths])
-        owner = np.concatenate([np.full(len(p) - 2, i) for i, p in enumerate(paths)])
-        vok = chk.are_valid(vias)
-        alive = np.ones(len(paths), dtype=bool)
-        alive[owner[~vok]] = False
-        idx = np.flatnonzero(alive)
-        if idx.size == 0:
-            continue
-        A = np.concatenate([paths[i][:-1] for i in idx])
-        B = np.concatenate([paths[i][1:] for i in idx])
-        seg_owner = np.concatenate([np.full(len(paths[i]) - 1, i) for i in idx])
-        mok = chk.motions_valid(A, B, ends_known_valid=True)
-        alive[seg_owner[~mok]] = False
-        keep = np.flatnonzero(alive[seg_owner])
-        if keep.size:
-            fine = chk.midpoints_valid(A[keep], B[keep])
-            alive[seg_owner[keep][~fine]] = False
-        good = np.flatnonzero(alive)
-        if good.size:
-            best = min(good, key=lambda i: cs.path_length(paths[i]))
-            return np.vstack([head[:-1], paths[best], tail[1:]])
-    return None
+    if q.expired():
+        return None
+    # every radius at once: the via states of all trial detours in one batch, the motions
+    # of the survivors in one more (each batch has a fixed cost of tens of microseconds,
+    # and a stretch the small radii do not clear is common)
+    radii = np.r_[0.0, 2.0 * chk.resolution * 2.0 ** np.arange(_BEND_LEVELS)]
+    counts = np.r_[1, np.full(_BEND_LEVELS, _BEND_SAMPLES)]
+    u = rng.standard_normal((int(counts.sum()), free.size))
+    u /= np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12)
+    offset = np.zeros((len(u), cs.dim))
+    offset[:, free] = np.repeat(radii, counts)[:, None] * u
+    # the shifted copies of the core (every offset) and the single via states (every offset but 0)
+    shifted = np.concatenate(
+        [
+            np.broadcast_to(ya, (len(offset), 1, cs.dim)),
+            core[None] + offset[:, None],
+            np.broadcast_to(yb, (len(offset), 1, cs.dim)),
+        ],
+        axis=1,
+    )
+    via = np.stack(
+        [
+            np.broadcast_to(ya, (len(offset) - 1, cs.dim)),
+            mid + offset[1:],
+            np.broadcast_to(yb, (len(offset) - 1, cs.dim)),
+        ],
+        axis=1,
+    )
+    groups = (shifted, via)
+    radius = np.r_[np.repeat(radii, counts), np.repeat(radii, counts)[1:]]
+    alive = np.ones(len(radius), dtype=bool)
+    # one batch of every trial detour's inner states, one of its motions, one of their midpoints
+    inner = np.concatenate([g[:, 1:-1].reshape(-1, cs.dim) for g in groups])
+    owner = np.concatenate(
+        [np.repeat(np.arange(len(g)) + o, g.shape[1] - 2) for g, o in zip(groups, (0, len(shifted)))]
+    )
+    alive[owner[~chk.are_valid(inner)]] = False
+    A = np.concatenate([g[:, :-1].reshape(-1, cs.dim) for g in groups])
+    B = np.concatenate([g[:, 1:].reshape(-1, cs.dim) for g in groups])
+    seg_owner = np.concatenate(
+        [np.repeat(np.arange(len(g)) + o, g.shape[1] - 1) for g, o in zip(groups, (0, len(shifted)))]
+    )
+    live = np.flatnonzero(alive[seg_owner])
+    if live.size:
+        alive[seg_owner[live][~chk.motions_valid(A[live], B[live], ends_known_valid=True)]] = False
+    live = np.flatnonzero(alive[seg_owner])
+    if live.size:
+        alive[seg_owner[live][~chk.midpoints_valid(A[live], B[live])]] = False
+    good = np.flatnonzero(alive)
+    if good.size == 0:
+        return None
+
+    def trial(i: int) -> np.ndarray:
+        return shifted[i] if i < len(shifted) else via[i - len(shifted)]
+
+    # the smallest radius with a valid detour, the shortest detour of that radius
+    best = min(good.tolist(), key=lambda i: (radius[i], cs.path_length(trial(i))))
+    return np.vstack([head[:-1], trial(best), tail[1:]])
 
 
 def shortcut(q: Query, X: np.ndarray) -> np.ndarray:
@@ -172,56 +205,121 @@ def _planned(q: Query, ya: np.ndarray, yb: np.ndarray, seed: int) -> np.ndarray 
     return shortcut(q, X)
 
 
-def pull(q: Query, X: np.ndarray, Y: np.ndarray, rounds: int = _PULL_ROUNDS) -> np.ndarray:
+def _pull_once(q: Query, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
     """The detour ``X`` (ends fixed) pulled towards the polyline ``Y`` it replaces.
 
-    ``X`` is first subdivided (segments at most ``_PULL_STEPS`` checker resolutions);
-    then, for every other inner state at once, the move to ``t`` of the way to its
-    nearest point of ``Y`` (t = 1, 1/2, 1/4) is kept when the state and both of its
-    motions are valid at the resolution and the midpoints (the largest such t); odd and
-    even states alternate so that no two moved states share a motion. A state only
-    moves closer to ``Y``, so the deviation from ``Y`` never grows.
+    ``X`` is first subdivided (segments at most ``_PULL_STEPS`` checker resolutions).
+    Every inner state gets the moves to ``t`` of the way to its nearest point of ``Y``
+    for every ``t`` of ``_PULL_LEVELS``, all checked in one batch, and takes its largest
+    valid one. Every motion of the moved path is then checked in one batch (at the
+    resolution, then the midpoints); the states at either end of an invalid motion drop
+    to their next valid move (at last to where they were), and only the motions next to
+    a dropped state are checked again. A state only moves towards its nearest point of
+    ``Y`` (which stays its nearest point), so no state of the detour gets farther from
+    ``Y``. A motion between two unmoved states is a part of a motion of ``X``, already
+    checked at states at most resolution / 2 apart along it, and is not checked again.
 
     Notes:
-        ``rounds`` x 2 x 3 batches of states and motions, O(states of X) each.
+        One batch of ``len(_PULL_LEVELS)`` x states, then at most
+        ``2 len(_PULL_LEVELS) + 1`` rounds of two batches over the invalid motions'
+        neighbours (usually one round): O(states of X) checks, instead of a batch per
+        move size and parity.
     """
     cs, chk = q.cspace, q.checker
+    D = densify(X, _PULL_STEPS * chk.resolution, cs.distance, cs.interpolate)
+    k = len(D)
+    if k < 3 or q.expired():
+        return X
+    inner = D[1:-1]
+    T = nearest_points(cs, Y, inner)
+    levels = np.asarray(_PULL_LEVELS)
+    L = len(levels)
+    C = cs.interpolate(inner[None], T[None], levels[:, None])  # (L, k - 2, n)
+    far = np.flatnonzero(cs.distance(inner, T) > 1e-12)
+    if far.size == 0:
+        return X
+    state_ok = np.zeros((L, k - 2), dtype=bool)
+    state_ok[:, far] = chk.are_valid(C[:, far].reshape(-1, cs.dim)).reshape(L, far.size)
+    # lev[i]: index into levels of the move state i takes; L = stays where it was
+    lev = np.full(k - 2, L, dtype=np.int64)
+    for i_level in range(L - 1, -1, -1):
+        lev[state_ok[i_level]] = i_level
+    cols = np.arange(k - 2)
 
-    def motions(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-        return chk.motions_valid(A, B, ends_known_valid=True)
+    def states() -> np.ndarray:
+        P = D.copy()
+        moved = lev < L
+        P[1:-1][moved] = C[lev[moved], cols[moved]]
+        return P
 
-    X = densify(X, _PULL_STEPS * chk.resolution, cs.distance, cs.interpolate)
-    for _ in range(rounds):
-        moved = False
-        for parity in (1, 2):
-            if q.expired():
-                return X
-            idx = np.arange(parity, len(X) - 1, 2)
-            if idx.size == 0:
-                continue
-            target = nearest_points(cs, Y, X[idx])
-            todo = np.ones(idx.size, dtype=bool)
-            for t in (1.0, 0.5, 0.25):
-                sel = np.flatnonzero(todo)
-                if sel.size == 0:
-                    break
-                cand = cs.interpolate(X[idx[sel]], target[sel], t)
-                ok = chk.are_valid(cand)
-                # both motions of every moved state in one batch per check (each checker
-                # call costs tens of microseconds before its first state)
-                for check in (motions, chk.midpoints_valid):
-                    live = np.flatnonzero(ok)
-                    if live.size:
-                        k = idx[sel[live]]
-                        both = check(np.vstack([X[k - 1], X[k + 1]]), np.vstack([cand[live], cand[live]]))
-                        ok[live] = both[: live.size] & both[live.size :]
-                hit = sel[ok]
-                X[idx[hit]] = cand[ok]
-                todo[hit] = False
-                moved = moved or hit.size > 0
-        if not moved:
+    # the motions with a moved end; one between unmoved states is part of a motion of X,
+    # checked at states at most resolution / 2 apart along it (with the midpoints)
+    moved = np.r_[False, lev < L, False]
+    todo = np.flatnonzero(moved[:-1] | moved[1:])
+    if todo.size == 0:
+        return X
+    for _ in range(2 * L + 2):
+        if q.expired():
+            return X
+        P = states()
+        ok = chk.motions_valid(P[todo], P[todo + 1], ends_known_valid=True)
+        live = np.flatnonzero(ok)
+        if live.size:
+            ok[live] = chk.midpoints_valid(P[todo[live]], P[todo[live] + 1])
+        bad = todo[~ok]
+        if bad.size == 0:
+            return _dedup_states(cs, P)
+        # the inner states at the ends of every invalid motion (indices into inner)
+        ends = np.unique(np.concatenate([bad - 1, bad]))
+        ends = ends[(ends >= 0) & (ends < k - 2)]
+        ends = ends[lev[ends] < L]
+        if ends.size == 0:
+            return X  # not reached: every motion checked has a moved end
+        for i in ends.tolist():
+            nxt = lev[i] + 1
+            while nxt < L and not state_ok[nxt, i]:
+                nxt += 1
+            lev[i] = nxt
+        # the motions next to a dropped state: i - 1 -> i and i -> i + 1 in path indices
+        todo = np.unique(np.concatenate([ends, ends + 1]))
+    return X
+
+
+def pull(
+    q: Query, X: np.ndarray, Y: np.ndarray, passes: int = _PULL_PASSES, max_length: float | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The detour ``X`` (ends fixed) pulled towards the polyline ``Y`` it replaces:
+    :func:`_pull_once` repeated from where the last pass left the states, at most
+    ``passes`` times and while a pass still moves a state.
+
+    Returns:
+        ``(pulled, within)``: the detour after every pass, and after the passes before
+        the first one that made it longer than both ``X`` and ``max_length``.
+
+    A state that an obstacle kept at a fraction of the way in one pass tries the same
+    fractions of the rest of the way in the next, so the passes bring it up to the
+    obstacle's boundary. Every state moves, not only those that can decide the Hausdorff
+    distance: moving them all also shortens the detour, which keeps it within the cost
+    bound of the choice. Pulled towards a winding ``Y`` a detour can grow: ``within``
+    stays within ``max_length`` (default: the length of ``Y``) or the length of ``X``,
+    so that the repaired reference has a version within the cost bound its caller
+    gives whenever the unpulled one was.
+    """
+    cs = q.cspace
+    longest = max(cs.path_length(X), cs.path_length(Y) if max_length is None else max_length)
+    within, bounded = X, True
+    for _ in range(max(1, passes)):
+        Z = _pull_once(q, X, Y)
+        if Z is X:
             break
-    return _dedup_states(cs, X)
+        X = Z
+        # the bounded pull stops at the first pass that makes the detour too long
+        bounded = bounded and cs.path_length(Z) <= longest
+        if bounded:
+            within = Z
+        if q.expired():
+            break
+    return X, within
 
 
 def _dedup_states(cs: Any, X: np.ndarray) -> np.ndarray:
@@ -245,7 +343,8 @@ def local_repair(
     allowed: np.ndarray,
     bend: bool = True,
     plan_detours: bool = True,
-) -> tuple[np.ndarray | None, str, int]:
+    max_cost: float = math.inf,
+) -> tuple[np.ndarray | None, str, int, np.ndarray | None]:
     """The reference with every invalid stretch replaced by a detour.
 
     Args:
@@ -261,11 +360,16 @@ def local_repair(
         plan_detours: when no bend serves, ask the complete planner for a detour
             between the same re-join points (:func:`_planned`) before searching the
             roadmap, and pull every detour towards the stretch it replaces (:func:`pull`).
+        max_cost: the cost the repaired reference should stay within [rad]: each of the
+            k stretches' pulled detours may be longer than the stretch (or than the
+            unpulled detour) by at most 1/k of what the reference leaves of it.
 
     Returns:
-        ``(path, reason, widenings)``: the repaired path (None when no detour exists
-        even around the whole reference, or time ran out), why, and how many times a
-        re-join point was moved.
+        ``(path, reason, widenings, within)``: the repaired path (None when no detour
+        exists even around the whole reference, or time ran out), why, how many times a
+        re-join point was moved, and the repaired path with each detour pulled only as
+        far as ``max_cost`` allows (the same as ``path`` when that limit never bound;
+        None with ``path``).
 
     Notes:
         One :func:`lazy_route` per stretch and widening: O(log m) searches per stretch
@@ -278,7 +382,8 @@ def local_repair(
     total = q.cspace.path_length(Y)
     node_off: np.ndarray | None = None
     pending = list(violation.stretches)
-    done: list[tuple[int, int, np.ndarray]] = []
+    slack = max(0.0, max_cost - total) / max(1, len(pending)) if math.isfinite(max_cost) else math.inf
+    done: list[tuple[int, int, np.ndarray, np.ndarray]] = []
     widenings = 0
     while pending:
         a, b = pending.pop(0)
@@ -297,7 +402,7 @@ def local_repair(
             short = q.cspace.path_length(Y[a : b + 1]) <= _BEND_SHARE * total
             path = _bend(q, Y, a, b, seed=a * 7919 + b) if bend and short else None
             if path is not None:
-                done.append((a, b, path))
+                done.append((a, b, path, path))
                 break
             if path is None:
                 if node_off is None:
@@ -317,10 +422,14 @@ def local_repair(
                 # no roadmap detour: the complete planner between the same re-join points
                 path = _planned(q, Y[a], Y[b], seed=a * 7919 + b)
             if path is not None:
-                done.append((a, b, pull(q, path, Y[a : b + 1]) if plan_detours else path))
+                alt = path
+                if plan_detours:
+                    stretch = Y[a : b + 1]
+                    path, alt = pull(q, path, stretch, max_length=q.cspace.path_length(stretch) + slack)
+                done.append((a, b, path, alt))
                 break
             if q.expired() or (a == 0 and b == m - 1):
-                return None, f"no detour for reference states {a}..{b}: {why}", widenings
+                return None, f"no detour for reference states {a}..{b}: {why}", widenings, None
             # widen both re-join points, merging the stretches and detours they reach
             widenings += 1
             a, b = max(0, a - step), min(m - 1, b + step)
@@ -329,15 +438,20 @@ def local_repair(
                 a = min(a, done.pop()[0])
             while pending and pending[0][0] <= b:
                 b = max(b, pending.pop(0)[1])
-    parts, prev = [], 0
-    for a, b, path in done:
-        parts.append(Y[prev:a])
-        parts.append(path)
-        prev = b + 1
-    parts.append(Y[prev:])
-    n = len(done)
+
+    def assemble(bounded: bool) -> np.ndarray:
+        parts: list[np.ndarray] = []
+        prev = 0
+        for a, b, pulled, within in done:
+            parts.append(Y[prev:a])
+            parts.append(within if bounded else pulled)
+            prev = b + 1
+        parts.append(Y[prev:])
+        return np.vstack([p for p in parts if len(p)])
+
     return (
-        np.vstack([p for p in parts if len(p)]),
-        f"{len(violation.stretches)} invalid stretch(es) of the reference replaced by {n} detour(s)",
+        assemble(False),
+        f"{len(violation.stretches)} invalid stretch(es) of the reference replaced by {len(done)} detour(s)",
         widenings,
+        assemble(True),
     )

@@ -10,8 +10,10 @@ Order of work:
    at the checker's resolution and at the midpoints between those states; when none is
    invalid the reference is the recovery (method ``kept``);
 3. **candidates**: the reference with each invalid stretch replaced by a detour close to
-   it (``local``, :mod:`mpv_planner.planning.local_repair`); the first ranked path that
-   survives the change (``ranked``; projected, validated lazily in batches, nodes
+   it (``local``, :mod:`mpv_planner.planning.local_repair`; a second ``local`` when
+   pulling the detours towards a winding reference made them longer than the
+   reference's cost bound allows: the same detours pulled only as far as keeps it); the
+   first ranked path that survives the change (``ranked``; projected, validated lazily in batches, nodes
    first, joined to S_a and S_b by valid straight motions); and the shortest path
    through the roadmap with the invalid marks masked (``repaired``; searched only when
    the local repair failed, replaced more than half of the reference or costs more than
@@ -50,12 +52,12 @@ from typing import Any
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.kernels.search import discrete_frechet
 from mpv_planner.model.errors import PlanningError
-from mpv_planner.planning.diverse import discrete_frechet
 from mpv_planner.planning.fallback import fallback
 from mpv_planner.planning.local_repair import local_repair, node_offsets
 from mpv_planner.planning.metrics import densify
-from mpv_planner.planning.reference import Reference, check_reference, distance_to_polyline, make_reference
+from mpv_planner.planning.reference import Reference, check_reference, directed_hausdorff, make_reference
 from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.result import METHODS, RecoveryResult
 from mpv_planner.planning.roadmap import INVALID, VALID, Roadmap
@@ -217,9 +219,8 @@ def _deviation(checker: CollisionChecker, path: np.ndarray, ref: Reference) -> f
     cs = checker.cspace
     res = checker.resolution
     rest = ref.rest
-    a = distance_to_polyline(cs, densify(path, res, cs.distance, cs.interpolate), rest)
-    b = distance_to_polyline(cs, densify(rest, res, cs.distance, cs.interpolate), path)
-    return float(max(a.max(), b.max()))
+    a = directed_hausdorff(cs, densify(path, res, cs.distance, cs.interpolate), rest)
+    return max(a, directed_hausdorff(cs, densify(rest, res, cs.distance, cs.interpolate), path))
 
 
 def _kept_fraction(cs: Any, path: np.ndarray, ref: Reference) -> float:
@@ -244,6 +245,13 @@ def _global_needed(
         return True
     cost = cs.path_length(local)
     return cost > bound * floor or _kept_fraction(cs, local, ref) < 0.5
+
+
+def _cheaper(cs: Any, a: np.ndarray | None, b: np.ndarray | None) -> np.ndarray | None:
+    """The shorter of two paths (either may be None)."""
+    if a is None or b is None:
+        return a if b is None else b
+    return a if cs.path_length(a) <= cs.path_length(b) else b
 
 
 def recover(
@@ -337,19 +345,29 @@ def recover(
         allowed[ref.travelled_nodes] = False
         cands: list[Candidate] = []
         notes: list[str] = []
-        local, why, _ = local_repair(
-            q, ref, violation, penalty=detour_penalty, offsets=lambda: node_offsets(q, ref), allowed=allowed
+        local, why, _, within = local_repair(
+            q,
+            ref,
+            violation,
+            penalty=detour_penalty,
+            offsets=lambda: node_offsets(q, ref),
+            allowed=allowed,
+            max_cost=cost_bound * cs.path_length(ref.states),
         )
         notes.append(f"local: {why}")
         if local is not None:
             cands.append(Candidate("local", local, cs.path_length(local), math.nan))
+            if within is not None and within is not local and not np.array_equal(within, local):
+                # the detours pulled only as far as keeps the reference's cost bound: in
+                # the choice when the fully pulled ones are too long
+                cands.append(Candidate("local", within, cs.path_length(within), math.nan))
         if not q.expired():
             rp, rrank, why = _try_ranked(q, ranked, ref.travelled_nodes)
             notes.append(f"ranked: {why}")
             if rp is not None:
                 cands.append(Candidate("ranked", rp, cs.path_length(rp), math.nan, rrank))
         floor = cs.path_length(ref.states)
-        if not q.expired() and _global_needed(cands, cost_bound, floor, local, ref, cs):
+        if not q.expired() and _global_needed(cands, cost_bound, floor, _cheaper(cs, local, within), ref, cs):
             # the shortest path matters only when it can be within the bound of the others
             cap = cost_bound * max(min(c.cost for c in cands), floor) if cands else math.inf
             gp, why = lazy_route(q, Sa, Sb, allowed=allowed, cost_cap=cap)
@@ -422,10 +440,12 @@ def recover(
     if len(path):
         # a coarser resampling than the deviation's: the Fréchet table is quadratic
         res_ = _FRECHET_STEPS * checker.resolution
-        frechet = discrete_frechet(
-            densify(path, res_, cs.distance, cs.interpolate),
-            densify(ref.rest, res_, cs.distance, cs.interpolate),
-            cs.distance,
+        frechet = float(
+            discrete_frechet(
+                np.ascontiguousarray(densify(path, res_, cs.distance, cs.interpolate)),
+                np.ascontiguousarray(densify(ref.rest, res_, cs.distance, cs.interpolate)),
+                cs.continuous,
+            )
         )
     return RecoveryResult(
         method=method,
