@@ -196,6 +196,7 @@ _KERNELS = (
     kernels.primitive_poses,
     kernels.broad_phase,
     kernels.check_batch,
+    kernels.check_serial,
     kernels.masked_dijkstra,
     kernels.within_bounds,
     kernels.cheapest_motions,
@@ -256,9 +257,7 @@ def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
     c._refresh_static()
     tables = c._broad_tables(c._lp_active, c._glink_world)
     Qr = np.ascontiguousarray(cs.to_robot(Q))
-    status, _ = kernels.check_batch(
-        Qr, *c.robot._fk_table, len(c.robot.link_names), *c.robot._prim_arrays, *tables, chunks
-    )
+    status, _, _ = kernels.check_batch(Qr, *c._fused(), chunks)
     R1, p1 = c.robot.fk_rp(Qr)
     Rw1, Cw1 = c.robot._primitive_poses_from(R1, p1)
     colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), *tables)

@@ -5,13 +5,17 @@
 (locks and restricted ranges included), no robot primitive touching an obstacle, and
 no self-collision between link pairs outside the allowed set.
 
-The batched path runs compiled forward kinematics and a conservative broad phase for
-the whole batch (:mod:`mpv_planner.kernels`: link and primitive bounding spheres
-against boxes, then the separating-axis test of the boxes), decides box–box pairs
-exactly by the separating-axis test, tries the other pairs on the separating axes of
-their true shapes, and calls FCL only for the pairs with a cylinder or a sphere that
-survive all of it. The broad phase never discards a colliding pair,
-so the verdicts are those of FCL (or the exact box test) on every pair.
+Every state, batched or single, goes through one fused compiled pass
+(:func:`mpv_planner.kernels.check_batch` / :func:`~mpv_planner.kernels.check_serial`):
+forward kinematics of the links the locks leave free (links held by the locks are
+posed once per change of the C-space, and checked against as fixed geometry), a
+conservative broad phase (link and primitive bounding spheres against boxes, then the
+separating-axis test of the boxes) that computes a primitive's pose only when a test
+reaches it, runs the tests that collide most often first and stops a state at its
+first collision; box–box pairs are decided exactly by the separating-axis test, the
+other pairs are tried on the separating axes of their true shapes, and FCL is called
+only for the pairs that survive all of it. The broad phase never discards a colliding
+pair, so the verdicts are those of FCL (or the exact box test) on every pair.
 
 The module is longer than most (about 700 lines) because it is one class: state,
 batch, motion and path checks and clearances all pose the same FCL objects and read
@@ -50,6 +54,10 @@ _SAT_MARGIN = 1e-6
 """Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
 so rounding never drops a colliding pair (the exact box-box test uses none)."""
 _CHUNK = 4096
+_RESORT = 256
+"""States checked between two re-orderings of the broad phase's tests by their collision
+counts (:meth:`CollisionChecker._learn_order`): a sort of a few hundred tests costs about
+one state's check."""
 _PARALLEL_MIN = 16
 _PARALLEL_WORK = 4096
 """A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
@@ -181,6 +189,23 @@ class CollisionChecker:
         self._lp_active = np.ones(len(self._lp_a), dtype=bool)
         self._glink_world = np.ones(len(self._glinks), dtype=bool)
         self._static_for: tuple | None = None
+        # the order of the broad phase's tests (geometry link g against the world: g;
+        # link pair k: G + k), most often colliding first, from the counts of the tests
+        # that found each collision (see _learn_order)
+        n_tests = len(self._glinks) + len(self._lp_a)
+        self._order = np.arange(n_tests, dtype=np.int64)
+        self._hits = np.zeros(n_tests, dtype=np.int64)
+        self._unsorted = 0
+        # links held by the locks, posed once per change of the C-space (see _refresh_static)
+        L, P = len(robot.link_names), len(prims)
+        self._held_link = np.zeros(L, dtype=bool)
+        self._held_RL = np.tile(np.eye(3), (L, 1, 1))
+        self._held_pL = np.zeros((L, 3))
+        self._held_Rw = np.tile(np.eye(3), (P, 1, 1))
+        self._held_Cw = np.zeros((P, 3))
+        self._fused_args: tuple | None = None
+        self._one_status = np.zeros(1, dtype=np.int8)
+        self._one_hit = np.full(1, -1, dtype=np.int64)
         self.set_world(world)
 
     @property
@@ -222,6 +247,7 @@ class CollisionChecker:
         self._obs_is_cyl = self._obs_shape == kernels.CYLINDER
         self._obs_is_sph = self._obs_shape == kernels.SPHERE
         self._obs_round = self._obs_is_cyl | self._obs_is_sph
+        self._fused_args = None
 
     def _refresh_static(self) -> None:
         """Skip the checks whose verdict is the same for every configuration.
@@ -238,10 +264,12 @@ class CollisionChecker:
         if sig == self._static_for:
             return
         self._static_for = sig
+        self._fused_args = None
         self._lp_active[:] = True
         self._glink_world[:] = True
         free = set(self.cspace.free_joints)
         lj = self.robot.link_joints
+        self._fold_held(free)
         const_lp = np.array(
             [not ((lj[a] ^ lj[b]) & free) for a, b in zip(self._lp_a.tolist(), self._lp_b.tolist())], dtype=bool
         )
@@ -254,6 +282,60 @@ class CollisionChecker:
         if self._collision_free(q0[None], lp_active=const_lp, glink_world=static)[0]:
             self._lp_active[const_lp] = False
             self._glink_world[static] = False
+
+    def _fold_held(self, free: set[str]) -> None:
+        """Pose the links that no free joint moves, and their primitives, once.
+
+        A link whose kinematic chain has no free joint (every joint on it locked or not
+        a planning joint) has one pose in every state of the C-space: the fused kernel
+        copies it in instead of running its forward kinematics and primitive poses per
+        state, so that self-collision against a held arm is a test against fixed
+        geometry whose bounding spheres and boxes are already placed. Exact for states
+        that hold the locks (every state :meth:`are_valid` accepts: a locked joint's
+        bounds are its lock value, within the bounds tolerance).
+        """
+        lj = self.robot.link_joints
+        held = np.array([not (lj[i] & free) for i in range(len(lj))], dtype=bool)
+        self._held_link[:] = held
+        if not held.any() or not self.robot.primitives:
+            return
+        q0 = self.cspace.constrain((self.cspace.lower + self.cspace.upper) / 2.0)
+        RL, pL = self.robot.fk_rp(self.cspace.to_robot(q0[None]))
+        Rw, Cw = self.robot._primitive_poses_from(RL, pL)
+        self._held_RL[:], self._held_pL[:] = RL[0], pL[0]
+        self._held_Rw[:], self._held_Cw[:] = Rw[0], Cw[0]
+
+    def _learn_order(self, hit_by: np.ndarray) -> None:
+        """Count the tests that found collisions (``hit_by``: test id per state, -1 for
+        none) and, every ``_RESORT`` states, order the tests by that count, most often
+        colliding first: a colliding state then usually stops at its first tests. The
+        order changes the work, never a verdict."""
+        hit = hit_by[hit_by >= 0]
+        if hit.size:
+            self._hits += np.bincount(hit, minlength=self._hits.size)
+        self._unsorted += hit_by.size
+        if self._unsorted >= _RESORT:
+            self._unsorted = 0
+            self._order[:] = np.argsort(-self._hits, kind="stable")
+
+    def _fused(self) -> tuple:
+        """The arguments of :func:`kernels.check_batch` after the batch (and before the
+        thread count), and of :func:`kernels.check_serial` (before its outputs): built
+        once per change of world or C-space."""
+        if self._fused_args is None:
+            robot = self.robot
+            self._fused_args = (
+                *robot._fk_table,
+                len(robot.link_names),
+                *robot._prim_arrays,
+                self._held_link,
+                self._held_RL,
+                self._held_pL,
+                self._held_Rw,
+                self._held_Cw,
+                *self._broad_tables(self._lp_active, self._glink_world),
+            )
+        return self._fused_args
 
     # ------------------------------------------------------------------ broad phase
     def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -360,6 +442,7 @@ class CollisionChecker:
             self._lp_ga,
             self._lp_gb,
             lp_active,
+            self._order,
             _MARGIN,
             _SAT_MARGIN,
         )
@@ -367,62 +450,83 @@ class CollisionChecker:
     def _collision_free(
         self, Q_full: np.ndarray, lp_active: np.ndarray | None = None, glink_world: np.ndarray | None = None
     ) -> np.ndarray:
-        """Collision verdicts (True = free) for full configurations, bounds ignored.
+        """Collision verdicts (True = free) for full configurations that hold the locks.
 
         Args:
-            Q_full: (B, n) full configurations.
+            Q_full: (B, n) full configurations, locked joints at their lock values
+                (within the bounds tolerance); other bounds ignored.
             lp_active: link pairs to check for self-collision; default those whose
                 verdict can change (:meth:`_refresh_static`).
             glink_world: geometry links to check against the world; default likewise.
 
         Notes:
-            Forward kinematics and every filter run compiled
-            (:func:`kernels.broad_phase`); two boxes are decided there by the exact
-            separating-axis test, and FCL is called only for the pairs with a cylinder
-            or a sphere that survive the filters and that no separating axis of their
-            true shapes splits. A large batch goes through
-            :func:`kernels.check_batch` (on ``settings.threads`` threads, poses kept a
-            block at a time) and only its undecided states through the serial kernels.
+            By default every state goes through the fused kernel
+            (:func:`kernels.check_batch` on ``settings.threads`` threads for a large
+            batch, :func:`kernels.check_serial` for a small one): forward kinematics
+            of the links the locks leave free, lazy primitive poses, the tests most
+            often colliding first. Two boxes are decided there by the exact
+            separating-axis test; a state with a pair only FCL decides (a cylinder, a
+            sphere or a mesh piece no separating axis of the true shapes splits) goes
+            through :meth:`_with_fcl`. With explicit masks, every state goes through
+            :meth:`_with_fcl` (no held links are folded).
         """
         B = len(Q_full)
         if B == 0 or not self.robot.primitives:
             return np.ones(B, dtype=bool)
-        if lp_active is None or glink_world is None:
-            self._refresh_static()
-            lp_active, glink_world = self._lp_active, self._glink_world
-        tables = self._broad_tables(lp_active, glink_world)
         Q_robot = self.cspace.to_robot(Q_full)
+        if lp_active is not None and glink_world is not None:
+            return ~self._with_fcl(Q_robot, self._broad_tables(lp_active, glink_world))
+        self._refresh_static()
+        args = self._fused()
+        Q_robot = np.ascontiguousarray(Q_robot)
         if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
             chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
-            status, exact = _parallel(
-                kernels.check_batch,
-                np.ascontiguousarray(Q_robot),
-                *self.robot._fk_table,
-                len(self.robot.link_names),
-                *self.robot._prim_arrays,
-                *tables,
-                chunks,
-            )
-            colliding = status == kernels.COLLIDING
-            todo = np.flatnonzero(status == kernels.UNDECIDED)
-            if todo.size:
-                # the few states with pairs only FCL decides: their poses again, and the pairs
-                RL, pL = self.robot.fk_rp(Q_robot[todo])
-                Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-                again, world, pairs, more = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(todo.size, dtype=bool), *tables)
-                exact += more
-                if len(world) or len(pairs):
-                    self._narrow(world, pairs, Rw, Cw, again)
-                colliding[todo] = again
-            self.stats.exact += exact
-            return ~colliding
-        RL, pL = self.robot.fk_rp(Q_robot)
+            status, exact, hit_by = _parallel(kernels.check_batch, Q_robot, *args, chunks)
+        else:
+            status = np.empty(B, dtype=np.int8)
+            hit_by = np.empty(B, dtype=np.int64)
+            exact = kernels.check_serial(Q_robot, *args, status, hit_by)
+        self._learn_order(hit_by)
+        self.stats.exact += exact
+        colliding = status == kernels.COLLIDING
+        todo = np.flatnonzero(status == kernels.UNDECIDED)
+        if todo.size:
+            colliding[todo] = self._with_fcl(Q_robot[todo], self._broad_tables(self._lp_active, self._glink_world))
+        return ~colliding
+
+    def _with_fcl(self, Q_robot: np.ndarray, tables: tuple) -> np.ndarray:
+        """Collision verdicts (True = colliding) of robot configurations with FCL on the
+        pairs the broad phase leaves open: every pose computed
+        (:func:`kernels.broad_phase`), then :meth:`_narrow`."""
+        RL, pL = self.robot.fk_rp(np.ascontiguousarray(Q_robot))
         Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-        colliding, world, pairs, exact = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(B, dtype=bool), *tables)
+        colliding, world, pairs, exact = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(len(RL), dtype=bool), *tables)
         self.stats.exact += exact
         if len(world) or len(pairs):
             self._narrow(world, pairs, Rw, Cw, colliding)
-        return ~colliding
+        return colliding
+
+    def _free_one(self, q_full: np.ndarray) -> bool:
+        """Collision verdict (True = free) of one full configuration that holds the locks:
+        one compiled call into preallocated outputs, FCL only if the kernel leaves the
+        state undecided."""
+        if not self.robot.primitives:
+            return True
+        self._refresh_static()
+        args = self._fused_args if self._fused_args is not None else self._fused()
+        Q_robot = self.cspace.to_robot(q_full)[None]
+        status, hit = self._one_status, self._one_hit
+        self.stats.exact += kernels.check_serial(Q_robot, *args, status, hit)
+        h = int(hit[0])
+        if h >= 0:
+            self._hits[h] += 1
+        self._unsorted += 1
+        if self._unsorted >= _RESORT:
+            self._learn_order(hit[:0])
+        verdict = int(status[0])
+        if verdict == kernels.UNDECIDED:
+            return not bool(self._with_fcl(Q_robot, self._broad_tables(self._lp_active, self._glink_world))[0])
+        return verdict == kernels.FREE
 
     # ------------------------------------------------------------------ public API
     def are_valid(self, Q: np.ndarray) -> np.ndarray:
@@ -451,7 +555,9 @@ class CollisionChecker:
         q = np.asarray(q, dtype=float)
         if q.ndim != 1:
             raise ConfigurationError(f"is_valid takes one configuration, got shape {q.shape}")
-        return bool(self.are_valid(q[None])[0])
+        q = self.cspace.check_full(q)
+        self.stats.states += 1
+        return bool(self.cspace.within_bounds(q)) and self._free_one(q)
 
     def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
         """The states a motion check visits: endpoints included, at most ``resolution`` apart."""

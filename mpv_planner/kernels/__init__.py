@@ -23,7 +23,7 @@ from mpv_planner.kernels.codes import (
     SPHERE,
     UNDECIDED,
 )
-from mpv_planner.kernels.collide import broad_phase, check_batch
+from mpv_planner.kernels.collide import broad_phase, check_batch, check_serial
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
 from mpv_planner.kernels.search import cheapest_motions, masked_dijkstra, within_bounds
 
@@ -40,6 +40,7 @@ __all__ = [
     "UNDECIDED",
     "broad_phase",
     "check_batch",
+    "check_serial",
     "cheapest_motions",
     "fk_rp",
     "masked_dijkstra",
@@ -99,12 +100,12 @@ def warm_up() -> None:
         np.zeros(0, dtype=i64),
         np.zeros(0, dtype=i64),
         np.zeros(0, dtype=np.bool_),
+        np.arange(1, dtype=i64),
         f64(1e-9),
         f64(1e-6),
     )
     broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), *tables)
-    check_batch(
-        np.zeros((2, 1)),
+    fused = (
         one,
         one + 1,
         np.ones(1, dtype=i64),
@@ -118,9 +119,15 @@ def warm_up() -> None:
         one + 1,
         np.eye(3)[None].copy(),
         np.zeros((1, 3)),
+        np.zeros(2, dtype=np.bool_),
+        np.tile(np.eye(3), (2, 1, 1)),
+        np.zeros((2, 3)),
+        np.eye(3)[None].copy(),
+        np.zeros((1, 3)),
         *tables,
-        2,
     )
+    check_batch(np.zeros((2, 1)), *fused, 2)
+    check_serial(np.zeros((1, 1)), *fused, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cheapest_motions(
         np.zeros(2),

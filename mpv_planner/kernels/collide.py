@@ -1,24 +1,31 @@
-"""Compiled (numba) kernels: forward kinematics, the collision broad phase, and the
-the check of a whole batch on threads.
+"""Compiled (numba) kernels: the collision broad phase, and the fused check of a batch
+(forward kinematics, primitive poses and broad phase in one pass per state) on threads.
 
 A batch of one state through numpy costs a few hundred microseconds of array
 overhead (forward kinematics alone runs two small products per joint), and recovery
 and the OMPL planners check many small batches. These kernels do the same arithmetic
 per state in compiled loops: forward kinematics over the joint table, primitive
 poses, and the conservative filters and exact box–box tests of
-:class:`~mpv_planner.collision.checker.CollisionChecker`. Pairs with a cylinder or a sphere
-that no separating axis of their true shapes splits are returned as index lists for
-FCL. :func:`check_batch` runs all three for a large batch on numba's threads
-(``parallel=True``), block by block, and leaves the states that need FCL undecided.
+:class:`~mpv_planner.collision.checker.CollisionChecker`. Pairs with a cylinder, a sphere
+or a mesh piece that no separating axis of their true shapes splits are left for FCL
+(the ``pending = True`` sites of :func:`_broad_range`).
+
+:func:`check_batch` (threads) and :func:`check_serial` (the calling thread) check each
+state in one pass with one state's buffers: forward kinematics of the links the locks
+leave free (held links are posed once per change of the C-space), a primitive's pose
+only when a test reaches it, the tests in an order the caller learns (most often
+colliding first), an exit at the first collision, and no batch-sized pose array.
+:func:`broad_phase` runs the same tests on poses computed beforehand and collects the
+pairs for FCL.
 
 Compiled once per machine (``cache=True`` keeps the machine code next to this file)
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
 while a check does.
 
-The module is about 700 lines: the broad phase's range loop and the helpers it
+The module is about 1000 lines: the broad phase's range loop and the helpers it
 inlines are one kernel, kept in one file because numba's on-disk cache of a kernel is
 invalidated by changes to its own file only, not to functions it calls from other
-files; and the formatter writes each of the kernels' thirty-odd table arguments on a
+files; and the formatter writes each of the kernels' fifty-odd table arguments on a
 line of its own.
 """
 
@@ -31,7 +38,7 @@ from numba.typed import List
 from mpv_planner.kernels.codes import BOX, COLLIDING, CYLINDER, FREE, MESH, SPHERE, UNDECIDED  # noqa: F401
 from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.codes import TRIPLE as _TRIPLE
-from mpv_planner.kernels.kinematics import _fk_state, _primitive_state
+from mpv_planner.kernels.kinematics import _fk_state
 
 
 @njit(inline="always", **_OPTS)
@@ -221,15 +228,59 @@ def _vertex_inside(hv, lo, hi, R, c, shape, Ro, co, ho, margin):
     return False
 
 
+_READY = 1 << 62
+"""Stamp of a primitive pose that is valid for every state (a held link's, or one the
+caller computed): the lazy poses of :func:`_broad_range` are recomputed when their stamp
+is below the current state's."""
+
+
+@njit(inline="always", **_OPTS)
+def _centre(m, sb, RL, pL, link, op, Cw):
+    """Centre of primitive ``m`` in the world, from its link's pose, into ``Cw[sb, m]``."""
+    li = link[m]
+    for r in range(3):
+        Cw[sb, m, r] = (
+            pL[sb, li, r] + RL[sb, li, r, 0] * op[m, 0] + RL[sb, li, r, 1] * op[m, 1] + RL[sb, li, r, 2] * op[m, 2]
+        )
+
+
+@njit(inline="always", **_OPTS)
+def _rotation(m, sb, RL, link, oR, Rw):
+    """Rotation of primitive ``m`` in the world, from its link's pose, into ``Rw[sb, m]``."""
+    li = link[m]
+    for r in range(3):
+        for c in range(3):
+            Rw[sb, m, r, c] = (
+                RL[sb, li, r, 0] * oR[m, 0, c] + RL[sb, li, r, 1] * oR[m, 1, c] + RL[sb, li, r, 2] * oR[m, 2, c]
+            )
+
+
 @njit(**_OPTS)
 def _broad_range(
     lo,
     hi,
     todo,
+    Q,
+    parent,
+    child,
+    kind,
+    jR,
+    jp,
+    axis,
+    qidx,
+    qmul,
+    qoff,
+    held_link,
+    fused,
     RL,
     pL,
     Rw,
     Cw,
+    cready,
+    rready,
+    link,
+    oR,
+    op,
     prim_half,
     prim_radius,
     prim_shape,
@@ -249,223 +300,287 @@ def _broad_range(
     lp_ga,
     lp_gb,
     lp_active,
+    order,
     margin,
     sat_margin,
     world,
     pairs,
     collect,
     status,
+    hit_by,
 ):
     """The broad phase of states ``lo .. hi - 1`` with ``todo`` set (see :func:`broad_phase`).
 
+    Two modes. Unfused (``fused`` False): the poses of state ``s`` are given in
+    ``RL[s]``, ``pL[s]``, ``Rw[s]``, ``Cw[s]`` (``cready``, ``rready`` all zero). Fused:
+    ``RL``, ``pL``, ``Rw``, ``Cw`` hold one state (index 0); each state's forward
+    kinematics runs here from ``Q[s]``, skipping the links with ``held_link`` set
+    (posed once by the caller), and a primitive's centre and rotation are computed only
+    when a test first needs them (``cready[m]``, ``rready[m]``: the state stamp they
+    were computed for; ``_READY`` for a held link's).
+
+    The tests of a state run in the order ``order`` (ids ``g < G``: geometry link g
+    against the world; ``G + k``: link pair k for self-collision), so that the tests
+    that collide most often come first and a colliding state stops after a few.
+
     Writes ``status[s]``: ``FREE``, ``COLLIDING`` or ``UNDECIDED`` (pairs left that only
-    FCL decides, no exact collision found). With ``collect`` those pairs are appended
-    to ``world`` and ``pairs`` (and dropped again for a state that turns out
-    colliding); without, a state stops undecided at its first such pair (a caller
-    collects them in a second pass). One call per range, not per state: a call passes
-    some thirty arrays, which costs a youBot state's whole broad phase.
+    FCL decides, no exact collision found), and ``hit_by[s]``: the id of the test that
+    found the collision (-1 for none). With ``collect`` the undecided pairs are appended
+    to ``world`` and ``pairs`` (and dropped again for a state that turns out colliding);
+    without, a state stops undecided at its first such pair (a caller collects them in
+    a second pass). One call per range, not per state: a call passes some fifty arrays,
+    which costs a youBot state's whole broad phase.
 
     Returns:
         The number of exact box–box tests.
     """
     G = glinks.shape[0]
     O = obs_R.shape[0]
-    K = lp_ga.shape[0]
     W = glink_prims.shape[1]
+    T = order.shape[0]
     exact = 0
     Cl = np.empty((G, 3))
     sR = np.empty((3, 3))
     sA = np.empty((3, 3))
     st = np.empty(3)
+    A = np.empty((3, 3))
+    Rot = np.empty((3, 3))
     near_a = np.empty(W, dtype=np.int64)
     near_b = np.empty(W, dtype=np.int64)
     ca = np.empty(3)
     cb = np.empty(3)
+    stamp = 0
     for s in range(lo, hi):
         if not todo[s]:
             continue
-        nw = len(world)
-        npairs = len(pairs)
+        sb = s
+        if fused:
+            sb = 0
+            _fk_state(0, s, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held_link, RL, pL, A, Rot)
+            stamp += 1
         for g in range(G):
             li = glinks[g]
+            if fused and stamp > 1 and held_link[li]:
+                continue  # a held link's centre is that of the first state
             for r in range(3):
                 Cl[g, r] = (
-                    pL[s, li, r]
-                    + RL[s, li, r, 0] * glink_c[g, 0]
-                    + RL[s, li, r, 1] * glink_c[g, 1]
-                    + RL[s, li, r, 2] * glink_c[g, 2]
+                    pL[sb, li, r]
+                    + RL[sb, li, r, 0] * glink_c[g, 0]
+                    + RL[sb, li, r, 1] * glink_c[g, 1]
+                    + RL[sb, li, r, 2] * glink_c[g, 2]
                 )
+        nw = len(world)
+        npairs = len(pairs)
         hit = False
         pending = False  # a pair left for FCL
         stop = False  # hit, or pending without collect
-        # ---- robot against the world
-        for g in range(G):
+        for t in range(T):
             if stop:
                 break
-            if not glink_world[g]:
-                continue
-            for o in range(O):
-                if stop:
-                    break
-                if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
+            test = order[t]
+            if test < G:
+                # ---- geometry link g against the world
+                g = test
+                if not glink_world[g]:
                     continue
-                for w in range(W):
-                    m = glink_prims[g, w]
-                    if m < 0:
+                for o in range(O):
+                    if stop:
                         break
-                    if not _sphere_reaches_box(Cw[s, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                    if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
                         continue
-                    if not _obb_overlap(
-                        Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], sat_margin, sR, sA, st
-                    ):
-                        continue
-                    if prim_shape[m] == BOX and obs_shape[o] == BOX:
-                        exact += 1
-                        if _obb_overlap(
-                            Rw[s, m], Cw[s, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0, sR, sA, st
-                        ):
-                            hit = stop = True
+                    for w in range(W):
+                        m = glink_prims[g, w]
+                        if m < 0:
                             break
-                    elif not _separating_axis_found(
-                        prim_shape[m],
-                        Rw[s, m],
-                        Cw[s, m],
-                        prim_half[m],
-                        hull_off[m],
-                        hull_off[m + 1],
-                        obs_shape[o],
-                        obs_R[o],
-                        obs_c[o],
-                        obs_half[o],
-                        0,
-                        0,
-                        hull_v,
-                        sat_margin,
-                    ):
-                        if prim_shape[m] == MESH and _vertex_inside(
-                            hull_v,
+                        if cready[m] < stamp:
+                            _centre(m, sb, RL, pL, link, op, Cw)
+                            cready[m] = stamp
+                        if not _sphere_reaches_box(Cw[sb, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                            continue
+                        if rready[m] < stamp:
+                            _rotation(m, sb, RL, link, oR, Rw)
+                            rready[m] = stamp
+                        if prim_shape[m] == BOX and obs_shape[o] == BOX:
+                            # two boxes: the separating-axis test without margin is exact
+                            exact += 1
+                            if _obb_overlap(
+                                Rw[sb, m], Cw[sb, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0, sR, sA, st
+                            ):
+                                hit = stop = True
+                                break
+                            continue
+                        if not _obb_overlap(
+                            Rw[sb, m], Cw[sb, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], sat_margin, sR, sA, st
+                        ):
+                            continue
+                        if not _separating_axis_found(
+                            prim_shape[m],
+                            Rw[sb, m],
+                            Cw[sb, m],
+                            prim_half[m],
                             hull_off[m],
                             hull_off[m + 1],
-                            Rw[s, m],
-                            Cw[s, m],
                             obs_shape[o],
                             obs_R[o],
                             obs_c[o],
                             obs_half[o],
+                            0,
+                            0,
+                            hull_v,
                             sat_margin,
                         ):
-                            exact += 1
-                            hit = stop = True
-                            break
-                        pending = True
-                        if not collect:
-                            stop = True
-                            break
-                        world.append((s, m, o))
-        # ---- self-collision
-        for k in range(K):
-            if stop:
-                break
-            if not lp_active[k]:
-                continue
-            ga = lp_ga[k]
-            gb = lp_gb[k]
-            dx = Cl[ga, 0] - Cl[gb, 0]
-            dy = Cl[ga, 1] - Cl[gb, 1]
-            dz = Cl[ga, 2] - Cl[gb, 2]
-            reach = glink_r[ga] + glink_r[gb] + margin
-            if dx * dx + dy * dy + dz * dz > reach * reach:
-                continue
-            la = glinks[ga]
-            lb = glinks[gb]
-            Ra = RL[s, la]
-            Rb = RL[s, lb]
-            for r in range(3):
-                ca[r] = (
-                    pL[s, la, r]
-                    + Ra[r, 0] * glink_box_c[ga, 0]
-                    + Ra[r, 1] * glink_box_c[ga, 1]
-                    + Ra[r, 2] * glink_box_c[ga, 2]
-                )
-                cb[r] = (
-                    pL[s, lb, r]
-                    + Rb[r, 0] * glink_box_c[gb, 0]
-                    + Rb[r, 1] * glink_box_c[gb, 1]
-                    + Rb[r, 2] * glink_box_c[gb, 2]
-                )
-            if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
-                continue
-            # primitives of each link that reach the other link's box, then their pairs
-            # (the two loops are written out: as one inlined helper they
-            # measured 4-10% slower on the PR2, and this is the innermost hot path)
-            na = 0
-            for w in range(W):
-                a = glink_prims[ga, w]
-                if a < 0:
-                    break
-                if _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
-                    near_a[na] = a
-                    na += 1
-            if na == 0:
-                continue
-            nb = 0
-            for w in range(W):
-                b = glink_prims[gb, w]
-                if b < 0:
-                    break
-                if _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
-                    near_b[nb] = b
-                    nb += 1
-            for ia in range(na):
-                if stop:
-                    break
-                a = near_a[ia]
-                for ib in range(nb):
-                    b = near_b[ib]
-                    dx = Cw[s, a, 0] - Cw[s, b, 0]
-                    dy = Cw[s, a, 1] - Cw[s, b, 1]
-                    dz = Cw[s, a, 2] - Cw[s, b, 2]
-                    reach = prim_radius[a] + prim_radius[b] + margin
-                    if dx * dx + dy * dy + dz * dz > reach * reach:
-                        continue
-                    # each one's sphere against the other's box: a few operations that
-                    # spare most pairs the 15-axis test
-                    if not _sphere_reaches_box(Cw[s, a], prim_radius[a] + margin, Rw[s, b], Cw[s, b], prim_half[b]):
-                        continue
-                    if not _sphere_reaches_box(Cw[s, b], prim_radius[b] + margin, Rw[s, a], Cw[s, a], prim_half[a]):
-                        continue
-                    if not _obb_overlap(
-                        Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], sat_margin, sR, sA, st
-                    ):
-                        continue
-                    if prim_shape[a] == BOX and prim_shape[b] == BOX:
-                        exact += 1
-                        if _obb_overlap(
-                            Rw[s, a], Cw[s, a], prim_half[a], Rw[s, b], Cw[s, b], prim_half[b], 0.0, sR, sA, st
+                            if prim_shape[m] == MESH and _vertex_inside(
+                                hull_v,
+                                hull_off[m],
+                                hull_off[m + 1],
+                                Rw[sb, m],
+                                Cw[sb, m],
+                                obs_shape[o],
+                                obs_R[o],
+                                obs_c[o],
+                                obs_half[o],
+                                sat_margin,
+                            ):
+                                exact += 1
+                                hit = stop = True
+                                break
+                            pending = True
+                            if not collect:
+                                stop = True
+                                break
+                            world.append((s, m, o))
+            else:
+                # ---- link pair k for self-collision
+                k = test - G
+                if not lp_active[k]:
+                    continue
+                ga = lp_ga[k]
+                gb = lp_gb[k]
+                dx = Cl[ga, 0] - Cl[gb, 0]
+                dy = Cl[ga, 1] - Cl[gb, 1]
+                dz = Cl[ga, 2] - Cl[gb, 2]
+                reach = glink_r[ga] + glink_r[gb] + margin
+                if dx * dx + dy * dy + dz * dz > reach * reach:
+                    continue
+                la = glinks[ga]
+                lb = glinks[gb]
+                Ra = RL[sb, la]
+                Rb = RL[sb, lb]
+                for r in range(3):
+                    ca[r] = (
+                        pL[sb, la, r]
+                        + Ra[r, 0] * glink_box_c[ga, 0]
+                        + Ra[r, 1] * glink_box_c[ga, 1]
+                        + Ra[r, 2] * glink_box_c[ga, 2]
+                    )
+                    cb[r] = (
+                        pL[sb, lb, r]
+                        + Rb[r, 0] * glink_box_c[gb, 0]
+                        + Rb[r, 1] * glink_box_c[gb, 1]
+                        + Rb[r, 2] * glink_box_c[gb, 2]
+                    )
+                if not _obb_overlap(Ra, ca, glink_box_h[ga], Rb, cb, glink_box_h[gb], sat_margin, sR, sA, st):
+                    continue
+                # primitives of each link that reach the other link's box, then their pairs
+                # (the two loops are written out: as one inlined helper they
+                # measured 4-10% slower on the PR2, and this is the innermost hot path)
+                na = 0
+                for w in range(W):
+                    a = glink_prims[ga, w]
+                    if a < 0:
+                        break
+                    if cready[a] < stamp:
+                        _centre(a, sb, RL, pL, link, op, Cw)
+                        cready[a] = stamp
+                    if _sphere_reaches_box(Cw[sb, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
+                        near_a[na] = a
+                        na += 1
+                if na == 0:
+                    continue
+                nb = 0
+                for w in range(W):
+                    b = glink_prims[gb, w]
+                    if b < 0:
+                        break
+                    if cready[b] < stamp:
+                        _centre(b, sb, RL, pL, link, op, Cw)
+                        cready[b] = stamp
+                    if _sphere_reaches_box(Cw[sb, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
+                        near_b[nb] = b
+                        nb += 1
+                for ia in range(na):
+                    if stop:
+                        break
+                    a = near_a[ia]
+                    for ib in range(nb):
+                        b = near_b[ib]
+                        dx = Cw[sb, a, 0] - Cw[sb, b, 0]
+                        dy = Cw[sb, a, 1] - Cw[sb, b, 1]
+                        dz = Cw[sb, a, 2] - Cw[sb, b, 2]
+                        reach = prim_radius[a] + prim_radius[b] + margin
+                        if dx * dx + dy * dy + dz * dz > reach * reach:
+                            continue
+                        if rready[a] < stamp:
+                            _rotation(a, sb, RL, link, oR, Rw)
+                            rready[a] = stamp
+                        if rready[b] < stamp:
+                            _rotation(b, sb, RL, link, oR, Rw)
+                            rready[b] = stamp
+                        # each one's sphere against the other's box: a few operations that
+                        # spare most pairs the 15-axis test
+                        if not _sphere_reaches_box(
+                            Cw[sb, a], prim_radius[a] + margin, Rw[sb, b], Cw[sb, b], prim_half[b]
                         ):
-                            hit = stop = True
-                            break
-                    elif not _separating_axis_found(
-                        prim_shape[a],
-                        Rw[s, a],
-                        Cw[s, a],
-                        prim_half[a],
-                        hull_off[a],
-                        hull_off[a + 1],
-                        prim_shape[b],
-                        Rw[s, b],
-                        Cw[s, b],
-                        prim_half[b],
-                        hull_off[b],
-                        hull_off[b + 1],
-                        hull_v,
-                        sat_margin,
-                    ):
-                        pending = True
-                        if not collect:
-                            stop = True
-                            break
-                        pairs.append((s, a, b))
+                            continue
+                        if not _sphere_reaches_box(
+                            Cw[sb, b], prim_radius[b] + margin, Rw[sb, a], Cw[sb, a], prim_half[a]
+                        ):
+                            continue
+                        if prim_shape[a] == BOX and prim_shape[b] == BOX:
+                            # two boxes: the separating-axis test without margin is exact
+                            exact += 1
+                            if _obb_overlap(
+                                Rw[sb, a], Cw[sb, a], prim_half[a], Rw[sb, b], Cw[sb, b], prim_half[b], 0.0, sR, sA, st
+                            ):
+                                hit = stop = True
+                                break
+                            continue
+                        if not _obb_overlap(
+                            Rw[sb, a],
+                            Cw[sb, a],
+                            prim_half[a],
+                            Rw[sb, b],
+                            Cw[sb, b],
+                            prim_half[b],
+                            sat_margin,
+                            sR,
+                            sA,
+                            st,
+                        ):
+                            continue
+                        if not _separating_axis_found(
+                            prim_shape[a],
+                            Rw[sb, a],
+                            Cw[sb, a],
+                            prim_half[a],
+                            hull_off[a],
+                            hull_off[a + 1],
+                            prim_shape[b],
+                            Rw[sb, b],
+                            Cw[sb, b],
+                            prim_half[b],
+                            hull_off[b],
+                            hull_off[b + 1],
+                            hull_v,
+                            sat_margin,
+                        ):
+                            pending = True
+                            if not collect:
+                                stop = True
+                                break
+                            pairs.append((s, a, b))
+            if hit:
+                hit_by[s] = test
         if hit:
             status[s] = COLLIDING
             # an exact collision decides the state: FCL need not see its pairs
@@ -504,21 +619,23 @@ def broad_phase(
     lp_ga,
     lp_gb,
     lp_active,
+    order,
     margin,
     sat_margin,
 ):
-    """Collision verdicts of a batch, up to the pairs only FCL can decide.
+    """Collision verdicts of a batch whose poses are given, up to the pairs only FCL can decide.
 
-    For each state (``todo`` True): robot links against obstacles (link sphere against
-    the obstacle's box, then each primitive's sphere against it, then the separating
-    axis test of the two boxes), then the link pairs checked for self-collision (link
+    For each state (``todo`` True), in the order ``order`` of the tests (see
+    :func:`_broad_range`): robot links against obstacles (link sphere against the
+    obstacle's box, then each primitive's sphere against it, then the separating axis
+    test of the two boxes), and the link pairs checked for self-collision (link
     spheres, link boxes, each primitive's sphere against the other link's box, then
     the pairs of the primitives that reach it: spheres, sphere against box, boxes).
     Every primitive pair of a checked link pair is a checked pair (the allowed set is
-    per link pair). A surviving pair of two boxes is decided exactly by the
-    separating-axis test without margin; any other surviving pair is tried on the
-    separating axes of its true shapes (:func:`_separating_axis_found`) and returned
-    for FCL when none separates. A state stops at its first exact collision.
+    per link pair). A pair of two boxes is decided exactly by the separating-axis test
+    without margin; any other surviving pair is tried on the separating axes of its
+    true shapes (:func:`_separating_axis_found`) and returned for FCL when none
+    separates. A state stops at its first exact collision.
 
     Returns:
         ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
@@ -529,20 +646,41 @@ def broad_phase(
         O(B (G O + K)) for G geometry links, O obstacles and K link pairs, plus the
         primitive pairs of the links that are near; every filter is conservative (a
         primitive lies inside its bounding sphere and its box), so no colliding pair
-        is dropped.
+        is dropped, and the verdicts do not depend on ``order``.
     """
     B = RL.shape[0]
+    P = Rw.shape[1]
     world = List.empty_list(_TRIPLE)
     pairs = List.empty_list(_TRIPLE)
     status = np.zeros(B, dtype=np.int8)
+    hit_by = np.full(B, -1, dtype=np.int64)
+    none_i = np.zeros(0, dtype=np.int64)
+    none_m = np.zeros((0, 3))
     exact = _broad_range(
         0,
         B,
         todo,
+        np.zeros((0, 1)),
+        none_i,
+        none_i,
+        none_i,
+        np.zeros((0, 3, 3)),
+        none_m,
+        none_m,
+        none_i,
+        np.zeros(0),
+        np.zeros(0),
+        np.zeros(0, dtype=np.bool_),
+        False,
         RL,
         pL,
         Rw,
         Cw,
+        np.zeros(P, dtype=np.int64),
+        np.zeros(P, dtype=np.int64),
+        none_i,
+        np.zeros((0, 3, 3)),
+        none_m,
         prim_half,
         prim_radius,
         prim_shape,
@@ -562,12 +700,14 @@ def broad_phase(
         lp_ga,
         lp_gb,
         lp_active,
+        order,
         margin,
         sat_margin,
         world,
         pairs,
         True,
         status,
+        hit_by,
     )
     colliding = status == COLLIDING
     world_arr = np.empty((len(world), 3), dtype=np.int64)
@@ -579,14 +719,11 @@ def broad_phase(
     return colliding, world_arr, pair_arr, exact
 
 
-_BLOCK = 32
-"""States whose poses :func:`check_batch` keeps at once per thread: small enough to stay
-in cache (the PR2's 32 states of link and primitive poses are 0.7 MB), large enough
-that the broad phase's call overhead is spread over many states."""
-
-
-@njit(parallel=True, **_OPTS)
-def check_batch(
+@njit(**_OPTS)
+def _check_range(
+    lo,
+    hi,
+    todo,
     Q,
     parent,
     child,
@@ -601,6 +738,11 @@ def check_batch(
     link,
     oR,
     op,
+    held_link,
+    held_RL,
+    held_pL,
+    held_Rw,
+    held_Cw,
     prim_half,
     prim_radius,
     prim_shape,
@@ -620,89 +762,317 @@ def check_batch(
     lp_ga,
     lp_gb,
     lp_active,
+    order,
+    margin,
+    sat_margin,
+    status,
+    hit_by,
+):
+    """The fused check of states ``lo .. hi - 1``: one state's buffers, the held links'
+    poses copied in once, then :func:`_broad_range` in fused mode (stopping a state at
+    its first pair for FCL)."""
+    P = link.shape[0]
+    RL = np.zeros((1, n_links, 3, 3))
+    pL = np.zeros((1, n_links, 3))
+    Rw = np.empty((1, P, 3, 3))
+    Cw = np.empty((1, P, 3))
+    cready = np.zeros(P, dtype=np.int64)
+    rready = np.zeros(P, dtype=np.int64)
+    for li in range(n_links):
+        if held_link[li]:
+            RL[0, li] = held_RL[li]
+            pL[0, li] = held_pL[li]
+    for m in range(P):
+        if held_link[link[m]]:
+            Rw[0, m] = held_Rw[m]
+            Cw[0, m] = held_Cw[m]
+            cready[m] = _READY
+            rready[m] = _READY
+    world = List.empty_list(_TRIPLE)
+    pairs = List.empty_list(_TRIPLE)
+    return _broad_range(
+        lo,
+        hi,
+        todo,
+        Q,
+        parent,
+        child,
+        kind,
+        jR,
+        jp,
+        axis,
+        qidx,
+        qmul,
+        qoff,
+        held_link,
+        True,
+        RL,
+        pL,
+        Rw,
+        Cw,
+        cready,
+        rready,
+        link,
+        oR,
+        op,
+        prim_half,
+        prim_radius,
+        prim_shape,
+        hull_v,
+        hull_off,
+        glinks,
+        glink_c,
+        glink_r,
+        glink_box_c,
+        glink_box_h,
+        glink_prims,
+        glink_world,
+        obs_R,
+        obs_c,
+        obs_half,
+        obs_shape,
+        lp_ga,
+        lp_gb,
+        lp_active,
+        order,
+        margin,
+        sat_margin,
+        world,
+        pairs,
+        False,
+        status,
+        hit_by,
+    )
+
+
+@njit(parallel=True, **_OPTS)
+def check_batch(
+    Q,
+    parent,
+    child,
+    kind,
+    jR,
+    jp,
+    axis,
+    qidx,
+    qmul,
+    qoff,
+    n_links,
+    link,
+    oR,
+    op,
+    held_link,
+    held_RL,
+    held_pL,
+    held_Rw,
+    held_Cw,
+    prim_half,
+    prim_radius,
+    prim_shape,
+    hull_v,
+    hull_off,
+    glinks,
+    glink_c,
+    glink_r,
+    glink_box_c,
+    glink_box_h,
+    glink_prims,
+    glink_world,
+    obs_R,
+    obs_c,
+    obs_half,
+    obs_shape,
+    lp_ga,
+    lp_gb,
+    lp_active,
+    order,
     margin,
     sat_margin,
     n_chunks,
 ):
-    """Forward kinematics, primitive poses and broad phase of a large batch, on threads.
+    """Forward kinematics, primitive poses and broad phase of a batch in one pass, on threads.
 
     The batch is split into ``n_chunks`` contiguous chunks run in parallel (numba's
-    thread pool). Each chunk goes through its states in blocks of ``_BLOCK``, with the
-    block's link and primitive poses in buffers of its own: a batch's poses are never
-    held at once (4000 PR2 states would take 100 MB, and writing that much cost more
-    than the checks). Per state the arithmetic is that of :func:`fk_rp`,
-    :func:`primitive_poses` and :func:`broad_phase`. A state with a pair only FCL can
-    decide stops there as ``UNDECIDED``: the caller runs the serial kernels on those
-    few states to collect their pairs.
+    thread pool; ``n_chunks`` 1 runs on the calling thread only, with no launch cost
+    beyond a call). Each state is checked in one pass with buffers of one state
+    (:func:`_broad_range`, fused): forward kinematics of the links no held joint chain
+    fixes (``held_link``: links whose pose no free joint changes, posed once from
+    ``held_RL``, ``held_pL`` and their primitives from ``held_Rw``, ``held_Cw``), each
+    primitive's pose only when a test reaches it, the tests in ``order``, and an exit
+    at the first collision; no batch-sized pose array is written. A state with a pair
+    only FCL can decide stops there as ``UNDECIDED``: the caller runs
+    :func:`broad_phase` on those few states to collect their pairs.
 
     Returns:
-        ``(status, exact)``: (B,) int8 ``FREE`` / ``COLLIDING`` / ``UNDECIDED``, and the
-        number of exact box–box tests.
+        ``(status, exact, hit_by)``: (B,) int8 ``FREE`` / ``COLLIDING`` / ``UNDECIDED``,
+        the number of exact box–box tests, and (B,) int64 the id of the test that
+        found each collision (-1 for none; see :func:`_broad_range`), from which a
+        caller counts how often each test collides.
 
     Notes:
-        O(B (J + P + G O + K)) work over ``n_chunks`` threads; one parallel launch
-        (20-30 µs on a small machine) per call, so small batches go through the serial
-        kernels.
+        O(B (J + G O + K)) work over ``n_chunks`` threads plus the primitive poses and
+        pairs of the links that are near; one parallel launch (20-30 µs on a small
+        machine) per call when ``n_chunks`` > 1.
     """
     B = Q.shape[0]
-    P = link.shape[0]
     status = np.zeros(B, dtype=np.int8)
+    hit_by = np.full(B, -1, dtype=np.int64)
+    todo = np.ones(B, dtype=np.bool_)
     exact = np.zeros(n_chunks, dtype=np.int64)
     size = (B + n_chunks - 1) // n_chunks
     for c in prange(n_chunks):
-        lo = c * size
-        hi = min(B, (c + 1) * size)
-        R = np.zeros((_BLOCK, n_links, 3, 3))
-        p = np.zeros((_BLOCK, n_links, 3))
-        Rw = np.empty((_BLOCK, P, 3, 3))
-        Cw = np.empty((_BLOCK, P, 3))
-        todo = np.ones(_BLOCK, dtype=np.bool_)
-        part = np.zeros(_BLOCK, dtype=np.int8)
-        A = np.empty((3, 3))
-        Rot = np.empty((3, 3))
-        world = List.empty_list(_TRIPLE)
-        pairs = List.empty_list(_TRIPLE)
-        n = 0
-        for first in range(lo, hi, _BLOCK):
-            m = min(_BLOCK, hi - first)
-            block = Q[first : first + m]
-            for i in range(m):
-                _fk_state(i, block, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A, Rot)
-                _primitive_state(i, R, p, link, oR, op, Rw, Cw)
-            n += _broad_range(
-                0,
-                m,
-                todo,
-                R,
-                p,
-                Rw,
-                Cw,
-                prim_half,
-                prim_radius,
-                prim_shape,
-                hull_v,
-                hull_off,
-                glinks,
-                glink_c,
-                glink_r,
-                glink_box_c,
-                glink_box_h,
-                glink_prims,
-                glink_world,
-                obs_R,
-                obs_c,
-                obs_half,
-                obs_shape,
-                lp_ga,
-                lp_gb,
-                lp_active,
-                margin,
-                sat_margin,
-                world,
-                pairs,
-                False,
-                part,
-            )
-            status[first : first + m] = part[:m]
-        exact[c] = n
-    return status, exact.sum()
+        exact[c] = _check_range(
+            c * size,
+            min(B, (c + 1) * size),
+            todo,
+            Q,
+            parent,
+            child,
+            kind,
+            jR,
+            jp,
+            axis,
+            qidx,
+            qmul,
+            qoff,
+            n_links,
+            link,
+            oR,
+            op,
+            held_link,
+            held_RL,
+            held_pL,
+            held_Rw,
+            held_Cw,
+            prim_half,
+            prim_radius,
+            prim_shape,
+            hull_v,
+            hull_off,
+            glinks,
+            glink_c,
+            glink_r,
+            glink_box_c,
+            glink_box_h,
+            glink_prims,
+            glink_world,
+            obs_R,
+            obs_c,
+            obs_half,
+            obs_shape,
+            lp_ga,
+            lp_gb,
+            lp_active,
+            order,
+            margin,
+            sat_margin,
+            status,
+            hit_by,
+        )
+    return status, exact.sum(), hit_by
+
+
+@njit(**_OPTS)
+def check_serial(
+    Q,
+    parent,
+    child,
+    kind,
+    jR,
+    jp,
+    axis,
+    qidx,
+    qmul,
+    qoff,
+    n_links,
+    link,
+    oR,
+    op,
+    held_link,
+    held_RL,
+    held_pL,
+    held_Rw,
+    held_Cw,
+    prim_half,
+    prim_radius,
+    prim_shape,
+    hull_v,
+    hull_off,
+    glinks,
+    glink_c,
+    glink_r,
+    glink_box_c,
+    glink_box_h,
+    glink_prims,
+    glink_world,
+    obs_R,
+    obs_c,
+    obs_half,
+    obs_shape,
+    lp_ga,
+    lp_gb,
+    lp_active,
+    order,
+    margin,
+    sat_margin,
+    status,
+    hit_by,
+):
+    """:func:`check_batch` on the calling thread, into the caller's ``status`` and
+    ``hit_by`` ((B,) int8 and int64, written for every state): a single-state or small
+    check pays one compiled call and no output arrays.
+
+    Returns:
+        The number of exact box–box tests.
+    """
+    B = Q.shape[0]
+    for s in range(B):
+        hit_by[s] = -1
+    return _check_range(
+        0,
+        B,
+        np.ones(B, dtype=np.bool_),
+        Q,
+        parent,
+        child,
+        kind,
+        jR,
+        jp,
+        axis,
+        qidx,
+        qmul,
+        qoff,
+        n_links,
+        link,
+        oR,
+        op,
+        held_link,
+        held_RL,
+        held_pL,
+        held_Rw,
+        held_Cw,
+        prim_half,
+        prim_radius,
+        prim_shape,
+        hull_v,
+        hull_off,
+        glinks,
+        glink_c,
+        glink_r,
+        glink_box_c,
+        glink_box_h,
+        glink_prims,
+        glink_world,
+        obs_R,
+        obs_c,
+        obs_half,
+        obs_shape,
+        lp_ga,
+        lp_gb,
+        lp_active,
+        order,
+        margin,
+        sat_margin,
+        status,
+        hit_by,
+    )

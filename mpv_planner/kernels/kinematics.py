@@ -14,8 +14,9 @@ from mpv_planner.kernels.codes import PRISMATIC, REVOLUTE  # noqa: F401
 
 
 @njit(inline="always", **_OPTS)
-def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A, Rot):
-    """Forward kinematics of state ``b`` into ``R[b]``, ``p[b]`` (``A``, ``Rot``: (3, 3) scratch)."""
+def _fk_state(b, qb, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held, R, p, A, Rot):
+    """Forward kinematics of configuration ``Q[qb]`` into ``R[b]``, ``p[b]``, except the
+    links with ``held`` set, whose poses the caller wrote (``A``, ``Rot``: (3, 3) scratch)."""
     J = parent.shape[0]
     R[b, 0, 0, 0] = 1.0
     R[b, 0, 1, 1] = 1.0
@@ -23,6 +24,8 @@ def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A
     for j in range(J):
         pa = parent[j]
         ch = child[j]
+        if held[ch]:
+            continue
         for r in range(3):
             acc = p[b, pa, r]
             for c in range(3):
@@ -31,7 +34,7 @@ def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A
             p[b, ch, r] = acc
         k = kind[j]
         if k == REVOLUTE:
-            q = qmul[j] * Q[b, qidx[j]] + qoff[j]
+            q = qmul[j] * Q[qb, qidx[j]] + qoff[j]
             s = np.sin(q)
             v = 1.0 - np.cos(q)
             x, y, z = axis[j, 0], axis[j, 1], axis[j, 2]
@@ -53,7 +56,7 @@ def _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A
                 for c in range(3):
                     R[b, ch, r, c] = A[r, c]
             if k == PRISMATIC:
-                q = qmul[j] * Q[b, qidx[j]] + qoff[j]
+                q = qmul[j] * Q[qb, qidx[j]] + qoff[j]
                 for r in range(3):
                     p[b, ch, r] += (A[r, 0] * axis[j, 0] + A[r, 1] * axis[j, 1] + A[r, 2] * axis[j, 2]) * q
 
@@ -85,8 +88,9 @@ def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, n_links):
     p = np.zeros((B, n_links, 3))
     A = np.empty((3, 3))
     Rot = np.empty((3, 3))
+    held = np.zeros(n_links, dtype=np.bool_)
     for b in range(B):
-        _fk_state(b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, R, p, A, Rot)
+        _fk_state(b, b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held, R, p, A, Rot)
     return R, p
 
 

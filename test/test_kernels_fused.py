@@ -1,0 +1,153 @@
+"""The fused check (:func:`kernels.check_batch`, :func:`kernels.check_serial`): forward
+kinematics, lazy primitive poses and the broad phase in one pass per state, tests in a
+learnt order, held links posed once. Each is compared with the unfused kernels (every
+pose computed first, :func:`kernels.broad_phase`) or with the checker's unfolded path,
+which test_collision.py and test_mesh_collision.py compare with brute-force FCL."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from real_robots import near_obstacles, real_robot, require_example_robot_data
+
+from mpv_planner import kernels
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.model.changes import apply_changes
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.resources import data_dir
+from mpv_planner.model.scenario import load_scenario
+from mpv_planner.model.world import World
+
+BUNDLED = ("cluttered", "pick_and_place", "object_displacement")
+"""Scenarios of the three bundled robots (planar arm, youBot, our PR2)."""
+MESH = ("panda", "ur5", "pr2", "baxter")
+
+
+def _scenario(name: str, changed: bool):
+    """Checker and samples of a scenario, its changes applied (locks) when ``changed``."""
+    if name.endswith("_locked") or name in ("ur5_range_cut", "pr2_displacement"):
+        require_example_robot_data()
+        name = str(data_dir("config") / f"{name}.yaml")
+    sc = load_scenario(name)
+    s = sc.setup()
+    world, cs = s.world, s.cspace
+    if changed:
+        applied = apply_changes(s.world, s.cspace, list(sc.changes), s.start, None)
+        world, cs = applied.world, applied.cspace
+    return CollisionChecker(s.robot, world, cs, CheckerSettings(threads=1)), s
+
+
+@pytest.fixture(scope="module", params=BUNDLED)
+def bundled(request):
+    return _scenario(request.param, changed=False)
+
+
+@pytest.fixture(scope="module")
+def mesh_checkers():
+    out = {}
+    for name in MESH:
+        robot = real_robot(name)
+        world = World.from_obstacles(near_obstacles(robot, 4, 5), frame=robot.root_link)
+        out[name] = CollisionChecker(robot, world, ConfigurationSpace.from_robot(robot), CheckerSettings(threads=1))
+    return out
+
+
+def _unfused(checker: CollisionChecker, Qr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Broad-phase verdicts with every pose computed first: (colliding, left for FCL)."""
+    RL, pL = checker.robot.fk_rp(Qr)
+    Rw, Cw = checker.robot._primitive_poses_from(RL, pL)
+    tables = checker._broad_tables(checker._lp_active, checker._glink_world)
+    colliding, world, pairs, _ = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(len(Qr), dtype=bool), *tables)
+    for_fcl = np.zeros(len(Qr), dtype=bool)
+    for_fcl[np.concatenate([world[:, 0], pairs[:, 0]])] = True
+    return colliding, for_fcl & ~colliding
+
+
+def _assert_consistent(status: np.ndarray, colliding: np.ndarray, for_fcl: np.ndarray) -> None:
+    free, hit, open_ = status == kernels.FREE, status == kernels.COLLIDING, status == kernels.UNDECIDED
+    assert (free | hit | open_).all()
+    assert not (colliding[free] | for_fcl[free]).any(), "fused calls free a state the unfused kernels do not"
+    assert colliding[hit].all(), "fused finds a collision the unfused kernels do not"
+    assert (colliding[open_] | for_fcl[open_]).all(), "fused leaves open a state the unfused kernels decide free"
+
+
+def _fused_status(checker: CollisionChecker, Qr: np.ndarray) -> np.ndarray:
+    status = np.empty(len(Qr), dtype=np.int8)
+    hit_by = np.empty(len(Qr), dtype=np.int64)
+    kernels.check_serial(np.ascontiguousarray(Qr), *checker._fused(), status, hit_by)
+    assert ((hit_by >= 0) == (status == kernels.COLLIDING)).all(), "a collision names the test that found it"
+    return status
+
+
+@settings(max_examples=12, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_fused_kernel_gives_the_unfused_verdicts_in_any_test_order(bundled, seed):
+    checker, s = bundled
+    rng = np.random.default_rng(seed)
+    cs = checker.cspace
+    Q = np.vstack([cs.sample(rng, 60), np.clip(cs.interpolate(s.start, s.goal, rng.uniform(0, 1, 60)), *cs.bounds())])
+    Qr = cs.to_robot(Q)
+    checker._refresh_static()
+    colliding, for_fcl = _unfused(checker, Qr)
+    checker._order[:] = rng.permutation(checker._order.size)
+    _assert_consistent(_fused_status(checker, Qr), colliding, for_fcl)
+    # the final verdicts too (FCL on what the kernel leaves open), against every pose computed first
+    tables = checker._broad_tables(checker._lp_active, checker._glink_world)
+    np.testing.assert_array_equal(checker.are_valid(Q), ~checker._with_fcl(Qr, tables) & cs.within_bounds(Q))
+
+
+@pytest.mark.parametrize("name", MESH)
+def test_fused_kernel_gives_the_unfused_verdicts_on_mesh_robots(mesh_checkers, name):
+    checker = mesh_checkers[name]
+    rng = np.random.default_rng(21)
+    robot = checker.robot
+    Qr = rng.uniform(robot.lower, robot.upper, size=(400, robot.dof))
+    checker._refresh_static()
+    colliding, for_fcl = _unfused(checker, Qr)
+    status = _fused_status(checker, Qr)
+    _assert_consistent(status, colliding, for_fcl)
+    assert len(np.unique(status)) >= 2, "the sample should mix verdicts"
+
+
+@pytest.mark.parametrize("name", ["object_displacement", "baxter_arm_locked", "pr2_displacement"])
+def test_held_links_folded_into_the_static_world_give_the_unfolded_verdicts(name):
+    checker, s = _scenario(name, changed=True)
+    cs = checker.cspace
+    rng = np.random.default_rng(31)
+    Q = np.vstack([cs.sample(rng, 150), cs.interpolate(s.start, s.goal, rng.uniform(0, 1, 150))])
+    Q = np.clip(cs.constrain(Q), *cs.bounds())
+    folded = checker.are_valid(Q)
+    assert checker._held_link[1:].any(), "the locks should hold some link besides the root"
+    everything = np.ones(len(checker._lp_a), dtype=bool), np.ones(len(checker._glinks), dtype=bool)
+    unfolded = checker._collision_free(Q, *everything) & cs.within_bounds(Q)
+    np.testing.assert_array_equal(folded, unfolded)
+    assert 0 < folded.sum() < len(Q), "the sample should mix valid and invalid states"
+
+
+@settings(max_examples=8, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_single_state_checks_give_the_batch_verdicts(bundled, seed):
+    checker, s = bundled
+    cs = checker.cspace
+    rng = np.random.default_rng(seed)
+    Q = cs.sample(rng, 40)
+    Q[::7] += rng.normal(0, 1.0, Q[::7].shape)  # some outside the bounds
+    assert [checker.is_valid(q) for q in Q] == checker.are_valid(Q).tolist()
+
+
+def test_single_state_checks_give_the_batch_verdicts_with_held_links():
+    checker, s = _scenario("object_displacement", changed=True)
+    cs = checker.cspace
+    Q = cs.constrain(cs.sample(np.random.default_rng(4), 60))
+    assert [checker.is_valid(q) for q in Q] == checker.are_valid(Q).tolist()
+    assert checker._held_link.any()
+
+
+def test_tests_that_collide_most_often_are_ordered_first():
+    checker, _ = _scenario("object_displacement", changed=False)
+    checker.are_valid(checker.cspace.sample(np.random.default_rng(5), 3000))
+    hits = checker._hits[checker._order]
+    assert hits.sum() > 0
+    assert (np.diff(hits) <= 0).all(), "tests should be sorted by their collision counts, most first"
