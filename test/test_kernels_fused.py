@@ -151,3 +151,16 @@ def test_tests_that_collide_most_often_are_ordered_first():
     hits = checker._hits[checker._order]
     assert hits.sum() > 0
     assert (np.diff(hits) <= 0).all(), "tests should be sorted by their collision counts, most first"
+
+
+def test_single_state_checks_refuse_non_finite_and_wrongly_sized_configurations():
+    from mpv_planner.model.errors import ConfigurationError
+
+    checker, s = _scenario("pick_and_place", changed=False)
+    q = s.start.copy()
+    q[1] = np.nan
+    with pytest.raises(ConfigurationError, match="finite"):
+        checker.is_valid(q)
+    with pytest.raises(ConfigurationError, match="values"):
+        checker.is_valid(s.start[:-1])
+    assert checker.is_valid(s.start) == bool(checker.are_valid(s.start[None])[0])

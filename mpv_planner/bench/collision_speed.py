@@ -45,14 +45,50 @@ def _rate(fn, Q: np.ndarray, repeat: int = 3) -> float:
     return len(Q) / best
 
 
+def _single_us(chk, Q: np.ndarray) -> float:
+    """Microseconds per :meth:`~CollisionChecker.is_valid` call (one state at a time, as an
+    OMPL validity callback checks), best of three passes over ``Q``."""
+    best = float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for q in Q:
+            chk.is_valid(q)
+        best = min(best, time.perf_counter() - t0)
+    return best / len(Q) * 1e6
+
+
+def _kernel_us(chk, Q: np.ndarray) -> float:
+    """Microseconds per state of the fused compiled check alone
+    (:func:`~mpv_planner.kernels.check_serial` on the whole batch, one thread, no bounds,
+    no FCL): what a single-state call costs at best."""
+    from mpv_planner import kernels
+
+    chk._refresh_static()
+    Qr = np.ascontiguousarray(chk.cspace.to_robot(Q))
+    args = chk._fused()
+    status, hit_by = np.empty(len(Q), dtype=np.int8), np.empty(len(Q), dtype=np.int64)
+    best = float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        kernels.check_serial(Qr, *args, status, hit_by)
+        best = min(best, time.perf_counter() - t0)
+    return best / len(Q) * 1e6
+
+
 def collision_benchmark(
-    batch: int = 20000, seed: int = 0, scenarios: list[str] | None = None, threads: tuple[int, ...] = (1, 0)
+    batch: int = 20000,
+    seed: int = 0,
+    scenarios: list[str] | None = None,
+    threads: tuple[int, ...] = (1, 0),
+    single: int = 2000,
 ) -> list[dict]:
     """States/s of ``fk`` and ``are_valid`` for each scenario's robot in its world.
 
     ``are_valid`` runs on uniform samples of the C-space (the roadmap's workload) and on
     samples near the start-goal segment (denser contact), once per entry of
-    ``threads`` (1: one thread; 0: numba's thread count), best of three runs each.
+    ``threads`` (1: one thread; 0: numba's thread count), best of three runs each. On
+    one thread it also times single-state :meth:`is_valid` calls and the fused kernel
+    alone per state, on ``single`` of the uniform samples.
     """
     from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
     from mpv_planner.model.scenario import load_scenario
@@ -75,6 +111,9 @@ def collision_benchmark(
             valid_rate = _rate(chk.are_valid, Q)
             narrow = chk.stats.narrow / (3 * batch)
             near_rate = _rate(chk.are_valid, near)
+            one = min(single, batch)
+            single_us = _single_us(chk, Q[:one]) if t == 1 and one else None
+            kernel_us = _kernel_us(chk, Q[:one]) if t == 1 and one else None
             rows.append(
                 {
                     "scenario": sc.name,
@@ -89,6 +128,8 @@ def collision_benchmark(
                     "are_valid_states_per_s": valid_rate,
                     "are_valid_near_path_states_per_s": near_rate,
                     "fcl_calls_per_state": narrow,
+                    "is_valid_us_per_call": single_us,
+                    "kernel_us_per_state": kernel_us,
                     "valid_fraction": float(chk.are_valid(Q[:2000]).mean()),
                 }
             )
@@ -100,12 +141,16 @@ def print_collision(rows: list[dict]) -> None:
     print(
         f"{'scenario':<21}{'robot':<9}{'thr':>4}{'DOF':>4}{'prims':>6}{'self':>6}{'obst':>5}"
         f"{'fk [states/s]':>15}{'are_valid [st/s]':>18}{'near path':>12}{'FCL/state':>10}{'valid':>7}"
+        f"{'is_valid [us]':>14}{'kernel [us]':>12}"
     )
     for r in rows:
+        one = "" if r["is_valid_us_per_call"] is None else f"{r['is_valid_us_per_call']:>14.1f}"
+        kern = "" if r["kernel_us_per_state"] is None else f"{r['kernel_us_per_state']:>12.1f}"
         print(
             f"{r['scenario']:<21}{r['robot']:<9}{r['threads']:>4}{r['dof']:>4}{r['primitives']:>6}{r['self_pairs']:>6}"
             f"{r['obstacles']:>5}{r['fk_states_per_s']:>15,.0f}{r['are_valid_states_per_s']:>18,.0f}"
             f"{r['are_valid_near_path_states_per_s']:>12,.0f}{r['fcl_calls_per_state']:>10.2f}{r['valid_fraction']:>7.2f}"
+            f"{one}{kern}"
         )
 
 

@@ -44,7 +44,7 @@ from mpv_planner.collision.geometry import (
 )
 from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.collision.tables import robot_tables
-from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
+from mpv_planner.model.cspace import _BOUNDS_TOL, ConfigurationSpace, wrap_angle
 from mpv_planner.model.errors import ConfigurationError, MpvError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import World
@@ -206,6 +206,7 @@ class CollisionChecker:
         self._fused_args: tuple | None = None
         self._one_status = np.zeros(1, dtype=np.int8)
         self._one_hit = np.full(1, -1, dtype=np.int64)
+        self._one_q = np.zeros((1, robot.dof))  # the robot configuration of _valid_one
         self.set_world(world)
 
     @property
@@ -265,6 +266,7 @@ class CollisionChecker:
             return
         self._static_for = sig
         self._fused_args = None
+        self._one_q = np.array(self.cspace.reference, dtype=float).reshape(1, -1)
         self._lp_active[:] = True
         self._glink_world[:] = True
         free = set(self.cspace.free_joints)
@@ -479,10 +481,13 @@ class CollisionChecker:
         self._refresh_static()
         args = self._fused()
         Q_robot = np.ascontiguousarray(Q_robot)
+        chunks = 1
         if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
             chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
+        if chunks > 1:
             status, exact, hit_by = _parallel(kernels.check_batch, Q_robot, *args, chunks)
         else:
+            # one chunk: no parallel launch (whose idle workers also spin for a while)
             status = np.empty(B, dtype=np.int8)
             hit_by = np.empty(B, dtype=np.int64)
             exact = kernels.check_serial(Q_robot, *args, status, hit_by)
@@ -506,17 +511,29 @@ class CollisionChecker:
             self._narrow(world, pairs, Rw, Cw, colliding)
         return colliding
 
-    def _free_one(self, q_full: np.ndarray) -> bool:
-        """Collision verdict (True = free) of one full configuration that holds the locks:
-        one compiled call into preallocated outputs, FCL only if the kernel leaves the
-        state undecided."""
+    def _valid_one(self, q_full: np.ndarray) -> bool:
+        """Validity of one full configuration of the right size: one compiled call
+        (:func:`kernels.check_one`: finite, bounds, fused check) into preallocated
+        buffers, FCL only if the kernel leaves the state undecided.
+
+        Raises:
+            ConfigurationError: non-finite values.
+        """
         if not self.robot.primitives:
-            return True
+            return bool(self.cspace.within_bounds(self.cspace.check_full(q_full)))
         self._refresh_static()
         args = self._fused_args if self._fused_args is not None else self._fused()
-        Q_robot = self.cspace.to_robot(q_full)[None]
+        cs = self.cspace
         status, hit = self._one_status, self._one_hit
-        self.stats.exact += kernels.check_serial(Q_robot, *args, status, hit)
+        Q_robot = self._one_q
+        exact = kernels.check_one(
+            q_full, Q_robot, cs._robot_index, cs._lo, cs._hi, cs._wrap_mask, _BOUNDS_TOL, *args, status, hit
+        )
+        if exact < 0:
+            if exact == -1:
+                cs.check_full(q_full)  # raises, naming the values
+            return False
+        self.stats.exact += exact
         h = int(hit[0])
         if h >= 0:
             self._hits[h] += 1
@@ -555,9 +572,12 @@ class CollisionChecker:
         q = np.asarray(q, dtype=float)
         if q.ndim != 1:
             raise ConfigurationError(f"is_valid takes one configuration, got shape {q.shape}")
-        q = self.cspace.check_full(q)
+        if q.shape != (self.cspace.dim,):
+            self.cspace.check_full(q)  # raises, naming the sizes
+        if not q.flags.c_contiguous:
+            q = q.copy()  # one compiled specialisation, for contiguous vectors
         self.stats.states += 1
-        return bool(self.cspace.within_bounds(q)) and self._free_one(q)
+        return self._valid_one(q)
 
     def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
         """The states a motion check visits: endpoints included, at most ``resolution`` apart."""

@@ -23,7 +23,7 @@ from mpv_planner.kernels.codes import (
     SPHERE,
     UNDECIDED,
 )
-from mpv_planner.kernels.collide import broad_phase, check_batch, check_serial
+from mpv_planner.kernels.collide import broad_phase, check_batch, check_one, check_serial
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
 from mpv_planner.kernels.search import cheapest_motions, masked_dijkstra, within_bounds
 
@@ -40,6 +40,7 @@ __all__ = [
     "UNDECIDED",
     "broad_phase",
     "check_batch",
+    "check_one",
     "check_serial",
     "cheapest_motions",
     "fk_rp",
@@ -128,6 +129,18 @@ def warm_up() -> None:
     )
     check_batch(np.zeros((2, 1)), *fused, 2)
     check_serial(np.zeros((1, 1)), *fused, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
+    check_one(
+        np.zeros(1),
+        np.zeros((1, 1)),
+        np.zeros(1, dtype=i64),
+        np.zeros(1),
+        np.ones(1),
+        np.zeros(1, dtype=np.bool_),
+        f64(1e-9),
+        *fused,
+        np.zeros(1, dtype=np.int8),
+        np.zeros(1, dtype=i64),
+    )
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cheapest_motions(
         np.zeros(2),

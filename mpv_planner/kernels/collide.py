@@ -1076,3 +1076,131 @@ def check_serial(
         status,
         hit_by,
     )
+
+
+@njit(**_OPTS)
+def check_one(
+    q,
+    qr,
+    robot_index,
+    lo,
+    hi,
+    wrap,
+    tol,
+    parent,
+    child,
+    kind,
+    jR,
+    jp,
+    axis,
+    qidx,
+    qmul,
+    qoff,
+    n_links,
+    link,
+    oR,
+    op,
+    held_link,
+    held_RL,
+    held_pL,
+    held_Rw,
+    held_Cw,
+    prim_half,
+    prim_radius,
+    prim_shape,
+    hull_v,
+    hull_off,
+    glinks,
+    glink_c,
+    glink_r,
+    glink_box_c,
+    glink_box_h,
+    glink_prims,
+    glink_world,
+    obs_R,
+    obs_c,
+    obs_half,
+    obs_shape,
+    lp_ga,
+    lp_gb,
+    lp_active,
+    order,
+    margin,
+    sat_margin,
+    status,
+    hit_by,
+):
+    """One full configuration ``q`` (n,): finite, inside the bounds, then :func:`check_serial`.
+
+    The bounds are those of :func:`~mpv_planner.kernels.search.within_bounds` (``lo``,
+    ``hi`` widened by ``tol``, the ``wrap`` columns compared after wrapping to [-pi,
+    pi)). ``qr`` (1, dof) is the robot configuration buffer, its non-planning joints at
+    their reference values: ``q`` is written into its columns ``robot_index``.
+
+    Returns:
+        -1 for a non-finite value, -2 outside the bounds (``status``, ``hit_by`` not
+        written), else the number of exact box–box tests, with ``status[0]`` and
+        ``hit_by[0]`` written.
+    """
+    two_pi = 2.0 * np.pi
+    n = q.shape[0]
+    for i in range(n):
+        if not np.isfinite(q[i]):
+            return -1
+    for i in range(n):
+        x = q[i]
+        if wrap[i]:
+            x = (x + np.pi) % two_pi - np.pi
+        if not (x >= lo[i] - tol and x <= hi[i] + tol):
+            return -2
+    for i in range(n):
+        qr[0, robot_index[i]] = q[i]
+    hit_by[0] = -1
+    return _check_range(
+        0,
+        1,
+        np.ones(1, dtype=np.bool_),
+        qr,
+        parent,
+        child,
+        kind,
+        jR,
+        jp,
+        axis,
+        qidx,
+        qmul,
+        qoff,
+        n_links,
+        link,
+        oR,
+        op,
+        held_link,
+        held_RL,
+        held_pL,
+        held_Rw,
+        held_Cw,
+        prim_half,
+        prim_radius,
+        prim_shape,
+        hull_v,
+        hull_off,
+        glinks,
+        glink_c,
+        glink_r,
+        glink_box_c,
+        glink_box_h,
+        glink_prims,
+        glink_world,
+        obs_R,
+        obs_c,
+        obs_half,
+        obs_shape,
+        lp_ga,
+        lp_gb,
+        lp_active,
+        order,
+        margin,
+        sat_margin,
+        status,
+        hit_by,
+    )
