@@ -197,6 +197,7 @@ _KERNELS = (
     kernels.broad_phase,
     kernels.check_batch,
     kernels.check_serial,
+    kernels.check_one,
     kernels.masked_dijkstra,
     kernels.within_bounds,
     kernels.cheapest_motions,
