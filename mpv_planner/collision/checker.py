@@ -17,7 +17,7 @@ other pairs are tried on the separating axes of their true shapes, and FCL is ca
 only for the pairs that survive all of it. The broad phase never discards a colliding
 pair, so the verdicts are those of FCL (or the exact box test) on every pair.
 
-The module is longer than most (about 700 lines) because it is one class: state,
+The module is longer than most (about 850 lines) because it is one class: state,
 batch, motion and path checks and clearances all pose the same FCL objects and read
 the same tables, and splitting them would pass that state between modules. The robot's
 tables are in :mod:`.tables`, the obstacles in :mod:`.obstacles`, FCL geometry in

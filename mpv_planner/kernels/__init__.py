@@ -1,6 +1,7 @@
 """Compiled (numba) kernels: forward kinematics (:mod:`.kinematics`), the collision
-broad phase and the threaded batch check (:mod:`.collide`), and the repair search's
-graph and bounds kernels (:mod:`.search`).
+broad phase and the fused checks of a batch (threaded), of a small batch and of one
+state (:mod:`.collide`), and the repair search's graph and bounds kernels
+(:mod:`.search`).
 
 Compiled once per machine (``cache=True`` keeps the machine code next to the modules,
 or under ``NUMBA_CACHE_DIR``) and released from the GIL (``nogil=True``), so a ROS
