@@ -1,6 +1,7 @@
 """Compiled (numba) kernels: forward kinematics (:mod:`.kinematics`), the collision
-broad phase and the threaded batch check (:mod:`.collide`), and the repair search's
-graph and bounds kernels (:mod:`.search`).
+broad phase and the fused checks of a batch (threaded), of a small batch and of one
+state (:mod:`.collide`), and the repair search's graph and bounds kernels
+(:mod:`.search`).
 
 Compiled once per machine (``cache=True`` keeps the machine code next to the modules,
 or under ``NUMBA_CACHE_DIR``) and released from the GIL (``nogil=True``), so a ROS
@@ -24,9 +25,16 @@ from mpv_planner.kernels.codes import (
     SPHERE,
     UNDECIDED,
 )
-from mpv_planner.kernels.collide import broad_phase, check_batch
+from mpv_planner.kernels.collide import broad_phase, check_batch, check_one, check_serial
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
-from mpv_planner.kernels.search import cheapest_motions, masked_dijkstra, within_bounds
+from mpv_planner.kernels.search import (
+    cheapest_motions,
+    directed_hausdorff,
+    discrete_frechet,
+    masked_dijkstra,
+    polyline_nearest,
+    within_bounds,
+)
 
 __all__ = [
     "BOX",
@@ -42,9 +50,14 @@ __all__ = [
     "UNDECIDED",
     "broad_phase",
     "check_batch",
+    "check_one",
+    "check_serial",
     "cheapest_motions",
+    "directed_hausdorff",
+    "discrete_frechet",
     "fk_rp",
     "masked_dijkstra",
+    "polyline_nearest",
     "primitive_poses",
     "warm_up",
     "within_bounds",
@@ -101,12 +114,12 @@ def warm_up() -> None:
         np.zeros(0, dtype=i64),
         np.zeros(0, dtype=i64),
         np.zeros(0, dtype=np.bool_),
+        np.arange(1, dtype=i64),
         f64(1e-9),
         f64(1e-6),
     )
     broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), *tables)
-    check_batch(
-        np.zeros((2, 1)),
+    fused = (
         one,
         one + 1,
         np.ones(1, dtype=i64),
@@ -120,8 +133,26 @@ def warm_up() -> None:
         one + 1,
         np.eye(3)[None].copy(),
         np.zeros((1, 3)),
+        np.zeros(2, dtype=np.bool_),
+        np.tile(np.eye(3), (2, 1, 1)),
+        np.zeros((2, 3)),
+        np.eye(3)[None].copy(),
+        np.zeros((1, 3)),
         *tables,
-        2,
+    )
+    check_batch(np.zeros((2, 1)), *fused, 2)
+    check_serial(np.zeros((1, 1)), *fused, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
+    check_one(
+        np.zeros(1),
+        np.zeros((1, 1)),
+        np.zeros(1, dtype=i64),
+        np.zeros(1),
+        np.ones(1),
+        np.zeros(1, dtype=np.bool_),
+        f64(1e-9),
+        *fused,
+        np.zeros(1, dtype=np.int8),
+        np.zeros(1, dtype=i64),
     )
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cheapest_motions(
@@ -148,4 +179,9 @@ def warm_up() -> None:
         np.zeros(2),
         f64(0.0),
     )
+    wrap = np.zeros(1, dtype=np.bool_)
+    line = np.zeros((2, 1))
+    polyline_nearest(Q, line, wrap)
+    directed_hausdorff(Q, line, wrap)
+    discrete_frechet(Q, line, wrap)
     _WARM = True
