@@ -111,25 +111,6 @@ def _random_shape(rng: np.random.Generator, code: int):
     return np.array([r, r, hl]), fcl.Cylinder(r, 2 * hl)
 
 
-@settings(max_examples=600, deadline=None)
-@given(
-    seed=st.integers(0, 2**32 - 1),
-    sa=st.sampled_from(list(_SHAPES)),
-    sb=st.sampled_from(list(_SHAPES)),
-    spread=st.floats(0.0, 1.0),
-)
-def test_a_separating_axis_is_found_only_for_shapes_fcl_finds_disjoint(seed, sa, sb, spread):
-    rng = np.random.default_rng(seed)
-    Ra, Rb = _rotation(rng), _rotation(rng)
-    ha, ga = _random_shape(rng, sa)
-    hb, gb = _random_shape(rng, sb)
-    ca, cb = np.zeros(3), rng.normal(0, spread, 3)
-    a = fcl.CollisionObject(ga, fcl.Transform(Ra, ca))
-    b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
-    if collide._separating_axis_found(sa, Ra, ca, ha, 0, 0, sb, Rb, cb, hb, 0, 0, _NO_HULL, 1e-6):
-        assert fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0
-
-
 _NO_HULL = np.zeros((0, 3))
 
 
@@ -151,44 +132,19 @@ def _random_mesh(rng: np.random.Generator):
 
 
 @settings(max_examples=300, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), sb=st.sampled_from([*_SHAPES, kernels.MESH]), spread=st.floats(0.0, 0.8))
-def test_hull_separation_and_vertices_inside_agree_with_fcl_for_mesh_pieces(seed, sb, spread):
+@given(seed=st.integers(0, 2**32 - 1), sb=st.sampled_from(list(_SHAPES)), spread=st.floats(0.0, 0.8))
+def test_a_hull_vertex_inside_a_shape_is_a_collision_fcl_finds_too(seed, sb, spread):
     rng = np.random.default_rng(seed)
     Ra, Rb = _rotation(rng), _rotation(rng)
     ha, va, ga = _random_mesh(rng)
-    if sb == kernels.MESH:
-        hb, vb, gb = _random_mesh(rng)
-    else:
-        (hb, gb), vb = _random_shape(rng, sb), _NO_HULL
-    hv = np.ascontiguousarray(np.vstack([va, vb]))
+    hb, gb = _random_shape(rng, sb)
+    hv = np.ascontiguousarray(va)
     ca, cb = np.zeros(3), rng.normal(0, spread, 3)
     a = fcl.CollisionObject(ga, fcl.Transform(Ra, ca))
     b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
     hit = fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
-    na, nb = len(va), len(va) + len(vb)
-    if collide._separating_axis_found(kernels.MESH, Ra, ca, ha, 0, na, sb, Rb, cb, hb, na, nb, hv, 1e-6):
-        assert not hit
-    if sb != kernels.MESH and collide._vertex_inside(hv, 0, na, Ra, ca, sb, Rb, cb, hb, 1e-6):
+    if collide._vertex_inside(hv, 0, len(va), Ra, ca, sb, Rb, cb, hb, 1e-6):
         assert hit
-
-
-def test_separating_axes_decide_most_disjoint_cylinder_pairs_without_fcl():
-    # the filter is only worth its cost if it spares FCL most disjoint near misses
-    rng = np.random.default_rng(6)
-    decided = disjoint = 0
-    for _ in range(400):
-        Ra, Rb = _rotation(rng), _rotation(rng)
-        ha, ga = _random_shape(rng, kernels.CYLINDER)
-        hb, gb = _random_shape(rng, kernels.CYLINDER)
-        cb = rng.normal(0, 0.4, 3)
-        a = fcl.CollisionObject(ga, fcl.Transform(Ra, np.zeros(3)))
-        b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
-        if fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) == 0:
-            disjoint += 1
-            decided += collide._separating_axis_found(
-                kernels.CYLINDER, Ra, np.zeros(3), ha, 0, 0, kernels.CYLINDER, Rb, cb, hb, 0, 0, _NO_HULL, 1e-6
-            )
-    assert disjoint > 100 and decided / disjoint > 0.8
 
 
 _KERNELS = (

@@ -101,119 +101,6 @@ def _sphere_reaches_box(c, r, Rb, cb, hb):
 
 
 @njit(**_OPTS)
-def _support_radius(shape, R, h, hv, lo, hi, nx, ny, nz):
-    """Half-width of a shape's projection on the unit direction n (its support value).
-
-    Exact for the three shapes: a box projects to sum_i h_i |n . R_i|; a cylinder of
-    radius r and half length l about axis a to r sqrt(1 - (n . a)^2) + l |n . a|; a
-    sphere to r. A mesh piece projects within max_v |n . v| over the vertices
-    ``hv[lo:hi]`` of its convex hull (in its frame, about its centre): the half-width
-    of the symmetric slab that holds the hull, so a separation found with it is one
-    of the hull, hence of the triangles. Without hull vertices (``lo == hi``) a mesh
-    piece is its bounding box.
-    """
-    if shape == SPHERE:
-        return h[0]
-    if shape == CYLINDER:
-        c = abs(R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
-        return h[0] * np.sqrt(max(0.0, 1.0 - c * c)) + h[2] * c
-    if shape == MESH and hi > lo:
-        lx = R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz
-        ly = R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz
-        lz = R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz
-        best = 0.0
-        for v in range(lo, hi):
-            x = abs(lx * hv[v, 0] + ly * hv[v, 1] + lz * hv[v, 2])
-            if x > best:
-                best = x
-        return best
-    return (
-        h[0] * abs(R[0, 0] * nx + R[1, 0] * ny + R[2, 0] * nz)
-        + h[1] * abs(R[0, 1] * nx + R[1, 1] * ny + R[2, 1] * nz)
-        + h[2] * abs(R[0, 2] * nx + R[1, 2] * ny + R[2, 2] * nz)
-    )
-
-
-@njit(**_OPTS)
-def _separated_on(sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, nx, ny, nz, margin):
-    """Whether the direction n (any length) separates shape a from shape b (centre b -
-    centre a = d) by more than ``margin``."""
-    nn = nx * nx + ny * ny + nz * nz
-    if nn < 1e-18:
-        return False
-    inv = 1.0 / np.sqrt(nn)
-    nx *= inv
-    ny *= inv
-    nz *= inv
-    return (
-        abs(dx * nx + dy * ny + dz * nz)
-        > _support_radius(sa, Ra, ha, hv, alo, ahi, nx, ny, nz)
-        + _support_radius(sb, Rb, hb, hv, blo, bhi, nx, ny, nz)
-        + margin
-    )
-
-
-@njit(**_OPTS)
-def _separating_axis_found(sa, Ra, ca, ha, alo, ahi, sb, Rb, cb, hb, blo, bhi, hv, margin):
-    """A conservative disjointness proof for two convex shapes of any kind.
-
-    Tries the candidate axes a separating plane of boxes, cylinders, spheres and
-    convex hulls usually has: the centre line, each shape's axes, their pairwise cross
-    products, and the centre line made perpendicular to each cylinder's axis. True
-    means disjoint (a plane separates them); False means undecided (FCL decides).
-    ``alo:ahi`` and ``blo:bhi`` index the hull vertices ``hv`` of mesh pieces.
-    """
-    dx = cb[0] - ca[0]
-    dy = cb[1] - ca[1]
-    dz = cb[2] - ca[2]
-    if _separated_on(sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, dx, dy, dz, margin):
-        return True
-    for i in range(3):
-        if _separated_on(
-            sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, Ra[0, i], Ra[1, i], Ra[2, i], margin
-        ):
-            return True
-        if _separated_on(
-            sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, Rb[0, i], Rb[1, i], Rb[2, i], margin
-        ):
-            return True
-    for i in range(3):
-        for j in range(3):
-            nx = Ra[1, i] * Rb[2, j] - Ra[2, i] * Rb[1, j]
-            ny = Ra[2, i] * Rb[0, j] - Ra[0, i] * Rb[2, j]
-            nz = Ra[0, i] * Rb[1, j] - Ra[1, i] * Rb[0, j]
-            if _separated_on(sa, Ra, ha, alo, ahi, sb, Rb, hb, blo, bhi, hv, dx, dy, dz, nx, ny, nz, margin):
-                return True
-    for side in range(2):
-        if (sa if side == 0 else sb) != CYLINDER:
-            continue
-        R = Ra if side == 0 else Rb
-        t = dx * R[0, 2] + dy * R[1, 2] + dz * R[2, 2]
-        if _separated_on(
-            sa,
-            Ra,
-            ha,
-            alo,
-            ahi,
-            sb,
-            Rb,
-            hb,
-            blo,
-            bhi,
-            hv,
-            dx,
-            dy,
-            dz,
-            dx - t * R[0, 2],
-            dy - t * R[1, 2],
-            dz - t * R[2, 2],
-            margin,
-        ):
-            return True
-    return False
-
-
-@njit(**_OPTS)
 def _vertex_inside(hv, lo, hi, R, c, shape, Ro, co, ho, margin):
     """Whether a hull vertex of a mesh piece (pose R, c) lies deeper than ``margin``
     inside an obstacle: then the triangles at that vertex cross the obstacle, an exact
@@ -652,9 +539,10 @@ def broad_phase(
     the pairs of the primitives that reach it: spheres, sphere against box, boxes).
     Every primitive pair of a checked link pair is a checked pair (the allowed set is
     per link pair). A pair of two boxes is decided exactly by the separating-axis test
-    without margin; any other surviving pair is tried on the separating axes of its
-    true shapes (:func:`_separating_axis_found`) and returned for FCL when none
-    separates. A state stops at its first exact collision.
+    without margin; any other surviving pair by GJK
+    (:func:`~mpv_planner.kernels.gjk.pair_verdict`), and returned for FCL when GJK
+    leaves it undecided; a mesh piece (``MESH``) whose hull overlaps is first tested
+    for a hull vertex inside the obstacle. A state stops at its first exact collision.
 
     Returns:
         ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
