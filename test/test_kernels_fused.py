@@ -164,3 +164,40 @@ def test_single_state_checks_refuse_non_finite_and_wrongly_sized_configurations(
     with pytest.raises(ConfigurationError, match="values"):
         checker.is_valid(s.start[:-1])
     assert checker.is_valid(s.start) == bool(checker.are_valid(s.start[None])[0])
+
+
+def test_single_state_checks_follow_changes_of_the_cspace_and_the_world():
+    """check_one reads copies of the tables (packed once per change): each change of
+    locks, ranges or obstacles, and each re-sorted test order, must reach it."""
+    from mpv_planner.model.world import Obstacle
+
+    checker, s = _scenario("pick_and_place", changed=False)
+    cs = checker.cspace
+    rng = np.random.default_rng(11)
+    Q = cs.sample(rng, 300)  # more than one re-sort of the test order
+    assert [checker.is_valid(q) for q in Q] == checker.are_valid(Q).tolist()
+    joint = cs.joint_names[1]
+    cs.lock(joint, float(s.start[1]))
+    Ql = cs.constrain(cs.sample(rng, 60))
+    assert [checker.is_valid(q) for q in Ql] == checker.are_valid(Ql).tolist()
+    assert not checker.is_valid(Q[0] + (cs.upper - cs.lower))  # outside the new bounds
+    cs.clear(joint)
+    lo, hi = cs.lower[2], cs.upper[2]
+    cs.limit(cs.joint_names[2], lo, (lo + hi) / 2)
+    assert [checker.is_valid(q) for q in Q] == checker.are_valid(Q).tolist()
+    before = [checker.is_valid(q) for q in Q]
+    world = checker.world
+    world.add(Obstacle(name="slab", shape="box", size=(3.0, 3.0, 0.05), xyz=(0.0, 0.0, 0.4)))
+    checker.set_world(world, changed=["slab"])
+    after = [checker.is_valid(q) for q in Q]
+    assert after == checker.are_valid(Q).tolist()
+    assert after != before, "the slab should make some states invalid"
+
+
+def test_packing_names_an_argument_of_the_wrong_shape():
+    values = [np.zeros(1, dtype=np.int64)] * len(kernels.ONE_SLOTS)
+    with pytest.raises(ValueError, match=f"takes {len(kernels.ONE_SLOTS)} values"):
+        kernels.pack_one(values[:-1])
+    values = [np.zeros((2, 2))] + values[1:]
+    with pytest.raises(ValueError, match="robot_index has 2 dimensions, 1 expected"):
+        kernels.pack_one(values)

@@ -225,6 +225,7 @@ class CollisionChecker:
         self._held_Rw = np.tile(np.eye(3), (P, 1, 1))
         self._held_Cw = np.zeros((P, 3))
         self._fused_args: tuple | None = None
+        self._packed: tuple | None = None  # check_one's buffers, rebuilt with _fused_args
         self._one_status = np.zeros(1, dtype=np.int8)
         self._one_hit = np.full(1, -1, dtype=np.int64)
         self._one_q = np.zeros((1, robot.dof))  # the robot configuration of _valid_one
@@ -270,6 +271,7 @@ class CollisionChecker:
         self._obs_is_sph = self._obs_shape == kernels.SPHERE
         self._obs_round = self._obs_is_cyl | self._obs_is_sph
         self._fused_args = None
+        self._packed = None
 
     def _refresh_static(self) -> None:
         """Skip the checks whose verdict is the same for every configuration.
@@ -287,6 +289,7 @@ class CollisionChecker:
             return
         self._static_for = sig
         self._fused_args = None
+        self._packed = None
         self._one_q = np.array(self.cspace.reference, dtype=float).reshape(1, -1)
         self._lp_active[:] = True
         self._glink_world[:] = True
@@ -340,6 +343,7 @@ class CollisionChecker:
         if self._unsorted >= _RESORT:
             self._unsorted = 0
             self._order[:] = np.argsort(-self._hits, kind="stable")
+            self._packed = None  # check_one reads a copy of the order
 
     def _fused(self) -> tuple:
         """The arguments of :func:`kernels.check_batch` after the batch (and before the
@@ -543,16 +547,20 @@ class CollisionChecker:
         if not self.robot.primitives:
             return bool(self.cspace.within_bounds(self.cspace.check_full(q_full)))
         self._refresh_static()
-        args = self._fused_args if self._fused_args is not None else self._fused()
-        cs = self.cspace
+        packed = self._packed
+        if packed is None:
+            cs = self.cspace
+            L, P = len(self.robot.link_names), len(self.robot.primitives)
+            packed = self._packed = (
+                *kernels.pack_one((cs._robot_index, cs._lo, cs._hi, cs._wrap_mask, _BOUNDS_TOL, *self._fused())),
+                *kernels.one_buffers(L, P, len(self._glinks), self._glink_prims.shape[1]),
+            )
         status, hit = self._one_status, self._one_hit
         Q_robot = self._one_q
-        exact = kernels.check_one(
-            q_full, Q_robot, cs._robot_index, cs._lo, cs._hi, cs._wrap_mask, _BOUNDS_TOL, *args, status, hit
-        )
+        exact = kernels.check_one(q_full, Q_robot, *packed, status, hit)
         if exact < 0:
             if exact == -1:
-                cs.check_full(q_full)  # raises, naming the values
+                self.cspace.check_full(q_full)  # raises, naming the values
             return False
         self.stats.exact += exact
         h = int(hit[0])

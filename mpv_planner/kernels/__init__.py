@@ -25,7 +25,15 @@ from mpv_planner.kernels.codes import (
     SPHERE,
     UNDECIDED,
 )
-from mpv_planner.kernels.collide import broad_phase, check_batch, check_one, check_serial
+from mpv_planner.kernels.collide import (
+    ONE_SLOTS,
+    broad_phase,
+    check_batch,
+    check_one,
+    check_serial,
+    one_buffers,
+    pack_one,
+)
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
 from mpv_planner.kernels.search import (
     cheapest_motions,
@@ -44,6 +52,7 @@ __all__ = [
     "FREE",
     "HULL",
     "MESH",
+    "ONE_SLOTS",
     "PRISMATIC",
     "REVOLUTE",
     "SPHERE",
@@ -57,6 +66,8 @@ __all__ = [
     "discrete_frechet",
     "fk_rp",
     "masked_dijkstra",
+    "one_buffers",
+    "pack_one",
     "polyline_nearest",
     "primitive_poses",
     "warm_up",
@@ -145,12 +156,8 @@ def warm_up() -> None:
     check_one(
         np.zeros(1),
         np.zeros((1, 1)),
-        np.zeros(1, dtype=i64),
-        np.zeros(1),
-        np.ones(1),
-        np.zeros(1, dtype=np.bool_),
-        f64(1e-9),
-        *fused,
+        *pack_one((np.zeros(1, dtype=i64), np.zeros(1), np.ones(1), np.zeros(1, dtype=np.bool_), 1e-9, *fused)),
+        *one_buffers(2, 1, 1, 1),
         np.zeros(1, dtype=np.int8),
         np.zeros(1, dtype=i64),
     )

@@ -29,7 +29,7 @@ inlines are one kernel, kept in one file because numba's on-disk cache of a kern
 invalidated by changes to its own file only, not to functions it calls from other
 files; and the formatter writes each of the kernels' fifty-odd table arguments on a
 line of its own. :func:`check_one` is the single-state entry (bounds and check in one
-call).
+call, its tables packed into four buffers by :func:`pack_one`).
 """
 
 from __future__ import annotations
@@ -124,6 +124,9 @@ def _vertex_inside(hv, lo, hi, R, c, shape, Ro, co, ho, margin):
     return False
 
 
+_ONE = np.ones(1, dtype=np.bool_)
+"""The ``todo`` of a single state (a global: numba freezes it into the machine code)."""
+
 _READY = 1 << 62
 """Stamp of a primitive pose that is valid for every state (a held link's, or one the
 caller computed): the lazy poses of :func:`_broad_range` are recomputed when their stamp
@@ -204,6 +207,8 @@ def _broad_range(
     collect,
     status,
     hit_by,
+    work,
+    iwork,
 ):
     """The broad phase of states ``lo .. hi - 1`` with ``todo`` set (see :func:`broad_phase`).
 
@@ -235,16 +240,18 @@ def _broad_range(
     W = glink_prims.shape[1]
     T = order.shape[0]
     exact = 0
-    Cl = np.empty((G, 3))
-    sR = np.empty((3, 3))
-    sA = np.empty((3, 3))
-    st = np.empty(3)
-    A = np.empty((3, 3))
-    Rot = np.empty((3, 3))
-    near_a = np.empty(W, dtype=np.int64)
-    near_b = np.empty(W, dtype=np.int64)
-    ca = np.empty(3)
-    cb = np.empty(3)
+    # scratch, from the caller's buffers (allocating it per call would cost a small
+    # robot's whole check)
+    Cl = work[: 3 * G].reshape((G, 3))
+    sR = work[3 * G : 3 * G + 9].reshape((3, 3))
+    sA = work[3 * G + 9 : 3 * G + 18].reshape((3, 3))
+    A = work[3 * G + 18 : 3 * G + 27].reshape((3, 3))
+    Rot = work[3 * G + 27 : 3 * G + 36].reshape((3, 3))
+    st = work[3 * G + 36 : 3 * G + 39]
+    ca = work[3 * G + 39 : 3 * G + 42]
+    cb = work[3 * G + 42 : 3 * G + 45]
+    near_a = iwork[:W]
+    near_b = iwork[W : 2 * W]
     stamp = 0
     for s in range(lo, hi):
         if not todo[s]:
@@ -615,6 +622,8 @@ def broad_phase(
         True,
         status,
         hit_by,
+        np.empty(3 * glinks.shape[0] + 45),
+        np.empty(2 * glink_prims.shape[1], dtype=np.int64),
     )
     colliding = status == COLLIDING
     world_arr = np.empty((len(world), 3), dtype=np.int64)
@@ -624,6 +633,25 @@ def broad_phase(
     for i in range(len(pairs)):
         pair_arr[i, 0], pair_arr[i, 1], pair_arr[i, 2] = pairs[i]
     return colliding, world_arr, pair_arr, exact
+
+
+@njit(inline="always", **_OPTS)
+def _hold(n_links, link, held_link, held_RL, held_pL, held_Rw, held_Cw, RL, pL, Rw, Cw, cready, rready):
+    """Copy the held links' poses (and their primitives') into one state's buffers, and
+    mark every other primitive's pose as not computed."""
+    for li in range(n_links):
+        if held_link[li]:
+            RL[0, li] = held_RL[li]
+            pL[0, li] = held_pL[li]
+    for m in range(link.shape[0]):
+        if held_link[link[m]]:
+            Rw[0, m] = held_Rw[m]
+            Cw[0, m] = held_Cw[m]
+            cready[m] = _READY
+            rready[m] = _READY
+        else:
+            cready[m] = 0
+            rready[m] = 0
 
 
 @njit(**_OPTS)
@@ -685,16 +713,7 @@ def _check_range(
     Cw = np.empty((1, P, 3))
     cready = np.zeros(P, dtype=np.int64)
     rready = np.zeros(P, dtype=np.int64)
-    for li in range(n_links):
-        if held_link[li]:
-            RL[0, li] = held_RL[li]
-            pL[0, li] = held_pL[li]
-    for m in range(P):
-        if held_link[link[m]]:
-            Rw[0, m] = held_Rw[m]
-            Cw[0, m] = held_Cw[m]
-            cready[m] = _READY
-            rready[m] = _READY
+    _hold(n_links, link, held_link, held_RL, held_pL, held_Rw, held_Cw, RL, pL, Rw, Cw, cready, rready)
     world = List.empty_list(_TRIPLE)
     pairs = List.empty_list(_TRIPLE)
     return _broad_range(
@@ -749,6 +768,8 @@ def _check_range(
         False,
         status,
         hit_by,
+        np.empty(3 * glinks.shape[0] + 45),
+        np.empty(2 * glink_prims.shape[1], dtype=np.int64),
     )
 
 
@@ -985,70 +1006,145 @@ def check_serial(
     )
 
 
+ONE_SLOTS = (
+    "i1 robot_index",
+    "f1 lo",
+    "f1 hi",
+    "b1 wrap",
+    "f0 tol",
+    "i1 parent",
+    "i1 child",
+    "i1 kind",
+    "f3 jR",
+    "f2 jp",
+    "f2 axis",
+    "i1 qidx",
+    "f1 qmul",
+    "f1 qoff",
+    "i0 n_links",
+    "i1 link",
+    "f3 oR",
+    "f2 op",
+    "b1 held_link",
+    "f3 held_RL",
+    "f2 held_pL",
+    "f3 held_Rw",
+    "f2 held_Cw",
+    "f2 prim_half",
+    "f1 prim_radius",
+    "i1 prim_shape",
+    "f2 hull_v",
+    "i1 hull_off",
+    "i1 glinks",
+    "f2 glink_c",
+    "f1 glink_r",
+    "f2 glink_box_c",
+    "f2 glink_box_h",
+    "i2 glink_prims",
+    "b1 glink_world",
+    "f3 obs_R",
+    "f2 obs_c",
+    "f2 obs_half",
+    "i1 obs_shape",
+    "i1 lp_ga",
+    "i1 lp_gb",
+    "b1 lp_active",
+    "i1 order",
+    "f0 margin",
+    "f0 sat_margin",
+)
+"""The arguments :func:`check_one` reads from its packed buffers, in order: buffer
+(``f`` float64, ``i`` int64, ``b`` bool) and number of dimensions (0 for a scalar),
+then the name, as :func:`check_serial` takes them (with the bounds first)."""
+
+
+def pack_one(values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The packed buffers of :func:`check_one` from the values of :data:`ONE_SLOTS`.
+
+    A compiled call unboxes each array argument (a few hundred nanoseconds each): one
+    state's check through fifty arguments costs several times what the check of a
+    small robot does, so the single-state entry takes four buffers and a table of
+    where each argument lies in them.
+
+    Returns:
+        ``(fbuf, ibuf, bbuf, meta)``: float64, int64 and bool buffers, and (K, 4) int64
+        rows (offset, shape...) per slot.
+    """
+    if len(values) != len(ONE_SLOTS):
+        raise ValueError(f"pack_one takes {len(ONE_SLOTS)} values, got {len(values)}")
+    parts: dict[str, list[np.ndarray]] = {"f": [], "i": [], "b": []}
+    size = {"f": 0, "i": 0, "b": 0}
+    dtype = {"f": np.float64, "i": np.int64, "b": np.bool_}
+    meta = np.zeros((len(ONE_SLOTS), 4), dtype=np.int64)
+    for k, (slot, v) in enumerate(zip(ONE_SLOTS, values)):
+        kind, ndim = slot[0], int(slot[1])
+        a = np.asarray(v, dtype=dtype[kind])
+        if a.ndim != ndim:
+            raise ValueError(f"{slot.split()[1]} has {a.ndim} dimensions, {ndim} expected")
+        meta[k, 0] = size[kind]
+        meta[k, 1 : 1 + ndim] = a.shape
+        flat = a.reshape(-1)
+        parts[kind].append(flat)
+        size[kind] += flat.size
+    bufs = [np.ascontiguousarray(np.concatenate(parts[c])) if parts[c] else np.zeros(0, dtype=dtype[c]) for c in "fib"]
+    return bufs[0], bufs[1], bufs[2], meta
+
+
+def one_buffers(n_links: int, n_prims: int, n_glinks: int, width: int) -> tuple:
+    """The work buffers of :func:`check_one`: ``(work, iwork)``."""
+    return (
+        np.zeros(12 * (n_links + n_prims) + 3 * n_glinks + 45),
+        np.zeros(2 * n_prims + 2 * width, dtype=np.int64),
+    )
+
+
+@njit(inline="always", **_OPTS)
+def _s(buf, meta, k):
+    return buf[meta[k, 0]]
+
+
+@njit(inline="always", **_OPTS)
+def _v1(buf, meta, k):
+    o = meta[k, 0]
+    return buf[o : o + meta[k, 1]]
+
+
+@njit(inline="always", **_OPTS)
+def _v2(buf, meta, k):
+    o = meta[k, 0]
+    return buf[o : o + meta[k, 1] * meta[k, 2]].reshape((meta[k, 1], meta[k, 2]))
+
+
+@njit(inline="always", **_OPTS)
+def _v3(buf, meta, k):
+    o = meta[k, 0]
+    return buf[o : o + meta[k, 1] * meta[k, 2] * meta[k, 3]].reshape((meta[k, 1], meta[k, 2], meta[k, 3]))
+
+
 @njit(**_OPTS)
-def check_one(
-    q,
-    qr,
-    robot_index,
-    lo,
-    hi,
-    wrap,
-    tol,
-    parent,
-    child,
-    kind,
-    jR,
-    jp,
-    axis,
-    qidx,
-    qmul,
-    qoff,
-    n_links,
-    link,
-    oR,
-    op,
-    held_link,
-    held_RL,
-    held_pL,
-    held_Rw,
-    held_Cw,
-    prim_half,
-    prim_radius,
-    prim_shape,
-    hull_v,
-    hull_off,
-    glinks,
-    glink_c,
-    glink_r,
-    glink_box_c,
-    glink_box_h,
-    glink_prims,
-    glink_world,
-    obs_R,
-    obs_c,
-    obs_half,
-    obs_shape,
-    lp_ga,
-    lp_gb,
-    lp_active,
-    order,
-    margin,
-    sat_margin,
-    status,
-    hit_by,
-):
+def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
     """One full configuration ``q`` (n,): finite, inside the bounds, then :func:`check_serial`.
 
-    The bounds are those of :func:`~mpv_planner.kernels.search.within_bounds` (``lo``,
-    ``hi`` widened by ``tol``, the ``wrap`` columns compared after wrapping to [-pi,
-    pi)). ``qr`` (1, dof) is the robot configuration buffer, its non-planning joints at
-    their reference values: ``q`` is written into its columns ``robot_index``.
+    The tables come packed (:func:`pack_one`, slots :data:`ONE_SLOTS`): the bounds are
+    those of :func:`~mpv_planner.kernels.search.within_bounds` (``lo``, ``hi`` widened
+    by ``tol``, the ``wrap`` columns compared after wrapping to [-pi, pi)). ``qr`` (1,
+    dof) is the robot configuration buffer, its non-planning joints at their reference
+    values: ``q`` is written into its columns ``robot_index``. ``work`` (at least
+    ``12 (L + P) + 3 G + 45`` floats, L links, P primitives, G geometry links, zeros at
+    first) and ``iwork`` (``2 P + 2 W`` int64, W the most primitives of a link) are the
+    state's buffers, kept by the caller between calls so that a call allocates nothing
+    of the robot's size (:func:`one_buffers`).
 
     Returns:
         -1 for a non-finite value, -2 outside the bounds (``status``, ``hit_by`` not
-        written), else the number of exact box–box tests, with ``status[0]`` and
+        written), else the number of exact box-box tests, with ``status[0]`` and
         ``hit_by[0]`` written.
     """
+    robot_index = _v1(ib, meta, 0)
+    lo = _v1(fb, meta, 1)
+    hi = _v1(fb, meta, 2)
+    wrap = _v1(bb, meta, 3)
+    tol = _s(fb, meta, 4)
     two_pi = 2.0 * np.pi
     n = q.shape[0]
     for i in range(n):
@@ -1063,51 +1159,83 @@ def check_one(
     for i in range(n):
         qr[0, robot_index[i]] = q[i]
     hit_by[0] = -1
-    return _check_range(
-        0,
-        1,
-        np.ones(1, dtype=np.bool_),
-        qr,
-        parent,
-        child,
-        kind,
-        jR,
-        jp,
-        axis,
-        qidx,
-        qmul,
-        qoff,
+    n_links = _s(ib, meta, 14)
+    link = _v1(ib, meta, 15)
+    P = link.shape[0]
+    held_link = _v1(bb, meta, 18)
+    RL = work[: 9 * n_links].reshape((1, n_links, 3, 3))
+    pL = work[9 * n_links : 12 * n_links].reshape((1, n_links, 3))
+    Rw = work[12 * n_links : 12 * n_links + 9 * P].reshape((1, P, 3, 3))
+    Cw = work[12 * n_links + 9 * P : 12 * n_links + 12 * P].reshape((1, P, 3))
+    cready = iwork[:P]
+    rready = iwork[P : 2 * P]
+    _hold(
         n_links,
         link,
-        oR,
-        op,
         held_link,
-        held_RL,
-        held_pL,
-        held_Rw,
-        held_Cw,
-        prim_half,
-        prim_radius,
-        prim_shape,
-        hull_v,
-        hull_off,
-        glinks,
-        glink_c,
-        glink_r,
-        glink_box_c,
-        glink_box_h,
-        glink_prims,
-        glink_world,
-        obs_R,
-        obs_c,
-        obs_half,
-        obs_shape,
-        lp_ga,
-        lp_gb,
-        lp_active,
-        order,
-        margin,
-        sat_margin,
+        _v3(fb, meta, 19),
+        _v2(fb, meta, 20),
+        _v3(fb, meta, 21),
+        _v2(fb, meta, 22),
+        RL,
+        pL,
+        Rw,
+        Cw,
+        cready,
+        rready,
+    )
+    return _broad_range(
+        0,
+        1,
+        _ONE,
+        qr,
+        _v1(ib, meta, 5),
+        _v1(ib, meta, 6),
+        _v1(ib, meta, 7),
+        _v3(fb, meta, 8),
+        _v2(fb, meta, 9),
+        _v2(fb, meta, 10),
+        _v1(ib, meta, 11),
+        _v1(fb, meta, 12),
+        _v1(fb, meta, 13),
+        held_link,
+        True,
+        RL,
+        pL,
+        Rw,
+        Cw,
+        cready,
+        rready,
+        link,
+        _v3(fb, meta, 16),
+        _v2(fb, meta, 17),
+        _v2(fb, meta, 23),
+        _v1(fb, meta, 24),
+        _v1(ib, meta, 25),
+        _v2(fb, meta, 26),
+        _v1(ib, meta, 27),
+        _v1(ib, meta, 28),
+        _v2(fb, meta, 29),
+        _v1(fb, meta, 30),
+        _v2(fb, meta, 31),
+        _v2(fb, meta, 32),
+        _v2(ib, meta, 33),
+        _v1(bb, meta, 34),
+        _v3(fb, meta, 35),
+        _v2(fb, meta, 36),
+        _v2(fb, meta, 37),
+        _v1(ib, meta, 38),
+        _v1(ib, meta, 39),
+        _v1(ib, meta, 40),
+        _v1(bb, meta, 41),
+        _v1(ib, meta, 42),
+        _s(fb, meta, 43),
+        _s(fb, meta, 44),
+        List.empty_list(_TRIPLE),  # unused without collect (passing lists in costs more)
+        List.empty_list(_TRIPLE),
+        False,
         status,
         hit_by,
+        work[12 * n_links + 12 * P :],
+        iwork[2 * P :],
     )
