@@ -195,9 +195,11 @@ def test_single_state_checks_follow_changes_of_the_cspace_and_the_world():
 
 
 def test_packing_names_an_argument_of_the_wrong_shape():
+    from mpv_planner.model.errors import MpvError
+
     values = [np.zeros(1, dtype=np.int64)] * len(kernels.ONE_SLOTS)
-    with pytest.raises(ValueError, match=f"takes {len(kernels.ONE_SLOTS)} values"):
+    with pytest.raises(MpvError, match=f"takes {len(kernels.ONE_SLOTS)} values"):
         kernels.pack_one(values[:-1])
     values = [np.zeros((2, 2))] + values[1:]
-    with pytest.raises(ValueError, match="robot_index has 2 dimensions, 1 expected"):
+    with pytest.raises(MpvError, match="robot_index has 2 dimensions, 1 expected"):
         kernels.pack_one(values)

@@ -43,6 +43,7 @@ from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.codes import TRIPLE as _TRIPLE
 from mpv_planner.kernels.gjk import pair_verdict
 from mpv_planner.kernels.kinematics import _fk_state
+from mpv_planner.model.errors import MpvError
 
 _GJK_DIGEST = "406383c5a905adb5de7adea9135c6f0f6ef4e8942436095fa46e80945127beac"
 """SHA-256 of ``gjk.py``, whose functions the kernels here inline: numba's cache of this
@@ -1071,16 +1072,16 @@ def pack_one(values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         rows (offset, shape...) per slot.
     """
     if len(values) != len(ONE_SLOTS):
-        raise ValueError(f"pack_one takes {len(ONE_SLOTS)} values, got {len(values)}")
+        raise MpvError(f"pack_one takes {len(ONE_SLOTS)} values, got {len(values)}")
     parts: dict[str, list[np.ndarray]] = {"f": [], "i": [], "b": []}
     size = {"f": 0, "i": 0, "b": 0}
     dtype = {"f": np.float64, "i": np.int64, "b": np.bool_}
     meta = np.zeros((len(ONE_SLOTS), 4), dtype=np.int64)
     for k, (slot, v) in enumerate(zip(ONE_SLOTS, values)):
         kind, ndim = slot[0], int(slot[1])
-        a = np.asarray(v, dtype=dtype[kind])
+        a: np.ndarray = np.asarray(v, dtype=dtype[kind])
         if a.ndim != ndim:
-            raise ValueError(f"{slot.split()[1]} has {a.ndim} dimensions, {ndim} expected")
+            raise MpvError(f"{slot.split()[1]} has {a.ndim} dimensions, {ndim} expected")
         meta[k, 0] = size[kind]
         meta[k, 1 : 1 + ndim] = a.shape
         flat = a.reshape(-1)
