@@ -44,6 +44,7 @@ from mpv_planner.collision.geometry import (
     fcl_geometry,
     link_meshes,
 )
+from mpv_planner.collision.joint_cells import joint_cells, no_cells
 from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.collision.tables import robot_tables
 from mpv_planner.model.cspace import _BOUNDS_TOL, ConfigurationSpace, wrap_angle
@@ -126,6 +127,10 @@ class CheckerSettings:
     """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
     for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
 
+    joint_cells: bool = True
+    """Skip the self-collision test of two links a joint or two apart where the joints
+    between them are in a cell proven free (:mod:`mpv_planner.collision.joint_cells`):
+    exact, computed once per robot."""
     mesh_model: str = "triangles"
     """What a collision mesh is: ``"triangles"`` (its triangles, FCL BVH models, as MoveIt:
     the compiled GJK proves pieces free on their convex hulls and FCL decides the pieces
@@ -199,6 +204,7 @@ class CollisionChecker:
         self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
         self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
         self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
+        self._cells = joint_cells(robot, t) if self.settings.joint_cells else no_cells(len(t.lp_a))
         self._prim_is_mesh = self._prim_shape == kernels.MESH
         if hulls:  # the kernels decide a piece with hull vertices exactly, as its hull
             has_hull = np.diff(self._hull_off) > 0
@@ -469,6 +475,7 @@ class CollisionChecker:
             self._lp_ga,
             self._lp_gb,
             lp_active,
+            *self._cells,
             self._order,
             _MARGIN,
             _SAT_MARGIN,

@@ -128,6 +128,24 @@ def _vertex_inside(hv, lo, hi, R, c, shape, Ro, co, ho, margin):
 _ONE = np.ones(1, dtype=np.bool_)
 """The ``todo`` of a single state (a global: numba freezes it into the machine code)."""
 
+
+@njit(inline="always", **_OPTS)
+def _cell(k, s, Q, cell_n, cell_q, cell_lo, cell_w, cell_wrap, cell_off):
+    """Row of ``cell_live`` for link pair ``k`` and configuration ``Q[s]``: the joint cell
+    the values of the joints between its links fall in
+    (:mod:`mpv_planner.collision.joint_cells`); -1 outside the pair's grid."""
+    idx = 0
+    for ax in range(2):
+        v = Q[s, cell_q[k, ax]]
+        if cell_wrap[k, ax]:
+            v = (v + np.pi) % (2.0 * np.pi) - np.pi
+        x = (v - cell_lo[k, ax]) / cell_w[k, ax]
+        if not (x >= 0.0 and x < cell_n[k, ax]):
+            return -1
+        idx = idx * cell_n[k, ax] + int(x)
+    return cell_off[k] + idx
+
+
 _READY = 1 << 62
 """Stamp of a primitive pose that is valid for every state (a held link's, or one the
 caller computed): the lazy poses of :func:`_broad_range` are recomputed when their stamp
@@ -200,6 +218,13 @@ def _broad_range(
     lp_ga,
     lp_gb,
     lp_active,
+    cell_n,
+    cell_q,
+    cell_lo,
+    cell_w,
+    cell_wrap,
+    cell_off,
+    cell_live,
     order,
     margin,
     sat_margin,
@@ -363,6 +388,11 @@ def _broad_range(
                 k = test - G
                 if not lp_active[k]:
                     continue
+                ci = -1
+                if fused and cell_n[k, 0] > 0:
+                    ci = _cell(k, s, Q, cell_n, cell_q, cell_lo, cell_w, cell_wrap, cell_off)
+                    if ci >= 0 and not cell_live[ci, 2 * W]:
+                        continue  # the joints between the two links are in a cell where they are apart
                 ga = lp_ga[k]
                 gb = lp_gb[k]
                 dx = Cl[ga, 0] - Cl[gb, 0]
@@ -398,6 +428,8 @@ def _broad_range(
                     a = glink_prims[ga, w]
                     if a < 0:
                         break
+                    if ci >= 0 and not cell_live[ci, w]:
+                        continue  # every pair of a is apart in this cell
                     if cready[a] < stamp:
                         _centre(a, sb, RL, pL, link, op, Cw)
                         cready[a] = stamp
@@ -411,6 +443,8 @@ def _broad_range(
                     b = glink_prims[gb, w]
                     if b < 0:
                         break
+                    if ci >= 0 and not cell_live[ci, W + w]:
+                        continue
                     if cready[b] < stamp:
                         _centre(b, sb, RL, pL, link, op, Cw)
                         cready[b] = stamp
@@ -533,6 +567,13 @@ def broad_phase(
     lp_ga,
     lp_gb,
     lp_active,
+    cell_n,
+    cell_q,
+    cell_lo,
+    cell_w,
+    cell_wrap,
+    cell_off,
+    cell_live,
     order,
     margin,
     sat_margin,
@@ -615,6 +656,13 @@ def broad_phase(
         lp_ga,
         lp_gb,
         lp_active,
+        cell_n,
+        cell_q,
+        cell_lo,
+        cell_w,
+        cell_wrap,
+        cell_off,
+        cell_live,
         order,
         margin,
         sat_margin,
@@ -698,6 +746,13 @@ def _check_range(
     lp_ga,
     lp_gb,
     lp_active,
+    cell_n,
+    cell_q,
+    cell_lo,
+    cell_w,
+    cell_wrap,
+    cell_off,
+    cell_live,
     order,
     margin,
     sat_margin,
@@ -761,6 +816,13 @@ def _check_range(
         lp_ga,
         lp_gb,
         lp_active,
+        cell_n,
+        cell_q,
+        cell_lo,
+        cell_w,
+        cell_wrap,
+        cell_off,
+        cell_live,
         order,
         margin,
         sat_margin,
@@ -814,6 +876,13 @@ def check_batch(
     lp_ga,
     lp_gb,
     lp_active,
+    cell_n,
+    cell_q,
+    cell_lo,
+    cell_w,
+    cell_wrap,
+    cell_off,
+    cell_live,
     order,
     margin,
     sat_margin,
@@ -892,6 +961,13 @@ def check_batch(
             lp_ga,
             lp_gb,
             lp_active,
+            cell_n,
+            cell_q,
+            cell_lo,
+            cell_w,
+            cell_wrap,
+            cell_off,
+            cell_live,
             order,
             margin,
             sat_margin,
@@ -941,6 +1017,13 @@ def check_serial(
     lp_ga,
     lp_gb,
     lp_active,
+    cell_n,
+    cell_q,
+    cell_lo,
+    cell_w,
+    cell_wrap,
+    cell_off,
+    cell_live,
     order,
     margin,
     sat_margin,
@@ -999,6 +1082,13 @@ def check_serial(
         lp_ga,
         lp_gb,
         lp_active,
+        cell_n,
+        cell_q,
+        cell_lo,
+        cell_w,
+        cell_wrap,
+        cell_off,
+        cell_live,
         order,
         margin,
         sat_margin,
@@ -1050,6 +1140,13 @@ ONE_SLOTS = (
     "i1 lp_ga",
     "i1 lp_gb",
     "b1 lp_active",
+    "i2 cell_n",
+    "i2 cell_q",
+    "f2 cell_lo",
+    "f2 cell_w",
+    "b2 cell_wrap",
+    "i1 cell_off",
+    "b2 cell_live",
     "i1 order",
     "f0 margin",
     "f0 sat_margin",
@@ -1229,9 +1326,16 @@ def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
         _v1(ib, meta, 39),
         _v1(ib, meta, 40),
         _v1(bb, meta, 41),
-        _v1(ib, meta, 42),
-        _s(fb, meta, 43),
-        _s(fb, meta, 44),
+        _v2(ib, meta, 42),
+        _v2(ib, meta, 43),
+        _v2(fb, meta, 44),
+        _v2(fb, meta, 45),
+        _v2(bb, meta, 46),
+        _v1(ib, meta, 47),
+        _v2(bb, meta, 48),
+        _v1(ib, meta, 49),
+        _s(fb, meta, 50),
+        _s(fb, meta, 51),
         List.empty_list(_TRIPLE),  # unused without collect (passing lists in costs more)
         List.empty_list(_TRIPLE),
         False,

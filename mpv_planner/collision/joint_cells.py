@@ -1,0 +1,237 @@
+"""Joint cells: where two kinematically close links are proven apart.
+
+Links a joint or two apart (a forearm and the gripper palm between its fork, a shoulder
+and the upper arm) are near each other in every configuration, so their self-collision
+test never stops at a bounding sphere or box and costs most of a free state's check.
+Yet their relative pose depends only on the one or two movable joints on the kinematic
+path between them. For such a link pair the joints' range (the robot's limits, which a
+C-space can only narrow) is cut into a grid of cells; a cell is marked *apart* when
+every primitive pair of the two links is proven separated throughout it:
+
+* at the cell's centre, the pair is more than its slack apart: bounding spheres, or a
+  GJK separating direction (:func:`mpv_planner.kernels.cells.cells_apart`);
+* the slack bounds how far the primitives can move relative to each other within the
+  cell: a rotation by at most h about a joint axis moves a point r from the axis by at
+  most r h, and r is bounded by the kinematic chain from the joint to the primitive
+  (the joint origins' offsets and the primitive's centre and radius), whatever the
+  other joints are; a prismatic joint moves it by at most h.
+
+The fused check then skips the link pair in an apart cell (a table lookup from the two
+joint values); elsewhere it runs the pair's tests as before. A proof, not a sample: no
+verdict changes.
+
+Notes:
+    Per link pair O(C p_a p_b) sphere tests and GJK calls for C cells (at most
+    :data:`MAX_CELLS`) and p primitives per link, once per robot (kept per URDF digest
+    in memory).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from mpv_planner.collision.tables import SHAPE_CODE, RobotTables
+from mpv_planner.kernels.cells import cells_apart
+from mpv_planner.model.robot import RobotModel
+
+SLACK = 0.003
+"""Target slack per joint axis [m]: the cell width is chosen so that the farthest
+primitive moves at most this much within a cell."""
+MAX_CELLS = 8192
+"""Most cells per link pair (per axis at most :data:`MAX_PER_AXIS`)."""
+MAX_PER_AXIS = 256
+"""Most cells along one joint."""
+_EDGE = 1e-6
+"""Widening of a grid beyond the joint's limits [rad or m], covering the bounds
+tolerance of the C-space."""
+
+
+class JointCells(NamedTuple):
+    """Per checked link pair (the broad phase's order), its grid over the joints between
+    the two links, and which cells are apart. A pair without a grid has ``n`` zero."""
+
+    n: np.ndarray
+    """(K, 2) int64 cells along each axis (0, 0 for no grid; for a single joint the
+    second axis is one cell spanning every value)."""
+    q: np.ndarray
+    """(K, 2) int64 index of each axis' joint in the robot configuration."""
+    lo: np.ndarray
+    """(K, 2) lower end of each axis [rad or m]."""
+    width: np.ndarray
+    """(K, 2) cell width along each axis [rad or m]."""
+    wrap: np.ndarray
+    """(K, 2) bool: the axis is a continuous joint (values wrapped to [-pi, pi))."""
+    offset: np.ndarray
+    """(K,) int64 start of each pair's cells in ``live`` (row-major over the two axes)."""
+    live: np.ndarray
+    """(C, 2 W + 1) bool, W the most primitives of a link: per cell, the primitives of
+    the pair's first link (columns ``i < W``, in the broad phase's ``glink_prims``
+    order) and of its second (``W + j``) that are in some pair not proven apart
+    throughout the cell, then whether any is (column ``2 W``): a primitive not live is
+    skipped there, a cell with none skips the pair."""
+
+
+_CACHE: dict[tuple, JointCells] = {}
+
+
+def no_cells(K: int) -> JointCells:
+    """:class:`JointCells` of ``K`` link pairs none of which has a grid."""
+    return JointCells(
+        np.zeros((K, 2), dtype=np.int64),
+        np.zeros((K, 2), dtype=np.int64),
+        np.zeros((K, 2)),
+        np.ones((K, 2)),
+        np.zeros((K, 2), dtype=bool),
+        np.zeros(K, dtype=np.int64),
+        np.zeros((0, 1), dtype=bool),
+    )
+
+
+def _path(robot: RobotModel, a: int, b: int) -> tuple[list, list]:
+    """The joints from the common ancestor of links ``a`` and ``b`` down to each (root
+    side first)."""
+    by_child = {jt.child: jt for jt in robot._joints}
+
+    def chain(link: int) -> list:
+        out = []
+        while link in by_child:
+            jt = by_child[link]
+            out.append(jt)
+            link = jt.parent
+        return out[::-1]
+
+    ca, cb = chain(a), chain(b)
+    k = 0
+    while k < min(len(ca), len(cb)) and ca[k] is cb[k]:
+        k += 1
+    return ca[k:], cb[k:]
+
+
+def _reach(joints: list, j: int, centre: np.ndarray, radius: float, robot: RobotModel) -> float:
+    """Bound on the distance from the axis of ``joints[j]`` to a primitive of the last
+    link of ``joints`` (centre in that link's frame, radius), in any configuration."""
+    rest = joints[j + 1 :]
+    if all(jt.kind == "fixed" for jt in rest):
+        # the axis is fixed in the primitive's link: the exact distance of its centre
+        R, p = np.eye(3), np.zeros(3)
+        for jt in rest:
+            R, p = R @ jt.R, R @ jt.p + p
+        c = R @ centre + p  # in the frame of joints[j], whose axis is through its origin
+        u = np.asarray(joints[j].axis, dtype=float)
+        return float(np.linalg.norm(c - (c @ u) * u)) + radius
+    r = float(np.linalg.norm(centre)) + radius
+    for jt in rest:
+        r += float(np.linalg.norm(jt.p))
+        if jt.kind == "prismatic":
+            k = robot.joint_names.index(jt.name)
+            r += max(abs(robot.lower[k]), abs(robot.upper[k]))
+    return r
+
+
+def joint_cells(robot: RobotModel, tables: RobotTables) -> JointCells:
+    """:class:`JointCells` of the link pairs of ``tables`` (cached per URDF digest and pairs).
+
+    A link pair gets a grid when one or two movable joints, none of them a mimic
+    joint, lie on the kinematic path between its links.
+    """
+    key = (robot.digest, tables.lp_a.tobytes(), tables.lp_b.tobytes())
+    if key in _CACHE:
+        return _CACHE[key]
+    K = len(tables.lp_a)
+    n = np.zeros((K, 2), dtype=np.int64)
+    qi = np.zeros((K, 2), dtype=np.int64)
+    lo = np.zeros((K, 2))
+    width = np.ones((K, 2))
+    wrap = np.zeros((K, 2), dtype=bool)
+    offset = np.zeros(K, dtype=np.int64)
+    chunks: list[np.ndarray] = []
+    size = 0
+    prims = robot.primitives
+    W = tables.glink_prims.shape[1]
+    link_of = np.array([p.link for p in prims], dtype=int)
+    # the original shapes (a mesh piece as MESH): a pair apart on hulls is apart on triangles too
+    shape = np.array([SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
+    ref = robot.default_configuration()
+    for k in range(K):
+        la, lb = int(tables.lp_a[k]), int(tables.lp_b[k])
+        side_a, side_b = _path(robot, la, lb)
+        moving = [(s, j) for s, side in ((0, side_a), (1, side_b)) for j, jt in enumerate(side) if jt.kind != "fixed"]
+        if not 1 <= len(moving) <= 2:
+            continue
+        joints = [(side_a, side_b)[s][j] for s, j in moving]
+        if any(jt.multiplier != 1.0 or jt.offset != 0.0 or jt.name not in robot.joint_names for jt in joints):
+            continue
+        pa = np.flatnonzero(link_of == la)
+        pb = np.flatnonzero(link_of == lb)
+        # per axis, each primitive's reach from the axis (0 for the link the joint does not move)
+        reach_a = np.zeros((len(moving), len(pa)))
+        reach_b = np.zeros((len(moving), len(pb)))
+        for ax, (s, j) in enumerate(moving):
+            side = (side_a, side_b)[s]
+            members, out = (pa, reach_a) if s == 0 else (pb, reach_b)
+            for i, m in enumerate(members):
+                c = prims[m].origin[:3, 3]
+                out[ax, i] = 1.0 if side[j].kind == "prismatic" else _reach(side, j, c, prims[m].bounding_radius, robot)
+        idx = [robot.joint_names.index(jt.name) for jt in joints]
+        lows = [robot.lower[i] - _EDGE for i in idx]
+        highs = [robot.upper[i] + _EDGE for i in idx]
+        reach = [max(reach_a[ax].max(initial=0.0), reach_b[ax].max(initial=0.0)) for ax in range(len(moving))]
+        counts = [
+            min(MAX_PER_AXIS, max(1, math.ceil((hi - lo_) * r / (2 * SLACK)))) for lo_, hi, r in zip(lows, highs, reach)
+        ]
+        while math.prod(counts) > MAX_CELLS:
+            big = int(np.argmax(counts))
+            counts[big] = max(1, counts[big] // 2)
+        widths = [(hi - lo_) / c for lo_, hi, c in zip(lows, highs, counts)]
+        centres = [lo_ + w * (np.arange(c) + 0.5) for lo_, w, c in zip(lows, widths, counts)]
+        grid = np.stack(np.meshgrid(*centres, indexing="ij"), axis=-1).reshape(-1, len(idx))
+        Q = np.tile(ref, (len(grid), 1))
+        Q[:, idx] = grid
+        Rw, Cw = robot.primitive_poses(Q)
+        half = [w / 2 for w in widths]
+        slack_a = (reach_a * np.array(half)[:, None]).sum(axis=0)
+        slack_b = (reach_b * np.array(half)[:, None]).sum(axis=0)
+        live = cells_apart(
+            np.ascontiguousarray(Rw),
+            np.ascontiguousarray(Cw),
+            pa.astype(np.int64),
+            pb.astype(np.int64),
+            slack_a,
+            slack_b,
+            tables.prim_radius,
+            tables.prim_half,
+            shape,
+            tables.hull_v,
+            tables.hull_off,
+        )
+        # worth a table where some cell spares a primitive's tests
+        if live.all():
+            continue
+        rows = np.zeros((len(live), 2 * W + 1), dtype=bool)
+        rows[:, : len(pa)] = live[:, : len(pa)]
+        rows[:, W : W + len(pb)] = live[:, len(pa) :]
+        rows[:, 2 * W] = live.any(axis=1)
+        n[k, : len(idx)] = counts
+        qi[k, : len(idx)] = idx
+        lo[k, : len(idx)] = lows
+        width[k, : len(idx)] = widths
+        if len(idx) == 1:  # a second axis of one cell that every value falls in
+            n[k, 1], lo[k, 1], width[k, 1] = 1, -1e300, 2e300
+        wrap[k, : len(idx)] = [bool(robot.continuous[i]) for i in idx]
+        offset[k] = size
+        chunks.append(rows)
+        size += len(rows)
+    cells = JointCells(
+        n,
+        qi,
+        lo,
+        width,
+        wrap,
+        offset,
+        np.concatenate(chunks) if chunks else np.zeros((0, 2 * W + 1), dtype=bool),
+    )
+    _CACHE[key] = cells
+    return cells

@@ -1,0 +1,183 @@
+"""Joint cells (:mod:`mpv_planner.collision.joint_cells`): a primitive the table skips in
+a cell touches nothing of the other link anywhere in that cell (brute-force FCL), the
+slack bounds how far a primitive moves within a cell, and the checker's verdicts are
+the same with and without the tables."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import fcl
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from real_robots import near_obstacles, real_robot, require_example_robot_data
+
+from mpv_planner.collision import joint_cells as jc
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.geometry import fcl_geometry
+from mpv_planner.collision.tables import robot_tables
+from mpv_planner.kernels import cells as cells_kernel
+from mpv_planner.kernels.collide import _cell
+from mpv_planner.model.changes import apply_changes
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.robot import load_robot
+from mpv_planner.model.scenario import load_scenario
+from mpv_planner.model.world import World
+
+
+@pytest.fixture(scope="module")
+def pr2():
+    robot = load_robot("pr2")
+    checker = CollisionChecker(robot, World(), ConfigurationSpace.from_robot(robot), CheckerSettings(threads=1))
+    return robot, checker
+
+
+def _grid_pairs(checker) -> np.ndarray:
+    return np.flatnonzero(checker._cells.n[:, 0] > 0)
+
+
+def test_the_cells_kernel_records_the_digest_of_the_gjk_file_it_inlines():
+    gjk = Path(cells_kernel.__file__).with_name("gjk.py").read_bytes()
+    assert cells_kernel._GJK_DIGEST == hashlib.sha256(gjk).hexdigest(), "edit kernels/cells.py with gjk.py"
+
+
+def test_the_pr2_wrist_elbow_and_shoulder_pairs_get_grids_and_far_pairs_none(pr2):
+    robot, checker = pr2
+    names = robot.link_names
+    pairs = {
+        (names[a], names[b]) for a, b in zip(checker._lp_a[_grid_pairs(checker)], checker._lp_b[_grid_pairs(checker)])
+    }
+    assert ("r_forearm_link", "r_gripper_palm_link") in pairs or ("r_gripper_palm_link", "r_forearm_link") in pairs
+    assert any("upper_arm_link" in a + b and "forearm_link" in a + b for a, b in pairs)
+    far = [
+        k
+        for k in range(len(checker._lp_a))
+        if {names[checker._lp_a[k]], names[checker._lp_b[k]]} == {"base_link", "r_forearm_link"}
+    ]
+    assert far and checker._cells.n[far[0], 0] == 0, "a pair five joints apart has no grid"
+
+
+def _lookup(cells, k: int, q: np.ndarray) -> int:
+    return int(_cell(k, 0, q[None], cells.n, cells.q, cells.lo, cells.width, cells.wrap, cells.offset))
+
+
+@settings(max_examples=10, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_a_primitive_skipped_in_a_cell_touches_nothing_of_the_other_link(pr2, seed):
+    robot, checker = pr2
+    cells = checker._cells
+    rng = np.random.default_rng(seed)
+    W = checker._glink_prims.shape[1]
+    prims = robot.primitives
+    objs = [fcl.CollisionObject(fcl_geometry(p, "triangles"), fcl.Transform()) for p in prims]
+    req = fcl.CollisionRequest()
+    skipped = 0
+    Q = rng.uniform(robot.lower, robot.upper, size=(40, robot.dof))
+    Rw, Cw = robot.primitive_poses(Q)
+    for s in range(len(Q)):
+        for o, p in zip(objs, range(len(prims))):
+            o.setTransform(fcl.Transform(Rw[s, p], Cw[s, p]))
+        for k in _grid_pairs(checker):
+            row = _lookup(cells, k, Q[s])
+            assert row >= 0, "a configuration inside the limits is inside the grid"
+            pa = checker._glink_prims[checker._lp_ga[k]]
+            pb = checker._glink_prims[checker._lp_gb[k]]
+            pa, pb = pa[pa >= 0], pb[pb >= 0]
+            for i, a in enumerate(pa):
+                if cells.live[row, i]:
+                    continue
+                skipped += 1
+                for b in pb:
+                    assert fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) == 0
+            for j, b in enumerate(pb):
+                if cells.live[row, W + j]:
+                    continue
+                for a in pa:
+                    assert fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) == 0
+    assert skipped > 0, "the tables should skip some primitives"
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_the_slack_bounds_how_much_a_distance_changes_within_a_cell(pr2, seed):
+    """Two configurations in one cell: the distance between a point of each link (the
+    primitives' centres) changes by at most the reach-weighted joint changes, the bound
+    the slack is made of."""
+    robot, checker = pr2
+    cells = checker._cells
+    rng = np.random.default_rng(seed)
+    k = int(rng.choice(_grid_pairs(checker)))
+    la, lb = int(checker._lp_a[k]), int(checker._lp_b[k])
+    side_a, side_b = jc._path(robot, la, lb)
+    moving = [(s, j) for s, side in ((0, side_a), (1, side_b)) for j, jt in enumerate(side) if jt.kind != "fixed"]
+    idx = [robot.joint_names.index((side_a, side_b)[s][j].name) for s, j in moving]
+    q1 = robot.default_configuration()
+    q1[idx] = rng.uniform(robot.lower[idx], robot.upper[idx])
+    q2 = q1.copy()
+    width = cells.width[k, : len(idx)]
+    q2[idx] = np.clip(q1[idx] + rng.uniform(-0.5, 0.5, len(idx)) * width, robot.lower[idx], robot.upper[idx])
+    Rw, Cw = robot.primitive_poses(np.stack([q1, q2]))
+    prims = robot.primitives
+
+    def reach(m: int, ax: int) -> float:
+        s, j = moving[ax]
+        if (prims[m].link == la) != (s == 0):
+            return 0.0  # the joint does not move this primitive's link relative to the other
+        side = (side_a, side_b)[s]
+        return 1.0 if side[j].kind == "prismatic" else jc._reach(side, j, prims[m].origin[:3, 3], 0.0, robot)
+
+    checked = 0
+    for a in (m for m, p in enumerate(prims) if p.link == la):
+        for b in (m for m, p in enumerate(prims) if p.link == lb):
+            d1, d2 = (np.linalg.norm(Cw[t, a] - Cw[t, b]) for t in (0, 1))
+            bound = sum((reach(a, ax) + reach(b, ax)) * abs(q2[i] - q1[i]) for ax, i in enumerate(idx))
+            assert abs(d2 - d1) <= bound + 1e-9
+            checked += 1
+    assert checked > 0
+
+
+def test_a_configuration_outside_the_grid_is_never_proven_apart(pr2):
+    robot, checker = pr2
+    cells = checker._cells
+    k = int(_grid_pairs(checker)[0])
+    q = robot.default_configuration()
+    j = int(cells.q[k, 0])
+    if cells.wrap[k, 0]:
+        pytest.skip("a continuous joint has no outside")
+    q[j] = robot.upper[j] + 0.1
+    assert _lookup(cells, k, q) == -1
+
+
+@pytest.mark.parametrize("name", ["object_displacement", "pr2_elbow_lock", "pick_and_place"])
+def test_joint_cells_keep_every_verdict_of_the_bundled_scenarios(name):
+    sc = load_scenario(name)
+    s = sc.setup()
+    applied = apply_changes(s.world, s.cspace, list(sc.changes), s.start, None)
+    rng = np.random.default_rng(3)
+    for world, cs in ((s.world, s.cspace), (applied.world, applied.cspace)):
+        Q = cs.constrain(cs.sample(rng, 3000))
+        on = CollisionChecker(s.robot, world, cs, CheckerSettings(threads=1))
+        off = CollisionChecker(s.robot, world, cs, CheckerSettings(threads=1, joint_cells=False))
+        np.testing.assert_array_equal(on.are_valid(Q), off.are_valid(Q))
+        assert [on.is_valid(q) for q in Q[:200]] == off.are_valid(Q[:200]).tolist()
+
+
+@pytest.mark.parametrize("name", ["ur5", "baxter"])
+def test_joint_cells_keep_every_verdict_of_the_mesh_robots(name):
+    require_example_robot_data()
+    robot = real_robot(name)
+    world = World.from_obstacles(near_obstacles(robot, 4, 5), frame=robot.root_link)
+    cs = ConfigurationSpace.from_robot(robot)
+    Q = cs.sample(np.random.default_rng(8), 2000)
+    on = CollisionChecker(robot, world, cs, CheckerSettings(threads=1))
+    off = CollisionChecker(robot, world, cs, CheckerSettings(threads=1, joint_cells=False))
+    np.testing.assert_array_equal(on.are_valid(Q), off.are_valid(Q))
+
+
+def test_the_tables_are_built_once_per_robot(pr2):
+    robot, checker = pr2
+    t = robot_tables(robot, checker.allowed, True)
+    assert jc.joint_cells(robot, t) is checker._cells
