@@ -181,3 +181,62 @@ def test_the_tables_are_built_once_per_robot(pr2):
     robot, checker = pr2
     t = robot_tables(robot, checker.allowed, True)
     assert jc.joint_cells(robot, t) is checker._cells
+
+
+def _distance_to_cylinder(x: np.ndarray, R: np.ndarray, c: np.ndarray, radius: float, half: float) -> np.ndarray:
+    local = (x - c) @ R
+    radial = np.maximum(np.hypot(local[:, 0], local[:, 1]) - radius, 0.0)
+    axial = np.maximum(np.abs(local[:, 2]) - half, 0.0)
+    return np.hypot(radial, axial)
+
+
+@settings(max_examples=15, deadline=None)
+@given(angle=st.floats(-0.5, 0.5))
+def test_a_cylinder_nearly_round_about_a_joint_moves_no_farther_than_its_bound(pr2, angle):
+    """The PR2's wrist fork ends are cylinders along the wrist flex axis (within URDF
+    rounding): turning them about that axis keeps every surface point within
+    ``_about_axis * angle`` of the cylinder."""
+    robot, _ = pr2
+    names = robot.link_names
+    flex = next(j for j in robot._joints if j.name == "r_wrist_flex_joint")
+    forks = [
+        m
+        for m, p in enumerate(robot.primitives)
+        if names[p.link] == "r_forearm_link" and p.shape == "cylinder" and abs(p.origin[0, 3] - 0.321) < 1e-3
+    ]
+    assert len(forks) == 2
+    R, p = robot.fk_rp(robot.default_configuration())
+    u = R[0, flex.child] @ np.asarray(flex.axis, dtype=float)
+    o = p[0, flex.child]
+    rng = np.random.default_rng(0)
+    for m in forks:
+        bound = jc._about_axis(robot, m, flex)
+        assert 0.0 <= bound < 1e-4, "a fork end is round about the flex axis"
+        prim = robot.primitives[m]
+        radius, half = prim.size[0], prim.size[1] / 2
+        Rc = R[0, prim.link] @ prim.origin[:3, :3]
+        c = R[0, prim.link] @ prim.origin[:3, 3] + p[0, prim.link]
+        phi = rng.uniform(0, 2 * np.pi, 400)
+        z = rng.uniform(-half, half, 400)
+        pts = c + (np.column_stack([radius * np.cos(phi), radius * np.sin(phi), z]) @ Rc.T)
+        K = np.array([[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
+        rot = np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+        turned = (pts - o) @ rot.T + o
+        assert _distance_to_cylinder(turned, Rc, c, radius, half).max() <= bound * abs(angle) + 1e-12
+    box = next(m for m, p in enumerate(robot.primitives) if names[p.link] == "r_gripper_palm_link" and p.shape == "box")
+    assert jc._about_axis(robot, box, flex) == np.inf, "a box is round about no axis"
+
+
+def test_tables_read_back_from_disk_are_the_computed_ones(pr2, tmp_path, monkeypatch):
+    robot, checker = pr2
+    monkeypatch.setenv("MPV_PLANNER_CACHE_DIR", str(tmp_path))
+    t = robot_tables(robot, checker.allowed, True)
+    path = jc._file(robot, t)
+    assert not path.exists()
+    jc._store(path, checker._cells)
+    loaded = jc._load(path)
+    assert loaded is not None
+    for a, b in zip(loaded, checker._cells):
+        np.testing.assert_array_equal(a, b)
+    path.write_bytes(b"not an npz")
+    assert jc._load(path) is None, "an unreadable file is computed again"

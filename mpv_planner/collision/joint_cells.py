@@ -21,29 +21,38 @@ joint values); elsewhere it runs the pair's tests as before. A proof, not a samp
 verdict changes.
 
 Notes:
-    Per link pair O(C p_a p_b) sphere tests and GJK calls for C cells (at most
-    :data:`MAX_CELLS`) and p primitives per link, once per robot (kept per URDF digest
-    in memory).
+    Per link pair O(C p_a p_b) sphere tests and GJK calls for C cells (at most the
+    last of :data:`LEVELS`) and p primitives per link, once per robot (kept per URDF
+    digest in memory).
 """
 
 from __future__ import annotations
 
+import hashlib
 import math
+import os
+import tempfile
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 
+from mpv_planner.collision.acm import cache_dir as _acm_cache_dir
 from mpv_planner.collision.tables import SHAPE_CODE, RobotTables
 from mpv_planner.kernels.cells import cells_apart
 from mpv_planner.model.robot import RobotModel
 
-SLACK = 0.003
-"""Target slack per joint axis [m]: the cell width is chosen so that the farthest
-primitive moves at most this much within a cell."""
-MAX_CELLS = 8192
-"""Most cells per link pair (per axis at most :data:`MAX_PER_AXIS`)."""
+LEVELS = ((0.003, 8192), (0.001, 65536))
+"""Grids tried in turn, as (target slack per joint axis [m], most cells): the cell width
+is chosen so that the farthest primitive moves at most the slack within a cell; the
+finer grid is built only when some primitive of the pair is spared in no cell of the
+coarser one (a gap of a few millimetres that the coarse slack cannot prove)."""
 MAX_PER_AXIS = 256
 """Most cells along one joint."""
+_NEAR_AXIS = 1e-3
+"""Offset [m] and tilt (sine) up to which a sphere or cylinder counts as nearly round
+about a joint axis (:func:`_about_axis`); URDF angles such as ``1.5708`` tilt a
+cylinder by a few 1e-7."""
 _EDGE = 1e-6
 """Widening of a grid beyond the joint's limits [rad or m], covering the bounds
 tolerance of the C-space."""
@@ -75,6 +84,39 @@ class JointCells(NamedTuple):
 
 
 _CACHE: dict[tuple, JointCells] = {}
+_FORMAT = 1
+"""Version of the tables' algorithm and files (part of the file names)."""
+
+
+def cache_dir() -> Path:
+    """Directory of the on-disk tables: ``cells`` next to the allowed-collision cache
+    (:func:`mpv_planner.collision.acm.cache_dir`)."""
+    return _acm_cache_dir().parent / "cells"
+
+
+def _file(robot: RobotModel, tables: RobotTables) -> Path:
+    pairs = hashlib.sha256(tables.lp_a.tobytes() + tables.lp_b.tobytes() + repr(LEVELS).encode()).hexdigest()
+    return cache_dir() / f"{robot.digest[:32]}-{pairs[:16]}-v{_FORMAT}.npz"
+
+
+def _load(path: Path) -> JointCells | None:
+    try:
+        with np.load(path) as data:
+            return JointCells(*(data[f] for f in JointCells._fields))
+    except (OSError, ValueError, KeyError):
+        return None  # absent or unreadable: computed again
+
+
+def _store(path: Path, cells: JointCells) -> None:
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        # write then rename: a reader never sees half a file
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz")
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, **cells._asdict())
+        os.replace(tmp, path)
+    except OSError:
+        pass  # a read-only home: the tables stay in memory only
 
 
 def no_cells(K: int) -> JointCells:
@@ -131,15 +173,87 @@ def _reach(joints: list, j: int, centre: np.ndarray, radius: float, robot: Robot
     return r
 
 
+def _live(robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx, lows, widths, counts, ref):
+    """The live primitives (:func:`mpv_planner.kernels.cells.cells_apart`) of each cell of
+    one grid: poses at the cell centres by batched forward kinematics, each pair's slack
+    from the reaches and round solids (:func:`_about_axis`) and the cell's half widths."""
+    centres = [lo_ + w * (np.arange(c) + 0.5) for lo_, w, c in zip(lows, widths, counts)]
+    grid = np.stack(np.meshgrid(*centres, indexing="ij"), axis=-1).reshape(-1, len(idx))
+    Q = np.tile(ref, (len(grid), 1))
+    Q[:, idx] = grid
+    Rw, Cw = robot.primitive_poses(Q)
+    # per axis the least of three bounds on how far the pair moves apart or together:
+    # the moving primitive's reach, or either one's motion as a nearly round solid
+    slack = sum(
+        w
+        / 2
+        * np.minimum(
+            reach_a[ax][:, None] + reach_b[ax][None, :],
+            np.minimum(round_a[ax][:, None], round_b[ax][None, :]),
+        )
+        for ax, w in enumerate(widths)
+    )
+    return cells_apart(
+        np.ascontiguousarray(Rw),
+        np.ascontiguousarray(Cw),
+        pa.astype(np.int64),
+        pb.astype(np.int64),
+        np.ascontiguousarray(slack, dtype=float),
+        tables.prim_radius,
+        tables.prim_half,
+        shape,
+        tables.hull_v,
+        tables.hull_off,
+    )
+
+
+def _about_axis(robot: RobotModel, m: int, jt) -> float:
+    """How far primitive ``m`` moves per radian of joint ``jt`` when it is (nearly) a
+    solid of revolution about the joint's axis [m/rad]; ``inf`` otherwise.
+
+    A sphere centred on the axis, or a cylinder along it, is the same set at every
+    angle. One off the axis by ``e`` [m], or tilted from it by an angle whose sine is
+    ``t``, moves by at most ``e + 2 t r`` per radian (r its bounding radius): a rotation
+    about the joint axis is one about its own axis, which leaves it unchanged, and the
+    difference of the two. Read at the default configuration, for joints fixed
+    relative to the primitive's link.
+    """
+    prim = robot.primitives[m]
+    if prim.shape not in ("sphere", "cylinder"):
+        return math.inf
+    R, p = robot.fk_rp(robot.default_configuration())
+    pose_R, pose_p = R[0, prim.link] @ prim.origin[:3, :3], R[0, prim.link] @ prim.origin[:3, 3] + p[0, prim.link]
+    u = R[0, jt.child] @ np.asarray(jt.axis, dtype=float)
+    d = pose_p - p[0, jt.child]
+    off_axis = float(np.linalg.norm(d - (d @ u) * u))
+    tilt = 0.0 if prim.shape == "sphere" else float(np.linalg.norm(np.cross(pose_R[:, 2], u)))
+    if off_axis > _NEAR_AXIS or tilt > _NEAR_AXIS:
+        return math.inf
+    return off_axis + 2.0 * tilt * prim.bounding_radius
+
+
 def joint_cells(robot: RobotModel, tables: RobotTables) -> JointCells:
-    """:class:`JointCells` of the link pairs of ``tables`` (cached per URDF digest and pairs).
+    """:class:`JointCells` of the link pairs of ``tables``.
 
     A link pair gets a grid when one or two movable joints, none of them a mimic
-    joint, lie on the kinematic path between its links.
+    joint, lie on the kinematic path between its links. Kept in memory and on disk
+    (:func:`cache_dir`, one file per URDF digest, link pairs and format version), so a
+    robot's first checker computes them once per machine.
     """
     key = (robot.digest, tables.lp_a.tobytes(), tables.lp_b.tobytes())
     if key in _CACHE:
         return _CACHE[key]
+    path = _file(robot, tables)
+    cells = _load(path)
+    if cells is None or len(cells.n) != len(tables.lp_a):
+        cells = _compute(robot, tables)
+        _store(path, cells)
+    _CACHE[key] = cells
+    return cells
+
+
+def _compute(robot: RobotModel, tables: RobotTables) -> JointCells:
+    """The tables of :func:`joint_cells`, computed."""
     K = len(tables.lp_a)
     n = np.zeros((K, 2), dtype=np.int64)
     qi = np.zeros((K, 2), dtype=np.int64)
@@ -169,44 +283,48 @@ def joint_cells(robot: RobotModel, tables: RobotTables) -> JointCells:
         # per axis, each primitive's reach from the axis (0 for the link the joint does not move)
         reach_a = np.zeros((len(moving), len(pa)))
         reach_b = np.zeros((len(moving), len(pb)))
+        # per axis, how far a (nearly) round primitive about it moves: inf for the others
+        round_a = np.full((len(moving), len(pa)), np.inf)
+        round_b = np.full((len(moving), len(pb)), np.inf)
+        # the path from link a to link b, and where each moving joint is on it
+        path = side_a[::-1] + side_b
+        where = [len(side_a) - 1 - j if s == 0 else len(side_a) + j for s, j in moving]
         for ax, (s, j) in enumerate(moving):
             side = (side_a, side_b)[s]
             members, out = (pa, reach_a) if s == 0 else (pb, reach_b)
             for i, m in enumerate(members):
                 c = prims[m].origin[:3, 3]
                 out[ax, i] = 1.0 if side[j].kind == "prismatic" else _reach(side, j, c, prims[m].bounding_radius, robot)
+            if side[j].kind == "prismatic":
+                continue
+            # a solid of revolution about the axis, with no other moving joint between it
+            # and the axis, is (nearly) the same set at every angle
+            before_a = [path[i].kind != "fixed" for i in range(where[ax])]
+            after_b = [path[i].kind != "fixed" for i in range(where[ax] + 1, len(path))]
+            if not any(before_a):
+                for i, m in enumerate(pa):
+                    round_a[ax, i] = _about_axis(robot, int(m), side[j])
+            if not any(after_b):
+                for i, m in enumerate(pb):
+                    round_b[ax, i] = _about_axis(robot, int(m), side[j])
         idx = [robot.joint_names.index(jt.name) for jt in joints]
         lows = [robot.lower[i] - _EDGE for i in idx]
         highs = [robot.upper[i] + _EDGE for i in idx]
         reach = [max(reach_a[ax].max(initial=0.0), reach_b[ax].max(initial=0.0)) for ax in range(len(moving))]
-        counts = [
-            min(MAX_PER_AXIS, max(1, math.ceil((hi - lo_) * r / (2 * SLACK)))) for lo_, hi, r in zip(lows, highs, reach)
-        ]
-        while math.prod(counts) > MAX_CELLS:
-            big = int(np.argmax(counts))
-            counts[big] = max(1, counts[big] // 2)
-        widths = [(hi - lo_) / c for lo_, hi, c in zip(lows, highs, counts)]
-        centres = [lo_ + w * (np.arange(c) + 0.5) for lo_, w, c in zip(lows, widths, counts)]
-        grid = np.stack(np.meshgrid(*centres, indexing="ij"), axis=-1).reshape(-1, len(idx))
-        Q = np.tile(ref, (len(grid), 1))
-        Q[:, idx] = grid
-        Rw, Cw = robot.primitive_poses(Q)
-        half = [w / 2 for w in widths]
-        slack_a = (reach_a * np.array(half)[:, None]).sum(axis=0)
-        slack_b = (reach_b * np.array(half)[:, None]).sum(axis=0)
-        live = cells_apart(
-            np.ascontiguousarray(Rw),
-            np.ascontiguousarray(Cw),
-            pa.astype(np.int64),
-            pb.astype(np.int64),
-            slack_a,
-            slack_b,
-            tables.prim_radius,
-            tables.prim_half,
-            shape,
-            tables.hull_v,
-            tables.hull_off,
-        )
+        for slack, most in LEVELS:
+            counts = [
+                min(MAX_PER_AXIS, max(1, math.ceil((hi - lo_) * r / (2 * slack))))
+                for lo_, hi, r in zip(lows, highs, reach)
+            ]
+            while math.prod(counts) > most:
+                big = int(np.argmax(counts))
+                counts[big] = max(1, counts[big] // 2)
+            widths = [(hi - lo_) / c for lo_, hi, c in zip(lows, highs, counts)]
+            live = _live(
+                robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx, lows, widths, counts, ref
+            )
+            if not live.all(axis=0).any():
+                break  # every primitive is spared somewhere: no finer grid needed
         # worth a table where some cell spares a primitive's tests
         if live.all():
             continue
@@ -224,7 +342,7 @@ def joint_cells(robot: RobotModel, tables: RobotTables) -> JointCells:
         offset[k] = size
         chunks.append(rows)
         size += len(rows)
-    cells = JointCells(
+    return JointCells(
         n,
         qi,
         lo,
@@ -233,5 +351,3 @@ def joint_cells(robot: RobotModel, tables: RobotTables) -> JointCells:
         offset,
         np.concatenate(chunks) if chunks else np.zeros((0, 2 * W + 1), dtype=bool),
     )
-    _CACHE[key] = cells
-    return cells

@@ -20,15 +20,15 @@ _GJK_DIGEST = "406383c5a905adb5de7adea9135c6f0f6ef4e8942436095fa46e80945127beac"
 
 
 @njit(**_OPTS)
-def cells_apart(Rw, Cw, pa, pb, slack_a, slack_b, prim_radius, prim_half, prim_shape, hull_v, hull_off):
+def cells_apart(Rw, Cw, pa, pb, slack, prim_radius, prim_half, prim_shape, hull_v, hull_off):
     """Which primitives of two links can touch in each cell.
 
     Args:
         Rw, Cw: (N, P, 3, 3), (N, P, 3) primitive poses at the centre of each of N cells.
         pa, pb: primitive indices of the two links.
-        slack_a, slack_b: (len(pa),), (len(pb),) how far each primitive can move
-            relative to the other link within a cell [m]: a pair is apart in the cell
-            when the two are more than ``slack_a[i] + slack_b[j]`` apart at its centre.
+        slack: (len(pa), len(pb)) how far each pair can move relative to each other
+            within a cell [m]: a pair is apart in the cell when the two are more than
+            ``slack[i, j]`` apart at its centre.
         prim_radius, prim_half, prim_shape, hull_v, hull_off: the primitives (as
             :func:`~mpv_planner.kernels.broad_phase`).
 
@@ -51,7 +51,7 @@ def cells_apart(Rw, Cw, pa, pb, slack_a, slack_b, prim_radius, prim_half, prim_s
                 b = pb[j]
                 if live[c, i] and live[c, na + j]:
                     continue  # both already live: nothing left to learn
-                m = slack_a[i] + slack_b[j]
+                m = slack[i, j]
                 dx = Cw[c, a, 0] - Cw[c, b, 0]
                 dy = Cw[c, a, 1] - Cw[c, b, 1]
                 dz = Cw[c, a, 2] - Cw[c, b, 2]
