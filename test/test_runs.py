@@ -37,13 +37,15 @@ def test_run_task_records_errors(tmp_path):
     assert set(r) == set(COLUMNS)
 
 
-def test_a_failed_plan_reports_at_most_its_limit_and_a_solved_one_its_real_time():
+def test_a_plan_reports_its_real_time_capped_at_its_limit_solved_or_not():
     late_fail = types.SimpleNamespace(success=False, time_s=7.5)
     early_fail = types.SimpleNamespace(success=False, time_s=0.2)
     late_solve = types.SimpleNamespace(success=True, time_s=5.3)
+    early_solve = types.SimpleNamespace(success=True, time_s=1.5)
     assert reported_time(late_fail, 5.0) == 5.0
     assert reported_time(early_fail, 5.0) == 0.2
-    assert reported_time(late_solve, 5.0) == 5.3
+    assert reported_time(late_solve, 5.0) == 5.0
+    assert reported_time(early_solve, 5.0) == 1.5
 
 
 def test_a_baseline_run_reports_plan_times_within_their_limits():

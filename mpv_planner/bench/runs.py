@@ -314,12 +314,14 @@ def _run_mpv(task: RunTask, row: dict[str, Any]) -> None:
 
 
 def reported_time(result: Any, limit: float) -> float:
-    """A plan's time as the bench reports it [s]: the real time when solved, at most ``limit`` when not.
+    """A plan's time as the bench reports it [s]: its real time, capped at ``limit``.
 
-    A planner checks its deadline between steps, so a failed plan may return a little
-    after it; the bench never reports a failure as taking longer than its budget.
+    A planner checks its deadline between steps, and an optimizing one spends its whole
+    budget, then simplifies and has its path validated: solved or not, a plan may return
+    a little after its limit, and the bench never reports it as taking longer than its
+    budget.
     """
-    return float(result.time_s) if result.success else min(float(result.time_s), float(limit))
+    return min(float(result.time_s), float(limit))
 
 
 def _run_baseline(task: RunTask, row: dict[str, Any]) -> None:
