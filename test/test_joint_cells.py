@@ -64,10 +64,10 @@ def _lookup(cells, k: int, q: np.ndarray) -> int:
     return int(_cell(k, 0, q[None], cells.n, cells.q, cells.lo, cells.width, cells.wrap, cells.offset))
 
 
-@settings(max_examples=10, deadline=None)
-@given(seed=st.integers(0, 2**31 - 1))
-def test_a_primitive_skipped_in_a_cell_touches_nothing_of_the_other_link(pr2, seed):
-    robot, checker = pr2
+def _assert_skipped_touch_nothing(robot, checker, seed: int, states: int) -> int:
+    """Random configurations: every primitive a grid skips in the configuration's cell
+    collides with no primitive of the other link (FCL on the true geometry: triangles
+    for mesh pieces). Returns how many primitives were skipped."""
     cells = checker._cells
     rng = np.random.default_rng(seed)
     W = checker._glink_prims.shape[1]
@@ -75,11 +75,11 @@ def test_a_primitive_skipped_in_a_cell_touches_nothing_of_the_other_link(pr2, se
     objs = [fcl.CollisionObject(fcl_geometry(p, "triangles"), fcl.Transform()) for p in prims]
     req = fcl.CollisionRequest()
     skipped = 0
-    Q = rng.uniform(robot.lower, robot.upper, size=(40, robot.dof))
+    Q = rng.uniform(robot.lower, robot.upper, size=(states, robot.dof))
     Rw, Cw = robot.primitive_poses(Q)
     for s in range(len(Q)):
-        for o, p in zip(objs, range(len(prims))):
-            o.setTransform(fcl.Transform(Rw[s, p], Cw[s, p]))
+        for m, o in enumerate(objs):
+            o.setTransform(fcl.Transform(Rw[s, m], Cw[s, m]))
         for k in _grid_pairs(checker):
             row = _lookup(cells, k, Q[s])
             assert row >= 0, "a configuration inside the limits is inside the grid"
@@ -87,17 +87,32 @@ def test_a_primitive_skipped_in_a_cell_touches_nothing_of_the_other_link(pr2, se
             pb = checker._glink_prims[checker._lp_gb[k]]
             pa, pb = pa[pa >= 0], pb[pb >= 0]
             for i, a in enumerate(pa):
-                if cells.live[row, i]:
-                    continue
-                skipped += 1
-                for b in pb:
-                    assert fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) == 0
+                if not cells.live[row, i]:
+                    skipped += 1
+                    assert all(fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) == 0 for b in pb)
             for j, b in enumerate(pb):
-                if cells.live[row, W + j]:
-                    continue
-                for a in pa:
-                    assert fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) == 0
-    assert skipped > 0, "the tables should skip some primitives"
+                if not cells.live[row, W + j]:
+                    assert all(fcl.collide(objs[a], objs[b], req, fcl.CollisionResult()) == 0 for a in pa)
+    return skipped
+
+
+@settings(max_examples=10, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_a_primitive_skipped_in_a_cell_touches_nothing_of_the_other_link(pr2, seed):
+    robot, checker = pr2
+    assert _assert_skipped_touch_nothing(robot, checker, seed, 40) > 0, "the tables should skip some primitives"
+
+
+@pytest.mark.parametrize("name", ["pr2", "ur5"])
+def test_a_mesh_piece_skipped_in_a_cell_touches_no_triangle_of_the_other_link(name):
+    """Under the triangle model a cell may be cleared by the triangles' distance (FCL on
+    each link's BVH model) where the hulls overlap: the skipped pieces' triangles never
+    touch the other link's."""
+    require_example_robot_data()
+    robot = real_robot(name)
+    checker = CollisionChecker(robot, World(), ConfigurationSpace.from_robot(robot), CheckerSettings(threads=1))
+    assert len(_grid_pairs(checker)) > 0
+    assert _assert_skipped_touch_nothing(robot, checker, 5, 150) > 0, "the tables should skip some pieces"
 
 
 @settings(max_examples=20, deadline=None)
@@ -231,7 +246,7 @@ def test_tables_read_back_from_disk_are_the_computed_ones(pr2, tmp_path, monkeyp
     robot, checker = pr2
     monkeypatch.setenv("MPV_PLANNER_CACHE_DIR", str(tmp_path))
     t = robot_tables(robot, checker.allowed, True)
-    path = jc._file(robot, t)
+    path = jc._file(robot, t, "triangles")
     assert not path.exists()
     jc._store(path, checker._cells)
     loaded = jc._load(path)

@@ -217,7 +217,7 @@ def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
     status, _, _ = kernels.check_batch(Qr, *c._fused(), chunks)
     R1, p1 = c.robot.fk_rp(Qr)
     Rw1, Cw1 = c.robot._primitive_poses_from(R1, p1)
-    colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), *tables)
+    colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), Qr, *tables)
     for_fcl = np.zeros(len(Q), dtype=bool)
     for_fcl[np.concatenate([world[:, 0], pairs[:, 0]])] = True
     free, hit, open_ = (status == kernels.FREE), (status == kernels.COLLIDING), (status == kernels.UNDECIDED)

@@ -59,7 +59,9 @@ def _unfused(checker: CollisionChecker, Qr: np.ndarray) -> tuple[np.ndarray, np.
     RL, pL = checker.robot.fk_rp(Qr)
     Rw, Cw = checker.robot._primitive_poses_from(RL, pL)
     tables = checker._broad_tables(checker._lp_active, checker._glink_world)
-    colliding, world, pairs, _ = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(len(Qr), dtype=bool), *tables)
+    colliding, world, pairs, _ = kernels.broad_phase(
+        RL, pL, Rw, Cw, np.ones(len(Qr), dtype=bool), np.ascontiguousarray(Qr), *tables
+    )
     for_fcl = np.zeros(len(Qr), dtype=bool)
     for_fcl[np.concatenate([world[:, 0], pairs[:, 0]])] = True
     return colliding, for_fcl & ~colliding

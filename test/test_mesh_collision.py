@@ -38,7 +38,7 @@ def _compare(name: str, n: int, seed: int) -> None:
     Rw, Cw = robot._primitive_poses_from(RL, pL)
     everything = np.ones(len(checker._lp_a), dtype=bool), np.ones(len(checker._glinks), dtype=bool)
     colliding, world, pairs, _ = kernels.broad_phase(
-        RL, pL, Rw, Cw, np.ones(n, dtype=bool), *checker._broad_tables(*everything)
+        RL, pL, Rw, Cw, np.ones(n, dtype=bool), np.zeros((0, 1)), *checker._broad_tables(*everything)
     )
     open_ = colliding.copy()
     open_[world[:, 0]] = True

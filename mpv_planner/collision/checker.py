@@ -204,7 +204,7 @@ class CollisionChecker:
         self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
         self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
         self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
-        self._cells = joint_cells(robot, t) if self.settings.joint_cells else no_cells(len(t.lp_a))
+        self._cells = joint_cells(robot, t, model) if self.settings.joint_cells else no_cells(len(t.lp_a))
         self._prim_is_mesh = self._prim_shape == kernels.MESH
         if hulls:  # the kernels decide a piece with hull vertices exactly, as its hull
             has_hull = np.diff(self._hull_off) > 0
@@ -537,7 +537,9 @@ class CollisionChecker:
         (:func:`kernels.broad_phase`), then :meth:`_narrow`."""
         RL, pL = self.robot.fk_rp(np.ascontiguousarray(Q_robot))
         Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-        colliding, world, pairs, exact = kernels.broad_phase(RL, pL, Rw, Cw, np.ones(len(RL), dtype=bool), *tables)
+        colliding, world, pairs, exact = kernels.broad_phase(
+            RL, pL, Rw, Cw, np.ones(len(RL), dtype=bool), np.ascontiguousarray(Q_robot), *tables
+        )
         self.stats.exact += exact
         if len(world) or len(pairs):
             self._narrow(world, pairs, Rw, Cw, colliding)

@@ -94,9 +94,9 @@ def cache_dir() -> Path:
     return _acm_cache_dir().parent / "cells"
 
 
-def _file(robot: RobotModel, tables: RobotTables) -> Path:
+def _file(robot: RobotModel, tables: RobotTables, mesh_model: str) -> Path:
     pairs = hashlib.sha256(tables.lp_a.tobytes() + tables.lp_b.tobytes() + repr(LEVELS).encode()).hexdigest()
-    return cache_dir() / f"{robot.digest[:32]}-{pairs[:16]}-v{_FORMAT}.npz"
+    return cache_dir() / f"{robot.digest[:32]}-{pairs[:16]}-{mesh_model}-v{_FORMAT}.npz"
 
 
 def _load(path: Path) -> JointCells | None:
@@ -193,7 +193,7 @@ def _live(robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx,
         )
         for ax, w in enumerate(widths)
     )
-    return cells_apart(
+    live = cells_apart(
         np.ascontiguousarray(Rw),
         np.ascontiguousarray(Cw),
         pa.astype(np.int64),
@@ -205,6 +205,7 @@ def _live(robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx,
         tables.hull_v,
         tables.hull_off,
     )
+    return live, float(np.max(slack, initial=0.0))
 
 
 def _about_axis(robot: RobotModel, m: int, jt) -> float:
@@ -232,7 +233,52 @@ def _about_axis(robot: RobotModel, m: int, jt) -> float:
     return off_axis + 2.0 * tilt * prim.bounding_radius
 
 
-def joint_cells(robot: RobotModel, tables: RobotTables) -> JointCells:
+def _triangles_apart(robot, la, lb, live, slack, idx, lows, widths, counts, ref) -> None:
+    """Under the triangle model, clear the cells where two links made only of mesh pieces
+    have their triangles more than ``slack`` apart at the cell centre (one FCL distance
+    on each link's BVH model): their convex hulls may overlap where the triangles do
+    not (concave links at a joint). In place on ``live``."""
+    import fcl
+
+    found = [_link_object(robot, link) for link in (la, lb)]
+    if found[0] is None or found[1] is None:
+        return
+    objs = [found[0], found[1]]
+    centres = [lo_ + w * (np.arange(c) + 0.5) for lo_, w, c in zip(lows, widths, counts)]
+    grid = np.stack(np.meshgrid(*centres, indexing="ij"), axis=-1).reshape(-1, len(idx))
+    todo = np.flatnonzero(live.any(axis=1))
+    Q = np.tile(ref, (len(todo), 1))
+    Q[:, idx] = grid[todo]
+    R, p = robot.fk_rp(Q)
+    req = fcl.DistanceRequest()
+    for row, c in enumerate(todo):
+        for (obj, origin), link in zip(objs, (la, lb)):
+            Rl, pl = R[row, link], p[row, link]
+            obj.setTransform(fcl.Transform(Rl @ origin[:3, :3], Rl @ origin[:3, 3] + pl))
+        if fcl.distance(objs[0][0], objs[1][0], req, fcl.DistanceResult()) > slack:
+            live[c] = False
+
+
+def _link_object(robot: RobotModel, link: int):
+    """An FCL object of all the triangles of a link made only of mesh pieces and its pose
+    (4, 4) in the link frame; None for a link with any other geometry."""
+    import fcl
+
+    from mpv_planner.collision.geometry import fcl_geometry, link_meshes
+
+    prims = [p for p in robot.primitives if p.link == link]
+    if not prims or any(p.mesh is None for p in prims):
+        return None
+    model = link_meshes(robot).get(link)
+    if model is not None:
+        return fcl.CollisionObject(model, fcl.Transform()), np.eye(4)
+    if len(prims) != 1:
+        return None
+    # one piece: its BVH model, at the piece's origin in the link frame
+    return fcl.CollisionObject(fcl_geometry(prims[0], "triangles"), fcl.Transform()), prims[0].origin
+
+
+def joint_cells(robot: RobotModel, tables: RobotTables, mesh_model: str = "triangles") -> JointCells:
     """:class:`JointCells` of the link pairs of ``tables``.
 
     A link pair gets a grid when one or two movable joints, none of them a mimic
@@ -240,19 +286,19 @@ def joint_cells(robot: RobotModel, tables: RobotTables) -> JointCells:
     (:func:`cache_dir`, one file per URDF digest, link pairs and format version), so a
     robot's first checker computes them once per machine.
     """
-    key = (robot.digest, tables.lp_a.tobytes(), tables.lp_b.tobytes())
+    key = (robot.digest, tables.lp_a.tobytes(), tables.lp_b.tobytes(), mesh_model)
     if key in _CACHE:
         return _CACHE[key]
-    path = _file(robot, tables)
+    path = _file(robot, tables, mesh_model)
     cells = _load(path)
     if cells is None or len(cells.n) != len(tables.lp_a):
-        cells = _compute(robot, tables)
+        cells = _compute(robot, tables, mesh_model)
         _store(path, cells)
     _CACHE[key] = cells
     return cells
 
 
-def _compute(robot: RobotModel, tables: RobotTables) -> JointCells:
+def _compute(robot: RobotModel, tables: RobotTables, mesh_model: str) -> JointCells:
     """The tables of :func:`joint_cells`, computed."""
     K = len(tables.lp_a)
     n = np.zeros((K, 2), dtype=np.int64)
@@ -311,6 +357,7 @@ def _compute(robot: RobotModel, tables: RobotTables) -> JointCells:
         lows = [robot.lower[i] - _EDGE for i in idx]
         highs = [robot.upper[i] + _EDGE for i in idx]
         reach = [max(reach_a[ax].max(initial=0.0), reach_b[ax].max(initial=0.0)) for ax in range(len(moving))]
+        triangles = mesh_model == "triangles" and all(_link_object(robot, x) is not None for x in (la, lb))
         for slack, most in LEVELS:
             counts = [
                 min(MAX_PER_AXIS, max(1, math.ceil((hi - lo_) * r / (2 * slack))))
@@ -320,9 +367,12 @@ def _compute(robot: RobotModel, tables: RobotTables) -> JointCells:
                 big = int(np.argmax(counts))
                 counts[big] = max(1, counts[big] // 2)
             widths = [(hi - lo_) / c for lo_, hi, c in zip(lows, highs, counts)]
-            live = _live(
+            live, most_slack = _live(
                 robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx, lows, widths, counts, ref
             )
+            if triangles and live.any():
+                _triangles_apart(robot, la, lb, live, most_slack, idx, lows, widths, counts, ref)
+                break  # an FCL distance per cell: the finer grid would cost seconds per pair
             if not live.all(axis=0).any():
                 break  # every primitive is spared somewhere: no finer grid needed
         # worth a table where some cell spares a primitive's tests

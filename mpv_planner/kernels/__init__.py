@@ -136,7 +136,7 @@ def warm_up() -> None:
         f64(1e-9),
         f64(1e-6),
     )
-    broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), *tables)
+    broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), Q, *tables)
     fused = (
         one,
         one + 1,

@@ -389,7 +389,7 @@ def _broad_range(
                 if not lp_active[k]:
                     continue
                 ci = -1
-                if fused and cell_n[k, 0] > 0:
+                if cell_n[k, 0] > 0 and Q.shape[0] > 0:
                     ci = _cell(k, s, Q, cell_n, cell_q, cell_lo, cell_w, cell_wrap, cell_off)
                     if ci >= 0 and not cell_live[ci, 2 * W]:
                         continue  # the joints between the two links are in a cell where they are apart
@@ -548,6 +548,7 @@ def broad_phase(
     Rw,
     Cw,
     todo,
+    Q,
     prim_half,
     prim_radius,
     prim_shape,
@@ -592,6 +593,9 @@ def broad_phase(
     (:func:`~mpv_planner.kernels.gjk.pair_verdict`), and returned for FCL when GJK
     leaves it undecided; a mesh piece (``MESH``) whose hull overlaps is first tested
     for a hull vertex inside the obstacle. A state stops at its first exact collision.
+    ``Q`` (B, dof), the robot configurations of the poses, lets the link pairs with
+    joint cells skip the primitives spared in the state's cell; an empty (0, 1) array
+    skips nothing.
 
     Returns:
         ``(colliding, world, pairs, exact)``: (B,) bool; (N, 3) int64 rows (state,
@@ -616,7 +620,7 @@ def broad_phase(
         0,
         B,
         todo,
-        np.zeros((0, 1)),
+        Q,
         none_i,
         none_i,
         none_i,
