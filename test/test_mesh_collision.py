@@ -33,12 +33,13 @@ def _compare(name: str, n: int, seed: int) -> None:
     rng = np.random.default_rng(seed)
     Q = rng.uniform(robot.lower, robot.upper, size=(n, robot.dof))
     free = checker.are_valid(Q)
-    # the broad phase alone: a state it calls free must be free for the reference
+    # the broad phase alone, joint cells included: a state it calls free must be free for
+    # the reference
     RL, pL = robot.fk_rp(Q)
     Rw, Cw = robot._primitive_poses_from(RL, pL)
     everything = np.ones(len(checker._lp_a), dtype=bool), np.ones(len(checker._glinks), dtype=bool)
     colliding, world, pairs, _ = kernels.broad_phase(
-        RL, pL, Rw, Cw, np.ones(n, dtype=bool), np.zeros((0, 1)), *checker._broad_tables(*everything)
+        RL, pL, Rw, Cw, np.ones(n, dtype=bool), np.ascontiguousarray(Q), *checker._broad_tables(*everything)
     )
     open_ = colliding.copy()
     open_[world[:, 0]] = True
