@@ -1,7 +1,7 @@
 """Compiled (numba) kernels: forward kinematics (:mod:`.kinematics`), the collision
 broad phase and the fused checks of a batch (threaded), of a small batch and of one
-state (:mod:`.collide`), and the repair search's graph and bounds kernels
-(:mod:`.search`).
+state (:mod:`.collide`), their exact narrow phase (:mod:`.gjk`), the joint-cell proofs
+(:mod:`.cells`), and the repair search's graph and bounds kernels (:mod:`.search`).
 
 Compiled once per machine (``cache=True`` keeps the machine code next to the modules,
 or under ``NUMBA_CACHE_DIR``) and released from the GIL (``nogil=True``), so a ROS
@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from mpv_planner.kernels.cells import cells_apart
 from mpv_planner.kernels.codes import (
     BOX,
     COLLIDING,
@@ -169,6 +170,18 @@ def warm_up() -> None:
         np.zeros(1, dtype=i64),
     )
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
+    cells_apart(
+        np.zeros((0, 1, 3, 3)),
+        np.zeros((0, 1, 3)),
+        np.zeros(1, dtype=i64),
+        np.zeros(1, dtype=i64),
+        np.zeros((1, 1)),
+        np.full(1, 0.2),
+        h,
+        one,
+        np.zeros((0, 3)),
+        np.zeros(2, dtype=i64),
+    )
     cheapest_motions(
         np.zeros(2),
         np.zeros(2),

@@ -24,7 +24,7 @@ Compiled once per machine (``cache=True`` keeps the machine code next to this fi
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
 while a check does.
 
-The module is about 1200 lines: the broad phase's range loop and the helpers it
+The module is about 1350 lines: the broad phase's range loop and the helpers it
 inlines are one kernel, kept in one file because numba's on-disk cache of a kernel is
 invalidated by changes to its own file only, not to functions it calls from other
 files; and the formatter writes each of the kernels' fifty-odd table arguments on a
