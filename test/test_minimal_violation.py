@@ -7,6 +7,7 @@ import pytest
 from disc_checker import DiscChecker
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from planar_pillars import GOAL, PILLARS, START
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.changes import AddObstacle, LockJoint, SetGoal, changed_goal
@@ -22,13 +23,6 @@ from mpv_planner.planning.reference import distance_to_polyline, make_reference,
 from mpv_planner.planning.repair import Query, lazy_route
 from mpv_planner.planning.roadmap import Roadmap
 from mpv_planner.planning.selection import Candidate, choose
-
-START = np.array([0.0, 0.0, 0.0])
-GOAL = np.array([2.9, 0.0, 0.0])
-PILLARS = [
-    Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)),
-    Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3)),
-]
 
 
 @pytest.fixture(scope="module")

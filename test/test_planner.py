@@ -1,5 +1,6 @@
 import numpy as np
 import pytest
+from planar_pillars import GOAL, PILLARS, START
 
 from mpv_planner.model.changes import AddObstacle, LockJoint, RemoveObstacle
 from mpv_planner.model.cspace import ConfigurationSpace
@@ -8,13 +9,6 @@ from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.planner import MPVPlanner
-
-START = np.array([0.0, 0.0, 0.0])
-GOAL = np.array([2.9, 0.0, 0.0])
-PILLARS = [
-    Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)),
-    Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3)),
-]
 
 
 @pytest.fixture(scope="module")

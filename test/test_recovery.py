@@ -2,6 +2,7 @@ import math
 
 import numpy as np
 import pytest
+from planar_pillars import GOAL, PILLARS, START
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.changes import AddObstacle, LockJoint
@@ -15,9 +16,6 @@ from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.recovery import RankedSet, theorem1_log_bound
 from mpv_planner.planning.roadmap import UNKNOWN
 
-START = np.array([0.0, 0.0, 0.0])
-GOAL = np.array([2.9, 0.0, 0.0])
-
 
 @pytest.fixture(scope="module")
 def robot():
@@ -30,12 +28,6 @@ def _planner(robot, obstacles, samples=500, seed=2, **kw):
     p = MPVPlanner(robot, world, cs, PlannerSettings(seed=seed, samples=samples, resolution=0.02, max_paths=15, **kw))
     p.rank(START, GOAL)
     return p
-
-
-PILLARS = [
-    Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)),
-    Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3)),
-]
 
 
 def _half_resolution_checker(p):

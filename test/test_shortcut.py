@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from planar_pillars import PILLARS
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.cspace import ConfigurationSpace
@@ -14,11 +15,6 @@ from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.shortcut import path_deviation, shortcut
-
-PILLARS = [
-    Obstacle("a", "cylinder", (0.1, 0.6), (0.35, 1.05, 0.3)),
-    Obstacle("b", "cylinder", (0.09, 0.6), (-0.55, 0.95, 0.3)),
-]
 
 
 @pytest.fixture(scope="module")
