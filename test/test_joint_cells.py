@@ -225,7 +225,7 @@ def test_a_cylinder_nearly_round_about_a_joint_moves_no_farther_than_its_bound(p
     o = p[0, flex.child]
     rng = np.random.default_rng(0)
     for m in forks:
-        bound = jc._about_axis(robot, m, flex)
+        bound = jc._about_axis(robot, m, flex, R[0], p[0])
         assert 0.0 <= bound < 1e-4, "a fork end is round about the flex axis"
         prim = robot.primitives[m]
         radius, half = prim.size[0], prim.size[1] / 2
@@ -239,7 +239,7 @@ def test_a_cylinder_nearly_round_about_a_joint_moves_no_farther_than_its_bound(p
         turned = (pts - o) @ rot.T + o
         assert _distance_to_cylinder(turned, Rc, c, radius, half).max() <= bound * abs(angle) + 1e-12
     box = next(m for m, p in enumerate(robot.primitives) if names[p.link] == "r_gripper_palm_link" and p.shape == "box")
-    assert jc._about_axis(robot, box, flex) == np.inf, "a box is round about no axis"
+    assert jc._about_axis(robot, box, flex, R[0], p[0]) == np.inf, "a box is round about no axis"
 
 
 def test_tables_read_back_from_disk_are_the_computed_ones(pr2, tmp_path, monkeypatch):

@@ -173,14 +173,21 @@ def _reach(joints: list, j: int, centre: np.ndarray, radius: float, robot: Robot
     return r
 
 
-def _live(robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx, lows, widths, counts, ref):
-    """The live primitives (:func:`mpv_planner.kernels.cells.cells_apart`) of each cell of
-    one grid: poses at the cell centres by batched forward kinematics, each pair's slack
-    from the reaches and round solids (:func:`_about_axis`) and the cell's half widths."""
+def _cell_configurations(idx, lows, widths, counts, ref) -> np.ndarray:
+    """Robot configurations (C, dof) at the centre of each cell of one grid (row-major
+    over its axes): ``ref`` with the grid's joints ``idx`` set."""
     centres = [lo_ + w * (np.arange(c) + 0.5) for lo_, w, c in zip(lows, widths, counts)]
     grid = np.stack(np.meshgrid(*centres, indexing="ij"), axis=-1).reshape(-1, len(idx))
     Q = np.tile(ref, (len(grid), 1))
     Q[:, idx] = grid
+    return Q
+
+
+def _live(robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, widths, Q):
+    """The live primitives (:func:`mpv_planner.kernels.cells.cells_apart`) of each cell of
+    one grid, whose centres are the configurations ``Q``: poses by batched forward
+    kinematics, each pair's slack from the reaches and round solids
+    (:func:`_about_axis`) and the cell's half widths."""
     Rw, Cw = robot.primitive_poses(Q)
     # per axis the least of three bounds on how far the pair moves apart or together:
     # the moving primitive's reach, or either one's motion as a nearly round solid
@@ -208,7 +215,7 @@ def _live(robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx,
     return live, float(np.max(slack, initial=0.0))
 
 
-def _about_axis(robot: RobotModel, m: int, jt) -> float:
+def _about_axis(robot: RobotModel, m: int, jt, R: np.ndarray, p: np.ndarray) -> float:
     """How far primitive ``m`` moves per radian of joint ``jt`` when it is (nearly) a
     solid of revolution about the joint's axis [m/rad]; ``inf`` otherwise.
 
@@ -216,16 +223,15 @@ def _about_axis(robot: RobotModel, m: int, jt) -> float:
     angle. One off the axis by ``e`` [m], or tilted from it by an angle whose sine is
     ``t``, moves by at most ``e + 2 t r`` per radian (r its bounding radius): a rotation
     about the joint axis is one about its own axis, which leaves it unchanged, and the
-    difference of the two. Read at the default configuration, for joints fixed
-    relative to the primitive's link.
+    difference of the two. Read from the link poses ``R`` (L, 3, 3), ``p`` (L, 3) of one
+    configuration, for joints fixed relative to the primitive's link.
     """
     prim = robot.primitives[m]
     if prim.shape not in ("sphere", "cylinder"):
         return math.inf
-    R, p = robot.fk_rp(robot.default_configuration())
-    pose_R, pose_p = R[0, prim.link] @ prim.origin[:3, :3], R[0, prim.link] @ prim.origin[:3, 3] + p[0, prim.link]
-    u = R[0, jt.child] @ np.asarray(jt.axis, dtype=float)
-    d = pose_p - p[0, jt.child]
+    pose_R, pose_p = R[prim.link] @ prim.origin[:3, :3], R[prim.link] @ prim.origin[:3, 3] + p[prim.link]
+    u = R[jt.child] @ np.asarray(jt.axis, dtype=float)
+    d = pose_p - p[jt.child]
     off_axis = float(np.linalg.norm(d - (d @ u) * u))
     tilt = 0.0 if prim.shape == "sphere" else float(np.linalg.norm(np.cross(pose_R[:, 2], u)))
     if off_axis > _NEAR_AXIS or tilt > _NEAR_AXIS:
@@ -233,23 +239,16 @@ def _about_axis(robot: RobotModel, m: int, jt) -> float:
     return off_axis + 2.0 * tilt * prim.bounding_radius
 
 
-def _triangles_apart(robot, la, lb, live, slack, idx, lows, widths, counts, ref) -> None:
-    """Under the triangle model, clear the cells where two links made only of mesh pieces
-    have their triangles more than ``slack`` apart at the cell centre (one FCL distance
-    on each link's BVH model): their convex hulls may overlap where the triangles do
-    not (concave links at a joint). In place on ``live``."""
+def _triangles_apart(robot, la, lb, objs, live, slack, Q) -> None:
+    """Under the triangle model, clear the cells (centres ``Q``) where two links made only
+    of mesh pieces (``objs``: :func:`_link_object` of each) have their triangles more
+    than ``slack`` apart at the cell centre (one FCL distance on each link's BVH model):
+    their convex hulls may overlap where the triangles do not (concave links at a
+    joint). In place on ``live``."""
     import fcl
 
-    found = [_link_object(robot, link) for link in (la, lb)]
-    if found[0] is None or found[1] is None:
-        return
-    objs = [found[0], found[1]]
-    centres = [lo_ + w * (np.arange(c) + 0.5) for lo_, w, c in zip(lows, widths, counts)]
-    grid = np.stack(np.meshgrid(*centres, indexing="ij"), axis=-1).reshape(-1, len(idx))
     todo = np.flatnonzero(live.any(axis=1))
-    Q = np.tile(ref, (len(todo), 1))
-    Q[:, idx] = grid[todo]
-    R, p = robot.fk_rp(Q)
+    R, p = robot.fk_rp(Q[todo])
     req = fcl.DistanceRequest()
     for row, c in enumerate(todo):
         for (obj, origin), link in zip(objs, (la, lb)):
@@ -315,6 +314,7 @@ def _compute(robot: RobotModel, tables: RobotTables, mesh_model: str) -> JointCe
     # the original shapes (a mesh piece as MESH): a pair apart on hulls is apart on triangles too
     shape = np.array([SHAPE_CODE[p.shape] for p in prims], dtype=np.int64)
     ref = robot.default_configuration()
+    R0, p0 = robot.fk_rp(ref)  # the link poses _about_axis reads
     for k in range(K):
         la, lb = int(tables.lp_a[k]), int(tables.lp_b[k])
         side_a, side_b = _path(robot, la, lb)
@@ -349,15 +349,16 @@ def _compute(robot: RobotModel, tables: RobotTables, mesh_model: str) -> JointCe
             after_b = [path[i].kind != "fixed" for i in range(where[ax] + 1, len(path))]
             if not any(before_a):
                 for i, m in enumerate(pa):
-                    round_a[ax, i] = _about_axis(robot, int(m), side[j])
+                    round_a[ax, i] = _about_axis(robot, int(m), side[j], R0[0], p0[0])
             if not any(after_b):
                 for i, m in enumerate(pb):
-                    round_b[ax, i] = _about_axis(robot, int(m), side[j])
+                    round_b[ax, i] = _about_axis(robot, int(m), side[j], R0[0], p0[0])
         idx = [robot.joint_names.index(jt.name) for jt in joints]
         lows = [robot.lower[i] - _EDGE for i in idx]
         highs = [robot.upper[i] + _EDGE for i in idx]
         reach = [max(reach_a[ax].max(initial=0.0), reach_b[ax].max(initial=0.0)) for ax in range(len(moving))]
-        triangles = mesh_model == "triangles" and all(_link_object(robot, x) is not None for x in (la, lb))
+        objs = (_link_object(robot, la), _link_object(robot, lb)) if mesh_model == "triangles" else (None, None)
+        triangles = objs[0] is not None and objs[1] is not None
         for slack, most in LEVELS:
             counts = [
                 min(MAX_PER_AXIS, max(1, math.ceil((hi - lo_) * r / (2 * slack))))
@@ -367,11 +368,10 @@ def _compute(robot: RobotModel, tables: RobotTables, mesh_model: str) -> JointCe
                 big = int(np.argmax(counts))
                 counts[big] = max(1, counts[big] // 2)
             widths = [(hi - lo_) / c for lo_, hi, c in zip(lows, highs, counts)]
-            live, most_slack = _live(
-                robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, idx, lows, widths, counts, ref
-            )
+            Q = _cell_configurations(idx, lows, widths, counts, ref)
+            live, most_slack = _live(robot, tables, shape, pa, pb, reach_a, reach_b, round_a, round_b, widths, Q)
             if triangles and live.any():
-                _triangles_apart(robot, la, lb, live, most_slack, idx, lows, widths, counts, ref)
+                _triangles_apart(robot, la, lb, objs, live, most_slack, Q)
                 break  # an FCL distance per cell: the finer grid would cost seconds per pair
             if not live.all(axis=0).any():
                 break  # every primitive is spared somewhere: no finer grid needed
