@@ -178,6 +178,13 @@ def test_negative_or_non_integer_thread_counts_are_refused():
             CheckerSettings(threads=bad)
 
 
+def test_lane_counts_outside_one_to_the_maximum_are_refused_naming_the_value():
+    for bad in (0, -3, 65, 2.0, True, "8"):
+        with pytest.raises(MpvError, match=f"lanes must be an integer from 1 to 64.*got {bad!r}"):
+            CheckerSettings(lanes=bad)
+    assert CheckerSettings(lanes=1).lanes == 1 and CheckerSettings(lanes=64).lanes == 64
+
+
 def test_is_valid_matches_batched_verdicts(scenario_checker):
     checker, _ = scenario_checker
     Q = checker.cspace.sample(np.random.default_rng(3), 20)

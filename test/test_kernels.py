@@ -199,8 +199,8 @@ def test_cheapest_motions_equal_a_stable_sort_of_all_usable_motions(seed, k, lo,
     assert got.tolist() == expected.tolist()
 
 
-@pytest.mark.parametrize("chunks", [1, 2, 3, 7])
-def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
+@pytest.mark.parametrize("chunks,lanes", [(1, 1), (1, 8), (2, 8), (3, 5), (7, 8), (2, 1)])
+def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks, lanes):
     from mpv_planner.collision.checker import CollisionChecker
     from mpv_planner.model.scenario import load_scenario
 
@@ -214,7 +214,7 @@ def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks):
     c._refresh_static()
     tables = c._broad_tables(c._lp_active, c._glink_world)
     Qr = np.ascontiguousarray(cs.to_robot(Q))
-    status, _, _ = kernels.check_batch(Qr, *c._fused(), chunks)
+    status, _, _ = kernels.check_batch(Qr, *c._fused(), lanes, chunks)
     R1, p1 = c.robot.fk_rp(Qr)
     Rw1, Cw1 = c.robot._primitive_poses_from(R1, p1)
     colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), Qr, *tables)

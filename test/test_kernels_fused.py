@@ -75,10 +75,10 @@ def _assert_consistent(status: np.ndarray, colliding: np.ndarray, for_fcl: np.nd
     assert (colliding[open_] | for_fcl[open_]).all(), "fused leaves open a state the unfused kernels decide free"
 
 
-def _fused_status(checker: CollisionChecker, Qr: np.ndarray) -> np.ndarray:
+def _fused_status(checker: CollisionChecker, Qr: np.ndarray, lanes: int = kernels.LANES) -> np.ndarray:
     status = np.empty(len(Qr), dtype=np.int8)
     hit_by = np.empty(len(Qr), dtype=np.int64)
-    kernels.check_serial(np.ascontiguousarray(Qr), *checker._fused(), status, hit_by)
+    kernels.check_serial(np.ascontiguousarray(Qr), *checker._fused(), lanes, status, hit_by)
     assert ((hit_by >= 0) == (status == kernels.COLLIDING)).all(), "a collision names the test that found it"
     return status
 
@@ -111,6 +111,34 @@ def test_fused_kernel_gives_the_unfused_verdicts_on_mesh_robots(mesh_checkers, n
     status = _fused_status(checker, Qr)
     _assert_consistent(status, colliding, for_fcl)
     assert len(np.unique(status)) >= 2, "the sample should mix verdicts"
+
+
+@settings(max_examples=10, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), lanes=st.integers(1, 40), size=st.integers(1, 90))
+def test_block_checks_give_every_state_the_one_at_a_time_verdict_for_any_lane_count(bundled, seed, lanes, size):
+    checker, s = bundled
+    rng = np.random.default_rng(seed)
+    cs = checker.cspace
+    along = np.clip(cs.interpolate(s.start, s.goal, rng.uniform(0, 1, size)), *cs.bounds())
+    Qr = cs.to_robot(rng.permutation(np.vstack([cs.sample(rng, size), along])))[:size]  # colliding and free mixed
+    checker._refresh_static()
+    checker._order[:] = rng.permutation(checker._order.size)
+    np.testing.assert_array_equal(_fused_status(checker, Qr, lanes), _fused_status(checker, Qr, 1))
+
+
+@pytest.mark.parametrize("name", ["object_displacement", "baxter_arm_locked", "pr2_displacement"])
+def test_block_checks_with_held_links_give_the_one_at_a_time_verdicts(name):
+    checker, s = _scenario(name, changed=True)
+    cs = checker.cspace
+    rng = np.random.default_rng(33)
+    Q = np.vstack([cs.sample(rng, 101), cs.interpolate(s.start, s.goal, rng.uniform(0, 1, 100))])
+    Qr = cs.to_robot(np.clip(cs.constrain(Q), *cs.bounds()))
+    checker._refresh_static()
+    assert checker._held_link[1:].any(), "the locks should hold some link besides the root"
+    one = _fused_status(checker, Qr, 1)
+    assert len(np.unique(one)) >= 2, "the sample should mix verdicts"
+    for lanes in (2, 8, 32):
+        np.testing.assert_array_equal(_fused_status(checker, Qr, lanes), one)
 
 
 @pytest.mark.parametrize("name", ["object_displacement", "baxter_arm_locked", "pr2_displacement"])

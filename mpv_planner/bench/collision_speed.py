@@ -70,7 +70,7 @@ def _kernel_us(chk, Q: np.ndarray) -> float:
     best = float("inf")
     for _ in range(3):
         t0 = time.perf_counter()
-        kernels.check_serial(Qr, *args, status, hit_by)
+        kernels.check_serial(Qr, *args, chk.settings.lanes, status, hit_by)
         best = min(best, time.perf_counter() - t0)
     return best / len(Q) * 1e6
 

@@ -62,6 +62,8 @@ _RESORT = 256
 """States checked between two re-orderings of the broad phase's tests by their collision
 counts (:meth:`CollisionChecker._learn_order`): a sort of a few hundred tests costs about
 one state's check."""
+MAX_LANES = 64
+"""Most states per block of :attr:`CheckerSettings.lanes`."""
 _PARALLEL_MIN = 16
 _PARALLEL_WORK = 4096
 """A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
@@ -137,6 +139,12 @@ class CheckerSettings:
     whose hulls overlap) or ``"hulls"`` (the convex hull of each of its pieces, decided
     exactly in the compiled kernels; a conservative cover: states whose triangles are
     free may collide)."""
+    lanes: int = kernels.LANES
+    """States a batch check lays out side by side as a structure of arrays (1 to
+    :data:`MAX_LANES`): their forward kinematics in one block, and each test's
+    bounding-sphere screen computed for the whole block at once, then every state's
+    exact tests with an exit at its first collision. 1 checks one state at a time.
+    Verdicts do not depend on it."""
 
     def __post_init__(self) -> None:
         if self.mesh_model not in MESH_MODELS:
@@ -145,6 +153,10 @@ class CheckerSettings:
             raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
         if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
             raise MpvError(f"threads must be a non-negative integer (0 for every core), got {self.threads!r}")
+        if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or not 1 <= self.lanes <= MAX_LANES:
+            raise MpvError(
+                f"lanes must be an integer from 1 to {MAX_LANES} (1: one state at a time), got {self.lanes!r}"
+            )
 
 
 class CollisionChecker:
@@ -517,12 +529,12 @@ class CollisionChecker:
         if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
             chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
         if chunks > 1:
-            status, exact, hit_by = _parallel(kernels.check_batch, Q_robot, *args, chunks)
+            status, exact, hit_by = _parallel(kernels.check_batch, Q_robot, *args, self.settings.lanes, chunks)
         else:
             # one chunk: no parallel launch (whose idle workers also spin for a while)
             status = np.empty(B, dtype=np.int8)
             hit_by = np.empty(B, dtype=np.int64)
-            exact = kernels.check_serial(Q_robot, *args, status, hit_by)
+            exact = kernels.check_serial(Q_robot, *args, self.settings.lanes, status, hit_by)
         self._learn_order(hit_by)
         self.stats.exact += exact
         colliding = status == kernels.COLLIDING
@@ -562,7 +574,9 @@ class CollisionChecker:
             L, P = len(self.robot.link_names), len(self.robot.primitives)
             packed = self._packed = (
                 *kernels.pack_one((cs._robot_index, cs._lo, cs._hi, cs._wrap_mask, _BOUNDS_TOL, *self._fused())),
-                *kernels.one_buffers(L, P, len(self._glinks), self._glink_prims.shape[1]),
+                *kernels.one_buffers(
+                    L, P, len(self._glinks), self._glink_prims.shape[1], len(self._lp_ga), len(self._obs_R)
+                ),
             )
         status, hit = self._one_status, self._one_hit
         Q_robot = self._one_q

@@ -1,7 +1,8 @@
 """Compiled (numba) kernels: forward kinematics (:mod:`.kinematics`), the collision
-broad phase and the fused checks of a batch (threaded), of a small batch and of one
-state (:mod:`.collide`), their exact narrow phase (:mod:`.gjk`), the joint-cell proofs
-(:mod:`.cells`), and the repair search's graph and bounds kernels (:mod:`.search`).
+broad phase and the fused checks of a batch (threaded, in blocks of states), of a small
+batch and of one state (:mod:`.collide`), their exact narrow phase (:mod:`.gjk`), the
+joint-cell proofs (:mod:`.cells`), and the repair search's graph and bounds kernels
+(:mod:`.search`).
 
 Compiled once per machine (``cache=True`` keeps the machine code next to the modules,
 or under ``NUMBA_CACHE_DIR``) and released from the GIL (``nogil=True``), so a ROS
@@ -27,6 +28,7 @@ from mpv_planner.kernels.codes import (
     UNDECIDED,
 )
 from mpv_planner.kernels.collide import (
+    LANES,
     ONE_SLOTS,
     broad_phase,
     check_batch,
@@ -52,6 +54,7 @@ __all__ = [
     "FIXED",
     "FREE",
     "HULL",
+    "LANES",
     "MESH",
     "ONE_SLOTS",
     "PRISMATIC",
@@ -159,13 +162,13 @@ def warm_up() -> None:
         np.zeros((1, 3)),
         *tables,
     )
-    check_batch(np.zeros((2, 1)), *fused, 2)
-    check_serial(np.zeros((1, 1)), *fused, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
+    check_batch(np.zeros((2, 1)), *fused, LANES, 2)
+    check_serial(np.zeros((1, 1)), *fused, LANES, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
     check_one(
         np.zeros(1),
         np.zeros((1, 1)),
         *pack_one((np.zeros(1, dtype=i64), np.zeros(1), np.ones(1), np.zeros(1, dtype=np.bool_), 1e-9, *fused)),
-        *one_buffers(2, 1, 1, 1),
+        *one_buffers(2, 1, 1, 1, len(tables[16]), len(tables[12])),  # lp_ga, obs_R
         np.zeros(1, dtype=np.int8),
         np.zeros(1, dtype=i64),
     )

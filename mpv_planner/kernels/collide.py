@@ -12,11 +12,13 @@ which decides primitives and hull-model mesh pieces exactly; the pairs it leaves
 undecided (within a micrometre of touching, or a triangle-model mesh piece whose hull
 overlaps) are left for FCL (the ``pending = True`` sites of :func:`_broad_range`).
 
-:func:`check_batch` (threads) and :func:`check_serial` (the calling thread) check each
-state in one pass with one state's buffers: forward kinematics of the links the locks
-leave free (held links are posed once per change of the C-space), a primitive's pose
-only when a test reaches it, the tests in an order the caller learns (most often
-colliding first), an exit at the first collision, and no batch-sized pose array.
+:func:`check_batch` (threads) and :func:`check_serial` (the calling thread) check
+blocks of states laid out as a structure of arrays (:data:`LANES` by default): forward
+kinematics of the block for the links the locks leave free (held links are posed once
+per change of the C-space), each test's bounding-sphere screen for the whole block at
+once (SIMD over its states), then per state a primitive's pose only when a test
+reaches it, the tests in an order the caller learns (most often colliding first), an
+exit at the first collision, and no batch-sized pose array.
 :func:`broad_phase` runs the same tests on poses computed beforehand and collects the
 pairs for FCL.
 
@@ -24,7 +26,7 @@ Compiled once per machine (``cache=True`` keeps the machine code next to this fi
 and released from the GIL (``nogil=True``), so a ROS executor thread keeps running
 while a check does.
 
-The module is about 1350 lines: the broad phase's range loop and the helpers it
+The module is about 1500 lines: the broad phase's range loop and the helpers it
 inlines are one kernel, kept in one file because numba's on-disk cache of a kernel is
 invalidated by changes to its own file only, not to functions it calls from other
 files; and the formatter writes each of the kernels' fifty-odd table arguments on a
@@ -153,24 +155,102 @@ is below the current state's."""
 
 
 @njit(inline="always", **_OPTS)
-def _centre(m, sb, RL, pL, link, op, Cw):
-    """Centre of primitive ``m`` in the world, from its link's pose, into ``Cw[sb, m]``."""
+def _centre(m, sb, RL, pL, link, op, Cw, sp):
+    """Centre of primitive ``m`` in the world, from its link's pose in state buffer
+    ``sb``, into ``Cw[sp, m]``."""
     li = link[m]
     for r in range(3):
-        Cw[sb, m, r] = (
+        Cw[sp, m, r] = (
             pL[sb, li, r] + RL[sb, li, r, 0] * op[m, 0] + RL[sb, li, r, 1] * op[m, 1] + RL[sb, li, r, 2] * op[m, 2]
         )
 
 
 @njit(inline="always", **_OPTS)
-def _rotation(m, sb, RL, link, oR, Rw):
-    """Rotation of primitive ``m`` in the world, from its link's pose, into ``Rw[sb, m]``."""
+def _rotation(m, sb, RL, link, oR, Rw, sp):
+    """Rotation of primitive ``m`` in the world, from its link's pose in state buffer
+    ``sb``, into ``Rw[sp, m]``."""
     li = link[m]
     for r in range(3):
         for c in range(3):
-            Rw[sb, m, r, c] = (
+            Rw[sp, m, r, c] = (
                 RL[sb, li, r, 0] * oR[m, 0, c] + RL[sb, li, r, 1] * oR[m, 1, c] + RL[sb, li, r, 2] * oR[m, 2, c]
             )
+
+
+LANES = 32
+"""Default states per block of the batch kernels (:func:`_broad_range`): eight AVX2
+registers of doubles per column of a block's bounding-sphere centres. Measured
+against 4, 8, 16 and 64 (docs/performance.md): 4 and 8 gain little or lose, 16 to 64
+gain alike."""
+
+
+@njit(inline="always", **_OPTS)
+def _fk_block(lo, hi, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held_link, RL, pL, A, Rot):
+    """Forward kinematics of the block of states ``lo .. hi - 1``, state ``lo + b`` into
+    lane ``b`` of ``RL``, ``pL`` (lanes past ``hi - lo`` keep an earlier block's poses,
+    which are never read)."""
+    for b in range(hi - lo):
+        _fk_state(b, lo + b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held_link, RL, pL, A, Rot)
+
+
+@njit(inline="always", **_OPTS)
+def _column(g, glinks, glink_c, RL, pL, first, n, Clb):
+    """Geometry link g's bounding-sphere centre in the ``n`` states of the block (poses
+    ``RL[first + lane]``, ``pL[first + lane]``): the column ``Clb[g, :, lane]``."""
+    li = glinks[g]
+    c0 = glink_c[g, 0]
+    c1 = glink_c[g, 1]
+    c2 = glink_c[g, 2]
+    for b in range(n):
+        i = first + b
+        for r in range(3):
+            Clb[g, r, b] = pL[i, li, r] + RL[i, li, r, 0] * c0 + RL[i, li, r, 1] * c1 + RL[i, li, r, 2] * c2
+
+
+@njit(inline="always", **_OPTS)
+def _near_pair(k, lp_ga, lp_gb, glink_r, margin, Clb, near):
+    """``near[k, lane]``: whether link pair k's bounding spheres reach each other, for
+    every lane of the block (the unlaned pass's test, the same arithmetic), in one loop
+    over contiguous columns without a branch, which compiles to SIMD instructions."""
+    ga = lp_ga[k]
+    gb = lp_gb[k]
+    reach = glink_r[ga] + glink_r[gb] + margin
+    r2 = reach * reach
+    xa = Clb[ga, 0]
+    ya = Clb[ga, 1]
+    za = Clb[ga, 2]
+    xb = Clb[gb, 0]
+    yb = Clb[gb, 1]
+    zb = Clb[gb, 2]
+    out = near[k]
+    for b in range(out.shape[0]):
+        dx = xa[b] - xb[b]
+        dy = ya[b] - yb[b]
+        dz = za[b] - zb[b]
+        out[b] = not (dx * dx + dy * dy + dz * dz > r2)
+
+
+@njit(inline="always", **_OPTS)
+def _near_world(g, glink_r, margin, obs_R, obs_c, obs_half, Clb, nearw):
+    """``nearw[g, o, lane]``: whether link g's bounding sphere reaches obstacle o's box,
+    for every obstacle and lane of the block (:func:`_sphere_reaches_box`'s arithmetic,
+    vectorised over the lanes)."""
+    r2 = (glink_r[g] + margin) * (glink_r[g] + margin)
+    x = Clb[g, 0]
+    y = Clb[g, 1]
+    z = Clb[g, 2]
+    for o in range(obs_R.shape[0]):
+        Ro = obs_R[o]
+        out = nearw[g, o]
+        for b in range(out.shape[0]):
+            d0 = x[b] - obs_c[o, 0]
+            d1 = y[b] - obs_c[o, 1]
+            d2 = z[b] - obs_c[o, 2]
+            acc = 0.0
+            for i in range(3):
+                e = abs(Ro[0, i] * d0 + Ro[1, i] * d1 + Ro[2, i] * d2) - obs_half[o, i]
+                acc += e * e if e > 0.0 else 0.0
+            out[b] = acc <= r2
 
 
 @njit(**_OPTS)
@@ -235,6 +315,10 @@ def _broad_range(
     hit_by,
     work,
     iwork,
+    near,
+    nearw,
+    seen,
+    Clb,
 ):
     """The broad phase of states ``lo .. hi - 1`` with ``todo`` set (see :func:`broad_phase`).
 
@@ -258,6 +342,20 @@ def _broad_range(
     a second pass). One call per range, not per state: a call passes some fifty arrays,
     which costs a youBot state's whole broad phase.
 
+    States go in blocks of L (``Clb`` (G, 3, L); ``near`` (K, L), ``nearw`` (G, O, L)
+    bools; ``seen`` (G + K,) int64), laid out across lanes, a structure of arrays:
+    state ``s`` is lane ``(s - lo) % L`` of its block. At a block's start its poses are
+    read (fused: :func:`_fk_block` poses its states into lanes of ``RL``, ``pL``) and
+    each link's bounding-sphere centre goes into the column ``Clb[g, :, lane]``
+    (:func:`_column`). Then each state runs its tests and stops at its first
+    collision; the first state of the block to reach a test computes that test's
+    bounding-sphere screen for the whole block at once (:func:`_near_pair`,
+    :func:`_near_world`: loops over the lanes without a branch, SIMD instructions),
+    and every later state reads its answer (``seen``: the block each test's screen was
+    computed for). A block whose states all collide early screens only the tests they
+    reached. With L = 1 (:func:`check_one`) each test runs its screen directly: for one
+    state the bookkeeping costs more than it saves.
+
     Returns:
         The number of exact box–box tests.
     """
@@ -268,36 +366,38 @@ def _broad_range(
     exact = 0
     # scratch, from the caller's buffers (allocating it per call would cost a small
     # robot's whole check)
-    Cl = work[: 3 * G].reshape((G, 3))
-    sR = work[3 * G : 3 * G + 9].reshape((3, 3))
-    sA = work[3 * G + 9 : 3 * G + 18].reshape((3, 3))
-    A = work[3 * G + 18 : 3 * G + 27].reshape((3, 3))
-    Rot = work[3 * G + 27 : 3 * G + 36].reshape((3, 3))
-    st = work[3 * G + 36 : 3 * G + 39]
-    ca = work[3 * G + 39 : 3 * G + 42]
-    cb = work[3 * G + 42 : 3 * G + 45]
+    sR = work[:9].reshape((3, 3))
+    sA = work[9:18].reshape((3, 3))
+    A = work[18:27].reshape((3, 3))
+    Rot = work[27:36].reshape((3, 3))
+    st = work[36:39]
+    ca = work[39:42]
+    cb = work[42:45]
     near_a = iwork[:W]
     near_b = iwork[W : 2 * W]
+    L = Clb.shape[2]
     stamp = 0
+    block = 0  # the block's stamp in ``seen``
+    first = 0  # index in RL, pL of the block's first state
+    n = 0  # states in the block
+    if L > 1:
+        seen[:] = 0
     for s in range(lo, hi):
+        lane = (s - lo) % L
+        if lane == 0:
+            block += 1
+            n = min(hi, s + L) - s
+            first = 0 if fused else s
+            if fused:
+                _fk_block(s, s + n, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held_link, RL, pL, A, Rot)
+            for g in range(G):
+                _column(g, glinks, glink_c, RL, pL, first, n, Clb)
         if not todo[s]:
             continue
-        sb = s
+        sb = first + lane  # the state's index in RL, pL
+        sp = 0 if fused else s  # and in Rw, Cw: one state's buffers when fused
         if fused:
-            sb = 0
-            _fk_state(0, s, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held_link, RL, pL, A, Rot)
             stamp += 1
-        for g in range(G):
-            li = glinks[g]
-            if fused and stamp > 1 and held_link[li]:
-                continue  # a held link's centre is that of the first state
-            for r in range(3):
-                Cl[g, r] = (
-                    pL[sb, li, r]
-                    + RL[sb, li, r, 0] * glink_c[g, 0]
-                    + RL[sb, li, r, 1] * glink_c[g, 1]
-                    + RL[sb, li, r, 2] * glink_c[g, 2]
-                )
         nw = len(world)
         npairs = len(pairs)
         hit = False
@@ -312,40 +412,47 @@ def _broad_range(
                 g = test
                 if not glink_world[g]:
                     continue
+                if L > 1 and seen[test] != block:
+                    _near_world(g, glink_r, margin, obs_R, obs_c, obs_half, Clb, nearw)
+                    seen[test] = block
                 for o in range(O):
                     if stop:
                         break
-                    if not _sphere_reaches_box(Cl[g], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
-                        continue
+                    if L == 1:
+                        # one state: the screen's test itself (its bookkeeping would cost more)
+                        if not _sphere_reaches_box(Clb[g, :, 0], glink_r[g] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                            continue
+                    elif not nearw[g, o, lane]:
+                        continue  # the link's bounding sphere misses the obstacle
                     for w in range(W):
                         m = glink_prims[g, w]
                         if m < 0:
                             break
                         if cready[m] < stamp:
-                            _centre(m, sb, RL, pL, link, op, Cw)
+                            _centre(m, sb, RL, pL, link, op, Cw, sp)
                             cready[m] = stamp
-                        if not _sphere_reaches_box(Cw[sb, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
+                        if not _sphere_reaches_box(Cw[sp, m], prim_radius[m] + margin, obs_R[o], obs_c[o], obs_half[o]):
                             continue
                         if rready[m] < stamp:
-                            _rotation(m, sb, RL, link, oR, Rw)
+                            _rotation(m, sb, RL, link, oR, Rw, sp)
                             rready[m] = stamp
                         if prim_shape[m] == BOX and obs_shape[o] == BOX:
                             # two boxes: the separating-axis test without margin is exact
                             exact += 1
                             if _obb_overlap(
-                                Rw[sb, m], Cw[sb, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0, sR, sA, st
+                                Rw[sp, m], Cw[sp, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], 0.0, sR, sA, st
                             ):
                                 hit = stop = True
                                 break
                             continue
                         if not _obb_overlap(
-                            Rw[sb, m], Cw[sb, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], sat_margin, sR, sA, st
+                            Rw[sp, m], Cw[sp, m], prim_half[m], obs_R[o], obs_c[o], obs_half[o], sat_margin, sR, sA, st
                         ):
                             continue
                         verdict = pair_verdict(
                             prim_shape[m],
-                            Rw[sb, m],
-                            Cw[sb, m],
+                            Rw[sp, m],
+                            Cw[sp, m],
                             prim_half[m],
                             hull_off[m],
                             hull_off[m + 1],
@@ -367,8 +474,8 @@ def _broad_range(
                                 hull_v,
                                 hull_off[m],
                                 hull_off[m + 1],
-                                Rw[sb, m],
-                                Cw[sb, m],
+                                Rw[sp, m],
+                                Cw[sp, m],
                                 obs_shape[o],
                                 obs_R[o],
                                 obs_c[o],
@@ -388,19 +495,26 @@ def _broad_range(
                 k = test - G
                 if not lp_active[k]:
                     continue
+                ga = lp_ga[k]
+                gb = lp_gb[k]
+                if L == 1:
+                    dx = Clb[ga, 0, 0] - Clb[gb, 0, 0]
+                    dy = Clb[ga, 1, 0] - Clb[gb, 1, 0]
+                    dz = Clb[ga, 2, 0] - Clb[gb, 2, 0]
+                    reach = glink_r[ga] + glink_r[gb] + margin
+                    if dx * dx + dy * dy + dz * dz > reach * reach:
+                        continue
+                else:
+                    if seen[test] != block:
+                        _near_pair(k, lp_ga, lp_gb, glink_r, margin, Clb, near)
+                        seen[test] = block
+                    if not near[k, lane]:
+                        continue  # the links' bounding spheres are apart
                 ci = -1
                 if cell_n[k, 0] > 0 and Q.shape[0] > 0:
                     ci = _cell(k, s, Q, cell_n, cell_q, cell_lo, cell_w, cell_wrap, cell_off)
                     if ci >= 0 and not cell_live[ci, 2 * W]:
                         continue  # the joints between the two links are in a cell where they are apart
-                ga = lp_ga[k]
-                gb = lp_gb[k]
-                dx = Cl[ga, 0] - Cl[gb, 0]
-                dy = Cl[ga, 1] - Cl[gb, 1]
-                dz = Cl[ga, 2] - Cl[gb, 2]
-                reach = glink_r[ga] + glink_r[gb] + margin
-                if dx * dx + dy * dy + dz * dz > reach * reach:
-                    continue
                 la = glinks[ga]
                 lb = glinks[gb]
                 Ra = RL[sb, la]
@@ -431,9 +545,9 @@ def _broad_range(
                     if ci >= 0 and not cell_live[ci, w]:
                         continue  # every pair of a is apart in this cell
                     if cready[a] < stamp:
-                        _centre(a, sb, RL, pL, link, op, Cw)
+                        _centre(a, sb, RL, pL, link, op, Cw, sp)
                         cready[a] = stamp
-                    if _sphere_reaches_box(Cw[sb, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
+                    if _sphere_reaches_box(Cw[sp, a], prim_radius[a] + margin, Rb, cb, glink_box_h[gb]):
                         near_a[na] = a
                         na += 1
                 if na == 0:
@@ -446,9 +560,9 @@ def _broad_range(
                     if ci >= 0 and not cell_live[ci, W + w]:
                         continue
                     if cready[b] < stamp:
-                        _centre(b, sb, RL, pL, link, op, Cw)
+                        _centre(b, sb, RL, pL, link, op, Cw, sp)
                         cready[b] = stamp
-                    if _sphere_reaches_box(Cw[sb, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
+                    if _sphere_reaches_box(Cw[sp, b], prim_radius[b] + margin, Ra, ca, glink_box_h[ga]):
                         near_b[nb] = b
                         nb += 1
                 for ia in range(na):
@@ -457,43 +571,43 @@ def _broad_range(
                     a = near_a[ia]
                     for ib in range(nb):
                         b = near_b[ib]
-                        dx = Cw[sb, a, 0] - Cw[sb, b, 0]
-                        dy = Cw[sb, a, 1] - Cw[sb, b, 1]
-                        dz = Cw[sb, a, 2] - Cw[sb, b, 2]
+                        dx = Cw[sp, a, 0] - Cw[sp, b, 0]
+                        dy = Cw[sp, a, 1] - Cw[sp, b, 1]
+                        dz = Cw[sp, a, 2] - Cw[sp, b, 2]
                         reach = prim_radius[a] + prim_radius[b] + margin
                         if dx * dx + dy * dy + dz * dz > reach * reach:
                             continue
                         if rready[a] < stamp:
-                            _rotation(a, sb, RL, link, oR, Rw)
+                            _rotation(a, sb, RL, link, oR, Rw, sp)
                             rready[a] = stamp
                         if rready[b] < stamp:
-                            _rotation(b, sb, RL, link, oR, Rw)
+                            _rotation(b, sb, RL, link, oR, Rw, sp)
                             rready[b] = stamp
                         # each one's sphere against the other's box: a few operations that
                         # spare most pairs the 15-axis test
                         if not _sphere_reaches_box(
-                            Cw[sb, a], prim_radius[a] + margin, Rw[sb, b], Cw[sb, b], prim_half[b]
+                            Cw[sp, a], prim_radius[a] + margin, Rw[sp, b], Cw[sp, b], prim_half[b]
                         ):
                             continue
                         if not _sphere_reaches_box(
-                            Cw[sb, b], prim_radius[b] + margin, Rw[sb, a], Cw[sb, a], prim_half[a]
+                            Cw[sp, b], prim_radius[b] + margin, Rw[sp, a], Cw[sp, a], prim_half[a]
                         ):
                             continue
                         if prim_shape[a] == BOX and prim_shape[b] == BOX:
                             # two boxes: the separating-axis test without margin is exact
                             exact += 1
                             if _obb_overlap(
-                                Rw[sb, a], Cw[sb, a], prim_half[a], Rw[sb, b], Cw[sb, b], prim_half[b], 0.0, sR, sA, st
+                                Rw[sp, a], Cw[sp, a], prim_half[a], Rw[sp, b], Cw[sp, b], prim_half[b], 0.0, sR, sA, st
                             ):
                                 hit = stop = True
                                 break
                             continue
                         if not _obb_overlap(
-                            Rw[sb, a],
-                            Cw[sb, a],
+                            Rw[sp, a],
+                            Cw[sp, a],
                             prim_half[a],
-                            Rw[sb, b],
-                            Cw[sb, b],
+                            Rw[sp, b],
+                            Cw[sp, b],
                             prim_half[b],
                             sat_margin,
                             sR,
@@ -503,14 +617,14 @@ def _broad_range(
                             continue
                         verdict = pair_verdict(
                             prim_shape[a],
-                            Rw[sb, a],
-                            Cw[sb, a],
+                            Rw[sp, a],
+                            Cw[sp, a],
                             prim_half[a],
                             hull_off[a],
                             hull_off[a + 1],
                             prim_shape[b],
-                            Rw[sb, b],
-                            Cw[sb, b],
+                            Rw[sp, b],
+                            Cw[sp, b],
                             prim_half[b],
                             hull_off[b],
                             hull_off[b + 1],
@@ -675,8 +789,12 @@ def broad_phase(
         True,
         status,
         hit_by,
-        np.empty(3 * glinks.shape[0] + 45),
+        np.empty(45),
         np.empty(2 * glink_prims.shape[1], dtype=np.int64),
+        np.zeros((lp_ga.shape[0], LANES), dtype=np.bool_),
+        np.zeros((glinks.shape[0], obs_R.shape[0], LANES), dtype=np.bool_),
+        np.zeros(glinks.shape[0] + lp_ga.shape[0], dtype=np.int64),
+        np.zeros((glinks.shape[0], 3, LANES)),
     )
     colliding = status == COLLIDING
     world_arr = np.empty((len(world), 3), dtype=np.int64)
@@ -690,16 +808,18 @@ def broad_phase(
 
 @njit(inline="always", **_OPTS)
 def _hold(n_links, link, held_link, held_RL, held_pL, held_Rw, held_Cw, RL, pL, Rw, Cw, cready, rready):
-    """Copy the held links' poses (and their primitives') into one state's buffers, and
-    mark every other primitive's pose as not computed."""
+    """Copy the held links' poses (and their primitives') into every lane of the state
+    buffers, and mark every other primitive's pose as not computed."""
     for li in range(n_links):
         if held_link[li]:
-            RL[0, li] = held_RL[li]
-            pL[0, li] = held_pL[li]
+            for b in range(RL.shape[0]):
+                RL[b, li] = held_RL[li]
+                pL[b, li] = held_pL[li]
     for m in range(link.shape[0]):
         if held_link[link[m]]:
-            Rw[0, m] = held_Rw[m]
-            Cw[0, m] = held_Cw[m]
+            for b in range(Rw.shape[0]):
+                Rw[b, m] = held_Rw[m]
+                Cw[b, m] = held_Cw[m]
             cready[m] = _READY
             rready[m] = _READY
         else:
@@ -760,15 +880,17 @@ def _check_range(
     order,
     margin,
     sat_margin,
+    lanes,
     status,
     hit_by,
 ):
-    """The fused check of states ``lo .. hi - 1``: one state's buffers, the held links'
-    poses copied in once, then :func:`_broad_range` in fused mode (stopping a state at
-    its first pair for FCL)."""
+    """The fused check of states ``lo .. hi - 1``: buffers of ``lanes`` states (at most
+    the range's), the held links' poses copied into each once, then
+    :func:`_broad_range` in fused mode (stopping a state at its first pair for FCL)."""
     P = link.shape[0]
-    RL = np.zeros((1, n_links, 3, 3))
-    pL = np.zeros((1, n_links, 3))
+    L = max(1, min(lanes, hi - lo))  # a small batch: buffers of its size
+    RL = np.zeros((L, n_links, 3, 3))
+    pL = np.zeros((L, n_links, 3))
     Rw = np.empty((1, P, 3, 3))
     Cw = np.empty((1, P, 3))
     cready = np.zeros(P, dtype=np.int64)
@@ -835,8 +957,12 @@ def _check_range(
         False,
         status,
         hit_by,
-        np.empty(3 * glinks.shape[0] + 45),
+        np.empty(45),
         np.empty(2 * glink_prims.shape[1], dtype=np.int64),
+        np.zeros((lp_ga.shape[0], L), dtype=np.bool_),
+        np.zeros((glinks.shape[0], obs_R.shape[0], L), dtype=np.bool_),
+        np.zeros(glinks.shape[0] + lp_ga.shape[0], dtype=np.int64),
+        np.zeros((glinks.shape[0], 3, L)),
     )
 
 
@@ -890,20 +1016,24 @@ def check_batch(
     order,
     margin,
     sat_margin,
+    lanes,
     n_chunks,
 ):
     """Forward kinematics, primitive poses and broad phase of a batch in one pass, on threads.
 
     The batch is split into ``n_chunks`` contiguous chunks run in parallel (numba's
     thread pool; ``n_chunks`` 1 runs on the calling thread only, with no launch cost
-    beyond a call). Each state is checked in one pass with buffers of one state
-    (:func:`_broad_range`, fused): forward kinematics of the links no held joint chain
-    fixes (``held_link``: links whose pose no free joint changes, posed once from
-    ``held_RL``, ``held_pL`` and their primitives from ``held_Rw``, ``held_Cw``), each
-    primitive's pose only when a test reaches it, the tests in ``order``, and an exit
-    at the first collision; no batch-sized pose array is written. A state with a pair
-    only FCL can decide stops there as ``UNDECIDED``: the caller runs
-    :func:`broad_phase` on those few states to collect their pairs.
+    beyond a call). Each chunk runs in blocks of ``lanes`` states laid out as a
+    structure of arrays (:func:`_broad_range`, fused with lanes; ``lanes`` < 2: one
+    state at a time): forward kinematics of the block's states, of the links no held
+    joint chain fixes (``held_link``: links whose pose no free joint changes, posed
+    once from ``held_RL``, ``held_pL`` and their primitives from ``held_Rw``,
+    ``held_Cw``); then per state the tests in ``order``, each test's bounding-sphere
+    screen computed for the whole block at once by the first state that reaches it, a
+    primitive's pose only when a test reaches it, and an exit at the first collision;
+    no batch-sized pose array is written. A state with a pair only FCL can decide
+    stops there as ``UNDECIDED``: the caller runs :func:`broad_phase` on those few
+    states to collect their pairs.
 
     Returns:
         ``(status, exact, hit_by)``: (B,) int8 ``FREE`` / ``COLLIDING`` / ``UNDECIDED``,
@@ -975,6 +1105,7 @@ def check_batch(
             order,
             margin,
             sat_margin,
+            lanes,
             status,
             hit_by,
         )
@@ -1031,12 +1162,13 @@ def check_serial(
     order,
     margin,
     sat_margin,
+    lanes,
     status,
     hit_by,
 ):
-    """:func:`check_batch` on the calling thread, into the caller's ``status`` and
-    ``hit_by`` ((B,) int8 and int64, written for every state): a single-state or small
-    check pays one compiled call and no output arrays.
+    """:func:`check_batch` on the calling thread (``lanes`` states per block), into the
+    caller's ``status`` and ``hit_by`` ((B,) int8 and int64, written for every state): a
+    small check pays one compiled call and no output arrays.
 
     Returns:
         The number of exact box–box tests.
@@ -1096,6 +1228,7 @@ def check_serial(
         order,
         margin,
         sat_margin,
+        lanes,
         status,
         hit_by,
     )
@@ -1192,11 +1325,12 @@ def pack_one(values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     return bufs[0], bufs[1], bufs[2], meta
 
 
-def one_buffers(n_links: int, n_prims: int, n_glinks: int, width: int) -> tuple:
+def one_buffers(n_links: int, n_prims: int, n_glinks: int, width: int, n_pairs: int, n_obstacles: int) -> tuple:
     """The work buffers of :func:`check_one`: ``(work, iwork)``."""
+    flags = n_pairs + n_glinks * n_obstacles  # bools, in int64 words
     return (
         np.zeros(12 * (n_links + n_prims) + 3 * n_glinks + 45),
-        np.zeros(2 * n_prims + 2 * width, dtype=np.int64),
+        np.zeros(2 * n_prims + 2 * width + n_glinks + n_pairs + (flags + 7) // 8, dtype=np.int64),
     )
 
 
@@ -1233,9 +1367,10 @@ def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
     dof) is the robot configuration buffer, its non-planning joints at their reference
     values: ``q`` is written into its columns ``robot_index``. ``work`` (at least
     ``12 (L + P) + 3 G + 45`` floats, L links, P primitives, G geometry links, zeros at
-    first) and ``iwork`` (``2 P + 2 W`` int64, W the most primitives of a link) are the
-    state's buffers, kept by the caller between calls so that a call allocates nothing
-    of the robot's size (:func:`one_buffers`).
+    first) and ``iwork`` (``2 P + 2 W + G + K`` int64, W the most primitives of a link,
+    K link pairs, then ``K + G O`` bools, O obstacles) are the state's buffers, kept by
+    the caller between calls so that a call allocates nothing of the robot's size
+    (:func:`one_buffers`; one array argument fewer is a fraction of a microsecond).
 
     Returns:
         -1 for a non-finite value, -2 outside the bounds (``status``, ``hit_by`` not
@@ -1265,6 +1400,11 @@ def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
     link = _v1(ib, meta, 15)
     P = link.shape[0]
     held_link = _v1(bb, meta, 18)
+    G = _v1(ib, meta, 28).shape[0]
+    W = _v2(ib, meta, 33).shape[1]
+    O = _v3(fb, meta, 35).shape[0]
+    K = _v1(ib, meta, 39).shape[0]
+    flags = iwork[2 * P + 2 * W + G + K :].view(np.bool_)
     RL = work[: 9 * n_links].reshape((1, n_links, 3, 3))
     pL = work[9 * n_links : 12 * n_links].reshape((1, n_links, 3))
     Rw = work[12 * n_links : 12 * n_links + 9 * P].reshape((1, P, 3, 3))
@@ -1345,6 +1485,10 @@ def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
         False,
         status,
         hit_by,
-        work[12 * n_links + 12 * P :],
-        iwork[2 * P :],
+        work[12 * n_links + 12 * P : 12 * n_links + 12 * P + 45],
+        iwork[2 * P : 2 * P + 2 * W],
+        flags[:K].reshape((K, 1)),  # a block of one state, in views of the buffers
+        flags[K : K + G * O].reshape((G, O, 1)),
+        iwork[2 * P + 2 * W : 2 * P + 2 * W + G + K],
+        work[12 * n_links + 12 * P + 45 : 12 * n_links + 12 * P + 45 + 3 * G].reshape((G, 3, 1)),
     )
