@@ -126,15 +126,22 @@ def test_block_checks_give_every_state_the_one_at_a_time_verdict_for_any_lane_co
     np.testing.assert_array_equal(_fused_status(checker, Qr, lanes), _fused_status(checker, Qr, 1))
 
 
-@pytest.mark.parametrize("name", ["object_displacement", "baxter_arm_locked", "pr2_displacement"])
-def test_block_checks_with_held_links_give_the_one_at_a_time_verdicts(name):
+def _locked_sample(name: str, seed: int, n: int) -> tuple[CollisionChecker, np.ndarray]:
+    """A checker with the scenario's locks applied, and ``n`` uniform plus ``n`` start–goal
+    states held to the locks and clipped to the bounds."""
     checker, s = _scenario(name, changed=True)
     cs = checker.cspace
-    rng = np.random.default_rng(33)
-    Q = np.vstack([cs.sample(rng, 101), cs.interpolate(s.start, s.goal, rng.uniform(0, 1, 100))])
-    Qr = cs.to_robot(np.clip(cs.constrain(Q), *cs.bounds()))
+    rng = np.random.default_rng(seed)
+    Q = np.vstack([cs.sample(rng, n), cs.interpolate(s.start, s.goal, rng.uniform(0, 1, n))])
     checker._refresh_static()
     assert checker._held_link[1:].any(), "the locks should hold some link besides the root"
+    return checker, np.clip(cs.constrain(Q), *cs.bounds())
+
+
+@pytest.mark.parametrize("name", ["object_displacement", "baxter_arm_locked", "pr2_displacement"])
+def test_block_checks_with_held_links_give_the_one_at_a_time_verdicts(name):
+    checker, Q = _locked_sample(name, 33, 101)  # 202 states: a ragged last block
+    Qr = checker.cspace.to_robot(Q)
     one = _fused_status(checker, Qr, 1)
     assert len(np.unique(one)) >= 2, "the sample should mix verdicts"
     for lanes in (2, 8, 32):
@@ -143,13 +150,9 @@ def test_block_checks_with_held_links_give_the_one_at_a_time_verdicts(name):
 
 @pytest.mark.parametrize("name", ["object_displacement", "baxter_arm_locked", "pr2_displacement"])
 def test_held_links_folded_into_the_static_world_give_the_unfolded_verdicts(name):
-    checker, s = _scenario(name, changed=True)
+    checker, Q = _locked_sample(name, 31, 150)
     cs = checker.cspace
-    rng = np.random.default_rng(31)
-    Q = np.vstack([cs.sample(rng, 150), cs.interpolate(s.start, s.goal, rng.uniform(0, 1, 150))])
-    Q = np.clip(cs.constrain(Q), *cs.bounds())
     folded = checker.are_valid(Q)
-    assert checker._held_link[1:].any(), "the locks should hold some link besides the root"
     everything = np.ones(len(checker._lp_a), dtype=bool), np.ones(len(checker._glinks), dtype=bool)
     unfolded = checker._collision_free(Q, *everything) & cs.within_bounds(Q)
     np.testing.assert_array_equal(folded, unfolded)
