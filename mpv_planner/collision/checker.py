@@ -571,16 +571,22 @@ class CollisionChecker:
         packed = self._packed
         if packed is None:
             cs = self.cspace
-            L, P = len(self.robot.link_names), len(self.robot.primitives)
+            robot = self.robot
+            L, P = len(robot.link_names), len(robot.primitives)
+            work, iwork = kernels.one_buffers(
+                L, P, len(self._glinks), self._glink_prims.shape[1], len(self._lp_ga), len(self._obs_R), robot.dof
+            )
+            qr, self._one_status, self._one_hit = kernels.one_views(work, iwork, robot.dof)
+            qr[:] = self._one_q  # the reference values of the non-planning joints
+            self._one_q = qr
             packed = self._packed = (
                 *kernels.pack_one((cs._robot_index, cs._lo, cs._hi, cs._wrap_mask, _BOUNDS_TOL, *self._fused())),
-                *kernels.one_buffers(
-                    L, P, len(self._glinks), self._glink_prims.shape[1], len(self._lp_ga), len(self._obs_R)
-                ),
+                work,
+                iwork,
             )
         status, hit = self._one_status, self._one_hit
         Q_robot = self._one_q
-        exact = kernels.check_one(q_full, Q_robot, *packed, status, hit)
+        exact = kernels.check_one(q_full, *packed)
         if exact < 0:
             if exact == -1:
                 self.cspace.check_full(q_full)  # raises, naming the values

@@ -35,6 +35,7 @@ from mpv_planner.kernels.collide import (
     check_one,
     check_serial,
     one_buffers,
+    one_views,
     pack_one,
 )
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
@@ -71,6 +72,7 @@ __all__ = [
     "fk_rp",
     "masked_dijkstra",
     "one_buffers",
+    "one_views",
     "pack_one",
     "polyline_nearest",
     "primitive_poses",
@@ -166,11 +168,8 @@ def warm_up() -> None:
     check_serial(np.zeros((1, 1)), *fused, LANES, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
     check_one(
         np.zeros(1),
-        np.zeros((1, 1)),
         *pack_one((np.zeros(1, dtype=i64), np.zeros(1), np.ones(1), np.zeros(1, dtype=np.bool_), 1e-9, *fused)),
-        *one_buffers(2, 1, 1, 1, len(tables[16]), len(tables[12])),  # lp_ga, obs_R
-        np.zeros(1, dtype=np.int8),
-        np.zeros(1, dtype=i64),
+        *one_buffers(2, 1, 1, 1, len(tables[16]), len(tables[12]), 1),  # lp_ga, obs_R
     )
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cells_apart(

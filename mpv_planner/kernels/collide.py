@@ -1325,13 +1325,23 @@ def pack_one(values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     return bufs[0], bufs[1], bufs[2], meta
 
 
-def one_buffers(n_links: int, n_prims: int, n_glinks: int, width: int, n_pairs: int, n_obstacles: int) -> tuple:
-    """The work buffers of :func:`check_one`: ``(work, iwork)``."""
+def one_buffers(
+    n_links: int, n_prims: int, n_glinks: int, width: int, n_pairs: int, n_obstacles: int, dof: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """The work buffers of :func:`check_one`: ``(work, iwork)`` (see :func:`one_views` for
+    the caller's views of the robot configuration, verdict and test in them)."""
     flags = n_pairs + n_glinks * n_obstacles  # bools, in int64 words
     return (
-        np.zeros(12 * (n_links + n_prims) + 3 * n_glinks + 45),
-        np.zeros(2 * n_prims + 2 * width + n_glinks + n_pairs + (flags + 7) // 8, dtype=np.int64),
+        np.zeros(12 * (n_links + n_prims) + 3 * n_glinks + 45 + dof),
+        np.zeros(2 * n_prims + 2 * width + n_glinks + n_pairs + (flags + 7) // 8 + 2, dtype=np.int64),
     )
+
+
+def one_views(work: np.ndarray, iwork: np.ndarray, dof: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Views of :func:`check_one`'s buffers: the robot configuration (1, dof) it checks (its
+    non-planning joints are the caller's to set), and the verdict (1,) int8 and the test
+    that found a collision (1,) int64 it writes."""
+    return work[work.shape[0] - dof :].reshape(1, dof), iwork[-2:-1].view(np.int8)[:1], iwork[-1:]
 
 
 @njit(inline="always", **_OPTS)
@@ -1358,25 +1368,38 @@ def _v3(buf, meta, k):
 
 
 @njit(**_OPTS)
-def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
+def check_one(q, fb, ib, bb, meta, work, iwork):
     """One full configuration ``q`` (n,): finite, inside the bounds, then :func:`check_serial`.
 
     The tables come packed (:func:`pack_one`, slots :data:`ONE_SLOTS`): the bounds are
     those of :func:`~mpv_planner.kernels.search.within_bounds` (``lo``, ``hi`` widened
     by ``tol``, the ``wrap`` columns compared after wrapping to [-pi, pi)). ``qr`` (1,
     dof) is the robot configuration buffer, its non-planning joints at their reference
-    values: ``q`` is written into its columns ``robot_index``. ``work`` (at least
-    ``12 (L + P) + 3 G + 45`` floats, L links, P primitives, G geometry links, zeros at
-    first) and ``iwork`` (``2 P + 2 W + G + K`` int64, W the most primitives of a link,
-    K link pairs, then ``K + G O`` bools, O obstacles) are the state's buffers, kept by
-    the caller between calls so that a call allocates nothing of the robot's size
-    (:func:`one_buffers`; one array argument fewer is a fraction of a microsecond).
+    values: ``q`` is written into its columns ``robot_index``. ``work`` (``12 (L + P) +
+    3 G + 45`` floats, L links, P primitives, G geometry links, zeros at first, then the
+    robot configuration ``qr`` (1, dof), its non-planning joints at their reference
+    values) and ``iwork`` (``2 P + 2 W + G + K`` int64, W the most primitives of a link,
+    K link pairs, then ``K + G O`` bools, O obstacles, then the verdict and the test
+    that found a collision) are the state's buffers and outputs
+    (:func:`one_buffers`, :func:`one_views`), kept by the caller between calls: a call
+    allocates nothing, and numba unboxes seven arrays (about 0.2 µs each).
 
     Returns:
-        -1 for a non-finite value, -2 outside the bounds (``status``, ``hit_by`` not
-        written), else the number of exact box-box tests, with ``status[0]`` and
-        ``hit_by[0]`` written.
+        -1 for a non-finite value, -2 outside the bounds (verdict and test not
+        written), else the number of exact box-box tests, with the verdict and the test
+        written (:func:`one_views`).
     """
+    n_links = _s(ib, meta, 14)
+    link = _v1(ib, meta, 15)
+    P = link.shape[0]
+    G = _v1(ib, meta, 28).shape[0]
+    W = _v2(ib, meta, 33).shape[1]
+    O = _v3(fb, meta, 35).shape[0]
+    K = _v1(ib, meta, 39).shape[0]
+    base = 12 * n_links + 12 * P + 45 + 3 * G  # work: poses, scratch, Clb, then qr
+    qr = work[base:].reshape((1, work.shape[0] - base))
+    status = iwork[iwork.shape[0] - 2 : iwork.shape[0] - 1].view(np.int8)[:1]
+    hit_by = iwork[iwork.shape[0] - 1 :]
     robot_index = _v1(ib, meta, 0)
     lo = _v1(fb, meta, 1)
     hi = _v1(fb, meta, 2)
@@ -1396,15 +1419,8 @@ def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
     for i in range(n):
         qr[0, robot_index[i]] = q[i]
     hit_by[0] = -1
-    n_links = _s(ib, meta, 14)
-    link = _v1(ib, meta, 15)
-    P = link.shape[0]
     held_link = _v1(bb, meta, 18)
-    G = _v1(ib, meta, 28).shape[0]
-    W = _v2(ib, meta, 33).shape[1]
-    O = _v3(fb, meta, 35).shape[0]
-    K = _v1(ib, meta, 39).shape[0]
-    flags = iwork[2 * P + 2 * W + G + K :].view(np.bool_)
+    flags = iwork[2 * P + 2 * W + G + K : iwork.shape[0] - 2].view(np.bool_)
     RL = work[: 9 * n_links].reshape((1, n_links, 3, 3))
     pL = work[9 * n_links : 12 * n_links].reshape((1, n_links, 3))
     Rw = work[12 * n_links : 12 * n_links + 9 * P].reshape((1, P, 3, 3))
@@ -1490,5 +1506,5 @@ def check_one(q, qr, fb, ib, bb, meta, work, iwork, status, hit_by):
         flags[:K].reshape((K, 1)),  # a block of one state, in views of the buffers
         flags[K : K + G * O].reshape((G, O, 1)),
         iwork[2 * P + 2 * W : 2 * P + 2 * W + G + K],
-        work[12 * n_links + 12 * P + 45 : 12 * n_links + 12 * P + 45 + 3 * G].reshape((G, 3, 1)),
+        work[12 * n_links + 12 * P + 45 : base].reshape((G, 3, 1)),
     )
