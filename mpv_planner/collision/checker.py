@@ -244,9 +244,11 @@ class CollisionChecker:
         self._held_Cw = np.zeros((P, 3))
         self._fused_args: tuple | None = None
         self._packed: tuple | None = None  # check_one's buffers, rebuilt with _fused_args
+        # _valid_one's robot configuration, verdict and hit test: views of check_one's
+        # buffers once packed (the configuration is the C-space reference until then)
         self._one_status = np.zeros(1, dtype=np.int8)
         self._one_hit = np.full(1, -1, dtype=np.int64)
-        self._one_q = np.zeros((1, robot.dof))  # the robot configuration of _valid_one
+        self._one_q = np.zeros((1, robot.dof))
         self.set_world(world)
 
     @property
@@ -573,9 +575,7 @@ class CollisionChecker:
             cs = self.cspace
             robot = self.robot
             L, P = len(robot.link_names), len(robot.primitives)
-            work, iwork = kernels.one_buffers(
-                L, P, len(self._glinks), self._glink_prims.shape[1], len(self._lp_ga), len(self._obs_R), robot.dof
-            )
+            work, iwork = kernels.one_buffers(L, P, len(self._glinks), self._glink_prims.shape[1], robot.dof)
             qr, self._one_status, self._one_hit = kernels.one_views(work, iwork, robot.dof)
             qr[:] = self._one_q  # the reference values of the non-planning joints
             self._one_q = qr

@@ -169,7 +169,7 @@ def warm_up() -> None:
     check_one(
         np.zeros(1),
         *pack_one((np.zeros(1, dtype=i64), np.zeros(1), np.ones(1), np.zeros(1, dtype=np.bool_), 1e-9, *fused)),
-        *one_buffers(2, 1, 1, 1, len(tables[16]), len(tables[12]), 1),  # lp_ga, obs_R
+        *one_buffers(2, 1, 1, 1, 1),
     )
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cells_apart(

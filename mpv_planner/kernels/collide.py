@@ -343,7 +343,8 @@ def _broad_range(
     which costs a youBot state's whole broad phase.
 
     States go in blocks of L (``Clb`` (G, 3, L); ``near`` (K, L), ``nearw`` (G, O, L)
-    bools; ``seen`` (G + K,) int64), laid out across lanes, a structure of arrays:
+    bools; ``seen`` (G + K,) int64; the last three are not read, and may be empty, when
+    L = 1), laid out across lanes, a structure of arrays:
     state ``s`` is lane ``(s - lo) % L`` of its block. At a block's start its poses are
     read (fused: :func:`_fk_block` poses its states into lanes of ``RL``, ``pL``) and
     each link's bounding-sphere centre goes into the column ``Clb[g, :, lane]``
@@ -1325,15 +1326,12 @@ def pack_one(values) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     return bufs[0], bufs[1], bufs[2], meta
 
 
-def one_buffers(
-    n_links: int, n_prims: int, n_glinks: int, width: int, n_pairs: int, n_obstacles: int, dof: int
-) -> tuple[np.ndarray, np.ndarray]:
+def one_buffers(n_links: int, n_prims: int, n_glinks: int, width: int, dof: int) -> tuple[np.ndarray, np.ndarray]:
     """The work buffers of :func:`check_one`: ``(work, iwork)`` (see :func:`one_views` for
     the caller's views of the robot configuration, verdict and test in them)."""
-    flags = n_pairs + n_glinks * n_obstacles  # bools, in int64 words
     return (
         np.zeros(12 * (n_links + n_prims) + 3 * n_glinks + 45 + dof),
-        np.zeros(2 * n_prims + 2 * width + n_glinks + n_pairs + (flags + 7) // 8 + 2, dtype=np.int64),
+        np.zeros(2 * n_prims + 2 * width + 2, dtype=np.int64),
     )
 
 
@@ -1378,9 +1376,8 @@ def check_one(q, fb, ib, bb, meta, work, iwork):
     values: ``q`` is written into its columns ``robot_index``. ``work`` (``12 (L + P) +
     3 G + 45`` floats, L links, P primitives, G geometry links, zeros at first, then the
     robot configuration ``qr`` (1, dof), its non-planning joints at their reference
-    values) and ``iwork`` (``2 P + 2 W + G + K`` int64, W the most primitives of a link,
-    K link pairs, then ``K + G O`` bools, O obstacles, then the verdict and the test
-    that found a collision) are the state's buffers and outputs
+    values) and ``iwork`` (``2 P + 2 W`` int64, W the most primitives of a link, then
+    the verdict and the test that found a collision) are the state's buffers and outputs
     (:func:`one_buffers`, :func:`one_views`), kept by the caller between calls: a call
     allocates nothing, and numba unboxes seven arrays (about 0.2 µs each).
 
@@ -1394,8 +1391,6 @@ def check_one(q, fb, ib, bb, meta, work, iwork):
     P = link.shape[0]
     G = _v1(ib, meta, 28).shape[0]
     W = _v2(ib, meta, 33).shape[1]
-    O = _v3(fb, meta, 35).shape[0]
-    K = _v1(ib, meta, 39).shape[0]
     base = 12 * n_links + 12 * P + 45 + 3 * G  # work: poses, scratch, Clb, then qr
     qr = work[base:].reshape((1, work.shape[0] - base))
     status = iwork[iwork.shape[0] - 2 : iwork.shape[0] - 1].view(np.int8)[:1]
@@ -1420,7 +1415,7 @@ def check_one(q, fb, ib, bb, meta, work, iwork):
         qr[0, robot_index[i]] = q[i]
     hit_by[0] = -1
     held_link = _v1(bb, meta, 18)
-    flags = iwork[2 * P + 2 * W + G + K : iwork.shape[0] - 2].view(np.bool_)
+    none = iwork[:0]  # a block of one state reads no block screens
     RL = work[: 9 * n_links].reshape((1, n_links, 3, 3))
     pL = work[9 * n_links : 12 * n_links].reshape((1, n_links, 3))
     Rw = work[12 * n_links : 12 * n_links + 9 * P].reshape((1, P, 3, 3))
@@ -1503,8 +1498,8 @@ def check_one(q, fb, ib, bb, meta, work, iwork):
         hit_by,
         work[12 * n_links + 12 * P : 12 * n_links + 12 * P + 45],
         iwork[2 * P : 2 * P + 2 * W],
-        flags[:K].reshape((K, 1)),  # a block of one state, in views of the buffers
-        flags[K : K + G * O].reshape((G, O, 1)),
-        iwork[2 * P + 2 * W : 2 * P + 2 * W + G + K],
+        none.view(np.bool_).reshape((0, 1)),
+        none.view(np.bool_).reshape((0, 0, 1)),
+        none,
         work[12 * n_links + 12 * P + 45 : base].reshape((G, 3, 1)),
     )
