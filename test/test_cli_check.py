@@ -91,7 +91,7 @@ def test_check_exits_non_zero_when_the_changes_make_the_goal_invalid(tmp_path, c
 
 
 def test_an_unknown_joint_in_a_change_fails_before_any_roadmap_is_built(tmp_path, monkeypatch):
-    from mpv_planner.cli.demo import run_scenario
+    from mpv_planner.bench.scenario_run import run_scenario
     from mpv_planner.planning.roadmap import Roadmap
 
     def no_roadmap(*args, **kwargs):

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from json_contract import RECOVERY_JSON_FIELDS
 
-from mpv_planner.cli.demo import recovery_json, run_scenario
+from mpv_planner.bench.scenario_run import recovery_json, run_scenario
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.resources import SCENARIO_NAMES
 

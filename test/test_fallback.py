@@ -10,7 +10,7 @@ from disc_checker import DiscChecker
 from toy_arm import GOAL, START, make_checker, toy_robot
 
 from mpv_planner.baselines.ompl_bridge import plan_between
-from mpv_planner.cli.demo import run_scenario
+from mpv_planner.bench.scenario_run import run_scenario
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.errors import MpvError
 from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES

@@ -261,7 +261,7 @@ def test_a_ranked_set_of_one_still_recovers_by_local_repair(robot):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", EXTRA_SCENARIO_NAMES)
 def test_every_extra_scenario_is_solved_on_15_seeds(name):
-    from mpv_planner.cli.demo import run_scenario
+    from mpv_planner.bench.scenario_run import run_scenario
 
     for seed in range(1, 16):
         run = run_scenario(name, seed=seed, census=False)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from real_robots import URDFS, real_robot, require_example_robot_data
 
-from mpv_planner.cli.demo import run_scenario
+from mpv_planner.bench.scenario_run import run_scenario
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario

@@ -156,6 +156,17 @@ def print_collision(rows: list[dict]) -> None:
 
 def main(args: argparse.Namespace) -> int:
     """Dispatch ``mpv bench``."""
+    if args.digest_compare:
+        from mpv_planner.bench.digest import main_compare
+
+        return main_compare(*args.digest_compare)
+    if args.digest:
+        from mpv_planner.bench.digest import write_digest
+        from mpv_planner.model.resources import ALL_SCENARIO_NAMES
+
+        names = list(ALL_SCENARIO_NAMES) if args.scenario == "all" else args.scenario.split(",")
+        write_digest(args.digest, names, range(1, args.runs + 1), jobs=args.jobs)
+        return 0
     if args.collision:
         print_collision(collision_benchmark())
         return 0

@@ -4,7 +4,7 @@
 [--json FILE]``
 
 Per scenario and seed the scenario is ranked and changed once
-(:func:`~mpv_planner.cli.demo.run_scenario`). Then, alternately seeded and not (the
+(:func:`~mpv_planner.bench.scenario_run.run_scenario`). Then, alternately seeded and not (the
 order flips every seed, so load drifts hit both alike):
 
 * by default the whole recovery runs from unknown marks and the initial path as the
@@ -34,7 +34,7 @@ __all__ = ["fallback_benchmark", "main"]
 
 
 def _seed(name: str, seed: int, direct: bool) -> dict[str, Any]:
-    from mpv_planner.cli.demo import run_scenario
+    from mpv_planner.bench.scenario_run import run_scenario
     from mpv_planner.planning.fallback import fallback
     from mpv_planner.planning.repair import Query
 

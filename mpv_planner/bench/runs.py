@@ -2,7 +2,7 @@
 
 :func:`run_task` runs one :class:`RunTask` and returns its row of :data:`COLUMNS`:
 
-* **MPV** (planner ``mpv``): :func:`mpv_planner.cli.demo.run_scenario` ranks in the
+* **MPV** (planner ``mpv``): :func:`mpv_planner.bench.scenario_run.run_scenario` ranks in the
   initial C-space, applies the scenario's changes and recovers. Its computation time is
   rank time + recovery time (the paper's "total time taken to compute a path in the
   initial and the new C-space"); its nodes are the roadmap's.
@@ -272,7 +272,7 @@ def _fill_paths(row: dict[str, Any], chk0, chk1, initial: np.ndarray | None, new
 
 
 def _run_mpv(task: RunTask, row: dict[str, Any]) -> None:
-    from mpv_planner.cli.demo import run_scenario
+    from mpv_planner.bench.scenario_run import run_scenario
     from mpv_planner.collision.checker import CollisionChecker
     from mpv_planner.model.scenario import load_scenario
 

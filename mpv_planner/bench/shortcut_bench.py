@@ -4,7 +4,7 @@
 [--shortcut-time S] [--json FILE]``
 
 Per scenario and seed the scenario is ranked and changed once
-(:func:`~mpv_planner.cli.demo.run_scenario`), then recovery runs from unknown marks and
+(:func:`~mpv_planner.bench.scenario_run.run_scenario`), then recovery runs from unknown marks and
 the initial path as the reference, alternately without and with the shortcut pass
 (``repeats`` times each, interleaved, so load drifts hit both alike). Reported per
 scenario: the median over seeds and the worst seed of the path cost [rad], its
@@ -36,7 +36,7 @@ _KEYS = ("cost", "smoothness", "deviation", "nodes", "time_s")
 
 def _seed(name: str, seed: int, repeats: int, shortcut_time: float) -> dict[str, Any]:
     """One seed: both arms on the same ranked and changed planner, interleaved."""
-    from mpv_planner.cli.demo import run_scenario
+    from mpv_planner.bench.scenario_run import run_scenario
 
     run = run_scenario(name, seed=seed, census=False)
     p = run.planner

@@ -58,7 +58,7 @@ def _valid_at_half_resolution(checker, path: np.ndarray) -> bool:
 
 def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, rrt) -> dict[str, Any]:
     """One seed of :func:`speed_benchmark`: timings interleaved so load drifts hit all three alike."""
-    from mpv_planner.cli.demo import run_scenario
+    from mpv_planner.bench.scenario_run import run_scenario
 
     settings = sc.settings.replace(samples=samples) if samples else None
     run = run_scenario(sc, seed=seed, settings=settings, census=False)
@@ -143,7 +143,7 @@ def speed_benchmark(args: argparse.Namespace) -> dict[str, Any]:
     """Recovery vs re-planning from scratch vs validating the returned path, in one run.
 
     Per scenario and seed (seeds 1..min(runs, 5)): rank and apply the changes
-    (:func:`~mpv_planner.cli.demo.run_scenario`), then time
+    (:func:`~mpv_planner.bench.scenario_run.run_scenario`), then time
 
     * ``planner.recover()`` after ``planner.roadmap.reset_marks(valid=False)`` (median
       over ``repeats``), i.e. Algorithm 2 from unknown marks, as after a fresh change;

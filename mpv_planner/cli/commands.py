@@ -130,7 +130,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
         from mpv_planner.ros.demo import run_ros_demo
 
         return run_ros_demo(_scenarios(args.scenario), seed=args.seed, record=args.record)
-    from mpv_planner.cli.demo import run_scenario
+    from mpv_planner.bench.scenario_run import run_scenario
     from mpv_planner.cli.plotting import plot_run
     from mpv_planner.planning.metrics import hausdorff
 
@@ -201,7 +201,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 def cmd_recover(args: argparse.Namespace) -> int:
     """Rank and recover one scenario; print its JSON object (docs/design.md, "JSON contract") or a summary."""
-    from mpv_planner.cli.demo import recovery_json, run_scenario
+    from mpv_planner.bench.scenario_run import recovery_json, run_scenario
 
     run = run_scenario(args.scenario, seed=args.seed)
     data = recovery_json(run)
@@ -283,6 +283,15 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="benchmarks (checker speed, recovery speed, Tables I-III)")
     b.add_argument("--collision", action="store_true", help="states/s of fk and are_valid per robot")
     b.add_argument("--speed", action="store_true", help="recovery vs re-planning and vs validation")
+    b.add_argument(
+        "--digest",
+        default=None,
+        metavar="FILE",
+        help="digests of the returned paths of every scenario (--scenario all: every bundled one) on seeds 1..--runs",
+    )
+    b.add_argument(
+        "--digest-compare", nargs=2, default=None, metavar=("A", "B"), help="compare two --digest files row by row"
+    )
     b.add_argument("--scenario", default="all", help=f"scenario ({names}) or 'all'")
     b.add_argument("--runs", type=int, default=15, help="runs per planner (seeds 1..N)")
     b.add_argument("--planners", default="mpv,LazyPRMstar,AORRTC,InformedRRTstar", help="comma-separated planners")

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
-from mpv_planner.cli.demo import ScenarioRun  # noqa: E402
+from mpv_planner.bench.scenario_run import ScenarioRun  # noqa: E402
 from mpv_planner.model.world import Obstacle  # noqa: E402
 
 
