@@ -1,7 +1,7 @@
 """ROS 2 message layer of mpv_planner: names, QoS and message <-> core conversions.
 
 Pure functions in read/create pairs, no node needed. ``read_*`` validates a received
-message and raises :class:`mpv_planner.model.errors.MessageError` naming the bad value (and
+message and raises :class:`mpv_planner.errors.MessageError` naming the bad value (and
 the valid options) instead of returning anything partial. The core library
 (``mpv_planner``) never imports this package or rclpy.
 

@@ -1,7 +1,7 @@
 """Joint states, joint trajectories and shared helpers: messages <-> numpy.
 
 Functions come in read/create pairs. ``read_*`` validates a received message and
-raises :class:`~mpv_planner.model.errors.MessageError` (naming the bad value) instead of
+raises :class:`~mpv_planner.errors.MessageError` (naming the bad value) instead of
 returning anything partial; ``create_*`` validates its arguments the same way, so a
 message we publish is always one we would accept.
 
@@ -20,7 +20,7 @@ from builtin_interfaces.msg import Duration, Time
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from mpv_planner.model.errors import MessageError
+from mpv_planner.errors import MessageError
 
 _NS_PER_S = 1_000_000_000
 _INT32_MAX = 2**31 - 1

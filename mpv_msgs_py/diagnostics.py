@@ -18,8 +18,8 @@ import numpy as np
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
+from mpv_planner.errors import MessageError, unknown_name
 from mpv_planner.model.changes import ClearJoint, LimitJoint, LockJoint
-from mpv_planner.model.errors import MessageError, unknown_name
 
 from .conversions import stamp_or_zero
 

@@ -18,8 +18,8 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from mpv_msgs_py.cdr import MarkerArrayView, MarkerView
+from mpv_planner.errors import MessageError, WorldError
 from mpv_planner.model.changes import Change, ClearObstacles, PutObstacle, RemoveObstacle
-from mpv_planner.model.errors import MessageError, WorldError
 from mpv_planner.model.world import Obstacle
 
 from .conversions import stamp_or_zero

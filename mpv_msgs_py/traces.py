@@ -16,7 +16,7 @@ from geometry_msgs.msg import Point
 from visualization_msgs.msg import Marker, MarkerArray
 
 from mpv_msgs_py.markers import color, delete_all_marker, header_marker
-from mpv_planner.model.errors import MessageError
+from mpv_planner.errors import MessageError
 
 RANKED_PATHS_NS = "ranked_paths"
 """Default marker namespace of ranked path traces."""

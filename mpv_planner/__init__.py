@@ -23,6 +23,18 @@ metrics), :mod:`.baselines` (OMPL and LazyPRM*), :mod:`.bench`, :mod:`.cli` and
 from mpv_planner.collision.acm import AllowedCollisions, allowed_collisions
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.collision.obstacles import ObstacleTable
+from mpv_planner.errors import (
+    ConfigurationError,
+    CSpaceError,
+    MessageError,
+    MpvError,
+    PlanningError,
+    RoadmapError,
+    RobotModelError,
+    ScenarioError,
+    UnknownJointError,
+    WorldError,
+)
 from mpv_planner.model.changes import (
     AddObstacle,
     Change,
@@ -39,18 +51,6 @@ from mpv_planner.model.changes import (
     changed_goal,
 )
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import (
-    ConfigurationError,
-    CSpaceError,
-    MessageError,
-    MpvError,
-    PlanningError,
-    RoadmapError,
-    RobotModelError,
-    ScenarioError,
-    UnknownJointError,
-    WorldError,
-)
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.scenario import Scenario, ScenarioSetup, load_scenario
 from mpv_planner.model.settings import PlannerSettings, SettingsError

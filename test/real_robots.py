@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yourdfpy
 
-from mpv_planner.model.errors import RobotModelError
+from mpv_planner.errors import RobotModelError
 from mpv_planner.model.meshes import read_mesh
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.uris import find_package, resolve_uri

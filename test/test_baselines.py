@@ -10,9 +10,9 @@ from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, t
 
 from mpv_planner.baselines import lazy_prm_star
 from mpv_planner.baselines import planners as BL
-from mpv_planner.baselines.ompl_bridge import PlanResult
-from mpv_planner.model.errors import PlanningError
+from mpv_planner.errors import PlanningError
 from mpv_planner.model.world import Obstacle
+from mpv_planner.ompl.bridge import PlanResult
 
 
 def test_every_baseline_constructs():

@@ -1,6 +1,7 @@
 import numpy as np
 import pytest
 
+from mpv_planner.errors import CSpaceError, MpvError, UnknownJointError, WorldError
 from mpv_planner.model.changes import (
     AddObstacle,
     ClearJoint,
@@ -14,7 +15,6 @@ from mpv_planner.model.changes import (
     apply_changes,
 )
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import CSpaceError, MpvError, UnknownJointError, WorldError
 from mpv_planner.model.world import Obstacle, World
 
 

@@ -7,7 +7,7 @@ import textwrap
 import pytest
 
 from mpv_planner.cli.commands import CHECK_HEADER, main
-from mpv_planner.model.errors import ScenarioError
+from mpv_planner.errors import ScenarioError
 from mpv_planner.model.scenario import load_scenario
 
 GOOD = """

@@ -4,9 +4,9 @@ import pytest
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker, _coarse_to_fine
 from mpv_planner.collision.geometry import shape_geometry
+from mpv_planner.errors import ConfigurationError, MpvError
 from mpv_planner.model.changes import apply_changes
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import ConfigurationError, MpvError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.model.world import Obstacle, World

@@ -5,8 +5,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from mpv_planner.errors import ConfigurationError, CSpaceError, UnknownJointError
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
-from mpv_planner.model.errors import ConfigurationError, CSpaceError, UnknownJointError
 
 
 def _cs():

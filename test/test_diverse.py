@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mpv_planner.model.errors import ConfigurationError, PlanningError
+from mpv_planner.errors import ConfigurationError, PlanningError
 from mpv_planner.planning.diverse import (
     DiverseSettings,
     coarsely_diverse_paths,

@@ -9,13 +9,13 @@ import pytest
 from disc_checker import DiscChecker
 from toy_arm import GOAL, START, make_checker, toy_robot
 
-from mpv_planner.baselines.ompl_bridge import plan_between
 from mpv_planner.bench.scenario_run import run_scenario
+from mpv_planner.errors import MpvError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import MpvError
 from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.ompl.bridge import plan_between
 from mpv_planner.planning.fallback import _ATTACH, fallback, roadmap_seeds
 from mpv_planner.planning.recovery import recover
 from mpv_planner.planning.repair import Query

@@ -20,9 +20,9 @@ from scipy.spatial.transform import Rotation
 from mpv_planner import kernels
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.collision.geometry import shape_geometry
+from mpv_planner.errors import MpvError
 from mpv_planner.kernels import collide, gjk
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import MpvError
 from mpv_planner.model.world import World
 
 BOX, SPHERE, CYLINDER, HULL, MESH = kernels.BOX, kernels.SPHERE, kernels.CYLINDER, kernels.HULL, kernels.MESH

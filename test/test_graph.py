@@ -7,7 +7,7 @@ import pytest
 from scipy.sparse.csgraph import dijkstra as scipy_dijkstra
 from scipy.sparse.csgraph import shortest_path as scipy_all_pairs
 
-from mpv_planner.model.errors import MpvError, PlanningError, RoadmapError
+from mpv_planner.errors import MpvError, PlanningError, RoadmapError
 from mpv_planner.planning.graph import (
     NO_PREDECESSOR,
     arcs,

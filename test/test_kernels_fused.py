@@ -187,7 +187,7 @@ def test_tests_that_collide_most_often_are_ordered_first():
 
 
 def test_single_state_checks_refuse_non_finite_and_wrongly_sized_configurations():
-    from mpv_planner.model.errors import ConfigurationError
+    from mpv_planner.errors import ConfigurationError
 
     checker, s = _scenario("pick_and_place", changed=False)
     q = s.start.copy()
@@ -228,7 +228,7 @@ def test_single_state_checks_follow_changes_of_the_cspace_and_the_world():
 
 
 def test_packing_names_an_argument_of_the_wrong_shape():
-    from mpv_planner.model.errors import MpvError
+    from mpv_planner.errors import MpvError
 
     values = [np.zeros(1, dtype=np.int64)] * len(kernels.ONE_SLOTS)
     with pytest.raises(MpvError, match=f"takes {len(kernels.ONE_SLOTS)} values"):

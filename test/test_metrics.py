@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from mpv_planner.errors import ConfigurationError, PlanningError
 from mpv_planner.model.cspace import wrap_angle
-from mpv_planner.model.errors import ConfigurationError, PlanningError
 from mpv_planner.planning.metrics import (
     PathMetrics,
     densify,

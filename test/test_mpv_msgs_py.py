@@ -26,6 +26,7 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint  # noqa: E
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
 import mpv_msgs_py as mm  # noqa: E402
+from mpv_planner.errors import MessageError  # noqa: E402
 from mpv_planner.model.changes import (  # noqa: E402
     ClearJoint,
     ClearObstacles,
@@ -34,7 +35,6 @@ from mpv_planner.model.changes import (  # noqa: E402
     PutObstacle,
     RemoveObstacle,
 )
-from mpv_planner.model.errors import MessageError  # noqa: E402
 from mpv_planner.model.world import Obstacle, rpy_to_matrix  # noqa: E402
 from mpv_planner.planning.trajectory import TimingLimits, time_parameterize  # noqa: E402
 

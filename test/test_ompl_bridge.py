@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.baselines.ompl_bridge: OMPL planning in the reduced C-space, our validity."""
+"""Tests of mpv_planner.ompl.bridge: OMPL planning in the reduced C-space, our validity."""
 
 from __future__ import annotations
 
@@ -15,10 +15,10 @@ import pytest
 from ompl import geometric as og
 from toy_arm import BLOCK, GOAL, START, TOY_XML, checker, make_checker, robot, toy_robot  # noqa: F401
 
-from mpv_planner.baselines import ompl_bridge as B
+from mpv_planner.errors import PlanningError
 from mpv_planner.model.cspace import wrap_angle
-from mpv_planner.model.errors import PlanningError
 from mpv_planner.model.world import Obstacle
+from mpv_planner.ompl import bridge as B
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -142,7 +142,7 @@ def test_dnf_when_goal_walled_off(robot):
 def test_no_nanobind_leak_warnings_in_subprocess():
     script = textwrap.dedent(f"""
         import numpy as np
-        from mpv_planner.baselines import ompl_bridge as B
+        from mpv_planner.ompl import bridge as B
         from mpv_planner.model.robot import RobotModel
         from mpv_planner.model.world import World, Obstacle
         from mpv_planner.model.cspace import ConfigurationSpace

@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 from planar_pillars import GOAL, PILLARS, START
 
+from mpv_planner.errors import MpvError, PlanningError, RoadmapError, UnknownJointError, WorldError
 from mpv_planner.model.changes import AddObstacle, LockJoint, RemoveObstacle
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import MpvError, PlanningError, RoadmapError, UnknownJointError, WorldError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World

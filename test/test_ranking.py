@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mpv_planner.model.errors import PlanningError, RoadmapError
+from mpv_planner.errors import PlanningError, RoadmapError
 from mpv_planner.planning.ranking import expansive_edges, rank_paths, visibility_scores
 
 K = 5

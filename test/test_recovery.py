@@ -5,9 +5,9 @@ import pytest
 from planar_pillars import GOAL, PILLARS, START
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.errors import PlanningError
 from mpv_planner.model.changes import AddObstacle, LockJoint
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import PlanningError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World

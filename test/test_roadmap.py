@@ -2,9 +2,9 @@ import numpy as np
 import pytest
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.errors import RoadmapError
 from mpv_planner.model.changes import AddObstacle, apply_changes
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import RoadmapError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap, kdtree_coordinates

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 import yourdfpy
 
-from mpv_planner.model.errors import MpvError, RobotModelError, UnknownJointError
+from mpv_planner.errors import MpvError, RobotModelError, UnknownJointError
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.robot import RobotModel, load_robot
 

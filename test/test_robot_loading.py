@@ -12,7 +12,7 @@ import pytest
 import trimesh
 
 from mpv_planner.collision import acm
-from mpv_planner.model.errors import RobotModelError, UnknownJointError
+from mpv_planner.errors import RobotModelError, UnknownJointError
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.uris import find_package, resolve_uri
 

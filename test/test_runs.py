@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from mpv_planner.bench.runs import COLUMNS, STATUS_ERROR, RunTask, parse_planners, reported_time, run_task
-from mpv_planner.model.errors import PlanningError
+from mpv_planner.errors import PlanningError
 from mpv_planner.model.resources import scenario_path
 
 

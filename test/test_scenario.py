@@ -3,8 +3,8 @@ import textwrap
 import pytest
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.errors import ScenarioError
 from mpv_planner.model.changes import AddObstacle, LimitJoint, LockJoint, QueryTimeLimit
-from mpv_planner.model.errors import ScenarioError
 from mpv_planner.model.resources import SCENARIO_NAMES
 from mpv_planner.model.scenario import all_scenarios, load_scenario
 
@@ -133,7 +133,7 @@ def test_malformed_scenario_raises_scenario_error_naming_the_key_and_file(tmp_pa
         from mpv_planner.model.changes import apply_changes
 
         apply_changes(st.world, st.cspace, sc.changes)
-    from mpv_planner.model.errors import MpvError
+    from mpv_planner.errors import MpvError
 
     assert isinstance(info.value, MpvError)
     if match:

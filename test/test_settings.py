@@ -13,8 +13,8 @@ def test_settings_reject_bad_values_naming_them():
 
 
 def test_every_accepted_fallback_planner_exists_in_the_ompl_bindings():
-    from mpv_planner.baselines.ompl_bridge import PLANNERS
     from mpv_planner.model.settings import FALLBACK_PLANNERS
+    from mpv_planner.ompl.bridge import PLANNERS
 
     assert set(FALLBACK_PLANNERS) <= set(PLANNERS)
 

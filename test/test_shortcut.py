@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 from planar_pillars import PILLARS
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.errors import MpvError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import MpvError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World

@@ -17,8 +17,8 @@ from mpv_planner.bench.speed import (
     speed_markdown,
 )
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.errors import ScenarioError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import ScenarioError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import Obstacle, World
 

@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mpv_planner.model.errors import RoadmapError
+from mpv_planner.errors import RoadmapError
 from mpv_planner.planning.topology import (
     critical_points,
     morse_function,

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from mpv_planner.model.errors import MpvError, WorldError
+from mpv_planner.errors import MpvError, WorldError
 from mpv_planner.model.world import Obstacle, World, rpy_to_matrix
 
 

@@ -1,2 +1,2 @@
 """The planners MPV is compared with: OMPL's planners through one bridge
-(:mod:`.ompl_bridge`) and a LazyPRM* of our own, behind one interface (:mod:`.planners`)."""
+(:mod:`mpv_planner.ompl.bridge`) and a LazyPRM* of our own, behind one interface (:mod:`.planners`)."""

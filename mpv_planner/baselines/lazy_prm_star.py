@@ -13,10 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from mpv_planner.baselines import ompl_bridge
-from mpv_planner.baselines.ompl_bridge import STATUS_DNF, STATUS_INVALID, STATUS_SOLVED, PlanResult
 from mpv_planner.collision.checker import CollisionChecker
-from mpv_planner.model.errors import PlanningError
+from mpv_planner.errors import PlanningError
+from mpv_planner.ompl import bridge as ompl_bridge
+from mpv_planner.ompl.bridge import STATUS_DNF, STATUS_INVALID, STATUS_SOLVED, PlanResult
 from mpv_planner.planning.graph import arcs, arcs_csr, csr_shortest_path_tree, path_from_predecessors
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, kdtree_coordinates
 
@@ -221,7 +221,7 @@ class LazyPRMstar:
         """Roadmap edges (E, 2), i < j, sorted: pairs within the PRM* radius (capped).
 
         The start-goal pair (0, 1) is always an edge, so a valid straight line is found
-        first (as :func:`mpv_planner.baselines.ompl_bridge.plan` does for the OMPL planners).
+        first (as :func:`mpv_planner.ompl.bridge.plan` does for the OMPL planners).
 
         Args:
             checker: its C-space gives the metric (continuous joints periodic).

@@ -12,7 +12,7 @@ Informed RRT*-Connect, so:
 
 Every baseline plans in the checker's reduced C-space (locked joints removed, start and
 goal projected), validates with our :class:`~mpv_planner.collision.checker.CollisionChecker`
-at its resolution, and returns an :class:`~mpv_planner.baselines.ompl_bridge.PlanResult`. A
+at its resolution, and returns an :class:`~mpv_planner.ompl.bridge.PlanResult`. A
 query without a solution in time is a DNF (``success`` False, status ``"DNF"``).
 
 :data:`PAPER_BASELINES` maps the paper's names to ours; :func:`get_baseline` accepts
@@ -27,11 +27,11 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from mpv_planner.baselines import ompl_bridge
 from mpv_planner.baselines.lazy_prm_star import LazyPRMstar, prm_star_k, prm_star_radius
-from mpv_planner.baselines.ompl_bridge import PlanResult
 from mpv_planner.collision.checker import CollisionChecker
-from mpv_planner.model.errors import PlanningError, unknown_name
+from mpv_planner.errors import PlanningError, unknown_name
+from mpv_planner.ompl import bridge as ompl_bridge
+from mpv_planner.ompl.bridge import PlanResult
 
 __all__ = [
     "Baseline",
@@ -80,11 +80,11 @@ class Baseline(Protocol):
 # ---------------------------------------------------------------------------- OMPL
 @dataclass(frozen=True)
 class OmplBaseline:
-    """An OMPL planner run through :func:`mpv_planner.baselines.ompl_bridge.plan`.
+    """An OMPL planner run through :func:`mpv_planner.ompl.bridge.plan`.
 
     Attributes:
         name: baseline name reported in results.
-        planner: OMPL planner name (one of :data:`mpv_planner.baselines.ompl_bridge.PLANNERS`).
+        planner: OMPL planner name (one of :data:`mpv_planner.ompl.bridge.PLANNERS`).
         simplify: shorten solutions with OMPL's path simplifier.
         stop_at_first: stop optimal planners at their first solution (default: refine
             until the time limit, as OMPL does).

@@ -29,7 +29,7 @@ from collections.abc import Callable, Sequence
 from typing import Any, TextIO
 
 from mpv_planner.bench.runs import STATUS_LOST, RunTask, failed_row, run_task
-from mpv_planner.model.errors import PlanningError
+from mpv_planner.errors import PlanningError
 
 __all__ = ["Progress", "collect_runs", "run_with_threads", "describe_cluster"]
 
@@ -73,7 +73,7 @@ class Progress:
 
 def _quiet_ompl() -> None:
     try:
-        from mpv_planner.baselines.ompl_bridge import set_log_level
+        from mpv_planner.ompl.bridge import set_log_level
 
         set_log_level("error")
     except Exception:  # noqa: BLE001 (OMPL missing: baselines fail as errors anyway)

@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from mpv_planner.model.errors import MpvError
+from mpv_planner.errors import MpvError
 from mpv_planner.model.resources import SCENARIO_NAMES, data_dir
 
 MESH_SCENARIOS = ("panda_locked", "ur5_range_cut", "pr2_displacement", "baxter_arm_locked")

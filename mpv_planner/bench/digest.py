@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import multiprocessing
 import sys
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -60,7 +61,8 @@ def write_digest(out: str | Path, scenarios: Sequence[str], seeds: Sequence[int]
     """Digest every (scenario, seed) pair into ``out`` (JSON lines, after a stamp line)."""
     pairs = [(s, int(k)) for s in scenarios for k in seeds]
     if jobs > 1:
-        with ProcessPoolExecutor(max_workers=jobs) as ex:
+        # spawn, not fork: the parent has loaded OpenMP (numba's threading layer)
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as ex:
             rows = list(ex.map(_job, pairs))
     else:
         rows = [_job(p) for p in pairs]

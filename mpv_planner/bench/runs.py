@@ -33,7 +33,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from mpv_planner.model.errors import MpvError, PlanningError
+from mpv_planner.errors import MpvError, PlanningError
 from mpv_planner.model.resources import SCENARIO_NAMES
 
 __all__ = [

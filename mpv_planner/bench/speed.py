@@ -20,7 +20,7 @@ import numpy as np
 
 from mpv_planner.bench.report import finite, md_table, scenario_label
 from mpv_planner.bench.runs import positive_float, positive_int, scenario_names
-from mpv_planner.model.errors import MpvError
+from mpv_planner.errors import MpvError
 from mpv_planner.model.jsonable import dumps
 
 __all__ = ["SPEED_TARGETS", "speed_benchmark", "speed_markdown", "print_speed"]

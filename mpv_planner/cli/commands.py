@@ -1,7 +1,7 @@
 """The ``mpv`` command: demo, check, recover, bench.
 
 Every subcommand prints a clear one-line error and exits with status 2 on bad input
-(any :class:`~mpv_planner.model.errors.MpvError`).
+(any :class:`~mpv_planner.errors.MpvError`).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from pathlib import Path
 
 from mpv_planner import kernels
 from mpv_planner.blas import limit_blas_threads
-from mpv_planner.model.errors import MpvError
+from mpv_planner.errors import MpvError
 from mpv_planner.model.resources import SCENARIO_NAMES
 
 

@@ -21,7 +21,7 @@ import fcl
 import numpy as np
 
 from mpv_planner.collision.geometry import fcl_geometry
-from mpv_planner.model.errors import RobotModelError
+from mpv_planner.errors import RobotModelError
 from mpv_planner.model.robot import RobotModel
 
 _MARGIN = 1e-9

@@ -47,8 +47,8 @@ from mpv_planner.collision.geometry import (
 from mpv_planner.collision.joint_cells import joint_cells, no_cells
 from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.collision.tables import robot_tables
+from mpv_planner.errors import ConfigurationError, MpvError
 from mpv_planner.model.cspace import _BOUNDS_TOL, ConfigurationSpace, wrap_angle
-from mpv_planner.model.errors import ConfigurationError, MpvError
 from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import World

@@ -40,12 +40,12 @@ import numpy as np
 from numba import njit, prange
 from numba.typed import List
 
+from mpv_planner.errors import MpvError
 from mpv_planner.kernels.codes import BOX, COLLIDING, CYLINDER, FREE, MESH, SPHERE, UNDECIDED  # noqa: F401
 from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.codes import TRIPLE as _TRIPLE
 from mpv_planner.kernels.gjk import pair_verdict
 from mpv_planner.kernels.kinematics import _fk_state
-from mpv_planner.model.errors import MpvError
 
 _GJK_DIGEST = "406383c5a905adb5de7adea9135c6f0f6ef4e8942436095fa46e80945127beac"
 """SHA-256 of ``gjk.py``, whose functions the kernels here inline: numba's cache of this

@@ -14,8 +14,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from mpv_planner.errors import CSpaceError, MpvError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import CSpaceError, MpvError
 from mpv_planner.model.world import Obstacle, World
 
 

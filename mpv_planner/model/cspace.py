@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mpv_planner import kernels
-from mpv_planner.model.errors import ConfigurationError, CSpaceError, UnknownJointError, unknown_name
+from mpv_planner.errors import ConfigurationError, CSpaceError, UnknownJointError, unknown_name
 
 TWO_PI = 2.0 * math.pi
 _BOUNDS_TOL = 1e-9

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mpv_planner.model.errors import RobotModelError
+from mpv_planner.errors import RobotModelError
 
 MESH_PIECES = 4
 """Pieces a mesh is split into (at most; a power of two). More pieces fit the mesh

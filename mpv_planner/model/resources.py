@@ -13,7 +13,7 @@ import sys
 from functools import cache
 from pathlib import Path
 
-from mpv_planner.model.errors import MpvError, ScenarioError, unknown_name
+from mpv_planner.errors import MpvError, ScenarioError, unknown_name
 
 ROBOT_NAMES = ("planar_3dof", "youbot", "pr2")
 """Robots bundled in ``robots/``."""
@@ -69,7 +69,7 @@ def robot_path(name: str) -> Path:
     Raises:
         MpvError: unknown robot name.
     """
-    from mpv_planner.model.errors import RobotModelError
+    from mpv_planner.errors import RobotModelError
 
     if name not in ROBOT_NAMES:
         raise RobotModelError(unknown_name("robot", name, ROBOT_NAMES))

@@ -32,7 +32,7 @@ from typing import NamedTuple
 import numpy as np
 
 from mpv_planner import kernels
-from mpv_planner.model.errors import RobotModelError, UnknownJointError, unknown_name
+from mpv_planner.errors import RobotModelError, UnknownJointError, unknown_name
 from mpv_planner.model.meshes import MESH_PIECES, MeshPiece, mesh_pieces, read_mesh
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.srdf import Srdf, load_srdf

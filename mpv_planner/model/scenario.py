@@ -36,6 +36,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import yaml
 
+from mpv_planner.errors import MpvError, ScenarioError, UnknownJointError, WorldError
 from mpv_planner.model.changes import (
     AddObstacle,
     Change,
@@ -49,7 +50,6 @@ from mpv_planner.model.changes import (
     apply_changes,
 )
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import MpvError, ScenarioError, UnknownJointError, WorldError
 from mpv_planner.model.resources import ROBOT_NAMES, SCENARIO_NAMES, scenario_path
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Protocol
 
-from mpv_planner.model.errors import RobotModelError, unknown_name
+from mpv_planner.errors import RobotModelError, unknown_name
 from mpv_planner.model.uris import resolve_uri
 
 

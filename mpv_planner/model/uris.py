@@ -28,7 +28,7 @@ from functools import lru_cache
 from pathlib import Path
 from urllib.parse import unquote
 
-from mpv_planner.model.errors import RobotModelError
+from mpv_planner.errors import RobotModelError
 
 
 def _package_name(directory: Path) -> str | None:

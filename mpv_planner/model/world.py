@@ -15,7 +15,7 @@ from typing import cast
 
 import numpy as np
 
-from mpv_planner.model.errors import WorldError, unknown_name
+from mpv_planner.errors import WorldError, unknown_name
 
 Vec3 = tuple[float, float, float]
 """Three coordinates [m or rad]."""

@@ -22,7 +22,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from mpv_planner.model.errors import ConfigurationError, PlanningError, RoadmapError
+from mpv_planner.errors import ConfigurationError, PlanningError, RoadmapError
 from mpv_planner.planning.graph import (
     arcs,
     arcs_csr,

@@ -9,7 +9,7 @@ is left when its path fails the check at the midpoints.
 Seeded (setting ``fallback_seeded``), its trees grow from more than the two ends: from
 the start and every valid roadmap node the start reaches through motions known valid,
 and towards a goal region made of the goal and every valid roadmap node that reaches
-the goal the same way (:func:`~mpv_planner.baselines.ompl_bridge.plan_between`). The
+the goal the same way (:func:`~mpv_planner.ompl.bridge.plan_between`). The
 planner then only has to bridge the gap between the two parts of the roadmap; the
 roadmap routes from the start to the node the planner leaves from, and from the node
 it arrives at to the goal, are spliced around its path. It is off by default: on the
@@ -166,7 +166,7 @@ def seeded_fallback(
         ``(path, reason)``: the spliced (k, n) path, valid at the checker's resolution
         and at the midpoints, or None; and what happened.
     """
-    from mpv_planner.baselines.ompl_bridge import plan_between
+    from mpv_planner.ompl.bridge import plan_between
 
     cs = q.cspace
     sa = roadmap_seeds(q, q.Sa, q.Sb, allowed)
@@ -246,7 +246,7 @@ def _once(
     """One planner call of :func:`fallback`."""
     if seeded:
         return seeded_fallback(q, planner, time_limit, step, seed, allowed)
-    from mpv_planner.baselines.ompl_bridge import plan
+    from mpv_planner.ompl.bridge import plan
 
     res = plan(q.checker, q.Sa, q.Sb, planner=planner, time_limit=time_limit, seed=seed, range=step)
     what = f"{planner} (range {step:.3f} rad)"

@@ -32,7 +32,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from mpv_planner import kernels
-from mpv_planner.model.errors import PlanningError, RoadmapError
+from mpv_planner.errors import PlanningError, RoadmapError
 
 __all__ = [
     "NO_PREDECESSOR",

@@ -190,7 +190,7 @@ def shortcut(q: Query, X: np.ndarray) -> np.ndarray:
 def _planned(q: Query, ya: np.ndarray, yb: np.ndarray, seed: int) -> np.ndarray | None:
     """A detour ``ya -> yb`` by the complete planner (RRTConnect at a range of a few
     checker resolutions, at most ``_PLAN_TIME`` seconds), shortcut; None when it finds none."""
-    from mpv_planner.baselines.ompl_bridge import plan
+    from mpv_planner.ompl.bridge import plan
 
     budget = min(_PLAN_TIME, q.deadline - time.perf_counter())
     if budget <= 0:

@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from mpv_planner.model.errors import ConfigurationError, PlanningError
+from mpv_planner.errors import ConfigurationError, PlanningError
 from mpv_planner.planning.diverse import Distance, euclidean, pairwise_distances
 
 __all__ = [

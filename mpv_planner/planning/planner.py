@@ -22,9 +22,9 @@ from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.collision.obstacles import changed_obstacles
+from mpv_planner.errors import PlanningError, RoadmapError
 from mpv_planner.model.changes import Change, SetGoal, apply_changes, changed_goal
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import PlanningError, RoadmapError
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import World

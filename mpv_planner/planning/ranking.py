@@ -26,7 +26,7 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from mpv_planner.model.errors import PlanningError, RoadmapError
+from mpv_planner.errors import PlanningError, RoadmapError
 from mpv_planner.planning.diverse import Distance, euclidean
 from mpv_planner.planning.graph import edge_index, path_edges, validate_graph, validate_node
 

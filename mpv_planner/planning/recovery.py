@@ -52,8 +52,8 @@ from typing import Any
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.errors import PlanningError
 from mpv_planner.kernels.search import discrete_frechet
-from mpv_planner.model.errors import PlanningError
 from mpv_planner.planning.fallback import fallback
 from mpv_planner.planning.local_repair import local_repair, node_offsets
 from mpv_planner.planning.metrics import densify

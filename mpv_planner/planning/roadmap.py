@@ -25,8 +25,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.errors import RoadmapError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import RoadmapError
 
 UNKNOWN: int = -1
 """Mark: not checked in the current C-space."""

@@ -27,8 +27,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import ConfigurationError
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.reference import distance_to_polyline
 

@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.spatial import cKDTree
 
-from mpv_planner.model.errors import RoadmapError
+from mpv_planner.errors import RoadmapError
 from mpv_planner.planning.graph import arcs, arcs_csr, validate_graph, validate_node
 
 __all__ = [

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mpv_planner.model.errors import MpvError
+from mpv_planner.errors import MpvError
 
 DUPLICATE_TOLERANCE = 1e-12
 """Waypoints within this max-abs distance [rad or m] of the previous kept one are dropped."""

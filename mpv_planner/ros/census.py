@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
-from mpv_planner.model.errors import MpvError
+from mpv_planner.errors import MpvError
 from mpv_planner.planning.recovery import RecoveryResult
 
 if TYPE_CHECKING:

@@ -137,7 +137,7 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None, record: str | No
     from rclpy.logging import LoggingSeverity
     from rclpy.parameter import Parameter
 
-    from mpv_planner.model.errors import MpvError
+    from mpv_planner.errors import MpvError
     from mpv_planner.model.scenario import load_scenario
 
     try:  # fail early, before any ROS set-up, on a bad scenario name
@@ -219,6 +219,7 @@ def _make_injector(context: Any, target: str, recorder: Any = None):
     from visualization_msgs.msg import MarkerArray
 
     import mpv_msgs_py as mm
+    from mpv_planner.errors import MpvError
     from mpv_planner.model.changes import (
         AddObstacle,
         ClearJoint,
@@ -231,7 +232,6 @@ def _make_injector(context: Any, target: str, recorder: Any = None):
         RemoveObstacle,
         apply_changes,
     )
-    from mpv_planner.model.errors import MpvError
     from mpv_planner.ros.worker import describe_changes
 
     class FaultInjector(Node):

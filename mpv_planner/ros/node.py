@@ -59,7 +59,7 @@ from visualization_msgs.msg import MarkerArray
 import mpv_msgs_py as mm
 from mpv_planner import kernels
 from mpv_planner.blas import limit_blas_threads
-from mpv_planner.model.errors import MpvError
+from mpv_planner.errors import MpvError
 from mpv_planner.model.jsonable import dumps
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.ros import services

@@ -17,8 +17,8 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
+from mpv_planner.errors import ConfigurationError, PlanningError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.errors import ConfigurationError, PlanningError
 from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.robot import RobotModel, load_robot

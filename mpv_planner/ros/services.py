@@ -19,7 +19,7 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
-from mpv_planner.model.errors import MpvError
+from mpv_planner.errors import MpvError
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.ros.census import with_census
 from mpv_planner.ros.session import PlannerSession

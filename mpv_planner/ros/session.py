@@ -34,8 +34,8 @@ from trajectory_msgs.msg import JointTrajectory
 from visualization_msgs.msg import MarkerArray
 
 import mpv_msgs_py as mm
+from mpv_planner.errors import MpvError
 from mpv_planner.model.changes import Change, LockJoint, apply_changes
-from mpv_planner.model.errors import MpvError
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult

@@ -89,8 +89,8 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.errors import ConfigurationError, PlanningError, unknown_name
 from mpv_planner.model.cspace import TWO_PI, ConfigurationSpace, wrap_angle
-from mpv_planner.model.errors import ConfigurationError, PlanningError, unknown_name
 
 __all__ = [
     "PLANNERS",
