@@ -35,8 +35,8 @@ setup(
     ],
     extras_require={
         "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces", "mcap-ros2-support>=0.5"],
-        "test": ["pytest>=7", "hypothesis>=6", "ruff==0.17.7", "mypy==2.4.1", "types-PyYAML"],
-        "bench": ["dask[distributed]>=2024.1"],
+        "test": ["pytest>=7", "hypothesis>=6", "ruff==0.17.7", "mypy==2.4.1", "types-PyYAML", "import-linter>=2.1"],
+        "bench": ["dask[distributed]>=2024.1", "toppra>=0.6"],
         "robots": ["example-robot-data>=4"],
     },
     zip_safe=True,
