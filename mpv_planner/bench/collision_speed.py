@@ -156,6 +156,17 @@ def print_collision(rows: list[dict]) -> None:
 
 def main(args: argparse.Namespace) -> int:
     """Dispatch ``mpv bench``."""
+    if args.render_docs or args.check_docs:
+        from mpv_planner.bench.artefacts import render_docs, stale_docs
+
+        if args.check_docs:
+            stale = stale_docs()
+            for f in stale:
+                print(f"{f}: artefact blocks out of date (run mpv bench --render-docs)")
+            return 1 if stale else 0
+        for f in render_docs():
+            print(f"rendered {f}")
+        return 0
     if args.digest_compare:
         from mpv_planner.bench.digest import main_compare
 

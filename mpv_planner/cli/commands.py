@@ -289,6 +289,8 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="digests of the returned paths of every scenario (--scenario all: every bundled one) on seeds 1..--runs",
     )
+    b.add_argument("--render-docs", action="store_true", help="fill the docs' artefact blocks from docs/results/*.json")
+    b.add_argument("--check-docs", action="store_true", help="exit 1 when a docs artefact block is out of date")
     b.add_argument(
         "--digest-compare", nargs=2, default=None, metavar=("A", "B"), help="compare two --digest files row by row"
     )

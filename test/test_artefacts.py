@@ -1,0 +1,59 @@
+"""Artefacts: figures in the docs are filled from committed benchmark outputs."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from mpv_planner.bench import artefacts as A
+from mpv_planner.errors import MpvError
+
+
+def _write(tmp_path, name="speed", rows=(("cluttered", "1.0 ms"),)):
+    return A.write_artefact(
+        name,
+        "mpv bench --speed",
+        {"recovery": A.Table(["scenario", "time"], [list(r) for r in rows], note="median of 3 seeds")},
+        data={"raw": [1.0]},
+        directory=tmp_path,
+    )
+
+
+def test_an_artefact_records_the_command_commit_date_and_cpu(tmp_path):
+    obj = json.loads(_write(tmp_path).read_text())
+    assert set(obj["stamp"]) == {"command", "commit", "date", "cpu", "cores"}
+    assert obj["stamp"]["command"] == "mpv bench --speed"
+    assert obj["stamp"]["cores"] >= 1
+    assert obj["data"] == {"raw": [1.0]}
+
+
+def test_a_block_is_filled_with_its_table_and_the_line_naming_its_file(tmp_path):
+    _write(tmp_path, rows=(("cluttered", "1.5 ms"), ("pick_and_place", "2.5 ms")))
+    text = "before\n<!-- artefact: speed recovery -->\nstale\n<!-- /artefact -->\nafter\n"
+    out = A.render_text(text, tmp_path)
+    assert "stale" not in out
+    assert "| cluttered | 1.5 ms |" in out and "| pick_and_place | 2.5 ms |" in out
+    assert "`docs/results/speed.json`" in out and "`mpv bench --speed`" in out
+    assert out.startswith("before\n") and out.endswith("<!-- /artefact -->\nafter\n")
+    assert A.render_text(out, tmp_path) == out  # filling is idempotent
+
+
+def test_a_block_naming_a_missing_table_is_refused_with_the_tables_it_has(tmp_path):
+    _write(tmp_path)
+    with pytest.raises(MpvError, match=r"no table 'other'.*\['recovery'\]"):
+        A.render_text("<!-- artefact: speed other -->\n<!-- /artefact -->", tmp_path)
+
+
+def test_a_missing_artefact_is_refused_naming_its_file(tmp_path):
+    with pytest.raises(MpvError, match=r"nothing\.json does not exist"):
+        A.read_artefact("nothing", tmp_path)
+
+
+def test_a_row_of_the_wrong_length_is_refused():
+    with pytest.raises(MpvError, match="row 0 has 1 cells, the header 2"):
+        A.Table(["a", "b"], [["x"]])
+
+
+def test_the_committed_docs_match_their_artefacts():
+    assert A.stale_docs() == []
