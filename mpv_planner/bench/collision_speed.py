@@ -156,6 +156,10 @@ def print_collision(rows: list[dict]) -> None:
 
 def main(args: argparse.Namespace) -> int:
     """Dispatch ``mpv bench``."""
+    if args.ab:
+        from mpv_planner.bench.ab import main as ab_main
+
+        return ab_main(args)
     if args.render_docs or args.check_docs:
         from mpv_planner.bench.artefacts import render_docs, stale_docs
 

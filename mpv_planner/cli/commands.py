@@ -289,6 +289,13 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         help="digests of the returned paths of every scenario (--scenario all: every bundled one) on seeds 1..--runs",
     )
+    b.add_argument(
+        "--ab",
+        default=None,
+        metavar="PATH",
+        help="recovery of this tree against the checkout at PATH, interleaved in two worker processes",
+    )
+    b.add_argument("--artefact", default=None, help="--ab: name of the artefact written under --out (default ab)")
     b.add_argument("--render-docs", action="store_true", help="fill the docs' artefact blocks from docs/results/*.json")
     b.add_argument("--check-docs", action="store_true", help="exit 1 when a docs artefact block is out of date")
     b.add_argument(
