@@ -180,7 +180,8 @@ def main(args: argparse.Namespace) -> int:
         from mpv_planner.model.resources import ALL_SCENARIO_NAMES
 
         names = list(ALL_SCENARIO_NAMES) if args.scenario == "all" else args.scenario.split(",")
-        write_digest(args.digest, names, range(1, args.runs + 1), jobs=args.jobs)
+        command = f"mpv bench --digest {args.digest} --scenario {args.scenario} --runs {args.runs} --jobs {args.jobs}"
+        write_digest(args.digest, names, range(1, args.runs + 1), jobs=args.jobs, command=command)
         return 0
     if args.collision:
         print_collision(collision_benchmark())

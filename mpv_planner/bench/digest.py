@@ -57,7 +57,9 @@ def _job(args: tuple[str, int]) -> dict[str, Any]:
     return digest_row(*args)
 
 
-def write_digest(out: str | Path, scenarios: Sequence[str], seeds: Sequence[int], jobs: int = 1) -> list[dict]:
+def write_digest(
+    out: str | Path, scenarios: Sequence[str], seeds: Sequence[int], jobs: int = 1, command: str | None = None
+) -> list[dict]:
     """Digest every (scenario, seed) pair into ``out`` (JSON lines, after a stamp line)."""
     pairs = [(s, int(k)) for s in scenarios for k in seeds]
     if jobs > 1:
@@ -69,7 +71,7 @@ def write_digest(out: str | Path, scenarios: Sequence[str], seeds: Sequence[int]
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w") as f:
-        f.write(json.dumps({"stamp": stamp(f"mpv bench --digest {out}")}) + "\n")
+        f.write(json.dumps({"stamp": stamp(command or f"mpv bench --digest {out}")}) + "\n")
         for r in rows:
             f.write(json.dumps(r, sort_keys=True) + "\n")
     return rows
