@@ -2,7 +2,8 @@ import fcl
 import numpy as np
 import pytest
 
-from mpv_planner.collision.checker import CheckerSettings, CollisionChecker, _coarse_to_fine
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.motion import _coarse_to_fine
 from mpv_planner.collision.geometry import shape_geometry
 from mpv_planner.errors import ConfigurationError, MpvError
 from mpv_planner.model.changes import apply_changes
@@ -87,7 +88,7 @@ def test_checks_skipped_after_a_lock_leave_every_verdict_as_brute_force_fcl(name
     np.testing.assert_array_equal(fast, slow)
     assert 0 < fast.sum() < len(Q)
     if name == "object_displacement":
-        assert not changed._lp_active.all(), "the held left arm's internal pairs should be skipped"
+        assert not changed.validity._lp_active.all(), "the held left arm's internal pairs should be skipped"
 
 
 def test_threaded_batches_give_the_single_threaded_verdicts(scenario_checker):
@@ -154,7 +155,7 @@ def test_threaded_checks_launched_from_two_python_threads_at_once_agree_with_ser
 
 
 def test_parallel_launches_are_serialised_only_under_numba_workqueue_layer(monkeypatch):
-    from mpv_planner.collision import checker as collision
+    from mpv_planner.collision import validity as collision
 
     seen = []
 
@@ -392,8 +393,8 @@ def test_checkers_of_one_robot_share_its_tables_and_allowed_pairs_change_them():
     b = CollisionChecker(
         st.robot, World.from_obstacles([], frame=st.robot.root_link), st.cspace.copy(), allowed=a.allowed
     )
-    assert b._lp_a is a._lp_a and b._glink_prims is a._glink_prims  # built once per robot
+    assert b.validity._lp_a is a.validity._lp_a and b.validity._glink_prims is a.validity._glink_prims  # built once per robot
     dropped = next(p for p in sorted(a.allowed) if p not in st.robot.adjacent_links)
     c = CollisionChecker(st.robot, st.world, st.cspace, allowed=a.allowed - {dropped})
-    pairs = set(zip(c._lp_a.tolist(), c._lp_b.tolist()))
-    assert dropped in pairs and pairs - {dropped} == set(zip(a._lp_a.tolist(), a._lp_b.tolist()))
+    pairs = set(zip(c.validity._lp_a.tolist(), c.validity._lp_b.tolist()))
+    assert dropped in pairs and pairs - {dropped} == set(zip(a.validity._lp_a.tolist(), a.validity._lp_b.tolist()))

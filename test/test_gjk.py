@@ -5,9 +5,6 @@ their pieces' convex hulls."""
 
 from __future__ import annotations
 
-import hashlib
-from pathlib import Path
-
 import fcl
 import numpy as np
 import pytest
@@ -21,7 +18,7 @@ from mpv_planner import kernels
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.collision.geometry import shape_geometry
 from mpv_planner.errors import MpvError
-from mpv_planner.kernels import collide, gjk
+from mpv_planner.kernels import gjk
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.world import World
 
@@ -175,14 +172,6 @@ def test_two_spheres_are_decided_by_their_centres_distance(ca, cb, want):
         SPHERE, eye, np.array(ca, float), h, 0, 0, SPHERE, eye, np.array(cb, float), h, 0, 0, none, 1e-6
     )
     assert got == want
-
-
-def test_collide_records_the_digest_of_gjk_so_its_numba_cache_follows_gjk_changes():
-    digest = hashlib.sha256(Path(gjk.__file__).read_bytes()).hexdigest()
-    assert collide._GJK_DIGEST == digest, (
-        "kernels/gjk.py changed: set _GJK_DIGEST in kernels/collide.py to "
-        f"{digest!r} (editing collide.py invalidates the numba cache of the kernels that inline GJK)"
-    )
 
 
 def test_mesh_model_must_be_triangles_or_hulls():

@@ -20,7 +20,8 @@ from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.collision.geometry import fcl_geometry
 from mpv_planner.collision.tables import robot_tables
 from mpv_planner.kernels import cells as cells_kernel
-from mpv_planner.kernels.collide import _cell
+from mpv_planner.kernels.broad import cell_of
+from mpv_planner.kernels.layout import MODEL_FIELDS, Model
 from mpv_planner.model.changes import apply_changes
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import load_robot
@@ -36,7 +37,7 @@ def pr2():
 
 
 def _grid_pairs(checker) -> np.ndarray:
-    return np.flatnonzero(checker._cells.n[:, 0] > 0)
+    return np.flatnonzero(checker.validity._cells.n[:, 0] > 0)
 
 
 def test_the_cells_kernel_records_the_digest_of_the_gjk_file_it_inlines():
@@ -48,29 +49,33 @@ def test_the_pr2_wrist_elbow_and_shoulder_pairs_get_grids_and_far_pairs_none(pr2
     robot, checker = pr2
     names = robot.link_names
     pairs = {
-        (names[a], names[b]) for a, b in zip(checker._lp_a[_grid_pairs(checker)], checker._lp_b[_grid_pairs(checker)])
+        (names[a], names[b])
+        for a, b in zip(checker.validity._lp_a[_grid_pairs(checker)], checker.validity._lp_b[_grid_pairs(checker)])
     }
     assert ("r_forearm_link", "r_gripper_palm_link") in pairs or ("r_gripper_palm_link", "r_forearm_link") in pairs
     assert any("upper_arm_link" in a + b and "forearm_link" in a + b for a, b in pairs)
     far = [
         k
-        for k in range(len(checker._lp_a))
-        if {names[checker._lp_a[k]], names[checker._lp_b[k]]} == {"base_link", "r_forearm_link"}
+        for k in range(len(checker.validity._lp_a))
+        if {names[checker.validity._lp_a[k]], names[checker.validity._lp_b[k]]} == {"base_link", "r_forearm_link"}
     ]
-    assert far and checker._cells.n[far[0], 0] == 0, "a pair five joints apart has no grid"
+    assert far and checker.validity._cells.n[far[0], 0] == 0, "a pair five joints apart has no grid"
 
 
 def _lookup(cells, k: int, q: np.ndarray) -> int:
-    return int(_cell(k, 0, q[None], cells.n, cells.q, cells.lo, cells.width, cells.wrap, cells.offset))
+    none = Model(*([np.zeros(0)] * len(MODEL_FIELDS)))  # cell_of reads only the cell tables
+    model = none._replace(cell_n=cells.n, cell_q=cells.q, cell_lo=cells.lo, cell_w=cells.width)
+    model = model._replace(cell_wrap=cells.wrap, cell_off=cells.offset)
+    return int(cell_of(k, 0, q[None], model))
 
 
 def _assert_skipped_touch_nothing(robot, checker, seed: int, states: int) -> int:
     """Random configurations: every primitive a grid skips in the configuration's cell
     collides with no primitive of the other link (FCL on the true geometry: triangles
     for mesh pieces). Returns how many primitives were skipped."""
-    cells = checker._cells
+    cells = checker.validity._cells
     rng = np.random.default_rng(seed)
-    W = checker._glink_prims.shape[1]
+    W = checker.validity._glink_prims.shape[1]
     prims = robot.primitives
     objs = [fcl.CollisionObject(fcl_geometry(p, "triangles"), fcl.Transform()) for p in prims]
     req = fcl.CollisionRequest()
@@ -83,8 +88,8 @@ def _assert_skipped_touch_nothing(robot, checker, seed: int, states: int) -> int
         for k in _grid_pairs(checker):
             row = _lookup(cells, k, Q[s])
             assert row >= 0, "a configuration inside the limits is inside the grid"
-            pa = checker._glink_prims[checker._lp_ga[k]]
-            pb = checker._glink_prims[checker._lp_gb[k]]
+            pa = checker.validity._glink_prims[checker.validity._lp_ga[k]]
+            pb = checker.validity._glink_prims[checker.validity._lp_gb[k]]
             pa, pb = pa[pa >= 0], pb[pb >= 0]
             for i, a in enumerate(pa):
                 if not cells.live[row, i]:
@@ -122,10 +127,10 @@ def test_the_slack_bounds_how_much_a_distance_changes_within_a_cell(pr2, seed):
     primitives' centres) changes by at most the reach-weighted joint changes, the bound
     the slack is made of."""
     robot, checker = pr2
-    cells = checker._cells
+    cells = checker.validity._cells
     rng = np.random.default_rng(seed)
     k = int(rng.choice(_grid_pairs(checker)))
-    la, lb = int(checker._lp_a[k]), int(checker._lp_b[k])
+    la, lb = int(checker.validity._lp_a[k]), int(checker.validity._lp_b[k])
     side_a, side_b = jc._path(robot, la, lb)
     moving = [(s, j) for s, side in ((0, side_a), (1, side_b)) for j, jt in enumerate(side) if jt.kind != "fixed"]
     idx = [robot.joint_names.index((side_a, side_b)[s][j].name) for s, j in moving]
@@ -156,7 +161,7 @@ def test_the_slack_bounds_how_much_a_distance_changes_within_a_cell(pr2, seed):
 
 def test_a_configuration_outside_the_grid_is_never_proven_apart(pr2):
     robot, checker = pr2
-    cells = checker._cells
+    cells = checker.validity._cells
     k = int(_grid_pairs(checker)[0])
     q = robot.default_configuration()
     j = int(cells.q[k, 0])
@@ -195,7 +200,7 @@ def test_joint_cells_keep_every_verdict_of_the_mesh_robots(name):
 def test_the_tables_are_built_once_per_robot(pr2):
     robot, checker = pr2
     t = robot_tables(robot, checker.allowed, True)
-    assert jc.joint_cells(robot, t) is checker._cells
+    assert jc.joint_cells(robot, t) is checker.validity._cells
 
 
 def _distance_to_cylinder(x: np.ndarray, R: np.ndarray, c: np.ndarray, radius: float, half: float) -> np.ndarray:
@@ -248,10 +253,10 @@ def test_tables_read_back_from_disk_are_the_computed_ones(pr2, tmp_path, monkeyp
     t = robot_tables(robot, checker.allowed, True)
     path = jc._file(robot, t, "triangles")
     assert not path.exists()
-    jc._store(path, checker._cells)
+    jc._store(path, checker.validity._cells)
     loaded = jc._load(path)
     assert loaded is not None
-    for a, b in zip(loaded, checker._cells):
+    for a, b in zip(loaded, checker.validity._cells):
         np.testing.assert_array_equal(a, b)
     path.write_bytes(b"not an npz")
     assert jc._load(path) is None, "an unreadable file is computed again"

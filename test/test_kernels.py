@@ -5,7 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from mpv_planner import kernels
-from mpv_planner.kernels import collide
+from mpv_planner.kernels import narrow
 from mpv_planner.model.robot import RobotModel
 
 
@@ -72,7 +72,7 @@ def test_exact_box_test_agrees_with_fcl_on_random_boxes(seed, spread):
     if abs(d) < 1e-6:  # touching within rounding: either verdict is right
         return
     expected = fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
-    assert collide._obb_overlap(Ra, ca, ha, Rb, cb, hb, 0.0, *_scratch()) == expected
+    assert narrow.obb_overlap(Ra, ca, ha, Rb, cb, hb, 0.0, *_scratch()) == expected
 
 
 @settings(max_examples=200, deadline=None)
@@ -82,8 +82,8 @@ def test_box_filter_with_margin_never_separates_boxes_that_touch(seed):
     Ra, Rb = _rotation(rng), _rotation(rng)
     ha, hb = rng.uniform(0.02, 0.5, 3), rng.uniform(0.02, 0.5, 3)
     cb = rng.normal(0, 0.6, 3)
-    if collide._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 0.0, *_scratch()):
-        assert collide._obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 1e-6, *_scratch())
+    if narrow.obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 0.0, *_scratch()):
+        assert narrow.obb_overlap(Ra, np.zeros(3), ha, Rb, cb, hb, 1e-6, *_scratch())
 
 
 def test_sphere_reaches_box_is_the_exact_point_box_distance():
@@ -94,7 +94,7 @@ def test_sphere_reaches_box_is_the_exact_point_box_distance():
         local = Rb.T @ (c - cb)
         dist = np.linalg.norm(np.maximum(np.abs(local) - hb, 0.0))
         if abs(dist - r) > 1e-9:
-            assert collide._sphere_reaches_box(c, r, Rb, cb, hb) == (dist <= r)
+            assert narrow.sphere_reaches_box(c, r, Rb, cb, hb) == (dist <= r)
 
 
 _SHAPES = {kernels.BOX: "box", kernels.SPHERE: "sphere", kernels.CYLINDER: "cylinder"}
@@ -143,7 +143,7 @@ def test_a_hull_vertex_inside_a_shape_is_a_collision_fcl_finds_too(seed, sb, spr
     a = fcl.CollisionObject(ga, fcl.Transform(Ra, ca))
     b = fcl.CollisionObject(gb, fcl.Transform(Rb, cb))
     hit = fcl.collide(a, b, fcl.CollisionRequest(), fcl.CollisionResult()) > 0
-    if collide._vertex_inside(hv, 0, len(va), Ra, ca, sb, Rb, cb, hb, 1e-6):
+    if narrow.vertex_inside(hv, 0, len(va), Ra, ca, sb, Rb, cb, hb, 1e-6):
         assert hit
 
 
@@ -211,13 +211,13 @@ def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks, lanes):
     Q = np.clip(
         cs.interpolate(st_.start, st_.goal, rng.uniform(0, 1, 200)) + rng.normal(0, 0.2, (200, cs.dim)), *cs.bounds()
     )
-    c._refresh_static()
-    tables = c._broad_tables(c._lp_active, c._glink_world)
+    c.validity._refresh_static()
+    tables = c.validity._tables()
     Qr = np.ascontiguousarray(cs.to_robot(Q))
-    status, _, _ = kernels.check_batch(Qr, *c._fused(), lanes, chunks)
+    status, _, _ = kernels.check_batch(Qr, *tables, c.validity._order, lanes, chunks)
     R1, p1 = c.robot.fk_rp(Qr)
     Rw1, Cw1 = c.robot._primitive_poses_from(R1, p1)
-    colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, np.ones(len(Q), dtype=bool), Qr, *tables)
+    colliding, world, pairs, _ = kernels.broad_phase(R1, p1, Rw1, Cw1, Qr, *tables, c.validity._order)
     for_fcl = np.zeros(len(Q), dtype=bool)
     for_fcl[np.concatenate([world[:, 0], pairs[:, 0]])] = True
     free, hit, open_ = (status == kernels.FREE), (status == kernels.COLLIDING), (status == kernels.UNDECIDED)
@@ -229,3 +229,27 @@ def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks, lanes):
     # undecided (stopped at its first pair for FCL): the serial pass collides or asks FCL
     assert (colliding[open_] | for_fcl[open_]).all()
     assert free.any() and hit.any()
+
+
+@pytest.mark.parametrize("module", ["broad", "batch"])
+def test_kernel_modules_record_the_digest_of_the_modules_they_compile_in(module):
+    """numba keys a kernel's on-disk cache by its own file: a module whose kernels compile
+    in functions of other files must change (its recorded digest) when they do."""
+    import hashlib
+    import importlib
+    from pathlib import Path
+
+    mod = importlib.import_module(f"mpv_planner.kernels.{module}")
+    here = Path(mod.__file__).parent
+    h = hashlib.sha256()
+    for name in sorted(mod.DEPENDS):
+        h.update((here / name).read_bytes())
+    imported = {
+        line.split()[1].rsplit(".", 1)[-1] + ".py"
+        for line in Path(mod.__file__).read_text().splitlines()
+        if line.startswith("from mpv_planner.kernels.")
+    }
+    assert imported <= set(mod.DEPENDS), f"{module}.py imports kernel modules missing from DEPENDS"
+    assert mod.DEPENDS_DIGEST == h.hexdigest(), (
+        f"a module {module}.py compiles in changed: set DEPENDS_DIGEST in kernels/{module}.py to {h.hexdigest()!r}"
+    )

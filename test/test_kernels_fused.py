@@ -1,8 +1,9 @@
 """The fused check (:func:`kernels.check_batch`, :func:`kernels.check_serial`): forward
 kinematics, lazy primitive poses and the broad phase in one pass per state, tests in a
-learnt order, held links posed once. Each is compared with the unfused kernels (every
-pose computed first, :func:`kernels.broad_phase`) or with the checker's unfolded path,
-which test_collision.py and test_mesh_collision.py compare with brute-force FCL."""
+learnt order, held links posed once. Its verdicts are compared with an independent
+reference, brute-force FCL on every element of the URDF read again by yourdfpy (no
+broad phase, no kernels), and with the unfused kernels (every pose computed first,
+:func:`kernels.broad_phase`) or the checker's unfolded path."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from real_robots import near_obstacles, real_robot, require_example_robot_data
+from real_robots import ReferenceChecker, near_obstacles, real_robot, require_example_robot_data
 
 from mpv_planner import kernels
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
@@ -58,9 +59,9 @@ def _unfused(checker: CollisionChecker, Qr: np.ndarray) -> tuple[np.ndarray, np.
     """Broad-phase verdicts with every pose computed first: (colliding, left for FCL)."""
     RL, pL = checker.robot.fk_rp(Qr)
     Rw, Cw = checker.robot._primitive_poses_from(RL, pL)
-    tables = checker._broad_tables(checker._lp_active, checker._glink_world)
+    tables = checker.validity._tables()
     colliding, world, pairs, _ = kernels.broad_phase(
-        RL, pL, Rw, Cw, np.ones(len(Qr), dtype=bool), np.ascontiguousarray(Qr), *tables
+        RL, pL, Rw, Cw, np.ascontiguousarray(Qr), *tables, checker.validity._order
     )
     for_fcl = np.zeros(len(Qr), dtype=bool)
     for_fcl[np.concatenate([world[:, 0], pairs[:, 0]])] = True
@@ -78,9 +79,46 @@ def _assert_consistent(status: np.ndarray, colliding: np.ndarray, for_fcl: np.nd
 def _fused_status(checker: CollisionChecker, Qr: np.ndarray, lanes: int = kernels.LANES) -> np.ndarray:
     status = np.empty(len(Qr), dtype=np.int8)
     hit_by = np.empty(len(Qr), dtype=np.int64)
-    kernels.check_serial(np.ascontiguousarray(Qr), *checker._fused(), lanes, status, hit_by)
+    v = checker.validity
+    kernels.check_serial(np.ascontiguousarray(Qr), *v._tables(), v._order, lanes, status, hit_by)
     assert ((hit_by >= 0) == (status == kernels.COLLIDING)).all(), "a collision names the test that found it"
     return status
+
+
+def _assert_agrees_with_fcl(checker: CollisionChecker, Qr: np.ndarray, ref: ReferenceChecker) -> np.ndarray:
+    """The fused kernel's verdicts against brute-force FCL: a state it calls free is free
+    and one it calls colliding collides for FCL (an undecided one goes to FCL in the
+    checker). Returns FCL's verdicts (True = colliding)."""
+    checker.validity._refresh_static()
+    status = _fused_status(checker, Qr)
+    want = np.array([ref.colliding(q) for q in Qr])
+    assert 0 < want.sum() < len(Qr), "the sample should mix free and colliding states"
+    free, hit = status == kernels.FREE, status == kernels.COLLIDING
+    assert not want[free].any(), f"fused calls colliding states free: {np.flatnonzero(free & want)[:10].tolist()}"
+    assert want[hit].all(), f"fused calls free states colliding: {np.flatnonzero(hit & ~want)[:10].tolist()}"
+    return want
+
+
+@pytest.mark.parametrize("name", BUNDLED)
+def test_fused_kernel_verdicts_agree_with_brute_force_fcl_on_the_bundled_robots(name):
+    checker, s = _scenario(name, changed=False)
+    ref = ReferenceChecker(checker.robot, list(checker.world), checker.allowed)
+    rng = np.random.default_rng(7)
+    cs = checker.cspace
+    Q = np.vstack([cs.sample(rng, 150), np.clip(cs.interpolate(s.start, s.goal, rng.uniform(0, 1, 150)), *cs.bounds())])
+    want = _assert_agrees_with_fcl(checker, cs.to_robot(Q), ref)
+    # and the checker's final verdicts (FCL on what the kernel leaves open) are FCL's
+    np.testing.assert_array_equal(checker.are_valid(Q), ~want)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", MESH)
+def test_fused_kernel_verdicts_agree_with_brute_force_fcl_on_real_meshes(mesh_checkers, name):
+    checker = mesh_checkers[name]
+    robot = checker.robot
+    ref = ReferenceChecker(robot, list(checker.world), checker.allowed)
+    Qr = np.random.default_rng(23).uniform(robot.lower, robot.upper, size=(300, robot.dof))
+    _assert_agrees_with_fcl(checker, Qr, ref)
 
 
 @settings(max_examples=12, deadline=None)
@@ -91,13 +129,13 @@ def test_fused_kernel_gives_the_unfused_verdicts_in_any_test_order(bundled, seed
     cs = checker.cspace
     Q = np.vstack([cs.sample(rng, 60), np.clip(cs.interpolate(s.start, s.goal, rng.uniform(0, 1, 60)), *cs.bounds())])
     Qr = cs.to_robot(Q)
-    checker._refresh_static()
+    checker.validity._refresh_static()
     colliding, for_fcl = _unfused(checker, Qr)
-    checker._order[:] = rng.permutation(checker._order.size)
+    checker.validity._order[:] = rng.permutation(checker.validity._order.size)
     _assert_consistent(_fused_status(checker, Qr), colliding, for_fcl)
     # the final verdicts too (FCL on what the kernel leaves open), against every pose computed first
-    tables = checker._broad_tables(checker._lp_active, checker._glink_world)
-    np.testing.assert_array_equal(checker.are_valid(Q), ~checker._with_fcl(Qr, tables) & cs.within_bounds(Q))
+    tables = checker.validity._tables()
+    np.testing.assert_array_equal(checker.are_valid(Q), ~checker.validity._with_fcl(Qr, tables) & cs.within_bounds(Q))
 
 
 @pytest.mark.parametrize("name", MESH)
@@ -106,7 +144,7 @@ def test_fused_kernel_gives_the_unfused_verdicts_on_mesh_robots(mesh_checkers, n
     rng = np.random.default_rng(21)
     robot = checker.robot
     Qr = rng.uniform(robot.lower, robot.upper, size=(400, robot.dof))
-    checker._refresh_static()
+    checker.validity._refresh_static()
     colliding, for_fcl = _unfused(checker, Qr)
     status = _fused_status(checker, Qr)
     _assert_consistent(status, colliding, for_fcl)
@@ -121,8 +159,8 @@ def test_block_checks_give_every_state_the_one_at_a_time_verdict_for_any_lane_co
     cs = checker.cspace
     along = np.clip(cs.interpolate(s.start, s.goal, rng.uniform(0, 1, size)), *cs.bounds())
     Qr = cs.to_robot(rng.permutation(np.vstack([cs.sample(rng, size), along])))[:size]  # colliding and free mixed
-    checker._refresh_static()
-    checker._order[:] = rng.permutation(checker._order.size)
+    checker.validity._refresh_static()
+    checker.validity._order[:] = rng.permutation(checker.validity._order.size)
     np.testing.assert_array_equal(_fused_status(checker, Qr, lanes), _fused_status(checker, Qr, 1))
 
 
@@ -133,8 +171,8 @@ def _locked_sample(name: str, seed: int, n: int) -> tuple[CollisionChecker, np.n
     cs = checker.cspace
     rng = np.random.default_rng(seed)
     Q = np.vstack([cs.sample(rng, n), cs.interpolate(s.start, s.goal, rng.uniform(0, 1, n))])
-    checker._refresh_static()
-    assert checker._held_link[1:].any(), "the locks should hold some link besides the root"
+    checker.validity._refresh_static()
+    assert checker.validity._held_link[1:].any(), "the locks should hold some link besides the root"
     return checker, np.clip(cs.constrain(Q), *cs.bounds())
 
 
@@ -153,8 +191,8 @@ def test_held_links_folded_into_the_static_world_give_the_unfolded_verdicts(name
     checker, Q = _locked_sample(name, 31, 150)
     cs = checker.cspace
     folded = checker.are_valid(Q)
-    everything = np.ones(len(checker._lp_a), dtype=bool), np.ones(len(checker._glinks), dtype=bool)
-    unfolded = checker._collision_free(Q, *everything) & cs.within_bounds(Q)
+    everything = np.ones(len(checker.validity._lp_a), dtype=bool), np.ones(len(checker.validity._glinks), dtype=bool)
+    unfolded = checker.validity._collision_free(Q, *everything) & cs.within_bounds(Q)
     np.testing.assert_array_equal(folded, unfolded)
     assert 0 < folded.sum() < len(Q), "the sample should mix valid and invalid states"
 
@@ -175,13 +213,13 @@ def test_single_state_checks_give_the_batch_verdicts_with_held_links():
     cs = checker.cspace
     Q = cs.constrain(cs.sample(np.random.default_rng(4), 60))
     assert [checker.is_valid(q) for q in Q] == checker.are_valid(Q).tolist()
-    assert checker._held_link.any()
+    assert checker.validity._held_link.any()
 
 
 def test_tests_that_collide_most_often_are_ordered_first():
     checker, _ = _scenario("object_displacement", changed=False)
     checker.are_valid(checker.cspace.sample(np.random.default_rng(5), 3000))
-    hits = checker._hits[checker._order]
+    hits = checker.validity._hits[checker.validity._order]
     assert hits.sum() > 0
     assert (np.diff(hits) <= 0).all(), "tests should be sorted by their collision counts, most first"
 
@@ -227,12 +265,35 @@ def test_single_state_checks_follow_changes_of_the_cspace_and_the_world():
     assert after != before, "the slab should make some states invalid"
 
 
-def test_packing_names_an_argument_of_the_wrong_shape():
+def test_packing_names_a_missing_slot_and_an_argument_of_the_wrong_shape():
     from mpv_planner.errors import MpvError
 
-    values = [np.zeros(1, dtype=np.int64)] * len(kernels.ONE_SLOTS)
-    with pytest.raises(MpvError, match=f"takes {len(kernels.ONE_SLOTS)} values"):
-        kernels.pack_one(values[:-1])
-    values = [np.zeros((2, 2))] + values[1:]
-    with pytest.raises(MpvError, match="robot_index has 2 dimensions, 1 expected"):
-        kernels.pack_one(values)
+    names = [slot.split()[1] for slot in kernels.SLOTS]
+    values = {n: np.zeros(1) for n in names}
+    with pytest.raises(MpvError, match=r"missing \['margin'\]"):
+        kernels.pack({n: v for n, v in values.items() if n != "margin"})
+    with pytest.raises(MpvError, match="parent has 2 dimensions, 1 expected"):
+        kernels.pack({**values, "parent": np.zeros((2, 2))})
+
+
+def test_unpacked_tables_are_the_packed_values_slot_by_slot(bundled):
+    """The compiled unpacking reads each slot from its own place (the slot indices of
+    :func:`kernels.layout.unpack` are written out by hand)."""
+    from mpv_planner.kernels.layout import MODEL_FIELDS, SCENE_FIELDS, unpack
+
+    checker, _ = bundled
+    v = checker.validity
+    v._refresh_static()
+    packed = v._tables()
+    model, scene = unpack(*packed)
+    fb, ib, bb, meta = packed
+    for k, name in enumerate(MODEL_FIELDS + SCENE_FIELDS):
+        got = getattr(model, name) if name in MODEL_FIELDS else getattr(scene, name)
+        kind, ndim = kernels.SLOTS[k][0], int(kernels.SLOTS[k][1])
+        buf = {"f": fb, "i": ib, "b": bb}[kind]
+        shape = tuple(meta[k, 1 : 1 + ndim])
+        want = buf[meta[k, 0] : meta[k, 0] + int(np.prod(shape))].reshape(shape)
+        np.testing.assert_array_equal(np.asarray(got), want, err_msg=name)
+    np.testing.assert_array_equal(model.glink_r, v._glink_r)
+    np.testing.assert_array_equal(scene.obs_c, v._obs_c)
+    assert scene.margin == 1e-9 and scene.sat_margin == 1e-6

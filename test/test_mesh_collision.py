@@ -37,9 +37,9 @@ def _compare(name: str, n: int, seed: int) -> None:
     # the reference
     RL, pL = robot.fk_rp(Q)
     Rw, Cw = robot._primitive_poses_from(RL, pL)
-    everything = np.ones(len(checker._lp_a), dtype=bool), np.ones(len(checker._glinks), dtype=bool)
+    everything = np.ones(len(checker.validity._lp_a), dtype=bool), np.ones(len(checker.validity._glinks), dtype=bool)
     colliding, world, pairs, _ = kernels.broad_phase(
-        RL, pL, Rw, Cw, np.ones(n, dtype=bool), np.ascontiguousarray(Q), *checker._broad_tables(*everything)
+        RL, pL, Rw, Cw, np.ascontiguousarray(Q), *checker.validity._pack(*everything), checker.validity._order
     )
     open_ = colliding.copy()
     open_[world[:, 0]] = True

@@ -63,14 +63,14 @@ def _kernel_us(chk, Q: np.ndarray) -> float:
     no FCL): what a single-state call costs at best."""
     from mpv_planner import kernels
 
-    chk._refresh_static()
+    chk.validity._refresh_static()
     Qr = np.ascontiguousarray(chk.cspace.to_robot(Q))
-    args = chk._fused()
+    args = chk.validity._tables()
     status, hit_by = np.empty(len(Q), dtype=np.int8), np.empty(len(Q), dtype=np.int64)
     best = float("inf")
     for _ in range(3):
         t0 = time.perf_counter()
-        kernels.check_serial(Qr, *args, chk.settings.lanes, status, hit_by)
+        kernels.check_serial(Qr, *args, chk.validity._order, chk.settings.lanes, status, hit_by)
         best = min(best, time.perf_counter() - t0)
     return best / len(Q) * 1e6
 
@@ -118,7 +118,7 @@ def collision_benchmark(
                 {
                     "scenario": sc.name,
                     "robot": st.robot.name,
-                    "threads": t or chk._threads(),
+                    "threads": t or chk.validity._threads(),
                     "dof": st.cspace.dim,
                     "primitives": len(st.robot.primitives),
                     "meshes": st.robot.has_meshes,

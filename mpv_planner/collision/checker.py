@@ -1,162 +1,35 @@
 """Collision checking with python-fcl, batched over configurations.
 
-:class:`CollisionChecker` decides validity of configurations of a
+:class:`CollisionChecker` decides validity of configurations and motions of a
 :class:`~mpv_planner.model.cspace.ConfigurationSpace`: inside the current joint bounds
 (locks and restricted ranges included), no robot primitive touching an obstacle, and
-no self-collision between link pairs outside the allowed set.
+no self-collision between link pairs outside the allowed set. It is the facade of three
+parts, split as OMPL splits them:
 
-Every state, batched or single, goes through one fused compiled pass
-(:func:`mpv_planner.kernels.check_batch` / :func:`~mpv_planner.kernels.check_serial`):
-forward kinematics of the links the locks leave free (links held by the locks are
-posed once per change of the C-space, and checked against as fixed geometry), a
-conservative broad phase (link and primitive bounding spheres against boxes, then the
-separating-axis test of the boxes) that computes a primitive's pose only when a test
-reaches it, runs the tests that collide most often first and stops a state at its
-first collision; box–box pairs are decided exactly by the separating-axis test, the
-other pairs by GJK on their true shapes (:mod:`mpv_planner.kernels.gjk`), and FCL is
-called only for the pairs GJK cannot settle: shapes within a micrometre of touching,
-and, under ``mesh_model="triangles"``, mesh pieces whose convex hulls overlap (their
-triangles decide). The broad phase never discards a colliding pair, so the verdicts
-are those of FCL (or of the exact tests) on every pair.
-
-The module is longer than most (about 850 lines) because it is one class: state,
-batch, motion and path checks and clearances all pose the same FCL objects and read
-the same tables, and splitting them would pass that state between modules. The robot's
-tables are in :mod:`.tables`, the obstacles in :mod:`.obstacles`, FCL geometry in
-:mod:`.geometry` and the allowed pairs in :mod:`.acm`.
+- state validity (:class:`~mpv_planner.collision.validity.StateValidity`): the fused
+  compiled check of states, FCL on the pairs the kernels cannot settle;
+- motion validation (:class:`~mpv_planner.collision.motion.MotionValidator`): straight
+  motions and paths at states at most ``resolution`` apart;
+- clearance (:class:`~mpv_planner.collision.clearance.Clearance`): robot–obstacle
+  distances.
 """
 
 from __future__ import annotations
 
-import functools
-import math
-import threading
 from collections.abc import Iterable
-from dataclasses import dataclass
 
-import fcl
-import numba
 import numpy as np
 
-from mpv_planner import kernels
 from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
-from mpv_planner.collision.geometry import (
-    fcl_geometry,
-    link_meshes,
-)
-from mpv_planner.collision.joint_cells import joint_cells, no_cells
-from mpv_planner.collision.obstacles import ObstacleTable
-from mpv_planner.collision.tables import robot_tables
-from mpv_planner.errors import ConfigurationError, MpvError
-from mpv_planner.model.cspace import _BOUNDS_TOL, ConfigurationSpace, wrap_angle
-from mpv_planner.model.meshes import MESH_MODELS
+from mpv_planner.collision.clearance import Clearance
+from mpv_planner.collision.motion import MotionValidator
+from mpv_planner.collision.settings import MAX_LANES, CheckerSettings, CollisionStats
+from mpv_planner.collision.validity import StateValidity
+from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import World
 
-_MARGIN = 1e-9
-_SAT_MARGIN = 1e-6
-"""Slack of the conservative box filters [m]: boxes closer than this count as overlapping,
-so rounding never drops a colliding pair (the exact box-box test uses none)."""
-_CHUNK = 4096
-_RESORT = 256
-"""States checked between two re-orderings of the broad phase's tests by their collision
-counts (:meth:`CollisionChecker._learn_order`): a sort of a few hundred tests costs about
-one state's check."""
-MAX_LANES = 64
-"""Most states per block of :attr:`CheckerSettings.lanes`."""
-_PARALLEL_MIN = 16
-_PARALLEL_WORK = 4096
-"""A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
-primitive-states (states times robot primitives) on: below that a parallel launch
-(20-30 µs here) costs more than it saves. Measured on this 2-core machine: the PR2 (197
-primitives, threaded from 16 states) gains from 16 states, the youBot (42, threaded from
-98) from about 128."""
-_LAUNCH_LOCK = threading.Lock()
-_SERIALIZE_LAUNCHES: bool | None = None  # None until the first launch names numba's threading layer
-
-
-def _parallel(kernel, *args):
-    """Call a ``parallel=True`` kernel, one launch at a time if numba's threading layer
-    needs it (its "workqueue" fallback aborts on concurrent launches from several
-    threads; the OpenMP and TBB layers do not)."""
-    global _SERIALIZE_LAUNCHES
-    if _SERIALIZE_LAUNCHES is False:
-        return kernel(*args)
-    with _LAUNCH_LOCK:
-        out = kernel(*args)
-        _SERIALIZE_LAUNCHES = numba.threading_layer() == "workqueue"
-    return out
-
-
-class CollisionStats:
-    """Counters of the work a checker did (reset with :meth:`reset`)."""
-
-    __slots__ = ("states", "motions", "narrow", "exact", "distance")
-
-    def __init__(self) -> None:
-        self.reset()
-
-    def reset(self) -> None:
-        """Set every counter to zero."""
-        self.states = 0
-        self.motions = 0
-        self.narrow = 0
-        self.exact = 0
-        self.distance = 0
-
-    def as_dict(self) -> dict[str, int]:
-        """Counters as a dict."""
-        return {
-            "states": self.states,
-            "motions": self.motions,
-            "narrow": self.narrow,
-            "exact": self.exact,
-            "distance": self.distance,
-        }
-
-
-@dataclass(frozen=True)
-class CheckerSettings:
-    """Settings of a :class:`CollisionChecker`."""
-
-    resolution: float = 0.05
-    """C-space step between checked states of a motion [rad (or m for prismatic joints)]."""
-    self_collision: bool = True
-    """Check link pairs against each other (outside the allowed set)."""
-    allowed_samples: int = 2000
-    """Random configurations used to compute the allowed self-collision pairs."""
-    threads: int = 0
-    """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
-    for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
-
-    joint_cells: bool = True
-    """Skip the self-collision test of two links a joint or two apart where the joints
-    between them are in a cell proven free (:mod:`mpv_planner.collision.joint_cells`):
-    exact, computed once per robot."""
-    mesh_model: str = "triangles"
-    """What a collision mesh is: ``"triangles"`` (its triangles, FCL BVH models, as MoveIt:
-    the compiled GJK proves pieces free on their convex hulls and FCL decides the pieces
-    whose hulls overlap) or ``"hulls"`` (the convex hull of each of its pieces, decided
-    exactly in the compiled kernels; a conservative cover: states whose triangles are
-    free may collide)."""
-    lanes: int = kernels.LANES
-    """States a batch check lays out side by side as a structure of arrays (1 to
-    :data:`MAX_LANES`): their forward kinematics in one block, and each test's
-    bounding-sphere screen computed for the whole block at once, then every state's
-    exact tests with an exit at its first collision. 1 checks one state at a time.
-    Verdicts do not depend on it."""
-
-    def __post_init__(self) -> None:
-        if self.mesh_model not in MESH_MODELS:
-            raise MpvError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
-        if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
-            raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
-        if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
-            raise MpvError(f"threads must be a non-negative integer (0 for every core), got {self.threads!r}")
-        if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or not 1 <= self.lanes <= MAX_LANES:
-            raise MpvError(
-                f"lanes must be an integer from 1 to {MAX_LANES} (1: one state at a time), got {self.lanes!r}"
-            )
+__all__ = ["MAX_LANES", "CheckerSettings", "CollisionChecker", "CollisionStats", "allowed_pairs"]
 
 
 class CollisionChecker:
@@ -173,6 +46,9 @@ class CollisionChecker:
 
     Attributes:
         stats: :class:`CollisionStats` counting the checks made.
+        validity: the state validity part.
+        motion: the motion validation part.
+        distances: the clearance part.
 
     A checker is for one thread at a time (its FCL objects are posed in place per
     query); different checkers may check at the same time, threaded batches included.
@@ -187,480 +63,74 @@ class CollisionChecker:
         allowed: Iterable[tuple[int, int]] | None = None,
     ) -> None:
         self.robot = robot
-        self.cspace = cspace
         self.settings = settings or CheckerSettings()
         self.stats = CollisionStats()
-        prims = robot.primitives
-        hulls = self.settings.mesh_model == "hulls"
-        model = self.settings.mesh_model
-        self._prim_objs = [fcl.CollisionObject(fcl_geometry(p, model), fcl.Transform()) for p in prims]
-        self._prim_objs2 = [fcl.CollisionObject(fcl_geometry(p, model), fcl.Transform()) for p in prims]
-        # links made of mesh pieces only: FCL decides such a link once per state and
-        # partner, on all its triangles, instead of once per pair of pieces
-        meshes = {} if hulls else link_meshes(robot)
-        self._link_objs = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
-        self._link_objs2 = {k: fcl.CollisionObject(m, fcl.Transform()) for k, m in meshes.items()}
-        self._prim_link = [p.link for p in prims]
-        self._prim_inv = [(p.origin[:3, :3].T.copy(), p.origin[:3, 3].copy()) for p in prims]
-        if allowed is None:
-            allowed = (
-                allowed_pairs(robot, self.settings.allowed_samples, mesh_model=model)
-                if self.settings.self_collision
-                else ()
-            )
-        self.allowed = frozenset(tuple(sorted(a)) for a in allowed)
-        t = robot_tables(robot, self.allowed, self.settings.self_collision)
-        self._prim_radius, self._prim_half, self._prim_shape = t.prim_radius, t.prim_half, t.prim_shape
-        self._hull_v, self._hull_off = t.hull_v, t.hull_off
-        self._self_a, self._self_b, self._lp_a, self._lp_b = t.self_a, t.self_b, t.lp_a, t.lp_b
-        self._glinks, self._glink_c, self._glink_r = t.glinks, t.glink_c, t.glink_r
-        self._glink_box_c, self._glink_box_h, self._glink_prims = t.glink_box_c, t.glink_box_h, t.glink_prims
-        self._lp_ga, self._lp_gb = t.lp_ga, t.lp_gb
-        self._cells = joint_cells(robot, t, model) if self.settings.joint_cells else no_cells(len(t.lp_a))
-        self._prim_is_mesh = self._prim_shape == kernels.MESH
-        if hulls:  # the kernels decide a piece with hull vertices exactly, as its hull
-            has_hull = np.diff(self._hull_off) > 0
-            self._prim_shape = np.where(self._prim_is_mesh & has_hull, kernels.HULL, self._prim_shape)
-        self._req = fcl.CollisionRequest()
-        self._dreq = fcl.DistanceRequest()
-        # pairs and links whose verdict cannot change in the current C-space (see
-        # _refresh_static); all checked until the first query says otherwise
-        self._lp_active = np.ones(len(self._lp_a), dtype=bool)
-        self._glink_world = np.ones(len(self._glinks), dtype=bool)
-        self._static_for: tuple | None = None
-        # the order of the broad phase's tests (geometry link g against the world: g;
-        # link pair k: G + k), most often colliding first, from the counts of the tests
-        # that found each collision (see _learn_order)
-        n_tests = len(self._glinks) + len(self._lp_a)
-        self._order = np.arange(n_tests, dtype=np.int64)
-        self._hits = np.zeros(n_tests, dtype=np.int64)
-        self._unsorted = 0
-        # links held by the locks, posed once per change of the C-space (see _refresh_static)
-        L, P = len(robot.link_names), len(prims)
-        self._held_link = np.zeros(L, dtype=bool)
-        self._held_RL = np.tile(np.eye(3), (L, 1, 1))
-        self._held_pL = np.zeros((L, 3))
-        self._held_Rw = np.tile(np.eye(3), (P, 1, 1))
-        self._held_Cw = np.zeros((P, 3))
-        self._fused_args: tuple | None = None
-        self._packed: tuple | None = None  # check_one's buffers, rebuilt with _fused_args
-        # _valid_one's robot configuration, verdict and hit test: views of check_one's
-        # buffers once packed (the configuration is the C-space reference until then)
-        self._one_status = np.zeros(1, dtype=np.int8)
-        self._one_hit = np.full(1, -1, dtype=np.int64)
-        self._one_q = np.zeros((1, robot.dof))
-        self.set_world(world)
+        self.validity = StateValidity(robot, world, cspace, self.settings, allowed, self.stats)
+        self.motion = MotionValidator(self.validity)
+        self.distances = Clearance(self.validity)
+        self.allowed = self.validity.allowed
+
+    @property
+    def cspace(self) -> ConfigurationSpace:
+        """The C-space whose bounds, locks and restrictions define validity (assignable:
+        the checker reads the new one from the next query on)."""
+        return self.validity.cspace
+
+    @cspace.setter
+    def cspace(self, cspace: ConfigurationSpace) -> None:
+        self.validity.cspace = cspace
 
     @property
     def resolution(self) -> float:
         """C-space step between the checked states of a motion [rad]."""
         return self.settings.resolution
 
-    def _threads(self) -> int:
-        # numba's count is per calling thread (numba.set_num_threads), so it is read per batch
-        return self.settings.threads or numba.get_num_threads()
+    @property
+    def world(self) -> World:
+        """The obstacles checked against."""
+        return self.validity.world
+
+    @property
+    def world_version(self) -> int:
+        """The version of :attr:`world` the checker read."""
+        return self.validity.world_version
 
     @property
     def self_pairs(self) -> list[tuple[int, int]]:
         """Primitive index pairs checked for self-collision."""
-        return list(zip(self._self_a.tolist(), self._self_b.tolist()))
+        return self.validity.self_pairs
 
     def set_world(self, world: World, changed: Iterable[str] | None = None) -> None:
-        """Use the obstacles of ``world`` from now on.
+        """Use the obstacles of ``world`` from now on (see :meth:`StateValidity.set_world`)."""
+        self.validity.set_world(world, changed)
 
-        Args:
-            world: the obstacles.
-            changed: names of the obstacles that differ from the world the checker had
-                (added, moved, replaced or removed); only those are re-read, in
-                O(len(changed)) (:class:`~mpv_planner.collision.obstacles.ObstacleTable`).
-                None re-reads them all.
-        """
-        self.world = world
-        self.world_version = world.version
-        table = getattr(self, "_table", None)
-        if table is None:
-            table = self._table = ObstacleTable()
-            changed = None
-        table.sync(world, changed)
-        self._obstacles = table.obstacles
-        self._obs_objs = table.objects
-        self._obs_R, self._obs_c, self._obs_half, self._obs_shape = table.R, table.c, table.half, table.shape
-        self._obs_radius, self._obs_c_local = table.radius, table.c_local
-        self._obs_R_cat = table.R_cat()
-        self._obs_is_cyl = self._obs_shape == kernels.CYLINDER
-        self._obs_is_sph = self._obs_shape == kernels.SPHERE
-        self._obs_round = self._obs_is_cyl | self._obs_is_sph
-        self._fused_args = None
-        self._packed = None
-
-    def _refresh_static(self) -> None:
-        """Skip the checks whose verdict is the same for every configuration.
-
-        With joints locked, two links whose kinematic paths differ only by locked (or
-        non-planning) joints keep their relative pose, and a link moved by no free joint
-        keeps its pose in the world: their verdict is one and the same for every state
-        of the C-space. They are evaluated once, at one configuration; when all of them
-        are free there they are skipped from then on, otherwise (every state would
-        collide) they stay checked. Exact: no verdict changes. Recomputed when the
-        C-space (locks) or the world changes.
-        """
-        sig = (id(self.cspace), self.cspace.version, self.world_version, len(self._obstacles))
-        if sig == self._static_for:
-            return
-        self._static_for = sig
-        self._fused_args = None
-        self._packed = None
-        self._one_q = np.array(self.cspace.reference, dtype=float).reshape(1, -1)
-        self._lp_active[:] = True
-        self._glink_world[:] = True
-        free = set(self.cspace.free_joints)
-        lj = self.robot.link_joints
-        self._fold_held(free)
-        const_lp = np.array(
-            [not ((lj[a] ^ lj[b]) & free) for a, b in zip(self._lp_a.tolist(), self._lp_b.tolist())], dtype=bool
-        )
-        static = np.array([not (lj[g] & free) for g in self._glinks.tolist()], dtype=bool)
-        if not len(self._obstacles):
-            static[:] = False
-        if not (const_lp.any() or static.any()):
-            return
-        q0 = self.cspace.constrain((self.cspace.lower + self.cspace.upper) / 2.0)
-        if self._collision_free(q0[None], lp_active=const_lp, glink_world=static)[0]:
-            self._lp_active[const_lp] = False
-            self._glink_world[static] = False
-
-    def _fold_held(self, free: set[str]) -> None:
-        """Pose the links that no free joint moves, and their primitives, once.
-
-        A link whose kinematic chain has no free joint (every joint on it locked or not
-        a planning joint) has one pose in every state of the C-space: the fused kernel
-        copies it in instead of running its forward kinematics and primitive poses per
-        state, so that self-collision against a held arm is a test against fixed
-        geometry whose bounding spheres and boxes are already placed. Exact for states
-        that hold the locks (every state :meth:`are_valid` accepts: a locked joint's
-        bounds are its lock value, within the bounds tolerance).
-        """
-        lj = self.robot.link_joints
-        held = np.array([not (lj[i] & free) for i in range(len(lj))], dtype=bool)
-        self._held_link[:] = held
-        if not held.any() or not self.robot.primitives:
-            return
-        q0 = self.cspace.constrain((self.cspace.lower + self.cspace.upper) / 2.0)
-        RL, pL = self.robot.fk_rp(self.cspace.to_robot(q0[None]))
-        Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-        self._held_RL[:], self._held_pL[:] = RL[0], pL[0]
-        self._held_Rw[:], self._held_Cw[:] = Rw[0], Cw[0]
-
-    def _learn_order(self, hit_by: np.ndarray) -> None:
-        """Count the tests that found collisions (``hit_by``: test id per state, -1 for
-        none) and, every ``_RESORT`` states, order the tests by that count, most often
-        colliding first: a colliding state then usually stops at its first tests. The
-        order changes the work, never a verdict."""
-        hit = hit_by[hit_by >= 0]
-        if hit.size:
-            self._hits += np.bincount(hit, minlength=self._hits.size)
-        self._unsorted += hit_by.size
-        if self._unsorted >= _RESORT:
-            self._unsorted = 0
-            self._order[:] = np.argsort(-self._hits, kind="stable")
-            self._packed = None  # check_one reads a copy of the order
-
-    def _fused(self) -> tuple:
-        """The arguments of :func:`kernels.check_batch` after the batch (and before the
-        thread count), and of :func:`kernels.check_serial` (before its outputs): built
-        once per change of world or C-space."""
-        if self._fused_args is None:
-            robot = self.robot
-            self._fused_args = (
-                *robot._fk_table,
-                len(robot.link_names),
-                *robot._prim_arrays,
-                self._held_link,
-                self._held_RL,
-                self._held_pL,
-                self._held_Rw,
-                self._held_Cw,
-                *self._broad_tables(self._lp_active, self._glink_world),
-            )
-        return self._fused_args
-
-    # ------------------------------------------------------------------ broad phase
-    def _obstacle_distance_lb(self, Rw: np.ndarray, Cw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Lower and upper bounds on primitive–obstacle distances, each (B, P, O).
-
-        The upper bound is the exact distance from the primitive's centre (inside it;
-        for a mesh piece, plus its bounding radius) to the obstacle; the lower bound
-        subtracts the primitive's bounding radius from that distance and is tightened
-        with the obstacle bounding sphere against the primitive's box.
-        """
-        # every obstacle at once: primitive centres in the obstacle frames (B, P, O, 3)
-        B, P = Cw.shape[:2]
-        O = len(self._obstacles)
-        # R_o^T (c - c_o) for every obstacle o as one GEMM: (B P, 3) x (3, 3 O)
-        local = (Cw.reshape(-1, 3) @ self._obs_R_cat).reshape(B, P, O, 3) - self._obs_c_local
-        half = self._obs_half
-        ex = np.maximum(np.abs(local) - half, 0.0)
-        upper = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex, ex))
-        if self._obs_round.any():
-            radial = np.maximum(np.hypot(local[..., 0], local[..., 1]) - half[:, 0], 0.0)
-            cyl = np.hypot(radial, ex[..., 2])
-            sph = np.maximum(np.linalg.norm(local, axis=-1) - half[:, 0], 0.0)
-            upper = np.where(self._obs_is_cyl, cyl, np.where(self._obs_is_sph, sph, upper))
-        # obstacle centres in each primitive's frame, against the primitive's box
-        oc = self._obs_c @ Rw - (Cw[:, :, None, :] @ Rw)  # (B, P, O, 3): R_p^T (c_o - c_p)
-        ex2 = np.maximum(np.abs(oc) - self._prim_half[:, None, :], 0.0)
-        d2 = np.sqrt(np.einsum("bpoi,bpoi->bpo", ex2, ex2)) - self._obs_radius
-        lower = np.maximum(upper - self._prim_radius[:, None], d2)
-        if self._prim_is_mesh.any():
-            # a mesh piece's box centre need not lie on the mesh: its points are within
-            # the bounding radius of it, so that much more is an upper bound
-            upper = upper + np.where(self._prim_is_mesh, self._prim_radius, 0.0)[:, None]
-        return lower, upper
-
-    def _pose(self, p: int, R: np.ndarray, c: np.ndarray, which: int):
-        """The FCL object that stands for primitive ``p`` posed at (R, c), and the key that
-        identifies what it covers: its whole link's triangles for a mesh-only link."""
-        link = self._prim_link[p]
-        if link in self._link_objs:
-            ob = (self._link_objs if which == 0 else self._link_objs2)[link]
-            oRt, op = self._prim_inv[p]
-            RL = R @ oRt  # the link pose from the primitive's: T_link = T_prim T_origin^-1
-            ob.setRotation(RL)
-            ob.setTranslation(c - RL @ op)
-            return ob, ("link", link)
-        ob = (self._prim_objs if which == 0 else self._prim_objs2)[p]
-        ob.setRotation(R)
-        ob.setTranslation(c)
-        return ob, ("prim", p)
-
-    def _narrow(self, world: np.ndarray, pairs: np.ndarray, Rw, Cw, colliding: np.ndarray) -> None:
-        """FCL on the pairs the broad phase left open, skipping states already colliding
-        and pairs whose link-level check was already made."""
-        obs, req = self._obs_objs, self._req
-        n = 0
-        done: set = set()
-        for s, p, o in world.tolist():
-            if colliding[s]:
-                continue
-            link = self._prim_link[p]
-            if link in self._link_objs:
-                if (s, link, o) in done:
-                    continue
-                done.add((s, link, o))
-            ob, _ = self._pose(p, Rw[s, p], Cw[s, p], 0)
-            n += 1
-            if fcl.collide(ob, obs[o], req, fcl.CollisionResult()) > 0:
-                colliding[s] = True
-        for s, a, b in pairs.tolist():
-            if colliding[s]:
-                continue
-            la, lb = self._prim_link[a], self._prim_link[b]
-            ka = la if la in self._link_objs else -1 - a
-            kb = lb if lb in self._link_objs else -1 - b
-            if (s, ka, kb) in done:
-                continue
-            done.add((s, ka, kb))
-            oa, _ = self._pose(a, Rw[s, a], Cw[s, a], 0)
-            ob, _ = self._pose(b, Rw[s, b], Cw[s, b], 1)
-            n += 1
-            if fcl.collide(oa, ob, req, fcl.CollisionResult()) > 0:
-                colliding[s] = True
-        self.stats.narrow += n
-
-    def _broad_tables(self, lp_active: np.ndarray, glink_world: np.ndarray) -> tuple:
-        """The arguments of :func:`kernels.broad_phase` after the poses and ``todo``."""
-        return (
-            self._prim_half,
-            self._prim_radius,
-            self._prim_shape,
-            self._hull_v,
-            self._hull_off,
-            self._glinks,
-            self._glink_c,
-            self._glink_r,
-            self._glink_box_c,
-            self._glink_box_h,
-            self._glink_prims,
-            glink_world,
-            self._obs_R,
-            self._obs_c,
-            self._obs_half,
-            self._obs_shape,
-            self._lp_ga,
-            self._lp_gb,
-            lp_active,
-            *self._cells,
-            self._order,
-            _MARGIN,
-            _SAT_MARGIN,
-        )
-
-    def _collision_free(
-        self, Q_full: np.ndarray, lp_active: np.ndarray | None = None, glink_world: np.ndarray | None = None
-    ) -> np.ndarray:
-        """Collision verdicts (True = free) for full configurations that hold the locks.
-
-        Args:
-            Q_full: (B, n) full configurations, locked joints at their lock values
-                (within the bounds tolerance); other bounds ignored.
-            lp_active: link pairs to check for self-collision; default those whose
-                verdict can change (:meth:`_refresh_static`).
-            glink_world: geometry links to check against the world; default likewise.
-
-        Notes:
-            By default every state goes through the fused kernel
-            (:func:`kernels.check_batch` on ``settings.threads`` threads for a large
-            batch, :func:`kernels.check_serial` for a small one): forward kinematics
-            of the links the locks leave free, lazy primitive poses, the tests most
-            often colliding first. Two boxes are decided there by the exact
-            separating-axis test, other pairs by GJK; a state with a pair GJK leaves
-            undecided (near touching, or mesh pieces whose hulls overlap under the
-            triangle model) goes through :meth:`_with_fcl`. With explicit masks, every state goes through
-            :meth:`_with_fcl` (no held links are folded).
-        """
-        B = len(Q_full)
-        if B == 0 or not self.robot.primitives:
-            return np.ones(B, dtype=bool)
-        Q_robot = self.cspace.to_robot(Q_full)
-        if lp_active is not None and glink_world is not None:
-            return ~self._with_fcl(Q_robot, self._broad_tables(lp_active, glink_world))
-        self._refresh_static()
-        args = self._fused()
-        Q_robot = np.ascontiguousarray(Q_robot)
-        chunks = 1
-        if B >= _PARALLEL_MIN and B * len(self._prim_radius) >= _PARALLEL_WORK:
-            chunks = max(1, min(self._threads(), B // (_PARALLEL_MIN // 2)))
-        if chunks > 1:
-            status, exact, hit_by = _parallel(kernels.check_batch, Q_robot, *args, self.settings.lanes, chunks)
-        else:
-            # one chunk: no parallel launch (whose idle workers also spin for a while)
-            status = np.empty(B, dtype=np.int8)
-            hit_by = np.empty(B, dtype=np.int64)
-            exact = kernels.check_serial(Q_robot, *args, self.settings.lanes, status, hit_by)
-        self._learn_order(hit_by)
-        self.stats.exact += exact
-        colliding = status == kernels.COLLIDING
-        todo = np.flatnonzero(status == kernels.UNDECIDED)
-        if todo.size:
-            colliding[todo] = self._with_fcl(Q_robot[todo], self._broad_tables(self._lp_active, self._glink_world))
-        return ~colliding
-
-    def _with_fcl(self, Q_robot: np.ndarray, tables: tuple) -> np.ndarray:
-        """Collision verdicts (True = colliding) of robot configurations with FCL on the
-        pairs the broad phase leaves open: every pose computed
-        (:func:`kernels.broad_phase`), then :meth:`_narrow`."""
-        RL, pL = self.robot.fk_rp(np.ascontiguousarray(Q_robot))
-        Rw, Cw = self.robot._primitive_poses_from(RL, pL)
-        colliding, world, pairs, exact = kernels.broad_phase(
-            RL, pL, Rw, Cw, np.ones(len(RL), dtype=bool), np.ascontiguousarray(Q_robot), *tables
-        )
-        self.stats.exact += exact
-        if len(world) or len(pairs):
-            self._narrow(world, pairs, Rw, Cw, colliding)
-        return colliding
-
-    def _valid_one(self, q_full: np.ndarray) -> bool:
-        """Validity of one full configuration of the right size: one compiled call
-        (:func:`kernels.check_one`: finite, bounds, fused check) into preallocated
-        buffers, FCL only if the kernel leaves the state undecided.
-
-        Raises:
-            ConfigurationError: non-finite values.
-        """
-        if not self.robot.primitives:
-            return bool(self.cspace.within_bounds(self.cspace.check_full(q_full)))
-        self._refresh_static()
-        packed = self._packed
-        if packed is None:
-            cs = self.cspace
-            robot = self.robot
-            L, P = len(robot.link_names), len(robot.primitives)
-            work, iwork = kernels.one_buffers(L, P, len(self._glinks), self._glink_prims.shape[1], robot.dof)
-            qr, self._one_status, self._one_hit = kernels.one_views(work, iwork, robot.dof)
-            qr[:] = self._one_q  # the reference values of the non-planning joints
-            self._one_q = qr
-            packed = self._packed = (
-                *kernels.pack_one((cs._robot_index, cs._lo, cs._hi, cs._wrap_mask, _BOUNDS_TOL, *self._fused())),
-                work,
-                iwork,
-            )
-        status, hit = self._one_status, self._one_hit
-        Q_robot = self._one_q
-        exact = kernels.check_one(q_full, *packed)
-        if exact < 0:
-            if exact == -1:
-                self.cspace.check_full(q_full)  # raises, naming the values
-            return False
-        self.stats.exact += exact
-        h = int(hit[0])
-        if h >= 0:
-            self._hits[h] += 1
-        self._unsorted += 1
-        if self._unsorted >= _RESORT:
-            self._learn_order(hit[:0])
-        verdict = int(status[0])
-        if verdict == kernels.UNDECIDED:
-            return not bool(self._with_fcl(Q_robot, self._broad_tables(self._lp_active, self._glink_world))[0])
-        return verdict == kernels.FREE
-
-    # ------------------------------------------------------------------ public API
+    # ------------------------------------------------------------------ states
     def are_valid(self, Q: np.ndarray) -> np.ndarray:
-        """Validity of a batch of full configurations.
-
-        Args:
-            Q: (B, n) full configurations (planning joints).
-
-        Returns:
-            (B,) bool: inside the current bounds and collision-free.
-
-        Raises:
-            ConfigurationError: wrong shape or non-finite values.
-        """
-        Q = self.cspace.check_full(np.atleast_2d(np.asarray(Q, dtype=float)))
-        out = self.cspace.within_bounds(Q)
-        self.stats.states += len(Q)
-        idx = np.flatnonzero(out)
-        for start in range(0, idx.size, _CHUNK):
-            part = idx[start : start + _CHUNK]
-            out[part] = self._collision_free(Q[part])
-        return out
+        """Validity of a batch of full configurations: (B,) bool, inside the current
+        bounds and collision-free (see :meth:`StateValidity.are_valid`)."""
+        return self.validity.are_valid(Q)
 
     def is_valid(self, q: np.ndarray) -> bool:
         """Validity of one full configuration (see :meth:`are_valid`)."""
-        q = np.asarray(q, dtype=float)
-        if q.ndim != 1:
-            raise ConfigurationError(f"is_valid takes one configuration, got shape {q.shape}")
-        if q.shape != (self.cspace.dim,):
-            self.cspace.check_full(q)  # raises, naming the sizes
-        if not q.flags.c_contiguous:
-            q = q.copy()  # one compiled specialisation, for contiguous vectors
-        self.stats.states += 1
-        return self._valid_one(q)
+        return self.validity.is_valid(q)
 
+    def explain(self, q: np.ndarray) -> str:
+        """Why one configuration is invalid (for error messages), or ``"valid"``."""
+        return self.validity.explain(q)
+
+    # ------------------------------------------------------------------ motions
     def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
         """The states a motion check visits: endpoints included, at most ``resolution`` apart."""
-        return self.cspace.discretize(q1, q2, self.resolution)
+        return self.motion.motion_states(q1, q2)
 
     def motion_valid(self, q1: np.ndarray, q2: np.ndarray) -> bool:
-        """Whether the straight motion q1 -> q2 is valid at every interpolated state.
-
-        States are checked coarse-to-fine in batches, so an invalid motion usually
-        stops after the first batch.
-        """
-        states = self.motion_states(q1, q2)
-        self.stats.motions += 1
-        order = _coarse_to_fine(len(states))
-        for start in range(0, len(order), 256):
-            if not np.all(self.are_valid(states[order[start : start + 256]])):
-                return False
-        return True
+        """Whether the straight motion q1 -> q2 is valid (see :meth:`MotionValidator.motion_valid`)."""
+        return self.motion.motion_valid(q1, q2)
 
     def motions_valid(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
-        """Validity of many straight motions A[i] -> B[i] at once: (E,) bool.
-
-        Every state of every motion is decided; see :meth:`motions_status`.
-        """
-        return self.motions_status(A, B, ends_known_valid=ends_known_valid)[0]
+        """Validity of many straight motions A[i] -> B[i] at once: (E,) bool
+        (see :meth:`MotionValidator.motions_status`)."""
+        return self.motion.motions_valid(A, B, ends_known_valid=ends_known_valid)
 
     def motions_status(
         self,
@@ -671,235 +141,26 @@ class CollisionChecker:
         stop_at_first_invalid: bool = False,
         verified: np.ndarray | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Validity of many straight motions A[i] -> B[i] at once, possibly undecided.
-
-        Every motion is checked at every state at most ``resolution`` apart (the same
-        states as :meth:`motion_states`), but coarse-to-fine and in a few batched rounds
-        over all motions at once: endpoints and midpoints first, then ever finer
-        bisection levels, each round only for the motions with no invalid state yet.
-        An invalid motion usually stops after a handful of states, a valid one costs
-        exactly its states; the verdicts are those of checking every state.
-
-        Args:
-            A, B: (E, n) start and end configurations.
-            ends_known_valid: the caller has already checked every A[i] and B[i] (e.g.
-                roadmap nodes with valid marks); they are not checked again.
-            stop_at_first_invalid: the caller needs all motions valid or none (a
-                path): rounds run whatever the batch size, and checking stops after
-                the first round that finds an invalid motion.
-            verified: optional (E,) int array, read and updated in place: the states
-                of motion i whose coarse-to-fine position is below ``verified[i]`` are
-                known valid (from an earlier call on the same motion that left it
-                unfinished) and are not checked again; on return an unfinished
-                motion's entry says how far this call got. Positions depend only on
-                the number of states, so the entry stays meaningful for the same
-                motion in the same C-space and world.
-
-        Returns:
-            ``(valid, decided)``, (E,) bool each: ``valid`` is True for a motion
-            checked at every state and found valid; ``decided`` is False only for
-            motions left unfinished by ``stop_at_first_invalid``.
-
-        Raises:
-            ConfigurationError: ``verified`` of the wrong shape.
-
-        Notes:
-            O(total states) checks in at most ``len(_ROUNDS) + 1`` batches; the round
-            sizes trade the fixed cost of a batch against the states an early failure
-            saves.
-        """
-        A, diff, steps = self._motions(A, B)
-        E = len(A)
-        if E == 0:
-            return np.zeros(0, dtype=bool), np.ones(0, dtype=bool)
-        self.stats.motions += E
-        # priority of every state of every motion: its position in the coarse-to-fine
-        # order of its motion (0, 1 = endpoints)
-        counts = steps + 1
-        offsets = np.cumsum(counts) - counts
-        edge_of = np.repeat(np.arange(E), counts)
-        index = np.arange(edge_of.size) - offsets[edge_of]
-        prio = _priorities(counts)
-        ok = np.ones(E, dtype=bool)
-        first = np.full(E, 2 if ends_known_valid else 0, dtype=np.int64)
-        if verified is not None:
-            if not (isinstance(verified, np.ndarray) and verified.shape == (E,)):
-                raise ConfigurationError(
-                    f"verified must be an ({E},) int array, got {getattr(verified, 'shape', type(verified).__name__)}"
-                )
-            np.maximum(first, verified, out=first)
-        todo = prio >= first[edge_of]
-        lo: float = 0
-        hi: float
-        for hi in (*_ROUNDS, np.inf):
-            rest = (prio >= lo) & todo & ok[edge_of]
-            if np.count_nonzero(rest) <= _ONE_BATCH and not stop_at_first_invalid:
-                hi = np.inf  # a batch has a fixed cost: finish small remainders at once
-            sel = np.flatnonzero(rest & (prio < hi))
-            lo = hi
-            if sel.size == 0:
-                continue
-            e = edge_of[sel]
-            bad = ~self.are_valid(self._along(A, diff, e, index[sel] / steps[e]))
-            ok[e[bad]] = False
-            if hi == np.inf:
-                break
-            if not ok.any() or (stop_at_first_invalid and bad.any()):
-                unfinished = np.bincount(edge_of[(prio >= lo) & todo & ok[edge_of]], minlength=E) > 0
-                if verified is not None:
-                    verified[unfinished] = np.maximum(first[unfinished], lo)
-                return ok & ~unfinished, ~ok | ~unfinished
-        return ok, np.ones(E, dtype=bool)
+        """Validity of many straight motions, possibly undecided: ``(valid, decided)``
+        (see :meth:`MotionValidator.motions_status`)."""
+        return self.motion.motions_status(
+            A, B, ends_known_valid=ends_known_valid, stop_at_first_invalid=stop_at_first_invalid, verified=verified
+        )
 
     def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-        """Validity of the states halfway between the states :meth:`motions_valid` checks.
-
-        Together with :meth:`motions_valid`, every motion is checked at states at most
-        ``resolution / 2`` apart: the verification a returned path gets at twice the
-        checker's resolution, at the cost of one more state per step.
-
-        Args:
-            A, B: (E, n) start and end configurations.
-
-        Returns:
-            (E,) bool.
-        """
-        A, diff, steps = self._motions(A, B)
-        E = len(A)
-        if E == 0:
-            return np.zeros(0, dtype=bool)
-        offsets = np.concatenate([[0], np.cumsum(steps)[:-1]])
-        edge_of = np.repeat(np.arange(E), steps)
-        t = (np.arange(steps.sum()) - offsets[edge_of] + 0.5) / steps[edge_of]
-        return np.logical_and.reduceat(self.are_valid(self._along(A, diff, edge_of, t)), offsets)
-
-    def _motions(self, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(A, B - A, steps)`` of straight motions: the difference respects continuous
-        joints, ``steps`` is the number of intervals at most ``resolution`` long."""
-        A = np.atleast_2d(np.asarray(A, dtype=float))
-        diff = self.cspace.difference(A, np.atleast_2d(np.asarray(B, dtype=float)))
-        steps = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / self.resolution).astype(int))
-        return A, diff, steps
-
-    def _along(self, A: np.ndarray, diff: np.ndarray, motion: np.ndarray, t: np.ndarray) -> np.ndarray:
-        """States at fractions ``t`` of motions ``motion``, continuous joints wrapped."""
-        states = A[motion] + t[:, None] * diff[motion]
-        cs = self.cspace
-        if np.any(cs.continuous):
-            states[:, cs.continuous] = wrap_angle(states[:, cs.continuous])
-        return states
+        """Validity of the states halfway between the states :meth:`motions_valid` checks
+        (see :meth:`MotionValidator.midpoints_valid`)."""
+        return self.motion.midpoints_valid(A, B)
 
     def path_valid(self, path: np.ndarray) -> bool:
         """Whether every node and every segment of a full-configuration path is valid."""
-        path = np.atleast_2d(np.asarray(path, dtype=float))
-        if len(path) == 1:
-            return self.is_valid(path[0])
-        return bool(np.all(self.motions_valid(path[:-1], path[1:])))
+        return self.motion.path_valid(path)
 
+    # ------------------------------------------------------------------ clearance
     def clearances(self, Q: np.ndarray) -> np.ndarray:
-        """Minimum robot–obstacle distance per configuration [m].
-
-        0 where the robot touches an obstacle, ``inf`` in an empty world. Exact FCL
-        distances are computed only for the primitive–obstacle pairs whose lower bound
-        can beat the best upper bound (exact centre-to-obstacle distance).
-        """
-        Q = self.cspace.check_full(np.atleast_2d(np.asarray(Q, dtype=float)))
-        out = np.full(len(Q), np.inf)
-        if not len(self._obstacles) or not self.robot.primitives:
-            return out
-        objs, obs, dreq = self._prim_objs, self._obs_objs, self._dreq
-        for start in range(0, len(Q), _CHUNK):
-            part = slice(start, start + _CHUNK)
-            Rw, Cw = self.robot.primitive_poses(self.cspace.to_robot(Q[part]))
-            lower, upper = self._obstacle_distance_lb(Rw, Cw)
-            best = upper.reshape(len(upper), -1).min(axis=1)
-            cand = lower <= best[:, None, None] + _MARGIN
-            s_idx, p_idx, o_idx = np.nonzero(cand)
-            res = best.copy()
-            order = np.argsort(lower[s_idx, p_idx, o_idx], kind="stable")
-            for i in order.tolist():
-                s, p, o = int(s_idx[i]), int(p_idx[i]), int(o_idx[i])
-                if lower[s, p, o] >= res[s] or res[s] <= 0.0:
-                    continue
-                ob = objs[p]
-                ob.setRotation(Rw[s, p])
-                ob.setTranslation(Cw[s, p])
-                d = fcl.distance(ob, obs[o], dreq, fcl.DistanceResult())
-                self.stats.distance += 1
-                res[s] = min(res[s], max(d, 0.0))
-            out[part] = res
-        return out
+        """Minimum robot–obstacle distance per configuration [m] (see :meth:`Clearance.clearances`)."""
+        return self.distances.clearances(Q)
 
     def clearance(self, q: np.ndarray) -> float:
-        """Minimum robot–obstacle distance of one configuration [m] (see :meth:`clearances`)."""
-        return float(self.clearances(np.asarray(q, dtype=float)[None])[0])
-
-    def explain(self, q: np.ndarray) -> str:
-        """Why one configuration is invalid (for error messages), or ``"valid"``."""
-        q = self.cspace.check_full(np.asarray(q, dtype=float))
-        out = self.cspace.out_of_bounds_joints(q)
-        if out:
-            return f"joints outside their current limits: {out}"
-        Rw, Cw = self.robot.primitive_poses(self.cspace.to_robot(q[None]))
-        names = self.robot.link_names
-        hits = []
-        for p, prim in enumerate(self.robot.primitives):
-            ob = self._prim_objs[p]
-            ob.setRotation(Rw[0, p])
-            ob.setTranslation(Cw[0, p])
-            for o, obst in enumerate(self._obstacles):
-                if fcl.collide(ob, self._obs_objs[o], self._req, fcl.CollisionResult()) > 0:
-                    hits.append(f"link {names[prim.link]} hits obstacle {obst.name}")
-        for a, b in self.self_pairs:
-            oa, ob = self._prim_objs[a], self._prim_objs2[b]
-            oa.setRotation(Rw[0, a])
-            oa.setTranslation(Cw[0, a])
-            ob.setRotation(Rw[0, b])
-            ob.setTranslation(Cw[0, b])
-            if fcl.collide(oa, ob, self._req, fcl.CollisionResult()) > 0:
-                prims = self.robot.primitives
-                hits.append(f"self-collision {names[prims[a].link]} / {names[prims[b].link]}")
-        return "; ".join(sorted(set(hits))) if hits else "valid"
-
-
-def _coarse_to_fine(n: int) -> np.ndarray:
-    """Indices 0..n-1: endpoints first, then every 2^k-th state for decreasing k."""
-    if n <= 2:
-        return np.arange(n)
-    seen = np.zeros(n, dtype=bool)
-    seen[[0, n - 1]] = True
-    order = [np.array([0, n - 1])]
-    stride = 1 << int(math.ceil(math.log2(n - 1)))
-    while stride >= 1:
-        idx = np.arange(0, n, stride)
-        new = idx[~seen[idx]]
-        seen[new] = True
-        order.append(new)
-        stride //= 2
-    return np.concatenate(order)
-
-
-_ROUNDS = (3, 8, 32)
-"""Coarse-to-fine rounds of :meth:`CollisionChecker.motions_valid`: a round checks the
-states whose priority is below the bound (0, 1 endpoints, 2 the midpoint, ...)."""
-_ONE_BATCH = 512
-"""Remaining states of :meth:`CollisionChecker.motions_valid` checked in one last batch:
-below this a batch's fixed cost outweighs the states an early failure could save."""
-
-
-@functools.lru_cache(maxsize=4096)
-def _coarse_to_fine_rank(n: int) -> np.ndarray:
-    """Position of each state 0..n-1 in :func:`_coarse_to_fine` order (read-only, cached)."""
-    rank = np.empty(n, dtype=np.int64)
-    rank[_coarse_to_fine(n)] = np.arange(n)
-    rank.setflags(write=False)
-    return rank
-
-
-def _priorities(counts: np.ndarray) -> np.ndarray:
-    """Concatenated :func:`_coarse_to_fine_rank` of many motions (one per distinct count)."""
-    if counts.size <= 64:  # a lazy round's few motions: a unique() costs more than the lookups
-        return np.concatenate([_coarse_to_fine_rank(c) for c in counts.tolist()])
-    uniq, inv = np.unique(counts, return_inverse=True)
-    ranks = [_coarse_to_fine_rank(int(c)) for c in uniq]
-    return np.concatenate([ranks[i] for i in inv.tolist()])
+        """Minimum robot–obstacle distance of one configuration [m]."""
+        return self.distances.clearance(q)

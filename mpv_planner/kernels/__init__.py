@@ -1,6 +1,8 @@
 """Compiled (numba) kernels: forward kinematics (:mod:`.kinematics`), the collision
-broad phase and the fused checks of a batch (threaded, in blocks of states), of a small
-batch and of one state (:mod:`.collide`), their exact narrow phase (:mod:`.gjk`), the
+broad phase (:mod:`.broad`, the poses of a block in :mod:`.pose`), its narrow phase per
+pair of primitive kinds (:mod:`.narrow`, GJK in :mod:`.gjk`), the entry points of the
+fused checks of a batch (threaded, in blocks of states), of a small batch and of one
+state (:mod:`.batch`) on tables packed in a Model/Data split (:mod:`.layout`), the
 joint-cell proofs (:mod:`.cells`), and the repair search's graph and bounds kernels
 (:mod:`.search`).
 
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from mpv_planner.kernels.batch import broad_phase, check_batch, check_one, check_serial
 from mpv_planner.kernels.cells import cells_apart
 from mpv_planner.kernels.codes import (
     BOX,
@@ -27,18 +30,9 @@ from mpv_planner.kernels.codes import (
     SPHERE,
     UNDECIDED,
 )
-from mpv_planner.kernels.collide import (
-    LANES,
-    ONE_SLOTS,
-    broad_phase,
-    check_batch,
-    check_one,
-    check_serial,
-    one_buffers,
-    one_views,
-    pack_one,
-)
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
+from mpv_planner.kernels.layout import SLOTS, Data, Model, Scene, one_buffers, one_views, pack
+from mpv_planner.kernels.pose import LANES
 from mpv_planner.kernels.search import (
     cheapest_motions,
     directed_hausdorff,
@@ -57,11 +51,14 @@ __all__ = [
     "HULL",
     "LANES",
     "MESH",
-    "ONE_SLOTS",
     "PRISMATIC",
     "REVOLUTE",
+    "SLOTS",
     "SPHERE",
     "UNDECIDED",
+    "Data",
+    "Model",
+    "Scene",
     "broad_phase",
     "check_batch",
     "check_one",
@@ -73,7 +70,7 @@ __all__ = [
     "masked_dijkstra",
     "one_buffers",
     "one_views",
-    "pack_one",
+    "pack",
     "polyline_nearest",
     "primitive_poses",
     "warm_up",
@@ -111,66 +108,67 @@ def warm_up() -> None:
     )
     Rw, Cw = primitive_poses(R, p, one + 1, np.eye(3)[None].copy(), np.zeros((1, 3)))
     h = np.full((1, 3), 0.1)
-    tables = (
-        h,
-        np.full(1, 0.2),
-        one,
-        np.zeros((0, 3)),
-        np.zeros(2, dtype=i64),
-        one + 1,
-        np.zeros((1, 3)),
-        np.full(1, 0.2),
-        np.zeros((1, 3)),
-        h,
-        np.zeros((1, 1), dtype=i64),
-        np.ones(1, dtype=np.bool_),
-        np.eye(3)[None].copy(),
-        np.array([[0.0, 0.0, 0.1]]),
-        h,
-        np.ones(1, dtype=i64) * CYLINDER,
-        np.zeros(0, dtype=i64),
-        np.zeros(0, dtype=i64),
-        np.zeros(0, dtype=np.bool_),
-        np.zeros((0, 2), dtype=i64),
-        np.zeros((0, 2), dtype=i64),
-        np.zeros((0, 2)),
-        np.zeros((0, 2)),
-        np.zeros((0, 2), dtype=np.bool_),
-        np.zeros(0, dtype=i64),
-        np.zeros((0, 1), dtype=np.bool_),
-        np.arange(1, dtype=i64),
-        f64(1e-9),
-        f64(1e-6),
+    eye = np.eye(3)[None].copy()
+    packed = pack(
+        {
+            "parent": one,
+            "child": one + 1,
+            "kind": np.ones(1, dtype=i64),
+            "jR": eye,
+            "jp": np.zeros((1, 3)),
+            "axis": np.array([[0.0, 0.0, 1.0]]),
+            "qidx": one,
+            "qmul": np.ones(1),
+            "qoff": np.zeros(1),
+            "n_links": 2,
+            "link": one + 1,
+            "oR": eye,
+            "op": np.zeros((1, 3)),
+            "prim_half": h,
+            "prim_radius": np.full(1, 0.2),
+            "prim_shape": one,
+            "hull_v": np.zeros((0, 3)),
+            "hull_off": np.zeros(2, dtype=i64),
+            "glinks": one + 1,
+            "glink_c": np.zeros((1, 3)),
+            "glink_r": np.full(1, 0.2),
+            "glink_box_c": np.zeros((1, 3)),
+            "glink_box_h": h,
+            "glink_prims": np.zeros((1, 1), dtype=i64),
+            "lp_ga": np.zeros(0, dtype=i64),
+            "lp_gb": np.zeros(0, dtype=i64),
+            "cell_n": np.zeros((0, 2), dtype=i64),
+            "cell_q": np.zeros((0, 2), dtype=i64),
+            "cell_lo": np.zeros((0, 2)),
+            "cell_w": np.zeros((0, 2)),
+            "cell_wrap": np.zeros((0, 2), dtype=np.bool_),
+            "cell_off": np.zeros(0, dtype=i64),
+            "cell_live": np.zeros((0, 1), dtype=np.bool_),
+            "robot_index": np.zeros(1, dtype=i64),
+            "lo": np.zeros(1),
+            "hi": np.ones(1),
+            "wrap": np.zeros(1, dtype=np.bool_),
+            "tol": 1e-9,
+            "held_link": np.zeros(2, dtype=np.bool_),
+            "held_RL": np.tile(np.eye(3), (2, 1, 1)),
+            "held_pL": np.zeros((2, 3)),
+            "held_Rw": eye,
+            "held_Cw": np.zeros((1, 3)),
+            "glink_world": np.ones(1, dtype=np.bool_),
+            "lp_active": np.zeros(0, dtype=np.bool_),
+            "obs_R": eye,
+            "obs_c": np.array([[0.0, 0.0, 0.1]]),
+            "obs_half": h,
+            "obs_shape": np.ones(1, dtype=i64) * CYLINDER,
+            "margin": 1e-9,
+            "sat_margin": 1e-6,
+        }
     )
-    broad_phase(R, p, Rw, Cw, np.ones(1, dtype=np.bool_), Q, *tables)
-    fused = (
-        one,
-        one + 1,
-        np.ones(1, dtype=i64),
-        np.eye(3)[None].copy(),
-        np.zeros((1, 3)),
-        np.array([[0.0, 0.0, 1.0]]),
-        one,
-        np.ones(1),
-        np.zeros(1),
-        2,
-        one + 1,
-        np.eye(3)[None].copy(),
-        np.zeros((1, 3)),
-        np.zeros(2, dtype=np.bool_),
-        np.tile(np.eye(3), (2, 1, 1)),
-        np.zeros((2, 3)),
-        np.eye(3)[None].copy(),
-        np.zeros((1, 3)),
-        *tables,
-    )
-    check_batch(np.zeros((2, 1)), *fused, LANES, 2)
-    check_serial(np.zeros((1, 1)), *fused, LANES, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
-    check_one(
-        np.zeros(1),
-        *pack_one((np.zeros(1, dtype=i64), np.zeros(1), np.ones(1), np.zeros(1, dtype=np.bool_), 1e-9, *fused)),
-        *one_buffers(2, 1, 1, 1, 1),
-    )
+    order = np.arange(1, dtype=i64)
+    broad_phase(R, p, Rw, Cw, Q, *packed, order)
+    check_batch(np.zeros((2, 1)), *packed, order, LANES, 2)
+    check_serial(np.zeros((1, 1)), *packed, order, LANES, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
+    check_one(np.zeros(1), *packed, order, *one_buffers(2, 1, 1, 1, 1))
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cells_apart(
         np.zeros((0, 1, 3, 3)),

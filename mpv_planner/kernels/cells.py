@@ -15,7 +15,7 @@ from mpv_planner.kernels.codes import FREE
 from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.gjk import pair_verdict
 
-_GJK_DIGEST = "406383c5a905adb5de7adea9135c6f0f6ef4e8942436095fa46e80945127beac"
+_GJK_DIGEST = "f033bf1d572154716e44a018bb2c1ef38a46da30ad28edd3ab6ac133336cb802"
 """SHA-256 of ``gjk.py``, whose functions :func:`cells_apart` inlines."""
 
 

@@ -23,10 +23,10 @@ how well the iteration went:
   or the iteration cap. The caller then asks FCL.
 
 Numba caches a kernel's machine code keyed by its own file only: a kernel of
-:mod:`mpv_planner.kernels.collide` that inlines these functions is not recompiled when
-this file changes. ``collide.py`` therefore records this file's SHA-256 digest
-(``_GJK_DIGEST``), and ``test/test_gjk.py`` fails until it is updated, which edits
-``collide.py`` and so invalidates its cache.
+:mod:`.broad` or :mod:`.batch` that inlines these functions is not recompiled when
+this file changes. Those modules therefore record the SHA-256 digest of the modules
+they compile in (``DEPENDS_DIGEST``), and ``test/test_kernels.py`` fails until it is
+updated, which edits them and so invalidates their cache.
 """
 
 from __future__ import annotations
