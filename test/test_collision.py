@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
-from mpv_planner.collision.motion import _coarse_to_fine
 from mpv_planner.collision.geometry import shape_geometry
+from mpv_planner.collision.motion import _coarse_to_fine
 from mpv_planner.errors import ConfigurationError, MpvError
 from mpv_planner.model.changes import apply_changes
 from mpv_planner.model.cspace import ConfigurationSpace
@@ -393,7 +393,8 @@ def test_checkers_of_one_robot_share_its_tables_and_allowed_pairs_change_them():
     b = CollisionChecker(
         st.robot, World.from_obstacles([], frame=st.robot.root_link), st.cspace.copy(), allowed=a.allowed
     )
-    assert b.validity._lp_a is a.validity._lp_a and b.validity._glink_prims is a.validity._glink_prims  # built once per robot
+    va, vb = a.validity, b.validity
+    assert vb._lp_a is va._lp_a and vb._glink_prims is va._glink_prims  # built once per robot
     dropped = next(p for p in sorted(a.allowed) if p not in st.robot.adjacent_links)
     c = CollisionChecker(st.robot, st.world, st.cspace, allowed=a.allowed - {dropped})
     pairs = set(zip(c.validity._lp_a.tolist(), c.validity._lp_b.tolist()))
