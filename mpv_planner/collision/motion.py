@@ -1,5 +1,7 @@
 """Motion validation: straight motions checked at states at most ``resolution`` apart
-(OMPL's ``DiscreteMotionValidator``), coarse-to-fine and batched over many motions."""
+(OMPL's ``DiscreteMotionValidator``), coarse-to-fine and batched over many motions, or
+certified free at every configuration on them (:mod:`.certified`), as
+:attr:`~mpv_planner.collision.settings.CheckerSettings.motion_check` says."""
 
 from __future__ import annotations
 
@@ -8,6 +10,8 @@ import math
 
 import numpy as np
 
+from mpv_planner import kernels
+from mpv_planner.collision.certified import MAX_STATES, travel_table
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
@@ -21,6 +25,7 @@ class MotionValidator:
     def __init__(self, validity: StateValidity) -> None:
         self.v = validity
         self.stats = validity.stats
+        self._travel: np.ndarray | None = None  # per test and robot joint (travel_table)
 
     @property
     def cspace(self) -> ConfigurationSpace:
@@ -40,6 +45,46 @@ class MotionValidator:
         """State validity of one configuration (:meth:`StateValidity.is_valid`)."""
         return self.v.is_valid(q)
 
+    @property
+    def certified(self) -> bool:
+        """Whether motions are certified (else sampled)."""
+        return self.v.settings.motion_check == "certified"
+
+    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
+        """Whether each straight motion A[i] -> B[i] is proven valid at every configuration
+        on it: (E,) bool (see :mod:`mpv_planner.collision.certified`).
+
+        The end states must be inside the bounds (not checked again with
+        ``ends_known_valid``); the states between stay inside, the bounds being a box.
+        Every state on the motion keeps each test's distance above the padding.
+        """
+        A, diff, _ = self._motions(A, B)
+        E = len(A)
+        out = np.zeros(E, dtype=bool)
+        if E == 0:
+            return out
+        self.stats.motions += E
+        v, cs = self.v, self.cspace
+        ok = np.ones(E, dtype=bool)
+        if not ends_known_valid:
+            ends = cs.check_full(np.vstack([A, A + diff]))
+            inside = cs.within_bounds(ends)
+            ok = inside[:E] & inside[E:]
+        if not v.robot.primitives:
+            return ok
+        v._refresh_static()
+        if self._travel is None:
+            self._travel = travel_table(v.robot, v._prim_radius, v._glinks, v._glink_prims, v._lp_ga, v._lp_gb)
+        idx = np.flatnonzero(ok)
+        Ar = np.ascontiguousarray(cs.to_robot(A[idx]))
+        Dr = np.ascontiguousarray(cs.to_robot(A[idx] + diff[idx]) - Ar)
+        proven, states = kernels.certify_motions(
+            Ar, Dr, *v._tables(), self._travel, float(v.settings.padding), MAX_STATES
+        )
+        self.stats.states += int(states.sum())
+        out[idx] = proven
+        return out
+
     def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
         """The states a motion check visits: endpoints included, at most ``resolution`` apart."""
         return self.cspace.discretize(q1, q2, self.resolution)
@@ -50,6 +95,8 @@ class MotionValidator:
         States are checked coarse-to-fine in batches, so an invalid motion usually
         stops after the first batch.
         """
+        if self.certified:
+            return bool(self.certify(np.asarray(q1, dtype=float)[None], np.asarray(q2, dtype=float)[None])[0])
         states = self.motion_states(q1, q2)
         self.stats.motions += 1
         order = _coarse_to_fine(len(states))
@@ -111,6 +158,9 @@ class MotionValidator:
             sizes trade the fixed cost of a batch against the states an early failure
             saves.
         """
+        if self.certified:
+            valid = self.certify(A, B, ends_known_valid=ends_known_valid)
+            return valid, np.ones(len(valid), dtype=bool)
         A, diff, steps = self._motions(A, B)
         E = len(A)
         if E == 0:
@@ -167,6 +217,8 @@ class MotionValidator:
         Returns:
             (E,) bool.
         """
+        if self.certified:
+            return self.certify(A, B)  # a certified motion is valid at every state between
         A, diff, steps = self._motions(A, B)
         E = len(A)
         if E == 0:

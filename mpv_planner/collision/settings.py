@@ -11,6 +11,11 @@ from mpv_planner.model.meshes import MESH_MODELS
 
 MAX_LANES = 64
 """Most states per block of :attr:`CheckerSettings.lanes`."""
+MAX_PADDING = 1.0
+"""Largest :attr:`CheckerSettings.padding` accepted [m]: more than any robot's reach
+margin, so a larger value is a unit mistake (mm for m)."""
+MOTION_CHECKS = ("sampled", "certified")
+"""Values of :attr:`CheckerSettings.motion_check`."""
 
 
 class CollisionStats:
@@ -71,11 +76,30 @@ class CheckerSettings:
     exact tests with an exit at its first collision. 1 checks one state at a time.
     Verdicts do not depend on it."""
 
+    padding: float = 0.0
+    """Clearance every state and motion keeps from the obstacles and from the links it may
+    hit (outside the allowed pairs), as MoveIt's padding [m]: a state is valid only when
+    a lower bound on each of those distances (GJK on the convex shapes,
+    :func:`mpv_planner.kernels.states_clear`) exceeds it. 0 checks collision only."""
+    motion_check: str = "sampled"
+    """How a motion is validated: ``"sampled"`` (its states at most ``resolution`` apart,
+    as MoveIt and OMPL do) or ``"certified"`` (proven free at every configuration on it,
+    :mod:`mpv_planner.collision.certified`)."""
+
     def __post_init__(self) -> None:
         if self.mesh_model not in MESH_MODELS:
             raise MpvError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
         if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
             raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
+        if (
+            isinstance(self.padding, bool)
+            or not isinstance(self.padding, (int, float))
+            or not math.isfinite(self.padding)
+            or not 0.0 <= self.padding <= MAX_PADDING
+        ):
+            raise MpvError(f"padding must be a distance from 0 to {MAX_PADDING} [m], got {self.padding!r}")
+        if self.motion_check not in MOTION_CHECKS:
+            raise MpvError(f"motion_check must be one of {', '.join(MOTION_CHECKS)}, got {self.motion_check!r}")
         if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
             raise MpvError(f"threads must be a non-negative integer (0 for every core), got {self.threads!r}")
         if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or not 1 <= self.lanes <= MAX_LANES:

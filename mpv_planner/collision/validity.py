@@ -502,7 +502,19 @@ class StateValidity:
         for start in range(0, idx.size, _CHUNK):
             part = idx[start : start + _CHUNK]
             out[part] = self._collision_free(Q[part])
+        if self.settings.padding > 0.0:
+            idx = np.flatnonzero(out)
+            out[idx] = self._clear(Q[idx])
         return out
+
+    def _clear(self, Q_full: np.ndarray) -> np.ndarray:
+        """Whether each collision-free full configuration keeps the padding from the
+        obstacles and the links it may hit (:func:`kernels.states_clear`)."""
+        if not len(Q_full) or not self.robot.primitives:
+            return np.ones(len(Q_full), dtype=bool)
+        self._refresh_static()
+        Qr = np.ascontiguousarray(self.cspace.to_robot(Q_full))
+        return kernels.states_clear(Qr, *self._tables(), float(self.settings.padding))
 
     def is_valid(self, q: np.ndarray) -> bool:
         """Validity of one full configuration (see :meth:`are_valid`)."""
@@ -514,6 +526,8 @@ class StateValidity:
         if not q.flags.c_contiguous:
             q = q.copy()  # one compiled specialisation, for contiguous vectors
         self.stats.states += 1
+        if self.settings.padding > 0.0:
+            return self._valid_one(q) and bool(self._clear(q[None])[0])
         return self._valid_one(q)
 
     def explain(self, q: np.ndarray) -> str:

@@ -3,7 +3,8 @@ broad phase (:mod:`.broad`, the poses of a block in :mod:`.pose`), its narrow ph
 pair of primitive kinds (:mod:`.narrow`, GJK in :mod:`.gjk`), the entry points of the
 fused checks of a batch (threaded, in blocks of states), of a small batch and of one
 state (:mod:`.batch`) on tables packed in a Model/Data split (:mod:`.layout`), the
-joint-cell proofs (:mod:`.cells`), and the repair search's graph and bounds kernels
+joint-cell proofs (:mod:`.cells`), certified motions (:mod:`.certify`, on the GJK
+distance bounds of :mod:`.distance`), and the repair search's graph and bounds kernels
 (:mod:`.search`).
 
 Compiled once per machine (``cache=True`` keeps the machine code next to the modules,
@@ -17,6 +18,7 @@ import numpy as np
 
 from mpv_planner.kernels.batch import broad_phase, check_batch, check_one, check_serial
 from mpv_planner.kernels.cells import cells_apart
+from mpv_planner.kernels.certify import certify_motions, states_clear
 from mpv_planner.kernels.codes import (
     BOX,
     COLLIDING,
@@ -30,6 +32,7 @@ from mpv_planner.kernels.codes import (
     SPHERE,
     UNDECIDED,
 )
+from mpv_planner.kernels.distance import distance_lb
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
 from mpv_planner.kernels.layout import SLOTS, Data, Model, Scene, one_buffers, one_views, pack
 from mpv_planner.kernels.pose import LANES
@@ -60,12 +63,14 @@ __all__ = [
     "Model",
     "Scene",
     "broad_phase",
+    "certify_motions",
     "check_batch",
     "check_one",
     "check_serial",
     "cheapest_motions",
     "directed_hausdorff",
     "discrete_frechet",
+    "distance_lb",
     "fk_rp",
     "masked_dijkstra",
     "one_buffers",
@@ -73,6 +78,7 @@ __all__ = [
     "pack",
     "polyline_nearest",
     "primitive_poses",
+    "states_clear",
     "warm_up",
     "within_bounds",
 ]

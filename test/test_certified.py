@@ -1,0 +1,230 @@
+"""Certified motions (:mod:`mpv_planner.collision.certified`): the travel and distance
+bounds each hold, a motion certified free has no contact at 1000 samples under
+brute-force FCL, and a motion through a thin plate between two free states is never
+certified, while sampled checking misses it."""
+
+from __future__ import annotations
+
+import fcl
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from real_robots import ReferenceChecker, near_obstacles, real_robot
+from scipy.spatial.transform import Rotation
+
+from mpv_planner import kernels
+from mpv_planner.collision.certified import travel_table
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.geometry import shape_geometry
+from mpv_planner.errors import MpvError
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.scenario import load_scenario
+from mpv_planner.model.world import Obstacle, World
+
+BUNDLED = ("cluttered", "pick_and_place", "object_displacement")
+"""Scenarios of the three bundled robots (planar arm, youBot, our PR2)."""
+
+
+def _checkers(name: str, **kw):
+    s = load_scenario(name).setup()
+    sampled = CollisionChecker(s.robot, s.world, s.cspace, CheckerSettings(threads=1, **kw))
+    certified = CollisionChecker(
+        s.robot, s.world, s.cspace, CheckerSettings(threads=1, motion_check="certified", **kw), allowed=sampled.allowed
+    )
+    return s, sampled, certified
+
+
+@pytest.fixture(scope="module", params=BUNDLED)
+def bundled(request):
+    return _checkers(request.param)
+
+
+def _motions(cs: ConfigurationSpace, rng: np.random.Generator, n: int, step: float) -> tuple[np.ndarray, np.ndarray]:
+    A = cs.sample(rng, n)
+    return A, np.clip(A + rng.normal(0.0, step, A.shape), *cs.bounds())
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_no_point_of_a_link_travels_farther_than_its_travel_bound(bundled, seed):
+    s, checker, _ = bundled
+    v = checker.validity
+    travel = travel_table(s.robot, v._prim_radius, v._glinks, v._glink_prims, v._lp_ga, v._lp_gb)
+    rng = np.random.default_rng(seed)
+    cs = checker.cspace
+    A, B = _motions(cs, rng, 1, 0.5)
+    Ar, Br = cs.to_robot(A), cs.to_robot(A + cs.difference(A, B))
+    t = np.linspace(0.0, 1.0, 400)
+    Rw, Cw = s.robot.primitive_poses(Ar + t[:, None] * (Br - Ar))
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    bound = travel[: len(v._glinks)] @ np.abs(Br - Ar)[0]
+    for g in range(len(v._glinks)):
+        for m in v._glink_prims[g][v._glink_prims[g] >= 0]:
+            # the corners of the primitive's box, along the motion: their path lengths
+            pts = Cw[:, m, None, :] + np.einsum("tij,kj->tki", Rw[:, m], corners * v._prim_half[m])
+            length = np.linalg.norm(np.diff(pts, axis=0), axis=-1).sum(axis=0)
+            assert length.max() <= bound[g] + 1e-9, f"link {g} primitive {m} travels {length.max()} > {bound[g]}"
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_gjk_distance_bound_is_below_fcl_distance_and_meets_it_for_primitives(seed):
+    rng = np.random.default_rng(seed)
+    shapes = []
+    for _ in range(2):
+        code = int(rng.choice([kernels.BOX, kernels.SPHERE, kernels.CYLINDER]))
+        h = rng.uniform(0.05, 0.3, 3)
+        if code == kernels.SPHERE:
+            h[:] = h[0]
+        elif code == kernels.CYLINDER:
+            h[1] = h[0]
+        R = Rotation.random(random_state=int(rng.integers(1 << 31))).as_matrix()
+        c = rng.normal(0.0, 0.5, 3)
+        size = {kernels.BOX: 2 * h, kernels.SPHERE: h[:1], kernels.CYLINDER: (h[0], 2 * h[2])}[code]
+        name = {kernels.BOX: "box", kernels.SPHERE: "sphere", kernels.CYLINDER: "cylinder"}[code]
+        shapes.append((code, R, c, h, fcl.CollisionObject(shape_geometry(name, tuple(size)), fcl.Transform(R, c))))
+    (sa, Ra, ca, ha, oa), (sb, Rb, cb, hb, ob) = shapes
+    lb = kernels.distance_lb(
+        sa, Ra, ca, ha, 0, 0, sb, Rb, cb, hb, 0, 0, np.zeros((0, 3)), np.empty((4, 3)), np.empty(3, dtype=np.int64)
+    )
+    d = fcl.distance(oa, ob, fcl.DistanceRequest(), fcl.DistanceResult())
+    assert lb >= 0.0
+    assert lb <= max(d, 0.0) + 1e-6, f"the bound {lb} exceeds FCL's distance {d}"
+    if d > 1e-3:
+        assert lb >= d - 1e-4 * max(1.0, d), f"GJK's bound {lb} should meet FCL's distance {d}"
+
+
+def _no_contact_along(ref: ReferenceChecker, cs: ConfigurationSpace, a: np.ndarray, b: np.ndarray, n: int) -> bool:
+    t = np.linspace(0.0, 1.0, n)
+    Q = a + t[:, None] * cs.difference(a[None], b[None])
+    return not any(ref.colliding(q) for q in cs.to_robot(Q))
+
+
+def test_motions_certified_free_have_no_contact_at_a_thousand_samples(bundled):
+    s, sampled, certified = bundled
+    ref = ReferenceChecker(s.robot, list(s.world), sampled.allowed)
+    rng = np.random.default_rng(3)
+    A, B = _motions(certified.cspace, rng, 300, 0.4)
+    ok = certified.motions_valid(A, B)
+    assert 0 < ok.sum() < len(A), "the sample should mix certified and rejected motions"
+    for i in np.flatnonzero(ok)[:6]:
+        assert _no_contact_along(ref, certified.cspace, A[i], B[i], 1000), f"motion {i} certified but collides"
+    # a certified motion is valid when sampled too; sampling may accept what certification cannot prove
+    assert not (ok & ~sampled.motions_valid(A, B)).any()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["panda", "ur5", "pr2", "baxter"])
+def test_motions_certified_free_on_real_meshes_have_no_contact_at_a_thousand_samples(name):
+    robot = real_robot(name)
+    world = World.from_obstacles(near_obstacles(robot, 4, 5), frame=robot.root_link)
+    cs = ConfigurationSpace.from_robot(robot)
+    checker = CollisionChecker(robot, world, cs, CheckerSettings(threads=1, motion_check="certified"))
+    ref = ReferenceChecker(robot, list(world), checker.allowed)
+    rng = np.random.default_rng(8)
+    A, B = _motions(cs, rng, 200, 0.2)
+    ok = checker.motions_valid(A, B)
+    assert ok.any(), "some short motions should be certified"
+    for i in np.flatnonzero(ok)[:3]:
+        assert _no_contact_along(ref, cs, A[i], B[i], 1000), f"{name}: motion {i} certified but collides"
+
+
+def _plate_between_samples(name: str, resolution: float):
+    """A motion of one joint between two free states, and a 2 mm plate across the path
+    of a primitive's corner halfway between two sampled states, placed so that every
+    sampled state is free; None when no corner of any primitive allows it."""
+    s = load_scenario(name).setup()
+    robot, cs = s.robot, s.cspace
+    empty = World.from_obstacles([], frame=robot.root_link)
+    base = CollisionChecker(robot, empty, cs, CheckerSettings(threads=1, resolution=resolution))
+    chk = CollisionChecker(robot, empty, cs, CheckerSettings(threads=1, resolution=resolution), allowed=base.allowed)
+    fine = CollisionChecker(
+        robot, empty, cs, CheckerSettings(threads=1, resolution=resolution / 64), allowed=base.allowed
+    )
+    rng = np.random.default_rng(1)
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    for _ in range(40):
+        q1 = cs.sample(rng, 1)[0]
+        j = int(rng.integers(cs.dim))
+        q2 = q1.copy()
+        q2[j] = np.clip(q1[j] + 3.0 * resolution, cs.lower[j], cs.upper[j])
+        if abs(q2[j] - q1[j]) < 2.5 * resolution or not base.path_valid(np.array([q1, q2])):
+            continue
+        states = base.motion_states(q1, q2)
+        mid = 0.5 * (states[1] + states[2])
+        Rw, Cw = robot.primitive_poses(cs.to_robot(np.array([states[1], mid, states[2]])))
+        for m in rng.permutation(len(robot.primitives))[:20]:
+            half = base.validity._prim_half[m]
+            for corner in corners:
+                local = corner * np.maximum(half - 0.003, 0.0)
+                p = Cw[:, m] + np.einsum("tij,j->ti", Rw[:, m], local)
+                tangent = p[2] - p[0]
+                if np.linalg.norm(tangent) < 0.02:
+                    continue
+                n = tangent / np.linalg.norm(tangent)
+                u = np.cross(n, [0.0, 0.0, 1.0] if abs(n[2]) < 0.9 else [1.0, 0.0, 0.0])
+                u /= np.linalg.norm(u)
+                R = np.column_stack([n, u, np.cross(n, u)])
+                rpy = Rotation.from_matrix(R).as_euler("xyz")
+                plate = Obstacle(name="plate", shape="box", size=(0.002, 0.006, 0.006), xyz=tuple(p[1]), rpy=tuple(rpy))
+                world = World.from_obstacles([plate], frame=robot.root_link)
+                chk.set_world(world)
+                fine.set_world(world)
+                if chk.motion_valid(q1, q2) and not fine.motion_valid(q1, q2):
+                    return robot, world, cs, q1, q2, chk.allowed
+    return None
+
+
+@pytest.mark.parametrize("name", BUNDLED)
+def test_a_motion_through_a_thin_plate_is_never_certified_while_sampling_misses_it(name):
+    found = _plate_between_samples(name, 0.1)
+    assert found is not None, "a plate between two sampled states should be found"
+    robot, world, cs, q1, q2, allowed = found
+    sampled = CollisionChecker(robot, world, cs, CheckerSettings(threads=1, resolution=0.1), allowed=allowed)
+    assert sampled.motion_valid(q1, q2), "sampling at r misses the plate"
+    for r in (0.1, 0.05, 0.01):
+        certified = CollisionChecker(
+            robot, world, cs, CheckerSettings(threads=1, resolution=r, motion_check="certified"), allowed=allowed
+        )
+        assert certified.is_valid(q1) and certified.is_valid(q2)
+        assert not certified.motion_valid(q1, q2)
+        assert not certified.path_valid(np.array([q1, q2]))
+        assert not certified.motions_valid(q1[None], q2[None])[0]
+
+
+def test_padded_motions_keep_the_padding_from_the_obstacles():
+    s, _, certified = _checkers("pick_and_place", padding=0.03)
+    rng = np.random.default_rng(5)
+    A, B = _motions(certified.cspace, rng, 200, 0.3)
+    ok = certified.motions_valid(A, B)
+    assert ok.any()
+    _, _, plain = _checkers("pick_and_place")
+    assert (ok <= plain.motions_valid(A, B)).all(), "padding only removes motions"
+    for i in np.flatnonzero(ok)[:5]:
+        t = np.linspace(0.0, 1.0, 200)
+        Q = A[i] + t[:, None] * certified.cspace.difference(A[i][None], B[i][None])
+        assert certified.clearances(Q).min() >= 0.03 - 1e-9
+
+
+def test_padded_states_are_those_with_clearance_above_the_padding():
+    s, _, _ = _checkers("pick_and_place")
+    settings_ = CheckerSettings(threads=1, padding=0.02, self_collision=False)
+    padded = CollisionChecker(s.robot, s.world, s.cspace, settings_)
+    Q = s.cspace.sample(np.random.default_rng(2), 400)
+    valid = padded.are_valid(Q)
+    clear = padded.clearances(Q)
+    assert (clear[valid] > 0.02 - 1e-9).all(), "a padded valid state keeps the padding"
+    assert not valid[clear < 0.02 - 1e-6].any()
+    assert [padded.is_valid(q) for q in Q[:50]] == valid[:50].tolist()
+
+
+@pytest.mark.parametrize("bad", [-0.01, float("nan"), float("inf"), 5.0, "1", True])
+def test_padding_refuses_negative_non_finite_or_absurd_values_naming_it(bad):
+    with pytest.raises(MpvError, match="padding must be a distance from 0 to 1.0"):
+        CheckerSettings(padding=bad)
+
+
+def test_motion_check_names_the_valid_options():
+    with pytest.raises(MpvError, match="motion_check must be one of sampled, certified, got 'proven'"):
+        CheckerSettings(motion_check="proven")
