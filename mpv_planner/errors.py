@@ -51,6 +51,10 @@ class MessageError(MpvError):
     """A ROS message that cannot be converted to a core type."""
 
 
+class TrajectoryError(MpvError):
+    """Bad timing limits, a bad path, or a path that cannot be timed or validated."""
+
+
 def unknown_name(kind: str, name: object, valid: list[str] | tuple[str, ...]) -> str:
     """Format the message for an unknown name, listing the valid options."""
     return f"unknown {kind} {name!r}; valid {kind}s: {', '.join(map(str, valid)) or '(none)'}"

@@ -1,19 +1,21 @@
-"""Time parameterisation of a piecewise-linear joint path.
+"""Time parameterisation of a joint path: time-optimal, with bounded corner blends.
 
-The planner collision-checks exactly the straight segments between consecutive
-waypoints, so the timing must not change the geometry: no spline is fitted through
-the waypoints (it would cut corners into unchecked space). Instead every segment is
-traversed with its own rest-to-rest, synchronised trapezoidal velocity profile
-(triangular when the segment is short): all joints follow the same normalised
-progress ``s(t)`` in [0, 1], ``q(t) = q_k + s(t) (q_{k+1} - q_k)``, so the motion
-stays on the segment, and the robot stops at every waypoint.
+A planner returns a piecewise-linear path whose straight segments it has checked. The
+robot cannot follow a sharp corner without stopping there, so the timing replaces each
+corner by a circular blend whose distance to the vertex is at most ``max_deviation``
+(:mod:`mpv_planner.planning.blends`), then follows that blended path as fast as the
+per-joint velocity and acceleration limits allow, from rest to rest
+(:mod:`mpv_planner.planning.path_following`), and samples the motion densely enough
+for a controller's cubic or quintic interpolation
+(:mod:`mpv_planner.planning.trajectory_samples`).
 
-Samples: each segment contributes its end waypoint, the profile's phase switch points
-(end of acceleration, start of deceleration) and ``samples_per_segment`` points evenly
-spaced in time. Between two consecutive samples the acceleration is constant, so a
-controller that interpolates positions and velocities with cubic polynomials (as
-``joint_trajectory_controller`` does) reproduces the profile exactly, and any
-interpolation that is linear in the per-joint boundary data stays on the segment.
+``max_deviation = 0`` keeps every corner sharp: the robot stops at every waypoint and
+each segment gets the fastest synchronised rest-to-rest trapezoid (triangle when short),
+so the motion stays exactly on the checked segments. A blend leaves the segments, so a
+blended trajectory is only as valid as its blends: time a path with
+:func:`mpv_planner.planning.trajectory_planning.plan_trajectory`, which checks every
+blend with the collision checker and tightens (or drops) the ones that fail;
+:func:`time_parameterize` itself checks nothing.
 
 Continuous joints: :func:`time_parameterize` treats every joint as a line; pass a path
 already unwrapped with :func:`unwrap_path` so a continuous joint takes the short way
@@ -29,19 +31,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mpv_planner.errors import MpvError
+from mpv_planner.errors import TrajectoryError
+from mpv_planner.planning.blends import BlendedPath, blend_corners, distinct_waypoints
+from mpv_planner.planning.path_following import PhaseProfile, follow_path
+from mpv_planner.planning.trajectory_samples import INTERPOLATION_TOLERANCE, profile_states, sample_profile
 
 DUPLICATE_TOLERANCE = 1e-12
 """Waypoints within this max-abs distance [rad or m] of the previous kept one are dropped."""
-
-_MIN_GAP_FRACTION = 1e-6
-"""Even samples closer than this fraction of the segment duration to a switch point or a
-waypoint are dropped (finite differences over such gaps would be rounding noise)."""
-
-
-class TrajectoryError(MpvError):
-    """Bad timing limits or a bad path for time parameterisation."""
-
 
 def _positive_finite_vector(value: object, what: str) -> np.ndarray:
     try:
@@ -123,15 +119,22 @@ class Trajectory:
     times: np.ndarray
     """Time from start of each sample (m,) [s], strictly increasing, ``times[0] == 0``."""
     positions: np.ndarray
-    """Joint positions (m, n) [rad or m]; every waypoint of the path is one exact row."""
+    """Joint positions (m, n) [rad or m] on the executed curve; the first and last
+    waypoints and every sharp corner are exact rows."""
     velocities: np.ndarray
-    """Joint velocities (m, n) [rad/s or m/s]; zero at every waypoint."""
+    """Joint velocities (m, n) [rad/s or m/s]; zero at the end and at sharp corners."""
     accelerations: np.ndarray
-    """Joint accelerations (m, n) [rad/s^2 or m/s^2] of the profile phase that starts at the
-    sample; zero at waypoints (where the direction changes, so no value would suit both
-    adjacent segments)."""
+    """Joint accelerations (m, n) [rad/s^2 or m/s^2]; where the path acceleration changes
+    (a profile knot) the mean of the values on both sides."""
     duration: float
     """Total duration ``times[-1]`` [s]."""
+    geometry: BlendedPath | None = None
+    """The executed curve (lines and corner arcs) the samples lie on; None for a
+    one-sample trajectory."""
+    vertices: int = 0
+    """Waypoints of the timed path (after dropping duplicates)."""
+    profile: PhaseProfile | None = None
+    """The timed progress along :attr:`geometry` the samples are taken from."""
 
     def __post_init__(self) -> None:
         for name in ("times", "positions", "velocities", "accelerations"):
@@ -139,6 +142,30 @@ class Trajectory:
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
         object.__setattr__(self, "duration", float(self.duration))
+        object.__setattr__(self, "vertices", int(self.vertices))
+
+    def states_at(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Exact positions, velocities and accelerations of the motion at ``times`` [s].
+
+        Returns:
+            Three (B, n) arrays, from the timed path (not from an interpolation of the
+            samples); times outside [0, duration] are clamped.
+        """
+        t = np.clip(np.asarray(times, dtype=float).reshape(-1), 0.0, self.duration)
+        if self.profile is None or self.geometry is None:
+            n = self.positions.shape[1]
+            return np.repeat(self.positions[:1], t.size, axis=0), np.zeros((t.size, n)), np.zeros((t.size, n))
+        return profile_states(self.geometry, self.profile, t)
+
+    @property
+    def deviations(self) -> np.ndarray:
+        """Largest distance of each corner's blend to its vertex (vertices - 2,) [rad]; 0: sharp."""
+        return np.zeros(0) if self.geometry is None else self.geometry.deviations
+
+    @property
+    def stops(self) -> int:
+        """Interior waypoints where the motion stops (sharp corners)."""
+        return 0 if self.geometry is None else int(np.count_nonzero(self.geometry.stops))
 
     def __len__(self) -> int:
         return int(self.times.size)
@@ -187,160 +214,144 @@ def unwrap_path(path: np.ndarray, continuous_mask: np.ndarray) -> np.ndarray:
     return out
 
 
-def _profile(dabs: np.ndarray, vmax: np.ndarray, amax: np.ndarray) -> tuple[float, float, float, float, float]:
-    """Fastest rest-to-rest profile of the progress s in [0, 1] for one segment.
-
-    Returns (T, t_acc, t_cruise, v_peak, A): duration, acceleration (= deceleration)
-    phase length, cruise phase length [s], peak ds/dt [1/s], ds^2/dt^2 [1/s^2].
-    """
-    moving = dabs > 0.0
-    vs = float(np.min(vmax[moving] / dabs[moving]))  # ds/dt bound: |d_i| s' <= v_i
-    acc = float(np.min(amax[moving] / dabs[moving]))  # ds^2/dt^2 bound: |d_i| s'' <= a_i
-    if vs * vs < acc:  # trapezoid: reaches the velocity bound
-        t_acc = vs / acc
-        t_cruise = max(0.0, 1.0 / vs - t_acc)
-        v_peak = vs
-    else:  # triangle: accelerate to the middle, decelerate
-        t_acc = 1.0 / math.sqrt(acc)
-        t_cruise = 0.0
-        v_peak = acc * t_acc
-    return 2.0 * t_acc + t_cruise, t_acc, t_cruise, v_peak, acc
-
-
-_ACCEL, _CRUISE, _DECEL = 0, 1, 2
-
-
-def _phase_of(tau: float, t_acc: float, t_cruise: float) -> tuple[int, float]:
-    """(phase, time since the phase started) of local time tau; a switch point starts the later phase."""
-    if tau < t_acc:
-        return _ACCEL, tau
-    if tau < t_acc + t_cruise:
-        return _CRUISE, tau - t_acc
-    return _DECEL, tau - (t_acc + t_cruise)
-
-
-def _progress(phase: int, u: float, t_acc: float, v_peak: float, acc: float) -> tuple[float, float, float]:
-    """(s, ds/dt, d2s/dt2) at time u into ``phase``; the acceleration is that of the phase.
-
-    Working from the phase start (not from the segment end) keeps values at switch
-    points exact when the segment is long; ds/dt is capped at the peak against rounding.
-    """
-    if phase == _ACCEL:
-        return 0.5 * acc * u * u, min(acc * u, v_peak), acc
-    if phase == _CRUISE:
-        return 0.5 * acc * t_acc * t_acc + v_peak * u, v_peak, 0.0
-    r = t_acc - u
-    return 1.0 - 0.5 * acc * r * r, min(acc * r, v_peak), -acc
-
-
-def time_parameterize(path: np.ndarray, limits: TimingLimits, samples_per_segment: int = 4) -> Trajectory:
-    """Time a piecewise-linear joint path within velocity and acceleration limits.
-
-    Each segment ``d = q_{k+1} - q_k`` gets the fastest rest-to-rest profile of the
-    shared progress ``s`` with ``|d_i| s' <= v_i`` and ``|d_i| s'' <= a_i`` for every
-    joint (v, a scaled by ``limits``): trapezoidal, or triangular when the segment is
-    too short to reach the speed bound. Its duration is at least the max over joints
-    of each joint's own rest-to-rest time, and equals it when one joint binds both
-    bounds (always for a one-joint move).
-
-    Waypoints within :data:`DUPLICATE_TOLERANCE` of the previous kept waypoint are
-    dropped (if the last one is, it replaces the previous kept waypoint, so the
-    trajectory ends exactly at the goal), so times are strictly increasing; every
-    kept waypoint is one exact sample, at rest. A single (or all-duplicate) waypoint
-    gives a one-sample trajectory at t = 0.
-
-    Args:
-        path: (m, n) waypoints [rad or m]; continuous joints already unwrapped
-            (:func:`unwrap_path`).
-        limits: per-joint limits for n joints.
-        samples_per_segment: samples evenly spaced in time inside each segment, in
-            addition to its waypoints and its phase switch points (>= 0).
-
-    Returns:
-        The sampled trajectory.
-
-    Raises:
-        TrajectoryError: for a path that is not (m >= 1, n) finite, a
-            ``samples_per_segment`` that is not a non-negative int, or a segment too
-            short to be timed at float resolution.
-
-    Notes:
-        Complexity O(m n (samples_per_segment + 3)) time and memory.
-
-        Rest-to-rest: stopping at every waypoint is what keeps the motion exactly on
-        the collision-checked segments; blending through a corner at non-zero speed
-        necessarily leaves the polyline. The price is time, not safety: paths from
-        the planner have few waypoints after shortcutting.
-    """
-    if not isinstance(limits, TimingLimits):
-        raise TrajectoryError(f"limits must be TimingLimits, got {type(limits).__name__}")
+def _check_samples(samples_per_segment: object) -> int:
     if (
         isinstance(samples_per_segment, bool)
         or not isinstance(samples_per_segment, (int, np.integer))
         or samples_per_segment < 0
     ):
         raise TrajectoryError(f"samples_per_segment must be an int >= 0, got {samples_per_segment!r}")
-    q = _validate_path(path, limits.dof)
-    n = q.shape[1]
+    return int(samples_per_segment)
 
-    kept = [0]
-    for k in range(1, q.shape[0]):
-        if np.max(np.abs(q[k] - q[kept[-1]])) > DUPLICATE_TOLERANCE:
-            kept.append(k)
-    last = q.shape[0] - 1
-    if kept[-1] != last and len(kept) > 1 and np.max(np.abs(q[last] - q[kept[-2]])) > DUPLICATE_TOLERANCE:
-        kept[-1] = last  # end exactly at the goal, not at its near-duplicate
-    wps = q[kept]
 
-    vmax, amax = limits.max_velocity, limits.max_acceleration
-    uniform = np.arange(1, int(samples_per_segment) + 1) / (int(samples_per_segment) + 1)
-    times = [0.0]
-    pos = [wps[0].copy()]
-    vel = [np.zeros(n)]
-    accs = [np.zeros(n)]
-    t0 = 0.0
-    for k in range(wps.shape[0] - 1):
-        a, b = wps[k], wps[k + 1]
-        d = b - a
-        T, t_acc, t_cruise, v_peak, acc = _profile(np.abs(d), vmax, amax)
-        t_end = t0 + T
-        if not t_end > times[-1]:
-            raise TrajectoryError(f"segment {k} (duration {T!r} s) is too short to be timed after {t0!r} s")
-        # Switch points are always kept (dropping one would join two phases in one
-        # interval); even samples too close to a switch point or a waypoint are not.
-        min_gap = _MIN_GAP_FRACTION * T
-        switches = [(t_acc, _CRUISE if t_cruise > 0.0 else _DECEL, 0.0)]
-        if t_cruise > 0.0:
-            switches.append((t_acc + t_cruise, _DECEL, 0.0))
-        samples = [w for w in switches if w[0] < T]
-        for tau in uniform * T:
-            if min_gap < tau < T - min_gap and all(abs(tau - w[0]) > min_gap for w in switches):
-                samples.append((tau, *_phase_of(tau, t_acc, t_cruise)))
-        for tau, phase, u in sorted(samples):
-            t = t0 + tau
-            if not times[-1] < t < t_end:  # below float resolution of the absolute time
-                continue
-            s, sd, sdd = _progress(phase, u, t_acc, v_peak, acc)
-            times.append(t)
-            pos.append(a + s * d)
-            vel.append(sd * d + 0.0)  # + 0.0 turns -0.0 into 0.0
-            accs.append(sdd * d + 0.0)
-        times.append(t_end)
-        pos.append(b.copy())
-        vel.append(np.zeros(n))
-        accs.append(np.zeros(n))
-        t0 = t_end
-    return Trajectory(
-        times=np.array(times),
-        positions=np.array(pos).reshape(len(pos), n),
-        velocities=np.array(vel).reshape(len(vel), n),
-        accelerations=np.array(accs).reshape(len(accs), n),
-        duration=times[-1],
+def _start_speed(start_velocity: object, geometry: BlendedPath, limits: TimingLimits) -> float:
+    """Path speed of a start velocity, which must point along the path's first tangent."""
+    try:
+        v0 = np.array(start_velocity, dtype=float).reshape(-1)
+    except (TypeError, ValueError) as e:
+        raise TrajectoryError(f"start_velocity must be {limits.dof} numbers, got {start_velocity!r}") from e
+    if v0.shape != (limits.dof,) or not np.all(np.isfinite(v0)):
+        raise TrajectoryError(f"start_velocity must be {limits.dof} finite numbers, got {start_velocity!r}")
+    speed = float(np.linalg.norm(v0))
+    if speed == 0.0:
+        return 0.0
+    if geometry.kind.size == 0:
+        raise TrajectoryError(f"a path of one waypoint cannot start at velocity {v0.tolist()}")
+    over = np.abs(v0) > limits.max_velocity * (1.0 + 1e-9)
+    if np.any(over):
+        j = int(np.argmax(over))
+        raise TrajectoryError(
+            f"start_velocity {v0[j]!r} of joint {j} exceeds its scaled velocity limit {limits.max_velocity[j]!r}"
+        )
+    y = geometry.ey[0]
+    along = float(np.dot(v0, y))
+    if along <= 0.0 or np.linalg.norm(v0 - along * y) > 1e-9 * max(1.0, speed):
+        raise TrajectoryError(
+            f"start_velocity {v0.tolist()} does not point along the path's first segment {y.tolist()}; "
+            "splice the path first (mpv_planner.planning.trajectory_planning.splice_path)"
+        )
+    return along
+
+
+def time_blended(
+    geometry: BlendedPath,
+    limits: TimingLimits,
+    samples_per_segment: int = 4,
+    *,
+    start_velocity: np.ndarray | None = None,
+    tolerance: float = INTERPOLATION_TOLERANCE,
+) -> Trajectory:
+    """Time a blended path (:func:`~mpv_planner.planning.blends.blend_corners`) and sample it.
+
+    See :func:`time_parameterize` for the arguments; the geometry is timed as it is.
+    """
+    n_samples = _check_samples(samples_per_segment)
+    if not (isinstance(tolerance, (int, float)) and math.isfinite(tolerance) and tolerance > 0.0):
+        raise TrajectoryError(f"tolerance must be a positive number [rad], got {tolerance!r}")
+    m = int(geometry.vertices.shape[0])
+    speed = 0.0 if start_velocity is None else _start_speed(start_velocity, geometry, limits)
+    if geometry.kind.size == 0:
+        z = np.zeros((1, geometry.dof))
+        return Trajectory(np.zeros(1), geometry.vertices[:1].copy(), z, z.copy(), 0.0, None, m, None)
+    prof = follow_path(geometry, limits.max_velocity, limits.max_acceleration, start_speed=speed)
+    times, pos, vel, acc = sample_profile(geometry, prof, float(tolerance), n_samples)
+    if start_velocity is not None:
+        vel[0] = np.asarray(start_velocity, dtype=float)  # exactly the given state
+    return Trajectory(times, pos, vel, acc, float(times[-1]), geometry, m, prof)
+
+
+def time_parameterize(
+    path: np.ndarray,
+    limits: TimingLimits,
+    samples_per_segment: int = 4,
+    *,
+    max_deviation: float = 0.0,
+    start_velocity: np.ndarray | None = None,
+    tolerance: float = INTERPOLATION_TOLERANCE,
+) -> Trajectory:
+    """Time a piecewise-linear joint path within velocity and acceleration limits.
+
+    Corners are blended by circular arcs at most ``max_deviation`` from their vertex
+    (and at most half of either adjacent segment long); the blended path is followed
+    time-optimally (:func:`~mpv_planner.planning.path_following.follow_path`) from
+    ``start_velocity`` (rest by default) to rest, every joint within ``limits``.
+    With ``max_deviation = 0`` every corner is a stop and every segment gets the
+    fastest synchronised rest-to-rest profile: its duration is the max over joints of
+    each joint's own rest-to-rest time when one joint binds both bounds (always for a
+    one-joint move).
+
+    Waypoints within :data:`DUPLICATE_TOLERANCE` of the previous kept waypoint are
+    dropped (if the last one is, it replaces the previous kept waypoint, so the
+    trajectory ends exactly at the goal). A single (or all-duplicate) waypoint gives a
+    one-sample trajectory at t = 0.
+
+    This function checks no collision: a blend leaves the checked segments. Use
+    :func:`mpv_planner.planning.trajectory_planning.plan_trajectory` for a trajectory
+    whose executed curve is validated.
+
+    Args:
+        path: (m, n) waypoints [rad or m]; continuous joints already unwrapped
+            (:func:`unwrap_path`).
+        limits: per-joint limits for n joints.
+        samples_per_segment: samples evenly spaced in time over each straight piece,
+            in addition to the samples the interpolation bound needs (>= 0).
+        max_deviation: largest distance of a corner blend to its vertex [rad], >= 0.
+        start_velocity: (n,) joint velocity at ``path[0]`` [rad/s or m/s], pointing along
+            the first segment and within the limits; None starts at rest.
+        tolerance: bound on the distance between a cubic or quintic interpolation of
+            the samples and the executed curve [rad].
+
+    Returns:
+        The sampled trajectory; its :attr:`Trajectory.geometry` is the executed curve.
+
+    Raises:
+        TrajectoryError: for a path that is not (m >= 1, n) finite, a negative
+            ``max_deviation``, a ``samples_per_segment`` that is not a non-negative int,
+            or a start velocity the path cannot start with.
+
+    Notes:
+        O(m n + A n^2) time for A arc intervals (about ``turning angle / ARC_STEP`` per
+        corner), see :func:`~mpv_planner.planning.path_following.follow_path`.
+    """
+    if not isinstance(limits, TimingLimits):
+        raise TrajectoryError(f"limits must be TimingLimits, got {type(limits).__name__}")
+    _check_samples(samples_per_segment)
+    try:
+        dev = float(max_deviation)
+    except (TypeError, ValueError) as e:
+        raise TrajectoryError(f"max_deviation must be a number >= 0 [rad], got {max_deviation!r}") from e
+    if not (math.isfinite(dev) and dev >= 0.0):
+        raise TrajectoryError(f"max_deviation must be a finite number >= 0 [rad], got {max_deviation!r}")
+    q = distinct_waypoints(_validate_path(path, limits.dof), DUPLICATE_TOLERANCE)
+    geometry = blend_corners(q, dev)
+    return time_blended(
+        geometry, limits, samples_per_segment, start_velocity=start_velocity, tolerance=tolerance
     )
 
 
 __all__ = [
     "DUPLICATE_TOLERANCE",
+    "time_blended",
     "TrajectoryError",
     "TimingLimits",
     "Trajectory",
