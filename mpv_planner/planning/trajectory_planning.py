@@ -1,0 +1,298 @@
+"""Validated trajectories: timing whose executed curve the collision checker has checked.
+
+:func:`plan_trajectory` is the entry point that turns a checked joint path into the
+trajectory a robot executes. The corner blends of the timing
+(:mod:`mpv_planner.planning.blends`) leave the checked segments, so every blend is
+checked on its own, exactly on the arc, at states at most ``r`` apart plus the points
+halfway between them (``r`` the checker's resolution: the guarantee a returned path
+gets). A blend that fails is tightened, its deviation halved up to
+``max_tightenings`` times; a corner whose blend still fails keeps its sharp vertex and
+the motion stops there. The straight pieces lie on the path's segments, which are
+checked too unless the caller says they already are.
+
+:func:`splice_path` prepares a path for a start at non-zero velocity (the robot's
+measured velocity when a new trajectory replaces the one it is executing): the motion
+first continues along that velocity, far enough to brake to rest within the limits, and
+then blends into the path.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from mpv_planner.errors import TrajectoryError
+from mpv_planner.planning.blends import BlendedPath, arc_states, blend_corners, distinct_waypoints
+from mpv_planner.planning.trajectory import (
+    DUPLICATE_TOLERANCE,
+    TimingLimits,
+    Trajectory,
+    _validate_path,
+    time_blended,
+    unwrap_path,
+)
+from mpv_planner.planning.trajectory_samples import INTERPOLATION_TOLERANCE
+
+DEFAULT_MAX_DEVIATION = 0.1
+"""Default bound on a corner blend's distance to its vertex [rad] (MoveIt's TOTG uses 0.1)."""
+MAX_TIGHTENINGS = 4
+"""Halvings of a failing blend's deviation before its corner becomes a stop."""
+SPLICE_MARGIN = 1.02
+"""The braking segment of a splice is this many times twice the stopping distance long [-]."""
+MIN_SPLICE_LENGTH = 1e-6
+"""Shortest braking segment of a splice [rad]."""
+
+
+def _number(value: object, what: str, ok, valid: str) -> float:
+    try:
+        x = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError) as e:
+        raise TrajectoryError(f"{what} must be {valid}, got {value!r}") from e
+    if not (math.isfinite(x) and ok(x)):
+        raise TrajectoryError(f"{what} must be {valid}, got {value!r}")
+    return x
+
+
+@dataclass(frozen=True)
+class TrajectorySettings:
+    """How a planned path is timed (the ``trajectory`` settings group).
+
+    Raises:
+        TrajectoryError: for a value outside its range (the message names the field).
+    """
+
+    max_deviation: float = DEFAULT_MAX_DEVIATION
+    """Largest distance of a corner blend to its vertex [rad], >= 0; 0 stops at every vertex."""
+    velocity_scaling: float = 1.0
+    """Factor in (0, 1] applied to the URDF velocity limits [-]."""
+    acceleration_limit: float = 2.0
+    """Acceleration limit of every joint [rad/s^2 or m/s^2], positive."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(
+            self,
+            "max_deviation",
+            _number(self.max_deviation, "trajectory max_deviation", lambda x: x >= 0.0, "a number >= 0 [rad]"),
+        )
+        object.__setattr__(
+            self,
+            "velocity_scaling",
+            _number(self.velocity_scaling, "trajectory velocity_scaling", lambda x: 0.0 < x <= 1.0, "in (0, 1]"),
+        )
+        object.__setattr__(
+            self,
+            "acceleration_limit",
+            _number(
+                self.acceleration_limit, "trajectory acceleration_limit", lambda x: x > 0.0, "a number > 0 [rad/s^2]"
+            ),
+        )
+
+    @classmethod
+    def from_mapping(cls, values: dict[str, Any], where: str = "trajectory") -> TrajectorySettings:
+        """Settings from a mapping such as a scenario's ``trajectory:`` group.
+
+        Raises:
+            TrajectoryError: an unknown key (naming ``where`` and the valid keys) or a bad value.
+        """
+        valid = ("max_deviation", "velocity_scaling", "acceleration_limit")
+        unknown = [k for k in values if k not in valid]
+        if unknown:
+            raise TrajectoryError(f"unknown key {unknown[0]!r} in {where}; valid keys: {', '.join(valid)}")
+        return cls(**values)
+
+    def limits(self, velocity_limits: np.ndarray) -> TimingLimits:
+        """Timing limits for joints with these URDF velocity limits [rad/s or m/s]."""
+        v = np.asarray(velocity_limits, dtype=float).reshape(-1)
+        return TimingLimits(v, np.full(v.size, self.acceleration_limit), velocity_scaling=self.velocity_scaling)
+
+
+def splice_path(path: np.ndarray, start_velocity: np.ndarray, limits: TimingLimits, brake_only: bool = False) -> np.ndarray:
+    """The path with a braking segment along ``start_velocity`` put in front of it.
+
+    The robot at ``path[0]`` moving at ``v0 = start_velocity`` cannot turn onto the path
+    at once. The spliced path goes from ``path[0]`` straight along ``v0`` for
+    ``SPLICE_MARGIN`` times twice the stopping distance ``|v0|^2 / (2 U)`` (``U`` the
+    largest path deceleration the limits allow along ``v0``), then to ``path[1]``: the
+    corner there is blended like any other, and even with no blend the robot can stop
+    before it. With ``brake_only`` it goes just the stopping distance along ``v0``,
+    stops, comes back to ``path[0]`` (the braking segment reversed) and follows the path.
+
+    Args:
+        path: (m >= 1, n) waypoints, ``path[0]`` the robot's position [rad or m].
+        start_velocity: (n,) the robot's velocity [rad/s or m/s], within the limits.
+        limits: the timing limits.
+        brake_only: stop and come back instead of turning straight to ``path[1]``.
+
+    Returns:
+        The spliced (k, n) waypoints (``path`` itself when ``v0`` is zero).
+
+    Raises:
+        TrajectoryError: a bad path or velocity.
+    """
+    q = _validate_path(path, limits.dof)
+    v0 = np.asarray(start_velocity, dtype=float).reshape(-1)
+    if v0.shape != (limits.dof,) or not np.all(np.isfinite(v0)):
+        raise TrajectoryError(f"start_velocity must be {limits.dof} finite numbers, got {start_velocity!r}")
+    speed = float(np.linalg.norm(v0))
+    if speed == 0.0:
+        return q
+    y = v0 / speed
+    moving = np.abs(y) > 0.0
+    U = float(np.min(limits.max_acceleration[moving] / np.abs(y[moving])))
+    stop = speed * speed / (2.0 * U)
+    if brake_only:
+        brake = q[0] + max(MIN_SPLICE_LENGTH, SPLICE_MARGIN * stop) * y
+        return np.vstack([q[:1], brake, q])
+    turn = q[0] + max(MIN_SPLICE_LENGTH, 2.0 * SPLICE_MARGIN * stop) * y
+    return np.vstack([q[:1], turn, q[1:]])
+
+
+def free_continuous_mask(cspace) -> np.ndarray:
+    """(n_free,) True for the free joints that wrap (continuous and not range-limited)."""
+    return np.array(
+        [bool(cspace.continuous[cspace.index(j)]) and j not in cspace.limited for j in cspace.free_joints], dtype=bool
+    )
+
+
+def _segments_valid(checker, cspace, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """Validity of straight motions A[i] -> B[i] (reduced) at states r apart and their midpoints."""
+    if len(A) == 0:
+        return np.zeros(0, dtype=bool)
+    FA, FB = cspace.lift(A), cspace.lift(B)
+    ok = checker.motions_valid(FA, FB)
+    if np.any(ok):
+        idx = np.flatnonzero(ok)
+        ok[idx] = checker.midpoints_valid(FA[idx], FB[idx])
+    return ok
+
+
+def _failing_blends(geometry: BlendedPath, checker, cspace) -> np.ndarray:
+    """Interior corners whose blend has an invalid state (all checked in one batch)."""
+    corners = np.flatnonzero(geometry.arc_of_corner >= 0)
+    if corners.size == 0:
+        return corners
+    parts = [arc_states(geometry, int(c), checker.resolution) for c in corners]
+    valid = checker.are_valid(cspace.lift(np.concatenate(parts)))
+    ends = np.cumsum([len(p) for p in parts])
+    ok = np.logical_and.reduceat(valid, ends - np.array([len(p) for p in parts]))
+    return corners[~ok]
+
+
+def validated_geometry(
+    vertices: np.ndarray,
+    checker,
+    cspace,
+    max_deviation: float,
+    max_tightenings: int = MAX_TIGHTENINGS,
+) -> BlendedPath:
+    """The blended path through ``vertices`` with every blend valid in ``checker``.
+
+    A failing blend's deviation is halved (from the deviation it had) until it passes,
+    at most ``max_tightenings`` times; then its corner is left sharp (a stop). Only
+    the arcs are checked here.
+
+    Notes:
+        O(T A / r) state checks for A blended corners of total arc length A and T
+        tightening rounds (at most ``max_tightenings + 1``, usually 1).
+    """
+    m = len(vertices)
+    dev = np.full(max(0, m - 2), float(max_deviation))
+    tries = np.zeros(dev.size, dtype=np.int64)
+    while True:
+        geometry = blend_corners(vertices, dev)
+        bad = _failing_blends(geometry, checker, cspace)
+        if bad.size == 0:
+            return geometry
+        tries[bad] += 1
+        dev[bad] = np.where(tries[bad] > max_tightenings, 0.0, 0.5 * geometry.deviations[bad])
+
+
+def plan_trajectory(
+    path: np.ndarray,
+    limits: TimingLimits,
+    checker,
+    cspace=None,
+    *,
+    max_deviation: float = DEFAULT_MAX_DEVIATION,
+    start_velocity: np.ndarray | None = None,
+    segments_known_valid: bool = False,
+    samples_per_segment: int = 4,
+    tolerance: float = INTERPOLATION_TOLERANCE,
+    max_tightenings: int = MAX_TIGHTENINGS,
+) -> Trajectory:
+    """The time-optimal trajectory along ``path`` whose executed curve is valid in ``checker``.
+
+    Continuous joints are unwrapped (:func:`~mpv_planner.planning.trajectory.unwrap_path`),
+    corners blended at most ``max_deviation`` from their vertex, every blend checked and
+    tightened or dropped (:func:`validated_geometry`), and the result timed
+    time-optimally within ``limits`` (:func:`~mpv_planner.planning.trajectory.time_blended`),
+    sampled so a controller's cubic or quintic interpolation stays within ``tolerance``
+    of the checked curve.
+
+    Args:
+        path: (m >= 1, n_free) waypoints over the free joints of ``cspace``
+            (``cspace.free_joints``, the columns of a result's ``reduced_path``) [rad or m].
+        limits: timing limits of those joints.
+        checker: the :class:`~mpv_planner.collision.checker.CollisionChecker` of the
+            C-space the trajectory is for.
+        cspace: that C-space (default ``checker.cspace``): locked joints are held at their values.
+        max_deviation: largest distance of a blend to its vertex [rad], >= 0; 0 stops at
+            every vertex.
+        start_velocity: (n_free,) the robot's velocity at ``path[0]`` [rad/s or m/s]; the
+            path is spliced (:func:`splice_path`) so the trajectory starts with it. None:
+            start at rest.
+        segments_known_valid: the caller has checked every segment of ``path`` at the
+            checker's guarantee (a path returned by the planner); only new geometry
+            (blends, splice segments) is checked.
+        samples_per_segment: extra samples per straight piece (see ``time_parameterize``).
+        tolerance: bound on the controller's interpolation error [rad].
+        max_tightenings: halvings of a failing blend before its corner stops.
+
+    Returns:
+        The trajectory; ``geometry`` is the checked executed curve.
+
+    Raises:
+        TrajectoryError: a bad argument, an invalid segment of ``path`` (when not known
+            valid), or a start velocity along which the robot cannot even brake validly.
+    """
+    cs = checker.cspace if cspace is None else cspace
+    dev = _number(max_deviation, "max_deviation", lambda x: x >= 0.0, "a number >= 0 [rad]")
+    q = _validate_path(path, limits.dof)
+    if q.shape[1] != cs.reduced_dim:
+        raise TrajectoryError(
+            f"path has {q.shape[1]} joints per waypoint; the C-space has {cs.reduced_dim} free joints "
+            f"({', '.join(cs.free_joints)})"
+        )
+    q = distinct_waypoints(unwrap_path(q, free_continuous_mask(cs)), DUPLICATE_TOLERANCE)
+    if not segments_known_valid and len(q) > 1:
+        ok = _segments_valid(checker, cs, q[:-1], q[1:])
+        if not np.all(ok):
+            k = int(np.argmin(ok))
+            raise TrajectoryError(f"segment {k} of the path (waypoint {k} to {k + 1}) is not valid in this C-space")
+    v0 = None if start_velocity is None else np.asarray(start_velocity, dtype=float).reshape(-1)
+    if v0 is not None and float(np.linalg.norm(v0)) > 0.0:
+        spliced = splice_path(q, v0, limits, brake_only=len(q) == 1)
+        if len(q) == 1 or not np.all(_segments_valid(checker, cs, spliced[:2], spliced[1:3])):
+            spliced = splice_path(q, v0, limits, brake_only=True)
+            if not _segments_valid(checker, cs, spliced[:1], spliced[1:2])[0]:
+                raise TrajectoryError(
+                    f"cannot brake validly from velocity {v0.tolist()} at {q[0].tolist()}: the braking motion "
+                    "collides or leaves the joint bounds"
+                )
+        q = distinct_waypoints(spliced, DUPLICATE_TOLERANCE)
+    geometry = validated_geometry(q, checker, cs, dev, max_tightenings)
+    return time_blended(geometry, limits, samples_per_segment, start_velocity=v0, tolerance=tolerance)
+
+
+__all__ = [
+    "DEFAULT_MAX_DEVIATION",
+    "MAX_TIGHTENINGS",
+    "TrajectorySettings",
+    "free_continuous_mask",
+    "plan_trajectory",
+    "splice_path",
+    "validated_geometry",
+]
