@@ -278,6 +278,17 @@ def rest_points(msg: JointTrajectory) -> np.ndarray:
     return q[np.all(v == 0.0, axis=1)]
 
 
+def distance_to_path(points: np.ndarray, path: np.ndarray) -> np.ndarray:
+    """Distance of every point to the polyline ``path`` [rad]."""
+    path = np.asarray(path, dtype=float)
+    best = np.full(len(points), np.inf)
+    for a, b in zip(path[:-1], path[1:]):
+        d = b - a
+        t = np.clip((points - a) @ d / max(float(d @ d), 1e-300), 0.0, 1.0)
+        best = np.minimum(best, np.linalg.norm(points - (a + t[:, None] * d), axis=1))
+    return best
+
+
 def dedup(path: np.ndarray) -> np.ndarray:
     path = np.asarray(path, dtype=float)
     keep = [0] + [k for k in range(1, len(path)) if np.max(np.abs(path[k] - path[k - 1])) > 1e-12]
@@ -426,7 +437,8 @@ def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
         _, q, _, _ = trajectory_arrays(msg)
         np.testing.assert_allclose(q[0], setup.start)
         np.testing.assert_allclose(q[-1], setup.goal)
-        np.testing.assert_allclose(rest_points(msg), dedup(data["path"]), atol=1e-12)
+        # corners are blended within trajectory.max_deviation (0.1 rad) of the waypoints
+        assert distance_to_path(q, dedup(data["path"])).max() <= 0.1 + 1e-9
         assert chk.path_valid(setup.cspace.lift(q))
         status = client.status()
         assert status["roadmap"].level == "OK" and status["recovery"].values["method"] == "kept"
@@ -437,7 +449,8 @@ def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
 
 
 def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(ros, scenario):
-    with ros.session() as (node, client):
+    # max_deviation 0: the trajectory stops at every waypoint, so its rest points are the path
+    with ros.session(trajectory__max_deviation=0.0) as (node, client):
         assert client.rank()[0]
         chk0, setup = checker_for(scenario)
         here = setup.start.copy()

@@ -45,7 +45,8 @@ def test_recovery_from_the_current_state_rejoins_the_rest_of_the_active_path(ros
     from mpv_planner.model.scenario import load_scenario
 
     scenario = load_scenario("cluttered")
-    with ros.session() as (node, client):
+    # max_deviation 0: the trajectory stops at every waypoint, so its rest points are the path
+    with ros.session(trajectory__max_deviation=0.0) as (node, client):
         assert client.rank()[0]
         ok, data = client.query()
         assert ok, data

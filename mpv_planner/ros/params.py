@@ -183,6 +183,14 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         constraints="value > 0",
     ),
     ParamSpec(
+        "trajectory.max_deviation",
+        Parameter.Type.DOUBLE,
+        0.1,
+        "largest distance of a corner blend of the trajectory to its waypoint [rad]; 0: stop at every waypoint",
+        float_range=(0.0, 10.0),
+        constraints="value >= 0",
+    ),
+    ParamSpec(
         "roadmap.cache",
         Parameter.Type.STRING,
         "",
@@ -264,6 +272,9 @@ def check_parameter(name: str, value: Any) -> None:
     elif name == "trajectory.velocity_scaling":
         if not isinstance(value, (int, float)) or not (math.isfinite(value) and 0.0 < value <= 1.0):
             raise bad("must be in (0, 1]")
+    elif name == "trajectory.max_deviation":
+        if not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0.0):
+            raise bad("must be a finite deviation >= 0 [rad]")
     elif name == "trajectory.acceleration_limit":
         if not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
             raise bad("must be a positive finite acceleration [rad/s^2]")

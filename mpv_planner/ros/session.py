@@ -448,7 +448,13 @@ class PlannerSession:
         v = self.values
         try:
             traj = timed_reduced_path(
-                result, self.cfg.robot, p.cspace, v["trajectory.velocity_scaling"], v["trajectory.acceleration_limit"]
+                result,
+                self.cfg.robot,
+                p.cspace,
+                v["trajectory.velocity_scaling"],
+                v["trajectory.acceleration_limit"],
+                p.checker,
+                v["trajectory.max_deviation"],
             )
             msg = mm.create_joint_trajectory(
                 result.joint_names,

@@ -29,7 +29,8 @@ from mpv_planner.model.changes import Change
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.planning.recovery import RecoveryResult
-from mpv_planner.planning.trajectory import TimingLimits, Trajectory, time_parameterize, unwrap_path
+from mpv_planner.planning.trajectory import TimingLimits, Trajectory
+from mpv_planner.planning.trajectory_planning import plan_trajectory
 from mpv_planner.ros.census import run_census
 
 if TYPE_CHECKING:
@@ -82,20 +83,29 @@ def timed_reduced_path(
     cspace: ConfigurationSpace,
     velocity_scaling: float,
     acceleration_limit: float,
+    checker,
+    max_deviation: float,
 ) -> Trajectory:
-    """Time-parameterise the recovery path over the movable joints.
+    """The validated, time-optimal trajectory of the recovery path over the movable joints.
 
-    Continuous joints (not restricted) are unwrapped first, so they take the short way
-    round, as the collision checker interpolated them.
+    :func:`~mpv_planner.planning.trajectory_planning.plan_trajectory`: continuous joints
+    unwrapped (the short way round, as the checker interpolated them), corners blended
+    at most ``max_deviation`` [rad] from their vertex, every blend checked by ``checker``
+    (the recovery's segments are already checked) and tightened or left sharp.
 
     Raises:
         MpvError: no movable joint, or the path cannot be timed.
     """
     names = list(result.joint_names)
     limits = timing_limits(robot, names, velocity_scaling, acceleration_limit)
-    mask = np.array([bool(cspace.continuous[cspace.index(j)]) and j not in cspace.limited for j in names], dtype=bool)
-    path = unwrap_path(np.asarray(result.reduced_path, dtype=float), mask)
-    return time_parameterize(path, limits)
+    return plan_trajectory(
+        np.asarray(result.reduced_path, dtype=float),
+        limits,
+        checker,
+        cspace,
+        max_deviation=max_deviation,
+        segments_known_valid=True,
+    )
 
 
 def describe_changes(changes: Sequence[Change]) -> str:
