@@ -136,7 +136,7 @@ def test_every_waypoint_is_hit_exactly_at_rest_in_order(problem):
     tr = time_parameterize(path, limits, samples)
     wp = _waypoint_rows(tr)
     np.testing.assert_array_equal(tr.positions[wp], _distinct(path))
-    assert np.all(tr.accelerations[wp] == 0.0)
+    assert np.all(tr.velocities[wp] == 0.0)
 
 
 def test_duplicate_waypoints_keep_times_strictly_increasing():

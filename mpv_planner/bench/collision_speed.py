@@ -170,6 +170,14 @@ def main(args: argparse.Namespace) -> int:
     if args.collision:
         print_collision(collision_benchmark())
         return 0
+    if getattr(args, "quality", False):
+        import sys
+
+        from mpv_planner.bench.quality import print_quality, quality_benchmark
+
+        args.command = "mpv " + " ".join(sys.argv[1:]) if sys.argv[1:] else "mpv bench --quality"
+        print_quality(quality_benchmark(args))
+        return 0
     if args.speed:
         from mpv_planner.bench.speed import print_speed, speed_benchmark
 

@@ -284,6 +284,14 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--collision", action="store_true", help="states/s of fk and are_valid per robot")
     b.add_argument("--speed", action="store_true", help="recovery vs re-planning and vs validation")
     b.add_argument(
+        "--quality",
+        action="store_true",
+        help="cost, vertices, trajectory duration and Hausdorff distance: MPV vs RRTConnect+simplify vs AORRTC",
+    )
+    b.add_argument(
+        "--quality-time-limit", type=float, default=5.0, help="--quality: AORRTC's time limit [s] (default 5)"
+    )
+    b.add_argument(
         "--digest",
         default=None,
         metavar="FILE",

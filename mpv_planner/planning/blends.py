@@ -114,7 +114,11 @@ class BlendedPath:
             ``(f, f1, f2)``, each (B, n): the point, df/ds and d2f/ds2.
         """
         k = np.asarray(k, dtype=np.int64).reshape(-1)
-        sigma = np.clip(np.asarray(sigma, dtype=float).reshape(-1), 0.0, self.length[k])
+        L = self.length[k]
+        sigma = np.clip(np.asarray(sigma, dtype=float).reshape(-1), 0.0, L)
+        # arc lengths within rounding of a piece's ends are its ends (a vertex is exact)
+        snap = 1e-12 * np.maximum(1.0, L)
+        sigma = np.where(sigma > L - snap, L, np.where(sigma < snap, 0.0, sigma))
         n = self.dof
         f = np.empty((k.size, n))
         f1 = np.empty((k.size, n))

@@ -43,8 +43,10 @@ def _state(path: BlendedPath, prof: PhaseProfile, i: np.ndarray, tau: np.ndarray
     v0 = np.sqrt(prof.x0[i])
     u = prof.u[i]
     tau = np.clip(tau, 0.0, prof.dt[i])
-    sd = np.maximum(0.0, v0 + u * tau)
+    end = tau >= prof.dt[i]  # an interval's end is exact: its speed and arc length as timed
+    sd = np.where(end, np.sqrt(prof.x1[i]), np.maximum(0.0, v0 + u * tau))
     s = np.clip(prof.s0[i] + v0 * tau + 0.5 * u * tau * tau, prof.s0[i], prof.s0[i] + prof.ds[i])
+    s = np.where(end, prof.s0[i] + prof.ds[i], s)
     k = prof.piece[i]
     f, f1, f2 = path.evaluate(k, s - path.start[k])
     return f, f1 * sd[:, None], f1 * u[:, None] + f2 * (sd * sd)[:, None]
