@@ -22,6 +22,7 @@ def test_recover_json_prints_exactly_one_design_object(capsys):
     data = json.loads(out[0])
     assert data["scenario"] == "cluttered" and data["method"] in ("kept", "local", "ranked", "repaired", "fallback")
     assert data["joint_names"] == ["joint1", "joint2"] and data["locked"] == {"joint3": 0.0}
+    assert data["trajectory_duration_s"] > 0.0 and 2 <= data["trajectory_vertices"] <= data["nodes"]
 
 
 def test_unknown_scenario_is_a_clear_error_with_exit_status_2(capsys):

@@ -60,8 +60,18 @@ def run_scenario(
 
 
 def recovery_json(run: ScenarioRun) -> dict[str, Any]:
-    """The JSON object of a scenario run (docs/design.md, "JSON contract")."""
-    return run.result.to_dict(
+    """The JSON object of a scenario run (docs/design.md, "JSON contract").
+
+    Beyond the contract's fields: ``trajectory_duration_s``, the duration [s] of the
+    validated trajectory of the recovered path (URDF velocity limits, 2 rad/s^2, corner
+    deviation 0.1 rad: ``TrajectorySettings()``; NaN when recovery failed), and
+    ``trajectory_vertices``, the waypoints it was timed through.
+    """
+    import math
+
+    from mpv_planner.bench.quality import timed_path
+
+    data = run.result.to_dict(
         run.planner,
         scenario=run.scenario.name,
         robot=run.setup.robot.name,
@@ -69,3 +79,10 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
         initial_path=run.initial_path,
         rank_time_s=run.rank.time_s,
     )
+    duration, vertices = math.nan, 0
+    if run.result.success:
+        tr = timed_path(run.planner.checker, run.result.reduced_path)
+        duration, vertices = float(tr.duration), int(tr.vertices)
+    data["trajectory_duration_s"] = duration
+    data["trajectory_vertices"] = vertices
+    return data

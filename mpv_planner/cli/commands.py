@@ -210,7 +210,8 @@ def cmd_recover(args: argparse.Namespace) -> int:
     else:
         print(
             f"{data['scenario']}: method {data['method']} ({data['reason']}), {data['nodes']} nodes, "
-            f"cost {data['cost']}, {1e3 * data['time_s']:.1f} ms"
+            f"cost {data['cost']}, {1e3 * data['time_s']:.1f} ms; trajectory {data['trajectory_duration_s']:.2f} s "
+            f"through {data['trajectory_vertices']} vertices"
         )
     return 0 if data["method"] != "failed" else 1
 

@@ -39,6 +39,7 @@ from mpv_planner.planning.trajectory_samples import INTERPOLATION_TOLERANCE, pro
 DUPLICATE_TOLERANCE = 1e-12
 """Waypoints within this max-abs distance [rad or m] of the previous kept one are dropped."""
 
+
 def _positive_finite_vector(value: object, what: str) -> np.ndarray:
     try:
         arr = np.array(value, dtype=float).reshape(-1)
@@ -344,9 +345,7 @@ def time_parameterize(
         raise TrajectoryError(f"max_deviation must be a finite number >= 0 [rad], got {max_deviation!r}")
     q = distinct_waypoints(_validate_path(path, limits.dof), DUPLICATE_TOLERANCE)
     geometry = blend_corners(q, dev)
-    return time_blended(
-        geometry, limits, samples_per_segment, start_velocity=start_velocity, tolerance=tolerance
-    )
+    return time_blended(geometry, limits, samples_per_segment, start_velocity=start_velocity, tolerance=tolerance)
 
 
 __all__ = [

@@ -109,7 +109,9 @@ class TrajectorySettings:
         return TimingLimits(v, np.full(v.size, self.acceleration_limit), velocity_scaling=self.velocity_scaling)
 
 
-def splice_path(path: np.ndarray, start_velocity: np.ndarray, limits: TimingLimits, brake_only: bool = False) -> np.ndarray:
+def splice_path(
+    path: np.ndarray, start_velocity: np.ndarray, limits: TimingLimits, brake_only: bool = False
+) -> np.ndarray:
     """The path with a braking segment along ``start_velocity`` put in front of it.
 
     The robot at ``path[0]`` moving at ``v0 = start_velocity`` cannot turn onto the path
