@@ -41,6 +41,16 @@ def _halfway(path: np.ndarray) -> tuple[np.ndarray, int]:
     return path[i] + t * (path[i + 1] - path[i]), i
 
 
+def without_collinear(path: np.ndarray) -> np.ndarray:
+    """The waypoints where the path turns (and its ends): the rest points of a trajectory with max_deviation 0."""
+    from mpv_planner.planning.blends import COLLINEAR_ANGLE, corner_angles
+
+    if len(path) < 3:
+        return path
+    turns = corner_angles(path) >= COLLINEAR_ANGLE
+    return path[np.concatenate([[True], turns, [True]])]
+
+
 def test_recovery_from_the_current_state_rejoins_the_rest_of_the_active_path(ros):
     from mpv_planner.model.scenario import load_scenario
 
@@ -97,4 +107,5 @@ def test_recovery_from_the_current_state_rejoins_the_rest_of_the_active_path(ros
         kept = np.linalg.norm(new[:, None, :] - rest[None], axis=2).min(axis=0) < 1e-9
         assert kept.any(), "the recovery re-joins the rest of the active path"
         # the node used the active trajectory as the reference and the joint state as start
-        np.testing.assert_allclose(new, dedup(expected.path), atol=1e-9)
+        # (a trajectory passes collinear waypoints without stopping, so they are no rest points)
+        np.testing.assert_allclose(new, without_collinear(dedup(expected.path)), atol=1e-9)

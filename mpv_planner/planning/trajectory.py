@@ -9,9 +9,10 @@ per-joint velocity and acceleration limits allow, from rest to rest
 for a controller's cubic or quintic interpolation
 (:mod:`mpv_planner.planning.trajectory_samples`).
 
-``max_deviation = 0`` keeps every corner sharp: the robot stops at every waypoint and
-each segment gets the fastest synchronised rest-to-rest trapezoid (triangle when short),
-so the motion stays exactly on the checked segments. A blend leaves the segments, so a
+``max_deviation = 0`` keeps every corner sharp: the robot stops at every waypoint where
+the path turns (collinear waypoints are passed straight) and each segment gets the
+fastest synchronised rest-to-rest trapezoid (triangle when short), so the motion stays
+exactly on the checked segments. A blend leaves the segments, so a
 blended trajectory is only as valid as its blends: time a path with
 :func:`mpv_planner.planning.trajectory_planning.plan_trajectory`, which checks every
 blend with the collision checker and tightens (or drops) the ones that fail;
