@@ -210,7 +210,8 @@ def cmd_recover(args: argparse.Namespace) -> int:
     else:
         print(
             f"{data['scenario']}: method {data['method']} ({data['reason']}), {data['nodes']} nodes, "
-            f"cost {data['cost']}, {1e3 * data['time_s']:.1f} ms"
+            f"cost {data['cost']}, {1e3 * data['time_s']:.1f} ms; trajectory {data['trajectory_duration_s']:.2f} s "
+            f"through {data['trajectory_vertices']} vertices"
         )
     return 0 if data["method"] != "failed" else 1
 
@@ -283,6 +284,14 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="benchmarks (checker speed, recovery speed, Tables I-III)")
     b.add_argument("--collision", action="store_true", help="states/s of fk and are_valid per robot")
     b.add_argument("--speed", action="store_true", help="recovery vs re-planning and vs validation")
+    b.add_argument(
+        "--quality",
+        action="store_true",
+        help="cost, vertices, trajectory duration and Hausdorff distance: MPV vs RRTConnect+simplify vs AORRTC",
+    )
+    b.add_argument(
+        "--quality-time-limit", type=float, default=5.0, help="--quality: AORRTC's time limit [s] (default 5)"
+    )
     b.add_argument(
         "--digest",
         default=None,
