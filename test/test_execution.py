@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.ros.execution: the executed motion sampled for recordings."""
+"""Tests of mpv_planner.ros_tools.execution: the executed motion sampled for recordings."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mpv_planner.ros.execution import ExecutedTrajectory, sample_execution
+from mpv_planner.ros_tools.execution import ExecutedTrajectory, sample_execution
 
 
 def test_sample_execution_halts_at_a_stop_and_follows_the_next_trajectory():

@@ -16,8 +16,8 @@ import rclpy  # noqa: E402
 import mpv_msgs_py as mm  # noqa: E402
 from mpv_planner.model.scenario import load_scenario  # noqa: E402
 from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
-from mpv_planner.ros.soak import Soak, SoakSettings, _sphere  # noqa: E402
-from mpv_planner.ros.soak_client import NodeProcess, SentWorld, SoakClient  # noqa: E402
+from mpv_planner.ros_tools.soak import Soak, SoakSettings, _sphere  # noqa: E402
+from mpv_planner.ros_tools.soak_client import NodeProcess, SentWorld, SoakClient  # noqa: E402
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 

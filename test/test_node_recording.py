@@ -1,6 +1,6 @@
 """``record.path``: every published output and every received input goes to the recorder.
 
-The recorder itself (:mod:`mpv_planner.ros.recording`, an MCAP writer) is tested on its
+The recorder itself (:mod:`mpv_planner.ros_tools.recording`, an MCAP writer) is tested on its
 own; here a stand-in with its interface records what the node hands it."""
 
 from __future__ import annotations
@@ -37,9 +37,9 @@ class FakeRecorder:
 
 @pytest.fixture
 def fake_recording(monkeypatch):
-    module = types.ModuleType("mpv_planner.ros.recording")
+    module = types.ModuleType("mpv_planner.ros_tools.recording")
     module.McapRecorder = FakeRecorder
-    monkeypatch.setitem(sys.modules, "mpv_planner.ros.recording", module)
+    monkeypatch.setitem(sys.modules, "mpv_planner.ros_tools.recording", module)
     FakeRecorder.opened.clear()
     return FakeRecorder
 

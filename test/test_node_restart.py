@@ -18,7 +18,7 @@ from mpv_planner.model.changes import LockJoint  # noqa: E402
 from mpv_planner.model.scenario import load_scenario  # noqa: E402
 from mpv_planner.model.world import Obstacle  # noqa: E402
 from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
-from mpv_planner.ros.soak_client import NodeProcess, SentWorld, SoakClient  # noqa: E402
+from mpv_planner.ros_tools.soak_client import NodeProcess, SentWorld, SoakClient  # noqa: E402
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 

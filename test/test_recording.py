@@ -1,4 +1,4 @@
-"""Tests of mpv_planner.ros.recording: MCAP files read back with the mcap reader.
+"""Tests of mpv_planner.ros_tools.recording: MCAP files read back with the mcap reader.
 
 Every message type the demo records (nested types included) goes in and must come out with
 the same topic, type and field values.
@@ -23,7 +23,7 @@ from std_msgs.msg import String  # noqa: E402
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint  # noqa: E402
 from visualization_msgs.msg import Marker, MarkerArray  # noqa: E402
 
-from mpv_planner.ros.recording import McapRecorder, find_msg_file, message_definition  # noqa: E402
+from mpv_planner.ros_tools.recording import McapRecorder, find_msg_file, message_definition  # noqa: E402
 
 
 def plain(m):

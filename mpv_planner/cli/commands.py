@@ -127,7 +127,7 @@ def _table(rows: list[list[str]], header: list[str]) -> str:
 def cmd_demo(args: argparse.Namespace) -> int:
     """Rank, apply the scenario's changes, recover; print a table; write PNGs."""
     if args.ros or args.record:
-        from mpv_planner.ros.demo import run_ros_demo
+        from mpv_planner.ros_tools.demo import run_ros_demo
 
         return run_ros_demo(_scenarios(args.scenario), seed=args.seed, record=args.record)
     from mpv_planner.bench.scenario_run import run_scenario
@@ -223,9 +223,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def cmd_soak(args: argparse.Namespace) -> int:
-    """Load and fault test of the node process over real topics (:mod:`mpv_planner.ros.soak`)."""
+    """Load and fault test of the node process over real topics (:mod:`mpv_planner.ros_tools.soak`)."""
     try:
-        from mpv_planner.ros import soak
+        from mpv_planner.ros_tools import soak
     except ImportError as e:
         print(f"mpv soak: error: rclpy or the ROS 2 message packages are missing ({e})", file=sys.stderr)
         return 2

@@ -21,7 +21,7 @@ planning state and the work behind every callback) and its
 * ``~/trajectory``, ``~/status``, ``~/markers``: latched outputs.
 * ``record.path`` (parameter): when set, every published output and every received
   ``~/obstacles`` and ``~/joint_faults`` message is written to that MCAP file
-  (:class:`mpv_planner.ros.recording.McapRecorder`, imported only then).
+  (:class:`mpv_planner.ros_tools.recording.McapRecorder`, imported only then).
 
 Threading (spin the node with a multi-threaded executor of at least 3 threads; use
 :class:`~mpv_planner.ros.executor.HandOffExecutor`, as :func:`main` does):
@@ -176,7 +176,7 @@ class MPVPlannerNode(Node):
         if not path:
             return
         try:  # imported only when asked for: the recorder needs the MCAP writer
-            from mpv_planner.ros.recording import McapRecorder
+            from mpv_planner.ros_tools.recording import McapRecorder
 
             self._recorder = McapRecorder(path)
         except Exception as e:  # ImportError, OSError, a bad path: the node runs on, unrecorded

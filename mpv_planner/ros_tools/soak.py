@@ -43,7 +43,7 @@ from mpv_planner.model.changes import ClearJoint, LockJoint, MoveObstacle
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.model.world import Obstacle
 from mpv_planner.ros.executor import HandOffExecutor
-from mpv_planner.ros.soak_client import NodeProcess, SentWorld, SoakClient
+from mpv_planner.ros_tools.soak_client import NodeProcess, SentWorld, SoakClient
 
 
 @dataclass(frozen=True)
