@@ -149,21 +149,59 @@ def read_joint_state(msg: JointState, joint_names: Sequence[str]) -> np.ndarray:
     return out
 
 
+def read_joint_state_velocities(msg: JointState, joint_names: Sequence[str]) -> np.ndarray | None:
+    """The velocities of ``joint_names`` from a ``sensor_msgs/JointState``, or None when it carries none.
+
+    Args:
+        msg: the received joint state (its positions read by :func:`read_joint_state`).
+        joint_names: joints whose velocities are wanted, in the order wanted.
+
+    Returns:
+        Float array (len(joint_names),) [rad/s or m/s], or None for an empty ``velocity``.
+
+    Raises:
+        MessageError: ``velocity`` is neither empty nor as long as ``name``, a wanted
+            joint is missing, or a wanted velocity is NaN or infinite.
+    """
+    velocities = list(msg.velocity)
+    if not velocities:
+        return None
+    names = list(msg.name)
+    if len(velocities) != len(names):
+        raise MessageError(
+            f"JointState has {len(names)} names but {len(velocities)} velocities; they must match or be empty"
+        )
+    index = {n: i for i, n in enumerate(names)}
+    wanted = _names(joint_names)
+    missing = [n for n in wanted if n not in index]
+    if missing:
+        raise MessageError(f"JointState lacks joint(s) {missing}; it has: {', '.join(names) or '(none)'}")
+    out = np.array([float(velocities[index[n]]) for n in wanted], dtype=float)
+    for n, v in zip(wanted, out):
+        if not math.isfinite(v):
+            raise MessageError(f"JointState velocity of joint {n!r} must be finite, got {v!r}")
+    return out
+
+
 def create_joint_state(
-    joint_names: Sequence[str], positions: Sequence[float] | np.ndarray, stamp: Time | None = None
+    joint_names: Sequence[str],
+    positions: Sequence[float] | np.ndarray,
+    stamp: Time | None = None,
+    velocities: Sequence[float] | np.ndarray | None = None,
 ) -> JointState:
-    """A ``sensor_msgs/JointState`` with names and positions (no velocities, efforts).
+    """A ``sensor_msgs/JointState`` with names, positions and optionally velocities (no efforts).
 
     Args:
         joint_names: joint names.
         positions: positions (len(joint_names),) [rad or m], finite.
         stamp: header stamp; None gives a zero stamp.
+        velocities: velocities (len(joint_names),) [rad/s or m/s], finite; None: none.
 
     Returns:
         The message.
 
     Raises:
-        MessageError: on a length mismatch, duplicate names or non-finite positions.
+        MessageError: on a length mismatch, duplicate names or non-finite values.
     """
     names = _names(joint_names)
     q = _finite_matrix(positions, "JointState positions", (len(names),))
@@ -171,6 +209,9 @@ def create_joint_state(
     msg.header.stamp = stamp_or_zero(stamp)
     msg.name = list(names)
     msg.position = [float(x) for x in q]
+    if velocities is not None:
+        v = _finite_matrix(velocities, "JointState velocities", (len(names),))
+        msg.velocity = [float(x) for x in v]
     return msg
 
 

@@ -299,15 +299,19 @@ def status_entry(name: str, level: str, message: str, **values: object) -> Statu
     return StatusEntry(str(name), level.upper(), str(message), {k: _stringify(v) for k, v in values.items()})
 
 
-def create_status(entries: Sequence[StatusEntry], stamp: Time | None = None) -> DiagnosticArray:
+def create_status(
+    entries: Sequence[StatusEntry], stamp: Time | None = None, prefix: str = "", hardware_id: str = ""
+) -> DiagnosticArray:
     """A ``diagnostic_msgs/DiagnosticArray`` of status entries, in order.
 
     Args:
         entries: the entries.
         stamp: header stamp; None gives a zero stamp.
+        prefix: put before each entry's name (``"<node>: "`` for ``/diagnostics``).
+        hardware_id: ``hardware_id`` of every status.
 
     Returns:
-        One ``DiagnosticStatus`` per entry (``hardware_id`` empty).
+        One ``DiagnosticStatus`` per entry.
 
     Raises:
         MessageError: for an unknown level or a value that is not a string.
@@ -316,7 +320,8 @@ def create_status(entries: Sequence[StatusEntry], stamp: Time | None = None) -> 
     for e in entries:
         st = DiagnosticStatus()
         st.level = level_bytes(e.level)
-        st.name = str(e.name)
+        st.name = f"{prefix}{e.name}"
+        st.hardware_id = str(hardware_id)
         st.message = str(e.message)
         kvs = []
         for k, v in e.values.items():
@@ -331,6 +336,20 @@ def create_status(entries: Sequence[StatusEntry], stamp: Time | None = None) -> 
     msg.header.stamp = stamp_or_zero(stamp)
     msg.status = statuses
     return msg
+
+
+def create_diagnostics(
+    entries: Sequence[StatusEntry], node_name: str, hardware_id: str, stamp: Time | None = None
+) -> DiagnosticArray:
+    """The ``/diagnostics`` form of status entries: named ``"<node_name>: <entry>"``, with ``hardware_id``.
+
+    That is how ``diagnostic_updater`` names a node's statuses, so a
+    ``diagnostic_aggregator`` analyzer can match them by prefix or by ``hardware_id``.
+
+    Raises:
+        MessageError: as :func:`create_status`.
+    """
+    return create_status(entries, stamp=stamp, prefix=f"{node_name}: ", hardware_id=hardware_id)
 
 
 def read_status(msg: DiagnosticArray) -> list[StatusEntry]:
@@ -359,5 +378,6 @@ __all__ = [
     "StatusEntry",
     "status_entry",
     "create_status",
+    "create_diagnostics",
     "read_status",
 ]

@@ -12,16 +12,22 @@ QoS choices:
   (RViz, a controller bridge, ``ros2 topic echo``) still gets the latest value. A
   subscriber must ask for transient-local durability to receive the stored sample;
   a volatile subscriber is compatible but only gets later samples.
-* ``INPUT_QOS`` (reliable, transient-local, keep last 1000) for ``~/obstacles`` and
-  ``~/joint_faults``: every change message counts (a DELETE lost would leave a ghost
-  obstacle), so delivery is reliable and a burst of up to 1000 messages is queued
-  before the node's callback takes them (it only converts and queues them, so the
-  queue empties within milliseconds). Transient-local, so that a node that starts (or
-  restarts after a crash) receives the messages its publishers keep: publishers must
-  be transient-local too ("latched"; a volatile publisher does NOT match a
-  transient-local subscription and its messages never arrive), with a history deep
-  enough to rebuild the world (or a last message that states the whole world:
-  DELETEALL followed by every obstacle).
+* ``~/obstacles`` and ``~/joint_faults`` are each subscribed twice, so that both kinds
+  of publisher are heard: with ``INPUT_QOS`` (reliable, transient-local, keep last
+  1000), which matches transient-local ("latched") publishers and receives the history
+  they keep when the node starts or restarts after a crash, and with
+  ``INPUT_VOLATILE_QOS`` (reliable, volatile, keep last 1000), which matches every
+  reliable publisher, rclpy's default volatile one included (a volatile publisher does
+  not match a transient-local subscription). A latched publisher matches both: the
+  node applies each of its messages once (it drops the second copy, recognised by the
+  sample's source timestamp and publication sequence number). Every change message
+  counts (a DELETE lost would leave a ghost obstacle), so delivery is reliable and a
+  burst of up to 1000 messages is queued before the node's callback takes them (it
+  only converts and queues them). A best-effort publisher matches neither: the node
+  reports it as a WARN on ``~/status`` (entry ``qos``). A publisher that wants a
+  restarted node to get the world back is latched, with a history deep enough to
+  rebuild the world (or a last message that states the whole world: DELETEALL
+  followed by every obstacle).
 * ``JOINT_STATES_QOS`` (best effort, volatile, keep last 10) for ``/joint_states``:
   only the latest state matters and a lost sample is replaced by the next one. A
   best-effort subscription matches both reliable publishers
@@ -47,6 +53,8 @@ TRAJECTORY_TOPIC = "~/trajectory"
 """Publication, ``trajectory_msgs/JointTrajectory``: the latest planned trajectory."""
 STATUS_TOPIC = "~/status"
 """Publication, ``diagnostic_msgs/DiagnosticArray``: roadmap, ranking and recovery status."""
+DIAGNOSTICS_TOPIC = "/diagnostics"
+"""Publication, ``diagnostic_msgs/DiagnosticArray``: the status entries as diagnostic aggregators read them."""
 MARKERS_TOPIC = "~/markers"
 """Publication, ``visualization_msgs/MarkerArray``: end-effector traces of ranked paths."""
 RANK_SERVICE = "~/rank"
@@ -71,9 +79,25 @@ INPUT_QOS = QoSProfile(
     reliability=ReliabilityPolicy.RELIABLE,
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
-"""Change inputs (obstacles, joint faults): reliable, transient-local, keep last 1000.
+"""Change inputs (obstacles, joint faults), latched subscription: reliable, transient-local, keep last 1000.
 
-Use it for the publishers too (they must be transient-local to match)."""
+A latched publisher uses it too (its history then reaches a node that starts later)."""
+
+INPUT_VOLATILE_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=INPUT_DEPTH,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
+"""Change inputs, second subscription: reliable, volatile, keep last 1000 (hears rclpy's default publishers)."""
+
+DIAGNOSTICS_QOS = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=10,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
+"""``/diagnostics``: reliable, volatile, keep last 10 (what ``diagnostic_updater`` publishes with)."""
 
 JOINT_STATES_QOS = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,
@@ -95,6 +119,9 @@ __all__ = [
     "QUERY_SERVICE",
     "LATCHED_QOS",
     "INPUT_QOS",
+    "INPUT_VOLATILE_QOS",
     "INPUT_DEPTH",
+    "DIAGNOSTICS_TOPIC",
+    "DIAGNOSTICS_QOS",
     "JOINT_STATES_QOS",
 ]

@@ -17,8 +17,8 @@ pytest.importorskip("rclpy")
 from rclpy.executors import Executor  # noqa: E402
 
 from mpv_planner.model.scenario import load_scenario  # noqa: E402
-from mpv_planner.ros_tools import demo as ros_demo  # noqa: E402
 from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
+from mpv_planner.ros_tools import demo as ros_demo  # noqa: E402
 from mpv_planner.ros_tools.recording import McapRecorder  # noqa: E402
 
 pytestmark = pytest.mark.ros

@@ -14,16 +14,16 @@ import time
 from typing import IO, Any
 
 COMPILE_S: dict[str, float] = {
-    "check_batch": 40.0,
-    "check_serial": 35.0,
-    "check_one": 30.0,
-    "broad_phase": 15.0,
-    "cells_apart": 3.0,
+    "check_batch": 34.0,
+    "broad_phase": 30.0,
+    "check_one": 29.0,
+    "check_serial": 26.0,
     "fk_rp": 2.0,
-    "primitive_poses": 1.0,
 }
-"""Compile time of the larger kernels on two cores [s] (rough: the progress line's estimate)."""
-DEFAULT_COMPILE_S = 1.5
+"""Compile time of the larger kernels on two idle cores [s]: numba's ``compiler_lock`` timers of one
+cold warm-up on a loaded 2-core machine, scaled to the 125 s measured on an idle one (rough: the
+progress line's estimate)."""
+DEFAULT_COMPILE_S = 0.5
 """Compile time of a kernel not in :data:`COMPILE_S` [s]."""
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import replace
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -18,7 +18,23 @@ from mpv_planner.errors import MpvError
 from mpv_planner.planning.recovery import RecoveryResult
 
 if TYPE_CHECKING:
-    from mpv_planner.ros.session import PlannerSession
+    from mpv_planner.planning.planner import MPVPlanner
+    from mpv_planner.ros.published import Active
+
+
+class CensusSession(Protocol):
+    """What the census reads and sets of the node's state (a :class:`~mpv_planner.ros.session.PlannerSession`)."""
+
+    planner: MPVPlanner
+    active: Active | None
+    """The last published trajectory."""
+    last_census: RecoveryResult | None
+    """Where the census goes (read by the status)."""
+
+    def census_key(self) -> tuple: ...  # noqa: D102
+    def start(self) -> tuple[np.ndarray, str]: ...  # noqa: D102
+    def goal(self) -> np.ndarray | None: ...  # noqa: D102
+    def publish_status(self) -> None: ...  # noqa: D102
 
 
 class GiveWay(MpvError):
@@ -99,7 +115,7 @@ class YieldingChecker(CollisionChecker):
         return bool(np.all(self.motions_valid(path[:-1], path[1:])))
 
 
-def run_census(s: PlannerSession, census_of: tuple, stop: Callable[[], bool]) -> bool:
+def run_census(s: CensusSession, census_of: tuple, stop: Callable[[], bool]) -> bool:
     """Count the valid ranked paths for the status of the publication ``census_of`` (caller holds ``s.lock``).
 
     The recovery is re-run (the roadmap marks make that quick) with the census, through
@@ -128,7 +144,7 @@ def run_census(s: PlannerSession, census_of: tuple, stop: Callable[[], bool]) ->
     return True
 
 
-def with_census(s: PlannerSession, result: RecoveryResult, stop: Callable[[], bool]) -> RecoveryResult:
+def with_census(s: CensusSession, result: RecoveryResult, stop: Callable[[], bool]) -> RecoveryResult:
     """``result`` with the count of valid ranked paths (``valid_paths``, ``feasible``, ``mpv_bound``).
 
     For ``~/query``: counted after the trajectory is published, giving way to queued

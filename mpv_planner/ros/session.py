@@ -5,16 +5,16 @@ scenario, parameters, the :class:`~mpv_planner.planning.planner.MPVPlanner`, the
 published trajectory, what the last recovery said) and does the work behind every
 callback, under one re-entrant lock (:attr:`PlannerSession.lock`). It publishes through
 an :class:`Outputs` bundle of callables, so it holds no rclpy publisher, subscription
-or timer; the node (:mod:`mpv_planner.ros.node`) wires those.
+or timer; the node (:mod:`mpv_planner.ros.node`) wires those. The parts around it see
+it through narrow views: the status through a frozen
+:class:`~mpv_planner.ros.status.StatusSnapshot`, the change worker and the census
+through the protocols :class:`~mpv_planner.ros.worker.WorkerSession` and
+:class:`~mpv_planner.ros.census.CensusSession`.
 
 Safety: a trajectory is published only when ``planner.checker.path_valid`` holds for its
 path in the current C-space (``recover()`` checks every motion, and the midpoints of a
 ranked or repaired path, before it returns a path). When recovery fails the last
 trajectory is left as it is and ``~/status`` reports an ERROR.
-
-The module is a little over 500 lines: it is the one object that holds the node's
-planning state under its lock; the work that runs on other threads is in
-:mod:`.worker`, :mod:`.services` and :mod:`.census`.
 """
 
 from __future__ import annotations
@@ -23,15 +23,10 @@ import contextlib
 import threading
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
-from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray
-from trajectory_msgs.msg import JointTrajectory
-from visualization_msgs.msg import MarkerArray
 
 import mpv_msgs_py as mm
 from mpv_planner.errors import MpvError
@@ -39,7 +34,8 @@ from mpv_planner.model.changes import Change, LockJoint, apply_changes
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult
-from mpv_planner.ros import display
+from mpv_planner.ros import display, status
+from mpv_planner.ros.joint_state import JointStateTracker
 from mpv_planner.ros.params import (
     STRUCTURAL,
     NodeConfig,
@@ -50,53 +46,8 @@ from mpv_planner.ros.params import (
     effective_settings,
     load_configuration,
 )
+from mpv_planner.ros.published import Active, Outputs
 from mpv_planner.ros.worker import Edit, describe_changes, timed_reduced_path
-
-
-class Logger(Protocol):
-    """What the session logs through (an rclpy logger fits)."""
-
-    def info(self, message: str, **kwargs: Any) -> Any: ...  # noqa: D102
-    def warn(self, message: str, **kwargs: Any) -> Any: ...  # noqa: D102
-    def error(self, message: str, **kwargs: Any) -> Any: ...  # noqa: D102
-
-
-@dataclass(frozen=True)
-class Outputs:
-    """Where the session sends what it produces (the node binds these to its publishers)."""
-
-    trajectory: Callable[[JointTrajectory], None]
-    """Publishes ``~/trajectory``."""
-    status: Callable[[DiagnosticArray], None]
-    """Publishes ``~/status``."""
-    markers: Callable[[MarkerArray], None]
-    """Publishes ``~/markers``."""
-    stamp: Callable[[], Time]
-    """The node clock's current time as a message stamp."""
-    logger: Logger
-    """Log sink."""
-
-
-@dataclass(eq=False)  # compared by identity (a state key); field equality would compare numpy arrays
-class Active:
-    """The last published trajectory."""
-
-    path: np.ndarray
-    """Full-configuration path it follows."""
-    joint_names: tuple[str, ...]
-    """Joints of the trajectory message (the movable ones)."""
-    points: int
-    """Points of the trajectory message."""
-    duration: float
-    """Duration of the trajectory [s]."""
-    method: str
-    """How the path was found (``ranked``, ``repaired``, ``fallback``)."""
-    path_rank: int
-    """Rank of the path in the ranking, -1 when not a ranked path."""
-    stamp_ns: int = 0
-    """``header.stamp`` of the trajectory message [ns]: which status entry describes which message."""
-    applied: dict[str, int] | None = None
-    """Input messages accepted per topic when it was planned: the world it is valid in."""
 
 
 class PlannerSession:
@@ -115,7 +66,6 @@ class PlannerSession:
         """Serialises everything that touches the planner."""
         self._wanted = 0
         self._wanted_lock = threading.Lock()
-        self._js_lock = threading.Lock()
         self.out = outputs
         self.log = outputs.logger
         self.values = dict(values)
@@ -131,8 +81,10 @@ class PlannerSession:
         """Increases when the robot or scenario is reconfigured (queued input of an older one is dropped)."""
         self.state = 0
         """Increases on every accepted change and every publication (keys of memoised display work)."""
-        self.joint_state: np.ndarray | None = None
-        self.joint_state_entry = mm.status_entry("joint_states", "OK", "no joint state received yet", joints=[])
+        self.joint_states = JointStateTracker()
+        """The robot's latest joint state."""
+        self.qos_problems: dict[str, str] = {}
+        """Input publishers that cannot be heard, per topic: one sentence naming the policy."""
         self.journal: list | None = None
         self.ranking = False
         self.serving = False
@@ -184,8 +136,7 @@ class PlannerSession:
     # ------------------------------------------------------------------ start / goal
     def current_joint_state(self) -> np.ndarray | None:
         """The latest accepted joint state (full configuration), or None."""
-        with self._js_lock:
-            return None if self.joint_state is None else self.joint_state.copy()
+        return self.joint_states.position()
 
     def start(self) -> tuple[np.ndarray, str]:
         """The query start and where it came from (``parameter``, ``joint_states``, ``scenario``, ``default``)."""
@@ -208,35 +159,6 @@ class PlannerSession:
         if self.planner.start is not None:
             return self.planner.start
         return self.start()[0]
-
-    # ------------------------------------------------------------------ joint states
-    def joint_state_received(self, q: np.ndarray | None, error: str = "") -> bool:
-        """Record a joint state (``q``) or its rejection (``error``).
-
-        A state outside the current joint limits is kept (it is where the robot is) and
-        reported as a WARN naming the joints; a rejected message as an ERROR.
-
-        Returns:
-            Whether the joint-state status entry changed (then ``~/status`` is owed).
-        """
-        if q is None:
-            entry = mm.status_entry("joint_states", "ERROR", f"rejected: {error}", joints=[], reason=error)
-        else:
-            with self._js_lock:
-                self.joint_state = q
-            out = self.planner.cspace.out_of_bounds_joints(q)
-            if out:
-                entry = mm.status_entry(
-                    "joint_states",
-                    "WARN",
-                    f"joints {', '.join(out)} outside their current limits: no valid plan starts here",
-                    joints=out,
-                )
-            else:
-                entry = mm.status_entry("joint_states", "OK", "ok", joints=[])
-        changed = entry != self.joint_state_entry
-        self.joint_state_entry = entry
-        return changed
 
     # ------------------------------------------------------------------ parameters
     def commit_parameters(self, proposed: Mapping[str, Any]) -> list[Edit]:
@@ -297,8 +219,7 @@ class PlannerSession:
         self.recovery_error = ""
         self.rank_result, self.initial_path = None, None
         self.paths.forget()
-        with self._js_lock:
-            self.joint_state = None
+        self.joint_states.forget()
         self.try_load_cache()
         self.publish_markers()
         self.log.info(
@@ -530,12 +451,50 @@ class PlannerSession:
         )
 
     # ------------------------------------------------------------------ outputs
+    def snapshot(self) -> status.StatusSnapshot:
+        """What ``~/status`` reports now (caller holds :attr:`lock`)."""
+        p, cfg = self.planner, self.cfg
+        cs = p.cspace
+        return status.StatusSnapshot(
+            rank_result=self.rank_result,
+            ranked=p.is_ranked,
+            ranking=self.ranking,
+            cache_note=self.cache_note,
+            scenario_name=cfg.scenario_name,
+            robot_name=cfg.robot.name,
+            world_frame=cfg.world_frame,
+            obstacles=tuple(p.world.names),
+            locked=dict(cs.locked),
+            limited={j: (float(v[0]), float(v[1])) for j, v in cs.limited.items()},
+            free_joints=tuple(cs.free_joints),
+            query_time_limit=p.time_limit,
+            applied=dict(self.applied),
+            last_apply_s=self.last_apply_s,
+            last_apply_parts=dict(self.last_apply_parts),
+            last_batch=self.last_batch,
+            joint_state_entry=self.joint_states.entry,
+            has_joint_state=self.joint_states.latest() is not None,
+            last_result=self.last_result,
+            last_census=self.last_census,
+            last_trigger=self.last_trigger,
+            recovery_error=self.recovery_error,
+            recoveries=self.recoveries,
+            active=self.active,
+            active_valid=self.active_valid(),
+            dropped=self.dropped,
+            input_entry=self.input_entry,
+            qos_problems=tuple(self.qos_problems[t] for t in sorted(self.qos_problems)),
+        )
+
     def publish_status(self) -> None:
-        """Publish ``~/status`` (:func:`mpv_planner.ros.display.status_entries`)."""
+        """Publish ``~/status`` (:func:`mpv_planner.ros.status.status_entries`) and pass it to ``/diagnostics``."""
         try:
-            self.out.status(mm.create_status(display.status_entries(self), stamp=self.out.stamp()))
+            entries = status.status_entries(self.snapshot())
+            self.out.status(mm.create_status(entries, stamp=self.out.stamp()))
         except MpvError as e:
             self.log.error(f"cannot publish status: {e}")
+            return
+        self.out.diagnostics(entries)
 
     def publish_markers(self, stop: Callable[[], bool] | None = None) -> bool:
         """Publish ``~/markers`` (:meth:`mpv_planner.ros.display.PathMarkers.message`).

@@ -19,9 +19,9 @@ import collections
 import threading
 import time
 import traceback
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -30,10 +30,10 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.planning.recovery import RecoveryResult
 from mpv_planner.planning.trajectory import TimingLimits, Trajectory, time_parameterize, unwrap_path
-from mpv_planner.ros.census import run_census
+from mpv_planner.ros.census import CensusSession, run_census
 
 if TYPE_CHECKING:
-    from mpv_planner.ros.session import PlannerSession
+    from mpv_planner.ros.published import Logger
 
 QUIET_S = 0.05
 """Input-free time after a change before its display work (census, markers) is done [s]."""
@@ -138,15 +138,38 @@ def display_wait(since: float, now: float, quiet: float = QUIET_S, max_delay: fl
     return max(0.0, min(quiet, since + max_delay - now))
 
 
+class WorkerSession(CensusSession, Protocol):
+    """What the change worker reads and calls of the node's state (a ``PlannerSession``), the census's included."""
+
+    lock: Any
+    """Serialises everything that touches the planner (re-entrant)."""
+    log: Logger
+    generation: int
+    """Configuration generation (input read in an older one is dropped)."""
+    serving: bool
+    """Whether changes re-plan at once."""
+    dropped: int
+    """Input messages dropped because the queue was full."""
+    markers_owed: bool
+    """Whether ``~/markers`` must be redrawn (set by a service call)."""
+
+    def lock_wanted(self) -> bool: ...  # noqa: D102
+    def apply_batch(self, batch: Sequence[Edit]) -> tuple[bool, bool, list[str]]: ...  # noqa: D102
+    def recover_and_publish(  # noqa: D102
+        self, trigger: str, census: bool, received: float | None = None
+    ) -> tuple[RecoveryResult | None, bool]: ...
+    def publish_markers(self, stop: Callable[[], bool] | None = None) -> bool: ...  # noqa: D102
+
+
 class ChangeWorker:
-    """The thread that applies queued input to a :class:`~mpv_planner.ros.session.PlannerSession`.
+    """The thread that applies queued input to the node's state (a :class:`WorkerSession`).
 
     Args:
         session: the state it changes (under ``session.lock``).
         max_queued: bound of the input queue (messages).
     """
 
-    def __init__(self, session: PlannerSession, max_queued: int = MAX_QUEUED) -> None:
+    def __init__(self, session: WorkerSession, max_queued: int = MAX_QUEUED) -> None:
         self.session = session
         self.max_queued = max_queued
         self._cv = threading.Condition()
