@@ -98,6 +98,7 @@ class PlannerWiring:
         markers = node.create_publisher(MarkerArray, mm.MARKERS_TOPIC, latched)
         diagnostics = node.create_publisher(DiagnosticArray, mm.DIAGNOSTICS_TOPIC, mm.DIAGNOSTICS_QOS)
         self._outputs = [traj, status, markers, diagnostics]
+        self._traj_pub, self._status_pub, self._markers_pub = traj, status, markers
         self._diagnostics_pub = diagnostics
         outputs = Outputs(
             trajectory=lambda msg: self._publish(traj, msg),
