@@ -2,9 +2,10 @@
 
 * :class:`NodeProcess` runs ``mpv_planner_node`` as a separate process (the
   environment, ``PYTHONPATH`` and ``LD_LIBRARY_PATH`` included, is passed through).
-* :class:`SoakClient` publishes ``~/obstacles`` and ``~/joint_faults`` with the node's
-  input QoS (transient-local, as the node requires), records every ``~/trajectory`` and
-  ``~/status`` message, and calls the services.
+* :class:`SoakClient` publishes ``~/obstacles`` and ``~/joint_faults`` latched
+  (transient-local, :data:`mpv_msgs_py.INPUT_QOS`) or with rclpy's default QoS
+  (volatile, :data:`PUBLISHER_QOS`), records every ``~/trajectory`` and ``~/status``
+  message, and calls the services.
 * :class:`SentWorld` keeps every message sent, so that a trajectory can be checked
   against the world and C-space of exactly the messages the node had applied when it
   planned it (the ``applied`` counts of its ``~/status`` trajectory entry).
@@ -46,6 +47,12 @@ RECORD_QOS = QoSProfile(
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
 """The client's subscriptions to the latched outputs: deep, so that no publication is missed."""
+
+PUBLISHER_QOS = {
+    "latched": mm.INPUT_QOS,
+    "volatile": QoSProfile(depth=mm.INPUT_DEPTH),
+}
+"""Input publisher QoS by kind: latched (transient-local) or rclpy's default (reliable, volatile)."""
 
 
 def node_command() -> list[str]:
@@ -197,11 +204,12 @@ class SoakClient(Node):
         context: rclpy context.
         target: fully qualified node name (``/mpv_soak``).
         model: where every sent message is recorded.
+        qos: kind of the input publishers, a key of :data:`PUBLISHER_QOS`.
     """
 
-    def __init__(self, context: Any, target: str, model: SentWorld) -> None:
+    def __init__(self, context: Any, target: str, model: SentWorld, qos: str = "latched") -> None:
         super().__init__("mpv_soak_client", context=context)
-        self.target, self.model = target, model
+        self.target, self.model, self.qos = target, model, PUBLISHER_QOS[qos]
         self.cv = threading.Condition()
         self.trajectories: list[tuple[float, JointTrajectory]] = []
         self.statuses: list[tuple[float, dict[str, mm.StatusEntry]]] = []
@@ -212,12 +220,12 @@ class SoakClient(Node):
         self._query = self.create_client(Trigger, f"{target}/query")
 
     def new_publishers(self) -> None:
-        """Fresh (transient-local) input publishers: the history of earlier ones is gone with them."""
+        """Fresh input publishers: the history of earlier (latched) ones is gone with them."""
         for pub in (getattr(self, "obstacles_pub", None), getattr(self, "faults_pub", None)):
             if pub is not None:
                 self.destroy_publisher(pub)
-        self.obstacles_pub = self.create_publisher(MarkerArray, f"{self.target}/obstacles", mm.INPUT_QOS)
-        self.faults_pub = self.create_publisher(DiagnosticArray, f"{self.target}/joint_faults", mm.INPUT_QOS)
+        self.obstacles_pub = self.create_publisher(MarkerArray, f"{self.target}/obstacles", self.qos)
+        self.faults_pub = self.create_publisher(DiagnosticArray, f"{self.target}/joint_faults", self.qos)
 
     def _on_trajectory(self, msg: JointTrajectory) -> None:
         with self.cv:
