@@ -97,6 +97,7 @@ def subscribe_input(
     group: CallbackGroup,
     on_incompatible: Callable[[str, str], None],
     raw: bool = False,
+    seen: SampleFilter | None = None,
 ) -> tuple[list[Any], SampleFilter]:
     """Subscribe ``topic`` transient-local and volatile; ``callback`` gets each sample once.
 
@@ -109,11 +110,15 @@ def subscribe_input(
         on_incompatible: called with the expanded topic name and a sentence when a
             publisher cannot be heard.
         raw: pass the serialized bytes.
+        seen: the filter of an earlier pair of this topic's subscriptions (a node
+            re-activated: the latched history it gets again was applied already); None:
+            a new one.
 
     Returns:
         The two subscriptions (transient-local first) and their filter.
     """
-    seen = SampleFilter()
+    if seen is None:
+        seen = SampleFilter()
 
     def first_copies(msg: Any, info: Any) -> None:
         if seen.first(info):

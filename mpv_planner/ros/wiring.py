@@ -37,7 +37,7 @@ from mpv_planner.errors import MpvError
 from mpv_planner.kernels.warmth import explained_warm_up
 from mpv_planner.model.jsonable import dumps
 from mpv_planner.ros import services
-from mpv_planner.ros.inputs import subscribe_input
+from mpv_planner.ros.inputs import SampleFilter, subscribe_input
 from mpv_planner.ros.params import check_parameter
 from mpv_planner.ros.session import Outputs, PlannerSession
 from mpv_planner.ros.worker import ChangeWorker, Edit
@@ -71,6 +71,7 @@ class PlannerWiring:
         self._timer: Any = None
         self._diagnostics: list[mm.StatusEntry] = []
         self._serve_from_cache = False
+        self._seen = {"obstacles": SampleFilter(), "joint_faults": SampleFilter()}
         self._service_group = ReentrantCallbackGroup()
         self._input_group = MutuallyExclusiveCallbackGroup()
         self._state_group = MutuallyExclusiveCallbackGroup()
@@ -122,6 +123,7 @@ class PlannerWiring:
         """Drop the planning state and the output publishers; close the recording."""
         self.deactivate_io()
         self.session = None
+        self._seen = {name: SampleFilter() for name in self._seen}  # a new world: the history applies anew
         self._destroy_outputs()
         if self._recorder is not None:
             with self._record_lock:
@@ -148,6 +150,7 @@ class PlannerWiring:
             # raw: the serialized bytes are read by mpv_msgs_py.read_marker_array_cdr, ten
             # times faster than rclpy's deserialization on large arrays (10,000 markers: 2.4 s)
             raw=True,
+            seen=self._seen["obstacles"],
         )
         faults, _ = subscribe_input(
             node,
@@ -156,6 +159,7 @@ class PlannerWiring:
             self._on_joint_faults,
             self._input_group,
             self._on_incompatible,
+            seen=self._seen["joint_faults"],
         )
         self._obstacles_topic = obstacles[0].topic_name
         self._faults_topic = faults[0].topic_name

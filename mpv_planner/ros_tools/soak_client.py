@@ -72,10 +72,19 @@ class NodeProcess:
         params: node parameters.
         log: file the node's output goes to.
         env: extra environment (the caller's environment is passed through).
+        args: arguments before ``--ros-args`` (``--managed``).
     """
 
-    def __init__(self, name: str, params: dict[str, Any], log: Path, env: dict[str, str] | None = None) -> None:
+    def __init__(
+        self,
+        name: str,
+        params: dict[str, Any],
+        log: Path,
+        env: dict[str, str] | None = None,
+        args: Sequence[str] = (),
+    ) -> None:
         self.name, self.params, self.log_path = name, params, log
+        self.args = list(args)
         self.env = {**os.environ, **(env or {})}
         repo = str(Path(__file__).resolve().parents[2])
         self.env["PYTHONPATH"] = os.pathsep.join(filter(None, [repo, self.env.get("PYTHONPATH")]))
@@ -86,7 +95,7 @@ class NodeProcess:
 
     def start(self) -> None:
         """Start the process (bounded: the caller waits for it with timeouts)."""
-        args = [*node_command(), "--ros-args", "-r", f"__node:={self.name}"]
+        args = [*node_command(), *self.args, "--ros-args", "-r", f"__node:={self.name}"]
         for k, v in self.params.items():
             args += ["-p", f"{k}:={v}"]
         self._log = open(self.log_path, "a")
