@@ -12,6 +12,7 @@ $(STAMP): setup.py setup.cfg package.xml pyproject.toml
 	@touch $(STAMP)
 
 demo: $(STAMP)
+	$(VENV)/bin/mpv warm-up
 	$(VENV)/bin/mpv demo all
 
 test: $(STAMP)

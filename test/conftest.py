@@ -15,6 +15,8 @@ warnings.filterwarnings("ignore", category=DeprecationWarning, module="lark")
 
 
 def pytest_sessionstart(session) -> None:
-    from mpv_planner import kernels
+    import sys
 
-    kernels.warm_up()
+    from mpv_planner.kernels.warmth import explained_warm_up
+
+    explained_warm_up(out=sys.__stderr__, prefix="pytest")  # says so when it compiles (a cold cache)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 
 import pytest
 
@@ -139,3 +140,33 @@ def test_node_loads_a_mesh_urdf_with_its_srdf_from_robot_description_parameters(
     assert cfg.robot.has_meshes
     assert len(cfg.cspace.joint_names) == 7
     assert cfg.robot.srdf is not None
+
+
+def test_status_also_goes_to_diagnostics_named_after_the_node_with_the_robot_as_hardware_id(ros):
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    with ros.session(robot="planar_3dof") as (node, client):
+        got: list[tuple[float, DiagnosticArray]] = []
+        fq = node.get_fully_qualified_name()
+
+        def on_diagnostics(msg: DiagnosticArray) -> None:
+            with client.cv:
+                got.append((time.monotonic(), msg))
+                client.cv.notify_all()
+
+        # every node of this process publishes /diagnostics: this one's name is "mpv_planner";
+        # the namespace of the test's node tells its status apart by the world entry
+        sub = client.create_subscription(DiagnosticArray, mm.DIAGNOSTICS_TOPIC, on_diagnostics, mm.DIAGNOSTICS_QOS)
+        try:
+            status = client.status()
+            mine = lambda m: any(s.message == status["world"].message for s in m.status)  # noqa: E731
+            assert client.wait(lambda: sum(1 for _, m in got if mine(m)) >= 2, 10.0), "published once a second"
+            times = [t for t, m in got if mine(m)]
+            assert times[1] - times[0] > 0.5, "a periodic republication, not a burst"
+            msg = next(m for _, m in got if mine(m))
+            names = [s.name for s in msg.status]
+            assert names == [f"{node.get_name()}: {name}" for name in status], (names, fq)
+            assert {s.hardware_id for s in msg.status} == {"planar_3dof"}
+            assert [s.message for s in msg.status] == [e.message for e in status.values()]
+        finally:
+            client.destroy_subscription(sub)

@@ -12,9 +12,9 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from mpv_planner import kernels
 from mpv_planner.blas import limit_blas_threads
 from mpv_planner.errors import MpvError
+from mpv_planner.kernels.warmth import explained_warm_up
 from mpv_planner.model.resources import SCENARIO_NAMES
 
 
@@ -232,6 +232,17 @@ def cmd_soak(args: argparse.Namespace) -> int:
     return soak.main(args)
 
 
+def cmd_warm_up(args: argparse.Namespace) -> int:
+    """Compile (or load) the kernels now, saying what is compiled and about how long it takes."""
+    from mpv_planner.kernels import warmth
+
+    cold = warmth.cold_kernels()
+    dt = warmth.explained_warm_up(prefix="mpv warm-up")
+    if not cold:
+        print(f"mpv warm-up: every kernel is cached in {warmth.cache_dir()} (loaded in {dt:.1f} s)")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``mpv``."""
     p = argparse.ArgumentParser(prog="mpv", description="Fault-tolerant motion planning by Minimal Path Violation")
@@ -280,6 +291,9 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--log", default=None, help="file to copy the node's output to")
     k.set_defaults(func=cmd_soak)
 
+    w = sub.add_parser("warm-up", help="compile the numba kernels now (a first start: about 2 min on 2 cores), once")
+    w.set_defaults(func=cmd_warm_up)
+
     b = sub.add_parser("bench", help="benchmarks (checker speed, recovery speed, Tables I-III)")
     b.add_argument("--collision", action="store_true", help="states/s of fk and are_valid per robot")
     b.add_argument("--speed", action="store_true", help="recovery vs re-planning and vs validation")
@@ -315,8 +329,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     limit_blas_threads()
     # before anything is timed: the first call of a kernel loads (or, on a new install,
-    # compiles) its machine code
-    kernels.warm_up()
+    # compiles, which it says) its machine code
+    if args.func is not cmd_warm_up:
+        explained_warm_up(prefix="mpv")
     try:
         return int(args.func(args) or 0)
     except MpvError as e:

@@ -69,6 +69,15 @@ def compile_estimate_s(names: list[str]) -> float:
     return sum(COMPILE_S.get(n, DEFAULT_COMPILE_S) for n in names)
 
 
+def progress_line(cold: list[str], prefix: str = "mpv") -> str:
+    """The line printed before compiling the kernels ``cold``: what, where, about how long."""
+    est = compile_estimate_s(cold)
+    return (
+        f"{prefix}: compiling {len(cold)} numba kernels ({', '.join(cold)}) into {cache_dir()}: "
+        f"about {max(1, round(est / 60))} min ({est:.0f} s on 2 idle cores), once; later starts load them in seconds"
+    )
+
+
 def explained_warm_up(out: IO[str] | None = None, prefix: str = "mpv") -> float:
     """Load every kernel (:func:`mpv_planner.kernels.warm_up`), saying so when it must compile.
 
@@ -84,13 +93,7 @@ def explained_warm_up(out: IO[str] | None = None, prefix: str = "mpv") -> float:
     stream = out if out is not None else sys.stderr
     cold = cold_kernels()
     if cold:
-        est = compile_estimate_s(cold)
-        print(
-            f"{prefix}: compiling {len(cold)} numba kernels ({', '.join(cold)}) into {cache_dir()}: "
-            f"about {est / 60:.0f} min ({est:.0f} s on 2 cores), once; later starts load them in seconds",
-            file=stream,
-            flush=True,
-        )
+        print(progress_line(cold, prefix), file=stream, flush=True)
     t = time.perf_counter()
     kernels.warm_up()
     dt = time.perf_counter() - t
