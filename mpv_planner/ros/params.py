@@ -197,6 +197,15 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         "~/obstacles and ~/joint_faults message; empty: no recording",
         read_only=True,
     ),
+    ParamSpec(
+        "trajectory.replace",
+        Parameter.Type.STRING,
+        "stop",
+        "how a new trajectory replaces a running one: stop (it starts at rest at the latest joint state) or "
+        "splice (when /joint_states carries velocities: it starts where and when the arm will be, at that "
+        "velocity, and blends into the new path)",
+        constraints="stop or splice",
+    ),
 )
 """Every parameter of the node, in declaration order."""
 
@@ -264,6 +273,9 @@ def check_parameter(name: str, value: Any) -> None:
     elif name == "trajectory.velocity_scaling":
         if not isinstance(value, (int, float)) or not (math.isfinite(value) and 0.0 < value <= 1.0):
             raise bad("must be in (0, 1]")
+    elif name == "trajectory.replace":
+        if value not in ("stop", "splice"):
+            raise bad("must be stop or splice")
     elif name == "trajectory.acceleration_limit":
         if not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
             raise bad("must be a positive finite acceleration [rad/s^2]")

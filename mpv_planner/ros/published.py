@@ -37,6 +37,8 @@ class Outputs:
     """Sends the status entries on to ``/diagnostics``."""
     stamp: Callable[[], Time]
     """The node clock's current time as a message stamp."""
+    clock_ns: Callable[[], int]
+    """The node clock's current time [ns]."""
     logger: Logger
     """Log sink."""
 
@@ -61,3 +63,5 @@ class Active:
     """``header.stamp`` of the trajectory message [ns]: which status entry describes which message."""
     applied: dict[str, int] | None = None
     """Input messages accepted per topic when it was planned: the world it is valid in."""
+    timed: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+    """``(times [s], positions, velocities)`` of its samples, from ``stamp_ns`` on (a splice predicts from them)."""

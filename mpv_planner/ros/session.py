@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from builtin_interfaces.msg import Time
 
 import mpv_msgs_py as mm
 from mpv_planner.errors import MpvError
@@ -34,7 +35,7 @@ from mpv_planner.model.changes import Change, LockJoint, apply_changes
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult
-from mpv_planner.ros import display, status
+from mpv_planner.ros import display, splice, status
 from mpv_planner.ros.joint_state import JointStateTracker
 from mpv_planner.ros.params import (
     STRUCTURAL,
@@ -47,7 +48,7 @@ from mpv_planner.ros.params import (
     load_configuration,
 )
 from mpv_planner.ros.published import Active, Outputs
-from mpv_planner.ros.worker import Edit, describe_changes, timed_reduced_path
+from mpv_planner.ros.worker import Edit, describe_changes, timed_reduced_path, timing_limits
 
 
 class PlannerSession:
@@ -113,6 +114,8 @@ class PlannerSession:
         self.markers_owed = False
         """Whether ``~/markers`` must be redrawn (after a query) by the change worker."""
         self._valid_memo: tuple[Any, bool] | None = None
+        self.lead = splice.LeadEstimate()
+        """Lead of a splice: how long from a prediction to the new trajectory's start."""
 
     @contextlib.contextmanager
     def service_lock(self) -> Iterator[None]:
@@ -356,8 +359,10 @@ class PlannerSession:
         if goal is None:
             return self._recovery_failed(None, "no goal: set the goal parameter or a scenario")
         start, src = self.start()
+        t_predicted = time.perf_counter()
+        spliced = self._splice_start(start) if self.values.get("trajectory.replace") == "splice" else None
         try:
-            result = p.recover(start, goal, census=census)
+            result = p.recover(start if spliced is None else spliced[1], goal, census=census)
         except MpvError as e:
             return self._recovery_failed(None, f"{e} (start from {src})")
         self.last_result = result
@@ -367,26 +372,53 @@ class PlannerSession:
         # motion of it in this C-space (and, for ranked and repaired paths, the
         # midpoints too), under the same lock; a failed check is method "failed" above
         v = self.values
+        executed = np.asarray(result.path, dtype=float)
+        stamp = self.out.stamp()
         try:
-            traj = timed_reduced_path(
-                result, self.cfg.robot, p.cspace, v["trajectory.velocity_scaling"], v["trajectory.acceleration_limit"]
-            )
+            traj = None
+            if spliced is not None:
+                try:
+                    limits = timing_limits(
+                        self.cfg.robot,
+                        result.joint_names,
+                        v["trajectory.velocity_scaling"],
+                        v["trajectory.acceleration_limit"],
+                    )
+                    traj, executed = splice.spliced_trajectory(result, p.cspace, p.checker, limits, spliced[0])
+                    stamp = Time(sec=spliced[0].start_ns // 1_000_000_000, nanosec=spliced[0].start_ns % 1_000_000_000)
+                except MpvError as e:  # the arm stops and starts again instead
+                    self.log.warn(f"splice refused: {e}; the trajectory starts at rest")
+                    result = p.recover(start, goal, census=census)
+                    self.last_result = result
+                    if not result.success:
+                        return self._recovery_failed(result, result.reason)
+                    executed = np.asarray(result.path, dtype=float)
+            if traj is None:
+                traj = timed_reduced_path(
+                    result,
+                    self.cfg.robot,
+                    p.cspace,
+                    v["trajectory.velocity_scaling"],
+                    v["trajectory.acceleration_limit"],
+                )
             msg = mm.create_joint_trajectory(
                 result.joint_names,
                 traj.positions,
                 traj.times,
                 traj.velocities,
                 frame_id=self.cfg.world_frame,
-                stamp=self.out.stamp(),
+                stamp=stamp,
             )
         except MpvError as e:
             return self._recovery_failed(result, f"cannot time the path: {e}")
         self.out.trajectory(msg)
+        if spliced is not None:
+            self.lead.measured(time.perf_counter() - t_predicted)
         stamp_ns = int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
         self.recovery_error = ""
         self.state += 1
         self.active = Active(
-            np.asarray(result.path, dtype=float).copy(),
+            executed.copy(),
             tuple(result.joint_names),
             len(traj.times),
             float(traj.duration),
@@ -394,6 +426,7 @@ class PlannerSession:
             int(result.path_rank),
             stamp_ns,
             dict(self.applied),
+            (np.asarray(traj.times), np.asarray(traj.positions), np.asarray(traj.velocities)),
         )
         self._valid_memo = ((id(self.active), self.state), True)  # recover() checked it: no recheck
         since = "" if received is None else f", {1e3 * (time.perf_counter() - received):.1f} ms after the input arrived"
@@ -402,6 +435,22 @@ class PlannerSession:
             f"{len(traj.times)} points, {traj.duration:.2f} s; recovery {1e3 * result.time_s:.1f} ms{since}"
         )
         return result, True
+
+    def _splice_start(self, start: np.ndarray) -> tuple[splice.SpliceStart, np.ndarray] | None:
+        """The predicted splice state and the full start configuration it gives, or None (logged why)."""
+        js = self.joint_states.latest()
+        now_ns = self.out.clock_ns()
+        predicted, why = splice.predict(
+            self.active, js is not None and js.velocity is not None, now_ns, self.lead.lead_s()
+        )
+        if predicted is None:
+            self.log.info(f"no splice: {why}; the trajectory starts at rest")
+            return None
+        cs = self.planner.cspace
+        q = np.asarray(start, dtype=float).copy()
+        for name, value in zip(predicted.joint_names, predicted.position):
+            q[cs.index(name)] = value
+        return predicted, q
 
     def _recovery_failed(self, result: RecoveryResult | None, reason: str) -> tuple[RecoveryResult | None, bool]:
         self.recovery_error = reason

@@ -107,6 +107,7 @@ class PlannerWiring:
             markers=lambda msg: self._publish(markers, msg),
             diagnostics=self._send_diagnostics,
             stamp=lambda: node.get_clock().now().to_msg(),
+            clock_ns=lambda: node.get_clock().now().nanoseconds,
             logger=node.get_logger(),
         )
         try:
