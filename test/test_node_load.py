@@ -86,10 +86,13 @@ def test_bursts_of_500_distinct_adds_at_100_hz_all_end_in_the_world_every_time(n
 
 def test_soak_run_checks_every_trajectory_and_reports_every_phase(tmp_path, monkeypatch):
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    settings = SoakSettings(samples=400, burst=100, repeats=2, markers=2000, flaps=20, timeout_s=60.0)
+    settings = SoakSettings(samples=400, burst=100, repeats=2, markers=2000, flaps=20, qos_messages=5, timeout_s=60.0)
     report = Soak(settings, tmp_path, random.randint(30, 200)).run()
-    assert set(report.phases) == {"moves", "adds#1", "adds#2", "markers", "flapping", "restart"}
+    phases = {"moves", "qos_latched", "qos_volatile", "adds#1", "adds#2", "markers", "flapping", "restart"}
+    assert set(report.phases) == phases
     assert report.trajectories > 0 and report.invalid == [], report.invalid
     assert all(p["caught_up"] for p in report.phases.values()), report.phases
     assert report.phases["adds#1"]["all_in_world"] and report.phases["adds#2"]["all_in_world"]
     assert report.phases["restart"]["from_cache"]
+    for kind in ("qos_latched", "qos_volatile"):
+        assert len(report.phases[kind]["send_to_trajectory"]) == 5 and report.phases[kind]["applied_once"]

@@ -276,7 +276,9 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     r.set_defaults(func=cmd_recover)
 
-    k = sub.add_parser("soak", help="start the node process and drive it with bursts, 10k markers and a restart")
+    k = sub.add_parser(
+        "soak", help="start the node process and drive it with bursts, both publisher QoS kinds, 10k markers, a restart"
+    )
     k.add_argument("--scenario", default="cluttered", help="scenario of the node (default cluttered)")
     k.add_argument("--samples", type=int, default=500, help="roadmap samples of the node (default 500)")
     k.add_argument("--burst", type=int, default=500, help="messages per burst (default 500)")
@@ -284,6 +286,9 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--repeats", type=int, default=3, help="repetitions of the adds burst, for RSS (default 3)")
     k.add_argument("--markers", type=int, default=10_000, help="markers of the large message (0: skip)")
     k.add_argument("--flaps", type=int, default=100, help="lock/clear messages at 50 Hz (0: skip)")
+    k.add_argument(
+        "--qos-messages", type=int, default=20, help="messages per publisher kind, latched and volatile (0: skip)"
+    )
     k.add_argument("--no-restart", action="store_true", help="skip the SIGKILL and restart")
     k.add_argument("--timeout", type=float, default=60.0, help="longest wait per phase [s] (default 60)")
     k.add_argument("--seed", type=int, default=0, help="seed of the obstacle positions")

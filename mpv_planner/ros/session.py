@@ -373,7 +373,7 @@ class PlannerSession:
         # midpoints too), under the same lock; a failed check is method "failed" above
         v = self.values
         executed = np.asarray(result.path, dtype=float)
-        stamp = self.out.stamp()
+        stamp: Time | None = None  # a splice starts at the predicted time; else now, once timed
         try:
             traj = None
             if spliced is not None:
@@ -384,7 +384,9 @@ class PlannerSession:
                         v["trajectory.velocity_scaling"],
                         v["trajectory.acceleration_limit"],
                     )
-                    traj, executed = splice.spliced_trajectory(result, p.cspace, p.checker, limits, spliced[0])
+                    traj, executed, how = splice.spliced_trajectory(result, p.cspace, p.checker, limits, spliced[0])
+                    lead_ms = 1e-6 * (spliced[0].start_ns - self.out.clock_ns())
+                    self.log.info(f"spliced ({how}): the trajectory takes over in {lead_ms:.0f} ms")
                     stamp = Time(sec=spliced[0].start_ns // 1_000_000_000, nanosec=spliced[0].start_ns % 1_000_000_000)
                 except MpvError as e:  # the arm stops and starts again instead
                     self.log.warn(f"splice refused: {e}; the trajectory starts at rest")
@@ -407,7 +409,7 @@ class PlannerSession:
                 traj.times,
                 traj.velocities,
                 frame_id=self.cfg.world_frame,
-                stamp=stamp,
+                stamp=stamp if stamp is not None else self.out.stamp(),
             )
         except MpvError as e:
             return self._recovery_failed(result, f"cannot time the path: {e}")

@@ -11,9 +11,11 @@ moving along the last published trajectory, the node
    from a prediction to its publication (:class:`LeadEstimate`, at least
    :data:`MIN_LEAD_S`);
 2. recovers from that position;
-3. puts a braking segment along the predicted velocity in front of the path
-   (``splice_path`` of the timing module), checks the spliced motions as every path is
-   checked, and times it from that velocity (``time_parameterize(..., start_velocity=v)``);
+3. starts the path at the predicted velocity: as it is when the velocity points along
+   its first segment, else with a braking segment along the velocity in front of it
+   (turning on to the path, or braking to rest and coming back: ``splice_path`` of the
+   timing module), the first of these whose motions pass the checks every path passes;
+   and times it from that velocity (``time_parameterize(..., start_velocity=v)``);
 4. stamps the message (``header.stamp``) with the predicted time, so that the
    controller starts it exactly there.
 
@@ -125,10 +127,20 @@ def predict(active: Any, velocity_known: bool, now_ns: int, lead_s: float) -> tu
     return SpliceStart(tuple(active.joint_names), pos, vel, start_ns), ""
 
 
-def splice_waypoints(path: np.ndarray, velocity: np.ndarray, limits: Any) -> np.ndarray:
-    """``path`` (starting at the predicted position) with the braking segment along ``velocity`` in front."""
+def splice_candidates(path: np.ndarray, velocity: np.ndarray, limits: Any) -> list[tuple[str, np.ndarray]]:
+    """The ways to start ``path`` (at the predicted position) at ``velocity``, in order of preference.
+
+    ``direct``: the path itself (the velocity already points along its first segment,
+    e.g. the recovery kept the running path); ``turn``: a braking segment along the
+    velocity, then on to ``path[1]``; ``brake``: brake to rest along the velocity, come
+    back, follow the path (``splice_path`` of the timing module).
+    """
     assert _splice_path is not None
-    return np.asarray(_splice_path(path, velocity, limits), dtype=float)
+    return [
+        ("direct", np.asarray(path, dtype=float)),
+        ("turn", np.asarray(_splice_path(path, velocity, limits), dtype=float)),
+        ("brake", np.asarray(_splice_path(path, velocity, limits, brake_only=True), dtype=float)),
+    ]
 
 
 def time_from(path: np.ndarray, limits: Any, velocity: np.ndarray) -> Any:
@@ -157,11 +169,12 @@ class LeadEstimate:
 
 def spliced_trajectory(
     result: Any, cspace: Any, checker: Any, limits: Any, start: SpliceStart
-) -> tuple[Any, np.ndarray]:
+) -> tuple[Any, np.ndarray, str]:
     """The recovery path (planned from ``start.position``) spliced and timed from ``start.velocity``.
 
     Returns:
-        ``(trajectory over the result's joints, the executed full-configuration path)``.
+        ``(trajectory over the result's joints, the executed full-configuration path,
+        how it was spliced: direct, turn or brake)``.
 
     Raises:
         MpvError: the moving joints changed, a spliced motion is invalid in the current
@@ -178,11 +191,17 @@ def spliced_trajectory(
     if np.max(np.abs(path[0] - start.position)) > 1e-9:
         raise SpliceError("the recovery did not start at the predicted position")
     path[0] = start.position
-    spliced = splice_waypoints(path, start.velocity, limits)
-    full = cspace.lift(spliced)
-    if not (checker.path_valid(full) and bool(np.all(checker.midpoints_valid(full[:-1], full[1:])))):
-        raise SpliceError("the braking segment along the arm's velocity is not collision-free")
-    return time_from(spliced, limits, start.velocity), full
+    why = []
+    for how, spliced in splice_candidates(path, start.velocity, limits):
+        full = cspace.lift(spliced)
+        if not (checker.path_valid(full) and bool(np.all(checker.midpoints_valid(full[:-1], full[1:])))):
+            why.append(f"{how}: a spliced motion is not collision-free")
+            continue
+        try:
+            return time_from(spliced, limits, start.velocity), full, how
+        except MpvError as e:  # e.g. direct: the velocity does not point along the first segment
+            why.append(f"{how}: {e}")
+    raise SpliceError("; ".join(why))
 
 
 class SpliceError(MpvError):

@@ -4,6 +4,10 @@ It starts ``mpv_planner_node`` as a subprocess, ranks, queries (so that changes
 re-plan), then runs each phase with a bounded number of messages and a timeout:
 
 * ``moves``: one sphere moved ``burst`` times at ``rate_hz``;
+* ``qos_latched``, ``qos_volatile``: ``qos_messages`` moves, one at a time, from latched
+  (transient-local) publishers, then from rclpy's default (volatile) ones: the time from
+  sending to the trajectory planned with it, for each kind, and whether each message
+  was applied once;
 * ``adds``: ``burst`` distinct spheres added at ``rate_hz`` (repeated ``repeats``
   times, each followed by one message deleting them: the RSS after each repetition
   shows whether memory stays flat);
@@ -66,6 +70,8 @@ class SoakSettings:
     """Lock/clear messages of the flapping phase (0: skip)."""
     flap_hz: float = 50.0
     """Rate of the flapping [Hz]."""
+    qos_messages: int = 20
+    """Messages per publisher kind of the QoS phases (0: skip)."""
     restart: bool = True
     """Kill and restart the node at the end."""
     query_period_s: float = 0.1
@@ -234,6 +240,7 @@ class Soak:
             if not ok:
                 raise RuntimeError(f"~/query failed: {data}")
             self._moves()
+            self._qos()
             self._adds()
             self._markers()
             self._flapping()
@@ -259,6 +266,44 @@ class Soak:
 
         self._phase("moves", send, self.s.burst, self.s.rate_hz)
         self._check_new_trajectories()
+
+    def _qos(self) -> None:
+        c, n_msgs = self.client, self.s.qos_messages
+        if n_msgs <= 0:
+            return
+        for kind in ("latched", "volatile"):
+            c.new_publishers(kind)
+            matched = 2 if kind == "latched" else 1  # a latched publisher matches both subscriptions
+            c.wait(lambda: c.obstacles_pub.get_subscription_count() >= matched, self.s.timeout_s)
+            latencies: list[float] = []
+            once = True
+            for i in range(n_msgs):
+                want = len(self.model.obstacles) + 1
+                k0 = len(c.trajectories)
+                a = 2 * math.pi * i / n_msgs
+                ob = Obstacle("soak/qos", "sphere", (0.03,), (1.6 * math.cos(a), 1.6 * math.sin(a), 0.1))
+                sent = c.send_obstacles(mm.create_obstacle_markers([ob], self.frame))
+
+                def planned(k0: int = k0, want: int = want) -> tuple[float, dict] | None:
+                    for t, msg in c.trajectories[k0:]:
+                        applied = c.applied_of(msg)
+                        if applied is not None and applied.get("obstacles", 0) >= want:
+                            return t, applied
+                    return None
+
+                got = c.wait(planned, self.s.timeout_s)
+                if got is None:
+                    break
+                latencies.append(got[0] - sent)
+                once = once and got[1]["obstacles"] == want
+            self.report.phases[f"qos_{kind}"] = {
+                "messages": n_msgs,
+                "send_to_trajectory": latencies,
+                "applied_once": once,
+                "caught_up": len(latencies) == n_msgs,
+                "rss_mib": self.node.rss_mib(),
+            }
+        c.new_publishers("latched")
 
     def _adds(self) -> None:
         for rep in range(self.s.repeats):
@@ -344,6 +389,12 @@ def print_report(report: SoakReport) -> None:
                 f"ranking from cache: {p['from_cache']}, RSS {p['rss_mib']:.0f} MiB"
             )
             continue
+        if name.startswith("qos_"):
+            print(
+                f"{name}: {p['messages']} messages, send -> trajectory {_stats(p['send_to_trajectory'])}; "
+                f"each applied once: {p['applied_once']}"
+            )
+            continue
         extra = f", all {p['messages']} in the world: {p['all_in_world']}" if "all_in_world" in p else ""
         if "markers" in p:
             parts = ", ".join(f"{k[:-2]} {1e3 * v:.0f} ms" for k, v in p["apply_parts_at_catch_up"].items())
@@ -370,6 +421,7 @@ def main(args: argparse.Namespace) -> int:
         repeats=args.repeats,
         markers=args.markers,
         flaps=args.flaps,
+        qos_messages=args.qos_messages,
         restart=not args.no_restart,
         timeout_s=args.timeout,
         seed=args.seed,

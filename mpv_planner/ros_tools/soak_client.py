@@ -228,8 +228,13 @@ class SoakClient(Node):
         self._rank = self.create_client(Trigger, f"{target}/rank")
         self._query = self.create_client(Trigger, f"{target}/query")
 
-    def new_publishers(self) -> None:
-        """Fresh input publishers: the history of earlier (latched) ones is gone with them."""
+    def new_publishers(self, qos: str | None = None) -> None:
+        """Fresh input publishers (of kind ``qos``, a key of :data:`PUBLISHER_QOS`; None: the same kind).
+
+        The history of earlier (latched) ones is gone with them.
+        """
+        if qos is not None:
+            self.qos = PUBLISHER_QOS[qos]
         for pub in (getattr(self, "obstacles_pub", None), getattr(self, "faults_pub", None)):
             if pub is not None:
                 self.destroy_publisher(pub)
