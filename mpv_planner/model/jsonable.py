@@ -19,7 +19,21 @@ def jsonable(value: Any) -> Any:
     """``value`` with numpy types turned into Python ones and NaN / ±inf into None.
 
     Mappings become dicts with string keys, tuples, lists and arrays become lists.
+
+    Notes:
+        O(size of ``value``). The plain types are tested first by exact type: a 10,000
+        obstacle world in a ``~/query`` answer is mostly strings and floats, and the
+        ``Mapping`` ABC test costs several times a type test.
     """
+    kind = type(value)
+    if kind is str or kind is int or kind is bool or value is None:
+        return value
+    if kind is float:
+        return value if math.isfinite(value) else None
+    if kind is dict:
+        return {str(k): jsonable(v) for k, v in value.items()}
+    if kind is list or kind is tuple:
+        return [jsonable(v) for v in value]
     if isinstance(value, np.ndarray):
         return jsonable(value.tolist())
     if isinstance(value, np.generic):

@@ -5,7 +5,9 @@ Each returns ``(success, data)``; the node sends ``data`` as the JSON ``message`
 
 * ``~/query``: Algorithm 2 in the current C-space under the session lock; publishes
   ``~/trajectory`` and makes changes re-plan at once from then on. The count of valid
-  ranked paths in the answer gives way to queued input (then ``valid_paths`` is -1).
+  ranked paths in the answer gives way to queued input and stops after
+  :data:`QUERY_CENSUS_S` (then ``valid_paths`` is -1 and the change worker counts it
+  for ``~/status``).
 * ``~/rank``: roadmap, diverse paths and ranking on a *new* planner built from a
   snapshot of the world and C-space, without holding the session lock: the old ranking
   keeps serving queries and changes until the new one is installed (under the lock,
@@ -16,6 +18,7 @@ Each returns ``(success, data)``; the node sends ``data`` as the JSON ``message`
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -23,6 +26,10 @@ from mpv_planner.errors import MpvError
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.ros.census import with_census
 from mpv_planner.ros.session import PlannerSession
+
+QUERY_CENSUS_S = 0.05
+"""Longest ``~/query`` spends counting valid ranked paths for its answer [s]; past it the answer says
+``valid_paths`` -1 and the change worker counts for ``~/status`` (10,003 obstacles: seconds)."""
 
 
 def failed(session: PlannerSession, source: str, reason: str) -> tuple[bool, dict[str, Any]]:
@@ -48,7 +55,9 @@ def query(session: PlannerSession, stop: Callable[[], bool] = lambda: False) -> 
             return failed(s, "~/query", reason)
         result, published = s.recover_and_publish("~/query", census=False)
         if published and result is not None:
-            result = with_census(s, result, stop)
+            deadline = time.perf_counter() + QUERY_CENSUS_S
+            result = with_census(s, result, lambda: stop() or time.perf_counter() > deadline)
+            s.census_owed = s.last_census is None  # not counted in time: the change worker counts it
         if not published or result is None or s.active is None:
             data: dict[str, Any] = {"success": False, "reason": s.recovery_error}
             if result is not None:

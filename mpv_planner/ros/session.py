@@ -112,6 +112,8 @@ class PlannerSession:
         self.input_entry = mm.status_entry("input", "OK", "no input yet", source="")
         self.paths = display.PathMarkers()
         self.markers_owed = False
+        self.census_owed = False
+        """Whether the change worker owes the census of the last publication (with the markers)."""
         """Whether ``~/markers`` must be redrawn (after a query) by the change worker."""
         self._valid_memo: tuple[Any, bool] | None = None
         self.lead = splice.LeadEstimate()

@@ -152,6 +152,8 @@ class WorkerSession(CensusSession, Protocol):
     """Input messages dropped because the queue was full."""
     markers_owed: bool
     """Whether ``~/markers`` must be redrawn (set by a service call)."""
+    census_owed: bool
+    """Whether the census of the last publication is owed too (a ``~/query`` left it)."""
 
     def lock_wanted(self) -> bool: ...  # noqa: D102
     def apply_batch(self, batch: Sequence[Edit]) -> tuple[bool, bool, list[str]]: ...  # noqa: D102
@@ -257,8 +259,11 @@ class ChangeWorker:
                 batch = list(self._queue)
                 self._queue.clear()
             if self.session.markers_owed:  # asked for by a service call: drawn with the display work
-                self.session.markers_owed = False
-                owed = owed or Display(time.perf_counter(), None)
+                s = self.session
+                s.markers_owed = False
+                census_of = s.census_key() if s.census_owed else None  # a ~/query that ran out of census time
+                s.census_owed = False
+                owed = owed or Display(time.perf_counter(), census_of)
             try:
                 if batch:
                     owed = self.process(batch, owed)
