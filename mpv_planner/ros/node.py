@@ -141,6 +141,11 @@ def main(args: Sequence[str] | None = None) -> int:
     except (MpvError, rclpy.exceptions.ParameterException) as e:
         print(f"mpv_planner_node: error: {e}", file=sys.stderr)
         code = 1
+    except Exception:
+        if rclpy.ok():
+            raise
+        # SIGINT while starting up (before the executor spins): rclpy already shut the
+        # context down, so building the executor fails; that is a shutdown, not an error
     finally:
         if node is not None:
             node.destroy_node()
