@@ -18,6 +18,7 @@
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>lifecycle_msgs</exec_depend>
 
   <!-- Python dependencies of the core (setup.py install_requires), by rosdep key -->
   <exec_depend>python3-numpy</exec_depend>
