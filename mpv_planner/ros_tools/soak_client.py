@@ -26,6 +26,7 @@ from typing import IO, Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
@@ -238,8 +239,16 @@ class SoakClient(Node):
         for pub in (getattr(self, "obstacles_pub", None), getattr(self, "faults_pub", None)):
             if pub is not None:
                 self.destroy_publisher(pub)
-        self.obstacles_pub = self.create_publisher(MarkerArray, f"{self.target}/obstacles", self.qos)
-        self.faults_pub = self.create_publisher(DiagnosticArray, f"{self.target}/joint_faults", self.qos)
+        # a volatile publisher meets the node's transient-local subscription too: rclpy's
+        # default handler would log that incompatibility, which is expected (the node's
+        # volatile subscription hears it)
+        quiet = PublisherEventCallbacks(incompatible_qos=lambda _info: None)
+        self.obstacles_pub = self.create_publisher(
+            MarkerArray, f"{self.target}/obstacles", self.qos, event_callbacks=quiet
+        )
+        self.faults_pub = self.create_publisher(
+            DiagnosticArray, f"{self.target}/joint_faults", self.qos, event_callbacks=quiet
+        )
 
     def _on_trajectory(self, msg: JointTrajectory) -> None:
         with self.cv:
