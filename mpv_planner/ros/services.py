@@ -24,6 +24,7 @@ from typing import Any
 
 from mpv_planner.errors import MpvError
 from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.ros import reconfigure
 from mpv_planner.ros.census import with_census
 from mpv_planner.ros.session import PlannerSession
 
@@ -139,7 +140,7 @@ def _rank(s: PlannerSession) -> tuple[bool, dict[str, Any]]:
         s.rank_result = rr
         s.initial_path = planner.initial_path().copy()
         s.paths.forget()
-        cache = s.cache_path()
+        cache = reconfigure.cache_path(s)
         saved = None
         if cache:
             try:

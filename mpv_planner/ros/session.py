@@ -23,7 +23,6 @@ import contextlib
 import threading
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -38,8 +37,6 @@ from mpv_planner.planning.recovery import RecoveryResult
 from mpv_planner.ros import display, splice, status
 from mpv_planner.ros.joint_state import JointStateTracker
 from mpv_planner.ros.params import (
-    STRUCTURAL,
-    NodeConfig,
     check_endpoints,
     check_parameter,
     choose_start,
@@ -164,110 +161,6 @@ class PlannerSession:
         if self.planner.start is not None:
             return self.planner.start
         return self.start()[0]
-
-    # ------------------------------------------------------------------ parameters
-    def commit_parameters(self, proposed: Mapping[str, Any]) -> list[Edit]:
-        """Validate ``proposed`` against the current state and apply it (caller holds :attr:`lock`).
-
-        Returns:
-            Input the change worker must handle (a re-plan after a new query time limit).
-
-        Raises:
-            MpvError: a bad value or combination; nothing is changed.
-        """
-        for name, value in proposed.items():
-            check_parameter(name, value)
-        values = {**self.values, **proposed}
-        structural = any(n in proposed and proposed[n] != self.values.get(n) for n in STRUCTURAL)
-        cfg = load_configuration(values) if structural else self.cfg
-        settings = effective_settings(cfg.settings, values)
-        planner = MPVPlanner(cfg.robot, cfg.world, cfg.cspace, settings) if structural else self.planner
-        start = configuration_vector(values["start"], cfg.cspace, "start")
-        goal = configuration_vector(values["goal"], cfg.cspace, "goal")
-        check_endpoints(planner, {n: q for n, q in (("start", start), ("goal", goal)) if structural or n in proposed})
-        # --- commit
-        edits: list[Edit] = []
-        old_limit = self.values.get("query.time_limit")
-        self.values = values
-        self.start_param, self.goal_param = start, goal
-        if structural:
-            self.install_config(cfg, planner)
-            self.set_input("parameters", True, f"reconfigured: scenario {cfg.scenario_name or '(none)'}")
-        else:
-            self._apply_live_settings(settings)
-            self.set_input("parameters", True, f"set {', '.join(sorted(proposed))}")
-            if "query.time_limit" in proposed and proposed["query.time_limit"] != old_limit:
-                edits.append(Edit("parameter query.time_limit", [], received=time.perf_counter()))
-            if "goal" in proposed and self.planner.is_ranked:
-                self.log.info("goal changed: the ranking was built for the old goal; call ~/rank to re-rank")
-        self.publish_status()
-        return edits
-
-    def _apply_live_settings(self, settings: PlannerSettings) -> None:
-        """Fallback and query time limit act on the live planner; the rest waits for ~/rank."""
-        p = self.planner
-        p.settings = p.settings.replace(
-            fallback_planner=settings.fallback_planner,
-            fallback_time_limit=settings.fallback_time_limit,
-            query_time_limit=settings.query_time_limit,
-        )
-        p.time_limit = settings.query_time_limit or None
-
-    def install_config(self, cfg: NodeConfig, planner: MPVPlanner) -> None:
-        """Switch to a new robot/scenario (caller holds :attr:`lock`): the ranking and trajectory are dropped."""
-        self.cfg, self.planner = cfg, planner
-        self.generation += 1
-        self.state += 1
-        self.active = None
-        self.serving = False
-        self.last_result = self.last_census = None
-        self.recovery_error = ""
-        self.rank_result, self.initial_path = None, None
-        self.paths.forget()
-        self.joint_states.forget()
-        self.try_load_cache()
-        self.publish_markers()
-        self.log.info(
-            f"configured: robot {cfg.robot.name}, scenario {cfg.scenario_name or '(none)'}, {len(cfg.world)} obstacles"
-        )
-
-    # ------------------------------------------------------------------ cache
-    def cache_path(self) -> str:
-        """The ``roadmap.cache`` parameter."""
-        return str(self.values.get("roadmap.cache", "") or "")
-
-    def try_load_cache(self) -> bool:
-        """Load the saved ranking when its key matches the current problem (caller holds :attr:`lock`).
-
-        Returns:
-            Whether a ranking was loaded.
-        """
-        path = self.cache_path()
-        if not path:
-            self.cache_note = ""
-            return False
-        if not Path(path).exists():
-            self.cache_note = f"no cache file {path} yet"
-            self.log.info(f"roadmap cache {path} does not exist yet; call ~/rank")
-            return False
-        goal = self.goal()
-        if goal is None:
-            self.cache_note = f"cache {path} not loaded: no goal"
-            return False
-        start, _ = self.start()
-        p = self.planner
-        try:
-            rr = p.load(path, p.cspace.constrain(start), p.cspace.constrain(goal))
-        except MpvError as e:
-            self.cache_note = f"ignored {path}: {e}"
-            self.log.warn(f"roadmap cache ignored: {e}; call ~/rank to re-rank")
-            return False
-        self.rank_result = rr
-        self.initial_path = p.initial_path().copy()
-        self.paths.forget()
-        self.cache_note = f"loaded {path}"
-        self.log.info(f"roadmap cache loaded from {path}: {rr.roadmap_nodes} nodes, {rr.ranked_paths} ranked paths")
-        return True
 
     def set_input(self, source: str, ok: bool, detail: str) -> None:
         """The ``input`` status entry: what the last input was and whether it was accepted."""

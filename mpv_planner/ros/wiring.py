@@ -36,7 +36,7 @@ import mpv_msgs_py as mm
 from mpv_planner.errors import MpvError
 from mpv_planner.kernels.warmth import explained_warm_up
 from mpv_planner.model.jsonable import dumps
-from mpv_planner.ros import services
+from mpv_planner.ros import reconfigure, services
 from mpv_planner.ros.inputs import SampleFilter, subscribe_input
 from mpv_planner.ros.params import check_parameter
 from mpv_planner.ros.session import Outputs, PlannerSession
@@ -116,7 +116,7 @@ class PlannerWiring:
             self._destroy_outputs()
             raise
         with s.lock:
-            self._serve_from_cache = s.try_load_cache()
+            self._serve_from_cache = reconfigure.try_load_cache(s)
         self.session = s
         return s
 
@@ -278,7 +278,7 @@ class PlannerWiring:
                     check_parameter(name, value)
                 return SetParametersResult(successful=True, reason="")
             with s.lock:
-                edits = s.commit_parameters(proposed)
+                edits = reconfigure.commit_parameters(s, proposed)
         except Exception as e:  # MpvError: bad value; anything else: a bug, still reject cleanly
             reason = str(e) if isinstance(e, MpvError) else f"internal error: {type(e).__name__}: {e}"
             log.warn(f"rejected parameter change {sorted(proposed)}: {reason}")
