@@ -12,9 +12,9 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from mpv_planner import kernels
 from mpv_planner.blas import limit_blas_threads
 from mpv_planner.errors import MpvError
+from mpv_planner.kernels.warmth import explained_warm_up
 from mpv_planner.model.resources import SCENARIO_NAMES
 
 
@@ -127,7 +127,7 @@ def _table(rows: list[list[str]], header: list[str]) -> str:
 def cmd_demo(args: argparse.Namespace) -> int:
     """Rank, apply the scenario's changes, recover; print a table; write PNGs."""
     if args.ros or args.record:
-        from mpv_planner.ros.demo import run_ros_demo
+        from mpv_planner.ros_tools.demo import run_ros_demo
 
         return run_ros_demo(_scenarios(args.scenario), seed=args.seed, record=args.record)
     from mpv_planner.bench.scenario_run import run_scenario
@@ -224,13 +224,24 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def cmd_soak(args: argparse.Namespace) -> int:
-    """Load and fault test of the node process over real topics (:mod:`mpv_planner.ros.soak`)."""
+    """Load and fault test of the node process over real topics (:mod:`mpv_planner.ros_tools.soak`)."""
     try:
-        from mpv_planner.ros import soak
+        from mpv_planner.ros_tools import soak
     except ImportError as e:
         print(f"mpv soak: error: rclpy or the ROS 2 message packages are missing ({e})", file=sys.stderr)
         return 2
     return soak.main(args)
+
+
+def cmd_warm_up(args: argparse.Namespace) -> int:
+    """Compile (or load) the kernels now, saying what is compiled and about how long it takes."""
+    from mpv_planner.kernels import warmth
+
+    cold = warmth.cold_kernels()
+    dt = warmth.explained_warm_up(prefix="mpv warm-up")
+    if not cold:
+        print(f"mpv warm-up: every kernel is cached in {warmth.cache_dir()} (loaded in {dt:.1f} s)")
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -266,7 +277,9 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     r.set_defaults(func=cmd_recover)
 
-    k = sub.add_parser("soak", help="start the node process and drive it with bursts, 10k markers and a restart")
+    k = sub.add_parser(
+        "soak", help="start the node process and drive it with bursts, both publisher QoS kinds, 10k markers, a restart"
+    )
     k.add_argument("--scenario", default="cluttered", help="scenario of the node (default cluttered)")
     k.add_argument("--samples", type=int, default=500, help="roadmap samples of the node (default 500)")
     k.add_argument("--burst", type=int, default=500, help="messages per burst (default 500)")
@@ -274,12 +287,18 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--repeats", type=int, default=3, help="repetitions of the adds burst, for RSS (default 3)")
     k.add_argument("--markers", type=int, default=10_000, help="markers of the large message (0: skip)")
     k.add_argument("--flaps", type=int, default=100, help="lock/clear messages at 50 Hz (0: skip)")
+    k.add_argument(
+        "--qos-messages", type=int, default=20, help="messages per publisher kind, latched and volatile (0: skip)"
+    )
     k.add_argument("--no-restart", action="store_true", help="skip the SIGKILL and restart")
     k.add_argument("--timeout", type=float, default=60.0, help="longest wait per phase [s] (default 60)")
     k.add_argument("--seed", type=int, default=0, help="seed of the obstacle positions")
     k.add_argument("--domain", type=int, default=None, help="ROS domain id (default: a random one in 101-215)")
     k.add_argument("--log", default=None, help="file to copy the node's output to")
     k.set_defaults(func=cmd_soak)
+
+    w = sub.add_parser("warm-up", help="compile the numba kernels now (a first start: about 2 min on 2 cores), once")
+    w.set_defaults(func=cmd_warm_up)
 
     b = sub.add_parser("bench", help="benchmarks (checker speed, recovery speed, Tables I-III)")
     b.add_argument("--collision", action="store_true", help="states/s of fk and are_valid per robot")
@@ -333,8 +352,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     limit_blas_threads()
     # before anything is timed: the first call of a kernel loads (or, on a new install,
-    # compiles) its machine code
-    kernels.warm_up()
+    # compiles, which it says) its machine code
+    if args.func is not cmd_warm_up:
+        explained_warm_up(prefix="mpv")
     try:
         return int(args.func(args) or 0)
     except MpvError as e:

@@ -5,16 +5,16 @@ scenario, parameters, the :class:`~mpv_planner.planning.planner.MPVPlanner`, the
 published trajectory, what the last recovery said) and does the work behind every
 callback, under one re-entrant lock (:attr:`PlannerSession.lock`). It publishes through
 an :class:`Outputs` bundle of callables, so it holds no rclpy publisher, subscription
-or timer; the node (:mod:`mpv_planner.ros.node`) wires those.
+or timer; the node (:mod:`mpv_planner.ros.node`) wires those. The parts around it see
+it through narrow views: the status through a frozen
+:class:`~mpv_planner.ros.status.StatusSnapshot`, the change worker and the census
+through the protocols :class:`~mpv_planner.ros.worker.WorkerSession` and
+:class:`~mpv_planner.ros.census.CensusSession`.
 
 Safety: a trajectory is published only when ``planner.checker.path_valid`` holds for its
 path in the current C-space (``recover()`` checks every motion, and the midpoints of a
 ranked or repaired path, before it returns a path). When recovery fails the last
 trajectory is left as it is and ``~/status`` reports an ERROR.
-
-The module is a little over 500 lines: it is the one object that holds the node's
-planning state under its lock; the work that runs on other threads is in
-:mod:`.worker`, :mod:`.services` and :mod:`.census`.
 """
 
 from __future__ import annotations
@@ -23,15 +23,10 @@ import contextlib
 import threading
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray
-from trajectory_msgs.msg import JointTrajectory
-from visualization_msgs.msg import MarkerArray
 
 import mpv_msgs_py as mm
 from mpv_planner.errors import MpvError
@@ -39,10 +34,9 @@ from mpv_planner.model.changes import Change, LockJoint, apply_changes
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult
-from mpv_planner.ros import display
+from mpv_planner.ros import display, splice, status
+from mpv_planner.ros.joint_state import JointStateTracker
 from mpv_planner.ros.params import (
-    STRUCTURAL,
-    NodeConfig,
     check_endpoints,
     check_parameter,
     choose_start,
@@ -50,53 +44,8 @@ from mpv_planner.ros.params import (
     effective_settings,
     load_configuration,
 )
-from mpv_planner.ros.worker import Edit, describe_changes, timed_reduced_path
-
-
-class Logger(Protocol):
-    """What the session logs through (an rclpy logger fits)."""
-
-    def info(self, message: str, **kwargs: Any) -> Any: ...  # noqa: D102
-    def warn(self, message: str, **kwargs: Any) -> Any: ...  # noqa: D102
-    def error(self, message: str, **kwargs: Any) -> Any: ...  # noqa: D102
-
-
-@dataclass(frozen=True)
-class Outputs:
-    """Where the session sends what it produces (the node binds these to its publishers)."""
-
-    trajectory: Callable[[JointTrajectory], None]
-    """Publishes ``~/trajectory``."""
-    status: Callable[[DiagnosticArray], None]
-    """Publishes ``~/status``."""
-    markers: Callable[[MarkerArray], None]
-    """Publishes ``~/markers``."""
-    stamp: Callable[[], Time]
-    """The node clock's current time as a message stamp."""
-    logger: Logger
-    """Log sink."""
-
-
-@dataclass(eq=False)  # compared by identity (a state key); field equality would compare numpy arrays
-class Active:
-    """The last published trajectory."""
-
-    path: np.ndarray
-    """Full-configuration path it follows."""
-    joint_names: tuple[str, ...]
-    """Joints of the trajectory message (the movable ones)."""
-    points: int
-    """Points of the trajectory message."""
-    duration: float
-    """Duration of the trajectory [s]."""
-    method: str
-    """How the path was found (``ranked``, ``repaired``, ``fallback``)."""
-    path_rank: int
-    """Rank of the path in the ranking, -1 when not a ranked path."""
-    stamp_ns: int = 0
-    """``header.stamp`` of the trajectory message [ns]: which status entry describes which message."""
-    applied: dict[str, int] | None = None
-    """Input messages accepted per topic when it was planned: the world it is valid in."""
+from mpv_planner.ros.published import Active, Outputs
+from mpv_planner.ros.worker import Edit, describe_changes, timed_reduced_path, timing_limits
 
 
 class PlannerSession:
@@ -115,7 +64,6 @@ class PlannerSession:
         """Serialises everything that touches the planner."""
         self._wanted = 0
         self._wanted_lock = threading.Lock()
-        self._js_lock = threading.Lock()
         self.out = outputs
         self.log = outputs.logger
         self.values = dict(values)
@@ -131,8 +79,10 @@ class PlannerSession:
         """Increases when the robot or scenario is reconfigured (queued input of an older one is dropped)."""
         self.state = 0
         """Increases on every accepted change and every publication (keys of memoised display work)."""
-        self.joint_state: np.ndarray | None = None
-        self.joint_state_entry = mm.status_entry("joint_states", "OK", "no joint state received yet", joints=[])
+        self.joint_states = JointStateTracker()
+        """The robot's latest joint state."""
+        self.qos_problems: dict[str, str] = {}
+        """Input publishers that cannot be heard, per topic: one sentence naming the policy."""
         self.journal: list | None = None
         self.ranking = False
         self.serving = False
@@ -159,8 +109,12 @@ class PlannerSession:
         self.input_entry = mm.status_entry("input", "OK", "no input yet", source="")
         self.paths = display.PathMarkers()
         self.markers_owed = False
+        self.census_owed = False
+        """Whether the change worker owes the census of the last publication (with the markers)."""
         """Whether ``~/markers`` must be redrawn (after a query) by the change worker."""
         self._valid_memo: tuple[Any, bool] | None = None
+        self.lead = splice.LeadEstimate()
+        """Lead of a splice: how long from a prediction to the new trajectory's start."""
 
     @contextlib.contextmanager
     def service_lock(self) -> Iterator[None]:
@@ -184,8 +138,7 @@ class PlannerSession:
     # ------------------------------------------------------------------ start / goal
     def current_joint_state(self) -> np.ndarray | None:
         """The latest accepted joint state (full configuration), or None."""
-        with self._js_lock:
-            return None if self.joint_state is None else self.joint_state.copy()
+        return self.joint_states.position()
 
     def start(self) -> tuple[np.ndarray, str]:
         """The query start and where it came from (``parameter``, ``joint_states``, ``scenario``, ``default``)."""
@@ -208,140 +161,6 @@ class PlannerSession:
         if self.planner.start is not None:
             return self.planner.start
         return self.start()[0]
-
-    # ------------------------------------------------------------------ joint states
-    def joint_state_received(self, q: np.ndarray | None, error: str = "") -> bool:
-        """Record a joint state (``q``) or its rejection (``error``).
-
-        A state outside the current joint limits is kept (it is where the robot is) and
-        reported as a WARN naming the joints; a rejected message as an ERROR.
-
-        Returns:
-            Whether the joint-state status entry changed (then ``~/status`` is owed).
-        """
-        if q is None:
-            entry = mm.status_entry("joint_states", "ERROR", f"rejected: {error}", joints=[], reason=error)
-        else:
-            with self._js_lock:
-                self.joint_state = q
-            out = self.planner.cspace.out_of_bounds_joints(q)
-            if out:
-                entry = mm.status_entry(
-                    "joint_states",
-                    "WARN",
-                    f"joints {', '.join(out)} outside their current limits: no valid plan starts here",
-                    joints=out,
-                )
-            else:
-                entry = mm.status_entry("joint_states", "OK", "ok", joints=[])
-        changed = entry != self.joint_state_entry
-        self.joint_state_entry = entry
-        return changed
-
-    # ------------------------------------------------------------------ parameters
-    def commit_parameters(self, proposed: Mapping[str, Any]) -> list[Edit]:
-        """Validate ``proposed`` against the current state and apply it (caller holds :attr:`lock`).
-
-        Returns:
-            Input the change worker must handle (a re-plan after a new query time limit).
-
-        Raises:
-            MpvError: a bad value or combination; nothing is changed.
-        """
-        for name, value in proposed.items():
-            check_parameter(name, value)
-        values = {**self.values, **proposed}
-        structural = any(n in proposed and proposed[n] != self.values.get(n) for n in STRUCTURAL)
-        cfg = load_configuration(values) if structural else self.cfg
-        settings = effective_settings(cfg.settings, values)
-        planner = MPVPlanner(cfg.robot, cfg.world, cfg.cspace, settings) if structural else self.planner
-        start = configuration_vector(values["start"], cfg.cspace, "start")
-        goal = configuration_vector(values["goal"], cfg.cspace, "goal")
-        check_endpoints(planner, {n: q for n, q in (("start", start), ("goal", goal)) if structural or n in proposed})
-        # --- commit
-        edits: list[Edit] = []
-        old_limit = self.values.get("query.time_limit")
-        self.values = values
-        self.start_param, self.goal_param = start, goal
-        if structural:
-            self.install_config(cfg, planner)
-            self.set_input("parameters", True, f"reconfigured: scenario {cfg.scenario_name or '(none)'}")
-        else:
-            self._apply_live_settings(settings)
-            self.set_input("parameters", True, f"set {', '.join(sorted(proposed))}")
-            if "query.time_limit" in proposed and proposed["query.time_limit"] != old_limit:
-                edits.append(Edit("parameter query.time_limit", [], received=time.perf_counter()))
-            if "goal" in proposed and self.planner.is_ranked:
-                self.log.info("goal changed: the ranking was built for the old goal; call ~/rank to re-rank")
-        self.publish_status()
-        return edits
-
-    def _apply_live_settings(self, settings: PlannerSettings) -> None:
-        """Fallback and query time limit act on the live planner; the rest waits for ~/rank."""
-        p = self.planner
-        p.settings = p.settings.replace(
-            fallback_planner=settings.fallback_planner,
-            fallback_time_limit=settings.fallback_time_limit,
-            query_time_limit=settings.query_time_limit,
-        )
-        p.time_limit = settings.query_time_limit or None
-
-    def install_config(self, cfg: NodeConfig, planner: MPVPlanner) -> None:
-        """Switch to a new robot/scenario (caller holds :attr:`lock`): the ranking and trajectory are dropped."""
-        self.cfg, self.planner = cfg, planner
-        self.generation += 1
-        self.state += 1
-        self.active = None
-        self.serving = False
-        self.last_result = self.last_census = None
-        self.recovery_error = ""
-        self.rank_result, self.initial_path = None, None
-        self.paths.forget()
-        with self._js_lock:
-            self.joint_state = None
-        self.try_load_cache()
-        self.publish_markers()
-        self.log.info(
-            f"configured: robot {cfg.robot.name}, scenario {cfg.scenario_name or '(none)'}, {len(cfg.world)} obstacles"
-        )
-
-    # ------------------------------------------------------------------ cache
-    def cache_path(self) -> str:
-        """The ``roadmap.cache`` parameter."""
-        return str(self.values.get("roadmap.cache", "") or "")
-
-    def try_load_cache(self) -> bool:
-        """Load the saved ranking when its key matches the current problem (caller holds :attr:`lock`).
-
-        Returns:
-            Whether a ranking was loaded.
-        """
-        path = self.cache_path()
-        if not path:
-            self.cache_note = ""
-            return False
-        if not Path(path).exists():
-            self.cache_note = f"no cache file {path} yet"
-            self.log.info(f"roadmap cache {path} does not exist yet; call ~/rank")
-            return False
-        goal = self.goal()
-        if goal is None:
-            self.cache_note = f"cache {path} not loaded: no goal"
-            return False
-        start, _ = self.start()
-        p = self.planner
-        try:
-            rr = p.load(path, p.cspace.constrain(start), p.cspace.constrain(goal))
-        except MpvError as e:
-            self.cache_note = f"ignored {path}: {e}"
-            self.log.warn(f"roadmap cache ignored: {e}; call ~/rank to re-rank")
-            return False
-        self.rank_result = rr
-        self.initial_path = p.initial_path().copy()
-        self.paths.forget()
-        self.cache_note = f"loaded {path}"
-        self.log.info(f"roadmap cache loaded from {path}: {rr.roadmap_nodes} nodes, {rr.ranked_paths} ranked paths")
-        return True
 
     def set_input(self, source: str, ok: bool, detail: str) -> None:
         """The ``input`` status entry: what the last input was and whether it was accepted."""
@@ -435,8 +254,10 @@ class PlannerSession:
         if goal is None:
             return self._recovery_failed(None, "no goal: set the goal parameter or a scenario")
         start, src = self.start()
+        t_predicted = time.perf_counter()
+        spliced = self._splice_start(start) if self.values.get("trajectory.replace") == "splice" else None
         try:
-            result = p.recover(start, goal, census=census)
+            result = p.recover(start if spliced is None else spliced[1], goal, census=census)
         except MpvError as e:
             return self._recovery_failed(None, f"{e} (start from {src})")
         self.last_result = result
@@ -446,32 +267,57 @@ class PlannerSession:
         # motion of it in this C-space (and, for ranked and repaired paths, the
         # midpoints too), under the same lock; a failed check is method "failed" above
         v = self.values
+        executed = np.asarray(result.path, dtype=float)
+        stamp: Time | None = None  # a splice starts at the predicted time; else now, once timed
         try:
-            traj = timed_reduced_path(
-                result,
-                self.cfg.robot,
-                p.cspace,
-                v["trajectory.velocity_scaling"],
-                v["trajectory.acceleration_limit"],
-                p.checker,
-                v["trajectory.max_deviation"],
-            )
+            traj = None
+            if spliced is not None:
+                try:
+                    limits = timing_limits(
+                        self.cfg.robot,
+                        result.joint_names,
+                        v["trajectory.velocity_scaling"],
+                        v["trajectory.acceleration_limit"],
+                    )
+                    traj, executed, how = splice.spliced_trajectory(result, p.cspace, p.checker, limits, spliced[0])
+                    lead_ms = 1e-6 * (spliced[0].start_ns - self.out.clock_ns())
+                    self.log.info(f"spliced ({how}): the trajectory takes over in {lead_ms:.0f} ms")
+                    stamp = Time(sec=spliced[0].start_ns // 1_000_000_000, nanosec=spliced[0].start_ns % 1_000_000_000)
+                except MpvError as e:  # the arm stops and starts again instead
+                    self.log.warn(f"splice refused: {e}; the trajectory starts at rest")
+                    result = p.recover(start, goal, census=census)
+                    self.last_result = result
+                    if not result.success:
+                        return self._recovery_failed(result, result.reason)
+                    executed = np.asarray(result.path, dtype=float)
+            if traj is None:
+                traj = timed_reduced_path(
+                    result,
+                    self.cfg.robot,
+                    p.cspace,
+                    v["trajectory.velocity_scaling"],
+                    v["trajectory.acceleration_limit"],
+                    p.checker,
+                    v["trajectory.max_deviation"],
+                )
             msg = mm.create_joint_trajectory(
                 result.joint_names,
                 traj.positions,
                 traj.times,
                 traj.velocities,
                 frame_id=self.cfg.world_frame,
-                stamp=self.out.stamp(),
+                stamp=stamp if stamp is not None else self.out.stamp(),
             )
         except MpvError as e:
             return self._recovery_failed(result, f"cannot time the path: {e}")
         self.out.trajectory(msg)
+        if spliced is not None:
+            self.lead.measured(time.perf_counter() - t_predicted)
         stamp_ns = int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
         self.recovery_error = ""
         self.state += 1
         self.active = Active(
-            np.asarray(result.path, dtype=float).copy(),
+            executed.copy(),
             tuple(result.joint_names),
             len(traj.times),
             float(traj.duration),
@@ -479,6 +325,7 @@ class PlannerSession:
             int(result.path_rank),
             stamp_ns,
             dict(self.applied),
+            (np.asarray(traj.times), np.asarray(traj.positions), np.asarray(traj.velocities)),
         )
         self._valid_memo = ((id(self.active), self.state), True)  # recover() checked it: no recheck
         since = "" if received is None else f", {1e3 * (time.perf_counter() - received):.1f} ms after the input arrived"
@@ -487,6 +334,22 @@ class PlannerSession:
             f"{len(traj.times)} points, {traj.duration:.2f} s; recovery {1e3 * result.time_s:.1f} ms{since}"
         )
         return result, True
+
+    def _splice_start(self, start: np.ndarray) -> tuple[splice.SpliceStart, np.ndarray] | None:
+        """The predicted splice state and the full start configuration it gives, or None (logged why)."""
+        js = self.joint_states.latest()
+        now_ns = self.out.clock_ns()
+        predicted, why = splice.predict(
+            self.active, js is not None and js.velocity is not None, now_ns, self.lead.lead_s()
+        )
+        if predicted is None:
+            self.log.info(f"no splice: {why}; the trajectory starts at rest")
+            return None
+        cs = self.planner.cspace
+        q = np.asarray(start, dtype=float).copy()
+        for name, value in zip(predicted.joint_names, predicted.position):
+            q[cs.index(name)] = value
+        return predicted, q
 
     def _recovery_failed(self, result: RecoveryResult | None, reason: str) -> tuple[RecoveryResult | None, bool]:
         self.recovery_error = reason
@@ -536,12 +399,50 @@ class PlannerSession:
         )
 
     # ------------------------------------------------------------------ outputs
+    def snapshot(self) -> status.StatusSnapshot:
+        """What ``~/status`` reports now (caller holds :attr:`lock`)."""
+        p, cfg = self.planner, self.cfg
+        cs = p.cspace
+        return status.StatusSnapshot(
+            rank_result=self.rank_result,
+            ranked=p.is_ranked,
+            ranking=self.ranking,
+            cache_note=self.cache_note,
+            scenario_name=cfg.scenario_name,
+            robot_name=cfg.robot.name,
+            world_frame=cfg.world_frame,
+            obstacles=tuple(p.world.names),
+            locked=dict(cs.locked),
+            limited={j: (float(v[0]), float(v[1])) for j, v in cs.limited.items()},
+            free_joints=tuple(cs.free_joints),
+            query_time_limit=p.time_limit,
+            applied=dict(self.applied),
+            last_apply_s=self.last_apply_s,
+            last_apply_parts=dict(self.last_apply_parts),
+            last_batch=self.last_batch,
+            joint_state_entry=self.joint_states.entry,
+            has_joint_state=self.joint_states.latest() is not None,
+            last_result=self.last_result,
+            last_census=self.last_census,
+            last_trigger=self.last_trigger,
+            recovery_error=self.recovery_error,
+            recoveries=self.recoveries,
+            active=self.active,
+            active_valid=self.active_valid(),
+            dropped=self.dropped,
+            input_entry=self.input_entry,
+            qos_problems=tuple(self.qos_problems[t] for t in sorted(self.qos_problems)),
+        )
+
     def publish_status(self) -> None:
-        """Publish ``~/status`` (:func:`mpv_planner.ros.display.status_entries`)."""
+        """Publish ``~/status`` (:func:`mpv_planner.ros.status.status_entries`) and pass it to ``/diagnostics``."""
         try:
-            self.out.status(mm.create_status(display.status_entries(self), stamp=self.out.stamp()))
+            entries = status.status_entries(self.snapshot())
+            self.out.status(mm.create_status(entries, stamp=self.out.stamp()))
         except MpvError as e:
             self.log.error(f"cannot publish status: {e}")
+            return
+        self.out.diagnostics(entries)
 
     def publish_markers(self, stop: Callable[[], bool] | None = None) -> bool:
         """Publish ``~/markers`` (:meth:`mpv_planner.ros.display.PathMarkers.message`).

@@ -19,9 +19,9 @@ import collections
 import threading
 import time
 import traceback
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -31,10 +31,10 @@ from mpv_planner.model.robot import RobotModel
 from mpv_planner.planning.recovery import RecoveryResult
 from mpv_planner.planning.trajectory import TimingLimits, Trajectory
 from mpv_planner.planning.trajectory_planning import plan_trajectory
-from mpv_planner.ros.census import run_census
+from mpv_planner.ros.census import CensusSession, run_census
 
 if TYPE_CHECKING:
-    from mpv_planner.ros.session import PlannerSession
+    from mpv_planner.ros.published import Logger
 
 QUIET_S = 0.05
 """Input-free time after a change before its display work (census, markers) is done [s]."""
@@ -148,15 +148,40 @@ def display_wait(since: float, now: float, quiet: float = QUIET_S, max_delay: fl
     return max(0.0, min(quiet, since + max_delay - now))
 
 
+class WorkerSession(CensusSession, Protocol):
+    """What the change worker reads and calls of the node's state (a ``PlannerSession``), the census's included."""
+
+    lock: Any
+    """Serialises everything that touches the planner (re-entrant)."""
+    log: Logger
+    generation: int
+    """Configuration generation (input read in an older one is dropped)."""
+    serving: bool
+    """Whether changes re-plan at once."""
+    dropped: int
+    """Input messages dropped because the queue was full."""
+    markers_owed: bool
+    """Whether ``~/markers`` must be redrawn (set by a service call)."""
+    census_owed: bool
+    """Whether the census of the last publication is owed too (a ``~/query`` left it)."""
+
+    def lock_wanted(self) -> bool: ...  # noqa: D102
+    def apply_batch(self, batch: Sequence[Edit]) -> tuple[bool, bool, list[str]]: ...  # noqa: D102
+    def recover_and_publish(  # noqa: D102
+        self, trigger: str, census: bool, received: float | None = None
+    ) -> tuple[RecoveryResult | None, bool]: ...
+    def publish_markers(self, stop: Callable[[], bool] | None = None) -> bool: ...  # noqa: D102
+
+
 class ChangeWorker:
-    """The thread that applies queued input to a :class:`~mpv_planner.ros.session.PlannerSession`.
+    """The thread that applies queued input to the node's state (a :class:`WorkerSession`).
 
     Args:
         session: the state it changes (under ``session.lock``).
         max_queued: bound of the input queue (messages).
     """
 
-    def __init__(self, session: PlannerSession, max_queued: int = MAX_QUEUED) -> None:
+    def __init__(self, session: WorkerSession, max_queued: int = MAX_QUEUED) -> None:
         self.session = session
         self.max_queued = max_queued
         self._cv = threading.Condition()
@@ -244,8 +269,11 @@ class ChangeWorker:
                 batch = list(self._queue)
                 self._queue.clear()
             if self.session.markers_owed:  # asked for by a service call: drawn with the display work
-                self.session.markers_owed = False
-                owed = owed or Display(time.perf_counter(), None)
+                s = self.session
+                s.markers_owed = False
+                census_of = s.census_key() if s.census_owed else None  # a ~/query that ran out of census time
+                s.census_owed = False
+                owed = owed or Display(time.perf_counter(), census_of)
             try:
                 if batch:
                     owed = self.process(batch, owed)

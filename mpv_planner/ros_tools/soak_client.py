@@ -2,9 +2,10 @@
 
 * :class:`NodeProcess` runs ``mpv_planner_node`` as a separate process (the
   environment, ``PYTHONPATH`` and ``LD_LIBRARY_PATH`` included, is passed through).
-* :class:`SoakClient` publishes ``~/obstacles`` and ``~/joint_faults`` with the node's
-  input QoS (transient-local, as the node requires), records every ``~/trajectory`` and
-  ``~/status`` message, and calls the services.
+* :class:`SoakClient` publishes ``~/obstacles`` and ``~/joint_faults`` latched
+  (transient-local, :data:`mpv_msgs_py.INPUT_QOS`) or with rclpy's default QoS
+  (volatile, :data:`PUBLISHER_QOS`), records every ``~/trajectory`` and ``~/status``
+  message, and calls the services.
 * :class:`SentWorld` keeps every message sent, so that a trajectory can be checked
   against the world and C-space of exactly the messages the node had applied when it
   planned it (the ``applied`` counts of its ``~/status`` trajectory entry).
@@ -25,6 +26,7 @@ from typing import IO, Any
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
@@ -47,6 +49,12 @@ RECORD_QOS = QoSProfile(
 )
 """The client's subscriptions to the latched outputs: deep, so that no publication is missed."""
 
+PUBLISHER_QOS = {
+    "latched": mm.INPUT_QOS,
+    "volatile": QoSProfile(depth=mm.INPUT_DEPTH),
+}
+"""Input publisher QoS by kind: latched (transient-local) or rclpy's default (reliable, volatile)."""
+
 
 def node_command() -> list[str]:
     """The ``mpv_planner_node`` entry point (:func:`mpv_planner.ros.node.main`) run by this Python.
@@ -65,10 +73,19 @@ class NodeProcess:
         params: node parameters.
         log: file the node's output goes to.
         env: extra environment (the caller's environment is passed through).
+        args: arguments before ``--ros-args`` (``--managed``).
     """
 
-    def __init__(self, name: str, params: dict[str, Any], log: Path, env: dict[str, str] | None = None) -> None:
+    def __init__(
+        self,
+        name: str,
+        params: dict[str, Any],
+        log: Path,
+        env: dict[str, str] | None = None,
+        args: Sequence[str] = (),
+    ) -> None:
         self.name, self.params, self.log_path = name, params, log
+        self.args = list(args)
         self.env = {**os.environ, **(env or {})}
         repo = str(Path(__file__).resolve().parents[2])
         self.env["PYTHONPATH"] = os.pathsep.join(filter(None, [repo, self.env.get("PYTHONPATH")]))
@@ -79,7 +96,7 @@ class NodeProcess:
 
     def start(self) -> None:
         """Start the process (bounded: the caller waits for it with timeouts)."""
-        args = [*node_command(), "--ros-args", "-r", f"__node:={self.name}"]
+        args = [*node_command(), *self.args, "--ros-args", "-r", f"__node:={self.name}"]
         for k, v in self.params.items():
             args += ["-p", f"{k}:={v}"]
         self._log = open(self.log_path, "a")
@@ -197,11 +214,12 @@ class SoakClient(Node):
         context: rclpy context.
         target: fully qualified node name (``/mpv_soak``).
         model: where every sent message is recorded.
+        qos: kind of the input publishers, a key of :data:`PUBLISHER_QOS`.
     """
 
-    def __init__(self, context: Any, target: str, model: SentWorld) -> None:
+    def __init__(self, context: Any, target: str, model: SentWorld, qos: str = "latched") -> None:
         super().__init__("mpv_soak_client", context=context)
-        self.target, self.model = target, model
+        self.target, self.model, self.qos = target, model, PUBLISHER_QOS[qos]
         self.cv = threading.Condition()
         self.trajectories: list[tuple[float, JointTrajectory]] = []
         self.statuses: list[tuple[float, dict[str, mm.StatusEntry]]] = []
@@ -211,13 +229,26 @@ class SoakClient(Node):
         self._rank = self.create_client(Trigger, f"{target}/rank")
         self._query = self.create_client(Trigger, f"{target}/query")
 
-    def new_publishers(self) -> None:
-        """Fresh (transient-local) input publishers: the history of earlier ones is gone with them."""
+    def new_publishers(self, qos: str | None = None) -> None:
+        """Fresh input publishers (of kind ``qos``, a key of :data:`PUBLISHER_QOS`; None: the same kind).
+
+        The history of earlier (latched) ones is gone with them.
+        """
+        if qos is not None:
+            self.qos = PUBLISHER_QOS[qos]
         for pub in (getattr(self, "obstacles_pub", None), getattr(self, "faults_pub", None)):
             if pub is not None:
                 self.destroy_publisher(pub)
-        self.obstacles_pub = self.create_publisher(MarkerArray, f"{self.target}/obstacles", mm.INPUT_QOS)
-        self.faults_pub = self.create_publisher(DiagnosticArray, f"{self.target}/joint_faults", mm.INPUT_QOS)
+        # a volatile publisher meets the node's transient-local subscription too: rclpy's
+        # default handler would log that incompatibility, which is expected (the node's
+        # volatile subscription hears it)
+        quiet = PublisherEventCallbacks(incompatible_qos=lambda _info: None)
+        self.obstacles_pub = self.create_publisher(
+            MarkerArray, f"{self.target}/obstacles", self.qos, event_callbacks=quiet
+        )
+        self.faults_pub = self.create_publisher(
+            DiagnosticArray, f"{self.target}/joint_faults", self.qos, event_callbacks=quiet
+        )
 
     def _on_trajectory(self, msg: JointTrajectory) -> None:
         with self.cv:
