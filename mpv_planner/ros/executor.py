@@ -7,6 +7,7 @@ from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from typing import Any
 
+from rclpy._rclpy_pybind11 import InvalidHandle
 from rclpy.executors import MultiThreadedExecutor
 
 HANDOFF_WAIT_S = 0.1
@@ -74,3 +75,19 @@ class HandOffExecutor(MultiThreadedExecutor):
         super().__init__(num_threads=num_threads, context=context)
         self._executor.shutdown(wait=False)  # the stock pool has started no thread yet
         self._executor = _HandOffPool(num_threads)
+
+    def wait_for_ready_callbacks(self, *args: Any, **kwargs: Any) -> Any:
+        """rclpy's, but a wait set that met an entity destroyed meanwhile is built again.
+
+        A subscription's QoS event handler destroyed by another thread (a lifecycle
+        transition, a reconfiguration, a node destroyed while a shared executor spins)
+        between rclpy taking its list of waitables and entering them makes rclpy
+        (Jazzy) raise ``InvalidHandle`` from ``add_to_wait_set`` and end the spin: it
+        skips the failed enter but adds the waitable anyway. The node has already
+        dropped that handler from its waitables, so the next pass does not meet it.
+        """
+        while True:
+            try:
+                return super().wait_for_ready_callbacks(*args, **kwargs)
+            except InvalidHandle:
+                self._cb_iter = None  # that generator is finished; the next call builds a new one
