@@ -59,8 +59,7 @@ from mpv_planner.model.uris import find_package, resolve_uri
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.metrics import PathMetrics, hausdorff, path_metrics
 from mpv_planner.planning.planner import MPVPlanner, RankResult
-from mpv_planner.planning.recovery import RecoveryResult
-from mpv_planner.planning.shortcut import ShortcutResult, shortcut
+from mpv_planner.planning.recovery import RecoveryResult, ShortcutResult, random_shortcut
 from mpv_planner.planning.trajectory import TimingLimits, Trajectory, TrajectoryError, time_parameterize
 
 __version__ = "0.1.0"
@@ -119,6 +118,6 @@ __all__ = [
     "load_srdf",
     "path_metrics",
     "resolve_uri",
-    "shortcut",
+    "random_shortcut",
     "time_parameterize",
 ]

@@ -14,11 +14,10 @@ from mpv_planner.errors import MpvError
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES
 from mpv_planner.model.robot import RobotModel
-from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.settings import FallbackSettings, PlannerSettings, RecoverySettings
 from mpv_planner.ompl.bridge import plan_between
-from mpv_planner.planning.fallback import _ATTACH, fallback, roadmap_seeds
-from mpv_planner.planning.recovery import recover
-from mpv_planner.planning.repair import Query
+from mpv_planner.planning.recovery import RecoveryContext, recover
+from mpv_planner.planning.recovery.fallback import _ATTACH, fallback, roadmap_seeds
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap
 
 
@@ -45,7 +44,7 @@ def test_seeds_are_the_nodes_reached_through_edges_marked_valid_by_brute_force(s
     rm = _grid_roadmap(cs, rng)
     chk = DiscChecker(cs, (1.25, 0.0), 0.2)
     x, other = np.array([-0.2, -0.9, 0.0]), np.array([2.7, 0.9, 0.0])
-    q = Query(rm, chk, cs, x, other, 3, math.inf)
+    q = RecoveryContext(rm, chk, x, other, RecoverySettings(connect_neighbours=3))
     s = roadmap_seeds(q, x, other)
     # brute force: the nearest nodes x reaches by a valid straight motion, then
     # breadth-first over VALID edges between VALID nodes
@@ -112,9 +111,11 @@ def bulkhead_stages():
         p.checker,
         sc_run.setup.start,
         sc_run.setup.goal,
+        p.settings.recovery_settings(),
+        None,
+        seed=p.settings.seed,
         reference=sc_run.initial_path,
-        fallback_planner=None,
-        census=False,
+        census_paths=False,
     )
     return sc_run, r
 
@@ -133,8 +134,14 @@ def test_seeded_fallback_path_is_valid_at_the_midpoints_and_holds_the_wrist(bulk
     run, _ = bulkhead_stages
     p = run.planner
     cs = p.cspace
-    q = Query(p.roadmap, p.checker, cs, cs.constrain(run.setup.start), cs.constrain(run.setup.goal), 10, math.inf)
-    path, why = fallback(q, "RRTConnect", 10.0, 0.0, 1, seeded=True)
+    q = RecoveryContext(
+        p.roadmap,
+        p.checker,
+        cs.constrain(run.setup.start),
+        cs.constrain(run.setup.goal),
+        RecoverySettings(connect_neighbours=10),
+    )
+    path, why = fallback(q, FallbackSettings("RRTConnect", seeded=True), 10.0)
     assert path is not None, why
     np.testing.assert_array_equal(path[0], q.Sa)
     np.testing.assert_array_equal(path[-1], q.Sb)

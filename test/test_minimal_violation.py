@@ -15,14 +15,14 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario
-from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.settings import PlannerSettings, RecoverySettings
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.planner import MPVPlanner
-from mpv_planner.planning.recovery import RankedSet, recover
-from mpv_planner.planning.reference import distance_to_polyline, make_reference, nearest_point, nearest_points
-from mpv_planner.planning.repair import Query, lazy_route
+from mpv_planner.planning.recovery import Candidate, RankedSet, RecoveryContext, choose, recover
+from mpv_planner.planning.recovery.distances import distance_to_polyline, nearest_point, nearest_points
+from mpv_planner.planning.recovery.lazy import lazy_route
+from mpv_planner.planning.recovery.reference import make_reference
 from mpv_planner.planning.roadmap import Roadmap
-from mpv_planner.planning.selection import Candidate, choose
 
 
 @pytest.fixture(scope="module")
@@ -73,7 +73,7 @@ def test_hand_made_roadmap_detour_takes_the_rail_nearest_the_reference(robot):
     ref, rm = _ladder(cs)
     chk = DiscChecker(cs, (1.0, 0.0), 0.15)
     rm.reset_marks(valid=False)
-    q = Query(rm, chk, cs, ref[0], ref[-1], 3, math.inf)
+    q = RecoveryContext(rm, chk, ref[0], ref[-1], RecoverySettings(connect_neighbours=3))
     offsets = distance_to_polyline(cs, q.P, ref)
     allowed = np.ones(rm.n_nodes, dtype=bool)
     allowed[1:4] = False  # the reference's own inner states are not offered to the detour
@@ -98,7 +98,7 @@ def test_detour_search_minimises_the_penalised_weight_over_every_simple_path(rob
         rm = Roadmap(nodes, edges, lengths, np.full(len(nodes), 2), 5)
         rm.reset_marks(valid=False)
         chk = DiscChecker(cs, (1.0, 0.0), 0.2)
-        q = Query(rm, chk, cs, ref[0], ref[-1], 1, math.inf)
+        q = RecoveryContext(rm, chk, ref[0], ref[-1], RecoverySettings(connect_neighbours=1))
         offsets = distance_to_polyline(cs, q.P, ref)
         path, _ = lazy_route(q, ref[0], ref[-1], penalty=1.5, node_offset=offsets)
         # brute force: every simple roadmap path from node 0 to node 1 whose motions are valid
@@ -231,7 +231,16 @@ def test_set_goal_parses_from_a_scenario():
 def test_to_dict_has_the_minimal_violation_fields(robot):
     p = _planner(robot)
     r = p.recover()
-    d = r.to_dict(p, scenario="s", robot="r", urdf="u", initial_path=p.initial_path(), rank_time_s=0.0)
+    d = r.to_dict(
+        cspace=p.cspace,
+        resolution=p.checker.resolution,
+        obstacles=p.world.to_list(),
+        scenario="s",
+        robot="r",
+        urdf="u",
+        initial_path=p.initial_path(),
+        rank_time_s=0.0,
+    )
     for k in (
         "deviation",
         "frechet",
@@ -252,7 +261,9 @@ def test_a_ranked_set_of_one_still_recovers_by_local_repair(robot):
     top = p.initial_path()
     tip = _tip(robot, p, top[len(top) // 2])
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
-    r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, reference=top)
+    r = recover(
+        p.roadmap, p.ranked_set, p.checker, START, GOAL, p.settings.recovery_settings(), None, seed=1, reference=top
+    )
     assert r.method in ("local", "repaired")
     assert r.violated_stretches >= 1
     assert _half(p).path_valid(r.path)
@@ -288,13 +299,13 @@ def test_nearest_points_of_a_batch_equal_nearest_point_row_by_row(seed, m, k):
 
 
 def test_pull_brings_a_far_detour_to_the_obstacle_keeping_it_valid_and_no_state_farther(robot):
-    from mpv_planner.planning.local_repair import pull
+    from mpv_planner.planning.recovery.detours import pull
     from mpv_planner.planning.metrics import densify
 
     cs = ConfigurationSpace.from_robot(robot)
     ref, rm = _ladder(cs)
     chk = DiscChecker(cs, (1.0, 0.0), 0.15)
-    q = Query(rm, chk, cs, ref[0], ref[-1], 3, math.inf)
+    q = RecoveryContext(rm, chk, ref[0], ref[-1], RecoverySettings(connect_neighbours=3))
     far = np.array([[0.0, 0.0, 0.0], [0.5, 0.9, 0.0], [1.5, 0.9, 0.0], [2.0, 0.0, 0.0]])  # 0.9 rad off, the disc 0.15
     assert chk.motions_valid(far[:-1], far[1:]).all()
     pulled, within = pull(q, far, ref)

@@ -11,7 +11,6 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
-from mpv_planner.planning import local_repair
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.recovery import RankedSet, theorem1_log_bound
 from mpv_planner.planning.roadmap import UNKNOWN
@@ -98,10 +97,9 @@ def test_repair_checks_candidate_paths_not_the_whole_roadmap(robot):
     assert _half_resolution_checker(p).path_valid(r.path)
 
 
-def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot, monkeypatch):
-    p = _planner(robot, PILLARS, samples=30, seed=5)
-    monkeypatch.setattr(local_repair, "_BEND_LEVELS", -1)  # no bends of the reference: range(0)
-    monkeypatch.setattr(local_repair, "_PLAN_TIME", 0.0)  # and no planned detours of a stretch
+def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot):
+    # no bends of the reference and no planned detours of a stretch: only the roadmap
+    p = _planner(robot, PILLARS, samples=30, seed=5, bends=False, planned_detours=False)
     p.apply(LockJoint("joint3", 0.0))
     top = p.initial_path()
     tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]

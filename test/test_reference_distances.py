@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from mpv_planner.kernels import search as kernels
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.planning.diverse import discrete_frechet
-from mpv_planner.planning.reference import directed_hausdorff, distance_to_polyline, nearest_points
+from mpv_planner.planning.recovery.distances import directed_hausdorff, distance_to_polyline, nearest_points
 
 CS = load_scenario("pick_and_place").setup().cspace  # a continuous base yaw and bounded joints
 

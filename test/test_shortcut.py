@@ -14,7 +14,8 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
-from mpv_planner.planning.shortcut import path_deviation, shortcut
+from mpv_planner.planning.recovery.distances import path_deviation
+from mpv_planner.planning.recovery.shortcut import random_shortcut
 
 
 @pytest.fixture(scope="module")
@@ -71,7 +72,7 @@ def test_shortcut_is_valid_shorter_no_farther_from_the_reference_and_holds_locke
     rng = np.random.default_rng(seed)
     path = _walk(locked, rng, steps, scale)
     ref = _walk(locked, rng, 6, 0.5) if use_ref else None
-    res = shortcut(path, locked, reference=ref, time_limit=60.0, rng=np.random.default_rng(seed), max_rounds=50)
+    res = random_shortcut(path, locked, reference=ref, time_limit=60.0, rng=np.random.default_rng(seed), max_rounds=50)
     cs = locked.cspace
     out = res.path
     assert _valid(locked, out)
@@ -94,7 +95,7 @@ def test_shortcut_straightens_a_zigzag_in_free_space(robot):
     chk = _checker(robot, obstacles=[])
     xs = np.linspace(0.0, 1.0, 9)
     path = np.column_stack([xs, 0.2 * (np.arange(9) % 2), np.zeros(9)])
-    res = shortcut(path, chk, time_limit=60.0, rng=np.random.default_rng(0), max_rounds=100)
+    res = random_shortcut(path, chk, time_limit=60.0, rng=np.random.default_rng(0), max_rounds=100)
     np.testing.assert_array_equal(res.path, path[[0, -1]])
     assert res.shortcuts >= 1
 
@@ -105,7 +106,7 @@ def test_shortcut_never_cuts_through_an_obstacle(robot, free):
     cs = free.cspace
     for _ in range(20):
         path = _walk(free, rng, 20, 0.6)
-        res = shortcut(path, free, time_limit=60.0, rng=rng, max_rounds=50)
+        res = random_shortcut(path, free, time_limit=60.0, rng=rng, max_rounds=50)
         assert _valid(free, res.path)
         if not (free.motions_valid(path[:1], path[-1:])[0] and free.midpoints_valid(path[:1], path[-1:])[0]):
             assert len(res.path) > 2
@@ -116,7 +117,7 @@ def test_shortcut_with_the_path_as_its_own_reference_keeps_every_corner(robot):
     chk = _checker(robot, obstacles=[])
     xs = np.linspace(0.0, 1.0, 7)
     path = np.column_stack([xs, 0.3 * (np.arange(7) % 2), np.zeros(7)])
-    res = shortcut(path, chk, reference=path, time_limit=60.0, rng=np.random.default_rng(0), max_rounds=100)
+    res = random_shortcut(path, chk, reference=path, time_limit=60.0, rng=np.random.default_rng(0), max_rounds=100)
     # every shortcut would leave the corners farther than 0 from the path itself
     np.testing.assert_array_equal(res.path, path)
     assert res.shortcuts == 0 and res.deviation_after == res.deviation_before == pytest.approx(0.0, abs=1e-12)
@@ -125,15 +126,15 @@ def test_shortcut_with_the_path_as_its_own_reference_keeps_every_corner(robot):
 def test_shortcut_is_deterministic_with_a_seed(locked):
     path = _walk(locked, np.random.default_rng(11), 25, 0.5)
     ref = _walk(locked, np.random.default_rng(12), 8, 0.5)
-    a = shortcut(path, locked, reference=ref, time_limit=60.0, rng=np.random.default_rng(3), max_rounds=30)
-    b = shortcut(path, locked, reference=ref, time_limit=60.0, rng=np.random.default_rng(3), max_rounds=30)
+    a = random_shortcut(path, locked, reference=ref, time_limit=60.0, rng=np.random.default_rng(3), max_rounds=30)
+    b = random_shortcut(path, locked, reference=ref, time_limit=60.0, rng=np.random.default_rng(3), max_rounds=30)
     np.testing.assert_array_equal(a.path, b.path)
     assert (a.shortcuts, a.rounds) == (b.shortcuts, b.rounds)
 
 
 def test_time_limit_zero_returns_the_input(locked):
     path = _walk(locked, np.random.default_rng(4), 15, 0.5)
-    res = shortcut(path, locked, time_limit=0.0, rng=np.random.default_rng(0))
+    res = random_shortcut(path, locked, time_limit=0.0, rng=np.random.default_rng(0))
     np.testing.assert_array_equal(res.path, path)
     assert res.rounds == 0 and res.shortcuts == 0
 
@@ -146,15 +147,15 @@ def test_time_limit_stops_the_pass_by_the_clock(robot):
     # with the path as its own reference no shortcut is taken, so only the clock (or the
     # round limit) ends the pass before _STALL rounds
     kw = {"reference": path, "rng": np.random.default_rng(0)}
-    res = shortcut(path, chk, time_limit=3.5, clock=lambda: float(next(ticks)), **kw)
+    res = random_shortcut(path, chk, time_limit=3.5, clock=lambda: float(next(ticks)), **kw)
     # the clock reads 0 at the start and advances one second per reading: rounds at 1, 2, 3
     assert res.rounds == 3
-    assert shortcut(path, chk, time_limit=60.0, max_rounds=2, **kw).rounds == 2
+    assert random_shortcut(path, chk, time_limit=60.0, max_rounds=2, **kw).rounds == 2
 
 
 def test_bad_time_limit_names_it(locked):
     with pytest.raises(MpvError, match="time_limit"):
-        shortcut(np.zeros((2, 3)), locked, time_limit=-1.0, rng=np.random.default_rng(0))
+        random_shortcut(np.zeros((2, 3)), locked, time_limit=-1.0, rng=np.random.default_rng(0))
 
 
 def test_shortcut_settings_are_validated_by_name():

@@ -9,7 +9,7 @@ order flips every seed, so load drifts hit both alike):
 
 * by default the whole recovery runs from unknown marks and the initial path as the
   reference, with ``fallback_seeded`` on or off: what a user gets;
-* with ``--direct`` only the fallback stage runs (:func:`~mpv_planner.planning.fallback.fallback`),
+* with ``--direct`` only the fallback stage runs (:func:`~mpv_planner.planning.recovery.fallback.fallback`),
   on the marks the scenario's recovery left, within the scenario's fallback time limit:
   the fallback measured even where the recovery solves the problem before it.
 
@@ -20,10 +20,10 @@ counts as its time), and the methods.
 from __future__ import annotations
 
 import argparse
-import math
 import statistics
 import sys
 import time
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -35,8 +35,8 @@ __all__ = ["fallback_benchmark", "main"]
 
 def _seed(name: str, seed: int, direct: bool) -> dict[str, Any]:
     from mpv_planner.bench.scenario_run import run_scenario
-    from mpv_planner.planning.fallback import fallback
-    from mpv_planner.planning.repair import Query
+    from mpv_planner.planning.recovery.context import RecoveryContext
+    from mpv_planner.planning.recovery.fallback import fallback
 
     run = run_scenario(name, seed=seed, census=False)
     p = run.planner
@@ -53,10 +53,9 @@ def _seed(name: str, seed: int, direct: bool) -> dict[str, Any]:
                 cs.constrain(run.setup.start),
                 cs.constrain(p.query_goal if p.query_goal is not None else run.setup.goal),
             )
-            q = Query(roadmap, p.checker, cs, Sa, Sb, s.connect_neighbours, math.inf)
-            path, why = fallback(
-                q, s.fallback_planner, s.fallback_time_limit, s.fallback_range, s.seed, seeded=arm == "seeded"
-            )
+            ctx = RecoveryContext(roadmap, p.checker, Sa, Sb, s.recovery_settings(), seed=s.seed)
+            fb = replace(s.fallback_settings(), seeded=arm == "seeded")
+            path, why = fallback(ctx, fb, fb.time_limit)
             ok, method = path is not None, "fallback" if path is not None else "failed"
         else:
             p.settings = s.replace(fallback_seeded=arm == "seeded")

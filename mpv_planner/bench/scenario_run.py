@@ -62,7 +62,9 @@ def run_scenario(
 def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     """The JSON object of a scenario run (docs/design.md, "JSON contract")."""
     return run.result.to_dict(
-        run.planner,
+        cspace=run.planner.cspace,
+        resolution=run.planner.checker.resolution,
+        obstacles=run.planner.world.to_list(),
         scenario=run.scenario.name,
         robot=run.setup.robot.name,
         urdf=str(run.scenario.urdf_path),

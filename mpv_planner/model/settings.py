@@ -33,6 +33,95 @@ class SettingsError(MpvError):
     """A planner setting of the wrong type or out of range."""
 
 
+def _check_int(obj: Any, name: str, low: int) -> None:
+    v = getattr(obj, name)
+    if isinstance(v, bool) or not isinstance(v, int) or v < low:
+        what = "a positive integer" if low == 1 else f"an integer >= {low}"
+        raise SettingsError(f"{name} must be {what}, got {v!r}")
+
+
+def _check_number(obj: Any, name: str, low: float, strict: bool = False, optional: bool = False) -> None:
+    v = getattr(obj, name)
+    if optional and v is None:
+        return
+    if (
+        isinstance(v, bool)
+        or not isinstance(v, (int, float))
+        or not math.isfinite(v)
+        or v < low
+        or (strict and v == low)
+    ):
+        what = f"a number {'>' if strict else '>='} {low:g}" + (" (or null for derived)" if optional else "")
+        raise SettingsError(f"{name} must be {what}, got {v!r}")
+
+
+def _check_bool(obj: Any, name: str) -> None:
+    if not isinstance(getattr(obj, name), bool):
+        raise SettingsError(f"{name} must be true or false, got {getattr(obj, name)!r}")
+
+
+@dataclass(frozen=True)
+class RecoverySettings:
+    """How a recovery repairs the path the robot follows (Algorithm 2 with minimal violation)."""
+
+    connect_neighbours: int = 10
+    """Path vertices tried when the start and the goal are joined to a ranked path (>= 1)."""
+    detour_penalty: float = 2.0
+    """Weight of the distance from the reference in the detour search [1/rad]: a motion
+    of length l at distance o from the reference weighs l (1 + detour_penalty o)."""
+    cost_bound: float = 1.5
+    """The choice keeps the candidates costing at most this times the cheapest, or times
+    the reference's own cost when that is more, and returns the one closest to the
+    reference (>= 1)."""
+    time_limit: float | None = None
+    """Wall-clock limit of one recovery query [s]; None for none."""
+    bends: bool = True
+    """Try to bend an invalid stretch of the reference off its obstacle (its invalid part
+    shifted by offsets of growing radius) before searching the roadmap for a detour."""
+    planned_detours: bool = True
+    """When no roadmap detour serves a stretch, ask the complete planner for one, and pull
+    every detour towards the stretch it replaces."""
+    shortcut: bool = False
+    """Shortcut the recovered path (:mod:`mpv_planner.planning.recovery.shortcut`): only
+    valid straight motions that shorten it without taking it farther from the reference."""
+    shortcut_time: float = 0.25
+    """Time budget of the shortcut pass when ``shortcut`` is on [s] (capped by the query time limit)."""
+
+    def __post_init__(self) -> None:
+        _check_int(self, "connect_neighbours", 1)
+        _check_number(self, "detour_penalty", 0.0)
+        _check_number(self, "cost_bound", 1.0)
+        _check_number(self, "time_limit", 0.0, strict=True, optional=True)
+        for name in ("bends", "planned_detours", "shortcut"):
+            _check_bool(self, name)
+        _check_number(self, "shortcut_time", 0.0, strict=True)
+
+
+@dataclass(frozen=True)
+class FallbackSettings:
+    """The complete planner a recovery falls back to when no candidate survives."""
+
+    planner: str = "RRTConnect"
+    """OMPL geometric planner (one of :data:`FALLBACK_PLANNERS`)."""
+    time_limit: float = 5.0
+    """Time budget of the fallback planner [s] (capped by the query time limit)."""
+    range: float | None = None
+    """Tree extension length [rad]; None derives it: ten checker resolutions, at most
+    OMPL's default of a fifth of the reduced space's diagonal."""
+    seeded: bool = False
+    """Grow the planner's trees from the roadmap nodes the start and the goal reach
+    through motions known valid (goal region: the goal and its nodes), not from the
+    start and the goal alone (off: on the bundled problems it is not faster and its
+    spliced paths are longer)."""
+
+    def __post_init__(self) -> None:
+        if self.planner not in FALLBACK_PLANNERS:
+            raise SettingsError(f"unknown planner {self.planner!r}; valid planners: {', '.join(FALLBACK_PLANNERS)}")
+        _check_number(self, "time_limit", 0.0, strict=True)
+        _check_number(self, "range", 0.0, strict=True, optional=True)
+        _check_bool(self, "seeded")
+
+
 @dataclass(frozen=True)
 class PlannerSettings:
     """Everything that tunes ranking and recovery.
@@ -160,6 +249,26 @@ class PlannerSettings:
             return cls(**kwargs)
         except SettingsError as e:
             raise SettingsError(f"{where}: {e}") from e
+
+    def recovery_settings(self) -> RecoverySettings:
+        """The recovery's settings."""
+        return RecoverySettings(
+            connect_neighbours=self.connect_neighbours,
+            detour_penalty=self.detour_penalty,
+            cost_bound=self.cost_bound,
+            time_limit=self.query_time_limit or None,
+            shortcut=self.shortcut,
+            shortcut_time=self.shortcut_time,
+        )
+
+    def fallback_settings(self) -> FallbackSettings:
+        """The fallback planner's settings."""
+        return FallbackSettings(
+            planner=self.fallback_planner,
+            time_limit=self.fallback_time_limit,
+            range=self.fallback_range or None,
+            seeded=self.fallback_seeded,
+        )
 
     def replace(self, **changes: Any) -> PlannerSettings:
         """A copy with some fields changed (validated)."""

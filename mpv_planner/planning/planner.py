@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +31,7 @@ from mpv_planner.model.world import World
 from mpv_planner.planning.diverse import DiverseSettings, coarsely_diverse_paths
 from mpv_planner.planning.graph import csr_graph, path_edges
 from mpv_planner.planning.ranking import RankedPaths, rank_paths
-from mpv_planner.planning.recovery import RankedSet, RecoveryResult, recover
+from mpv_planner.planning.recovery import Deadline, RankedSet, RecoveryResult, recover
 from mpv_planner.planning.roadmap import Roadmap, kdtree_coordinates, roadmap_key
 from mpv_planner.planning.topology import critical_points, morse_function, topology_graph
 
@@ -404,24 +404,19 @@ class MPVPlanner:
         s = self.settings
         if goal is None:
             goal = g0 if self.query_goal is None else self.query_goal
+        recovery = replace(s.recovery_settings(), shortcut=s.shortcut and fallback)
         return recover(
             roadmap,
             ranked_set,
             checker,
             s0 if start is None else start,
             goal,
-            reference=self.reference,
-            time_limit=self.time_limit,
-            connect_neighbours=s.connect_neighbours,
-            fallback_planner=s.fallback_planner if fallback else None,
-            fallback_time_limit=s.fallback_time_limit,
-            fallback_range=s.fallback_range,
-            fallback_seeded=s.fallback_seeded,
-            detour_penalty=s.detour_penalty,
-            cost_bound=s.cost_bound,
+            recovery,
+            s.fallback_settings() if fallback else None,
             seed=s.seed,
-            census=census,
-            shortcut_time=s.shortcut_time if s.shortcut and fallback else 0.0,
+            reference=self.reference,
+            deadline=Deadline.after(self.time_limit or None),
+            census_paths=census,
         )
 
     # ------------------------------------------------------------------ persistence

@@ -521,7 +521,9 @@ class PlannerSession:
         cfg = self.cfg
         initial = self.initial_path if self.initial_path is not None else np.zeros((0, cfg.cspace.dim))
         return result.to_dict(
-            self.planner,
+            cspace=self.planner.cspace,
+            resolution=self.planner.checker.resolution,
+            obstacles=self.planner.world.to_list(),
             scenario=cfg.scenario_name,
             robot=cfg.robot.name,
             urdf=cfg.urdf,

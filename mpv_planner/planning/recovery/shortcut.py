@@ -8,7 +8,7 @@ by the straight motion ``path[i] -> path[j]``. It is taken only when
   apart (:meth:`CollisionChecker.motions_status`) and the midpoints between them
   (:meth:`CollisionChecker.midpoints_valid`), in one batched call each per round;
 * when a reference is given, the path's deviation from it (the symmetric Hausdorff
-  distance of :func:`path_deviation`) does not increase.
+  distance of :func:`~mpv_planner.planning.recovery.distances.path_deviation`) does not increase.
 
 Only existing states are kept or dropped; no state is created, so locked joints keep
 their values bit for bit and the endpoints are those of the input. A shortcut motion
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,9 +30,12 @@ from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.planning.metrics import densify
-from mpv_planner.planning.reference import distance_to_polyline
+from mpv_planner.planning.recovery.context import RecoveryContext
+from mpv_planner.planning.recovery.distances import distance_to_polyline, path_deviation
+from mpv_planner.planning.recovery.selection import Candidate
+from mpv_planner.planning.recovery.stage import StageOutcome
 
-__all__ = ["ShortcutResult", "path_deviation", "shortcut"]
+__all__ = ["ShortcutResult", "ShortcutStage", "random_shortcut"]
 
 _BATCH = 64
 """Most random (i, j) pairs proposed per round (their motions are checked in one call)."""
@@ -83,21 +86,6 @@ def _segment_distances(cs: ConfigurationSpace, X: np.ndarray, A: np.ndarray, B: 
     return out
 
 
-def path_deviation(cs: ConfigurationSpace, path: np.ndarray, reference: np.ndarray, resolution: float) -> float:
-    """Symmetric Hausdorff distance between two polylines [rad].
-
-    Each polyline is densified at ``resolution`` and measured against the other one's
-    segments (the deviation of a recovery), so the value is within resolution / 2 of
-    the continuous Hausdorff distance.
-
-    Notes:
-        O((m' k + k' m) n) for densified sizes m', k' and vertex counts m, k.
-    """
-    a = distance_to_polyline(cs, densify(path, resolution, cs.distance, cs.interpolate), reference)
-    b = distance_to_polyline(cs, densify(reference, resolution, cs.distance, cs.interpolate), path)
-    return float(max(a.max(), b.max()))
-
-
 class _Deviation:
     """The deviation of a path from a fixed reference, and of the path with shortcuts.
 
@@ -140,7 +128,7 @@ def _pairs(L: int, rng: np.random.Generator, size: int) -> np.ndarray:
     return np.unique(np.column_stack([i, j]), axis=0)
 
 
-def shortcut(
+def random_shortcut(
     path: np.ndarray,
     checker: CollisionChecker,
     *,
@@ -282,3 +270,32 @@ def shortcut(
         deviation_after=current,
         rounds=rounds,
     )
+
+
+class ShortcutStage:
+    """The chosen path (not a ``kept`` one) shortened by :func:`random_shortcut` within
+    the shortcut budget and the query's deadline, never farther from the reference.
+
+    Notes:
+        See :func:`random_shortcut`; the proposals are seeded with the context's seed.
+    """
+
+    name = "shortcut"
+
+    def run(self, ctx: RecoveryContext, found: Sequence[Candidate]) -> StageOutcome:
+        """``found`` holds the chosen path; the outcome holds it shortened when a
+        shortcut was taken (with the count and the pass's time), else nothing."""
+        s, ref = ctx.settings, ctx.ref
+        if not found or not s.shortcut or found[0].name == "kept" or len(found[0].path) < 3 or not len(ref.rest):
+            return StageOutcome()
+        budget = ctx.deadline.budget(s.shortcut_time)
+        if not budget > 0:
+            return StageOutcome()
+        path = found[0].path
+        sc = random_shortcut(
+            path, ctx.checker, reference=ref.rest, time_limit=budget, rng=np.random.default_rng(ctx.seed)
+        )
+        if not sc.shortcuts:
+            return StageOutcome(time_s=sc.time_s)
+        short = Candidate(found[0].name, sc.path, ctx.cspace.path_length(sc.path), math.nan, found[0].rank)
+        return StageOutcome((short,), f"{sc.shortcuts} shortcut(s) taken", sc.shortcuts, sc.time_s)

@@ -27,17 +27,23 @@ Locked joints are held in every state.
 
 from __future__ import annotations
 
-import time
+import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from mpv_planner.planning.repair import Query
+from mpv_planner.model.settings import FallbackSettings
+from mpv_planner.planning.recovery.context import RecoveryContext
+from mpv_planner.planning.recovery.deadline import Deadline
+from mpv_planner.planning.recovery.dedup import merge_repeats
+from mpv_planner.planning.recovery.selection import Candidate
+from mpv_planner.planning.recovery.stage import StageOutcome
 from mpv_planner.planning.roadmap import INVALID, VALID
 
-__all__ = ["RANGE_STEPS", "Seeds", "fallback", "fallback_range", "roadmap_seeds", "seeded_fallback"]
+__all__ = ["RANGE_STEPS", "FallbackStage", "Seeds", "fallback", "fallback_range", "roadmap_seeds", "seeded_fallback"]
 
 RANGE_STEPS = 10
 """Fallback range when not set: this many checker resolutions (one motion check of the
@@ -46,20 +52,19 @@ _ATTACH = 8
 """Nearest usable roadmap nodes the start or the goal is joined to (one batch)."""
 _MAX_SEEDS = 256
 """Most roadmap nodes offered to the planner on each side (nearest the other end first)."""
-_SAME = 1e-12
-"""Consecutive states closer than this [rad] are merged in a spliced path."""
 _ATTEMPTS = 4
 """Most planner calls of one fallback (a path failing the midpoints is planned again)."""
 
 
-def fallback_range(q: Query, setting: float) -> float:
-    """Tree extension length of the fallback [rad]: the setting, or ``RANGE_STEPS`` checker
-    resolutions (never more than OMPL's default of a fifth of the reduced space's diagonal)."""
-    if setting > 0:
+def fallback_range(ctx: RecoveryContext, setting: float | None) -> float:
+    """Tree extension length of the fallback [rad]: the setting, or when it is None
+    ``RANGE_STEPS`` checker resolutions (never more than OMPL's default of a fifth of the
+    reduced space's diagonal)."""
+    if setting is not None:
         return float(setting)
-    lo, hi = q.cspace.reduced_bounds()
+    lo, hi = ctx.cspace.reduced_bounds()
     extent = float(np.linalg.norm(hi - lo)) if len(lo) else 1.0
-    res = q.checker.resolution
+    res = ctx.checker.resolution
     return float(min(RANGE_STEPS * res, 0.2 * extent)) or res
 
 
@@ -81,7 +86,7 @@ class Seeds:
         return out
 
 
-def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarray | None = None) -> Seeds:
+def roadmap_seeds(ctx: RecoveryContext, x: np.ndarray, other: np.ndarray, allowed: np.ndarray | None = None) -> Seeds:
     """The valid roadmap nodes that ``x`` reaches through motions known valid.
 
     ``x`` is joined to its ``_ATTACH`` nearest usable nodes (their unknown marks are
@@ -91,7 +96,7 @@ def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarra
     between ``VALID`` nodes.
 
     Args:
-        q: the recovery query.
+        ctx: the recovery context.
         x: (n,) the end (projected, valid).
         other: (n,) the other end: seeds are ordered by their distance from it.
         allowed: optional (N,) bool: nodes that may be used (the travelled part not).
@@ -103,7 +108,7 @@ def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarra
         One node batch and one motion batch of ``_ATTACH`` motions, then O(E log N) for
         the Dijkstra.
     """
-    rm, cs = q.roadmap, q.cspace
+    rm, cs = ctx.roadmap, ctx.cspace
     N = rm.n_nodes
     usable = rm.node_mark != INVALID
     if allowed is not None:
@@ -112,13 +117,13 @@ def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarra
     none = Seeds(np.zeros(0, dtype=np.int64), np.full(N, -9999, dtype=np.int64))
     if cand.size == 0:
         return none
-    near = cand[np.argsort(cs.distance(q.P[cand], x), kind="stable")[:_ATTACH]]
-    near = near[rm.mark_nodes(q.checker, cs, near)]
+    near = cand[np.argsort(cs.distance(ctx.P[cand], x), kind="stable")[:_ATTACH]]
+    near = near[rm.mark_nodes(ctx.checker, cs, near)]
     if near.size == 0:
         return none
     # at the checker's resolution only: the midpoints of the one joining motion a
     # spliced path uses are checked with the rest of that path
-    ok, _ = q.checker.motions_status(np.repeat(x[None], near.size, axis=0), q.P[near], ends_known_valid=True)
+    ok, _ = ctx.checker.motions_status(np.repeat(x[None], near.size, axis=0), ctx.P[near], ends_known_valid=True)
     joined = near[ok]
     if joined.size == 0:
         return none
@@ -129,23 +134,18 @@ def roadmap_seeds(q: Query, x: np.ndarray, other: np.ndarray, allowed: np.ndarra
     src = N
     rows = np.concatenate([e[keep, 0], e[keep, 1], np.full(joined.size, src)])
     cols = np.concatenate([e[keep, 1], e[keep, 0], joined])
-    w = np.concatenate([q.lengths[keep], q.lengths[keep], cs.distance(q.P[joined], x)])
+    w = np.concatenate([ctx.lengths[keep], ctx.lengths[keep], cs.distance(ctx.P[joined], x)])
     G = coo_matrix((np.maximum(w, 1e-12), (rows, cols)), shape=(N + 1, N + 1)).tocsr()
     dist, pred = dijkstra(G, directed=True, indices=src, return_predecessors=True)
     reached = np.flatnonzero(np.isfinite(dist[:N]))
-    order = np.argsort(cs.distance(q.P[reached], other), kind="stable")[:_MAX_SEEDS]
+    order = np.argsort(cs.distance(ctx.P[reached], other), kind="stable")[:_MAX_SEEDS]
     parent = np.asarray(pred[:N], dtype=np.int64).copy()
     parent[parent == src] = -9999  # the joined nodes end their routes
     return Seeds(reached[order], parent)
 
 
-def _dedup(X: np.ndarray, cs) -> np.ndarray:
-    keep = np.concatenate([[True], cs.distance(X[:-1], X[1:]) >= _SAME]) if len(X) > 1 else np.ones(len(X), bool)
-    return X[keep]
-
-
 def seeded_fallback(
-    q: Query,
+    ctx: RecoveryContext,
     planner: str,
     time_limit: float,
     step: float,
@@ -155,7 +155,7 @@ def seeded_fallback(
     """The fallback planner from the start's part of the roadmap to the goal's.
 
     Args:
-        q: the recovery query (its marks tell which roadmap motions are known valid).
+        ctx: the recovery context (its marks tell which roadmap motions are known valid).
         planner: OMPL planner name.
         time_limit: planner budget [s] (the seeds' few batches come on top).
         step: tree extension length [rad].
@@ -168,47 +168,43 @@ def seeded_fallback(
     """
     from mpv_planner.ompl.bridge import plan_between
 
-    cs = q.cspace
-    sa = roadmap_seeds(q, q.Sa, q.Sb, allowed)
-    sb = roadmap_seeds(q, q.Sb, q.Sa, allowed)
-    starts = np.vstack([q.Sa[None], q.P[sa.nodes]])
-    goals = np.vstack([q.Sb[None], q.P[sb.nodes]])
-    res = plan_between(q.checker, starts, goals, planner=planner, time_limit=time_limit, seed=seed, range=step)
+    cs = ctx.cspace
+    sa = roadmap_seeds(ctx, ctx.Sa, ctx.Sb, allowed)
+    sb = roadmap_seeds(ctx, ctx.Sb, ctx.Sa, allowed)
+    starts = np.vstack([ctx.Sa[None], ctx.P[sa.nodes]])
+    goals = np.vstack([ctx.Sb[None], ctx.P[sb.nodes]])
+    res = plan_between(ctx.checker, starts, goals, planner=planner, time_limit=time_limit, seed=seed, range=step)
     what = f"{planner} (range {step:.3f} rad, seeded from {sa.nodes.size} + {sb.nodes.size} roadmap nodes)"
     if not res.result.success:
         return None, f"{what}: {res.result.status}"
-    head = [q.Sa[None]]
+    head = [ctx.Sa[None]]
     if res.start_index > 0:
-        head.append(q.P[sa.route(int(sa.nodes[res.start_index - 1]))[::-1]])
+        head.append(ctx.P[sa.route(int(sa.nodes[res.start_index - 1]))[::-1]])
     tail = []
     if res.goal_index > 0:
-        tail.append(q.P[sb.route(int(sb.nodes[res.goal_index - 1]))])
-    tail.append(q.Sb[None])
-    path = _dedup(cs.constrain(np.vstack([*head, res.result.path, *tail])), cs)
+        tail.append(ctx.P[sb.route(int(sb.nodes[res.goal_index - 1]))])
+    tail.append(ctx.Sb[None])
+    path = merge_repeats(cs, cs.constrain(np.vstack([*head, res.result.path, *tail])))
     # every motion of it is valid at the resolution already (the joining motions and the
     # roadmap edges by their marks, the planner's path by plan_between); the midpoints
     # of all of them are checked here
-    if not q.checker.midpoints_valid(path[:-1], path[1:]).all():
+    if not ctx.checker.midpoints_valid(path[:-1], path[1:]).all():
         return None, f"{what}: the spliced path failed the check at the midpoints"
     return path, f"{what} found a path and joined it to the roadmap"
 
 
 def fallback(
-    q: Query,
-    planner: str,
+    ctx: RecoveryContext,
+    settings: FallbackSettings,
     time_limit: float,
-    range_setting: float,
-    seed: int,
     allowed: np.ndarray | None = None,
-    *,
-    seeded: bool = True,
 ) -> tuple[np.ndarray | None, str]:
     """The fallback of a recovery: :func:`seeded_fallback`, or the planner from the start
     to the goal alone (``seeded=False``), called again (reseeded, ``seed + attempt``) with
     the budget left when its path fails the midpoints, at most ``_ATTEMPTS`` times.
 
     Args:
-        q: the recovery query.
+        ctx: the recovery context.
         planner: OMPL planner name.
         time_limit: budget of all the planner calls [s].
         range_setting: tree extension length [rad]; 0 for :func:`fallback_range`'s default.
@@ -220,18 +216,19 @@ def fallback(
         ``(path, reason)``: a (k, n) path valid at the checker's resolution and at the
         midpoints, or None; and what happened.
     """
-    step = fallback_range(q, range_setting)
-    deadline = time.perf_counter() + time_limit
+    planner, seed, seeded = settings.planner, ctx.seed, settings.seeded
+    step = fallback_range(ctx, settings.range)
+    deadline = Deadline.after(time_limit)
     notes: list[str] = []
     path: np.ndarray | None = None
     # a planner path can pass every state at the resolution and still fail at a
     # midpoint (a thin obstacle in a narrow passage): plan again, reseeded, while
     # budget is left
     for attempt in range(_ATTEMPTS):
-        left = deadline - time.perf_counter()
+        left = deadline.remaining()
         if left <= 0:
             break
-        path, why = _once(q, planner, left, step, seed + attempt, allowed, seeded)
+        path, why = _once(ctx, planner, left, step, seed + attempt, allowed, seeded)
         notes.append(why)
         if path is not None:
             break
@@ -241,17 +238,47 @@ def fallback(
 
 
 def _once(
-    q: Query, planner: str, time_limit: float, step: float, seed: int, allowed: np.ndarray | None, seeded: bool
+    ctx: RecoveryContext,
+    planner: str,
+    time_limit: float,
+    step: float,
+    seed: int,
+    allowed: np.ndarray | None,
+    seeded: bool,
 ) -> tuple[np.ndarray | None, str]:
     """One planner call of :func:`fallback`."""
     if seeded:
-        return seeded_fallback(q, planner, time_limit, step, seed, allowed)
+        return seeded_fallback(ctx, planner, time_limit, step, seed, allowed)
     from mpv_planner.ompl.bridge import plan
 
-    res = plan(q.checker, q.Sa, q.Sb, planner=planner, time_limit=time_limit, seed=seed, range=step)
+    res = plan(ctx.checker, ctx.Sa, ctx.Sb, planner=planner, time_limit=time_limit, seed=seed, range=step)
     what = f"{planner} (range {step:.3f} rad)"
     if not res.success:
         return None, f"{what}: {res.status}"
-    if not q.checker.midpoints_valid(res.path[:-1], res.path[1:]).all():
+    if not ctx.checker.midpoints_valid(res.path[:-1], res.path[1:]).all():
         return None, f"the {what} path failed the check at the midpoints"
     return res.path, f"{what} found a path in the reduced C-space"
+
+
+class FallbackStage:
+    """A complete planner from OMPL in the reduced C-space (:func:`fallback`), within the
+    fallback's budget and the query's deadline.
+
+    Notes:
+        The planner's own complexity; at most ``_ATTEMPTS`` calls.
+    """
+
+    name = "fallback"
+
+    def __init__(self, settings: FallbackSettings) -> None:
+        self.settings = settings
+
+    def run(self, ctx: RecoveryContext, found: Sequence[Candidate] = ()) -> StageOutcome:
+        """The planner's path as a candidate, or why there is none."""
+        budget = ctx.deadline.budget(self.settings.time_limit)
+        if not budget > 0:
+            return StageOutcome((), "no time left for the fallback planner")
+        path, why = fallback(ctx, self.settings, budget, ctx.allowed)
+        if path is None:
+            return StageOutcome((), why)
+        return StageOutcome((Candidate(self.name, path, ctx.cspace.path_length(path), math.nan),), why)

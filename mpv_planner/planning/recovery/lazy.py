@@ -4,23 +4,23 @@ One routine serves the two repairs of a recovery: the *global* repair (the short
 path from the query start to its goal through the roadmap, edge weights = lengths in
 the changed C-space) and the *local* repair of an invalid stretch of the reference (a
 detour between two reference states, edge weights = length plus a penalty for the
-distance from the reference; :mod:`mpv_planner.planning.local_repair`). Marks of
+distance from the reference; :mod:`mpv_planner.planning.recovery.local`). Marks of
 roadmap nodes and edges are shared with every other stage and later queries.
 """
 
 from __future__ import annotations
 
 import math
-import time
-from dataclasses import dataclass, field
 
 import numpy as np
 
-from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.kernels import cheapest_motions
-from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.planning.graph import arcs, arcs_indptr, masked_shortest_paths
-from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap
+from mpv_planner.planning.recovery.context import RecoveryContext
+from mpv_planner.planning.recovery.dedup import merge_repeats
+from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID
+
+__all__ = ["lazy_route"]
 
 _LOOKAHEAD_NODES = 32
 """Unknown nodes in the first repair node batch (later ones double): those on the
@@ -34,52 +34,10 @@ _SEARCH_SLACK = 0.2
 exact distances [relative]: the lookahead ranks motions by the paths through them."""
 _ATTACH_CANDIDATES = 200
 """Nearest usable nodes offered as attachments of the two ends (checked lazily)."""
-_SAME = 1e-12
-"""Consecutive states closer than this [rad] are merged in a returned path."""
-
-
-@dataclass
-class Query:
-    """One recovery query: the roadmap, the changed C-space's checker and the limits."""
-
-    roadmap: Roadmap
-    checker: CollisionChecker
-    cspace: ConfigurationSpace
-    Sa: np.ndarray
-    """Projected start."""
-    Sb: np.ndarray
-    """Projected goal."""
-    connect: int
-    """Path vertices tried when attaching the start and goal to a ranked path."""
-    deadline: float
-    """``perf_counter`` time the query must stop at."""
-    attempts: int = 0
-    """Ranked paths examined and lazy searches made."""
-    P: np.ndarray = field(init=False)
-    """(N, n) the roadmap's nodes projected into the changed C-space."""
-    lengths: np.ndarray = field(init=False)
-    """(E,) the roadmap's edge lengths in the changed C-space [rad]."""
-
-    def __post_init__(self) -> None:
-        rm, cs = self.roadmap, self.cspace
-        self.P = cs.constrain(rm.nodes)
-        e = rm.edges
-        # with joints locked an edge can be much shorter than it was: the repaired path
-        # should be short in the reduced space
-        self.lengths = cs.distance(self.P[e[:, 0]], self.P[e[:, 1]]) if len(e) else np.zeros(0)
-
-    def expired(self) -> bool:
-        """Whether the query time limit has passed."""
-        return time.perf_counter() > self.deadline
-
-
-def _dedup(X: np.ndarray, cs: ConfigurationSpace) -> np.ndarray:
-    keep = np.concatenate([[True], cs.distance(X[:-1], X[1:]) >= _SAME]) if len(X) > 1 else np.ones(len(X), bool)
-    return X[keep]
 
 
 def lazy_route(
-    q: Query,
+    ctx: RecoveryContext,
     xa: np.ndarray,
     xb: np.ndarray,
     *,
@@ -110,7 +68,7 @@ def lazy_route(
     and the search repeats; roadmap marks stay for later queries.
 
     Args:
-        q: the query (roadmap, checker, deadline).
+        ctx: the recovery context (roadmap, checker, deadline).
         xa, xb: projected end configurations, already checked valid.
         allowed: optional (N,) bool: roadmap nodes the path may use.
         penalty: weight of the distance from the reference [1/rad]; 0 for plain lengths.
@@ -136,9 +94,9 @@ def lazy_route(
         keeps how far its coarse-to-fine check got, so no state of a motion is checked
         twice.
     """
-    rm, cs = q.roadmap, q.cspace
+    rm, cs = ctx.roadmap, ctx.cspace
     N, E = rm.n_nodes, rm.n_edges
-    P = q.P
+    P = ctx.P
     # out of a cut range is invalid without a collision check: such nodes are never
     # searched through, attached to or offered to the lookahead
     rm.mark_out_of_bounds(cs)
@@ -151,7 +109,7 @@ def lazy_route(
     off = np.zeros(N) if node_offset is None else np.asarray(node_offset, dtype=float)
     # attachment candidates: many, since they are checked lazily in distance order; near
     # a held arm the nearest nodes are often unreachable by a straight motion
-    m = max(3 * q.connect, _ATTACH_CANDIDATES)
+    m = max(3 * ctx.connect, _ATTACH_CANDIDATES)
 
     def nearest(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         d = cs.distance(P[usable], x)
@@ -167,7 +125,7 @@ def lazy_route(
         [rm.edges, np.stack([np.full(a_nodes.size, va), a_nodes], 1), np.stack([np.full(b_nodes.size, vb), b_nodes], 1)]
     ).astype(np.int64)
     offsets = np.concatenate([off, [offset_a, offset_b]])
-    lengths = np.concatenate([q.lengths, a_d, b_d])
+    lengths = np.concatenate([ctx.lengths, a_d, b_d])
     weights = lengths * (1.0 + penalty * 0.5 * (offsets[ends[:, 0]] + offsets[ends[:, 1]]))
     skeleton = arcs(N + 2, ends, np.maximum(weights, 1e-12))
     tail, head = np.ascontiguousarray(ends[:, 0]), np.ascontiguousarray(ends[:, 1])
@@ -201,7 +159,7 @@ def lazy_route(
     # attachments are offered nearest first, in a window that widens only when the
     # graph is disconnected: far attachments are straight-line shortcuts that the search
     # would otherwise try (and usually fail) before any path through the roadmap
-    window = 3 * q.connect
+    window = 3 * ctx.connect
 
     def offer(w: int) -> None:
         offered[E:] = False
@@ -215,9 +173,9 @@ def lazy_route(
     # well in measurements, and saves a Dijkstra run per round
     db = None
     for _ in range(max_searches):
-        if q.expired():
+        if ctx.expired():
             return None, "query time limit reached while searching the roadmap"
-        q.attempts += 1
+        ctx.attempts += 1
         da, pred = distances(va, db)
         if not np.isfinite(da[vb]):
             if window >= max(a_nodes.size, b_nodes.size):
@@ -238,13 +196,13 @@ def lazy_route(
         unknown_motions = sp_motions[motion_mark[sp_motions] == UNKNOWN]
         if unknown_nodes.size == 0 and unknown_motions.size == 0:
             # the final check at twice the resolution, motion by motion of the graph path
-            fine = q.checker.midpoints_valid(X[sp_nodes[:-1]], X[sp_nodes[1:]])
+            fine = ctx.checker.midpoints_valid(X[sp_nodes[:-1]], X[sp_nodes[1:]])
             if not fine.all():
                 bad = sp_motions[~fine]
                 motion_mark[bad] = INVALID
                 rm.edge_mark[bad[bad < E]] = INVALID
                 continue
-            return _dedup(X[sp_nodes], cs), "found through the roadmap with invalid nodes and edges masked"
+            return merge_repeats(cs, X[sp_nodes]), "found through the roadmap with invalid nodes and edges masked"
         if db is None:
             db = distances(vb)[0]
         if unknown_nodes.size:
@@ -256,7 +214,7 @@ def lazy_route(
             node_batch *= 2
             pick = pool[np.argsort(f[pool], kind="stable")[:size]]
             batch = np.union1d(pick, unknown_nodes)
-            rm.mark_nodes(q.checker, cs, batch)
+            rm.mark_nodes(ctx.checker, cs, batch)
             node_mark[batch] = rm.node_mark[batch]
             continue
         # the few cheapest unknown motions, in one compiled pass over all of them
@@ -271,7 +229,7 @@ def lazy_route(
         # all or nothing for the path: stop at the first round that breaks a motion
         # (the lookahead's unfinished motions stay unknown, with their progress kept)
         progress = motion_verified[batch]
-        ok, decided = q.checker.motions_status(
+        ok, decided = ctx.checker.motions_status(
             X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True, stop_at_first_invalid=True, verified=progress
         )
         motion_verified[batch] = progress

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
+from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.jsonable import jsonable
 
-if TYPE_CHECKING:
-    from mpv_planner.planning.planner import MPVPlanner
+__all__ = ["METHODS", "RecoveryResult"]
 
 METHODS = ("kept", "local", "ranked", "repaired", "fallback", "failed")
 """Possible values of :attr:`RecoveryResult.method`."""
@@ -65,7 +65,7 @@ class RecoveryResult:
     resolution / 2 of the continuous value); NaN when failed."""
     frechet: float = math.nan
     """Discrete Fréchet distance between the path and the reference, both resampled at
-    ``_FRECHET_STEPS`` checker resolutions [rad]; NaN when failed."""
+    ``FRECHET_STEPS`` (:mod:`~mpv_planner.planning.recovery.distances`) checker resolutions [rad]; NaN when failed."""
     kept_fraction: float = math.nan
     """Share of the reference's states (from its nearest point on) that the path keeps."""
     violated_stretches: int = -1
@@ -93,8 +93,10 @@ class RecoveryResult:
 
     def to_dict(
         self,
-        planner: MPVPlanner,
         *,
+        cspace: ConfigurationSpace,
+        resolution: float,
+        obstacles: list[dict[str, Any]],
         scenario: str,
         robot: str,
         urdf: str,
@@ -107,27 +109,29 @@ class RecoveryResult:
         numbers become None (:func:`mpv_planner.model.jsonable.jsonable`).
 
         Args:
-            planner: the planner, in the C-space the recovery ran in.
+            cspace: the C-space the recovery ran in (its joints, locks and limits).
+            resolution: the checker's resolution in that C-space [rad].
+            obstacles: the world's obstacles then (:meth:`World.to_list`).
             scenario: scenario name.
             robot: robot name.
             urdf: path of the URDF used (or a description of its source).
             initial_path: the top-ranked initial path (full configurations).
             rank_time_s: time the ranking took [s].
         """
-        cs = planner.cspace
+        cs = cspace
         return jsonable(
             {
                 "scenario": scenario,
                 "robot": robot,
                 "urdf": urdf,
-                "resolution": planner.checker.resolution,
+                "resolution": float(resolution),
                 "joint_names": list(cs.free_joints),
                 "locked": {j: float(v) for j, v in cs.locked.items()},
                 "limits": cs.limits_dict(),
                 "initial_joint_names": list(cs.joint_names),
                 "initial_path": np.asarray(initial_path, dtype=float),
                 "path": np.asarray(self.reduced_path, dtype=float),
-                "obstacles": planner.world.to_list(),
+                "obstacles": list(obstacles),
                 "method": self.method,
                 "reason": self.reason,
                 "cost": float(self.cost),

@@ -8,6 +8,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+__all__ = ["COST_ROUNDING", "Candidate", "choose", "cost_limit"]
+
+COST_ROUNDING = 1e-12
+"""Relative slack of the cost bound: a candidate whose cost equals the bound up to
+rounding of the lengths' sums is within it."""
+
+
+def cost_limit(costs: Sequence[float], cost_bound: float, floor: float) -> float:
+    """The largest cost a candidate may have to be chosen [rad]: ``cost_bound`` times the
+    larger of the cheapest cost and ``floor``, with :data:`COST_ROUNDING` slack."""
+    return cost_bound * max(min(costs), floor) * (1 + COST_ROUNDING)
+
 
 @dataclass(frozen=True)
 class Candidate:
@@ -32,7 +44,7 @@ class Candidate:
             "cost": float(self.cost),
             "deviation": float(self.deviation),
             "rank": int(self.rank),
-            "within_bound": bool(self.cost <= bound * cheapest * (1 + 1e-12)),
+            "within_bound": bool(self.cost <= bound * cheapest * (1 + COST_ROUNDING)),
         }
 
 
@@ -56,8 +68,8 @@ def choose(candidates: Sequence[Candidate], cost_bound: float, floor: float = 0.
     Notes:
         O(k) for k candidates.
     """
-    cheapest = max(min(c.cost for c in candidates), floor)
-    eligible = [i for i, c in enumerate(candidates) if c.cost <= cost_bound * cheapest * (1 + 1e-12)]
+    limit = cost_limit([c.cost for c in candidates], cost_bound, floor)
+    eligible = [i for i, c in enumerate(candidates) if c.cost <= limit]
     best = min(eligible, key=lambda i: (candidates[i].deviation, i))
     others = [candidates[i].deviation for i in eligible if i != best]
     margin = min(others) - candidates[best].deviation if others else math.inf

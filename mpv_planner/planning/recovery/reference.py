@@ -10,17 +10,18 @@ the reference (the violated states Q' of Definition 1) in one batched pass.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
-from mpv_planner.kernels import search as kernels
-from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.planning.recovery.dedup import SAME_STATE, merge_repeats
+from mpv_planner.planning.recovery.distances import nearest_point
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap
 
-_SAME = 1e-9
-"""Two configurations closer than this [rad] are the same state."""
+__all__ = ["Reference", "Violation", "check_reference", "make_reference", "match_nodes"]
 
 
 @dataclass(frozen=True)
@@ -40,83 +41,16 @@ class Reference:
     travelled_nodes: np.ndarray
     """Roadmap nodes the travelled part passes through (never offered to a search)."""
 
+    def kept_fraction(self, cs: ConfigurationSpace, path: np.ndarray) -> float:
+        """Share of the remaining vertices (:attr:`rest`) that ``path`` passes through; NaN when either is empty.
 
-def _polyline_nearest(cs: ConfigurationSpace, X: np.ndarray, Y: np.ndarray) -> tuple[np.ndarray, ...]:
-    """:func:`kernels.polyline_nearest` of ``X`` (K, n) and ``Y`` (m >= 2, n) in ``cs``'s metric."""
-    return kernels.polyline_nearest(
-        np.ascontiguousarray(X, dtype=float), np.ascontiguousarray(Y, dtype=float), cs.continuous
-    )
-
-
-def _points(cs: ConfigurationSpace, Y: np.ndarray, seg: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """The points at parameters ``t`` of the segments Y[seg] -> Y[seg + 1], continuous joints wrapped."""
-    out = Y[seg] + t[:, None] * cs.difference(Y[seg], Y[seg + 1])
-    if np.any(cs.continuous):
-        out[:, cs.continuous] = wrap_angle(out[:, cs.continuous])
-    return out
-
-
-def distance_to_polyline(cs: ConfigurationSpace, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
-    """Distance [rad] of each configuration of ``X`` (K, n) to the polyline ``Y`` (m, n).
-
-    Continuous joints are measured along the shorter arc, as the checker moves.
-
-    Notes:
-        O(K m n), compiled (:func:`kernels.polyline_nearest`).
-    """
-    X = np.atleast_2d(np.asarray(X, dtype=float))
-    Y = np.atleast_2d(np.asarray(Y, dtype=float))
-    if len(Y) == 1:
-        return cs.distance(X, Y[0])
-    return _polyline_nearest(cs, X, Y)[0]
-
-
-def directed_hausdorff(cs: ConfigurationSpace, X: np.ndarray, Y: np.ndarray) -> float:
-    """``max over x in X of the distance of x to the polyline Y`` [rad].
-
-    Notes:
-        O(K m n) at worst, compiled (:func:`kernels.directed_hausdorff`: a row's scan
-        stops at the first segment nearer than the running maximum).
-    """
-    X = np.atleast_2d(np.asarray(X, dtype=float))
-    Y = np.atleast_2d(np.asarray(Y, dtype=float))
-    if len(Y) == 1:
-        return float(cs.distance(X, Y[0]).max())
-    return float(kernels.directed_hausdorff(np.ascontiguousarray(X), np.ascontiguousarray(Y), cs.continuous))
-
-
-def nearest_point(cs: ConfigurationSpace, Y: np.ndarray, x: np.ndarray) -> tuple[int, np.ndarray]:
-    """The point of the polyline ``Y`` nearest ``x``: ``(i, p)`` with p on segment Y[i] -> Y[i + 1].
-
-    Ties go to the earliest segment. A one-state polyline gives ``(0, Y[0])``.
-    """
-    if len(Y) == 1:
-        return 0, Y[0].copy()
-    _, seg, t = _polyline_nearest(cs, np.asarray(x, dtype=float)[None], Y)
-    return int(seg[0]), _points(cs, Y, seg, t)[0]
-
-
-def nearest_points(cs: ConfigurationSpace, Y: np.ndarray, X: np.ndarray) -> np.ndarray:
-    """(K, n) the point of the polyline ``Y`` nearest each configuration of ``X`` (K, n).
-
-    :func:`nearest_point` of every row at once (same ties: the earliest segment).
-
-    Notes:
-        O(K m n) for m states of ``Y``, compiled.
-    """
-    X = np.atleast_2d(np.asarray(X, dtype=float))
-    if len(Y) == 1:
-        return np.repeat(Y[:1], len(X), axis=0)
-    _, seg, t = _polyline_nearest(cs, X, Y)
-    return _points(cs, Y, seg, t)
-
-
-def _dedup(X: np.ndarray, cs: ConfigurationSpace) -> np.ndarray:
-    """``X`` without consecutive repeated states."""
-    if len(X) < 2:
-        return X
-    keep = np.concatenate([[True], cs.distance(X[:-1], X[1:]) >= _SAME])
-    return X[keep]
+        Notes:
+            O(k L n) for k remaining vertices and L path states.
+        """
+        if len(self.rest) == 0 or len(path) == 0:
+            return math.nan
+        d = np.stack([cs.distance(path, y) for y in self.rest])
+        return float((d.min(axis=1) < SAME_STATE).mean())
 
 
 def match_nodes(cs: ConfigurationSpace, P: np.ndarray, X: np.ndarray) -> np.ndarray:
@@ -125,7 +59,7 @@ def match_nodes(cs: ConfigurationSpace, P: np.ndarray, X: np.ndarray) -> np.ndar
     for i, x in enumerate(X):
         d = cs.distance(P, x)
         j = int(np.argmin(d)) if len(d) else -1
-        if j >= 0 and d[j] < _SAME:
+        if j >= 0 and d[j] < SAME_STATE:
             out[i] = j
     return out
 
@@ -144,14 +78,14 @@ def make_reference(
     Notes:
         O(L n) for the nearest point and O(L N n) to match states to roadmap nodes.
     """
-    Y = _dedup(cs.constrain(np.atleast_2d(np.asarray(active, dtype=float))), cs)
+    Y = merge_repeats(cs, cs.constrain(np.atleast_2d(np.asarray(active, dtype=float))))
     i, p = nearest_point(cs, Y, Sa)
     # the nearest point is a vertex when it sits on one: do not repeat it
-    rest = Y[i + 1 :] if cs.distance(p, Y[i + 1 if len(Y) > 1 else 0]) < _SAME else np.vstack([p, Y[i + 1 :]])
+    rest = Y[i + 1 :] if cs.distance(p, Y[i + 1 if len(Y) > 1 else 0]) < SAME_STATE else np.vstack([p, Y[i + 1 :]])
     if len(Y) == 1:
         rest = Y.copy()
-    travelled = Y[: i + 1] if cs.distance(p, Y[i]) >= _SAME else Y[:i]
-    states = _dedup(np.vstack([Sa[None], rest, Sb[None]]), cs)
+    travelled = Y[: i + 1] if cs.distance(p, Y[i]) >= SAME_STATE else Y[:i]
+    states = merge_repeats(cs, np.vstack([Sa[None], rest, Sb[None]]))
     nodes = match_nodes(cs, P, states)
     tnodes = match_nodes(cs, P, travelled) if len(travelled) else np.zeros(0, dtype=np.int64)
     # the query start is allowed even when it coincides with a travelled vertex
