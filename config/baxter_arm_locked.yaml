@@ -20,12 +20,10 @@ obstacles:
   - {name: post, type: cylinder, radius: 0.04, length: 0.8, xyz: [0.75, -0.3, -0.08]}
 planner:
   seed: 1
-  samples: 600
-  k: 6
-  resolution: 0.05
-  max_paths: 10
-  fallback_planner: RRTConnect
-  fallback_time_limit: 5.0
+  roadmap: {samples: 600, neighbours: 6}
+  ranking: {max_paths: 10}
+  fallback: {planner: RRTConnect, time_limit: 5.0}
+  collision: {resolution: 0.05}
 changes:
   - {lock_joint: {joint: left_s0}}
   - {lock_joint: {joint: left_s1}}

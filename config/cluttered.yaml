@@ -19,12 +19,10 @@ obstacles:
   - {name: pillar_g, type: cylinder, radius: 0.07, length: 0.6, xyz: [-1.05, 0.45, 0.3]}
 planner:
   seed: 1
-  samples: 1500
-  k: 5
-  resolution: 0.02
-  max_paths: 40
-  fallback_planner: RRTConnect
-  fallback_time_limit: 5.0
+  roadmap: {samples: 1500, neighbours: 5}
+  ranking: {max_paths: 40}
+  fallback: {planner: RRTConnect, time_limit: 5.0}
+  collision: {resolution: 0.02}
 changes:
   - {add_obstacle: {name: new_pillar_1, type: cylinder, radius: 0.09, length: 0.6, xyz: [0.0, 0.85, 0.3]}}
   - {add_obstacle: {name: new_pillar_2, type: box, size: [0.16, 0.16, 0.6], xyz: [0.55, 0.65, 0.3]}}

@@ -14,13 +14,10 @@ obstacles:
   - {name: pillar_e, type: cylinder, radius: 0.08, length: 0.6, xyz: [0.85, -0.70, 0.3]}
 planner:
   seed: 1
-  samples: 200
-  k: 5
-  resolution: 0.02
-  max_paths: 40
-  fallback_planner: RRTConnect
-  fallback_time_limit: 10.0
-  fallback_range: 0.6
+  roadmap: {samples: 200, neighbours: 5}
+  ranking: {max_paths: 40}
+  fallback: {planner: RRTConnect, time_limit: 10.0, range: 0.6}
+  collision: {resolution: 0.02}
 changes:
   - {add_obstacle: {name: wall, type: box, size: [0.78, 0.04, 0.6], xyz: [0.1097, 0.9034, 0.3], rpy: [0, 0, 1.45]}}
   - {lock_joint: {joint: joint3, value: 0.0}}

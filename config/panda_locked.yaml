@@ -16,12 +16,10 @@ obstacles:
   - {name: post, type: cylinder, radius: 0.03, length: 0.9, xyz: [0.35, 0.45, 0.45]}
 planner:
   seed: 1
-  samples: 600
-  k: 6
-  resolution: 0.05
-  max_paths: 10
-  fallback_planner: RRTConnect
-  fallback_time_limit: 5.0
+  roadmap: {samples: 600, neighbours: 6}
+  ranking: {max_paths: 10}
+  fallback: {planner: RRTConnect, time_limit: 5.0}
+  collision: {resolution: 0.05}
 changes:
   - {lock_joint: {joint: panda_joint5}}
   - {add_obstacle: {name: box, type: box, size: [0.25, 0.25, 0.25], xyz: [-0.42, -0.45, 0.8]}}

@@ -17,12 +17,10 @@ obstacles:
   - {name: shelf, type: box, size: [0.3, 0.32, 0.03], xyz: [0.55, -0.44, 1.2]}
 planner:
   seed: 1
-  samples: 400
-  k: 5
-  resolution: 0.1
-  max_paths: 10
-  fallback_planner: RRTConnect
-  fallback_time_limit: 5.0
+  roadmap: {samples: 400, neighbours: 5}
+  ranking: {max_paths: 10}
+  fallback: {planner: RRTConnect, time_limit: 5.0}
+  collision: {resolution: 0.1}
 changes:
   - {lock_joint: {joint: r_elbow_flex_joint}}
   - {query_time_limit: 10.0}

@@ -13,11 +13,9 @@ obstacles:
   - {name: column, type: cylinder, radius: 0.05, length: 1.2, xyz: [0.6, 0.0, 0.6]}
 planner:
   seed: 1
-  samples: 600
-  k: 6
-  resolution: 0.05
-  max_paths: 10
-  fallback_planner: RRTConnect
-  fallback_time_limit: 5.0
+  roadmap: {samples: 600, neighbours: 6}
+  ranking: {max_paths: 10}
+  fallback: {planner: RRTConnect, time_limit: 5.0}
+  collision: {resolution: 0.05}
 changes:
   - {limit_joint: {joint: shoulder_lift_joint, lower: -1.6, upper: -0.5}}

@@ -11,11 +11,9 @@ obstacles:
   - {name: post, type: cylinder, radius: 0.04, length: 0.9, xyz: [0.42, 0.27, 0.45]}
 planner:
   seed: 1
-  samples: 1000
-  k: 5
-  resolution: 0.05
-  max_paths: 20
-  fallback_planner: RRTConnect
-  fallback_time_limit: 5.0
+  roadmap: {samples: 1000, neighbours: 5}
+  ranking: {max_paths: 20}
+  fallback: {planner: RRTConnect, time_limit: 5.0}
+  collision: {resolution: 0.05}
 changes:
   - {add_obstacle: {name: crate, type: box, size: [0.18, 0.18, 0.29], xyz: [0.37, 0.22, 0.31]}}

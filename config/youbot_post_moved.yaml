@@ -11,11 +11,9 @@ obstacles:
   - {name: post, type: cylinder, radius: 0.04, length: 0.9, xyz: [0.42, 0.27, 0.45]}
 planner:
   seed: 1
-  samples: 1000
-  k: 5
-  resolution: 0.05
-  max_paths: 20
-  fallback_planner: RRTConnect
-  fallback_time_limit: 5.0
+  roadmap: {samples: 1000, neighbours: 5}
+  ranking: {max_paths: 20}
+  fallback: {planner: RRTConnect, time_limit: 5.0}
+  collision: {resolution: 0.05}
 changes:
   - {move_obstacle: {name: post, xyz: [0.47, 0.17, 0.45]}}

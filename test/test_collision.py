@@ -1,3 +1,5 @@
+from dataclasses import replace
+
 import fcl
 import numpy as np
 import pytest
@@ -39,7 +41,7 @@ def scenario_checker(request):
     st = sc.setup()
     # two threads whatever the machine, so that the brute-force comparisons cover the
     # threaded batches (test_threaded_batches_give_the_single_threaded_verdicts covers one)
-    settings = CheckerSettings(resolution=sc.settings.resolution, threads=2)
+    settings = replace(sc.settings.collision, threads=2)
     return CollisionChecker(st.robot, st.world, st.cspace, settings), st
 
 
@@ -68,9 +70,7 @@ def test_checks_skipped_after_a_lock_leave_every_verdict_as_brute_force_fcl(name
     sc = load_scenario(name)
     st = sc.setup()
     applied = apply_changes(st.world, st.cspace, list(sc.changes), st.start, None)
-    changed = CollisionChecker(
-        st.robot, applied.world, applied.cspace, CheckerSettings(resolution=sc.settings.resolution)
-    )
+    changed = CollisionChecker(st.robot, applied.world, applied.cspace, sc.settings.collision)
     rng = np.random.default_rng(12)
     cs = changed.cspace
     Q = cs.constrain(

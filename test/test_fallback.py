@@ -1,7 +1,6 @@
 """The recovery fallback seeded from the roadmap (issue 13, point 6) and the scenario where
 the ranked set dies and the roadmap disconnects (point 8)."""
 
-import math
 from collections import deque
 
 import numpy as np
@@ -111,7 +110,7 @@ def bulkhead_stages():
         p.checker,
         sc_run.setup.start,
         sc_run.setup.goal,
-        p.settings.recovery_settings(),
+        p.settings.recovery,
         None,
         seed=p.settings.seed,
         reference=sc_run.initial_path,
@@ -154,6 +153,6 @@ def test_bulkhead_is_an_extra_scenario():
 
 
 def test_fallback_seeded_setting_is_validated_by_name():
-    assert PlannerSettings().fallback_seeded is False
-    with pytest.raises(MpvError, match="fallback_seeded"):
-        PlannerSettings(fallback_seeded="yes")
+    assert PlannerSettings().fallback.seeded is False
+    with pytest.raises(MpvError, match="seeded"):
+        PlannerSettings.from_dict({"fallback": {"seeded": "yes"}})

@@ -288,13 +288,13 @@ def test_mesh_model_is_a_planner_setting_of_scenarios_and_a_node_parameter():
     from mpv_planner.model.settings import PlannerSettings, SettingsError
     from mpv_planner.ros.params import check_parameter, effective_settings, parameter_defaults
 
-    assert PlannerSettings.from_dict({"mesh_model": "hulls"}).mesh_model == "hulls"
+    assert PlannerSettings.from_dict({"collision": {"mesh_model": "hulls"}}).collision.mesh_model == "hulls"
     with pytest.raises(SettingsError, match="mesh_model must be one of triangles, hulls, got 'convex'"):
-        PlannerSettings.from_dict({"mesh_model": "convex"})
+        PlannerSettings.from_dict({"collision": {"mesh_model": "convex"}})
     values = parameter_defaults()
-    assert effective_settings(PlannerSettings(), values).mesh_model == "triangles"
+    assert effective_settings(PlannerSettings(), values).collision.mesh_model == "triangles"
     values["collision.mesh_model"] = "hulls"
     check_parameter("collision.mesh_model", "hulls")
-    assert effective_settings(PlannerSettings(), values).mesh_model == "hulls"
+    assert effective_settings(PlannerSettings(), values).collision.mesh_model == "hulls"
     with pytest.raises(SettingsError, match="'collision.mesh_model': must be empty .* triangles, hulls, got 'x'"):
         check_parameter("collision.mesh_model", "x")

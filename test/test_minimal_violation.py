@@ -149,7 +149,19 @@ def test_nearest_point_is_on_the_polyline_not_just_a_vertex(robot):
 def _planner(robot, obstacles=PILLARS, samples=500, seed=2, **kw):
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(obstacles, frame=robot.root_link)
-    p = MPVPlanner(robot, world, cs, PlannerSettings(seed=seed, samples=samples, resolution=0.02, max_paths=15, **kw))
+    p = MPVPlanner(
+        robot,
+        world,
+        cs,
+        PlannerSettings.from_dict(
+            {
+                "seed": seed,
+                "roadmap": {"samples": samples},
+                "ranking": {"max_paths": 15},
+                "collision": {"resolution": 0.02},
+            }
+        ).replace(**kw),
+    )
     p.rank(START, GOAL)
     return p
 
@@ -261,9 +273,7 @@ def test_a_ranked_set_of_one_still_recovers_by_local_repair(robot):
     top = p.initial_path()
     tip = _tip(robot, p, top[len(top) // 2])
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
-    r = recover(
-        p.roadmap, p.ranked_set, p.checker, START, GOAL, p.settings.recovery_settings(), None, seed=1, reference=top
-    )
+    r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, p.settings.recovery, None, seed=1, reference=top)
     assert r.method in ("local", "repaired")
     assert r.violated_stretches >= 1
     assert _half(p).path_valid(r.path)
@@ -299,8 +309,8 @@ def test_nearest_points_of_a_batch_equal_nearest_point_row_by_row(seed, m, k):
 
 
 def test_pull_brings_a_far_detour_to_the_obstacle_keeping_it_valid_and_no_state_farther(robot):
-    from mpv_planner.planning.recovery.detours import pull
     from mpv_planner.planning.metrics import densify
+    from mpv_planner.planning.recovery.detours import pull
 
     cs = ConfigurationSpace.from_robot(robot)
     ref, rm = _ladder(cs)

@@ -44,7 +44,7 @@ from trajectory_msgs.msg import JointTrajectory  # noqa: E402
 from visualization_msgs.msg import MarkerArray  # noqa: E402
 
 import mpv_msgs_py as mm  # noqa: E402
-from mpv_planner.collision.checker import CheckerSettings, CollisionChecker  # noqa: E402
+from mpv_planner.collision.checker import CollisionChecker  # noqa: E402
 from mpv_planner.model.changes import AddObstacle, LockJoint, apply_changes  # noqa: E402
 from mpv_planner.model.scenario import load_scenario  # noqa: E402
 from mpv_planner.model.settings import (
@@ -251,7 +251,7 @@ def checker_for(scenario, changes=()):
     """The core checker of the scenario's world after ``changes`` (and that C-space)."""
     setup = scenario.setup()
     world, cspace, _ = apply_changes(setup.world, setup.cspace, list(changes), setup.start)
-    return CollisionChecker(setup.robot, world, cspace, CheckerSettings(resolution=scenario.settings.resolution)), setup
+    return CollisionChecker(setup.robot, world, cspace, scenario.settings.collision), setup
 
 
 def trajectory_arrays(msg: JointTrajectory) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray]:
@@ -315,12 +315,15 @@ def sphere(name: str, xyz, r: float = 0.04) -> Obstacle:
 
 
 def test_effective_settings_keep_scenario_values_unless_a_parameter_is_set():
-    base = PlannerSettings(seed=3, samples=1500, k=5, max_paths=40, fallback_planner="RRTConnect")
+    base = PlannerSettings.from_dict(
+        {"seed": 3, "roadmap": {"samples": 1500, "neighbours": 5}, "ranking": {"max_paths": 40}}
+    )
     values = params.parameter_defaults()
     assert params.effective_settings(base, values) == base
     values.update({"seed": 7, "roadmap.samples": 400, "fallback.planner": "PRM", "query.time_limit": 2.0})
     s = params.effective_settings(base, values)
-    assert (s.seed, s.samples, s.k, s.fallback_planner, s.query_time_limit) == (7, 400, 5, "PRM", 2.0)
+    got = (s.seed, s.roadmap.samples, s.roadmap.neighbours, s.fallback.planner, s.recovery.time_limit)
+    assert got == (7, 400, 5, "PRM", 2.0)
 
 
 def test_check_parameter_rejects_out_of_range_values_with_a_reason():

@@ -29,7 +29,7 @@ def node_and_client(tmp_path, monkeypatch):
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     domain = random.randint(30, 200)
     sc = load_scenario("cluttered")
-    model = SentWorld(sc.setup(), sc.settings.resolution)
+    model = SentWorld(sc.setup(), sc.settings.collision.resolution)
     node = NodeProcess(
         "mpv_load",
         {"scenario": "cluttered", "roadmap.samples": 400},

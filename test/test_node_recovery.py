@@ -59,7 +59,9 @@ def test_recovery_from_the_current_state_rejoins_the_rest_of_the_active_path(ros
         # an obstacle at the end effector halfway along a segment ahead, clear of the current
         # state, where the core planner (same roadmap, same reference) repairs locally
         robot = setup.robot
-        core = MPVPlanner(setup.robot, setup.world, setup.cspace, scenario.settings.replace(samples=SAMPLES))
+        core = MPVPlanner(
+            setup.robot, setup.world, setup.cspace, scenario.settings.replace(roadmap={"samples": SAMPLES})
+        )
         core.rank(setup.start, setup.goal)
         ahead = None
         for k in range(seg + 1, len(active) - 2):

@@ -27,7 +27,7 @@ def test_killed_node_restarts_from_its_cache_and_latched_inputs_with_a_valid_tra
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     domain = random.randint(30, 200)
     sc = load_scenario("cluttered")
-    model = SentWorld(sc.setup(), sc.settings.resolution)
+    model = SentWorld(sc.setup(), sc.settings.collision.resolution)
     cache = tmp_path / "roadmap.npz"
     params = {"scenario": "cluttered", "roadmap.samples": 400, "roadmap.cache": str(cache)}
     node = NodeProcess("mpv_restart", params, tmp_path / "node.log", {"ROS_DOMAIN_ID": str(domain)})

@@ -19,7 +19,19 @@ def robot():
 def _make(robot, seed=4, samples=400):
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(PILLARS, frame=robot.root_link)
-    return MPVPlanner(robot, world, cs, PlannerSettings(seed=seed, samples=samples, resolution=0.02, max_paths=12))
+    return MPVPlanner(
+        robot,
+        world,
+        cs,
+        PlannerSettings.from_dict(
+            {
+                "seed": seed,
+                "roadmap": {"samples": samples},
+                "ranking": {"max_paths": 12},
+                "collision": {"resolution": 0.02},
+            }
+        ),
+    )
 
 
 @pytest.fixture(scope="module")
@@ -73,7 +85,17 @@ def _sparse(robot, growth_steps):
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(PILLARS, frame=robot.root_link)
     return MPVPlanner(
-        robot, world, cs, PlannerSettings(seed=1, samples=5, resolution=0.02, max_paths=3, growth_steps=growth_steps)
+        robot,
+        world,
+        cs,
+        PlannerSettings.from_dict(
+            {
+                "seed": 1,
+                "roadmap": {"samples": 5, "growth_steps": growth_steps},
+                "ranking": {"max_paths": 3},
+                "collision": {"resolution": 0.02},
+            }
+        ),
     )
 
 

@@ -10,7 +10,7 @@ import pytest
 from real_robots import URDFS, real_robot, require_example_robot_data
 
 from mpv_planner.bench.scenario_run import run_scenario
-from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.model.uris import find_package
@@ -31,7 +31,7 @@ def test_real_robot_scenarios_have_valid_start_and_goal_and_a_blocked_straight_m
     st = sc.setup()
     robot, dof = SCENARIOS[name]
     assert st.robot.name == robot and st.cspace.dim == dof and st.robot.has_meshes
-    chk = CollisionChecker(st.robot, st.world, st.cspace, CheckerSettings(resolution=sc.settings.resolution))
+    chk = CollisionChecker(st.robot, st.world, st.cspace, sc.settings.collision)
     assert chk.is_valid(st.start) and chk.is_valid(st.goal)
     assert not chk.motion_valid(st.start, st.goal)
 

@@ -24,7 +24,19 @@ def robot():
 def _planner(robot, obstacles, samples=500, seed=2, **kw):
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(obstacles, frame=robot.root_link)
-    p = MPVPlanner(robot, world, cs, PlannerSettings(seed=seed, samples=samples, resolution=0.02, max_paths=15, **kw))
+    p = MPVPlanner(
+        robot,
+        world,
+        cs,
+        PlannerSettings.from_dict(
+            {
+                "seed": seed,
+                "roadmap": {"samples": samples},
+                "ranking": {"max_paths": 15},
+                "collision": {"resolution": 0.02},
+            }
+        ).replace(**kw),
+    )
     p.rank(START, GOAL)
     return p
 
@@ -99,7 +111,7 @@ def test_repair_checks_candidate_paths_not_the_whole_roadmap(robot):
 
 def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot):
     # no bends of the reference and no planned detours of a stretch: only the roadmap
-    p = _planner(robot, PILLARS, samples=30, seed=5, bends=False, planned_detours=False)
+    p = _planner(robot, PILLARS, samples=30, seed=5, recovery={"bends": False, "planned_detours": False})
     p.apply(LockJoint("joint3", 0.0))
     top = p.initial_path()
     tip = robot.fk_rp(p.cspace.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
@@ -114,7 +126,7 @@ def test_fallback_planner_runs_when_the_roadmap_cannot_repair(robot):
 
 
 def test_an_unreachable_goal_fails_with_a_reason_and_no_path(robot):
-    p = _planner(robot, PILLARS, fallback_time_limit=0.3)
+    p = _planner(robot, PILLARS, fallback={"time_limit": 0.3})
     # a post next to the base on the +y side: link1 must sweep through it, and the -y way
     # round is closed by joint1's limits, so no path exists
     p.apply(AddObstacle(Obstacle("post", "cylinder", (0.05, 0.6), (0.0, 0.3, 0.3))))

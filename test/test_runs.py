@@ -29,7 +29,7 @@ def test_parse_planners():
 def test_run_task_records_errors(tmp_path):
     # 5 samples and no growth cannot connect start and goal: rank raises inside the run
     data = yaml.safe_load(scenario_path("cluttered").read_text())
-    data["planner"]["growth_steps"] = 0
+    data["planner"]["roadmap"]["growth_steps"] = 0
     f = tmp_path / "sparse.yaml"
     f.write_text(yaml.safe_dump(data))
     r = run_task(RunTask(str(f), "mpv", 1, 1, 5, 1.0))

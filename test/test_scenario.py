@@ -2,7 +2,7 @@ import textwrap
 
 import pytest
 
-from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.errors import ScenarioError
 from mpv_planner.model.changes import AddObstacle, LimitJoint, LockJoint, QueryTimeLimit
 from mpv_planner.model.resources import SCENARIO_NAMES
@@ -19,7 +19,7 @@ EXPECTED = {
 def loaded(request):
     sc = load_scenario(request.param)
     st = sc.setup()
-    checker = CollisionChecker(st.robot, st.world, st.cspace, CheckerSettings(resolution=sc.settings.resolution))
+    checker = CollisionChecker(st.robot, st.world, st.cspace, sc.settings.collision)
     return sc, st, checker
 
 

@@ -1,15 +1,70 @@
+from dataclasses import fields
+
 import pytest
 
-from mpv_planner.model.settings import PlannerSettings, SettingsError
+from mpv_planner.errors import MpvError
+from mpv_planner.model.settings import FLAT_KEYS, GROUPS, PlannerSettings, SettingsError
+
+# one bad value per settings field: (group, field, bad value); the group None is PlannerSettings itself
+BAD = [
+    (None, "seed", -1),
+    ("roadmap", "samples", 0),
+    ("roadmap", "neighbours", 0),
+    ("roadmap", "growth_steps", -1),
+    ("ranking", "max_paths", 0),
+    ("ranking", "frechet_threshold", -0.1),
+    ("ranking", "clearance_scale", float("inf")),
+    ("ranking", "density_radius", 0.0),
+    ("ranking", "persistence", -1.0),
+    ("recovery", "connect_neighbours", 0),
+    ("recovery", "detour_penalty", -2.0),
+    ("recovery", "cost_bound", 0.9),
+    ("recovery", "time_limit", 0.0),
+    ("recovery", "bends", "yes"),
+    ("recovery", "planned_detours", 1),
+    ("recovery", "shortcut", 1),
+    ("recovery", "shortcut_time", 0.0),
+    ("fallback", "planner", "Dijkstra"),
+    ("fallback", "time_limit", -5.0),
+    ("fallback", "range", 0.0),
+    ("fallback", "seeded", "no"),
+    ("collision", "resolution", float("nan")),
+    ("collision", "self_collision", "true"),
+    ("collision", "allowed_samples", 0),
+    ("collision", "threads", -1),
+    ("collision", "joint_cells", None),
+    ("collision", "mesh_model", "voxels"),
+    ("collision", "lanes", 65),
+]
 
 
-def test_settings_reject_bad_values_naming_them():
-    with pytest.raises(SettingsError, match="samples"):
-        PlannerSettings(samples=0)
-    with pytest.raises(SettingsError, match="RRTConnect"):
-        PlannerSettings(fallback_planner="Dijkstra")
-    with pytest.raises(SettingsError, match="resolution"):
-        PlannerSettings(resolution=float("nan"))
+def test_every_settings_field_has_a_bad_value_case():
+    covered = {(g, f) for g, f, _ in BAD}
+    expected = {(None, "seed")} | {(g, f.name) for g, cls in GROUPS.items() for f in fields(cls)}
+    assert covered == expected
+
+
+@pytest.mark.parametrize(("group", "name", "value"), BAD, ids=[f"{g}.{n}" if g else n for g, n, _ in BAD])
+def test_a_bad_value_is_refused_with_a_message_naming_its_key(group, name, value):
+    data = {name: value} if group is None else {group: {name: value}}
+    with pytest.raises(SettingsError) as e:
+        PlannerSettings.from_dict(data, where="my.yaml: key 'planner'")
+    msg = str(e.value)
+    assert "my.yaml" in msg and name in msg and repr(value) in msg
+
+
+@pytest.mark.parametrize("old", sorted(FLAT_KEYS))
+def test_a_flat_key_is_refused_naming_the_file_and_its_grouped_key(old):
+    with pytest.raises(SettingsError) as e:
+        PlannerSettings.from_dict({old: 1}, where="config/x.yaml: key 'planner'")
+    msg = str(e.value)
+    assert "config/x.yaml" in msg and repr(old) in msg and repr(FLAT_KEYS[old]) in msg
+
+
+def test_every_flat_key_names_an_existing_grouped_field():
+    for new in FLAT_KEYS.values():
+        group, name = new.split(".")
+        assert name in {f.name for f in fields(GROUPS[group])}
 
 
 def test_every_accepted_fallback_planner_exists_in_the_ompl_bindings():
@@ -21,11 +76,40 @@ def test_every_accepted_fallback_planner_exists_in_the_ompl_bindings():
 
 def test_from_dict_names_an_unknown_key_and_where_it_came_from():
     with pytest.raises(SettingsError, match="my.yaml.*'samplez'"):
-        PlannerSettings.from_dict({"samplez": 3}, where="my.yaml")
+        PlannerSettings.from_dict({"roadmap": {"samplez": 3}}, where="my.yaml")
+    with pytest.raises(SettingsError, match="my.yaml.*'roadmaps'"):
+        PlannerSettings.from_dict({"roadmaps": {}}, where="my.yaml")
+
+
+def test_a_group_that_is_not_a_mapping_is_refused():
+    with pytest.raises(SettingsError, match="roadmap"):
+        PlannerSettings.from_dict({"roadmap": 800})
+
+
+def test_whole_numbers_are_read_as_floats_where_a_float_is_asked_for():
+    s = PlannerSettings.from_dict({"fallback": {"time_limit": 2, "range": 1}, "collision": {"resolution": 1}})
+    assert isinstance(s.fallback.time_limit, float) and isinstance(s.fallback.range, float)
+    assert isinstance(s.collision.resolution, float)
+
+
+def test_none_means_derived_and_is_the_default_of_the_derived_fields():
+    s = PlannerSettings()
+    assert s.ranking.frechet_threshold is None and s.ranking.density_radius is None
+    assert s.recovery.time_limit is None and s.fallback.range is None
+    assert PlannerSettings.from_dict({"ranking": {"frechet_threshold": None}}).ranking.frechet_threshold is None
 
 
 def test_replace_validates_and_keeps_other_fields():
-    s = PlannerSettings(seed=3).replace(samples=10)
-    assert (s.seed, s.samples) == (3, 10)
-    with pytest.raises(SettingsError):
-        s.replace(k=0)
+    s = PlannerSettings(seed=3).replace(roadmap={"samples": 10})
+    assert (s.seed, s.roadmap.samples, s.roadmap.neighbours) == (3, 10, 5)
+    with pytest.raises(SettingsError, match="neighbours"):
+        s.replace(roadmap={"neighbours": 0})
+
+
+def test_as_dict_round_trips_through_from_dict():
+    s = PlannerSettings.from_dict({"seed": 4, "ranking": {"max_paths": 7}, "fallback": {"seeded": True}})
+    assert PlannerSettings.from_dict(s.as_dict()) == s
+
+
+def test_settings_errors_are_mpv_errors():
+    assert issubclass(SettingsError, MpvError)

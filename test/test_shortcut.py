@@ -159,14 +159,14 @@ def test_bad_time_limit_names_it(locked):
 
 
 def test_shortcut_settings_are_validated_by_name():
-    assert PlannerSettings().shortcut is False
+    assert PlannerSettings().recovery.shortcut is False
     with pytest.raises(MpvError, match="shortcut"):
-        PlannerSettings(shortcut=1)  # an int is not a bool
+        PlannerSettings.from_dict({"recovery": {"shortcut": 1}})  # an int is not a bool
     with pytest.raises(MpvError, match="shortcut_time"):
-        PlannerSettings(shortcut_time=0.0)
+        PlannerSettings.from_dict({"recovery": {"shortcut_time": 0.0}})
     with pytest.raises(MpvError, match="shortcut_time"):
-        PlannerSettings.from_dict({"shortcut_time": "fast"})
-    assert PlannerSettings.from_dict({"shortcut": True, "shortcut_time": 1}).shortcut_time == 1.0
+        PlannerSettings.from_dict({"recovery": {"shortcut_time": "fast"}})
+    assert PlannerSettings.from_dict({"recovery": {"shortcut": True, "shortcut_time": 1}}).recovery.shortcut_time == 1.0
 
 
 def _recovery(robot, shortcut_on):
@@ -175,7 +175,15 @@ def _recovery(robot, shortcut_on):
 
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(PILLARS, frame=robot.root_link)
-    s = PlannerSettings(seed=2, samples=500, resolution=0.02, max_paths=15, shortcut=shortcut_on, shortcut_time=5.0)
+    s = PlannerSettings.from_dict(
+        {
+            "seed": 2,
+            "roadmap": {"samples": 500},
+            "ranking": {"max_paths": 15},
+            "recovery": {"shortcut": shortcut_on, "shortcut_time": 5.0},
+            "collision": {"resolution": 0.02},
+        }
+    )
     p = MPVPlanner(robot, world, cs, s)
     start, goal = np.array([0.0, 0.0, 0.0]), np.array([2.9, 0.0, 0.0])
     p.rank(start, goal)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -90,7 +91,7 @@ def collision_benchmark(
     one thread it also times single-state :meth:`is_valid` calls and the fused kernel
     alone per state, on ``single`` of the uniform samples.
     """
-    from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+    from mpv_planner.collision.checker import CollisionChecker
     from mpv_planner.model.scenario import load_scenario
 
     rows = []
@@ -104,7 +105,7 @@ def collision_benchmark(
         near = np.clip(near + rng.normal(0, 0.05, near.shape), *st.cspace.bounds())
         fk = _rate(st.robot.fk_rp, Qr)
         for t in threads:
-            settings = CheckerSettings(resolution=sc.settings.resolution, threads=t)
+            settings = replace(sc.settings.collision, threads=t)
             chk = CollisionChecker(st.robot, st.world, st.cspace, settings)
             chk.are_valid(Q[:100])  # warm-up
             chk.stats.reset()

@@ -53,12 +53,12 @@ def _seed(name: str, seed: int, direct: bool) -> dict[str, Any]:
                 cs.constrain(run.setup.start),
                 cs.constrain(p.query_goal if p.query_goal is not None else run.setup.goal),
             )
-            ctx = RecoveryContext(roadmap, p.checker, Sa, Sb, s.recovery_settings(), seed=s.seed)
-            fb = replace(s.fallback_settings(), seeded=arm == "seeded")
+            ctx = RecoveryContext(roadmap, p.checker, Sa, Sb, s.recovery, seed=s.seed)
+            fb = replace(s.fallback, seeded=arm == "seeded")
             path, why = fallback(ctx, fb, fb.time_limit)
             ok, method = path is not None, "fallback" if path is not None else "failed"
         else:
-            p.settings = s.replace(fallback_seeded=arm == "seeded")
+            p.settings = s.replace(fallback={"seeded": arm == "seeded"})
             roadmap.reset_marks(valid=False)
             p.reference = reference.copy()
             r = p.recover(census=False)

@@ -277,7 +277,7 @@ def _run_mpv(task: RunTask, row: dict[str, Any]) -> None:
     from mpv_planner.model.scenario import load_scenario
 
     sc = load_scenario(task.scenario)
-    settings = sc.settings.replace(samples=int(task.samples)) if task.samples else None
+    settings = sc.settings.replace(roadmap={"samples": int(task.samples)}) if task.samples else None
     run = run_scenario(sc, seed=task.seed, settings=settings, census=True)
     p, rk, r = run.planner, run.rank, run.result
     st = run.setup
@@ -326,15 +326,15 @@ def reported_time(result: Any, limit: float) -> float:
 
 def _run_baseline(task: RunTask, row: dict[str, Any]) -> None:
     from mpv_planner.baselines.planners import get_baseline
-    from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+    from mpv_planner.collision.checker import CollisionChecker
     from mpv_planner.model.changes import apply_changes, changed_goal
     from mpv_planner.model.scenario import load_scenario
 
     sc = load_scenario(task.scenario)
     st = sc.setup()
-    cs_settings = CheckerSettings(resolution=sc.settings.resolution, mesh_model=sc.settings.mesh_model)
+    cs_settings = sc.settings.collision
     chk0 = CollisionChecker(st.robot, st.world, st.cspace, cs_settings)
-    applied = apply_changes(st.world, st.cspace, list(sc.changes), st.start, sc.settings.query_time_limit or None)
+    applied = apply_changes(st.world, st.cspace, list(sc.changes), st.start, sc.settings.recovery.time_limit)
     chk1 = CollisionChecker(st.robot, applied.world, applied.cspace, cs_settings, allowed=_pairs(chk0))
     base = get_baseline(task.planner)
     limit1 = min(task.time_limit, applied.time_limit) if applied.time_limit else task.time_limit

@@ -47,7 +47,7 @@ def _seed(name: str, seed: int, repeats: int, shortcut_time: float) -> dict[str,
     arms: dict[str, list[Any]] = {"off": [], "on": []}
     for k in range(repeats):
         for arm in ("off", "on") if k % 2 == 0 else ("on", "off"):
-            p.settings = base.replace(shortcut=arm == "on", shortcut_time=shortcut_time)
+            p.settings = base.replace(recovery={"shortcut": arm == "on", "shortcut_time": shortcut_time})
             roadmap.reset_marks(valid=False)
             p.reference = reference.copy()
             t0 = time.perf_counter()

@@ -60,7 +60,7 @@ def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, 
     """One seed of :func:`speed_benchmark`: timings interleaved so load drifts hit all three alike."""
     from mpv_planner.bench.scenario_run import run_scenario
 
-    settings = sc.settings.replace(samples=samples) if samples else None
+    settings = sc.settings.replace(roadmap={"samples": samples}) if samples else None
     run = run_scenario(sc, seed=seed, settings=settings, census=False)
     p = run.planner
 

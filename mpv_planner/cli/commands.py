@@ -49,13 +49,13 @@ def check_scenario(name: str) -> tuple[list[str], list[str]]:
         MpvError: the scenario cannot be read or one of its keys or changes is invalid
             (the message names the file and the key path).
     """
-    from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+    from mpv_planner.collision.checker import CollisionChecker
     from mpv_planner.model.changes import apply_changes
     from mpv_planner.model.scenario import load_scenario
 
     sc = load_scenario(name)
     st = sc.setup()  # validates the changes too
-    settings = CheckerSettings(resolution=sc.settings.resolution, mesh_model=sc.settings.mesh_model)
+    settings = sc.settings.collision
     chk = CollisionChecker(st.robot, st.world, st.cspace, settings)
     applied = apply_changes(st.world, st.cspace, sc.changes, st.start)
     after = CollisionChecker(st.robot, applied.world, applied.cspace, settings)  # allowed pairs: cached

@@ -32,7 +32,6 @@ import functools
 import math
 import threading
 from collections.abc import Iterable
-from dataclasses import dataclass
 
 import fcl
 import numba
@@ -47,10 +46,10 @@ from mpv_planner.collision.geometry import (
 from mpv_planner.collision.joint_cells import joint_cells, no_cells
 from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.collision.tables import robot_tables
-from mpv_planner.errors import ConfigurationError, MpvError
+from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import _BOUNDS_TOL, ConfigurationSpace, wrap_angle
-from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.settings import MAX_LANES, CheckerSettings  # noqa: F401 (public here too)
 from mpv_planner.model.world import World
 
 _MARGIN = 1e-9
@@ -62,8 +61,6 @@ _RESORT = 256
 """States checked between two re-orderings of the broad phase's tests by their collision
 counts (:meth:`CollisionChecker._learn_order`): a sort of a few hundred tests costs about
 one state's check."""
-MAX_LANES = 64
-"""Most states per block of :attr:`CheckerSettings.lanes`."""
 _PARALLEL_MIN = 16
 _PARALLEL_WORK = 4096
 """A batch is split across threads from ``_PARALLEL_MIN`` states and ``_PARALLEL_WORK``
@@ -113,50 +110,6 @@ class CollisionStats:
             "exact": self.exact,
             "distance": self.distance,
         }
-
-
-@dataclass(frozen=True)
-class CheckerSettings:
-    """Settings of a :class:`CollisionChecker`."""
-
-    resolution: float = 0.05
-    """C-space step between checked states of a motion [rad (or m for prismatic joints)]."""
-    self_collision: bool = True
-    """Check link pairs against each other (outside the allowed set)."""
-    allowed_samples: int = 2000
-    """Random configurations used to compute the allowed self-collision pairs."""
-    threads: int = 0
-    """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
-    for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
-
-    joint_cells: bool = True
-    """Skip the self-collision test of two links a joint or two apart where the joints
-    between them are in a cell proven free (:mod:`mpv_planner.collision.joint_cells`):
-    exact, computed once per robot."""
-    mesh_model: str = "triangles"
-    """What a collision mesh is: ``"triangles"`` (its triangles, FCL BVH models, as MoveIt:
-    the compiled GJK proves pieces free on their convex hulls and FCL decides the pieces
-    whose hulls overlap) or ``"hulls"`` (the convex hull of each of its pieces, decided
-    exactly in the compiled kernels; a conservative cover: states whose triangles are
-    free may collide)."""
-    lanes: int = kernels.LANES
-    """States a batch check lays out side by side as a structure of arrays (1 to
-    :data:`MAX_LANES`): their forward kinematics in one block, and each test's
-    bounding-sphere screen computed for the whole block at once, then every state's
-    exact tests with an exit at its first collision. 1 checks one state at a time.
-    Verdicts do not depend on it."""
-
-    def __post_init__(self) -> None:
-        if self.mesh_model not in MESH_MODELS:
-            raise MpvError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
-        if not (isinstance(self.resolution, (int, float)) and math.isfinite(self.resolution) and self.resolution > 0):
-            raise MpvError(f"resolution must be a positive number [rad], got {self.resolution!r}")
-        if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
-            raise MpvError(f"threads must be a non-negative integer (0 for every core), got {self.threads!r}")
-        if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or not 1 <= self.lanes <= MAX_LANES:
-            raise MpvError(
-                f"lanes must be an integer from 1 to {MAX_LANES} (1: one state at a time), got {self.lanes!r}"
-            )
 
 
 class CollisionChecker:

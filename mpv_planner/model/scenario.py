@@ -14,7 +14,7 @@ A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
       - {name: a, type: box, size: [x, y, z], xyz: [...], rpy: [...]}
       - {name: b, type: cylinder, radius: r, length: l, xyz: [...]}
       - {name: c, type: sphere, radius: r, xyz: [...]}
-    planner: {seed: 1, samples: 1500, ...}      # PlannerSettings fields
+    planner: {seed: 1, roadmap: {samples: 1500}, ...}  # PlannerSettings groups
     changes:
       - {add_obstacle: {name: ..., type: ..., ...}}
       - {move_obstacle: {name: a, xyz: [...], rpy: [...]}}

@@ -1,12 +1,21 @@
-"""Planner settings: one frozen dataclass, validated on construction."""
+"""Planner settings: frozen groups, validated on construction.
+
+:class:`PlannerSettings` holds the seed and five groups: :class:`RoadmapSettings`,
+:class:`RankingSettings`, :class:`RecoverySettings`, :class:`FallbackSettings` and the
+collision checker's :class:`CheckerSettings`. A scenario's ``planner:`` block uses the
+same keys, grouped (``planner: {roadmap: {samples: 800, neighbours: 12}}``); a flat key
+(``k``, ``tau``, ``samples``, ...) is an error that names its grouped key
+(:data:`FLAT_KEYS`). A field that is None is derived, as its docstring says.
+"""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from typing import Any
 
+from mpv_planner import kernels
 from mpv_planner.errors import MpvError
 from mpv_planner.model.meshes import MESH_MODELS
 
@@ -27,6 +36,10 @@ FALLBACK_PLANNERS = (
     "BFMT",
 )
 """OMPL geometric planners accepted as fallback (all present in OMPL 2.0's Python bindings)."""
+
+
+MAX_LANES = 64
+"""Most states per block of :attr:`CheckerSettings.lanes`."""
 
 
 class SettingsError(MpvError):
@@ -123,159 +136,220 @@ class FallbackSettings:
 
 
 @dataclass(frozen=True)
+class RoadmapSettings:
+    """The PRM roadmap G the ranking is built on."""
+
+    samples: int = 1500
+    """Valid roadmap nodes to sample (the start and the goal come on top)."""
+    neighbours: int = 5
+    """Connection attempts per node: its nearest neighbours tried by a straight motion
+    (the paper's K; its value is 5)."""
+    growth_steps: int = 3
+    """Times the roadmap grows by ``samples / 2`` nodes while the start and the goal are
+    unconnected; 0 never."""
+
+    def __post_init__(self) -> None:
+        _check_int(self, "samples", 1)
+        _check_int(self, "neighbours", 1)
+        _check_int(self, "growth_steps", 0)
+
+
+@dataclass(frozen=True)
+class RankingSettings:
+    """The topology, the coarsely diverse paths and their ranking (Algorithm 1)."""
+
+    max_paths: int = 20
+    """Coarsely diverse paths to extract (the paper's n)."""
+    frechet_threshold: float | None = None
+    """Discrete Fréchet distance a path must keep from every kept path [rad] (the
+    paper's tau); None derives it from the start-goal distance."""
+    clearance_scale: float = 5.0
+    """Scale of the clearance in the Morse function f = delta / (1 + delta) exp(k d)
+    [1/m] (the paper's k; d the clearance [m], delta the density)."""
+    density_radius: float | None = None
+    """Neighbourhood radius of the density delta of the Morse function [rad] (the
+    paper's epsilon); None derives it: the median roadmap edge length."""
+    persistence: float = 0.0
+    """Persistence below which critical points are pruned as noise (0 keeps every
+    minimum but noise ties)."""
+
+    def __post_init__(self) -> None:
+        _check_int(self, "max_paths", 1)
+        _check_number(self, "frechet_threshold", 0.0, optional=True)
+        _check_number(self, "clearance_scale", 0.0)
+        _check_number(self, "density_radius", 0.0, strict=True, optional=True)
+        _check_number(self, "persistence", 0.0)
+
+
+@dataclass(frozen=True)
+class CheckerSettings:
+    """Settings of a :class:`~mpv_planner.collision.checker.CollisionChecker`: the ``collision`` group."""
+
+    resolution: float = 0.05
+    """C-space step between checked states of a motion [rad (or m for prismatic joints)]."""
+    self_collision: bool = True
+    """Check link pairs against each other (outside the allowed set)."""
+    allowed_samples: int = 2000
+    """Random configurations used to compute the allowed self-collision pairs."""
+    threads: int = 0
+    """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
+    for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
+
+    joint_cells: bool = True
+    """Skip the self-collision test of two links a joint or two apart where the joints
+    between them are in a cell proven free (:mod:`mpv_planner.collision.joint_cells`):
+    exact, computed once per robot."""
+    mesh_model: str = "triangles"
+    """What a collision mesh is: ``"triangles"`` (its triangles, FCL BVH models, as MoveIt:
+    the compiled GJK proves pieces free on their convex hulls and FCL decides the pieces
+    whose hulls overlap) or ``"hulls"`` (the convex hull of each of its pieces, decided
+    exactly in the compiled kernels; a conservative cover: states whose triangles are
+    free may collide)."""
+    lanes: int = kernels.LANES
+    """States a batch check lays out side by side as a structure of arrays (1 to
+    :data:`MAX_LANES`): their forward kinematics in one block, and each test's
+    bounding-sphere screen computed for the whole block at once, then every state's
+    exact tests with an exit at its first collision. 1 checks one state at a time.
+    Verdicts do not depend on it."""
+
+    def __post_init__(self) -> None:
+        if self.mesh_model not in MESH_MODELS:
+            raise SettingsError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
+        _check_number(self, "resolution", 0.0, strict=True)
+        _check_bool(self, "self_collision")
+        _check_int(self, "allowed_samples", 1)
+        if isinstance(self.threads, bool) or not isinstance(self.threads, int) or self.threads < 0:
+            raise SettingsError(f"threads must be a non-negative integer (0 for every core), got {self.threads!r}")
+        _check_bool(self, "joint_cells")
+        if isinstance(self.lanes, bool) or not isinstance(self.lanes, int) or not 1 <= self.lanes <= MAX_LANES:
+            raise SettingsError(
+                f"lanes must be an integer from 1 to {MAX_LANES} (1: one state at a time), got {self.lanes!r}"
+            )
+
+
+GROUPS: dict[str, type] = {
+    "roadmap": RoadmapSettings,
+    "ranking": RankingSettings,
+    "recovery": RecoverySettings,
+    "fallback": FallbackSettings,
+    "collision": CheckerSettings,
+}
+"""The groups of :class:`PlannerSettings`, by key."""
+
+FLAT_KEYS: dict[str, str] = {
+    "samples": "roadmap.samples",
+    "k": "roadmap.neighbours",
+    "growth_steps": "roadmap.growth_steps",
+    "max_paths": "ranking.max_paths",
+    "tau": "ranking.frechet_threshold",
+    "morse_k": "ranking.clearance_scale",
+    "morse_eps": "ranking.density_radius",
+    "persistence": "ranking.persistence",
+    "connect_neighbours": "recovery.connect_neighbours",
+    "detour_penalty": "recovery.detour_penalty",
+    "cost_bound": "recovery.cost_bound",
+    "query_time_limit": "recovery.time_limit",
+    "shortcut": "recovery.shortcut",
+    "shortcut_time": "recovery.shortcut_time",
+    "fallback_planner": "fallback.planner",
+    "fallback_time_limit": "fallback.time_limit",
+    "fallback_range": "fallback.range",
+    "fallback_seeded": "fallback.seeded",
+    "resolution": "collision.resolution",
+    "mesh_model": "collision.mesh_model",
+}
+"""Flat planner keys and the grouped key each one is (a flat key is refused, naming it)."""
+
+
+def _group(cls: type, data: Any, where: str) -> Any:
+    """A settings group from a mapping; unknown keys and bad values are errors naming ``where``."""
+    if isinstance(data, cls):
+        return data
+    if not isinstance(data, Mapping):
+        raise SettingsError(f"{where} must be a mapping of settings, got {data!r}")
+    names = {f.name: f for f in fields(cls)}
+    unknown = [k for k in data if k not in names]
+    if unknown:
+        raise SettingsError(f"{where}: unknown setting {unknown[0]!r}; valid settings: {', '.join(sorted(names))}")
+    kwargs = dict(data)
+    for name, v in kwargs.items():
+        # YAML and JSON write 2 for 2.0: a whole number is a float where a float is asked for
+        if str(names[name].type).startswith("float") and isinstance(v, int) and not isinstance(v, bool):
+            kwargs[name] = float(v)
+    try:
+        return cls(**kwargs)
+    except SettingsError as e:
+        raise SettingsError(f"{where}.{e}") from e
+
+
+@dataclass(frozen=True)
 class PlannerSettings:
-    """Everything that tunes ranking and recovery.
+    """Everything that tunes ranking and recovery: the seed and five groups.
 
     Every field has a sensible default; scenarios override some.
     """
 
     seed: int = 1
-    """Seed of every random choice (roadmap samples, ball placement, fallback)."""
-    samples: int = 1500
-    """Valid roadmap nodes to sample (start and goal come on top)."""
-    k: int = 5
-    """Connection attempts per node, K (the paper's value is 5)."""
-    growth_steps: int = 3
-    """Times the roadmap grows by ``samples / 2`` nodes while start and goal are unconnected; 0 never."""
-    resolution: float = 0.05
-    """C-space step between checked states of a motion [rad]."""
-    max_paths: int = 20
-    """Number of coarsely diverse paths to extract, n."""
-    tau: float = 0.0
-    """Discrete Fréchet threshold between kept paths [rad]; 0 derives it from the start-goal distance."""
-    morse_k: float = 5.0
-    """Exponent scale of the Morse function f = delta/(1+delta) exp(k d) [1/m]."""
-    morse_eps: float = 0.0
-    """Neighbourhood radius for the density delta [rad]; 0 derives it from the roadmap."""
-    persistence: float = 0.0
-    """Persistence below which critical points are pruned as noise (0 keeps every minimum but noise ties)."""
-    fallback_planner: str = "RRTConnect"
-    """OMPL planner called when no ranked or repaired path survives."""
-    fallback_time_limit: float = 5.0
-    """Time budget of the fallback planner [s]."""
-    query_time_limit: float = 0.0
-    """Wall-clock limit of one recovery query [s]; 0 for none."""
-    connect_neighbours: int = 10
-    """How many nearest path vertices recovery tries when connecting start and goal."""
-    fallback_range: float = 0.0
-    """Tree extension length of the fallback planner [rad]; 0 for ten checker resolutions
-    (at most OMPL's default of a fifth of the reduced space's diagonal)."""
-    fallback_seeded: bool = False
-    """Grow the fallback planner's trees from the roadmap nodes the start and the goal
-    reach through motions known valid (goal region: the goal and its nodes), not from
-    the start and the goal alone (off: on the bundled problems it is not faster and its
-    spliced paths are longer)."""
-    detour_penalty: float = 2.0
-    """Weight of the distance from the reference in the detour search [1/rad]: a motion
-    of length l at distance o from the reference weighs l (1 + detour_penalty o)."""
-    cost_bound: float = 1.5
-    """Recovery returns the candidate closest to the reference among those costing at
-    most this times the cheapest, or times the reference's own cost when that is more (>= 1)."""
-    shortcut: bool = False
-    """Shortcut the recovered path (:mod:`mpv_planner.planning.shortcut`): only valid
-    straight motions that shorten it without taking it farther from the reference."""
-    shortcut_time: float = 0.25
-    """Time budget of the shortcut pass when ``shortcut`` is on [s] (capped by the query time limit)."""
-
-    mesh_model: str = "triangles"
-    """The collision meshes' geometry: ``"triangles"`` (exact, as MoveIt) or ``"hulls"``
-    (each mesh piece's convex hull: faster, a conservative cover; see
-    :class:`~mpv_planner.collision.checker.CheckerSettings`)."""
+    """Seed of every random choice (roadmap samples, ball placement, fallback, shortcuts)."""
+    roadmap: RoadmapSettings = field(default_factory=RoadmapSettings)
+    """The PRM roadmap."""
+    ranking: RankingSettings = field(default_factory=RankingSettings)
+    """Topology, diverse paths and ranking."""
+    recovery: RecoverySettings = field(default_factory=RecoverySettings)
+    """Recovery by minimal violation."""
+    fallback: FallbackSettings = field(default_factory=FallbackSettings)
+    """The complete planner recovery falls back to."""
+    collision: CheckerSettings = field(default_factory=CheckerSettings)
+    """The collision checker (its resolution and mesh model among them)."""
 
     def __post_init__(self) -> None:
-        def positive_int(name: str) -> None:
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v <= 0:
-                raise SettingsError(f"{name} must be a positive integer, got {v!r}")
-
-        def nonneg(name: str, strict: bool = False) -> None:
-            v = getattr(self, name)
-            if (
-                isinstance(v, bool)
-                or not isinstance(v, (int, float))
-                or not math.isfinite(v)
-                or v < 0
-                or (strict and v == 0)
-            ):
-                raise SettingsError(f"{name} must be a {'positive' if strict else 'non-negative'} number, got {v!r}")
-
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise SettingsError(f"seed must be a non-negative integer, got {self.seed!r}")
-        for n in ("samples", "k", "max_paths", "connect_neighbours"):
-            positive_int(n)
-        if isinstance(self.growth_steps, bool) or not isinstance(self.growth_steps, int) or self.growth_steps < 0:
-            raise SettingsError(f"growth_steps must be a non-negative integer, got {self.growth_steps!r}")
-        for n in ("tau", "morse_eps", "persistence", "query_time_limit", "fallback_range", "detour_penalty"):
-            nonneg(n)
-        nonneg("morse_k")
-        for n in ("shortcut", "fallback_seeded"):
-            if not isinstance(getattr(self, n), bool):
-                raise SettingsError(f"{n} must be true or false, got {getattr(self, n)!r}")
-        for n in ("resolution", "fallback_time_limit", "shortcut_time"):
-            nonneg(n, strict=True)
-        nonneg("cost_bound")
-        if self.cost_bound < 1:
-            raise SettingsError(f"cost_bound must be a number >= 1, got {self.cost_bound!r}")
-        if self.mesh_model not in MESH_MODELS:
-            raise SettingsError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
-        if self.fallback_planner not in FALLBACK_PLANNERS:
-            raise SettingsError(
-                f"unknown fallback_planner {self.fallback_planner!r}; valid planners: {', '.join(FALLBACK_PLANNERS)}"
-            )
+        for key, cls in GROUPS.items():
+            if not isinstance(getattr(self, key), cls):
+                raise SettingsError(f"{key} must be a {cls.__name__}, got {getattr(self, key)!r}")
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], where: str = "settings") -> PlannerSettings:
-        """Settings from a mapping; unknown keys are errors naming ``where``.
+        """Settings from a mapping of ``seed`` and groups (each a mapping of its fields).
 
         Raises:
-            SettingsError: unknown key or invalid value.
+            SettingsError: a flat key (the message names its grouped key), an unknown
+                key, or an invalid value; every message names ``where`` and the key.
         """
-        names = {f.name for f in fields(cls)}
-        unknown = [k for k in data if k not in names]
-        if unknown:
-            raise SettingsError(
-                f"{where}: unknown planner setting {unknown[0]!r}; valid settings: {', '.join(sorted(names))}"
-            )
-        kwargs = dict(data)
-        for f in fields(cls):
-            if (
-                f.name in kwargs
-                and f.type in ("float",)
-                and isinstance(kwargs[f.name], int)
-                and not isinstance(kwargs[f.name], bool)
-            ):
-                kwargs[f.name] = float(kwargs[f.name])
+        if not isinstance(data, Mapping):
+            raise SettingsError(f"{where} must be a mapping of planner settings, got {data!r}")
+        valid = ["seed", *GROUPS]
+        for key in data:
+            if key in FLAT_KEYS:
+                group, name = FLAT_KEYS[key].split(".")
+                raise SettingsError(
+                    f"{where}: planner key {key!r} is not a setting; it is {FLAT_KEYS[key]!r} "
+                    f"(write {group}: {{{name}: ...}})"
+                )
+            if key not in valid:
+                raise SettingsError(f"{where}: unknown planner setting {key!r}; valid settings: {', '.join(valid)}")
+        kwargs: dict[str, Any] = {k: _group(c, data[k], f"{where}: {k}") for k, c in GROUPS.items() if k in data}
         try:
-            return cls(**kwargs)
+            return cls(seed=data.get("seed", 1), **kwargs)
         except SettingsError as e:
             raise SettingsError(f"{where}: {e}") from e
 
-    def recovery_settings(self) -> RecoverySettings:
-        """The recovery's settings."""
-        return RecoverySettings(
-            connect_neighbours=self.connect_neighbours,
-            detour_penalty=self.detour_penalty,
-            cost_bound=self.cost_bound,
-            time_limit=self.query_time_limit or None,
-            shortcut=self.shortcut,
-            shortcut_time=self.shortcut_time,
-        )
-
-    def fallback_settings(self) -> FallbackSettings:
-        """The fallback planner's settings."""
-        return FallbackSettings(
-            planner=self.fallback_planner,
-            time_limit=self.fallback_time_limit,
-            range=self.fallback_range or None,
-            seeded=self.fallback_seeded,
-        )
-
     def replace(self, **changes: Any) -> PlannerSettings:
-        """A copy with some fields changed (validated)."""
-        d = {f.name: getattr(self, f.name) for f in fields(self)}
+        """A copy with some fields changed (validated): ``seed=2``, or a group given as a
+        group object or as a mapping of the fields to change (``roadmap={"samples": 10}``)."""
+        d: dict[str, Any] = {"seed": self.seed}
+        for key, v in changes.items():
+            if key in GROUPS and isinstance(v, Mapping):
+                changes[key] = {**_fields(getattr(self, key)), **v}
+        d.update({k: _fields(getattr(self, k)) for k in GROUPS})
         d.update(changes)
         return PlannerSettings.from_dict(d)
 
     def as_dict(self) -> dict[str, Any]:
-        """Fields as a dict."""
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        """The seed and every group's fields, as nested dicts (the grouped YAML keys)."""
+        return {"seed": self.seed, **{k: _fields(getattr(self, k)) for k in GROUPS}}
+
+
+def _fields(group: Any) -> dict[str, Any]:
+    return {f.name: getattr(group, f.name) for f in fields(group)}

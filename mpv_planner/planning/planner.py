@@ -20,7 +20,7 @@ import numpy as np
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.collision.obstacles import changed_obstacles
 from mpv_planner.errors import PlanningError, RoadmapError
 from mpv_planner.model.changes import Change, SetGoal, apply_changes, changed_goal
@@ -131,11 +131,8 @@ class MPVPlanner:
         self.settings = settings or PlannerSettings()
         self.world = world.copy()
         self.cspace = cspace.copy()
-        self._checker_settings = CheckerSettings(
-            resolution=self.settings.resolution, mesh_model=self.settings.mesh_model
-        )
-        self.checker = CollisionChecker(robot, self.world, self.cspace, self._checker_settings)
-        self.time_limit: float | None = self.settings.query_time_limit or None
+        self.checker = CollisionChecker(robot, self.world, self.cspace, self.settings.collision)
+        self.time_limit: float | None = self.settings.recovery.time_limit
         self.roadmap: Roadmap | None = None
         self.ranked: RankedPaths | None = None
         self.ranked_set: RankedSet | None = None
@@ -157,15 +154,15 @@ class MPVPlanner:
             self.cspace,
             {
                 "seed": s.seed,
-                "samples": s.samples,
-                "k": s.k,
-                "growth_steps": s.growth_steps,
-                "resolution": s.resolution,
-                "max_paths": s.max_paths,
-                "tau": s.tau,
-                "morse_k": s.morse_k,
-                "morse_eps": s.morse_eps,
-                "persistence": s.persistence,
+                "samples": s.roadmap.samples,
+                "neighbours": s.roadmap.neighbours,
+                "growth_steps": s.roadmap.growth_steps,
+                "resolution": s.collision.resolution,
+                "max_paths": s.ranking.max_paths,
+                "frechet_threshold": s.ranking.frechet_threshold,
+                "clearance_scale": s.ranking.clearance_scale,
+                "density_radius": s.ranking.density_radius,
+                "persistence": s.ranking.persistence,
                 "locked": self.cspace.locked,
                 "limited": {j: list(v) for j, v in self.cspace.limited.items()},
             },
@@ -187,6 +184,7 @@ class MPVPlanner:
                 which and why), or start and goal not connected by the roadmap.
         """
         cs, checker, s = self.cspace, self.checker, self.settings
+        rs, ks = s.roadmap, s.ranking
         start = cs.check_full(start, "start").copy()
         goal = cs.check_full(goal, "goal").copy()
         for what, q in (("start", start), ("goal", goal)):
@@ -195,13 +193,13 @@ class MPVPlanner:
         checks0 = checker.stats.states
         t0 = time.perf_counter()
         try:
-            roadmap = Roadmap.build(checker, start, goal, s.samples, s.k, s.seed, key=self.key(start, goal))
+            roadmap = Roadmap.build(checker, start, goal, rs.samples, rs.neighbours, s.seed, key=self.key(start, goal))
             # a sparse roadmap may miss the passage between start and goal: grow it (PRM
             # expansion) before giving up, so ranking succeeds on every seed that can
-            for step in range(s.growth_steps):
+            for step in range(rs.growth_steps):
                 if _connected(roadmap, roadmap.start, roadmap.goal):
                     break
-                roadmap.grow(checker, max(1, s.samples // 2), seed=s.seed + 7919 * (step + 1))
+                roadmap.grow(checker, max(1, rs.samples // 2), seed=s.seed + 7919 * (step + 1))
         except RoadmapError as e:
             raise PlanningError(str(e)) from e
         t1 = time.perf_counter()
@@ -213,11 +211,13 @@ class MPVPlanner:
         c = checker.clearances(roadmap.nodes[topo.kept])
         clearance[topo.kept] = np.minimum(c, _CLEARANCE_CAP)
         # density radius: the typical edge length unless set
-        eps = s.morse_eps or (float(np.median(roadmap.lengths)) if roadmap.n_edges else 1.0)
+        eps = ks.density_radius
+        if eps is None:
+            eps = float(np.median(roadmap.lengths)) if roadmap.n_edges else 1.0
         X, box = kdtree_coordinates(cs, roadmap.nodes)
         delta = cKDTree(X, boxsize=box).query_ball_point(X, r=eps, return_length=True) - 1
-        f = morse_function(roadmap.nodes, clearance, eps, s.morse_k, delta=delta)
-        crit = critical_points(N, roadmap.edges, f, s.persistence, node_mask=kept_mask)
+        f = morse_function(roadmap.nodes, clearance, eps, ks.clearance_scale, delta=delta)
+        crit = critical_points(N, roadmap.edges, f, ks.persistence, node_mask=kept_mask)
         t2 = time.perf_counter()
         try:
             diverse = coarsely_diverse_paths(
@@ -227,7 +227,7 @@ class MPVPlanner:
                 roadmap.start,
                 roadmap.goal,
                 crit.indices,
-                DiverseSettings(max_paths=s.max_paths, tau=s.tau or None, seed=s.seed),
+                DiverseSettings(max_paths=ks.max_paths, tau=ks.frechet_threshold, seed=s.seed),
                 distance=cs.distance,
             )
         except PlanningError as e:
@@ -333,7 +333,7 @@ class MPVPlanner:
         The active path (:attr:`reference`) stays: it is what the robot follows.
         """
         self.query_goal = None if self.goal is None else self.goal.copy()
-        self._set_state(self._rank_world.copy(), self._rank_cspace.copy(), self.settings.query_time_limit or None)
+        self._set_state(self._rank_world.copy(), self._rank_cspace.copy(), self.settings.recovery.time_limit)
 
     def _set_state(
         self, world: World, cspace: ConfigurationSpace, time_limit: float | None, changed: set[str] | None = None
@@ -404,7 +404,7 @@ class MPVPlanner:
         s = self.settings
         if goal is None:
             goal = g0 if self.query_goal is None else self.query_goal
-        recovery = replace(s.recovery_settings(), shortcut=s.shortcut and fallback)
+        recovery = s.recovery if fallback else replace(s.recovery, shortcut=False)
         return recover(
             roadmap,
             ranked_set,
@@ -412,7 +412,7 @@ class MPVPlanner:
             s0 if start is None else start,
             goal,
             recovery,
-            s.fallback_settings() if fallback else None,
+            s.fallback if fallback else None,
             seed=s.seed,
             reference=self.reference,
             deadline=Deadline.after(self.time_limit or None),

@@ -131,10 +131,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         int_range=(0, 10_000_000),
     ),
     ParamSpec(
-        "roadmap.k",
+        "roadmap.neighbours",
         Parameter.Type.INTEGER,
         0,
-        "connection attempts per roadmap node (K); 0: the scenario's",
+        "connection attempts per roadmap node (the paper's K); 0: the scenario's",
         int_range=(0, 1000),
     ),
     ParamSpec(
@@ -249,7 +249,7 @@ def check_parameter(name: str, value: Any) -> None:
     elif name == "seed":
         if not isinstance(value, int) or value < -1:
             raise bad("must be an integer >= -1 (-1: the scenario's)")
-    elif name in ("roadmap.samples", "roadmap.k", "diverse.max_paths"):
+    elif name in ("roadmap.samples", "roadmap.neighbours", "diverse.max_paths"):
         if not isinstance(value, int) or value < 0:
             raise bad("must be an integer >= 0 (0: the scenario's)")
     elif name == "collision.mesh_model":
@@ -276,19 +276,25 @@ def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> Plan
         SettingsError: an invalid combination.
     """
     kw: dict[str, Any] = {}
+    groups: dict[str, dict[str, Any]] = {"roadmap": {}, "ranking": {}, "recovery": {}, "fallback": {}, "collision": {}}
     if int(values.get("seed", -1)) >= 0:
         kw["seed"] = int(values["seed"])
-    for param, field_name in (("roadmap.samples", "samples"), ("roadmap.k", "k"), ("diverse.max_paths", "max_paths")):
+    for param, (group, field_name) in (
+        ("roadmap.samples", ("roadmap", "samples")),
+        ("roadmap.neighbours", ("roadmap", "neighbours")),
+        ("diverse.max_paths", ("ranking", "max_paths")),
+    ):
         if int(values.get(param, 0)) > 0:
-            kw[field_name] = int(values[param])
+            groups[group][field_name] = int(values[param])
     if values.get("collision.mesh_model"):
-        kw["mesh_model"] = str(values["collision.mesh_model"])
+        groups["collision"]["mesh_model"] = str(values["collision.mesh_model"])
     if values.get("fallback.planner"):
-        kw["fallback_planner"] = str(values["fallback.planner"])
+        groups["fallback"]["planner"] = str(values["fallback.planner"])
     if float(values.get("fallback.time_limit", 0.0)) > 0:
-        kw["fallback_time_limit"] = float(values["fallback.time_limit"])
+        groups["fallback"]["time_limit"] = float(values["fallback.time_limit"])
     if float(values.get("query.time_limit", 0.0)) > 0:
-        kw["query_time_limit"] = float(values["query.time_limit"])
+        groups["recovery"]["time_limit"] = float(values["query.time_limit"])
+    kw.update({g: v for g, v in groups.items() if v})
     return base.replace(**kw) if kw else base
 
 

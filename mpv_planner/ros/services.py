@@ -105,7 +105,10 @@ def _rank(s: PlannerSession) -> tuple[bool, dict[str, Any]]:
         s.journal = []
         s.ranking = True
         s.publish_status()
-    s.log.info(f"ranking: {settings.samples} samples, K={settings.k}, n={settings.max_paths} (start from {src}) ...")
+    s.log.info(
+        f"ranking: {settings.roadmap.samples} samples, K={settings.roadmap.neighbours}, "
+        f"n={settings.ranking.max_paths} (start from {src}) ..."
+    )
     try:  # the slow part, without the lock: the old ranking keeps serving
         planner = MPVPlanner(cfg.robot, world, cspace, settings)
         rr = planner.rank(start, goal)
@@ -123,7 +126,7 @@ def _rank(s: PlannerSession) -> tuple[bool, dict[str, Any]]:
             return failed(s, "~/rank", f"cannot replay changes onto the new ranking: {e}")
         planner.time_limit = old.time_limit
         planner.settings = planner.settings.replace(
-            fallback_planner=old.settings.fallback_planner, fallback_time_limit=old.settings.fallback_time_limit
+            fallback={"planner": old.settings.fallback.planner, "time_limit": old.settings.fallback.time_limit}
         )
         s.planner = planner  # atomic switch to the new ranking
         s.state += 1

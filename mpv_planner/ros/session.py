@@ -280,11 +280,10 @@ class PlannerSession:
         """Fallback and query time limit act on the live planner; the rest waits for ~/rank."""
         p = self.planner
         p.settings = p.settings.replace(
-            fallback_planner=settings.fallback_planner,
-            fallback_time_limit=settings.fallback_time_limit,
-            query_time_limit=settings.query_time_limit,
+            fallback={"planner": settings.fallback.planner, "time_limit": settings.fallback.time_limit},
+            recovery={"time_limit": settings.recovery.time_limit},
         )
-        p.time_limit = settings.query_time_limit or None
+        p.time_limit = settings.recovery.time_limit
 
     def install_config(self, cfg: NodeConfig, planner: MPVPlanner) -> None:
         """Switch to a new robot/scenario (caller holds :attr:`lock`): the ranking and trajectory are dropped."""

@@ -141,7 +141,7 @@ class Soak:
         self.s = settings
         sc = load_scenario(settings.scenario)
         self.frame = sc.world_frame
-        self.model = SentWorld(sc.setup(), sc.settings.resolution)
+        self.model = SentWorld(sc.setup(), sc.settings.collision.resolution)
         self.report = SoakReport()
         self.rng = np.random.default_rng(settings.seed)
         self.node = NodeProcess(
