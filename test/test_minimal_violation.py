@@ -1,6 +1,7 @@
-"""Minimal-violation recovery: reference, local repair, choice by deviation (issue 13)."""
+"""Minimal-violation recovery: the reference, the local repair and the choice by deviation."""
 
 import math
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -68,6 +69,26 @@ def _weight(cs, X, ref, penalty):
     return float(np.sum(seg * (1 + penalty * 0.5 * (off[:-1] + off[1:]))))
 
 
+def _exhaustive_cheapest(cs, chk, nodes, edges, ref, penalty, xa, xb):
+    """Least penalised weight from ``xa`` to ``xb`` over the roadmap edges and the straight
+    motions from either end to every node, every motion checked (states, resolution and
+    midpoints) before the search: inf when no valid path exists."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    V = np.vstack([nodes, xa[None], xb[None]])
+    a, b = len(nodes), len(nodes) + 1
+    pairs = np.array([*map(tuple, edges), *((a, j) for j in range(len(nodes))), *((b, j) for j in range(len(nodes)))])
+    u, v = pairs[:, 0], pairs[:, 1]
+    ok = chk.are_valid(V)[u] & chk.are_valid(V)[v]
+    ok &= chk.motions_valid(V[u], V[v]) & chk.midpoints_valid(V[u], V[v])
+    off = distance_to_polyline(cs, V, ref)
+    w = cs.distance(V[u], V[v]) * (1 + penalty * 0.5 * (off[u] + off[v]))
+    w = np.maximum(w, 1e-300)  # an explicit zero is no edge to scipy
+    G = coo_matrix((w[ok], (u[ok], v[ok])), shape=(len(V), len(V)))
+    return float(dijkstra(G, directed=False, indices=a)[b])
+
+
 def test_hand_made_roadmap_detour_takes_the_rail_nearest_the_reference(robot):
     cs = ConfigurationSpace.from_robot(robot)
     ref, rm = _ladder(cs)
@@ -111,28 +132,52 @@ def test_detour_search_minimises_the_penalised_weight_over_every_simple_path(rob
                 and chk.midpoints_valid(X[:-1], X[1:]).all()
             ):
                 best = min(best, _weight(cs, X, ref, 1.5))
-        if math.isinf(best):
-            assert path is None or _weight(cs, path, ref, 1.5) >= 0
+        # and every motion the search may take, the attachments of the ends to every node
+        # included, checked exhaustively: the cheapest valid path over all of them
+        least = _exhaustive_cheapest(cs, chk, nodes, edges, ref, 1.5, ref[0], ref[-1])
+        if math.isinf(least):
+            assert path is None
             continue
         assert path is not None
-        assert _weight(cs, path, ref, 1.5) <= best + 1e-9
+        assert chk.motions_valid(path[:-1], path[1:]).all() and chk.midpoints_valid(path[:-1], path[1:]).all()
+        w = _weight(cs, path, ref, 1.5)
+        assert least - 1e-9 <= w <= best + 1e-9
 
 
 def test_choice_is_the_smallest_deviation_within_the_cost_bound_by_brute_force():
+    # the oracle decides the bound in exact rational arithmetic; draws whose cost is within
+    # a relative 1e-9 of the bound are left out, so that rounding cannot decide them
     rng = np.random.default_rng(0)
-    for _ in range(200):
+    tried = 0
+    while tried < 200:
         k = int(rng.integers(1, 5))
         cands = [
             Candidate(f"c{i}", np.zeros((2, 1)), float(rng.uniform(1, 4)), float(rng.uniform(0, 3))) for i in range(k)
         ]
         bound, floor = float(rng.uniform(1, 2)), float(rng.uniform(0, 4))
+        limit = Fraction(bound) * max(min(Fraction(c.cost) for c in cands), Fraction(floor))
+        if any(abs(Fraction(c.cost) - limit) <= limit * Fraction(1, 10**9) for c in cands):
+            continue
+        tried += 1
         i, margin = choose(cands, bound, floor)
-        cheapest = max(min(c.cost for c in cands), floor)
-        ok = [j for j, c in enumerate(cands) if c.cost <= bound * cheapest * (1 + 1e-12)]
+        ok = [j for j, c in enumerate(cands) if Fraction(c.cost) <= limit]
         assert i in ok
         assert cands[i].deviation == min(cands[j].deviation for j in ok)
+        assert i == min(j for j in ok if cands[j].deviation == cands[i].deviation)  # ties: the earlier
         rest = [cands[j].deviation for j in ok if j != i]
         assert margin == (min(rest) - cands[i].deviation if rest else math.inf)
+
+
+def test_choice_keeps_a_candidate_whose_cost_is_the_bound_up_to_rounding():
+    cheap, bound = 1.1, 1.5
+    at = bound * cheap  # the bound as the floating-point product rounds it
+    over = at * (1 + 1e-9)
+    cands = [
+        Candidate("cheap", np.zeros((2, 1)), cheap, 1.0),
+        Candidate("at", np.zeros((2, 1)), math.nextafter(at, math.inf), 0.5),
+        Candidate("over", np.zeros((2, 1)), over, 0.1),
+    ]
+    assert choose(cands, bound)[0] == 1
 
 
 def test_nearest_point_is_on_the_polyline_not_just_a_vertex(robot):
