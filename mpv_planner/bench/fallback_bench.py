@@ -8,7 +8,7 @@ Per scenario and seed the scenario is ranked and changed once
 order flips every seed, so load drifts hit both alike):
 
 * by default the whole recovery runs from unknown marks and the initial path as the
-  reference, with ``fallback_seeded`` on or off: what a user gets;
+  reference, with ``fallback.seeded`` on or off: what a user gets;
 * with ``--direct`` only the fallback stage runs (:func:`~mpv_planner.planning.recovery.fallback.fallback`),
   on the marks the scenario's recovery left, within the scenario's fallback time limit:
   the fallback measured even where the recovery solves the problem before it.

@@ -6,7 +6,7 @@ disconnected), a tree planner solves the query in the reduced C-space, its range
 scaled to the checker's resolution (:func:`fallback_range`), called again while budget
 is left when its path fails the check at the midpoints.
 
-Seeded (setting ``fallback_seeded``), its trees grow from more than the two ends: from
+Seeded (setting ``fallback.seeded``), its trees grow from more than the two ends: from
 the start and every valid roadmap node the start reaches through motions known valid,
 and towards a goal region made of the goal and every valid roadmap node that reaches
 the goal the same way (:func:`~mpv_planner.ompl.bridge.plan_between`). The
