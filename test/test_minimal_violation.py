@@ -375,3 +375,20 @@ def test_pull_brings_a_far_detour_to_the_obstacle_keeping_it_valid_and_no_state_
     assert 0.15 <= off.max() < 0.3
     # the bounded version never grows past the longer of the detour and the reference
     assert cs.path_length(within) <= max(cs.path_length(far), cs.path_length(ref)) + 1e-9
+
+
+def test_recover_runs_the_stages_it_is_given(robot):
+    from mpv_planner.planning.recovery import Stages
+    from mpv_planner.planning.recovery.kept import KeptStage
+    from mpv_planner.planning.recovery.shortcut import ShortcutStage
+
+    p = _planner(robot)
+    top = p.initial_path()
+    tip = _tip(robot, p, top[len(top) // 2])
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    only_kept = Stages(KeptStage(), (), None, ShortcutStage())
+    s = p.settings
+    r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, s.recovery, None, seed=1, stages=only_kept)
+    assert r.method == "failed" and r.violated_stretches >= 1 and len(r.path) == 0
+    full = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, s.recovery, None, seed=1)
+    assert full.method in ("local", "ranked", "repaired")

@@ -24,7 +24,6 @@ __all__ = [
     "path_cost",
     "path_nodes",
     "densify",
-    "directed_hausdorff",
     "hausdorff",
     "smoothness",
     "min_clearance",
@@ -140,23 +139,6 @@ def densify(
         out.append(np.asarray(interp(x[i], x[i + 1], t), dtype=np.float64).reshape(k, -1))
     out.append(x[-1:])
     return np.concatenate(out, axis=0)
-
-
-def directed_hausdorff(P: np.ndarray, Q: np.ndarray, distance: Distance | None = None) -> float:
-    """Directed discrete Hausdorff distance ``max_{p in P} min_{q in Q} d(p, q)``.
-
-    Args:
-        P: ``(m, d)`` points.
-        Q: ``(n, d)`` points.
-        distance: broadcasting metric; default Euclidean.
-
-    Returns:
-        The distance [rad or m].
-
-    Notes:
-        O(mn) time, vectorised in row blocks (bounded memory).
-    """
-    return float(pairwise_distances(P, Q, distance).min(axis=1).max())
 
 
 def hausdorff(
