@@ -1,6 +1,7 @@
-"""Minimal-violation recovery: reference, local repair, choice by deviation (issue 13)."""
+"""Minimal-violation recovery: the reference, the local repair and the choice by deviation."""
 
 import math
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -15,14 +16,14 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario
-from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.settings import PlannerSettings, RecoverySettings
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.planner import MPVPlanner
-from mpv_planner.planning.recovery import RankedSet, recover
-from mpv_planner.planning.reference import distance_to_polyline, make_reference, nearest_point, nearest_points
-from mpv_planner.planning.repair import Query, lazy_route
+from mpv_planner.planning.recovery import Candidate, RankedSet, RecoveryContext, choose, recover
+from mpv_planner.planning.recovery.distances import distance_to_polyline, nearest_point, nearest_points
+from mpv_planner.planning.recovery.lazy import lazy_route
+from mpv_planner.planning.recovery.reference import make_reference
 from mpv_planner.planning.roadmap import Roadmap
-from mpv_planner.planning.selection import Candidate, choose
 
 
 @pytest.fixture(scope="module")
@@ -68,12 +69,32 @@ def _weight(cs, X, ref, penalty):
     return float(np.sum(seg * (1 + penalty * 0.5 * (off[:-1] + off[1:]))))
 
 
+def _exhaustive_cheapest(cs, chk, nodes, edges, ref, penalty, xa, xb):
+    """Least penalised weight from ``xa`` to ``xb`` over the roadmap edges and the straight
+    motions from either end to every node, every motion checked (states, resolution and
+    midpoints) before the search: inf when no valid path exists."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    V = np.vstack([nodes, xa[None], xb[None]])
+    a, b = len(nodes), len(nodes) + 1
+    pairs = np.array([*map(tuple, edges), *((a, j) for j in range(len(nodes))), *((b, j) for j in range(len(nodes)))])
+    u, v = pairs[:, 0], pairs[:, 1]
+    ok = chk.are_valid(V)[u] & chk.are_valid(V)[v]
+    ok &= chk.motions_valid(V[u], V[v]) & chk.midpoints_valid(V[u], V[v])
+    off = distance_to_polyline(cs, V, ref)
+    w = cs.distance(V[u], V[v]) * (1 + penalty * 0.5 * (off[u] + off[v]))
+    w = np.maximum(w, 1e-300)  # an explicit zero is no edge to scipy
+    G = coo_matrix((w[ok], (u[ok], v[ok])), shape=(len(V), len(V)))
+    return float(dijkstra(G, directed=False, indices=a)[b])
+
+
 def test_hand_made_roadmap_detour_takes_the_rail_nearest_the_reference(robot):
     cs = ConfigurationSpace.from_robot(robot)
     ref, rm = _ladder(cs)
     chk = DiscChecker(cs, (1.0, 0.0), 0.15)
     rm.reset_marks(valid=False)
-    q = Query(rm, chk, cs, ref[0], ref[-1], 3, math.inf)
+    q = RecoveryContext(rm, chk, ref[0], ref[-1], RecoverySettings(connect_neighbours=3))
     offsets = distance_to_polyline(cs, q.P, ref)
     allowed = np.ones(rm.n_nodes, dtype=bool)
     allowed[1:4] = False  # the reference's own inner states are not offered to the detour
@@ -98,7 +119,7 @@ def test_detour_search_minimises_the_penalised_weight_over_every_simple_path(rob
         rm = Roadmap(nodes, edges, lengths, np.full(len(nodes), 2), 5)
         rm.reset_marks(valid=False)
         chk = DiscChecker(cs, (1.0, 0.0), 0.2)
-        q = Query(rm, chk, cs, ref[0], ref[-1], 1, math.inf)
+        q = RecoveryContext(rm, chk, ref[0], ref[-1], RecoverySettings(connect_neighbours=1))
         offsets = distance_to_polyline(cs, q.P, ref)
         path, _ = lazy_route(q, ref[0], ref[-1], penalty=1.5, node_offset=offsets)
         # brute force: every simple roadmap path from node 0 to node 1 whose motions are valid
@@ -111,28 +132,52 @@ def test_detour_search_minimises_the_penalised_weight_over_every_simple_path(rob
                 and chk.midpoints_valid(X[:-1], X[1:]).all()
             ):
                 best = min(best, _weight(cs, X, ref, 1.5))
-        if math.isinf(best):
-            assert path is None or _weight(cs, path, ref, 1.5) >= 0
+        # and every motion the search may take, the attachments of the ends to every node
+        # included, checked exhaustively: the cheapest valid path over all of them
+        least = _exhaustive_cheapest(cs, chk, nodes, edges, ref, 1.5, ref[0], ref[-1])
+        if math.isinf(least):
+            assert path is None
             continue
         assert path is not None
-        assert _weight(cs, path, ref, 1.5) <= best + 1e-9
+        assert chk.motions_valid(path[:-1], path[1:]).all() and chk.midpoints_valid(path[:-1], path[1:]).all()
+        w = _weight(cs, path, ref, 1.5)
+        assert least - 1e-9 <= w <= best + 1e-9
 
 
 def test_choice_is_the_smallest_deviation_within_the_cost_bound_by_brute_force():
+    # the oracle decides the bound in exact rational arithmetic; draws whose cost is within
+    # a relative 1e-9 of the bound are left out, so that rounding cannot decide them
     rng = np.random.default_rng(0)
-    for _ in range(200):
+    tried = 0
+    while tried < 200:
         k = int(rng.integers(1, 5))
         cands = [
             Candidate(f"c{i}", np.zeros((2, 1)), float(rng.uniform(1, 4)), float(rng.uniform(0, 3))) for i in range(k)
         ]
         bound, floor = float(rng.uniform(1, 2)), float(rng.uniform(0, 4))
+        limit = Fraction(bound) * max(min(Fraction(c.cost) for c in cands), Fraction(floor))
+        if any(abs(Fraction(c.cost) - limit) <= limit * Fraction(1, 10**9) for c in cands):
+            continue
+        tried += 1
         i, margin = choose(cands, bound, floor)
-        cheapest = max(min(c.cost for c in cands), floor)
-        ok = [j for j, c in enumerate(cands) if c.cost <= bound * cheapest * (1 + 1e-12)]
+        ok = [j for j, c in enumerate(cands) if Fraction(c.cost) <= limit]
         assert i in ok
         assert cands[i].deviation == min(cands[j].deviation for j in ok)
+        assert i == min(j for j in ok if cands[j].deviation == cands[i].deviation)  # ties: the earlier
         rest = [cands[j].deviation for j in ok if j != i]
         assert margin == (min(rest) - cands[i].deviation if rest else math.inf)
+
+
+def test_choice_keeps_a_candidate_whose_cost_is_the_bound_up_to_rounding():
+    cheap, bound = 1.1, 1.5
+    at = bound * cheap  # the bound as the floating-point product rounds it
+    over = at * (1 + 1e-9)
+    cands = [
+        Candidate("cheap", np.zeros((2, 1)), cheap, 1.0),
+        Candidate("at", np.zeros((2, 1)), math.nextafter(at, math.inf), 0.5),
+        Candidate("over", np.zeros((2, 1)), over, 0.1),
+    ]
+    assert choose(cands, bound)[0] == 1
 
 
 def test_nearest_point_is_on_the_polyline_not_just_a_vertex(robot):
@@ -149,7 +194,19 @@ def test_nearest_point_is_on_the_polyline_not_just_a_vertex(robot):
 def _planner(robot, obstacles=PILLARS, samples=500, seed=2, **kw):
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(obstacles, frame=robot.root_link)
-    p = MPVPlanner(robot, world, cs, PlannerSettings(seed=seed, samples=samples, resolution=0.02, max_paths=15, **kw))
+    p = MPVPlanner(
+        robot,
+        world,
+        cs,
+        PlannerSettings.from_dict(
+            {
+                "seed": seed,
+                "roadmap": {"samples": samples},
+                "ranking": {"max_paths": 15},
+                "collision": {"resolution": 0.02},
+            }
+        ).replace(**kw),
+    )
     p.rank(START, GOAL)
     return p
 
@@ -231,7 +288,16 @@ def test_set_goal_parses_from_a_scenario():
 def test_to_dict_has_the_minimal_violation_fields(robot):
     p = _planner(robot)
     r = p.recover()
-    d = r.to_dict(p, scenario="s", robot="r", urdf="u", initial_path=p.initial_path(), rank_time_s=0.0)
+    d = r.to_dict(
+        cspace=p.cspace,
+        resolution=p.checker.resolution,
+        obstacles=p.world.to_list(),
+        scenario="s",
+        robot="r",
+        urdf="u",
+        initial_path=p.initial_path(),
+        rank_time_s=0.0,
+    )
     for k in (
         "deviation",
         "frechet",
@@ -252,7 +318,7 @@ def test_a_ranked_set_of_one_still_recovers_by_local_repair(robot):
     top = p.initial_path()
     tip = _tip(robot, p, top[len(top) // 2])
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
-    r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, reference=top)
+    r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, p.settings.recovery, None, seed=1, reference=top)
     assert r.method in ("local", "repaired")
     assert r.violated_stretches >= 1
     assert _half(p).path_valid(r.path)
@@ -288,13 +354,13 @@ def test_nearest_points_of_a_batch_equal_nearest_point_row_by_row(seed, m, k):
 
 
 def test_pull_brings_a_far_detour_to_the_obstacle_keeping_it_valid_and_no_state_farther(robot):
-    from mpv_planner.planning.local_repair import pull
     from mpv_planner.planning.metrics import densify
+    from mpv_planner.planning.recovery.detours import pull
 
     cs = ConfigurationSpace.from_robot(robot)
     ref, rm = _ladder(cs)
     chk = DiscChecker(cs, (1.0, 0.0), 0.15)
-    q = Query(rm, chk, cs, ref[0], ref[-1], 3, math.inf)
+    q = RecoveryContext(rm, chk, ref[0], ref[-1], RecoverySettings(connect_neighbours=3))
     far = np.array([[0.0, 0.0, 0.0], [0.5, 0.9, 0.0], [1.5, 0.9, 0.0], [2.0, 0.0, 0.0]])  # 0.9 rad off, the disc 0.15
     assert chk.motions_valid(far[:-1], far[1:]).all()
     pulled, within = pull(q, far, ref)
@@ -309,3 +375,20 @@ def test_pull_brings_a_far_detour_to_the_obstacle_keeping_it_valid_and_no_state_
     assert 0.15 <= off.max() < 0.3
     # the bounded version never grows past the longer of the detour and the reference
     assert cs.path_length(within) <= max(cs.path_length(far), cs.path_length(ref)) + 1e-9
+
+
+def test_recover_runs_the_stages_it_is_given(robot):
+    from mpv_planner.planning.recovery import Stages
+    from mpv_planner.planning.recovery.kept import KeptStage
+    from mpv_planner.planning.recovery.shortcut import ShortcutStage
+
+    p = _planner(robot)
+    top = p.initial_path()
+    tip = _tip(robot, p, top[len(top) // 2])
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    only_kept = Stages(KeptStage(), (), None, ShortcutStage())
+    s = p.settings
+    r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, s.recovery, None, seed=1, stages=only_kept)
+    assert r.method == "failed" and r.violated_stretches >= 1 and len(r.path) == 0
+    full = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, s.recovery, None, seed=1)
+    assert full.method in ("local", "ranked", "repaired")

@@ -72,7 +72,9 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     from mpv_planner.bench.quality import timed_path
 
     data = run.result.to_dict(
-        run.planner,
+        cspace=run.planner.cspace,
+        resolution=run.planner.checker.resolution,
+        obstacles=run.planner.world.to_list(),
         scenario=run.scenario.name,
         robot=run.setup.robot.name,
         urdf=str(run.scenario.urdf_path),

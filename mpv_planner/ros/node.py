@@ -27,7 +27,7 @@ are wired by :class:`~mpv_planner.ros.wiring.PlannerWiring` to a
   change and once a second.
 * ``record.path`` (parameter): when set, every published output and every received
   ``~/obstacles`` and ``~/joint_faults`` message is written to that MCAP file
-  (:class:`mpv_planner.ros_tools.recording.McapRecorder`, imported only then).
+  (:class:`mpv_planner.ros.recording.McapRecorder`, imported only then).
 
 Threading (spin the node with a multi-threaded executor of at least 3 threads; use
 :class:`~mpv_planner.ros.executor.HandOffExecutor`, as :func:`main` does):

@@ -70,11 +70,10 @@ def apply_live_settings(s: PlannerSession, settings: PlannerSettings) -> None:
     """Fallback and query time limit act on the live planner; the rest waits for ~/rank."""
     p = s.planner
     p.settings = p.settings.replace(
-        fallback_planner=settings.fallback_planner,
-        fallback_time_limit=settings.fallback_time_limit,
-        query_time_limit=settings.query_time_limit,
+        fallback={"planner": settings.fallback.planner, "time_limit": settings.fallback.time_limit},
+        recovery={"time_limit": settings.recovery.time_limit},
     )
-    p.time_limit = settings.query_time_limit or None
+    p.time_limit = settings.recovery.time_limit
 
 
 def install_config(s: PlannerSession, cfg: NodeConfig, planner: MPVPlanner) -> None:

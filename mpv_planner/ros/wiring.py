@@ -237,7 +237,7 @@ class PlannerWiring:
             return
         log = self._node.get_logger()
         try:  # imported only when asked for: the recorder needs the MCAP writer
-            from mpv_planner.ros_tools.recording import McapRecorder
+            from mpv_planner.ros.recording import McapRecorder
 
             self._recorder = McapRecorder(path)
         except Exception as e:  # ImportError, OSError, a bad path: the node runs on, unrecorded
