@@ -8,7 +8,10 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning import connection
+from mpv_planner.planning.connection import components
 from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.planning.roadmap import Roadmap
 
 
 @pytest.fixture(scope="module")
@@ -68,22 +71,51 @@ def test_rank_rejects_bad_start_or_goal_naming_it(robot, start, goal, what):
     assert not p.is_ranked
 
 
-def _sparse(robot, growth_steps):
-    # 5 samples cannot link start and goal around the pillars on this seed
+def _sparse(robot, **settings):
+    # 5 uniform samples cannot link start and goal around the pillars on this seed
     cs = ConfigurationSpace.from_robot(robot)
     world = World.from_obstacles(PILLARS, frame=robot.root_link)
-    return MPVPlanner(
-        robot, world, cs, PlannerSettings(seed=1, samples=5, resolution=0.02, max_paths=3, growth_steps=growth_steps)
-    )
+    return MPVPlanner(robot, world, cs, PlannerSettings(seed=1, samples=5, resolution=0.02, max_paths=3, **settings))
 
 
 def test_rank_grows_a_roadmap_that_leaves_start_and_goal_unconnected(robot):
-    with pytest.raises(PlanningError, match="not connected"):
-        _sparse(robot, 0).rank(START, GOAL)
-    p = _sparse(robot, 6)
+    p = _sparse(robot)
+    built = Roadmap.build(p.checker, START, GOAL, 5, seed=1)
+    assert components(built)[0] != components(built)[1]
     res = p.rank(START, GOAL)
-    assert res.roadmap_nodes > 7
+    assert res.roadmap_nodes > 7 and res.connection in ("growth", "planner")
     assert p.checker.path_valid(p.initial_path())
+
+
+def test_rank_inserts_the_planners_path_when_the_uniform_roadmap_cannot_connect(robot, monkeypatch):
+    # no growth at all: only the fallback planner's path can join start and goal
+    monkeypatch.setattr(connection, "GROWTH_SHARE", 0.0)
+    p = _sparse(robot, path_samples=40)
+    res = p.rank(START, GOAL)
+    assert res.connection == "planner" and res.growth_steps == 0 and res.planner_time_s > 0
+    assert res.inserted_nodes >= 1 and res.roadmap_nodes == 7 + res.inserted_nodes
+    rm = p.roadmap
+    # every edge, the planner's included, is a valid motion at the checker's resolution
+    assert p.checker.motions_valid(rm.nodes[rm.edges[:, 0]], rm.nodes[rm.edges[:, 1]]).all()
+    for path in p.ranked_configurations():
+        assert p.checker.path_valid(path)
+        np.testing.assert_allclose(path[0], START)
+        np.testing.assert_allclose(path[-1], GOAL)
+    assert res.ranked_paths <= res.requested_paths == 3
+    assert (res.shortfall == "") == (res.ranked_paths == 3)
+
+
+def test_rank_names_the_budget_when_the_planner_cannot_connect(robot, monkeypatch):
+    monkeypatch.setattr(connection, "GROWTH_SHARE", 0.0)
+    # a wall along +y that the first link hits at 90 degrees: the base joint (limits
+    # [-pi, pi]) cannot sweep from 0 to 2.9 rad, so no planner can connect them
+    wall = Obstacle("wall", "box", (0.05, 1.2, 0.3), (0.0, 0.8, 0.15))
+    cs = ConfigurationSpace.from_robot(robot)
+    world = World.from_obstacles([*PILLARS, wall], frame=robot.root_link)
+    p = MPVPlanner(robot, world, cs, PlannerSettings(seed=1, samples=5, resolution=0.02, rank_time_limit=0.5))
+    with pytest.raises(PlanningError, match="rank_time_limit 0.5 s"):
+        p.rank(START, GOAL)
+    assert not p.is_ranked
 
 
 def test_recover_before_rank_raises(robot):

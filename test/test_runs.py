@@ -27,9 +27,10 @@ def test_parse_planners():
 
 
 def test_run_task_records_errors(tmp_path):
-    # 5 samples and no growth cannot connect start and goal: rank raises inside the run
+    # 5 samples cannot connect start and goal, and a budget spent by the build leaves
+    # neither growth nor the planner any time: rank raises inside the run
     data = yaml.safe_load(scenario_path("cluttered").read_text())
-    data["planner"]["growth_steps"] = 0
+    data["planner"]["rank_time_limit"] = 1e-6
     f = tmp_path / "sparse.yaml"
     f.write_text(yaml.safe_dump(data))
     r = run_task(RunTask(str(f), "mpv", 1, 1, 5, 1.0))

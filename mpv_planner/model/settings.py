@@ -28,6 +28,9 @@ FALLBACK_PLANNERS = (
 )
 """OMPL geometric planners accepted as fallback (all present in OMPL 2.0's Python bindings)."""
 
+SAMPLERS = ("uniform", "gaussian", "bridge", "obstacle")
+"""Roadmap samplers a ``sampler`` mix may weigh (:mod:`mpv_planner.planning.sampling`)."""
+
 
 class SettingsError(MpvError):
     """A planner setting of the wrong type or out of range."""
@@ -46,8 +49,6 @@ class PlannerSettings:
     """Valid roadmap nodes to sample (start and goal come on top)."""
     k: int = 5
     """Connection attempts per node, K (the paper's value is 5)."""
-    growth_steps: int = 3
-    """Times the roadmap grows by ``samples / 2`` nodes while start and goal are unconnected; 0 never."""
     resolution: float = 0.05
     """C-space step between checked states of a motion [rad]."""
     max_paths: int = 20
@@ -88,6 +89,23 @@ class PlannerSettings:
     shortcut_time: float = 0.25
     """Time budget of the shortcut pass when ``shortcut`` is on [s] (capped by the query time limit)."""
 
+    # -- connecting start and goal while ranking, and the roadmap's samplers
+    rank_time_limit: float = 10.0
+    """Budget of ranking for connecting start and goal [s]: while they are unconnected
+    the roadmap grows by ``samples / 2`` nodes per step for up to a quarter of it (the
+    build counts), then the fallback planner gets what is left to plan between their
+    components, and its path joins the roadmap."""
+    sampler: tuple[tuple[str, float], ...] = (("uniform", 1.0),)
+    """Mix of roadmap samplers as ``(name, weight)`` pairs, written as a mapping in
+    YAML (``{uniform: 0.5, gaussian: 0.2, bridge: 0.2, obstacle: 0.1}``); names from
+    :data:`SAMPLERS`, shares are weight / total."""
+    sampler_sigma: float = 0.25
+    """Spread of the narrow-passage samplers and of the samples about the planner's
+    path: standard deviation per joint [rad]."""
+    path_samples: int = 200
+    """Valid nodes sampled about the fallback planner's path once it joins the roadmap
+    while ranking, so the diverse paths have alternatives near it; 0 none."""
+
     mesh_model: str = "triangles"
     """The collision meshes' geometry: ``"triangles"`` (exact, as MoveIt) or ``"hulls"``
     (each mesh piece's convex hull: faster, a conservative cover; see
@@ -114,15 +132,16 @@ class PlannerSettings:
             raise SettingsError(f"seed must be a non-negative integer, got {self.seed!r}")
         for n in ("samples", "k", "max_paths", "connect_neighbours"):
             positive_int(n)
-        if isinstance(self.growth_steps, bool) or not isinstance(self.growth_steps, int) or self.growth_steps < 0:
-            raise SettingsError(f"growth_steps must be a non-negative integer, got {self.growth_steps!r}")
+        if isinstance(self.path_samples, bool) or not isinstance(self.path_samples, int) or self.path_samples < 0:
+            raise SettingsError(f"path_samples must be a non-negative integer, got {self.path_samples!r}")
+        object.__setattr__(self, "sampler", _sampler_mix(self.sampler))
         for n in ("tau", "morse_eps", "persistence", "query_time_limit", "fallback_range", "detour_penalty"):
             nonneg(n)
         nonneg("morse_k")
         for n in ("shortcut", "fallback_seeded"):
             if not isinstance(getattr(self, n), bool):
                 raise SettingsError(f"{n} must be true or false, got {getattr(self, n)!r}")
-        for n in ("resolution", "fallback_time_limit", "shortcut_time"):
+        for n in ("resolution", "fallback_time_limit", "shortcut_time", "rank_time_limit", "sampler_sigma"):
             nonneg(n, strict=True)
         nonneg("cost_bound")
         if self.cost_bound < 1:
@@ -168,5 +187,32 @@ class PlannerSettings:
         return PlannerSettings.from_dict(d)
 
     def as_dict(self) -> dict[str, Any]:
-        """Fields as a dict."""
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        """Fields as a dict (the sampler mix as a mapping, as in YAML)."""
+        d = {f.name: getattr(self, f.name) for f in fields(self)}
+        d["sampler"] = dict(self.sampler)
+        return d
+
+
+def _sampler_mix(value: Any) -> tuple[tuple[str, float], ...]:
+    """A sampler mix (mapping or ``(name, weight)`` pairs) as pairs in :data:`SAMPLERS` order.
+
+    Raises:
+        SettingsError: not a mapping, an unknown sampler, a weight that is not a finite
+            number >= 0, or weights summing to zero.
+    """
+    if isinstance(value, Mapping):
+        items = list(value.items())
+    elif isinstance(value, (tuple, list)) and all(isinstance(p, (tuple, list)) and len(p) == 2 for p in value):
+        items = [tuple(p) for p in value]
+    else:
+        raise SettingsError(f"sampler must be a mapping sampler -> weight over {', '.join(SAMPLERS)}, got {value!r}")
+    mix: dict[str, float] = {}
+    for name, w in items:
+        if name not in SAMPLERS:
+            raise SettingsError(f"sampler: unknown sampler {name!r}; valid samplers: {', '.join(SAMPLERS)}")
+        if isinstance(w, bool) or not isinstance(w, (int, float)) or not math.isfinite(w) or w < 0:
+            raise SettingsError(f"sampler: weight of {name!r} must be a finite number >= 0, got {w!r}")
+        mix[name] = float(w)
+    if sum(mix.values()) <= 0:
+        raise SettingsError(f"sampler: the weights must not all be zero, got {dict(items)}")
+    return tuple((n, mix[n]) for n in SAMPLERS if n in mix)

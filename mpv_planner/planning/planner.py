@@ -17,7 +17,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
@@ -28,11 +27,13 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import World
-from mpv_planner.planning.diverse import DiverseSettings, coarsely_diverse_paths
-from mpv_planner.planning.graph import csr_graph, path_edges
+from mpv_planner.planning.connection import Connection, connect_start_goal
+from mpv_planner.planning.diverse import DiversePaths, DiverseSettings, coarsely_diverse_paths
+from mpv_planner.planning.graph import path_edges
 from mpv_planner.planning.ranking import RankedPaths, rank_paths
 from mpv_planner.planning.recovery import RankedSet, RecoveryResult, recover
 from mpv_planner.planning.roadmap import Roadmap, kdtree_coordinates, roadmap_key
+from mpv_planner.planning.sampling import SamplerMix
 from mpv_planner.planning.topology import critical_points, morse_function, topology_graph
 
 _CLEARANCE_CAP = 10.0  # [m] stand-in for "no obstacle in range" (f must be finite)
@@ -78,6 +79,20 @@ class RankResult:
     """States checked by the collision checker."""
     from_cache: bool = False
     """Whether the ranking was loaded from a saved file."""
+    requested_paths: int = 0
+    """Ranked paths asked for (the setting ``max_paths``, n)."""
+    shortfall: str = ""
+    """Why fewer than ``requested_paths`` paths were ranked; empty when not fewer."""
+    connection: str = "roadmap"
+    """What connected start and goal: ``"roadmap"`` (as built), ``"growth"`` or
+    ``"planner"`` (the fallback planner's path joined the roadmap;
+    :mod:`mpv_planner.planning.connection`)."""
+    growth_steps: int = 0
+    """Roadmap growth steps taken while start and goal were unconnected."""
+    planner_time_s: float = 0.0
+    """Time of the fallback planner call that connected start and goal [s]; 0 when none."""
+    inserted_nodes: int = 0
+    """Roadmap nodes added from the planner's path and sampled about it."""
 
     def as_dict(self) -> dict:
         """Fields as a JSON-ready dict."""
@@ -90,11 +105,16 @@ class RankResult:
         return d
 
 
-def _connected(roadmap: Roadmap, a: int, b: int) -> bool:
-    """Whether nodes ``a`` and ``b`` are in one connected component of the roadmap."""
-    graph = csr_graph(roadmap.n_nodes, roadmap.edges, np.maximum(roadmap.lengths, 1e-12))
-    _, labels = connected_components(graph, directed=False)
-    return bool(labels[a] == labels[b])
+def _shortfall(diverse: DiversePaths, asked: int, connection: Connection) -> str:
+    """Why the diverse-path step found fewer than ``asked`` paths, in words."""
+    why = (
+        f"{len(diverse.paths)} of {asked} paths: the roadmap holds no more paths that differ by the "
+        f"Fréchet threshold tau = {diverse.tau:.3f} rad ({diverse.candidates_tried} candidates tried, "
+        f"{diverse.rejected} too close to a kept one)"
+    )
+    if connection.how == "planner":
+        why += "; start and goal are joined only through the fallback planner's passage"
+    return why
 
 
 class MPVPlanner:
@@ -159,7 +179,10 @@ class MPVPlanner:
                 "seed": s.seed,
                 "samples": s.samples,
                 "k": s.k,
-                "growth_steps": s.growth_steps,
+                "rank_time_limit": s.rank_time_limit,
+                "sampler": dict(s.sampler),
+                "sampler_sigma": s.sampler_sigma,
+                "path_samples": s.path_samples,
                 "resolution": s.resolution,
                 "max_paths": s.max_paths,
                 "tau": s.tau,
@@ -184,7 +207,8 @@ class MPVPlanner:
 
         Raises:
             PlanningError: start or goal invalid or outside limits (the message says
-                which and why), or start and goal not connected by the roadmap.
+                which and why), or start and goal not connected by the roadmap, its
+                growth, or the fallback planner within ``rank_time_limit``.
         """
         cs, checker, s = self.cspace, self.checker, self.settings
         start = cs.check_full(start, "start").copy()
@@ -195,13 +219,20 @@ class MPVPlanner:
         checks0 = checker.stats.states
         t0 = time.perf_counter()
         try:
-            roadmap = Roadmap.build(checker, start, goal, s.samples, s.k, s.seed, key=self.key(start, goal))
-            # a sparse roadmap may miss the passage between start and goal: grow it (PRM
-            # expansion) before giving up, so ranking succeeds on every seed that can
-            for step in range(s.growth_steps):
-                if _connected(roadmap, roadmap.start, roadmap.goal):
-                    break
-                roadmap.grow(checker, max(1, s.samples // 2), seed=s.seed + 7919 * (step + 1))
+            roadmap = Roadmap.build(
+                checker,
+                start,
+                goal,
+                s.samples,
+                s.k,
+                s.seed,
+                key=self.key(start, goal),
+                sampler=SamplerMix(s.sampler, s.sampler_sigma),
+            )
+            # a sparse roadmap may miss the passage between start and goal: grow it, then
+            # let the fallback planner bridge its components, so that ranking succeeds
+            # wherever a complete planner does within rank_time_limit
+            connection = connect_start_goal(roadmap, checker, s, t0)
         except RoadmapError as e:
             raise PlanningError(str(e)) from e
         t1 = time.perf_counter()
@@ -232,6 +263,7 @@ class MPVPlanner:
             )
         except PlanningError as e:
             raise PlanningError(f"cannot rank: {e} (try more roadmap samples)") from e
+        shortfall = "" if len(diverse.paths) >= s.max_paths else _shortfall(diverse, s.max_paths, connection)
         t3 = time.perf_counter()
         D = float(cs.distance(start, goal))
         ranked = rank_paths(
@@ -265,6 +297,12 @@ class MPVPlanner:
             ranking_time_s=t4 - t3,
             time_s=t4 - t0,
             checks=checker.stats.states - checks0,
+            requested_paths=s.max_paths,
+            shortfall=shortfall,
+            connection=connection.how,
+            growth_steps=connection.growth_steps,
+            planner_time_s=connection.planner_time_s,
+            inserted_nodes=connection.inserted_nodes,
         )
         return self.rank_result
 
@@ -501,5 +539,9 @@ class MPVPlanner:
             time_s=time.perf_counter() - t0,
             checks=0,
             from_cache=True,
+            requested_paths=self.settings.max_paths,
+            shortfall=""
+            if len(paths) >= self.settings.max_paths
+            else f"{len(paths)} of {self.settings.max_paths} paths: the saved ranking holds no more",
         )
         return self.rank_result

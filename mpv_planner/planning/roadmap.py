@@ -27,6 +27,7 @@ from scipy.spatial import cKDTree
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.errors import RoadmapError
 from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.planning.sampling import SamplerMix
 
 UNKNOWN: int = -1
 """Mark: not checked in the current C-space."""
@@ -52,26 +53,6 @@ def kdtree_coordinates(cspace: ConfigurationSpace, Q: np.ndarray) -> tuple[np.nd
     X[:, cspace.continuous] = np.mod(X[:, cspace.continuous], 2.0 * math.pi)
     X = np.minimum(np.maximum(X, 0.0), np.nextafter(box, 0))
     return X, box
-
-
-def _valid_samples(checker: CollisionChecker, rng: np.random.Generator, samples: int, limit: int) -> np.ndarray:
-    """``samples`` valid uniform samples of the checker's C-space, in batches.
-
-    Raises:
-        RoadmapError: fewer than ``samples`` valid ones among ``limit`` tries.
-    """
-    found: list[np.ndarray] = []
-    have = tried = 0
-    while have < samples:
-        if tried >= limit:
-            raise RoadmapError(f"only {have} valid samples out of {tried}; the free C-space is too small")
-        batch = max(256, min(20000, 2 * (samples - have)))
-        Q = checker.cspace.sample(rng, batch)
-        tried += batch
-        ok = Q[checker.are_valid(Q)]
-        found.append(ok[: samples - have])
-        have += len(found[-1])
-    return np.vstack(found) if found else np.zeros((0, checker.cspace.dim))
 
 
 def _connect(
@@ -103,6 +84,13 @@ def _connect(
     visibility = np.bincount(src[success] - first, minlength=N - first).astype(int)
     lengths = np.asarray(cs.distance(nodes[good[:, 0]], nodes[good[:, 1]]), dtype=float).reshape(-1)
     return good.astype(np.int64), visibility, lengths
+
+
+def cs_distance(checker: CollisionChecker, nodes: np.ndarray, pairs: np.ndarray) -> np.ndarray:
+    """C-space lengths of the motions ``nodes[pairs[:, 0]] -> nodes[pairs[:, 1]]`` [rad]."""
+    if len(pairs) == 0:
+        return np.zeros(0)
+    return np.asarray(checker.cspace.distance(nodes[pairs[:, 0]], nodes[pairs[:, 1]]), dtype=float).reshape(-1)
 
 
 @dataclass
@@ -163,6 +151,7 @@ class Roadmap:
         seed: int = 1,
         key: dict | None = None,
         max_attempts_factor: int = 200,
+        sampler: SamplerMix | None = None,
     ) -> Roadmap:
         """Sample and connect a PRM in the checker's C-space (Algorithm 1's dense graph G).
 
@@ -174,6 +163,7 @@ class Roadmap:
             seed: seed of the samples.
             key: identity stored with the roadmap (see :func:`roadmap_key`).
             max_attempts_factor: give up after ``samples * factor`` samples.
+            sampler: the sampler mix; None for uniform samples.
 
         Returns:
             The roadmap, every node and edge marked valid.
@@ -195,7 +185,8 @@ class Roadmap:
                 raise RoadmapError(f"{what} configuration is invalid: {checker.explain(q)}")
         rng = np.random.default_rng(seed)
         limit = max(1000, samples * max_attempts_factor)
-        nodes = np.vstack([start[None], goal[None], _valid_samples(checker, rng, samples, limit)])
+        drawn = (sampler or SamplerMix()).sample(checker, rng, samples, limit)
+        nodes = np.vstack([start[None], goal[None], drawn])
         good, visibility, lengths = _connect(checker, nodes, 0, k)
         rm = cls(
             nodes=nodes,
@@ -209,7 +200,14 @@ class Roadmap:
         rm.checks = checker.stats.states - checks0
         return rm
 
-    def grow(self, checker: CollisionChecker, samples: int, seed: int, max_attempts_factor: int = 200) -> int:
+    def grow(
+        self,
+        checker: CollisionChecker,
+        samples: int,
+        seed: int,
+        max_attempts_factor: int = 200,
+        sampler: SamplerMix | None = None,
+    ) -> int:
         """Add ``samples`` valid nodes, each connected to its K nearest nodes (PRM growth).
 
         Used when the first roadmap leaves start and goal unconnected. Existing nodes
@@ -222,6 +220,7 @@ class Roadmap:
             samples: valid nodes to add.
             seed: seed of the new samples (use a different one per growth step).
             max_attempts_factor: give up after ``samples * factor`` samples.
+            sampler: the sampler mix; None for uniform samples.
 
         Returns:
             Number of edges added.
@@ -236,14 +235,54 @@ class Roadmap:
         t0 = time.perf_counter()
         checks0 = checker.stats.states
         rng = np.random.default_rng(seed)
-        new = _valid_samples(checker, rng, samples, max(1000, samples * max_attempts_factor))
-        nodes = np.vstack([self.nodes, new])
+        new = (sampler or SamplerMix()).sample(checker, rng, samples, max(1000, samples * max_attempts_factor))
+        self.build_time += time.perf_counter() - t0
+        self.checks += checker.stats.states - checks0
+        return self.add_nodes(checker, new)
+
+    def add_nodes(self, checker: CollisionChecker, new: np.ndarray, edges: np.ndarray | None = None) -> int:
+        """Add valid configurations as nodes, each connected to its K nearest nodes.
+
+        Args:
+            checker: collision checker of the roadmap's C-space.
+            new: ``(m, n)`` configurations the checker found valid (not re-checked);
+                they become nodes ``n_nodes .. n_nodes + m - 1``.
+            edges: optional ``(e, 2)`` node pairs (new ids included) of motions the
+                caller wants as edges as well (a planner's path): each is checked at
+                the checker's resolution here and added once.
+
+        Returns:
+            Number of edges added.
+
+        Raises:
+            RoadmapError: one of ``edges`` is not a valid motion or names no node.
+
+        Notes:
+            As :meth:`grow` without the sampling: O(m · K · L / resolution) states.
+        """
+        t0 = time.perf_counter()
+        checks0 = checker.stats.states
+        nodes = np.vstack([self.nodes, np.asarray(new, dtype=float).reshape(-1, self.nodes.shape[1])])
         good, visibility, lengths = _connect(checker, nodes, self.n_nodes, self.k)
+        if edges is not None and len(edges):
+            extra = np.sort(np.asarray(edges, dtype=np.int64).reshape(-1, 2), axis=1)
+            if extra.min() < 0 or extra.max() >= len(nodes) or np.any(extra[:, 0] == extra[:, 1]):
+                raise RoadmapError(f"edges to add must join two different nodes among {len(nodes)}, got {extra.tolist()}")
+            extra = np.unique(extra, axis=0)
+            have = set(map(tuple, np.vstack([self.edges, good]).tolist()))
+            extra = extra[[tuple(e) not in have for e in extra.tolist()]]
+            ok = checker.motions_valid(nodes[extra[:, 0]], nodes[extra[:, 1]], ends_known_valid=True)
+            if not ok.all():
+                bad = extra[~ok][0].tolist()
+                raise RoadmapError(f"the motion between nodes {bad[0]} and {bad[1]} is invalid; it cannot be an edge")
+            good = np.vstack([good, extra])
+            lengths = np.concatenate([lengths, np.asarray(cs_distance(checker, nodes, extra), dtype=float)])
+        added = len(nodes) - self.n_nodes
         self.nodes = nodes
-        self.edges = np.vstack([self.edges, good])
+        self.edges = np.vstack([self.edges, good]).astype(np.int64)
         self.lengths = np.concatenate([self.lengths, lengths])
         self.visibility = np.concatenate([self.visibility, visibility])
-        self.node_mark = np.concatenate([self.node_mark, np.full(len(new), VALID, dtype=self.node_mark.dtype)])
+        self.node_mark = np.concatenate([self.node_mark, np.full(added, VALID, dtype=self.node_mark.dtype)])
         self.edge_mark = np.concatenate([self.edge_mark, np.full(len(good), VALID, dtype=self.edge_mark.dtype)])
         self.build_time += time.perf_counter() - t0
         self.checks += checker.stats.states - checks0
