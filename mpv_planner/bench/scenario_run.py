@@ -60,8 +60,10 @@ def run_scenario(
 
 
 def recovery_json(run: ScenarioRun) -> dict[str, Any]:
-    """The JSON object of a scenario run (docs/design.md, "JSON contract")."""
-    return run.result.to_dict(
+    """The JSON object of a scenario run (docs/design.md, "JSON contract"), with
+    ``held_joints``: every movable joint outside the planning group at the value it is
+    held at."""
+    data = run.result.to_dict(
         run.planner,
         scenario=run.scenario.name,
         robot=run.setup.robot.name,
@@ -69,3 +71,5 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
         initial_path=run.initial_path,
         rank_time_s=run.rank.time_s,
     )
+    data["held_joints"] = run.planner.cspace.held_joints()
+    return data

@@ -1,4 +1,4 @@
-"""The ``mpv`` command: demo, check, recover, bench.
+"""The ``mpv`` command: demo, check, recover, import-moveit, bench.
 
 Every subcommand prints a clear one-line error and exits with status 2 on bad input
 (any :class:`~mpv_planner.errors.MpvError`).
@@ -222,6 +222,29 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return bench.main(args)
 
 
+def cmd_import_moveit(args: argparse.Namespace) -> int:
+    """Write a scenario from a MoveIt planning scene and motion plan request (:mod:`mpv_planner.model.moveit`)."""
+    import yaml
+
+    from mpv_planner.model.moveit import moveit_scenario
+    from mpv_planner.model.scenario import load_scenario
+
+    data = moveit_scenario(
+        args.scene, args.request, args.robot, name=args.name, held=args.held, last_as_change=args.last_as_change
+    )
+    out = Path(args.output)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(yaml.safe_dump(data, sort_keys=False))
+    sc = load_scenario(out)  # what was written reads back as a scenario
+    held = {j: v for j, v in data["start"].items() if j not in data["planning_joints"]}
+    print(
+        f"{out}: scenario {sc.name!r}: {len(sc.obstacles)} obstacles, {len(sc.changes)} changes, "
+        f"{len(data['planning_joints'])} planning joints"
+        + (f", held {', '.join(f'{j} = {v:g}' for j, v in held.items())}" if held else "")
+    )
+    return 0
+
+
 def cmd_soak(args: argparse.Namespace) -> int:
     """Load and fault test of the node process over real topics (:mod:`mpv_planner.ros.soak`)."""
     try:
@@ -264,6 +287,31 @@ def build_parser() -> argparse.ArgumentParser:
     )
     r.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
     r.set_defaults(func=cmd_recover)
+
+    m = sub.add_parser("import-moveit", help="write a scenario from a MoveIt planning scene and motion plan request")
+    m.add_argument("scene", help="planning-scene YAML (moveit_msgs/PlanningScene: world.collision_objects)")
+    m.add_argument("request", help="motion-plan-request YAML (start_state.joint_state, goal joint_constraints)")
+    m.add_argument(
+        "--robot",
+        default="panda_locked",
+        help="scenario (bundled name or file) whose robot, SRDF, world frame and planner settings to use "
+        "(default panda_locked)",
+    )
+    m.add_argument("-o", "--output", required=True, help="scenario YAML to write")
+    m.add_argument("--name", default=None, help="scenario name (default <robot scenario>_<scene file stem>)")
+    m.add_argument(
+        "--held",
+        choices=("request", "clip", "none"),
+        default="request",
+        help="start-state joints outside the planning group: held at the request's values (default; outside "
+        "their limits is an error), clipped into the limits, or not held",
+    )
+    m.add_argument(
+        "--last-as-change",
+        action="store_true",
+        help="leave the scene's last object out of the initial world and add it as the scenario's change",
+    )
+    m.set_defaults(func=cmd_import_moveit)
 
     k = sub.add_parser("soak", help="start the node process and drive it with bursts, 10k markers and a restart")
     k.add_argument("--scenario", default="cluttered", help="scenario of the node (default cluttered)")

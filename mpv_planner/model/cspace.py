@@ -197,6 +197,12 @@ class ConfigurationSpace:
         except KeyError:
             raise UnknownJointError(unknown_name("joint", joint, self.joint_names)) from None
 
+    def held_joints(self) -> dict[str, float]:
+        """The robot's movable joints that are not planned, at the values they are held at."""
+        planned = set(self.joint_names)
+        ref = np.asarray(self.reference)
+        return {j: float(ref[i]) for i, j in enumerate(self.robot_joint_names) if j not in planned}
+
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Current (lower, upper) over the full configuration, faults applied."""
         return self._lo.copy(), self._hi.copy()
@@ -419,3 +425,57 @@ class ConfigurationSpace:
         if len(p) < 2:
             return 0.0
         return float(np.sum(self.distance(p[:-1], p[1:])))
+
+
+def split_held(
+    robot, planning_joints: Sequence[str], values: Mapping[str, float]
+) -> tuple[dict[str, float], dict[str, float]]:
+    """Split joint values into planning joints and joints held outside the planning group.
+
+    A start state (a scenario's ``start``, a ``/joint_states`` message) may give values
+    for robot joints that are not planned (a gripper's fingers): they are held at those
+    values while the planning joints move.
+
+    Args:
+        robot: a :class:`~mpv_planner.model.robot.RobotModel`.
+        planning_joints: the planning joints.
+        values: ``{joint: value}`` [rad or m].
+
+    Returns:
+        ``(planned, held)``: the values of planning joints, and of the other movable
+        joints (each within the robot's limits; continuous ones wrapped to [-pi, pi)).
+
+    Raises:
+        UnknownJointError: a name that is no movable joint of the robot (a mimic joint
+            names the joint it follows).
+        ConfigurationError: a held value that is not finite or outside the joint's
+            limits (the message names the joint, the value and the limits).
+    """
+    planned_names = set(planning_joints)
+    planned: dict[str, float] = {}
+    held: dict[str, float] = {}
+    for j, v in values.items():
+        if j in planned_names:
+            planned[j] = v
+            continue
+        if j not in robot.joint_names:
+            mimic = getattr(robot, "mimic_joints", {}).get(j)
+            if mimic is not None:
+                raise UnknownJointError(
+                    f"joint {j!r} mimics {mimic[0]!r} (position = {mimic[1]} * {mimic[0]} + {mimic[2]}); "
+                    f"give a value for {mimic[0]!r} instead"
+                )
+            raise UnknownJointError(unknown_name("joint", j, robot.joint_names))
+        i = robot.joint_names.index(j)
+        x = float(v)
+        if not math.isfinite(x):
+            raise ConfigurationError(f"held joint {j!r} must have a finite value, got {v!r}")
+        if robot.continuous[i]:
+            x = float(wrap_angle(x))
+        else:
+            lo, hi = float(robot.lower[i]), float(robot.upper[i])
+            if not lo - _BOUNDS_TOL <= x <= hi + _BOUNDS_TOL:
+                raise ConfigurationError(f"held joint {j!r} value {x} is outside its limits [{lo}, {hi}]")
+            x = min(max(x, lo), hi)
+        held[j] = x
+    return planned, held

@@ -8,7 +8,8 @@ A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
     srdf: package://.../x.srdf    # optional SRDF (path or URI): disabled pairs, groups
     world_frame: base_link        # the URDF root frame the obstacles are given in
     planning_joints: [joint1, joint2, joint3]   # optional, default every movable joint; SRDF group names too
-    start: {joint1: 0.0, ...}     # a mapping over the planning joints, or a list
+    start: {joint1: 0.0, ...}     # a mapping over the planning joints, or a list; a mapping may
+                                  # also hold joints that are not planned (fingers) at a value
     goal: {joint1: 2.5, ...}
     obstacles:
       - {name: a, type: box, size: [x, y, z], xyz: [...], rpy: [...]}
@@ -49,7 +50,7 @@ from mpv_planner.model.changes import (
     SetGoal,
     apply_changes,
 )
-from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.cspace import ConfigurationSpace, split_held
 from mpv_planner.model.resources import ROBOT_NAMES, SCENARIO_NAMES, scenario_path
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
@@ -272,7 +273,8 @@ class Scenario:
     planning_joints: tuple[str, ...] | None
     """Planning joints; None for every movable joint."""
     start: Mapping[str, float] | tuple[float, ...]
-    """Start configuration as given."""
+    """Start configuration as given; a mapping may name joints outside the planning
+    group too, which are held at those values (validated against their limits)."""
     goal: Mapping[str, float] | tuple[float, ...]
     """Goal configuration as given."""
     obstacles: tuple[Obstacle, ...]
@@ -313,8 +315,17 @@ class Scenario:
             cspace = ConfigurationSpace.from_robot(robot, joints)
         except MpvError as e:
             raise ScenarioError(f"{self.path}: planning_joints: {e}") from e
+        held: dict[str, float] = {}
+        start_value = self.start
+        if isinstance(start_value, Mapping):
+            try:
+                start_value, held = split_held(robot, cspace.joint_names, start_value)
+            except MpvError as e:
+                raise ScenarioError(f"{self.path}: start: {e}") from e
+            if held:  # held joints take their values before the planning joints' defaults are read
+                cspace = ConfigurationSpace.from_robot(robot, joints, reference=held)
         ends = []
-        for what, value in (("start", self.start), ("goal", self.goal)):
+        for what, value in (("start", start_value), ("goal", self.goal)):
             try:
                 q = self._vector(cspace, value, what)
             except MpvError as e:
@@ -324,7 +335,8 @@ class Scenario:
                 raise ScenarioError(f"{self.path}: {what}: {what} is outside the joint limits of {bad}")
             ends.append(q)
         start, goal = ends
-        cspace = ConfigurationSpace.from_robot(robot, joints, reference=cspace.to_robot(start).tolist())
+        reference = cspace.to_robot(start)
+        cspace = ConfigurationSpace.from_robot(robot, joints, reference=reference.tolist())
         world = World.from_obstacles(self.obstacles, frame=self.world_frame)
         self._check_changes(world, cspace, start)
         return ScenarioSetup(robot, world, cspace, start, goal)

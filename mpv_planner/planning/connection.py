@@ -123,9 +123,7 @@ def _seeds(roadmap: Roadmap, cs, members: np.ndarray, toward: np.ndarray) -> np.
     return members[order[:_MAX_SEEDS]]
 
 
-def connect_start_goal(
-    roadmap: Roadmap, checker: CollisionChecker, settings: PlannerSettings, t0: float
-) -> Connection:
+def connect_start_goal(roadmap: Roadmap, checker: CollisionChecker, settings: PlannerSettings, t0: float) -> Connection:
     """Grow the roadmap, then plan and insert a path, until start and goal are connected.
 
     Args:

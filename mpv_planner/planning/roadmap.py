@@ -267,7 +267,9 @@ class Roadmap:
         if edges is not None and len(edges):
             extra = np.sort(np.asarray(edges, dtype=np.int64).reshape(-1, 2), axis=1)
             if extra.min() < 0 or extra.max() >= len(nodes) or np.any(extra[:, 0] == extra[:, 1]):
-                raise RoadmapError(f"edges to add must join two different nodes among {len(nodes)}, got {extra.tolist()}")
+                raise RoadmapError(
+                    f"edges to add must join two different nodes among {len(nodes)}, got {extra.tolist()}"
+                )
             extra = np.unique(extra, axis=0)
             have = set(map(tuple, np.vstack([self.edges, good]).tolist()))
             extra = extra[[tuple(e) not in have for e in extra.tolist()]]

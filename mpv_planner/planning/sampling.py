@@ -112,9 +112,7 @@ def _obstacle_batch(checker: CollisionChecker, rng: np.random.Generator, batch: 
 _BATCHES = {"gaussian": _gaussian_batch, "bridge": _bridge_batch, "obstacle": _obstacle_batch}
 
 
-def _narrow(
-    checker: CollisionChecker, rng: np.random.Generator, kind: str, count: int, sigma: float
-) -> np.ndarray:
+def _narrow(checker: CollisionChecker, rng: np.random.Generator, kind: str, count: int, sigma: float) -> np.ndarray:
     """Up to ``count`` samples of a narrow-passage sampler, within ``_NARROW_ATTEMPTS * count`` candidates."""
     found: list[np.ndarray] = []
     have = tried = 0
