@@ -1,4 +1,5 @@
 from glob import glob
+from pathlib import Path
 
 from setuptools import find_packages, setup
 
@@ -19,6 +20,10 @@ setup(
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/robots", sorted(glob("robots/*.urdf"))),
         ("share/" + package_name + "/config", sorted(glob("config/*.yaml"))),
+        *[
+            ("share/" + package_name + "/" + d, sorted(f for f in glob(d + "/*") if Path(f).is_file()))
+            for d in sorted({str(Path(f).parent) for f in glob("config/motionbenchmaker/**/*", recursive=True)})
+        ],
     ],
     install_requires=[
         "numpy>=1.24",
