@@ -156,6 +156,10 @@ def print_collision(rows: list[dict]) -> None:
 
 def main(args: argparse.Namespace) -> int:
     """Dispatch ``mpv bench``."""
+    if getattr(args, "suite", None) == "motionbenchmaker":
+        from mpv_planner.bench.motionbenchmaker import main as suite_main
+
+        return suite_main(args)
     if args.digest_compare:
         from mpv_planner.bench.digest import main_compare
 

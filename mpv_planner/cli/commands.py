@@ -330,6 +330,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="benchmarks (checker speed, recovery speed, Tables I-III)")
     b.add_argument("--collision", action="store_true", help="states/s of fk and are_valid per robot")
+    b.add_argument(
+        "--suite",
+        choices=("motionbenchmaker",),
+        default=None,
+        help="a public problem set: motionbenchmaker (config/motionbenchmaker: ranking, recovery after the "
+        "scene's last object, RRTConnect; --time-limit is RRTConnect's)",
+    )
+    b.add_argument("--robots", default=None, help="--suite: robots, comma-separated (default panda,baxter)")
+    b.add_argument("--problems", type=int, default=None, help="--suite: problems per family (default all bundled)")
     b.add_argument("--speed", action="store_true", help="recovery vs re-planning and vs validation")
     b.add_argument(
         "--digest",

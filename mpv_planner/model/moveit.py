@@ -188,9 +188,7 @@ def _primitive(p: Any, where: str) -> tuple[str, tuple[float, ...]]:
     else:
         shape = ""
     if shape not in _DIMENSIONS:
-        raise ScenarioError(
-            f"{where}.type: unsupported primitive {t!r}; supported: BOX (1), SPHERE (2), CYLINDER (3)"
-        )
+        raise ScenarioError(f"{where}.type: unsupported primitive {t!r}; supported: BOX (1), SPHERE (2), CYLINDER (3)")
     dims = p["dimensions"]
     n = _DIMENSIONS[shape]
     if not isinstance(dims, (list, tuple)) or len(dims) != n:
@@ -291,7 +289,9 @@ def read_motion_plan_request(request: Any, where: str) -> MotionPlanRequest:
     g0 = goals[0]
     jcs = g0.get("joint_constraints") if isinstance(g0, Mapping) else None
     if not isinstance(jcs, list) or not jcs:
-        raise ScenarioError(f"{where}: goal_constraints[0].joint_constraints: a joint goal is needed (a non-empty list)")
+        raise ScenarioError(
+            f"{where}: goal_constraints[0].joint_constraints: a joint goal is needed (a non-empty list)"
+        )
     goal: dict[str, float] = {}
     for i, c in enumerate(jcs):
         at = f"{where}: goal_constraints[0].joint_constraints[{i}]"
@@ -360,7 +360,11 @@ def moveit_scenario(
         start, hold = split_held(robot, planning, start_values)
     except MpvError as e:
         if held != "clip" or "outside its limits" not in str(e):
-            hint = " (held='clip' or 'none' imports it: mpv import-moveit --held clip)" if "outside its limits" in str(e) else ""
+            hint = (
+                " (held='clip' or 'none' imports it: mpv import-moveit --held clip)"
+                if "outside its limits" in str(e)
+                else ""
+            )
             raise ScenarioError(f"{rq}: start_state.joint_state: {e}{hint}") from e
         start, hold = {}, {}
         for j, v in start_values.items():
