@@ -52,7 +52,9 @@ def test_scene_composes_the_object_pose_with_each_primitive_pose():
 
 def test_scene_is_expressed_in_the_robot_root_by_the_virtual_joint_pose():
     data = read_yaml(SCENE)
-    data["robot_state"]["multi_dof_joint_state"]["transforms"] = [{"translation": [1.0, 0, 0], "rotation": [0, 0, 0, 1]}]
+    data["robot_state"]["multi_dof_joint_state"]["transforms"] = [
+        {"translation": [1.0, 0, 0], "rotation": [0, 0, 0, 1]}
+    ]
     obs = _by_name(read_planning_scene(data, "s.yaml", "base_link"))
     assert obs["ball"].xyz == pytest.approx((-1.1, -0.7, 0.1))
 
@@ -66,7 +68,10 @@ def test_scene_is_expressed_in_the_robot_root_by_the_virtual_joint_pose():
         (lambda o: o.update(primitive_poses=[]), r"collision_objects\[0\]: primitives and primitive_poses"),
         (lambda o: o.update(header={"frame_id": "camera"}), r"collision_objects\[0\]\.header\.frame_id"),
         (lambda o: o.update(operation=1), r"collision_objects\[0\]\.operation"),
-        (lambda o: o["primitive_poses"][0].update(orientation=[0, 0, 0, 0]), r"collision_objects\[0\]\.primitive_poses\[0\]\.orientation"),
+        (
+            lambda o: o["primitive_poses"][0].update(orientation=[0, 0, 0, 0]),
+            r"collision_objects\[0\]\.primitive_poses\[0\]\.orientation",
+        ),
     ],
     ids=["mesh", "cone", "dimensions", "poses", "frame", "remove", "zero_quaternion"],
 )

@@ -1,0 +1,78 @@
+"""Joints outside the planning group held at the values a scenario's start gives them."""
+
+import numpy as np
+import pytest
+import yaml
+
+from mpv_planner.bench.scenario_run import recovery_json, run_scenario
+from mpv_planner.errors import ScenarioError, UnknownJointError
+from mpv_planner.model.cspace import split_held
+from mpv_planner.model.resources import scenario_path
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.scenario import load_scenario
+
+PLANAR = """\
+name: held
+robot: planar_3dof
+world_frame: base_link
+planning_joints: [joint1, joint2]
+start: {joint1: 0.0, joint2: 0.0, joint3: %s}
+goal: {joint1: 2.0, joint2: 0.0}
+planner: {samples: 100, resolution: 0.05, max_paths: 3}
+"""
+
+
+def _planar(tmp_path, value):
+    f = tmp_path / "held.yaml"
+    f.write_text(PLANAR % value)
+    return load_scenario(f)
+
+
+def test_a_start_value_of_a_joint_outside_the_planning_group_holds_it(tmp_path):
+    setup = _planar(tmp_path, "0.7").setup()
+    assert setup.cspace.joint_names == ("joint1", "joint2")
+    assert setup.cspace.held_joints() == {"joint3": 0.7}
+    assert setup.cspace.to_robot(setup.start)[2] == 0.7
+
+
+def test_a_held_value_outside_its_limits_names_the_joint_value_and_limits(tmp_path):
+    with pytest.raises(
+        ScenarioError, match=r"held\.yaml: start: held joint 'joint3' value 3\.0 is outside its limits \[-2\.6, 2\.6\]"
+    ):
+        _planar(tmp_path, "3.0").setup()
+
+
+def test_an_unknown_joint_in_the_start_is_still_an_error_naming_it(tmp_path):
+    f = tmp_path / "held.yaml"
+    f.write_text((PLANAR % "0.1").replace("joint3: 0.1", "joint3: 0.1, wrist9: 0.0"))
+    with pytest.raises(ScenarioError, match="unknown joint or group 'wrist9'|unknown joint 'wrist9'"):
+        load_scenario(f).setup()
+
+
+def test_a_mimic_joint_names_the_joint_it_follows():
+    robot = RobotModel.from_name("planar_3dof")
+    assert split_held(robot, ["joint1"], {"joint1": 0.1, "joint2": 0.2}) == ({"joint1": 0.1}, {"joint2": 0.2})
+    panda = load_scenario("panda_locked").load_robot()
+    with pytest.raises(UnknownJointError, match="'panda_finger_joint2' mimics 'panda_finger_joint1'"):
+        split_held(panda, ["panda_joint1"], {"panda_finger_joint2": 0.01})
+
+
+def test_a_held_finger_joint_stays_at_its_value_along_every_returned_path(tmp_path):
+    data = yaml.safe_load(scenario_path("panda_locked").read_text())
+    data["robot"] = str(load_scenario("panda_locked").robot)
+    data["srdf"] = str(load_scenario("panda_locked").srdf)
+    data["start"]["panda_finger_joint1"] = 0.03
+    data["planner"]["samples"] = 200
+    f = tmp_path / "panda_held.yaml"
+    f.write_text(yaml.safe_dump(data))
+    run = run_scenario(str(f))
+    cs = run.planner.cspace
+    i = cs.robot_joint_names.index("panda_finger_joint1")
+    assert "panda_finger_joint1" not in cs.joint_names
+    paths = [*run.planner.ranked_configurations(), run.result.path]
+    assert run.result.method != "failed" and len(paths) >= 2
+    for path in paths:
+        np.testing.assert_array_equal(cs.to_robot(path)[:, i], 0.03)
+    # the checker poses the fingers at the held value too
+    assert run.planner.checker.cspace.held_joints()["panda_finger_joint1"] == 0.03
+    assert recovery_json(run)["held_joints"] == {"panda_finger_joint1": 0.03}
