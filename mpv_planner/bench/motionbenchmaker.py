@@ -75,9 +75,18 @@ def problems(robots: Sequence[str], per_family: int | None = None) -> list[tuple
 
 
 def run_problem(
-    robot: str, family: str, scene: Path, request: Path, time_limit: float, seed: int, cache: dict
+    robot: str,
+    family: str,
+    scene: Path,
+    request: Path,
+    time_limit: float,
+    seed: int,
+    cache: dict,
+    planner_settings: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """One problem's row (see the module docstring); errors are recorded, not raised."""
+    """One problem's row (see the module docstring); errors are recorded, not raised.
+
+    ``planner_settings`` override the robot scenario's planner settings (``--sampler``)."""
     from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
     from mpv_planner.model.moveit import moveit_scenario
     from mpv_planner.ompl.bridge import plan
@@ -88,7 +97,7 @@ def run_problem(
     row.update(rrt_ok=False, rrt_s=None, message="")
     try:
         data = moveit_scenario(scene, request, ROBOTS[robot], held="clip")
-        data["planner"] = {**data["planner"], "seed": seed}
+        data["planner"] = {**data["planner"], **(planner_settings or {}), "seed": seed}
         sc = _load(data)
         if robot not in cache:
             cache[robot] = sc.load_robot()
@@ -130,6 +139,8 @@ def run_problem(
         if not ok:
             row["message"] = rr.reason
     except MpvError as e:
+        # a start or goal outside this URDF's joint limits is a problem this robot model cannot pose
+        row.update(status="invalid" if "outside the joint limits" in str(e) else "error")
         row["message"] = f"{type(e).__name__}: {e}"
     return row
 
@@ -152,6 +163,7 @@ def _touched_by_held_links(checker, start, goal) -> set[str]:
     goal; empty unless every collision there is one of those."""
     cs, robot = checker.cspace, checker.robot
     held = set(cs.held_joints())
+    held |= {m for m, (leader, _, _) in robot.mimic_joints.items() if leader in held}  # they move with it
     moved = robot.link_joints
     names: set[str] = set()
     for q in (start, goal):
@@ -164,6 +176,22 @@ def _touched_by_held_links(checker, start, goal) -> set[str]:
             return set()
         names.update(h.group(2) for h in hits if h)
     return names
+
+
+def parse_sampler(text: str) -> dict[str, float]:
+    """``uniform=0.5,bridge=0.5`` as a sampler mix mapping.
+
+    Raises:
+        MpvError: a part that is not ``name=weight``.
+    """
+    out: dict[str, float] = {}
+    for part in text.split(","):
+        name, _, weight = part.partition("=")
+        try:
+            out[name.strip()] = float(weight)
+        except ValueError:
+            raise MpvError(f"--sampler: {part!r} is not name=weight (e.g. uniform=0.5,bridge=0.5)") from None
+    return out
 
 
 def _aligned(rows: Sequence[Sequence[str]], header: Sequence[str]) -> str:
@@ -230,11 +258,15 @@ def main(args: argparse.Namespace) -> int:
     command = f"mpv bench --suite motionbenchmaker --robots {','.join(robots)} --time-limit {args.time_limit:g}"
     if args.problems is not None:
         command += f" --problems {args.problems}"
+    overrides: dict[str, Any] = {}
+    if getattr(args, "sampler", None):
+        overrides["sampler"] = parse_sampler(args.sampler)
+        command += f" --sampler {args.sampler}"
     meta = stamp(command)
     rows: list[dict[str, Any]] = []
     cache: dict = {}
     for i, (robot, fam, scene, request) in enumerate(todo):
-        row = run_problem(robot, fam, scene, request, args.time_limit, 1, cache)
+        row = run_problem(robot, fam, scene, request, args.time_limit, 1, cache, overrides)
         rows.append(row)
         if args.progress:
             print(

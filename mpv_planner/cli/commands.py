@@ -339,6 +339,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     b.add_argument("--robots", default=None, help="--suite: robots, comma-separated (default panda,baxter)")
     b.add_argument("--problems", type=int, default=None, help="--suite: problems per family (default all bundled)")
+    b.add_argument(
+        "--sampler",
+        default=None,
+        help="--suite: roadmap sampler mix, e.g. uniform=0.5,gaussian=0.2,bridge=0.2,obstacle=0.1",
+    )
     b.add_argument("--speed", action="store_true", help="recovery vs re-planning and vs validation")
     b.add_argument(
         "--digest",
