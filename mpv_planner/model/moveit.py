@@ -156,7 +156,7 @@ def _pose(d: Any, where: str) -> np.ndarray:
     if "orientation" in d:
         q = _vector(d["orientation"], "xyzw", f"{where}.orientation")
         try:
-            T[:3, :3] = quaternion_matrix(q)
+            T[:3, :3] = quaternion_matrix(q.tolist())
         except ValueError as e:
             raise ScenarioError(f"{where}.orientation: {e}") from e
     return T
