@@ -10,12 +10,15 @@ BAD = [
     (None, "seed", -1),
     ("roadmap", "samples", 0),
     ("roadmap", "neighbours", 0),
-    ("roadmap", "growth_steps", -1),
+    ("roadmap", "sampler", "uniform"),
+    ("roadmap", "sampler_sigma", 0.0),
     ("ranking", "max_paths", 0),
     ("ranking", "frechet_threshold", -0.1),
     ("ranking", "clearance_scale", float("inf")),
     ("ranking", "density_radius", 0.0),
     ("ranking", "persistence", -1.0),
+    ("ranking", "time_limit", 0.0),
+    ("ranking", "path_samples", -1),
     ("recovery", "connect_neighbours", 0),
     ("recovery", "detour_penalty", -2.0),
     ("recovery", "cost_bound", 0.9),
@@ -35,6 +38,8 @@ BAD = [
     ("collision", "joint_cells", None),
     ("collision", "mesh_model", "voxels"),
     ("collision", "lanes", 65),
+    ("collision", "padding", 2.0),
+    ("collision", "motion_check", "exact"),
 ]
 
 
@@ -113,3 +118,46 @@ def test_as_dict_round_trips_through_from_dict():
 
 def test_settings_errors_are_mpv_errors():
     assert issubclass(SettingsError, MpvError)
+
+
+def test_sampler_mix_reads_a_yaml_mapping_in_sampler_order():
+    s = PlannerSettings.from_dict(
+        {"roadmap": {"sampler": {"bridge": 0.2, "uniform": 0.5, "gaussian": 0.2, "obstacle": 0.1}}}
+    )
+    assert s.roadmap.sampler == (("uniform", 0.5), ("gaussian", 0.2), ("bridge", 0.2), ("obstacle", 0.1))
+    assert s.as_dict()["roadmap"]["sampler"] == {"uniform": 0.5, "gaussian": 0.2, "bridge": 0.2, "obstacle": 0.1}
+    assert s.replace(seed=3).roadmap.sampler == s.roadmap.sampler
+    assert PlannerSettings.from_dict(s.as_dict()) == s
+    assert PlannerSettings().roadmap.sampler == (("uniform", 1.0),)
+
+
+@pytest.mark.parametrize(
+    "mix,match",
+    [
+        ({"halton": 1.0}, "unknown sampler 'halton'; valid samplers: uniform, gaussian, bridge, obstacle"),
+        ({"uniform": -1.0}, "weight of 'uniform' must be a finite number >= 0, got -1.0"),
+        ({"uniform": 0, "bridge": 0}, "weights must not all be zero"),
+        ("uniform", "sampler must be a mapping"),
+    ],
+)
+def test_a_bad_sampler_mix_is_refused_naming_the_sampler_key(mix, match):
+    with pytest.raises(SettingsError, match=match) as e:
+        PlannerSettings.from_dict({"roadmap": {"sampler": mix}}, where="scenario.yaml: key 'planner'")
+    assert "scenario.yaml: key 'planner': roadmap.sampler" in str(e.value)
+
+
+def test_path_samples_must_be_a_whole_number():
+    with pytest.raises(SettingsError, match="path_samples must be an integer >= 0, got 2.5"):
+        PlannerSettings.from_dict({"ranking": {"path_samples": 2.5}})
+
+
+def test_ranking_time_limit_accepts_an_integer_as_seconds():
+    assert PlannerSettings.from_dict({"ranking": {"time_limit": 3}}).ranking.time_limit == 3.0
+
+
+@pytest.mark.parametrize("gone", [{"growth_steps": 3}, {"roadmap": {"growth_steps": 3}}])
+def test_growth_steps_is_refused_naming_the_ranking_time_limit(gone):
+    with pytest.raises(SettingsError) as e:
+        PlannerSettings.from_dict(gone, where="config/x.yaml: key 'planner'")
+    msg = str(e.value)
+    assert "config/x.yaml" in msg and "growth_steps" in msg and "'ranking.time_limit'" in msg

@@ -65,7 +65,8 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     Beyond the contract's fields: ``trajectory_duration_s``, the duration [s] of the
     validated trajectory of the recovered path (URDF velocity limits, 2 rad/s^2, corner
     deviation 0.1 rad: ``TrajectorySettings()``; NaN when recovery failed), and
-    ``trajectory_vertices``, the waypoints it was timed through.
+    ``trajectory_vertices``, the waypoints it was timed through; ``held_joints``, every
+    movable joint outside the planning group at the value it is held at.
     """
     import math
 
@@ -87,4 +88,5 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
         duration, vertices = float(tr.duration), int(tr.vertices)
     data["trajectory_duration_s"] = duration
     data["trajectory_vertices"] = vertices
+    data["held_joints"] = run.planner.cspace.held_joints()
     return data

@@ -5,7 +5,8 @@
 collision checker's :class:`CheckerSettings`. A scenario's ``planner:`` block uses the
 same keys, grouped (``planner: {roadmap: {samples: 800, neighbours: 12}}``); a flat key
 (``k``, ``tau``, ``samples``, ...) is an error that names its grouped key
-(:data:`FLAT_KEYS`). A field that is None is derived, as its docstring says.
+(:data:`FLAT_KEYS`), and so is a key that is gone (:data:`GONE_KEYS`). A field that is
+None is derived, as its docstring says.
 """
 
 from __future__ import annotations
@@ -36,6 +37,9 @@ FALLBACK_PLANNERS = (
     "BFMT",
 )
 """OMPL geometric planners accepted as fallback (all present in OMPL 2.0's Python bindings)."""
+
+SAMPLERS = ("uniform", "gaussian", "bridge", "obstacle")
+"""Roadmap samplers a ``sampler`` mix may weigh (:mod:`mpv_planner.planning.sampling`)."""
 
 
 MAX_LANES = 64
@@ -149,14 +153,19 @@ class RoadmapSettings:
     neighbours: int = 5
     """Connection attempts per node: its nearest neighbours tried by a straight motion
     (the paper's K; its value is 5)."""
-    growth_steps: int = 3
-    """Times the roadmap grows by ``samples / 2`` nodes while the start and the goal are
-    unconnected; 0 never."""
+    sampler: tuple[tuple[str, float], ...] = (("uniform", 1.0),)
+    """Mix of roadmap samplers as ``(name, weight)`` pairs, written as a mapping in
+    YAML (``{uniform: 0.5, gaussian: 0.2, bridge: 0.2, obstacle: 0.1}``); names from
+    :data:`SAMPLERS`, shares are weight / total [1]."""
+    sampler_sigma: float = 0.25
+    """Spread of the narrow-passage samplers (gaussian, bridge) and of the samples about
+    the fallback planner's path: standard deviation per joint [rad] (> 0)."""
 
     def __post_init__(self) -> None:
         _check_int(self, "samples", 1)
         _check_int(self, "neighbours", 1)
-        _check_int(self, "growth_steps", 0)
+        object.__setattr__(self, "sampler", _sampler_mix(self.sampler))
+        _check_number(self, "sampler_sigma", 0.0, strict=True)
 
 
 @dataclass(frozen=True)
@@ -177,6 +186,15 @@ class RankingSettings:
     persistence: float = 0.0
     """Persistence below which critical points are pruned as noise (0 keeps every
     minimum but noise ties)."""
+    time_limit: float = 10.0
+    """Budget for connecting the start and the goal while ranking [s] (> 0): while they
+    are unconnected the roadmap grows by ``roadmap.samples / 2`` nodes per step for up to
+    a quarter of it (the build counts), then the fallback planner gets what is left to
+    plan between their components, and its path joins the roadmap
+    (:mod:`mpv_planner.planning.connection`)."""
+    path_samples: int = 200
+    """Valid roadmap nodes sampled about the fallback planner's path once it joins the
+    roadmap while ranking, so the diverse paths have alternatives near it (>= 0; 0 none)."""
 
     def __post_init__(self) -> None:
         _check_int(self, "max_paths", 1)
@@ -184,6 +202,8 @@ class RankingSettings:
         _check_number(self, "clearance_scale", 0.0)
         _check_number(self, "density_radius", 0.0, strict=True, optional=True)
         _check_number(self, "persistence", 0.0)
+        _check_number(self, "time_limit", 0.0, strict=True)
+        _check_int(self, "path_samples", 0)
 
 
 @dataclass(frozen=True)
@@ -262,7 +282,10 @@ GROUPS: dict[str, type] = {
 FLAT_KEYS: dict[str, str] = {
     "samples": "roadmap.samples",
     "k": "roadmap.neighbours",
-    "growth_steps": "roadmap.growth_steps",
+    "rank_time_limit": "ranking.time_limit",
+    "sampler": "roadmap.sampler",
+    "sampler_sigma": "roadmap.sampler_sigma",
+    "path_samples": "ranking.path_samples",
     "max_paths": "ranking.max_paths",
     "tau": "ranking.frechet_threshold",
     "morse_k": "ranking.clearance_scale",
@@ -282,6 +305,14 @@ FLAT_KEYS: dict[str, str] = {
     "mesh_model": "collision.mesh_model",
 }
 """Flat planner keys and the grouped key each one is (a flat key is refused, naming it)."""
+
+GONE_KEYS: dict[str, str] = {
+    "growth_steps": "ranking.time_limit",
+    "roadmap.growth_steps": "ranking.time_limit",
+}
+"""Planner keys that are no setting any more, flat or grouped, and the grouped key that
+does their work (refused, naming it): the roadmap grows while the start and the goal are
+unconnected for as long as ``ranking.time_limit`` allows, not a fixed number of steps."""
 
 
 def _group(cls: type, data: Any, where: str) -> Any:
@@ -344,6 +375,15 @@ class PlannerSettings:
             raise SettingsError(f"{where} must be a mapping of planner settings, got {data!r}")
         valid = ["seed", *GROUPS]
         for key in data:
+            gone = [key] if key in GONE_KEYS else []
+            if key in GROUPS and isinstance(data[key], Mapping):
+                gone = [f"{key}.{name}" for name in data[key] if f"{key}.{name}" in GONE_KEYS]
+            if gone:
+                group, name = GONE_KEYS[gone[0]].split(".")
+                raise SettingsError(
+                    f"{where}: planner key {gone[0]!r} is gone: the roadmap grows while the start and the "
+                    f"goal are unconnected, within {GONE_KEYS[gone[0]]!r} [s] (write {group}: {{{name}: ...}})"
+                )
             if key in FLAT_KEYS:
                 group, name = FLAT_KEYS[key].split(".")
                 raise SettingsError(
@@ -375,4 +415,33 @@ class PlannerSettings:
 
 
 def _fields(group: Any) -> dict[str, Any]:
-    return {f.name: getattr(group, f.name) for f in fields(group)}
+    """A group's fields by name, the sampler mix as a mapping (as in YAML)."""
+    d = {f.name: getattr(group, f.name) for f in fields(group)}
+    if isinstance(group, RoadmapSettings):
+        d["sampler"] = dict(group.sampler)
+    return d
+
+
+def _sampler_mix(value: Any) -> tuple[tuple[str, float], ...]:
+    """A sampler mix (mapping or ``(name, weight)`` pairs) as pairs in :data:`SAMPLERS` order.
+
+    Raises:
+        SettingsError: not a mapping, an unknown sampler, a weight that is not a finite
+            number >= 0, or weights summing to zero.
+    """
+    if isinstance(value, Mapping):
+        items = list(value.items())
+    elif isinstance(value, (tuple, list)) and all(isinstance(p, (tuple, list)) and len(p) == 2 for p in value):
+        items = [tuple(p) for p in value]
+    else:
+        raise SettingsError(f"sampler must be a mapping sampler -> weight over {', '.join(SAMPLERS)}, got {value!r}")
+    mix: dict[str, float] = {}
+    for name, w in items:
+        if name not in SAMPLERS:
+            raise SettingsError(f"sampler: unknown sampler {name!r}; valid samplers: {', '.join(SAMPLERS)}")
+        if isinstance(w, bool) or not isinstance(w, (int, float)) or not math.isfinite(w) or w < 0:
+            raise SettingsError(f"sampler: weight of {name!r} must be a finite number >= 0, got {w!r}")
+        mix[name] = float(w)
+    if sum(mix.values()) <= 0:
+        raise SettingsError(f"sampler: the weights must not all be zero, got {dict(items)}")
+    return tuple((n, mix[n]) for n in SAMPLERS if n in mix)
