@@ -175,6 +175,25 @@ def warm_up() -> None:
     check_batch(np.zeros((2, 1)), *packed, order, LANES, 2)
     check_serial(np.zeros((1, 1)), *packed, order, LANES, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
     check_one(np.zeros(1), *packed, order, *one_buffers(2, 1, 1, 1, 1))
+    states_clear(np.zeros((1, 1)), *packed, 0.0)
+    certify_motions(np.zeros((1, 1)), np.full((1, 1), 0.1), *packed, np.ones((1, 1)), 0.0, 8)
+    distance_lb(
+        i64(0),
+        eye[0],
+        np.zeros(3),
+        h[0],
+        i64(0),
+        i64(0),
+        i64(0),
+        eye[0],
+        np.ones(3),
+        h[0],
+        i64(0),
+        i64(0),
+        np.zeros((0, 3)),
+        np.zeros((4, 3)),
+        np.zeros(3, dtype=i64),
+    )
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cells_apart(
         np.zeros((0, 1, 3, 3)),
