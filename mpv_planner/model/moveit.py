@@ -330,7 +330,8 @@ def moveit_scenario(
         held: one of :data:`HELD_POLICIES`.
         last_as_change: leave the scene's last obstacle out of the initial world and
             add it back as the scenario's one change (``add_obstacle``).
-        planner: planner settings replacing the robot scenario's.
+        planner: planner settings replacing the robot scenario's (grouped keys, as a
+            scenario's ``planner:`` block: ``{"roadmap": {"samples": 800}}``).
 
     Returns:
         The scenario as a mapping (:mod:`mpv_planner.model.scenario`'s format).
