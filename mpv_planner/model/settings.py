@@ -87,6 +87,14 @@ class PlannerSettings:
     straight motions that shorten it without taking it farther from the reference."""
     shortcut_time: float = 0.25
     """Time budget of the shortcut pass when ``shortcut`` is on [s] (capped by the query time limit)."""
+    shorten_ranked: bool = True
+    """Shorten every ranked path at rank time (:mod:`mpv_planner.planning.path_shortening`:
+    furthest-vertex shortcut, partial shortcuts, smoothing, all validated at the
+    checker's guarantee), keeping the set pairwise distinct by the diverse paths' Fréchet
+    test; the active path is the shortened top-ranked path. Off: the raw roadmap paths."""
+    shorten_time: float = 2.0
+    """Time budget of the rank-time shortening over all ranked paths [s]; a path it does
+    not reach keeps its raw roadmap version (the ranking then depends on the machine's speed)."""
 
     mesh_model: str = "triangles"
     """The collision meshes' geometry: ``"triangles"`` (exact, as MoveIt) or ``"hulls"``
@@ -119,10 +127,10 @@ class PlannerSettings:
         for n in ("tau", "morse_eps", "persistence", "query_time_limit", "fallback_range", "detour_penalty"):
             nonneg(n)
         nonneg("morse_k")
-        for n in ("shortcut", "fallback_seeded"):
+        for n in ("shortcut", "fallback_seeded", "shorten_ranked"):
             if not isinstance(getattr(self, n), bool):
                 raise SettingsError(f"{n} must be true or false, got {getattr(self, n)!r}")
-        for n in ("resolution", "fallback_time_limit", "shortcut_time"):
+        for n in ("resolution", "fallback_time_limit", "shortcut_time", "shorten_time"):
             nonneg(n, strict=True)
         nonneg("cost_bound")
         if self.cost_bound < 1:

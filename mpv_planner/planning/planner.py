@@ -30,6 +30,7 @@ from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import World
 from mpv_planner.planning.diverse import DiverseSettings, coarsely_diverse_paths
 from mpv_planner.planning.graph import csr_graph, path_edges
+from mpv_planner.planning.path_shortening import shorten_ranked_paths
 from mpv_planner.planning.ranking import RankedPaths, rank_paths
 from mpv_planner.planning.recovery import RankedSet, RecoveryResult, recover
 from mpv_planner.planning.roadmap import Roadmap, kdtree_coordinates, roadmap_key
@@ -55,15 +56,27 @@ class RankResult:
     ranked_paths: int
     """Ranked paths (|R|)."""
     initial_cost: float
-    """Cost of the top-ranked path [rad]."""
+    """Cost of the active path, the top-ranked path as the robot follows it (shortened
+    when ``shorten_ranked`` is on) [rad]."""
     initial_nodes: int
-    """Nodes of the top-ranked path."""
+    """Vertices of the active path."""
+    raw_initial_cost: float
+    """Cost of the top-ranked roadmap path [rad] (Table I)."""
+    raw_initial_nodes: int
+    """Nodes of the top-ranked roadmap path (Table I)."""
     cost_range: tuple[float, float]
-    """Min and max cost over the ranked paths [rad] (Table I)."""
+    """Min and max cost over the ranked roadmap paths [rad] (Table I)."""
     nodes_range: tuple[int, int]
-    """Min and max nodes over the ranked paths (Table I)."""
+    """Min and max nodes over the ranked roadmap paths (Table I)."""
     edges_range: tuple[int, int]
-    """Min and max edges over the ranked paths (Table I)."""
+    """Min and max edges over the ranked roadmap paths (Table I)."""
+    shortened_cost_range: tuple[float, float]
+    """Min and max cost over the ranked paths as the robot would follow them [rad]."""
+    shortened_nodes_range: tuple[int, int]
+    """Min and max vertices over the ranked paths as the robot would follow them."""
+    shortened_paths: int
+    """Ranked paths that keep a shortened version (the others keep their roadmap path:
+    shortening off, out of time, or every shortened version too close to another path)."""
     roadmap_time_s: float
     """Roadmap construction [s]."""
     topology_time_s: float
@@ -72,6 +85,8 @@ class RankResult:
     """Diverse path extraction [s]."""
     ranking_time_s: float
     """Algorithm 1 ranking [s]."""
+    shortening_time_s: float
+    """Shortening of the ranked paths [s] (0 when off or loaded)."""
     time_s: float
     """Total [s]."""
     checks: int
@@ -87,6 +102,8 @@ class RankResult:
         d["cost_range"] = list(self.cost_range)
         d["nodes_range"] = list(self.nodes_range)
         d["edges_range"] = list(self.edges_range)
+        d["shortened_cost_range"] = list(self.shortened_cost_range)
+        d["shortened_nodes_range"] = list(self.shortened_nodes_range)
         return d
 
 
@@ -110,9 +127,13 @@ class MPVPlanner:
         world, cspace: the current (possibly changed) world and C-space.
         checker: collision checker of the current C-space.
         roadmap: the roadmap after :meth:`rank`.
-        ranked: ranked paths (Algorithm 1) after :meth:`rank`.
+        ranked: ranked paths (Algorithm 1) after :meth:`rank`: the roadmap paths.
+        paths: the ranked paths as the robot follows them (full configurations, rank
+            order): shortened inside their corridors when ``shorten_ranked`` is on
+            (:func:`~mpv_planner.planning.path_shortening.shorten_ranked_paths`), else
+            the roadmap paths.
         time_limit: query time limit in force [s], or None.
-        reference: the active path (full configurations): the top-ranked path after
+        reference: the active path (full configurations): ``paths[0]`` after
             :meth:`rank`, then the path of the last successful :meth:`recover`; recovery
             keeps as much of it as the changed C-space allows. Assign a path to make it
             the active one (e.g. a trajectory executed from elsewhere).
@@ -138,6 +159,7 @@ class MPVPlanner:
         self.time_limit: float | None = self.settings.query_time_limit or None
         self.roadmap: Roadmap | None = None
         self.ranked: RankedPaths | None = None
+        self.paths: list[np.ndarray] = []
         self.ranked_set: RankedSet | None = None
         self.rank_result: RankResult | None = None
         self.start: np.ndarray | None = None
@@ -166,6 +188,8 @@ class MPVPlanner:
                 "morse_k": s.morse_k,
                 "morse_eps": s.morse_eps,
                 "persistence": s.persistence,
+                "shorten_ranked": s.shorten_ranked,
+                "shorten_time": s.shorten_time,
                 "locked": self.cspace.locked,
                 "limited": {j: list(v) for j, v in self.cspace.limited.items()},
             },
@@ -245,37 +269,65 @@ class MPVPlanner:
             distance=cs.distance,
         )
         t4 = time.perf_counter()
-        self._install(roadmap, ranked, start, goal)
-        costs = ranked.cost
-        self.rank_result = RankResult(
-            roadmap_nodes=N,
-            roadmap_edges=roadmap.n_edges,
-            topology_nodes=int(topo.kept.size),
-            critical_points=int(crit.indices.size),
-            diverse_paths=len(diverse.paths),
-            ranked_paths=len(ranked.paths),
-            initial_cost=float(costs[0]),
-            initial_nodes=int(ranked.n_nodes[0]),
-            cost_range=(float(costs.min()), float(costs.max())),
-            nodes_range=(int(ranked.n_nodes.min()), int(ranked.n_nodes.max())),
-            edges_range=(int(ranked.n_edges.min()), int(ranked.n_edges.max())),
+        raw = [roadmap.nodes[p] for p in ranked.paths]
+        paths, levels = raw, [0] * len(raw)
+        if s.shorten_ranked:
+            paths, levels = shorten_ranked_paths(
+                raw, checker, diverse.tau, rng=np.random.default_rng(s.seed), time_limit=s.shorten_time
+            )
+        t5 = time.perf_counter()
+        self._install(roadmap, ranked, start, goal, paths)
+        self.rank_result = self._rank_result(
+            ranked,
+            sum(1 for v in levels if v > 0),
             roadmap_time_s=t1 - t0,
             topology_time_s=t2 - t1,
             diverse_time_s=t3 - t2,
             ranking_time_s=t4 - t3,
-            time_s=t4 - t0,
+            shortening_time_s=t5 - t4,
+            time_s=t5 - t0,
             checks=checker.stats.states - checks0,
+            topology_nodes=int(topo.kept.size),
+            critical_points=int(crit.indices.size),
+            diverse_paths=len(diverse.paths),
         )
         return self.rank_result
 
-    def _install(self, roadmap: Roadmap, ranked: RankedPaths, start: np.ndarray, goal: np.ndarray) -> None:
+    def _rank_result(self, ranked: RankedPaths, shortened: int, **fields: float | int | bool) -> RankResult:
+        """The :class:`RankResult` of the installed ranking: sizes and costs, with ``fields``."""
+        roadmap = self.roadmap
+        assert roadmap is not None  # set by _install
+        cs, costs = self.cspace, ranked.cost
+        cost = np.array([cs.path_length(p) for p in self.paths])
+        nodes = np.array([len(p) for p in self.paths])
+        return RankResult(
+            roadmap_nodes=roadmap.n_nodes,
+            roadmap_edges=roadmap.n_edges,
+            ranked_paths=len(ranked.paths),
+            initial_cost=float(cost[0]),
+            initial_nodes=int(nodes[0]),
+            raw_initial_cost=float(costs[0]),
+            raw_initial_nodes=int(ranked.n_nodes[0]),
+            cost_range=(float(costs.min()), float(costs.max())),
+            nodes_range=(int(ranked.n_nodes.min()), int(ranked.n_nodes.max())),
+            edges_range=(int(ranked.n_edges.min()), int(ranked.n_edges.max())),
+            shortened_cost_range=(float(cost.min()), float(cost.max())),
+            shortened_nodes_range=(int(nodes.min()), int(nodes.max())),
+            shortened_paths=shortened,
+            **fields,  # type: ignore[arg-type]
+        )
+
+    def _install(
+        self, roadmap: Roadmap, ranked: RankedPaths, start: np.ndarray, goal: np.ndarray, followed: list[np.ndarray]
+    ) -> None:
         lookup = roadmap.edge_lookup()
         paths = [np.asarray(p, dtype=np.int64) for p in ranked.paths]
         self.roadmap = roadmap
         self.ranked = ranked
         self.ranked_set = RankedSet(paths, [path_edges(p.tolist(), lookup) for p in paths], int(ranked.n_nodes[0]))
+        self.paths = [np.array(p, dtype=float) for p in followed]
         self.start, self.goal = start, goal
-        self.reference = roadmap.nodes[paths[0]].copy()
+        self.reference = self.paths[0].copy()
         self.query_goal = goal.copy()
         self._rank_world = self.world.copy()
         self._rank_cspace = self.cspace.copy()
@@ -287,16 +339,22 @@ class MPVPlanner:
         return self.ranked_set is not None
 
     def initial_path(self) -> np.ndarray:
-        """The top-ranked path as full configurations.
+        """The top-ranked path as the robot follows it (full configurations; shortened
+        when ``shorten_ranked`` is on).
 
         Raises:
             PlanningError: before :meth:`rank`.
         """
-        roadmap, ranked_set, _, _ = self._require_ranking()
-        return roadmap.nodes[ranked_set.paths[0]]
+        self._require_ranking()
+        return self.paths[0]
 
     def ranked_configurations(self) -> list[np.ndarray]:
-        """Every ranked path as full configurations, in rank order."""
+        """Every ranked path as the robot would follow it (full configurations), in rank order."""
+        self._require_ranking()
+        return list(self.paths)
+
+    def roadmap_paths(self) -> list[np.ndarray]:
+        """Every ranked path as its roadmap polyline (full configurations), in rank order (Table I)."""
         roadmap, ranked_set, _, _ = self._require_ranking()
         return [roadmap.nodes[p] for p in ranked_set.paths]
 
@@ -436,6 +494,7 @@ class MPVPlanner:
         if r is None:
             raise PlanningError("no ranking yet: call rank() (the ~/rank service) first")
         lengths = np.array([len(p) for p in r.paths], dtype=np.int64)
+        followed = self.paths
         roadmap.save(
             path,
             extra={
@@ -450,6 +509,9 @@ class MPVPlanner:
                 "scalars": np.array([r.D, r.K, r.cost_tolerance, r.expansive_min_length]),
                 "start": start,
                 "goal": goal,
+                "followed": np.concatenate(followed),
+                "followed_lengths": np.array([len(p) for p in followed], dtype=np.int64),
+                "shortened": np.array([self.rank_result.shortened_paths if self.rank_result else 0]),
             },
         )
 
@@ -480,24 +542,22 @@ class MPVPlanner:
             cost_tolerance=tol,
             expansive_min_length=eml,
         )
-        self._install(roadmap, ranked, start, goal)
-        costs = ranked.cost
-        self.rank_result = RankResult(
-            roadmap_nodes=roadmap.n_nodes,
-            roadmap_edges=roadmap.n_edges,
+        # the followed (shortened) paths are stored, not recomputed: a shortening cut by
+        # its time budget would not come out the same
+        fsplit = np.cumsum(extra["followed_lengths"])[:-1]
+        followed = list(np.split(extra["followed"], fsplit))
+        self._install(roadmap, ranked, start, goal, followed)
+        self.rank_result = self._rank_result(
+            ranked,
+            int(extra["shortened"][0]),
             topology_nodes=-1,
             critical_points=-1,
             diverse_paths=len(paths),
-            ranked_paths=len(paths),
-            initial_cost=float(costs[0]),
-            initial_nodes=int(ranked.n_nodes[0]),
-            cost_range=(float(costs.min()), float(costs.max())),
-            nodes_range=(int(ranked.n_nodes.min()), int(ranked.n_nodes.max())),
-            edges_range=(int(ranked.n_edges.min()), int(ranked.n_edges.max())),
             roadmap_time_s=roadmap.build_time,
             topology_time_s=0.0,
             diverse_time_s=0.0,
             ranking_time_s=0.0,
+            shortening_time_s=0.0,
             time_s=time.perf_counter() - t0,
             checks=0,
             from_cache=True,
