@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from mpv_planner.planning.metrics import densify
+from mpv_planner.planning.path_shortening import shorten_detour
 from mpv_planner.planning.reference import (
     Reference,
     Violation,
@@ -402,6 +403,7 @@ def local_repair(
             short = q.cspace.path_length(Y[a : b + 1]) <= _BEND_SHARE * total
             path = _bend(q, Y, a, b, seed=a * 7919 + b) if bend and short else None
             if path is not None:
+                path = shorten_detour(path, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
                 done.append((a, b, path, path))
                 break
             if path is None:
@@ -426,7 +428,10 @@ def local_repair(
                 if plan_detours:
                     stretch = Y[a : b + 1]
                     path, alt = pull(q, path, stretch, max_length=q.cspace.path_length(stretch) + slack)
-                done.append((a, b, path, alt))
+                # without the vertices it does not need (the subdivision of the pull among them)
+                short = shorten_detour(path, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
+                alt = short if alt is path else shorten_detour(alt, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
+                done.append((a, b, short, alt))
                 break
             if q.expired() or (a == 0 and b == m - 1):
                 return None, f"no detour for reference states {a}..{b}: {why}", widenings, None

@@ -5,8 +5,10 @@ motion of a returned path is either a motion of the input or was checked as that
 (same two ends) by :meth:`CollisionChecker.motions_valid` (states at most ``resolution``
 apart) and :meth:`CollisionChecker.midpoints_valid` (the states halfway between them),
 and every state that is not a state of the input was checked by
-:meth:`CollisionChecker.are_valid`. The input must be valid at that guarantee; the
-output then is too, with the same endpoints. Every step only takes a change that does
+:meth:`CollisionChecker.are_valid`. A path valid at that guarantee gives a path valid
+at it, with the same endpoints; a roadmap path (its edges checked at the resolution
+only) gives a path whose motions are all valid at the guarantee except the roadmap
+edges kept because no valid motion replaces them. Every step only takes a change that does
 not lengthen the path, so the C-space length never increases. Locked joints keep their
 values: every new state interpolates between states that hold them.
 
@@ -183,9 +185,9 @@ def furthest_shortcut(
 ) -> np.ndarray:
     """The path with, from each kept vertex, a straight motion to the furthest later vertex.
 
-    From vertex i the motions to every later vertex up to the next pinned one (j >= i + 2)
-    are checked in one batch (at the guarantee); the furthest valid one is taken, else
-    the motion to i + 1 (a motion of the input). Deterministic.
+    From vertex i the motions to every later vertex up to the next pinned one are checked
+    in one batch (at the guarantee); the furthest valid one is taken, else the motion to
+    i + 1 as it is (a motion of the input). Deterministic.
 
     Args:
         path: (L, n) configurations, valid at the guarantee.
@@ -211,8 +213,10 @@ def furthest_shortcut(
     while i < L - 1:
         hi = int(nxt[np.searchsorted(nxt, i, side="right")])
         j = i + 1
-        if hi >= i + 2 and time.perf_counter() < deadline:
-            js = np.arange(hi, i + 1, -1)
+        if time.perf_counter() < deadline:
+            # i + 1 too: a motion of the input is taken as it is only when nothing is valid
+            # (a roadmap edge, checked at the resolution, may fail at the midpoints)
+            js = np.arange(hi, i, -1)
             ok = valid_motions(checker, np.repeat(P[i][None], js.size, axis=0), P[js])
             hit = np.flatnonzero(ok)
             if hit.size:

@@ -74,6 +74,9 @@ class RankResult:
     """Min and max cost over the ranked paths as the robot would follow them [rad]."""
     shortened_nodes_range: tuple[int, int]
     """Min and max vertices over the ranked paths as the robot would follow them."""
+    tau: float
+    """Fréchet threshold the diverse paths were kept by [rad]; the shortened paths stay
+    distinct by it (:func:`~mpv_planner.planning.path_shortening.distinct_versions`)."""
     shortened_paths: int
     """Ranked paths that keep a shortened version (the others keep their roadmap path:
     shortening off, out of time, or every shortened version too close to another path)."""
@@ -280,6 +283,7 @@ class MPVPlanner:
         self.rank_result = self._rank_result(
             ranked,
             sum(1 for v in levels if v > 0),
+            diverse.tau,
             roadmap_time_s=t1 - t0,
             topology_time_s=t2 - t1,
             diverse_time_s=t3 - t2,
@@ -293,7 +297,7 @@ class MPVPlanner:
         )
         return self.rank_result
 
-    def _rank_result(self, ranked: RankedPaths, shortened: int, **fields: float | int | bool) -> RankResult:
+    def _rank_result(self, ranked: RankedPaths, shortened: int, tau: float, **fields: float | int | bool) -> RankResult:
         """The :class:`RankResult` of the installed ranking: sizes and costs, with ``fields``."""
         roadmap = self.roadmap
         assert roadmap is not None  # set by _install
@@ -313,6 +317,7 @@ class MPVPlanner:
             edges_range=(int(ranked.n_edges.min()), int(ranked.n_edges.max())),
             shortened_cost_range=(float(cost.min()), float(cost.max())),
             shortened_nodes_range=(int(nodes.min()), int(nodes.max())),
+            tau=float(tau),
             shortened_paths=shortened,
             **fields,  # type: ignore[arg-type]
         )
@@ -511,7 +516,9 @@ class MPVPlanner:
                 "goal": goal,
                 "followed": np.concatenate(followed),
                 "followed_lengths": np.array([len(p) for p in followed], dtype=np.int64),
-                "shortened": np.array([self.rank_result.shortened_paths if self.rank_result else 0]),
+                "shortened": np.array(
+                    [self.rank_result.shortened_paths, self.rank_result.tau] if self.rank_result else [0, 0.0]
+                ),
             },
         )
 
@@ -550,6 +557,7 @@ class MPVPlanner:
         self.rank_result = self._rank_result(
             ranked,
             int(extra["shortened"][0]),
+            float(extra["shortened"][1]),
             topology_nodes=-1,
             critical_points=-1,
             diverse_paths=len(paths),
