@@ -130,10 +130,12 @@ def test_quick_bench_rows_hold_consistent_metrics(serial):
         assert r["reconfigurations"] == r["new_path_nodes"] - r["initial_path_nodes"]
     for mpv in rows[:2]:
         assert mpv["nodes"] == mpv["nodes_initial"] == mpv["nodes_new"] >= 300
-        # the initial path is the top-ranked one, and cost ranks first (to 1e-3 of the start-goal
+        # the top-ranked roadmap path: cost ranks first (to 1e-3 of the start-goal
         # distance, < 2*pi*sqrt(3) on this arm): it costs the ranked set's minimum, up to that tolerance
         assert mpv["ranked_paths"] >= 1
-        assert -1e-9 <= mpv["initial_cost"] - mpv["ranked_cost_min"] <= 1e-3 * 2 * math.pi * math.sqrt(3)
+        assert -1e-9 <= mpv["raw_initial_cost"] - mpv["ranked_cost_min"] <= 1e-3 * 2 * math.pi * math.sqrt(3)
+        # the followed initial path is the top-ranked one shortened: never longer
+        assert mpv["initial_cost"] <= mpv["raw_initial_cost"] + 1e-9
         assert mpv["method"] in ("kept", "local", "ranked", "repaired", "fallback")
     for rrt in rows[2:]:
         assert rrt["nodes"] == pytest.approx(0.5 * (rrt["nodes_initial"] + rrt["nodes_new"]))

@@ -32,7 +32,8 @@ def ranked(robot):
 def test_rank_reports_sizes_and_times(ranked):
     r = ranked.rank_result
     assert r.roadmap_nodes == 402 and r.ranked_paths >= 2
-    assert r.cost_range[0] == pytest.approx(r.initial_cost)
+    assert r.cost_range[0] == pytest.approx(r.raw_initial_cost)
+    assert r.initial_cost <= r.raw_initial_cost + 1e-9
     assert r.time_s >= r.roadmap_time_s > 0 and r.checks > 0
 
 

@@ -85,6 +85,9 @@ COLUMNS: tuple[str, ...] = (
     "reconfigurations",
     "ranked_paths",
     "valid_paths",
+    "raw_initial_cost",
+    "raw_initial_path_nodes",
+    "shortening_time_s",
     "ranked_cost_min",
     "ranked_cost_max",
     "ranked_nodes_min",
@@ -110,7 +113,9 @@ new values (Fig. 6); costs and the Hausdorff distance are in C-space units [rad]
 ``ranked_*`` (Table I) and ``valid_paths`` are MPV's only.
 """
 
-TIMING_COLUMNS: frozenset[str] = frozenset({"time_s", "time_initial_s", "time_new_s", "census_time_s"})
+TIMING_COLUMNS: frozenset[str] = frozenset(
+    {"time_s", "time_initial_s", "time_new_s", "census_time_s", "shortening_time_s"}
+)
 """Columns that depend on the machine's speed (everything else is seeded)."""
 
 STATUS_ERROR = "error"
@@ -296,6 +301,9 @@ def _run_mpv(task: RunTask, row: dict[str, Any]) -> None:
         nodes_new=rk.roadmap_nodes,
         ranked_paths=rk.ranked_paths,
         valid_paths=r.valid_paths,
+        raw_initial_cost=rk.raw_initial_cost,
+        raw_initial_path_nodes=rk.raw_initial_nodes,
+        shortening_time_s=rk.shortening_time_s,
         ranked_cost_min=rk.cost_range[0],
         ranked_cost_max=rk.cost_range[1],
         ranked_nodes_min=rk.nodes_range[0],
