@@ -6,7 +6,9 @@ the stretch to the first valid one after it (:func:`~mpv_planner.planning.repair
 edges weighted by their length plus a penalty for their distance from the reference).
 When no detour exists, the re-join points are widened along the reference (1, 2, 4, ...
 states each way, merging with neighbouring stretches) until one does or the whole
-reference has been replaced. The rest of the reference is kept as it is.
+reference has been replaced. The rest of the reference is kept as it is. Every detour
+is shortened before it is spliced in (:func:`~mpv_planner.planning.path_shortening.shorten_detour`:
+the vertices it does not need dropped, no farther from the reference).
 """
 
 from __future__ import annotations
@@ -429,9 +431,9 @@ def local_repair(
                     stretch = Y[a : b + 1]
                     path, alt = pull(q, path, stretch, max_length=q.cspace.path_length(stretch) + slack)
                 # without the vertices it does not need (the subdivision of the pull among them)
-                short = shorten_detour(path, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
-                alt = short if alt is path else shorten_detour(alt, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
-                done.append((a, b, short, alt))
+                reduced = shorten_detour(path, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
+                alt = reduced if alt is path else shorten_detour(alt, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
+                done.append((a, b, reduced, alt))
                 break
             if q.expired() or (a == 0 and b == m - 1):
                 return None, f"no detour for reference states {a}..{b}: {why}", widenings, None
