@@ -92,9 +92,10 @@ class PlannerSettings:
     furthest-vertex shortcut, partial shortcuts, smoothing, all validated at the
     checker's guarantee), keeping the set pairwise distinct by the diverse paths' Fréchet
     test; the active path is the shortened top-ranked path. Off: the raw roadmap paths."""
-    shorten_time: float = 2.0
-    """Time budget of the rank-time shortening over all ranked paths [s]; a path it does
-    not reach keeps its raw roadmap version (the ranking then depends on the machine's speed)."""
+    shorten_time: float = 10.0
+    """Safety cap on the rank-time shortening over all ranked paths [s]; its work is
+    bounded by counts (the result does not depend on the machine's speed) unless this
+    cap cuts it: a path it does not reach keeps its raw roadmap version."""
 
     mesh_model: str = "triangles"
     """The collision meshes' geometry: ``"triangles"`` (exact, as MoveIt) or ``"hulls"``

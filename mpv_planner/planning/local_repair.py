@@ -405,7 +405,7 @@ def local_repair(
             short = q.cspace.path_length(Y[a : b + 1]) <= _BEND_SHARE * total
             path = _bend(q, Y, a, b, seed=a * 7919 + b) if bend and short else None
             if path is not None:
-                path = shorten_detour(path, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
+                path = shorten_detour(path, q.checker, Y[a : b + 1], Y, stop=q.expired)
                 done.append((a, b, path, path))
                 break
             if path is None:
@@ -431,8 +431,8 @@ def local_repair(
                     stretch = Y[a : b + 1]
                     path, alt = pull(q, path, stretch, max_length=q.cspace.path_length(stretch) + slack)
                 # without the vertices it does not need (the subdivision of the pull among them)
-                reduced = shorten_detour(path, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
-                alt = reduced if alt is path else shorten_detour(alt, q.checker, Y[a : b + 1], Y, deadline=q.deadline)
+                reduced = shorten_detour(path, q.checker, Y[a : b + 1], Y, stop=q.expired)
+                alt = reduced if alt is path else shorten_detour(alt, q.checker, Y[a : b + 1], Y, stop=q.expired)
                 done.append((a, b, reduced, alt))
                 break
             if q.expired() or (a == 0 and b == m - 1):

@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -75,12 +75,18 @@ _SMOOTH_LEVELS = (1.0, 0.5, 0.25)
 """Fractions of the way to its neighbours' midpoint a vertex tries per pass."""
 _FRECHET_STEPS = 4
 """The Fréchet test resamples both paths at ``tau`` / this."""
-_TOP_SHARE = 0.5
-"""Share of the rank-time budget the top-ranked path's shortening may use."""
+_TOP_WORK = 30
+"""The top-ranked path's shortening stops once it has checked this many times the states
+of the roadmap path at the checker's resolution (a count, so the result does not depend
+on the machine's speed)."""
 _BLOCK = 1 << 20
 """Point-segment pairs x dimension evaluated at once (bounded memory)."""
 _TOL = 1e-12
 """Slack of the deviation comparisons [rad] (the bound is measured the same way)."""
+
+
+def _never() -> bool:
+    return False
 
 
 def valid_motions(
@@ -181,7 +187,7 @@ def furthest_shortcut(
     checker: CollisionChecker,
     *,
     pinned: np.ndarray | None = None,
-    deadline: float = math.inf,
+    stop: Callable[[], bool] = _never,
 ) -> np.ndarray:
     """The path with, from each kept vertex, a straight motion to the furthest later vertex.
 
@@ -193,7 +199,7 @@ def furthest_shortcut(
         path: (L, n) configurations, valid at the guarantee.
         checker: checker of the C-space it is valid in.
         pinned: optional (L,) bool, vertices never jumped over.
-        deadline: ``perf_counter`` time after which the rest of the path is kept as it is.
+        stop: says when to stop: the rest of the path is then kept as it is.
 
     Returns:
         A subsequence of ``path`` with the same ends.
@@ -213,7 +219,7 @@ def furthest_shortcut(
     while i < L - 1:
         hi = int(nxt[np.searchsorted(nxt, i, side="right")])
         j = i + 1
-        if time.perf_counter() < deadline:
+        if not stop():
             # i + 1 too: a motion of the input is taken as it is only when nothing is valid
             # (a roadmap edge, checked at the resolution, may fail at the midpoints)
             js = np.arange(hi, i, -1)
@@ -232,7 +238,7 @@ def reduce_vertices(
     *,
     bound: DeviationBound | None = None,
     pinned: np.ndarray | None = None,
-    deadline: float = math.inf,
+    stop: Callable[[], bool] = _never,
 ) -> np.ndarray:
     """The path with every vertex dropped that need not be there.
 
@@ -249,7 +255,7 @@ def reduce_vertices(
         checker: checker of the C-space it is valid in.
         bound: optional deviation bound (the path itself should be within it).
         pinned: optional (L,) bool, vertices kept whatever.
-        deadline: ``perf_counter`` time after which the path is returned as it is.
+        stop: says when to stop: the path is then returned as it is.
 
     Returns:
         A subsequence of ``path`` with the same ends.
@@ -264,7 +270,7 @@ def reduce_vertices(
     idx = np.arange(len(P))
     pin = _pins(len(P), pinned) if len(P) else np.zeros(0, dtype=bool)
     known: dict[tuple[int, int], bool] = {}
-    while len(idx) >= 3 and time.perf_counter() < deadline:
+    while len(idx) >= 3 and not stop():
         Z = P[idx]
         cand = np.flatnonzero(~pin[idx][1:-1]) + 1
         if cand.size == 0:
@@ -319,7 +325,7 @@ def partial_shortcuts(
     *,
     rounds: int = _PARTIAL_ROUNDS,
     proposals: int = _PARTIAL_PROPOSALS,
-    deadline: float = math.inf,
+    stop: Callable[[], bool] = _never,
 ) -> np.ndarray:
     """Partial shortcuts: between two points of the path, a subset of the joints moves linearly.
 
@@ -337,7 +343,7 @@ def partial_shortcuts(
         checker: checker of the C-space it is valid in.
         rng: the proposals' source (seeded: deterministic).
         rounds, proposals: rounds made and proposals per round.
-        deadline: ``perf_counter`` time after which no round starts.
+        stop: says when to stop (read before every round).
 
     Returns:
         (L', n) the shortened path, same ends.
@@ -355,7 +361,7 @@ def partial_shortcuts(
         return P
     stall = 0
     for _ in range(rounds):
-        if len(P) < 3 or time.perf_counter() >= deadline:
+        if len(P) < 3 or stop():
             break
         seg = cs.distance(P[:-1], P[1:])
         c = np.concatenate([[0.0], np.cumsum(seg)])
@@ -432,7 +438,7 @@ def smooth(
     *,
     passes: int = _SMOOTH_PASSES,
     levels: Sequence[float] = _SMOOTH_LEVELS,
-    deadline: float = math.inf,
+    stop: Callable[[], bool] = _never,
 ) -> np.ndarray:
     """Vertex averaging: each interior vertex moved towards the midpoint of its neighbours.
 
@@ -453,7 +459,7 @@ def smooth(
     for _ in range(passes):
         moved = False
         for parity in (1, 2):
-            if len(P) < 3 or time.perf_counter() >= deadline:
+            if len(P) < 3 or stop():
                 return P
             m = np.arange(parity, len(P) - 1, 2)
             if m.size == 0:
@@ -488,7 +494,7 @@ def shorten_path(
     checker: CollisionChecker,
     rng: np.random.Generator,
     *,
-    deadline: float = math.inf,
+    stop: Callable[[], bool] = _never,
     full: bool = True,
 ) -> list[np.ndarray]:
     """Versions of a valid path, each shorter than the one before (or the same).
@@ -498,7 +504,7 @@ def shorten_path(
     (at most ``_PARTIAL_BLOCKS``, while a block shortens the path); that smoothed
     (:func:`smooth`) and reduced again (:func:`reduce_vertices`); with ``full`` False
     only ``[raw, shortcut]``. Every version is valid
-    at the guarantee with the same ends; a version cut by the deadline is the previous
+    at the guarantee with the same ends; a version cut by ``stop`` is the previous
     one's best so far.
 
     Notes:
@@ -508,7 +514,7 @@ def shorten_path(
     raw = np.asarray(path, dtype=float)
     L = checker.cspace.path_length
     out = [raw]
-    a = furthest_shortcut(raw, checker, deadline=deadline)
+    a = furthest_shortcut(raw, checker, stop=stop)
     out.append(a)
     if not full:
         return out
@@ -516,12 +522,12 @@ def shorten_path(
     for _ in range(_PARTIAL_BLOCKS):
         # partial shortcuts add two vertices each: reduce between blocks, so that the
         # next proposals span few vertices
-        c = reduce_vertices(partial_shortcuts(b, checker, rng, deadline=deadline), checker, deadline=deadline)
+        c = reduce_vertices(partial_shortcuts(b, checker, rng, stop=stop), checker, stop=stop)
         if not L(c) < L(b) - _MIN_GAIN:
             break
         b = c
     out.append(b)
-    c = reduce_vertices(smooth(b, checker, deadline=deadline), checker, deadline=deadline)
+    c = reduce_vertices(smooth(b, checker, stop=stop), checker, stop=stop)
     out.append(c if L(c) <= L(b) else b)
     return out
 
@@ -532,7 +538,7 @@ def shorten_detour(
     stretch: np.ndarray,
     reference: np.ndarray,
     *,
-    deadline: float = math.inf,
+    stop: Callable[[], bool] = _never,
 ) -> np.ndarray:
     """A local detour without the vertices it does not need, no farther from the reference.
 
@@ -550,7 +556,7 @@ def shorten_detour(
         checker: checker of the changed C-space.
         stretch: (s, n) the reference states it replaces (ends included).
         reference: (m, n) the whole reference polyline.
-        deadline: ``perf_counter`` time after which the detour is returned as it is.
+        stop: says when to stop: the detour is then returned as it is.
 
     Notes:
         O(log k) rounds of two batches for subdivided detours, at most k; O(K k n) per
@@ -563,7 +569,7 @@ def shorten_detour(
     bound = DeviationBound.of(cs, X, stretch, reference, checker.resolution)
     S = np.asarray(stretch, dtype=float)
     vert = np.array([bool(np.any(cs.distance(S, x) < 1e-9)) for x in X])  # the reference's own vertices
-    return reduce_vertices(X, checker, bound=bound, pinned=vert, deadline=deadline)
+    return reduce_vertices(X, checker, bound=bound, pinned=vert, stop=stop)
 
 
 def frechet(cs: ConfigurationSpace, A: np.ndarray, B: np.ndarray, step: float) -> float:
@@ -647,40 +653,49 @@ def shorten_ranked_paths(
     """Every ranked path shortened inside its corridor, the set kept pairwise distinct.
 
     The top-ranked path (the one the robot follows) gets every :func:`shorten_path`
-    version within half of ``time_limit``; every other path, in rank order, its
-    furthest-vertex shortcut within what is left (recovery searches the others as
-    roadmap paths, so what they need is a fair geometry for display and choice, not
-    the last few percent); a path reached after the budget keeps its raw version. Then
-    :func:`distinct_versions` picks per path the most shortened version that keeps the
-    set distinct by the Fréchet test at ``tau``.
+    version, until it has checked ``_TOP_WORK`` times its roadmap path's states at the
+    checker's resolution; every other path, in rank order, its furthest-vertex
+    shortcut (recovery searches the others as roadmap paths, so what they need is a
+    fair geometry for display, not the last few percent). ``time_limit`` is a safety
+    cap over all of it: a path it cuts keeps what it has so far (then the result
+    depends on the machine's speed). :func:`distinct_versions` then picks per path the
+    most shortened version that keeps the set distinct by the Fréchet test at ``tau``.
 
     Args:
-        paths: the ranked roadmap paths (full configurations), rank order, valid at the
-            checker's guarantee.
+        paths: the ranked roadmap paths (full configurations), rank order.
         checker: checker of the ranking C-space.
         tau: the diverse paths' Fréchet threshold [rad].
-        rng: the partial shortcuts' source (seeded: deterministic when the budget does
-            not cut the shortening).
-        time_limit: budget over all paths [s].
+        rng: the partial shortcuts' source (seeded: deterministic).
+        time_limit: safety cap over all paths [s].
 
     Returns:
         ``(shortened, levels)``: the chosen version per path and its index (0 = raw,
         1 = furthest-vertex shortcut, 2 = with partial shortcuts, 3 = smoothed).
 
     Notes:
-        The sum of :func:`shorten_path` over the paths, plus :func:`distinct_versions`.
+        The sum of :func:`shorten_path` over the paths (bounded for the top path by its
+        work cap), plus :func:`distinct_versions`.
     """
-    t0 = time.perf_counter()
-    deadline = t0 + float(time_limit)
+    deadline = time.perf_counter() + float(time_limit)
+
+    def late() -> bool:
+        return time.perf_counter() >= deadline
+
     versions: list[list[np.ndarray]] = []
     for i, p in enumerate(paths):
         raw = np.asarray(p, dtype=float)
-        now = time.perf_counter()
-        if now >= deadline:
+        if late():
             versions.append([raw])
             continue
-        # the followed path first, with at most half the budget; the others share the rest
-        until = t0 + _TOP_SHARE * float(time_limit) if i == 0 else deadline
-        versions.append(shorten_path(raw, checker, rng, deadline=min(until, deadline), full=i == 0))
+        if i == 0:
+            cs = checker.cspace
+            cap = checker.stats.states + _TOP_WORK * int(math.ceil(cs.path_length(raw) / checker.resolution) + len(raw))
+
+            def stop() -> bool:
+                return late() or checker.stats.states >= cap
+
+            versions.append(shorten_path(raw, checker, rng, stop=stop))
+        else:
+            versions.append(shorten_path(raw, checker, rng, stop=late, full=False))
     levels = distinct_versions(checker.cspace, versions, tau)
     return [v[k] for v, k in zip(versions, levels)], levels
