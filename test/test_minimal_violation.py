@@ -18,9 +18,9 @@ from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.model.settings import PlannerSettings, RecoverySettings
 from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning.distances import distance_to_polyline, nearest_point, nearest_points
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.recovery import Candidate, RankedSet, RecoveryContext, choose, recover
-from mpv_planner.planning.recovery.distances import distance_to_polyline, nearest_point, nearest_points
 from mpv_planner.planning.recovery.lazy import lazy_route
 from mpv_planner.planning.recovery.reference import make_reference
 from mpv_planner.planning.roadmap import Roadmap

@@ -16,6 +16,8 @@ BAD = [
     ("ranking", "clearance_scale", float("inf")),
     ("ranking", "density_radius", 0.0),
     ("ranking", "persistence", -1.0),
+    ("ranking", "shorten", "on"),
+    ("ranking", "shorten_time", 0.0),
     ("recovery", "connect_neighbours", 0),
     ("recovery", "detour_penalty", -2.0),
     ("recovery", "cost_bound", 0.9),
@@ -35,6 +37,8 @@ BAD = [
     ("collision", "joint_cells", None),
     ("collision", "mesh_model", "voxels"),
     ("collision", "lanes", 65),
+    ("collision", "padding", 2.0),
+    ("collision", "motion_check", "exact"),
 ]
 
 

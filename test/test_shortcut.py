@@ -14,7 +14,7 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
-from mpv_planner.planning.recovery.distances import path_deviation
+from mpv_planner.planning.distances import path_deviation
 from mpv_planner.planning.recovery.shortcut import random_shortcut
 
 

@@ -7,7 +7,8 @@ and runs the stages behind one interface (:class:`Stage`): ``kept``
 lazy search of :mod:`.lazy`), ``ranked`` (:mod:`.ranked`), ``repaired``
 (:mod:`.repaired`), the choice among their candidates (:mod:`.selection`), ``fallback``
 (:mod:`.fallback`) and ``shortcut`` (:mod:`.shortcut`). Distances between a path and
-the reference are in :mod:`.distances`, repeated states in :mod:`.dedup`.
+the reference are in :mod:`mpv_planner.planning.distances` (shared with the
+rank-time path shortening), repeated states in :mod:`.dedup`.
 """
 
 from mpv_planner.planning.recovery.context import RecoveryContext

@@ -10,10 +10,10 @@ from __future__ import annotations
 import numpy as np
 
 from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.planning.distances import nearest_points
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.dedup import merge_repeats
-from mpv_planner.planning.recovery.distances import nearest_points
 
 __all__ = ["BEND_SHARE", "bend", "pull"]
 

@@ -65,7 +65,7 @@ class RecoveryResult:
     resolution / 2 of the continuous value); NaN when failed."""
     frechet: float = math.nan
     """Discrete Fréchet distance between the path and the reference, both resampled at
-    ``FRECHET_STEPS`` (:mod:`~mpv_planner.planning.recovery.distances`) checker resolutions [rad]; NaN when failed."""
+    ``FRECHET_STEPS`` (:mod:`~mpv_planner.planning.distances`) checker resolutions [rad]; NaN when failed."""
     kept_fraction: float = math.nan
     """Share of the reference's states (from its nearest point on) that the path keeps."""
     violated_stretches: int = -1
