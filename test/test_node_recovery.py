@@ -51,12 +51,33 @@ def without_collinear(path: np.ndarray) -> np.ndarray:
     return path[np.concatenate([[True], turns, [True]])]
 
 
-def test_recovery_from_the_current_state_rejoins_the_rest_of_the_active_path(ros):
+def _unshortened_cluttered(tmp_path) -> str:
+    """The cluttered scenario with rank-time shortening off, as a YAML file.
+
+    The active path is then the roadmap path, with a vertex per roadmap node: a segment
+    ahead can be blocked with vertices of the active path after it left to re-join (a
+    shortened path has a handful of vertices, often none between a blocked segment and
+    the goal).
+    """
+    import yaml
+
+    from mpv_planner.model.resources import scenario_path
+
+    data = yaml.safe_load(scenario_path("cluttered").read_text())
+    data["planner"].setdefault("ranking", {})["shorten"] = False
+    out = tmp_path / "cluttered_unshortened.yaml"
+    out.write_text(yaml.safe_dump(data))
+    return str(out)
+
+
+def test_recovery_from_the_current_state_rejoins_the_rest_of_the_active_path(ros, tmp_path):
     from mpv_planner.model.scenario import load_scenario
 
-    scenario = load_scenario("cluttered")
+    path = _unshortened_cluttered(tmp_path)
+    scenario = load_scenario(path)
+    assert not scenario.settings.ranking.shorten
     # max_deviation 0: the trajectory stops at every waypoint, so its rest points are the path
-    with ros.session(trajectory__max_deviation=0.0) as (node, client):
+    with ros.session(scenario=path, trajectory__max_deviation=0.0) as (node, client):
         assert client.rank()[0]
         ok, data = client.query()
         assert ok, data

@@ -69,13 +69,16 @@ _PARTIAL_PROPOSALS = 24
 """Partial shortcuts proposed per round (only a non-overlapping subset is checked)."""
 _PARTIAL_STALL = 6
 """Rounds in a row without a partial shortcut taken after which the partial pass stops."""
+_FURTHEST_CHUNK = 2
+"""Targets of the furthest-vertex shortcut checked in its first batch from a vertex (then
+twice as many per batch)."""
 _SMOOTH_PASSES = 3
 """Passes of vertex averaging (each two batches: odd, then even vertices)."""
 _SMOOTH_LEVELS = (1.0, 0.5, 0.25)
 """Fractions of the way to its neighbours' midpoint a vertex tries per pass."""
 _FRECHET_STEPS = 4
 """The Fréchet test resamples both paths at ``tau`` / this."""
-_TOP_WORK = 30
+_TOP_WORK = 5
 """The top-ranked path's shortening stops once it has checked this many times the states
 of the roadmap path at the checker's resolution (a count, so the result does not depend
 on the machine's speed)."""
@@ -192,7 +195,8 @@ def furthest_shortcut(
     """The path with, from each kept vertex, a straight motion to the furthest later vertex.
 
     From vertex i the motions to every later vertex up to the next pinned one are checked
-    in one batch (at the guarantee); the furthest valid one is taken, else the motion to
+    at the guarantee, the furthest first, in chunks of growing size (``_FURTHEST_CHUNK``,
+    then twice as many, ...); the furthest valid one is taken, else the motion to
     i + 1 as it is (a motion of the input). Deterministic.
 
     Args:
@@ -205,8 +209,9 @@ def furthest_shortcut(
         A subsequence of ``path`` with the same ends.
 
     Notes:
-        At most L batches; O(L^2) motions at worst (each checked coarse-to-fine, so an
-        invalid one usually stops after a few states). A kept vertex's furthest valid
+        O(L log L) batches; O(L^2) motions at worst (each checked coarse-to-fine, so an
+        invalid one usually stops after a few states); a valid motion nearer than the
+        chunk that holds the furthest valid one is not checked. A kept vertex's furthest valid
         motion makes the path no longer (triangle inequality).
     """
     P = np.asarray(path, dtype=float)
@@ -219,14 +224,20 @@ def furthest_shortcut(
     while i < L - 1:
         hi = int(nxt[np.searchsorted(nxt, i, side="right")])
         j = i + 1
-        if not stop():
-            # i + 1 too: a motion of the input is taken as it is only when nothing is valid
-            # (a roadmap edge, checked at the resolution, may fail at the midpoints)
-            js = np.arange(hi, i, -1)
-            ok = valid_motions(checker, np.repeat(P[i][None], js.size, axis=0), P[js])
-            hit = np.flatnonzero(ok)
+        # i + 1 too: a motion of the input is taken as it is only when nothing is valid
+        # (a roadmap edge, checked at the resolution, may fail at the midpoints)
+        js = np.arange(hi, i, -1)
+        size = _FURTHEST_CHUNK
+        while js.size and not stop():
+            # the furthest targets first, in growing chunks: the furthest valid motion is
+            # in the first chunk holding a valid one, and the nearer motions (valid
+            # mostly, each checked at every state) are never checked
+            head, js = js[:size], js[size:]
+            size *= 2
+            hit = np.flatnonzero(valid_motions(checker, np.repeat(P[i][None], head.size, axis=0), P[head]))
             if hit.size:
-                j = int(js[hit[0]])
+                j = int(head[hit[0]])
+                break
         keep.append(j)
         i = j
     return P[keep]
@@ -650,52 +661,51 @@ def shorten_ranked_paths(
     rng: np.random.Generator,
     time_limit: float,
 ) -> tuple[list[np.ndarray], list[int]]:
-    """Every ranked path shortened inside its corridor, the set kept pairwise distinct.
+    """The top-ranked path shortened inside its corridor, the set kept pairwise distinct.
 
     The top-ranked path (the one the robot follows) gets every :func:`shorten_path`
     version, until it has checked ``_TOP_WORK`` times its roadmap path's states at the
-    checker's resolution; every other path, in rank order, its furthest-vertex
-    shortcut (recovery searches the others as roadmap paths, so what they need is a
-    fair geometry for display, not the last few percent). ``time_limit`` is a safety
-    cap over all of it: a path it cuts keeps what it has so far (then the result
-    depends on the machine's speed). :func:`distinct_versions` then picks per path the
-    most shortened version that keeps the set distinct by the Fréchet test at ``tau``.
+    checker's resolution. The other ranked paths keep their roadmap polylines: recovery
+    follows only the active path as geometry, and searches the others as roadmap paths
+    (the ``ranked`` stage validates them lazily on the roadmap's marks and returns the
+    roadmap path), so their shortening would cost rank time (about a shortcut pass's
+    checks per path, seconds on a mesh robot) for display only. ``time_limit`` is a
+    safety cap: a shortening it cuts keeps what it has so far (then the result depends
+    on the machine's speed). :func:`distinct_versions` then picks the most shortened
+    version of the top path that keeps it distinct from every other path by the
+    Fréchet test at ``tau``.
 
     Args:
         paths: the ranked roadmap paths (full configurations), rank order.
         checker: checker of the ranking C-space.
         tau: the diverse paths' Fréchet threshold [rad].
         rng: the partial shortcuts' source (seeded: deterministic).
-        time_limit: safety cap over all paths [s].
+        time_limit: safety cap [s].
 
     Returns:
         ``(shortened, levels)``: the chosen version per path and its index (0 = raw,
-        1 = furthest-vertex shortcut, 2 = with partial shortcuts, 3 = smoothed).
+        1 = furthest-vertex shortcut, 2 = with partial shortcuts, 3 = smoothed; 0 for
+        every path but the first).
 
     Notes:
-        The sum of :func:`shorten_path` over the paths (bounded for the top path by its
-        work cap), plus :func:`distinct_versions`.
+        :func:`shorten_path` of the top path, bounded by its work cap (O(``_TOP_WORK``
+        m) states checked for m states of its roadmap path), plus :func:`distinct_versions`
+        (O(n V) Fréchet tests for n paths).
     """
     deadline = time.perf_counter() + float(time_limit)
 
     def late() -> bool:
         return time.perf_counter() >= deadline
 
-    versions: list[list[np.ndarray]] = []
-    for i, p in enumerate(paths):
-        raw = np.asarray(p, dtype=float)
-        if late():
-            versions.append([raw])
-            continue
-        if i == 0:
-            cs = checker.cspace
-            cap = checker.stats.states + _TOP_WORK * int(math.ceil(cs.path_length(raw) / checker.resolution) + len(raw))
+    versions: list[list[np.ndarray]] = [[np.asarray(p, dtype=float)] for p in paths]
+    if versions:
+        raw = versions[0][0]
+        cs = checker.cspace
+        cap = checker.stats.states + _TOP_WORK * int(math.ceil(cs.path_length(raw) / checker.resolution) + len(raw))
 
-            def stop() -> bool:
-                return late() or checker.stats.states >= cap
+        def stop() -> bool:
+            return late() or checker.stats.states >= cap
 
-            versions.append(shorten_path(raw, checker, rng, stop=stop))
-        else:
-            versions.append(shorten_path(raw, checker, rng, stop=late, full=False))
+        versions[0] = shorten_path(raw, checker, rng, stop=stop)
     levels = distinct_versions(checker.cspace, versions, tau)
     return [v[k] for v, k in zip(versions, levels)], levels
