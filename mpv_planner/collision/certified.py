@@ -70,10 +70,10 @@ def travel_table(
     chains = _chains(robot)
     G, K, dof = len(glinks), len(lp_ga), robot.dof
     ext = np.linalg.norm(jp, axis=1)
-    for j in np.flatnonzero(kind == kernels.PRISMATIC):
-        i = int(qidx[j])
-        ends = qmul[j] * np.array([robot.lower[i], robot.upper[i]]) + qoff[j]
-        ext[j] += float(np.max(np.abs(ends)))
+    for p in np.flatnonzero(kind == kernels.PRISMATIC).tolist():
+        i = int(qidx[p])
+        ends = qmul[p] * np.array([robot.lower[i], robot.upper[i]]) + qoff[p]
+        ext[p] += float(np.max(np.abs(ends)))
     coef = np.zeros((G, len(kind)))  # per geometry link and joint table row
     for g in range(G):
         prims = glink_prims[g][glink_prims[g] >= 0]
