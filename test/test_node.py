@@ -295,6 +295,16 @@ def dedup(path: np.ndarray) -> np.ndarray:
     return path[keep]
 
 
+def without_collinear(path: np.ndarray) -> np.ndarray:
+    """The waypoints where the path turns (and its ends): the rest points of a trajectory with max_deviation 0."""
+    from mpv_planner.planning.blends import COLLINEAR_ANGLE, corner_angles
+
+    if len(path) < 3:
+        return path
+    turns = corner_angles(path) >= COLLINEAR_ANGLE
+    return path[np.concatenate([[True], turns, [True]])]
+
+
 def world_values(status: dict) -> dict:
     w = status["world"].values
     return {k: w[k] for k in ("obstacles", "obstacle_count", "locked", "limited", "joint_names")}
@@ -494,7 +504,8 @@ def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(
         assert chk.path_valid(chk.cspace.lift(q)), "valid in the changed world"
         ok, data = client.query()  # the same recovery, reported as JSON
         assert ok and data["joint_names"] == ["joint1", "joint2"] and data["locked"] == {"joint3": 0.1}
-        np.testing.assert_allclose(rest_points(msg), dedup(data["path"]), atol=1e-12)
+        # a trajectory passes collinear waypoints without stopping, so they are no rest points
+        np.testing.assert_allclose(rest_points(msg), without_collinear(dedup(data["path"])), atol=1e-12)
         assert {o["name"] for o in data["obstacles"]} >= {o.name for o in obstacles}
 
 

@@ -14,7 +14,7 @@ import pytest
 
 pytest.importorskip("rclpy")
 
-from test_node import FRAME, SAMPLES, Ros, checker_for, dedup, rest_points  # noqa: E402
+from test_node import FRAME, SAMPLES, Ros, checker_for, dedup, rest_points, without_collinear  # noqa: E402
 
 import mpv_msgs_py as mm  # noqa: E402
 from mpv_planner.model.changes import AddObstacle  # noqa: E402
@@ -39,16 +39,6 @@ def _halfway(path: np.ndarray) -> tuple[np.ndarray, int]:
     i = int(np.searchsorted(cum, half, side="right") - 1)
     t = (half - cum[i]) / seg[i] if seg[i] > 0 else 0.0
     return path[i] + t * (path[i + 1] - path[i]), i
-
-
-def without_collinear(path: np.ndarray) -> np.ndarray:
-    """The waypoints where the path turns (and its ends): the rest points of a trajectory with max_deviation 0."""
-    from mpv_planner.planning.blends import COLLINEAR_ANGLE, corner_angles
-
-    if len(path) < 3:
-        return path
-    turns = corner_angles(path) >= COLLINEAR_ANGLE
-    return path[np.concatenate([[True], turns, [True]])]
 
 
 def _unshortened_cluttered(tmp_path) -> str:
