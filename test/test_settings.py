@@ -19,6 +19,8 @@ BAD = [
     ("ranking", "persistence", -1.0),
     ("ranking", "time_limit", 0.0),
     ("ranking", "path_samples", -1),
+    ("ranking", "shorten", "on"),
+    ("ranking", "shorten_time", 0.0),
     ("recovery", "connect_neighbours", 0),
     ("recovery", "detour_penalty", -2.0),
     ("recovery", "cost_bound", 0.9),

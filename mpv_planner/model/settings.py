@@ -195,9 +195,21 @@ class RankingSettings:
     path_samples: int = 200
     """Valid roadmap nodes sampled about the fallback planner's path once it joins the
     roadmap while ranking, so the diverse paths have alternatives near it (>= 0; 0 none)."""
+    shorten: bool = True
+    """Shorten the ranked paths at rank time inside their corridors
+    (:mod:`mpv_planner.planning.path_shortening`: furthest-vertex shortcut, partial
+    shortcuts, smoothing, every new motion validated at the checker's guarantee), the
+    set kept pairwise distinct by the diverse paths' Fréchet test; the active path is
+    the shortened top-ranked path. Off: the raw roadmap paths."""
+    shorten_time: float = 10.0
+    """Safety cap on the rank-time shortening of all ranked paths [s] (> 0); the work is
+    bounded by counts, so the result does not depend on the machine's speed unless
+    this cap cuts it: a path it does not reach keeps its raw roadmap version."""
 
     def __post_init__(self) -> None:
         _check_int(self, "max_paths", 1)
+        _check_bool(self, "shorten")
+        _check_number(self, "shorten_time", 0.0, strict=True)
         _check_number(self, "frechet_threshold", 0.0, optional=True)
         _check_number(self, "clearance_scale", 0.0)
         _check_number(self, "density_radius", 0.0, strict=True, optional=True)
@@ -291,6 +303,8 @@ FLAT_KEYS: dict[str, str] = {
     "morse_k": "ranking.clearance_scale",
     "morse_eps": "ranking.density_radius",
     "persistence": "ranking.persistence",
+    "shorten_ranked": "ranking.shorten",
+    "shorten_time": "ranking.shorten_time",
     "connect_neighbours": "recovery.connect_neighbours",
     "detour_penalty": "recovery.detour_penalty",
     "cost_bound": "recovery.cost_bound",

@@ -6,7 +6,9 @@ the stretch to the first valid one after it (:func:`~mpv_planner.planning.recove
 edges weighted by their length plus a penalty for their distance from the reference).
 When no detour exists, the re-join points are widened along the reference (1, 2, 4, ...
 states each way, merging with neighbouring stretches) until one does or the whole
-reference has been replaced. The rest of the reference is kept as it is.
+reference has been replaced. The rest of the reference is kept as it is. Every detour
+is shortened before it is spliced in (:func:`~mpv_planner.planning.path_shortening.shorten_detour`:
+the vertices it does not need dropped, no farther from the reference).
 """
 
 from __future__ import annotations
@@ -16,10 +18,11 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from mpv_planner.planning.distances import distance_to_polyline
+from mpv_planner.planning.path_shortening import shorten_detour
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.dedup import merge_repeats
 from mpv_planner.planning.recovery.detours import BEND_SHARE, bend, pull
-from mpv_planner.planning.recovery.distances import distance_to_polyline
 from mpv_planner.planning.recovery.lazy import lazy_route
 from mpv_planner.planning.recovery.reference import Reference
 from mpv_planner.planning.recovery.selection import Candidate
@@ -141,6 +144,7 @@ def local_repair(
             short = ctx.cspace.path_length(Y[a : b + 1]) <= BEND_SHARE * total
             path = bend(ctx, Y, a, b, seed=a * 7919 + b) if bends and short else None
             if path is not None:
+                path = shorten_detour(path, ctx.checker, Y[a : b + 1], Y, stop=ctx.expired)
                 done.append((a, b, path, path))
                 break
             if path is None:
@@ -165,7 +169,10 @@ def local_repair(
                 if plan_detours:
                     stretch = Y[a : b + 1]
                     path, alt = pull(ctx, path, stretch, max_length=ctx.cspace.path_length(stretch) + slack)
-                done.append((a, b, path, alt))
+                # without the vertices it does not need (the subdivision of the pull among them)
+                reduced = shorten_detour(path, ctx.checker, Y[a : b + 1], Y, stop=ctx.expired)
+                alt = reduced if alt is path else shorten_detour(alt, ctx.checker, Y[a : b + 1], Y, stop=ctx.expired)
+                done.append((a, b, reduced, alt))
                 break
             if ctx.expired() or (a == 0 and b == m - 1):
                 return None, f"no detour for reference states {a}..{b}: {why}", widenings, None

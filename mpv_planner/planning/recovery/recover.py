@@ -53,9 +53,9 @@ import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.model.settings import FallbackSettings, RecoverySettings
+from mpv_planner.planning.distances import frechet, path_deviation
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.deadline import Deadline
-from mpv_planner.planning.recovery.distances import frechet, path_deviation
 from mpv_planner.planning.recovery.fallback import FallbackStage
 from mpv_planner.planning.recovery.kept import KeptStage
 from mpv_planner.planning.recovery.local import LocalStage

@@ -17,8 +17,8 @@ import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.planning.distances import nearest_point
 from mpv_planner.planning.recovery.dedup import SAME_STATE, merge_repeats
-from mpv_planner.planning.recovery.distances import nearest_point
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, Roadmap
 
 __all__ = ["Reference", "Violation", "check_reference", "make_reference", "match_nodes"]

@@ -8,7 +8,7 @@ by the straight motion ``path[i] -> path[j]``. It is taken only when
   apart (:meth:`CollisionChecker.motions_status`) and the midpoints between them
   (:meth:`CollisionChecker.midpoints_valid`), in one batched call each per round;
 * when a reference is given, the path's deviation from it (the symmetric Hausdorff
-  distance of :func:`~mpv_planner.planning.recovery.distances.path_deviation`) does not increase.
+  distance of :func:`~mpv_planner.planning.distances.path_deviation`) does not increase.
 
 Only existing states are kept or dropped; no state is created, so locked joints keep
 their values bit for bit and the endpoints are those of the input. A shortcut motion
@@ -29,9 +29,9 @@ import numpy as np
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.planning.distances import distance_to_polyline, path_deviation
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.recovery.context import RecoveryContext
-from mpv_planner.planning.recovery.distances import distance_to_polyline, path_deviation
 from mpv_planner.planning.recovery.selection import Candidate
 from mpv_planner.planning.recovery.stage import StageOutcome
 
