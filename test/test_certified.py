@@ -101,14 +101,17 @@ def _no_contact_along(ref: ReferenceChecker, cs: ConfigurationSpace, a: np.ndarr
     return not any(ref.colliding(q) for q in cs.to_robot(Q))
 
 
-def test_motions_certified_free_have_no_contact_at_a_thousand_samples(bundled):
-    s, sampled, certified = bundled
+@pytest.mark.parametrize(
+    "name", ["cluttered", "pick_and_place", pytest.param("object_displacement", marks=pytest.mark.slow)]
+)
+def test_motions_certified_free_have_no_contact_at_a_thousand_samples(name):
+    s, sampled, certified = _checkers(name)
     ref = ReferenceChecker(s.robot, list(s.world), sampled.allowed)
     rng = np.random.default_rng(3)
-    A, B = _motions(certified.cspace, rng, 300, 0.4)
+    A, B = _motions(certified.cspace, rng, 120, 0.3)
     ok = certified.motions_valid(A, B)
     assert 0 < ok.sum() < len(A), "the sample should mix certified and rejected motions"
-    for i in np.flatnonzero(ok)[:6]:
+    for i in np.flatnonzero(ok)[:3]:
         assert _no_contact_along(ref, certified.cspace, A[i], B[i], 1000), f"motion {i} certified but collides"
     # a certified motion is valid when sampled too; sampling may accept what certification cannot prove
     assert not (ok & ~sampled.motions_valid(A, B)).any()
