@@ -15,7 +15,7 @@ from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.kinematics import _fk_state
 
 LANES = 32
-"""Default states per block of the batch kernels (:func:`~.broad._broad_range`): eight
+"""Default states per block of the batch kernels (:func:`~.broad.broad_range`): eight
 AVX2 registers of doubles per column of a block's bounding-sphere centres. Measured
 against 4, 8, 16 and 64 (docs/performance.md): 4 and 8 gain little or lose, 16 to 64
 gain alike."""
