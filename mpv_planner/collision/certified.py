@@ -70,7 +70,7 @@ def travel_table(
     chains = _chains(robot)
     G, K, dof = len(glinks), len(lp_ga), robot.dof
     ext = np.linalg.norm(jp, axis=1)
-    for j in np.flatnonzero(kind == kernels.PRISMATIC):
+    for j in np.flatnonzero(kind == kernels.PRISMATIC).tolist():
         i = int(qidx[j])
         ends = qmul[j] * np.array([robot.lower[i], robot.upper[i]]) + qoff[j]
         ext[j] += float(np.max(np.abs(ends)))

@@ -5,12 +5,13 @@ or C-space never rebuilds them)."""
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from mpv_planner import kernels
 from mpv_planner.collision.geometry import hull_vertices, local_half_extents, primitive_corners
+from mpv_planner.model.cspace import _BOUNDS_TOL
 from mpv_planner.model.robot import RobotModel
 
 SHAPE_CODE = {"box": kernels.BOX, "sphere": kernels.SPHERE, "cylinder": kernels.CYLINDER, "mesh": kernels.MESH}
@@ -127,3 +128,53 @@ def robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) ->
     )
     _CACHE[key] = tables
     return tables
+
+
+def pack_tables(v: Any, lp_active: np.ndarray, glink_world: np.ndarray, margin: float, sat_margin: float) -> tuple:
+    """The compiled kernels' tables packed (:func:`mpv_planner.kernels.pack`): the robot's
+    (a :class:`~mpv_planner.collision.validity.StateValidity` ``v``'s tables), its C-space
+    bounds and held links, the obstacles, the link pairs ``lp_active`` and geometry links
+    ``glink_world`` to check, and the filter margins [m]."""
+    robot, cs = v.robot, v.cspace
+    joints = dict(zip(("parent", "child", "kind", "jR", "jp", "axis", "qidx", "qmul", "qoff"), robot._fk_table))
+    prims = dict(zip(("link", "oR", "op"), robot._prim_arrays))
+    cells = dict(zip(("cell_n", "cell_q", "cell_lo", "cell_w", "cell_wrap", "cell_off", "cell_live"), v._cells))
+    return kernels.pack(
+        {
+            **joints,
+            "n_links": len(robot.link_names),
+            **prims,
+            "prim_half": v._prim_half,
+            "prim_radius": v._prim_radius,
+            "prim_shape": v._prim_shape,
+            "hull_v": v._hull_v,
+            "hull_off": v._hull_off,
+            "glinks": v._glinks,
+            "glink_c": v._glink_c,
+            "glink_r": v._glink_r,
+            "glink_box_c": v._glink_box_c,
+            "glink_box_h": v._glink_box_h,
+            "glink_prims": v._glink_prims,
+            "lp_ga": v._lp_ga,
+            "lp_gb": v._lp_gb,
+            **cells,
+            "robot_index": cs._robot_index,
+            "lo": cs._lo,
+            "hi": cs._hi,
+            "wrap": cs._wrap_mask,
+            "tol": _BOUNDS_TOL,
+            "held_link": v._held_link,
+            "held_RL": v._held_RL,
+            "held_pL": v._held_pL,
+            "held_Rw": v._held_Rw,
+            "held_Cw": v._held_Cw,
+            "glink_world": glink_world,
+            "lp_active": lp_active,
+            "obs_R": v._obs_R,
+            "obs_c": v._obs_c,
+            "obs_half": v._obs_half,
+            "obs_shape": v._obs_shape,
+            "margin": margin,
+            "sat_margin": sat_margin,
+        }
+    )

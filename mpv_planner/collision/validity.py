@@ -37,9 +37,9 @@ from mpv_planner.collision.geometry import fcl_geometry, link_meshes
 from mpv_planner.collision.joint_cells import joint_cells, no_cells
 from mpv_planner.collision.obstacles import ObstacleTable
 from mpv_planner.collision.settings import CheckerSettings, CollisionStats
-from mpv_planner.collision.tables import robot_tables
+from mpv_planner.collision.tables import pack_tables, robot_tables
 from mpv_planner.errors import ConfigurationError
-from mpv_planner.model.cspace import _BOUNDS_TOL, ConfigurationSpace
+from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.world import World
 
@@ -282,51 +282,10 @@ class StateValidity:
         return self._packed
 
     def _pack(self, lp_active: np.ndarray, glink_world: np.ndarray) -> tuple:
-        """The kernels' tables packed, checking the link pairs ``lp_active`` and the
-        geometry links ``glink_world`` against the world."""
-        robot, cs = self.robot, self.cspace
-        joints = dict(zip(("parent", "child", "kind", "jR", "jp", "axis", "qidx", "qmul", "qoff"), robot._fk_table))
-        prims = dict(zip(("link", "oR", "op"), robot._prim_arrays))
-        cells = dict(zip(("cell_n", "cell_q", "cell_lo", "cell_w", "cell_wrap", "cell_off", "cell_live"), self._cells))
-        return kernels.pack(
-            {
-                **joints,
-                "n_links": len(robot.link_names),
-                **prims,
-                "prim_half": self._prim_half,
-                "prim_radius": self._prim_radius,
-                "prim_shape": self._prim_shape,
-                "hull_v": self._hull_v,
-                "hull_off": self._hull_off,
-                "glinks": self._glinks,
-                "glink_c": self._glink_c,
-                "glink_r": self._glink_r,
-                "glink_box_c": self._glink_box_c,
-                "glink_box_h": self._glink_box_h,
-                "glink_prims": self._glink_prims,
-                "lp_ga": self._lp_ga,
-                "lp_gb": self._lp_gb,
-                **cells,
-                "robot_index": cs._robot_index,
-                "lo": cs._lo,
-                "hi": cs._hi,
-                "wrap": cs._wrap_mask,
-                "tol": _BOUNDS_TOL,
-                "held_link": self._held_link,
-                "held_RL": self._held_RL,
-                "held_pL": self._held_pL,
-                "held_Rw": self._held_Rw,
-                "held_Cw": self._held_Cw,
-                "glink_world": glink_world,
-                "lp_active": lp_active,
-                "obs_R": self._obs_R,
-                "obs_c": self._obs_c,
-                "obs_half": self._obs_half,
-                "obs_shape": self._obs_shape,
-                "margin": _MARGIN,
-                "sat_margin": _SAT_MARGIN,
-            }
-        )
+        """The kernels' tables packed (:func:`~mpv_planner.collision.tables.pack_tables`),
+        checking the link pairs ``lp_active`` and the geometry links ``glink_world``
+        against the world."""
+        return pack_tables(self, lp_active, glink_world, _MARGIN, _SAT_MARGIN)
 
     def _pose(self, p: int, R: np.ndarray, c: np.ndarray, which: int):
         """The FCL object that stands for primitive ``p`` posed at (R, c), and the key that
