@@ -57,3 +57,16 @@ def test_a_row_of_the_wrong_length_is_refused():
 
 def test_the_committed_docs_match_their_artefacts():
     assert A.stale_docs() == []
+
+
+def test_a_reports_tables_become_an_artefact_with_their_notes(tmp_path):
+    report = "# Speed\n\nintro\n\n| scenario | ms |\n| :--- | ---: |\n| cluttered | 1.5 |\n\nmedian of 3 seeds\n"
+    A.write_report_artefact("speed", "mpv bench --speed", report, tmp_path)
+    block = A.render_text("<!-- artefact: speed main -->\n<!-- /artefact -->", tmp_path)
+    assert "| cluttered | 1.5 |" in block and "median of 3 seeds" in block
+    assert "|---|---:|" in block
+
+
+def test_a_report_without_a_table_is_refused(tmp_path):
+    with pytest.raises(MpvError, match="holds no table"):
+        A.write_report_artefact("speed", "mpv bench --speed", "# nothing here\n", tmp_path)

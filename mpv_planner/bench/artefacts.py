@@ -182,3 +182,43 @@ def render_docs(files: Iterable[str] = DOC_FILES, root: Path = CHECKOUT) -> list
             p.write_text(new)
             changed.append(rel)
     return changed
+
+
+def tables_from_markdown(text: str) -> list[Table]:
+    """The Markdown tables of a benchmark's report, in order (each with the paragraph after it as its note)."""
+    lines = text.splitlines()
+    out: list[Table] = []
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("|") and i + 1 < len(lines) and set(lines[i + 1].replace("|", "").strip()) <= set("-: "):
+
+            def cells(line: str) -> list[str]:
+                return [c.strip() for c in line.strip().strip("|").split("|")]
+
+            header = cells(lines[i])
+            align = ["r" if c.strip().endswith(":") else "l" for c in lines[i + 1].strip().strip("|").split("|")]
+            rows = []
+            i += 2
+            while i < len(lines) and lines[i].startswith("|"):
+                rows.append(cells(lines[i]))
+                i += 1
+            note: list[str] = []
+            j = i + 1 if i < len(lines) and not lines[i].strip() else i
+            while j < len(lines) and lines[j].strip() and not lines[j].startswith(("|", "#")):
+                note.append(lines[j])
+                j += 1
+            out.append(Table(header, rows, " ".join(note), align))
+            i = j
+        else:
+            i += 1
+    return out
+
+
+def write_report_artefact(name: str, command: str, markdown: str, directory: Path | None = None) -> Path:
+    """The artefact of a benchmark report written as Markdown: its tables, named
+    ``table1``, ``table2``, ... in order (the first also ``main``), and the report itself."""
+    tables = tables_from_markdown(markdown)
+    if not tables:
+        raise MpvError(f"artefact {name!r}: the report of `{command}` holds no table")
+    named = {"main": tables[0], **{f"table{k + 1}": t for k, t in enumerate(tables)}}
+    return write_artefact(name, command, named, data={"report": markdown}, directory=directory)
