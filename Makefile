@@ -16,7 +16,7 @@ demo: $(STAMP)
 	$(VENV)/bin/mpv demo all
 
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -m "not slow or ci"
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

@@ -1,4 +1,4 @@
-"""``mpv check`` and scenario validation: every message of the CLI list of issue 14."""
+"""``mpv check`` and scenario validation: every message of the CLI list."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Acceptance of the MPV planner on the bundled scenarios (issue: the MPV planner, §8)."""
+"""Acceptance of the MPV planner on the bundled scenarios."""
 
 import json
 
@@ -49,6 +49,7 @@ def test_recovery_json_has_every_design_field():
 
 
 @pytest.mark.slow
+@pytest.mark.ci
 @pytest.mark.parametrize("name", SCENARIO_NAMES)
 def test_every_scenario_recovers_on_at_least_14_of_15_seeds(name):
     methods = []

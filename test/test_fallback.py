@@ -1,4 +1,4 @@
-"""The recovery fallback seeded from the roadmap (issue 13, point 6) and the scenario where
+"""The recovery fallback seeded from the roadmap and the scenario where
 the ranked set dies and the roadmap disconnects (point 8)."""
 
 from collections import deque

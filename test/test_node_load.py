@@ -1,5 +1,5 @@
-"""The node process under bursts of input over real topics: no accepted message is lost
-(issue 14, "No accepted message is ever lost"). Slow: ten bursts of 500 messages at 100 Hz."""
+"""The node process under bursts of input over real topics: no accepted message is lost.
+Slow: ten bursts of 500 messages at 100 Hz."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Restart: the node process is killed (SIGKILL) and started again; it loads its ranking
 from ``roadmap.cache``, gets the world and the faults back from latched (transient-local)
-publishers, and publishes a trajectory valid in that world (issue 14, "Restart")."""
+publishers, and publishes a trajectory valid in that world."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from mpv_planner.model.world import Obstacle  # noqa: E402
 from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
 from mpv_planner.ros_tools.soak_client import NodeProcess, SentWorld, SoakClient  # noqa: E402
 
-pytestmark = [pytest.mark.ros, pytest.mark.slow]
+pytestmark = [pytest.mark.ros, pytest.mark.slow, pytest.mark.ci]
 
 
 def test_killed_node_restarts_from_its_cache_and_latched_inputs_with_a_valid_trajectory(tmp_path, monkeypatch):

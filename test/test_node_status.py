@@ -1,5 +1,5 @@
 """Truthful ``~/status``: joint states outside the limits or rejected, and the trajectory
-entry after a failed recovery (issue 14, "Truthful status")."""
+entry after a failed recovery."""
 
 from __future__ import annotations
 

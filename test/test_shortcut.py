@@ -1,4 +1,4 @@
-"""Shortcutting (issue 13, point 5): validated, cost- and deviation-monotone, time-bounded."""
+"""Shortcutting: validated, cost- and deviation-monotone, time-bounded."""
 
 import itertools
 

@@ -155,6 +155,59 @@ def print_collision(rows: list[dict]) -> None:
         )
 
 
+def collision_markdown(rows: list[dict]) -> str:
+    """The collision benchmark as a Markdown table (states per second, single-state and kernel times)."""
+    head = [
+        "scenario",
+        "robot",
+        "threads",
+        "primitives",
+        "uniform [states/s]",
+        "near path [states/s]",
+        "FCL calls / state",
+        "`is_valid` [µs/call]",
+        "kernel [µs/state]",
+    ]
+    lines = ["| " + " | ".join(head) + " |", "|---|---|" + "---:|" * (len(head) - 2)]
+    for r in rows:
+        one = "" if r["is_valid_us_per_call"] is None else f"{r['is_valid_us_per_call']:.1f}"
+        kern = "" if r["kernel_us_per_state"] is None else f"{r['kernel_us_per_state']:.1f}"
+        cells = [
+            r["scenario"],
+            r["robot"],
+            str(r["threads"]),
+            str(r["primitives"]),
+            f"{r['are_valid_states_per_s']:,.0f}",
+            f"{r['are_valid_near_path_states_per_s']:,.0f}",
+            f"{r['fcl_calls_per_state']:.2f}",
+            one,
+            kern,
+        ]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += [
+        "",
+        "20,000 states uniform in the limits and 20,000 near the start-goal segment, best of 3; "
+        "`is_valid` one state per call, as an OMPL callback; kernel: the fused compiled check alone.",
+    ]
+    return "\n".join(lines)
+
+
+def _artefact(args: argparse.Namespace, name: str, markdown: str) -> None:
+    """With ``--out``, the report as the artefact ``<out>/<name>_report.json`` (stamped with the
+    command line), beside the benchmark's own ``<name>.json`` of raw measurements."""
+    import sys
+    from pathlib import Path
+
+    from mpv_planner.bench.artefacts import write_report_artefact
+
+    out = getattr(args, "out", None)
+    if not out:
+        return
+    command = "mpv " + " ".join(sys.argv[1:]) if sys.argv[1:] else f"mpv bench --{name}"
+    path = write_report_artefact(f"{name}_report", command, markdown, Path(out))
+    print(f"wrote {path}", file=sys.stderr)
+
+
 def main(args: argparse.Namespace) -> int:
     """Dispatch ``mpv bench``."""
     if getattr(args, "suite", None) == "motionbenchmaker":
@@ -189,7 +242,9 @@ def main(args: argparse.Namespace) -> int:
         write_digest(args.digest, names, range(1, args.runs + 1), jobs=args.jobs, command=command)
         return 0
     if args.collision:
-        print_collision(collision_benchmark())
+        rows = collision_benchmark()
+        print_collision(rows)
+        _artefact(args, "collision", collision_markdown(rows))
         return 0
     if getattr(args, "quality", False):
         import sys
@@ -197,12 +252,18 @@ def main(args: argparse.Namespace) -> int:
         from mpv_planner.bench.quality import print_quality, quality_benchmark
 
         args.command = "mpv " + " ".join(sys.argv[1:]) if sys.argv[1:] else "mpv bench --quality"
-        print_quality(quality_benchmark(args))
+        from mpv_planner.bench.quality import quality_markdown
+
+        result = quality_benchmark(args)
+        print_quality(result)
+        _artefact(args, "quality", quality_markdown(result))
         return 0
     if args.speed:
-        from mpv_planner.bench.speed import print_speed, speed_benchmark
+        from mpv_planner.bench.speed import print_speed, speed_benchmark, speed_markdown
 
-        print_speed(speed_benchmark(args))
+        result = speed_benchmark(args)
+        print_speed(result)
+        _artefact(args, "speed", speed_markdown(result))
         return 0
     from mpv_planner.bench.campaign import run_tables
 

@@ -19,7 +19,7 @@ merged, and more than eight below any checker resolution, so no motion a checker
 look at is ever dropped. The same tolerance decides when a reference state is a roadmap
 node and when a path passes through a reference vertex. With it the paths returned on
 the bundled scenarios match the committed digests bit for bit
-(``docs/results/digest_refactor.txt``).
+(``docs/results/digests/comparison.txt``).
 """
 
 
