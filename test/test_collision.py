@@ -399,3 +399,21 @@ def test_checkers_of_one_robot_share_its_tables_and_allowed_pairs_change_them():
     c = CollisionChecker(st.robot, st.world, st.cspace, allowed=a.allowed - {dropped})
     pairs = set(zip(c.validity._lp_a.tolist(), c.validity._lp_b.tolist()))
     assert dropped in pairs and pairs - {dropped} == set(zip(a.validity._lp_a.tolist(), a.validity._lp_b.tolist()))
+
+
+def test_motions_that_pass_at_r_and_their_midpoints_pass_a_recheck_at_half_the_resolution():
+    # thin posts and motions whose length is not a whole number of half-steps: the states
+    # a checker of half the resolution visits are then not the midpoints
+    posts = [Obstacle(f"post{i}", "cylinder", (0.01, 0.6), (x, y, 0.3)) for i, (x, y) in enumerate(_POSTS)]
+    resolution = 0.13
+    chk = _planar_checker(posts, resolution=resolution)
+    half = _planar_checker(posts, resolution=resolution / 2)
+    rng = np.random.default_rng(7)
+    A = rng.uniform(-3.0, 3.0, (6000, 3))
+    B = A + rng.uniform(-0.6, 0.6, (6000, 3))
+    passed = chk.motions_valid(A, B) & chk.midpoints_valid(A, B)
+    assert passed.sum() > 1000
+    assert all(half.motion_valid(a, b) for a, b in zip(A[passed], B[passed]))
+
+
+_POSTS = ((0.45, 0.3), (-0.3, 0.5), (0.2, -0.55), (0.6, -0.1), (0.0, 0.7), (-0.5, -0.4), (0.75, 0.45))

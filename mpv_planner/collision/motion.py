@@ -205,11 +205,16 @@ class MotionValidator:
         return ok, np.ones(E, dtype=bool)
 
     def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-        """Validity of the states halfway between the states :meth:`motions_valid` checks.
+        """Validity of the states halfway between the states :meth:`motions_valid` checks,
+        and of the states a check at half the resolution visits.
 
         Together with :meth:`motions_valid`, every motion is checked at states at most
-        ``resolution / 2`` apart: the verification a returned path gets at twice the
-        checker's resolution, at the cost of one more state per step.
+        ``resolution / 2`` apart, and at exactly the states that a checker of resolution
+        ``resolution / 2`` visits (:meth:`path_valid` there): a motion of ``s`` steps at
+        ``resolution`` has ``ceil(2 L / resolution)`` steps at half of it, which is
+        ``2 s`` or ``2 s - 1``; in the second case those states are not the midpoints and
+        are checked too. So a path that passes both is valid when re-checked at half the
+        resolution, at the cost of one or two more states per step.
 
         Args:
             A, B: (E, n) start and end configurations.
@@ -223,9 +228,17 @@ class MotionValidator:
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool)
-        offsets = np.concatenate([[0], np.cumsum(steps)[:-1]])
-        edge_of = np.repeat(np.arange(E), steps)
-        t = (np.arange(steps.sum()) - offsets[edge_of] + 0.5) / steps[edge_of]
+        half = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / (0.5 * self.resolution)).astype(int))
+        # the half-resolution grid's interior states where they are not the midpoints
+        extra = np.where(half == 2 * steps, 0, half - 1)
+        count = steps + extra
+        offsets = np.concatenate([[0], np.cumsum(count)[:-1]])
+        edge_of = np.repeat(np.arange(E), count)
+        k = np.arange(count.sum()) - offsets[edge_of]
+        mid = k < steps[edge_of]
+        t = np.where(mid, (k + 0.5) / steps[edge_of], (k - steps[edge_of] + 1) / np.maximum(half[edge_of], 1)).astype(
+            float
+        )
         return np.logical_and.reduceat(self.are_valid(self._along(A, diff, edge_of, t)), offsets)
 
     def _motions(self, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
