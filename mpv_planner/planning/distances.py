@@ -22,6 +22,7 @@ __all__ = [
     "nearest_point",
     "nearest_points",
     "path_deviation",
+    "segment_distances",
 ]
 
 FRECHET_STEPS = 4
@@ -132,3 +133,28 @@ def nearest_points(cs: ConfigurationSpace, Y: np.ndarray, X: np.ndarray) -> np.n
         return np.repeat(Y[:1], len(X), axis=0)
     _, seg, t = _polyline_nearest(cs, X, Y)
     return _points(cs, Y, seg, t)
+
+
+_BLOCK = 1 << 20
+"""Point-segment pairs x dimension :func:`segment_distances` evaluates at once (bounded memory)."""
+
+
+def segment_distances(cs: ConfigurationSpace, X: np.ndarray, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """(K, S) distance [rad] of every point of ``X`` (K, n) to every segment A[s] -> B[s].
+
+    Continuous joints are measured along the shorter arc, as the checker moves.
+
+    Notes:
+        O(K S n) time, evaluated in blocks of at most ``_BLOCK`` point-segment-joint
+        triples.
+    """
+    D = cs.difference(A, B)
+    dd = np.einsum("ij,ij->i", D, D)
+    out = np.empty((len(X), len(A)))
+    step = max(1, _BLOCK // max(1, len(A) * X.shape[1]))
+    for s in range(0, len(X), step):
+        V = cs.difference(A[None, :, :], X[s : s + step, None, :])
+        t = np.where(dd > 0, np.einsum("ksn,sn->ks", V, D) / np.where(dd > 0, dd, 1.0), 0.0)
+        t = np.clip(t, 0.0, 1.0)
+        out[s : s + step] = np.linalg.norm(V - t[..., None] * D[None], axis=-1)
+    return out

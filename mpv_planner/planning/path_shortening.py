@@ -42,7 +42,7 @@ import numpy as np
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.kernels.search import discrete_frechet
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.planning.distances import distance_to_polyline
+from mpv_planner.planning.distances import distance_to_polyline, segment_distances
 from mpv_planner.planning.metrics import densify
 
 __all__ = [
@@ -82,8 +82,6 @@ _TOP_WORK = 5
 """The top-ranked path's shortening stops once it has checked this many times the states
 of the roadmap path at the checker's resolution (a count, so the result does not depend
 on the machine's speed)."""
-_BLOCK = 1 << 20
-"""Point-segment pairs x dimension evaluated at once (bounded memory)."""
 _TOL = 1e-12
 """Slack of the deviation comparisons [rad] (the bound is measured the same way)."""
 
@@ -104,20 +102,6 @@ def valid_motions(
     if live.size:
         ok[live] = checker.midpoints_valid(A[live], B[live])
     return ok
-
-
-def _segment_table(cs: ConfigurationSpace, X: np.ndarray, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """(K, S) distance [rad] of every point of ``X`` to every segment A[s] -> B[s] (shorter arcs)."""
-    D = cs.difference(A, B)
-    dd = np.einsum("ij,ij->i", D, D)
-    out = np.empty((len(X), len(A)))
-    step = max(1, _BLOCK // max(1, len(A) * X.shape[1]))
-    for s in range(0, len(X), step):
-        V = cs.difference(A[None, :, :], X[s : s + step, None, :])
-        t = np.where(dd > 0, np.einsum("ksn,sn->ks", V, D) / np.where(dd > 0, dd, 1.0), 0.0)
-        t = np.clip(t, 0.0, 1.0)
-        out[s : s + step] = np.linalg.norm(V - t[..., None] * D[None], axis=-1)
-    return out
 
 
 @dataclass
@@ -175,7 +159,7 @@ class DeviationBound:
 
     def table(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
         """(K, S) distance of each stretch point to each segment A[s] -> B[s]."""
-        return _segment_table(self.cs, self.stretch_points, A, B)
+        return segment_distances(self.cs, self.stretch_points, A, B)
 
 
 def _pins(L: int, pinned: np.ndarray | None) -> np.ndarray:

@@ -29,7 +29,7 @@ import numpy as np
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.planning.distances import distance_to_polyline, path_deviation
+from mpv_planner.planning.distances import distance_to_polyline, path_deviation, segment_distances
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.selection import Candidate
@@ -46,8 +46,6 @@ _STALL = 4
 """Rounds in a row without an accepted shortcut after which the pass stops."""
 _MIN_GAIN = 1e-9
 """A shortcut must shorten the path by more than this [rad]."""
-_BLOCK = 1 << 20
-"""Point-segment pairs x dimension evaluated at once (bounded memory)."""
 
 
 @dataclass(frozen=True)
@@ -69,23 +67,6 @@ class ShortcutResult:
     """Rounds of proposals made (each one batched checker call, plus one for the midpoints)."""
 
 
-def _segment_distances(cs: ConfigurationSpace, X: np.ndarray, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """(K, S) distance [rad] of every point of ``X`` (K, n) to every segment A[s] -> B[s].
-
-    Continuous joints are measured along the shorter arc, as the checker moves.
-    """
-    D = cs.difference(A, B)
-    dd = np.einsum("ij,ij->i", D, D)
-    out = np.empty((len(X), len(A)))
-    step = max(1, _BLOCK // max(1, len(A) * X.shape[1]))
-    for s in range(0, len(X), step):
-        V = cs.difference(A[None, :, :], X[s : s + step, None, :])
-        t = np.where(dd > 0, np.einsum("ksn,sn->ks", V, D) / np.where(dd > 0, dd, 1.0), 0.0)
-        t = np.clip(t, 0.0, 1.0)
-        out[s : s + step] = np.linalg.norm(V - t[..., None] * D[None], axis=-1)
-    return out
-
-
 class _Deviation:
     """The deviation of a path from a fixed reference, and of the path with shortcuts.
 
@@ -103,7 +84,7 @@ class _Deviation:
         """(K, S) distance of each densified reference point to each segment of ``path``."""
         if len(path) == 1:
             return self.cs.distance(self.ref_points, path[0])[:, None]
-        return _segment_distances(self.cs, self.ref_points, path[:-1], path[1:])
+        return segment_distances(self.cs, self.ref_points, path[:-1], path[1:])
 
     def forward(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
         """(C,) the largest distance of the densified motions A[c] -> B[c] to the reference."""
@@ -232,7 +213,7 @@ def random_shortcut(
             drop = np.zeros(len(P) - 1, dtype=bool)  # segments replaced so far
             if dev is not None:
                 table = dev.table(P)
-                cols = _segment_distances(cs, dev.ref_points, P[I], P[J])
+                cols = segment_distances(cs, dev.ref_points, P[I], P[J])
                 extra = np.full(len(dev.ref_points), math.inf)  # nearest of the new motions
             for c in np.argsort(-gain, kind="stable"):
                 i, j = int(I[c]), int(J[c])
