@@ -9,7 +9,7 @@ from mpv_planner.errors import MpvError
 def test_every_bundled_family_has_its_scenes_with_their_requests():
     got = problems(["panda", "baxter"])
     fams = {(r, f) for r, f, _, _ in got}
-    assert len(fams) == 10 and len(got) == 7 * 10 + 3 * 6
+    assert len(fams) == 10 and len(got) == 7 * 20 + 3 * 20
     assert all(req.name == scene.name.replace("scene", "request") for _, _, scene, req in got)
     assert len(problems(["panda"], per_family=2)) == 14
 

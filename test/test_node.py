@@ -356,11 +356,15 @@ def test_check_parameter_rejects_out_of_range_values_with_a_reason():
         ("roadmap.samples", -1),
         ("goal", [0.0, float("nan")]),
         ("planning_joints", ["a", "a"]),
+        ("trajectory.splice_lead", -0.1),
+        ("trajectory.splice_lead", float("inf")),
+        ("trajectory.splice_lead", 6.0),
     ]:
         with pytest.raises(SettingsError, match=name.replace(".", r"\.")):
             params.check_parameter(name, value)
     params.check_parameter("trajectory.velocity_scaling", 1.0)
     params.check_parameter("fallback.planner", "")
+    params.check_parameter("trajectory.splice_lead", 0.5)
 
 
 def test_start_is_the_parameter_then_the_joint_state_then_the_default():

@@ -72,7 +72,8 @@ def ros():
 
 def test_splice_starts_at_the_predicted_state_with_its_velocity_and_accelerations_within_limits(ros):
     scenario = load_scenario("cluttered")
-    with ros.session(trajectory__replace="splice") as (node, client):
+    # a lead far above the recovery's time, so the splice is not refused as late on a loaded machine
+    with ros.session(trajectory__replace="splice", trajectory__splice_lead=0.5) as (node, client):
         arm = SimulatedArm()
         clock = node.get_clock()
         received: list[tuple[int, object]] = []
@@ -162,3 +163,14 @@ def test_predict_refuses_without_velocities_and_after_the_end():
     assert start is None and why
     start, why = splice.predict(active, True, 2_000_000_000, 0.1)
     assert start is None and why
+
+
+def test_lead_estimate_is_twice_the_measured_time_and_never_below_the_shortest_lead():
+    lead = splice.LeadEstimate(initial_s=0.2, min_lead_s=0.5)
+    assert lead.lead_s() == 0.5
+    lead.measured(1.0)  # a slow publication counts at once
+    assert lead.lead_s() == 2.0
+    lead.min_lead_s = 0.0
+    for _ in range(200):  # fast ones bring it down slowly
+        lead.measured(0.01)
+    assert lead.lead_s() == pytest.approx(0.02, rel=1e-3)

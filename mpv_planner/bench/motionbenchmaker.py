@@ -29,12 +29,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import re
 import statistics
 import sys
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -255,6 +257,39 @@ HEADER = [
 """Columns of the summary table (times: median / worst problem [s])."""
 
 
+_WORKER_CACHE: dict = {}
+"""A worker process's loaded robots (``run_problem``'s cache)."""
+
+
+def _worker_row(args: tuple[str, str, Path, Path, float, dict[str, Any]]) -> dict[str, Any]:
+    from mpv_planner import kernels
+    from mpv_planner.blas import limit_blas_threads
+
+    limit_blas_threads()
+    kernels.warm_up()
+    robot, fam, scene, request, time_limit, overrides = args
+    return run_problem(robot, fam, scene, request, time_limit, 1, _WORKER_CACHE, overrides)
+
+
+def _rows(
+    todo: Sequence[tuple[str, str, Path, Path]], time_limit: float, overrides: dict[str, Any], jobs: int
+) -> Iterator[dict[str, Any]]:
+    """The problems' rows in order: in this process (``jobs`` 1) or in ``jobs`` worker processes.
+
+    With ``jobs`` > 1 each worker's checker runs on one thread (``collision.threads: 1``), so
+    the workers do not share cores within a problem; one problem's times are then those
+    of one core."""
+    if jobs == 1:
+        cache: dict = {}
+        for robot, fam, scene, request in todo:
+            yield run_problem(robot, fam, scene, request, time_limit, 1, cache, overrides)
+        return
+    ctx = multiprocessing.get_context("spawn")  # no forked numba or OMPL state
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+        one_thread = _merged(overrides, {"collision": {"threads": 1}})
+        yield from pool.map(_worker_row, [(*t, time_limit, one_thread) for t in todo])
+
+
 def main(args: argparse.Namespace) -> int:
     """Run the suite; print the table; write ``motionbenchmaker.json`` and ``.md`` to ``--out``.
 
@@ -271,15 +306,16 @@ def main(args: argparse.Namespace) -> int:
     if getattr(args, "sampler", None):
         overrides["roadmap"] = {"sampler": parse_sampler(args.sampler)}
         command += f" --sampler {args.sampler}"
+    jobs = max(1, int(getattr(args, "jobs", 1) or 1))
+    if jobs > 1:
+        command += f" --jobs {jobs}"
     meta = stamp(command)
     rows: list[dict[str, Any]] = []
-    cache: dict = {}
-    for i, (robot, fam, scene, request) in enumerate(todo):
-        row = run_problem(robot, fam, scene, request, args.time_limit, 1, cache, overrides)
+    for i, row in enumerate(_rows(todo, args.time_limit, overrides, jobs)):
         rows.append(row)
         if args.progress:
             print(
-                f"[{i + 1}/{len(todo)}] {robot}/{fam}/{row['problem']}: {row['status']}"
+                f"[{i + 1}/{len(todo)}] {row['robot']}/{row['family']}/{row['problem']}: {row['status']}"
                 f" rank {row['rank_s'] if row['rank_s'] is None else round(row['rank_s'], 3)}"
                 f" recover {row.get('method', '-')} rrt {row['rrt_ok']}"
                 + (f" ({row['message'][:120]})" if row["message"] else ""),

@@ -395,7 +395,11 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--runs", type=int, default=15, help="runs per planner (seeds 1..N)")
     b.add_argument("--planners", default="mpv,LazyPRMstar,AORRTC,InformedRRTstar", help="comma-separated planners")
     b.add_argument(
-        "--jobs", type=int, default=1, help="worker processes of a local Dask cluster (1: serial, in this process)"
+        "--jobs",
+        type=int,
+        default=1,
+        help="worker processes: a local Dask cluster for the paper protocol, a process pool for --suite and "
+        "--digest (1: serial, in this process)",
     )
     b.add_argument(
         "--scheduler", default=None, metavar="tcp://HOST:PORT", help="run on an existing Dask cluster (needs .[bench])"

@@ -214,6 +214,15 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         "velocity, and blends into the new path)",
         constraints="stop or splice",
     ),
+    ParamSpec(
+        "trajectory.splice_lead",
+        Parameter.Type.DOUBLE,
+        0.05,
+        "shortest time from a splice's prediction to the new trajectory's start [s]; the lead used is "
+        "the larger of this and twice the measured prediction-to-publication time",
+        float_range=(0.0, 5.0),
+        constraints="0 <= value <= 5",
+    ),
 )
 """Every parameter of the node, in declaration order."""
 
@@ -287,6 +296,9 @@ def check_parameter(name: str, value: Any) -> None:
     elif name == "trajectory.replace":
         if value not in ("stop", "splice"):
             raise bad("must be stop or splice")
+    elif name == "trajectory.splice_lead":
+        if not isinstance(value, (int, float)) or not (math.isfinite(value) and 0.0 <= value <= 5.0):
+            raise bad("must be a finite time from 0 to 5 [s]")
     elif name == "trajectory.acceleration_limit":
         if not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
             raise bad("must be a positive finite acceleration [rad/s^2]")

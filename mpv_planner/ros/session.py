@@ -281,6 +281,12 @@ class PlannerSession:
                     )
                     traj, executed, how = splice.spliced_trajectory(result, p.cspace, p.checker, limits, spliced[0])
                     lead_ms = 1e-6 * (spliced[0].start_ns - self.out.clock_ns())
+                    if lead_ms <= 0.0:  # its start has passed: the arm is no longer where it begins
+                        self.lead.measured(time.perf_counter() - t_predicted)
+                        raise splice.SpliceError(
+                            f"it would be published {-lead_ms:.0f} ms after its start (the lead is now "
+                            f"{1e3 * self.lead.lead_s():.0f} ms; parameter trajectory.splice_lead sets the shortest)"
+                        )
                     self.log.info(f"spliced ({how}): the trajectory takes over in {lead_ms:.0f} ms")
                     stamp = Time(sec=spliced[0].start_ns // 1_000_000_000, nanosec=spliced[0].start_ns % 1_000_000_000)
                 except MpvError as e:  # the arm stops and starts again instead
@@ -338,6 +344,7 @@ class PlannerSession:
     def _splice_start(self, start: np.ndarray) -> tuple[splice.SpliceStart, np.ndarray] | None:
         """The predicted splice state and the full start configuration it gives, or None (logged why)."""
         js = self.joint_states.latest()
+        self.lead.min_lead_s = float(self.values.get("trajectory.splice_lead", splice.MIN_LEAD_S))
         now_ns = self.out.clock_ns()
         predicted, why = splice.predict(
             self.active, js is not None and js.velocity is not None, now_ns, self.lead.lead_s()

@@ -37,7 +37,8 @@ from mpv_planner.planning import trajectory as _timing
 from mpv_planner.planning.trajectory_planning import splice_path as _splice_path
 
 MIN_LEAD_S = 0.05
-"""Shortest lead of a splice: time from the prediction to the start of the new trajectory [s]."""
+"""Default shortest lead of a splice (parameter ``trajectory.splice_lead``): time from the
+prediction to the start of the new trajectory [s]."""
 LEAD_FACTOR = 2.0
 """The lead is this many times the measured prediction-to-publication time [-]."""
 MOVING_SPEED = 1e-6
@@ -140,14 +141,17 @@ class LeadEstimate:
 
     Args:
         initial_s: the lead before anything is measured [s].
+        min_lead_s: the shortest lead [s] (parameter ``trajectory.splice_lead``).
     """
 
-    def __init__(self, initial_s: float = 0.2) -> None:  # noqa: D107 - documented on the class
+    def __init__(self, initial_s: float = 0.2, min_lead_s: float = MIN_LEAD_S) -> None:  # noqa: D107
         self._measured = initial_s / LEAD_FACTOR
+        self.min_lead_s = min_lead_s
+        """The shortest lead [s]."""
 
     def lead_s(self) -> float:
         """The lead to use now [s]."""
-        return max(MIN_LEAD_S, LEAD_FACTOR * self._measured)
+        return max(self.min_lead_s, LEAD_FACTOR * self._measured)
 
     def measured(self, seconds: float) -> None:
         """Record one prediction-to-publication time [s] (a slow one counts at once, fast ones slowly)."""
