@@ -35,6 +35,11 @@ def row(scenario="cluttered", planner="mpv", seed=1, success=True, **kw) -> dict
         "initial_path_nodes",
         "new_path_nodes",
         "reconfigurations",
+        "initial_trajectory_duration_s",
+        "new_trajectory_duration_s",
+        "trajectory_duration_s",
+        "initial_trajectory_vertices",
+        "new_trajectory_vertices",
     ):
         r[k] = float(seed) if success or k.startswith("time") else math.nan
     if planner == "mpv":

@@ -103,7 +103,7 @@ def test_quick_bench_writes_tables_csv_figure_and_ompl_formats(serial):
     assert [p.name for p in (out / "ompl").iterdir()] == ["mpv_bench_cluttered.log"]
     assert "## Table III" in stdout  # the tables are printed too
     text = (out / "results.md").read_text()
-    for head in ("Table I", "Table II", "Table III", "Fig. 6"):
+    for head in ("Table I", "Table II", "Table III", "Fig. 6", "Execution time"):
         assert f"## {head}" in text
     assert "| Environments | Total paths | Cost | N_nodes | N_edges |" in text
     assert "| Environments | Our approach (MPV) | RRTConnect |" in text
@@ -114,6 +114,8 @@ def test_quick_bench_writes_tables_csv_figure_and_ompl_formats(serial):
         assert tuple(next(csv.reader(f))) == COLUMNS
     with sqlite3.connect(out / "benchmark.db") as db:
         assert db.execute("SELECT count(*) FROM runs").fetchone()[0] == len(rows)
+        durations = [d for (d,) in db.execute("SELECT trajectory_duration FROM runs")]
+    assert durations == [r["new_trajectory_duration_s"] for r in rows]
 
 
 def test_quick_bench_rows_hold_consistent_metrics(serial):
@@ -125,6 +127,11 @@ def test_quick_bench_rows_hold_consistent_metrics(serial):
             assert math.isfinite(r[k]) and r[k] > 0, k
         assert r["smoothness"] >= 0
         assert r["cost"] == pytest.approx(0.5 * (r["initial_cost"] + r["new_cost"]))
+        for which in ("initial", "new"):  # every planner's paths timed as the robot executes them
+            assert r[f"{which}_trajectory_duration_s"] > 0.0
+            assert 2 <= r[f"{which}_trajectory_vertices"] <= r[f"{which}_path_nodes"]
+        mean = 0.5 * (r["initial_trajectory_duration_s"] + r["new_trajectory_duration_s"])
+        assert r["trajectory_duration_s"] == pytest.approx(mean)
         assert r["time_s"] == pytest.approx(r["time_initial_s"] + r["time_new_s"])
         assert r["dof"] == 3 and r["reduced_dof"] == 2
         assert r["reconfigurations"] == r["new_path_nodes"] - r["initial_path_nodes"]

@@ -45,3 +45,21 @@ def test_the_core_library_imports_without_rclpy():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_demo_prints_the_execution_time_and_vertices_of_the_recovered_trajectory(capsys, tmp_path):
+    import re
+
+    from mpv_planner.bench.scenario_run import recovered_trajectory, run_scenario
+
+    assert main(["demo", "cluttered", "--seed", "2", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    tr = recovered_trajectory(run_scenario("cluttered", seed=2))
+    assert tr is not None
+    line = next(s for s in out if s.startswith("[cluttered] ") and "recovery" in s)
+    said = re.search(r"trajectory (\d+\.\d+) s through (\d+) vertices", line)
+    assert said and (said.group(1), int(said.group(2))) == (f"{tr.duration:.2f}", tr.vertices), line
+    header = next(i for i, s in enumerate(out) if s.startswith("scenario "))
+    assert out[header].split()[-3:] == ["execution", "[s]", "vertices"]
+    row = out[header + 2].split()
+    assert row[0] == "cluttered" and row[-2:] == [f"{tr.duration:.2f}", str(tr.vertices)]

@@ -60,3 +60,21 @@ def test_every_scenario_recovers_on_at_least_14_of_15_seeds(name):
         methods.append(run.result.method)
     good = sum(m in ("kept", "local", "ranked", "repaired") for m in methods)
     assert good >= 14, methods
+
+
+def test_recovery_json_times_the_path_with_the_scenarios_trajectory_settings():
+    from dataclasses import replace
+
+    from mpv_planner.model.trajectory_settings import TrajectorySettings
+
+    run = run_scenario("cluttered", seed=1)
+    default = recovery_json(run)
+    stopping = recovery_json(replace(run, scenario=replace(run.scenario, trajectory=TrajectorySettings(0.0))))
+    slow = recovery_json(
+        replace(run, scenario=replace(run.scenario, trajectory=TrajectorySettings(acceleration_limit=0.5)))
+    )
+    assert default["path"] == stopping["path"] == slow["path"]
+    # stopping at every vertex, or a quarter of the acceleration, takes longer than the defaults' blended motion
+    assert stopping["trajectory_duration_s"] > default["trajectory_duration_s"]
+    assert slow["trajectory_duration_s"] > default["trajectory_duration_s"]
+    assert default["trajectory_vertices"] == stopping["trajectory_vertices"] >= 2

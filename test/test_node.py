@@ -347,11 +347,35 @@ def test_effective_settings_keep_scenario_values_unless_a_parameter_is_set():
     assert got == (7, 400, 5, "PRM", 2.0)
 
 
+def test_trajectory_parameters_keep_the_scenario_group_unless_set():
+    from mpv_planner.model.trajectory_settings import TrajectorySettings
+
+    values = params.parameter_defaults()
+    assert params.effective_trajectory(TrajectorySettings(), values) == TrajectorySettings()
+    scenario = TrajectorySettings(max_deviation=0.0, velocity_scaling=0.5, acceleration_limit=1.0)
+    assert params.effective_trajectory(scenario, values) == scenario
+    values.update({"trajectory.max_deviation": 0.2, "trajectory.acceleration_limit": 3.0})
+    assert params.effective_trajectory(scenario, values) == TrajectorySettings(0.2, 0.5, 3.0)
+    values["trajectory.max_deviation"] = 0.0  # 0 is a value (stop at every waypoint), not "the scenario's"
+    assert params.effective_trajectory(TrajectorySettings(), values).max_deviation == 0.0
+
+
+def test_a_node_without_a_scenario_times_with_the_trajectory_defaults():
+    from mpv_planner.model.trajectory_settings import TrajectorySettings
+
+    values = params.parameter_defaults()
+    values["scenario"] = ""
+    assert params.load_configuration(values).trajectory == TrajectorySettings()
+    values["scenario"] = "cluttered"
+    assert params.load_configuration(values).trajectory == load_scenario("cluttered").trajectory
+
+
 def test_check_parameter_rejects_out_of_range_values_with_a_reason():
     for name, value in [
         ("trajectory.velocity_scaling", 0.0),
         ("trajectory.velocity_scaling", 1.5),
         ("trajectory.acceleration_limit", 0.0),
+        ("trajectory.max_deviation", -0.5),
         ("fallback.planner", "Dijkstra"),
         ("roadmap.samples", -1),
         ("goal", [0.0, float("nan")]),
@@ -360,6 +384,8 @@ def test_check_parameter_rejects_out_of_range_values_with_a_reason():
         with pytest.raises(SettingsError, match=name.replace(".", r"\.")):
             params.check_parameter(name, value)
     params.check_parameter("trajectory.velocity_scaling", 1.0)
+    params.check_parameter("trajectory.max_deviation", -1.0)  # the scenario's
+    params.check_parameter("trajectory.max_deviation", 0.0)
     params.check_parameter("fallback.planner", "")
 
 
@@ -456,9 +482,40 @@ def test_query_publishes_timed_trajectory_over_movable_joints(ros, scenario):
         status = client.status()
         assert status["roadmap"].level == "OK" and status["recovery"].values["method"] == "kept"
         assert status["trajectory"].values["valid"] == "true"
+        # the answer and the status report the trajectory's duration and the vertices it is timed through
+        got = data["trajectory"]
+        t_end = msg.points[-1].time_from_start
+        assert got["duration_s"] == pytest.approx(t_end.sec + 1e-9 * t_end.nanosec)
+        assert 2 <= got["vertices"] <= len(data["path"])
+        assert status["trajectory"].values["vertices"] == str(got["vertices"])
         markers = client.wait(lambda: client.markers and mm.read_active_path(client.markers[-1]) and client.markers[-1])
         # the active path is drawn on its own unless it is a ranked path (kept: the reference)
         assert len(mm.read_path_markers(markers)) == rank["ranked_paths"] + 1
+
+
+def test_the_scenario_trajectory_group_times_the_trajectory_until_the_parameter_is_set(ros, tmp_path):
+    from mpv_planner.model.resources import scenario_path
+
+    data = yaml.safe_load(scenario_path("cluttered").read_text())
+    data["trajectory"] = {"max_deviation": 0.0}  # stop at every waypoint
+    path = tmp_path / "cluttered_stopping.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with ros.session(scenario=str(path)) as (node, client):
+        assert client.get_params("trajectory.max_deviation") == [-1.0]
+        assert client.rank()[0]
+        ok, data = client.query()
+        assert ok, data
+        msg = client.wait(lambda: client.trajectories and client.trajectories[-1])
+        corners = without_collinear(dedup(data["path"]))
+        assert len(corners) > 2, "the path turns"
+        np.testing.assert_allclose(rest_points(msg), corners, atol=1e-12)  # the scenario's 0: a stop at each
+        (result,) = client.set_params(trajectory__max_deviation=0.1)
+        assert result.successful, result.reason
+        n = len(client.trajectories)
+        ok, data = client.query()
+        assert ok, data
+        msg = client.wait(lambda: len(client.trajectories) > n and client.trajectories[-1])
+        assert len(rest_points(msg)) < len(without_collinear(dedup(data["path"]))), "the parameter's blends"
 
 
 def test_joint_lock_and_obstacles_republish_trajectory_without_the_locked_joint(ros, scenario):
@@ -797,7 +854,7 @@ def test_zero_velocity_scaling_is_rejected_by_the_parameter_callback(ranked):
     )
     (result,) = out["result"]
     assert not result.successful and "(0, 1]" in result.reason
-    assert client.get_params("trajectory.velocity_scaling") == [1.0]
+    assert client.get_params("trajectory.velocity_scaling") == [-1.0]  # still the scenario's
 
 
 # --------------------------------------------------------------------------- processes

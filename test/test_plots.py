@@ -28,3 +28,12 @@ def test_fig6_png_with_dnf(tmp_path):
     p = plot_fig6(rows, tmp_path / "fig6.png")
     w, h = png_size(p)
     assert w > 500 and h > 300
+
+
+def test_fig6_png_has_the_execution_time_panel_and_reads_rows_without_it(tmp_path):
+    from mpv_planner.bench.plots import FIG6_METRICS
+
+    assert ("trajectory_duration_s", "Execution time (trajectory duration) [s]") in FIG6_METRICS
+    old = [{k: v for k, v in row(seed=1).items() if "trajectory" not in k}, row(seed=2)]
+    w, h = png_size(plot_fig6(old, tmp_path / "fig6.png"))
+    assert w > 500 and h > 300

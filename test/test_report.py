@@ -98,3 +98,42 @@ def test_lost_runs_are_listed_with_their_error():
     md = report.results_markdown(rows)
     assert "- cluttered / mpv seed 2: lost: KilledWorker: worker died" in md
     assert report._cell([rows[1]], "hausdorff") == "error"
+
+
+def _table(md: str, title: str) -> list[list[str]]:
+    """The rows of the markdown table under ``## title``, as stripped cells (header first, rule dropped)."""
+    part = md.split(f"## {title}")[1].split("\n## ")[0]
+    lines = [line for line in part.splitlines() if line.startswith("|")]
+    return [[c.strip() for c in line.strip("|").split("|")] for line in lines if not line.startswith("| :")]
+
+
+def test_table2_reports_the_duration_of_the_initial_and_the_new_path():
+    rows = [row(seed=1, initial_trajectory_duration_s=2.0, new_trajectory_duration_s=3.0), row(seed=2)]
+    head, cluttered = _table(report.results_markdown(rows), "Table II")
+    cells = dict(zip(head, cluttered))
+    assert cells["Initial path: Duration [s]"] == "2 ± 0" and cells["New path: Duration [s]"] == "2.50 ± 0.707"
+    assert cells["Initial path: Nodes"] == "1.50 ± 0.707", "the older columns stay"
+
+
+def test_fig6_table_and_execution_table_report_durations_for_every_planner():
+    rows = [
+        row(seed=1, trajectory_duration_s=4.0, new_trajectory_duration_s=5.0, new_trajectory_vertices=7),
+        row(planner="AORRTC", seed=1, trajectory_duration_s=1.5, new_trajectory_duration_s=1.25),
+        row(planner="AORRTC", seed=2, success=False),
+    ]
+    md = report.results_markdown(rows)
+    head, *body = _table(md, "Fig. 6")
+    fig6 = {r[1]: dict(zip(head, r)) for r in body}
+    assert fig6["Our approach (MPV)"]["Duration [s]"] == "4 ± 0"
+    assert fig6["AORRTC (RRT*-Connect)"]["Duration [s]"] == "1.50 ± 0 (1/2 DNF)"
+    head, *body = _table(md, "Execution time")
+    execution = {r[1]: dict(zip(head, r)) for r in body}
+    assert execution["Our approach (MPV)"]["New: Duration [s]"] == "5 ± 0"
+    assert execution["Our approach (MPV)"]["New: Vertices"] == "7 ± 0"
+    assert execution["AORRTC (RRT*-Connect)"]["New: Duration [s]"] == "1.25 ± 0 (1/2 DNF)"
+
+
+def test_rows_of_an_older_runs_csv_without_duration_columns_still_render():
+    old = [{k: v for k, v in row(seed=1).items() if "trajectory" not in k}]
+    head, cluttered = _table(report.results_markdown(old), "Table II")
+    assert dict(zip(head, cluttered))["New path: Duration [s]"] == "-"

@@ -61,6 +61,20 @@ def test_demo_republishes_a_trajectory_after_every_message_of_the_scenario(demo)
     assert "median fault-message-to-trajectory latency: cluttered" in out
 
 
+def test_demo_prints_the_execution_time_and_vertices_of_every_trajectory(demo):
+    import re
+
+    code, out, *_ = demo
+    assert code == 0, out
+    timed = re.findall(r"execution time (\d+\.\d+) s through (\d+) vertices", out)
+    # the query's trajectory, then one per change message, each with the vertices its status names
+    assert len(timed) == 1 + out.count("trajectory received"), out
+    assert all(float(d) > 0.0 and int(v) >= 2 for d, v in timed), timed
+    row = next(line for line in out.splitlines() if line.startswith("cluttered "))
+    duration, vertices = timed[-1]
+    assert f" {duration} " in row and f" {vertices} " in row, (row, timed[-1])
+
+
 def test_demo_spins_the_planner_and_the_injector_on_separate_executors(demo):
     _, _, spun, *_ = demo
     executors = {name: executor for executor, name in spun}

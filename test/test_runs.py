@@ -54,3 +54,29 @@ def test_a_baseline_run_reports_plan_times_within_their_limits():
     assert r["status"] != STATUS_ERROR, r["message"]
     for k in ("time_initial_s", "time_new_s"):
         assert math.isfinite(r[k]) and (r[k] <= 0.05 or r["success"]), (k, r[k], r["message"])
+
+
+def test_a_run_records_the_execution_time_of_both_paths_timed_with_the_scenarios_trajectory_settings(tmp_path):
+    data = yaml.safe_load(scenario_path("cluttered").read_text())
+    data["trajectory"] = {"acceleration_limit": 0.5}  # a quarter of the default
+    slow = tmp_path / "slow.yaml"
+    slow.write_text(yaml.safe_dump(data))
+    rows = [run_task(RunTask(s, "mpv", 1, 1, 400, 1.0)) for s in ("cluttered", str(slow))]
+    for r in rows:
+        assert r["success"], r["message"]
+        for which in ("initial", "new"):
+            assert r[f"{which}_trajectory_duration_s"] > 0.0 and r[f"{which}_trajectory_vertices"] >= 2
+        mean = 0.5 * (r["initial_trajectory_duration_s"] + r["new_trajectory_duration_s"])
+        assert r["trajectory_duration_s"] == pytest.approx(mean)
+    default, slower = rows
+    assert slower["new_cost"] == default["new_cost"], "the same seeded paths"
+    for which in ("initial", "new"):
+        # a rest-to-rest motion under a quarter of the acceleration takes longer
+        assert slower[f"{which}_trajectory_duration_s"] > default[f"{which}_trajectory_duration_s"]
+
+
+def test_a_baseline_run_times_its_plan_and_its_re_plan():
+    r = run_task(RunTask("cluttered", "RRTConnect", 1, 1, None, 5.0))
+    assert r["success"], r["message"]
+    for which in ("initial", "new"):
+        assert r[f"{which}_trajectory_duration_s"] > 0.0 and r[f"{which}_trajectory_vertices"] >= 2

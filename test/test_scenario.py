@@ -150,3 +150,96 @@ def test_invalid_yaml_raises_scenario_error(tmp_path):
 def test_unknown_scenario_name_lists_the_bundled_ones():
     with pytest.raises(ScenarioError, match="cluttered, pick_and_place, object_displacement"):
         load_scenario("nope")
+
+
+# ---------------------------------------------------------------------------- the trajectory group
+# per TrajectorySettings field: a valid value other than the default, and bad values with the words
+# of the range their message must give
+TRAJECTORY_CASES = {
+    "max_deviation": (0.0, [(-0.1, ">= 0 [rad]"), ("0.1", ">= 0 [rad]"), (float("nan"), ">= 0 [rad]")]),
+    "velocity_scaling": (0.5, [(0.0, "(0, 1]"), (1.5, "(0, 1]"), (True, "(0, 1]")]),
+    "acceleration_limit": (1.5, [(0.0, "> 0 [rad/s^2]"), (-2.0, "> 0 [rad/s^2]"), (None, "> 0 [rad/s^2]")]),
+}
+
+
+def _with_trajectory(tmp_path, group: str):
+    return _write(tmp_path, GOOD + f"trajectory: {group}\n")
+
+
+def test_every_trajectory_setting_has_a_scenario_case():
+    from dataclasses import fields
+
+    from mpv_planner.model.trajectory_settings import TrajectorySettings
+
+    assert set(TRAJECTORY_CASES) == {f.name for f in fields(TrajectorySettings)}
+
+
+def test_a_scenario_without_a_trajectory_group_times_with_the_defaults(tmp_path):
+    from mpv_planner.model.trajectory_settings import DEFAULT_MAX_DEVIATION, TrajectorySettings
+
+    sc = load_scenario(str(_write(tmp_path, GOOD)))
+    assert sc.trajectory == TrajectorySettings() and sc.trajectory.max_deviation == DEFAULT_MAX_DEVIATION
+
+
+@pytest.mark.parametrize("name", sorted(TRAJECTORY_CASES))
+def test_a_valid_trajectory_setting_is_taken_and_the_others_keep_their_defaults(tmp_path, name):
+    from mpv_planner.model.trajectory_settings import TrajectorySettings
+
+    value = TRAJECTORY_CASES[name][0]
+    sc = load_scenario(str(_with_trajectory(tmp_path, f"{{{name}: {value}}}")))
+    assert getattr(sc.trajectory, name) == value != getattr(TrajectorySettings(), name)
+    others = {k: v for k, v in sc.trajectory.as_dict().items() if k != name}
+    assert others == {k: v for k, v in TrajectorySettings().as_dict().items() if k != name}
+
+
+@pytest.mark.parametrize(
+    ("name", "value", "words"),
+    [(n, v, w) for n, (_, bad) in sorted(TRAJECTORY_CASES.items()) for v, w in bad],
+    ids=[f"{n}={v!r}" for n, (_, bad) in sorted(TRAJECTORY_CASES.items()) for v, _ in bad],
+)
+def test_a_bad_trajectory_setting_is_refused_naming_the_file_the_key_and_the_range(tmp_path, name, value, words):
+    import yaml
+
+    f = _with_trajectory(tmp_path, yaml.safe_dump({name: value}, default_flow_style=True).strip())
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(str(f))
+    msg = str(e.value)
+    assert str(f) in msg and "key 'trajectory'" in msg and name in msg and words in msg, msg
+
+
+@pytest.mark.parametrize(
+    ("key", "field"),
+    [("path_tolerance", "max_deviation"), ("max_velocity_scaling_factor", "velocity_scaling")],
+)
+def test_a_trajectory_key_under_another_name_is_refused_naming_the_setting(tmp_path, key, field):
+    f = _with_trajectory(tmp_path, f"{{{key}: 0.5}}")
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(str(f))
+    assert str(f) in str(e.value) and repr(key) in str(e.value) and repr(field) in str(e.value)
+
+
+def test_an_unknown_trajectory_key_is_refused_listing_the_valid_keys(tmp_path):
+    f = _with_trajectory(tmp_path, "{max_deviaton: 0.05}")
+    with pytest.raises(ScenarioError, match="unknown key 'max_deviaton'; valid keys: max_deviation, velocity_scaling"):
+        load_scenario(str(f))
+
+
+def test_a_trajectory_group_that_is_not_a_mapping_is_refused(tmp_path):
+    with pytest.raises(ScenarioError, match="key 'trajectory' must be a mapping"):
+        load_scenario(str(_with_trajectory(tmp_path, "0.1")))
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("planner: {seed: 1, trajectory: {max_deviation: 0.05}}", "top-level group 'trajectory'"),
+        ("planner: {seed: 1, max_deviation: 0.05}", "write trajectory: {max_deviation: ...}"),
+        ("trajectory.max_deviation: 0.05", "write trajectory: {max_deviation: ...}"),
+    ],
+    ids=["group-in-planner", "flat-in-planner", "dotted-parameter-name"],
+)
+def test_trajectory_settings_elsewhere_are_refused_naming_the_trajectory_group(tmp_path, text, words):
+    f = _write(tmp_path, GOOD + text + "\n")
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(str(f))
+    assert str(f) in str(e.value) and words in str(e.value), str(e.value)

@@ -163,3 +163,42 @@ def test_growth_steps_is_refused_naming_the_ranking_time_limit(gone):
         PlannerSettings.from_dict(gone, where="config/x.yaml: key 'planner'")
     msg = str(e.value)
     assert "config/x.yaml" in msg and "growth_steps" in msg and "'ranking.time_limit'" in msg
+
+
+# ---------------------------------------------------------------------------- TrajectorySettings
+# per field: a valid value other than the default, and a bad one
+TRAJECTORY = {"max_deviation": (0.0, -0.01), "velocity_scaling": (0.25, 1.01), "acceleration_limit": (0.5, 0.0)}
+
+
+def test_every_trajectory_field_has_a_case():
+    from mpv_planner.model.trajectory_settings import TrajectorySettings
+
+    assert set(TRAJECTORY) == {f.name for f in fields(TrajectorySettings)}
+
+
+@pytest.mark.parametrize("name", sorted(TRAJECTORY))
+def test_a_valid_trajectory_value_is_taken_from_a_mapping(name):
+    from mpv_planner.model.trajectory_settings import TrajectorySettings
+
+    good = TRAJECTORY[name][0]
+    assert getattr(TrajectorySettings.from_mapping({name: good}), name) == good
+
+
+@pytest.mark.parametrize("name", sorted(TRAJECTORY))
+def test_a_bad_trajectory_value_is_refused_naming_where_the_field_and_its_range(name):
+    from mpv_planner.model.trajectory_settings import RANGES, TrajectorySettings
+
+    bad = TRAJECTORY[name][1]
+    with pytest.raises(MpvError) as e:
+        TrajectorySettings.from_mapping({name: bad}, where="x.yaml: key 'trajectory'")
+    msg = str(e.value)
+    assert msg.startswith("x.yaml: key 'trajectory': ") and name in msg and RANGES[name] in msg and repr(bad) in msg
+
+
+@pytest.mark.parametrize("key", ["trajectory", "max_deviation", "velocity_scaling", "acceleration_limit"])
+def test_a_trajectory_key_in_the_planner_block_is_refused_naming_the_scenario_group(key):
+    value = {"max_deviation": 0.05} if key == "trajectory" else 0.5
+    with pytest.raises(SettingsError) as e:
+        PlannerSettings.from_dict({key: value}, where="config/x.yaml: key 'planner'")
+    msg = str(e.value)
+    assert "config/x.yaml" in msg and repr(key) in msg and "top-level group 'trajectory'" in msg

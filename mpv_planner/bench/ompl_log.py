@@ -16,7 +16,9 @@ apply), and a ``.`` line (no progress data).
 
 Each run is one scenario x planner x seed of the campaign: ``time`` is the whole
 computation (MPV: rank + recovery; a baseline: plan + re-plan from scratch), ``solved``
-whether a valid new path came out, ``path length`` its C-space length [rad]. MPV's runs add
+whether a valid new path came out, ``path length`` its C-space length [rad], ``trajectory
+duration`` its execution time [s] (and ``trajectory vertices`` the waypoints it is timed
+through). MPV's runs add
 ``recovery method`` (an enum), ``recovery time`` [s], ``ranked paths``, ``valid paths`` and
 ``reconfigurations``; every run has ``hausdorff`` [rad] (Table III's distance between the
 initial and the new path) and the initial path's figures.
@@ -91,7 +93,10 @@ COMMON: tuple[Property, ...] = (
     Property("path nodes", "INTEGER", _int("new_path_nodes")),
     Property("path clearance", "REAL", _num("new_clearance")),
     Property("path smoothness", "REAL", _num("new_smoothness")),
+    Property("trajectory duration", "REAL", _num("new_trajectory_duration_s")),
+    Property("trajectory vertices", "INTEGER", _int("new_trajectory_vertices")),
     Property("initial path length", "REAL", _num("initial_cost")),
+    Property("initial trajectory duration", "REAL", _num("initial_trajectory_duration_s")),
     Property("initial time", "REAL", _num("time_initial_s")),
     Property("new time", "REAL", _num("time_new_s")),
     Property("hausdorff", "REAL", _num("hausdorff")),

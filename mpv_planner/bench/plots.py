@@ -1,5 +1,6 @@
-"""Fig. 6 of the paper as a PNG: six panels (time, cost, nodes, clearance, smoothness,
-path nodes), one group of bars per scenario, one bar per planner."""
+"""Fig. 6 of the paper as a PNG: its six panels (time, cost, nodes, clearance, smoothness,
+path nodes) and the execution time (trajectory duration), one group of bars per scenario,
+one bar per planner."""
 
 from __future__ import annotations
 
@@ -19,12 +20,13 @@ FIG6_METRICS: tuple[tuple[str, str], ...] = (
     ("clearance", "Min clearance [m]"),
     ("smoothness", "Smoothness [rad]"),
     ("path_nodes", "Path nodes"),
+    ("trajectory_duration_s", "Execution time (trajectory duration) [s]"),
 )
-"""The six panels of Fig. 6: (column, title)."""
+"""The panels: Fig. 6's six and the execution time, (column, title)."""
 
 
 def plot_fig6(rows: Sequence[dict], path: str | Path) -> Path:
-    """Six panels in the layout of Fig. 6: one group per scenario, one bar per planner.
+    """Fig. 6's six panels and the execution time: one group per scenario, one bar per planner.
 
     Bars are means over the successful runs with standard-deviation error bars (time over
     all runs); an "x" marks a planner that did not finish in any run of a scenario.
@@ -44,11 +46,11 @@ def plot_fig6(rows: Sequence[dict], path: str | Path) -> Path:
     scenarios, planners = order(rows, "scenario"), order(rows, "planner")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig, axes = plt.subplots(2, 3, figsize=(15, 8.5))
+    fig, axes = plt.subplots(2, 4, figsize=(19, 8.5))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     width = 0.8 / max(len(planners), 1)
     x = np.arange(len(scenarios))
-    for ax, (key, title), letter in zip(axes.flat, FIG6_METRICS, "abcdef"):
+    for ax, (key, title), letter in zip(axes.flat, FIG6_METRICS, "abcdefg"):
         tops: list[float] = []
         dnf_x: list[float] = []
         for j, p in enumerate(planners):
@@ -57,7 +59,7 @@ def plot_fig6(rows: Sequence[dict], path: str | Path) -> Path:
             for i, s in enumerate(scenarios):
                 g = group(rows, s, p)
                 use = g if key == "time_s" else [r for r in g if r["success"]]
-                m, sd, n = mean_std(r[key] for r in use)
+                m, sd, n = mean_std(r.get(key, np.nan) for r in use)
                 means.append(m if n else 0.0)
                 stds.append(sd if n else 0.0)
                 if n:
@@ -93,9 +95,11 @@ def plot_fig6(rows: Sequence[dict], path: str | Path) -> Path:
     handles, labels = axes.flat[0].get_legend_handles_labels()
     handles.append(plt.Line2D([], [], marker="x", color="k", linestyle="none", markeredgewidth=2))
     labels.append("DNF (did not finish)")
-    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 6), frameon=False)
+    legend = axes.flat[len(FIG6_METRICS)]  # the panel left over holds the legend
+    legend.axis("off")
+    legend.legend(handles, labels, loc="center", frameon=False)
     fig.suptitle("Fig. 6: MPV recovery vs re-planning from scratch (mean ± std)")
-    fig.tight_layout(rect=(0, 0.06, 1, 0.96))
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path

@@ -3,7 +3,8 @@
 Per scenario and seed, after the scenario's changes, three paths for the changed
 C-space, each timed by the same validated parameterisation
 (:func:`~mpv_planner.planning.trajectory_planning.plan_trajectory`, URDF velocity
-limits, ``TrajectorySettings`` acceleration limit and corner deviation):
+limits and the scenario's ``trajectory`` settings: velocity scaling, acceleration limit and
+corner deviation):
 
 * ``mpv``: MPV's recovery (the path the node would publish);
 * ``rrtconnect_simplify``: OMPL RRTConnect plus OMPL's path simplification, re-planned
@@ -34,36 +35,15 @@ from mpv_planner.bench.runs import positive_float, positive_int, scenario_names
 from mpv_planner.bench.stamp import stamp, stamp_line
 from mpv_planner.errors import MpvError
 from mpv_planner.model.jsonable import dumps
-from mpv_planner.planning.trajectory import Trajectory
-from mpv_planner.planning.trajectory_planning import TrajectorySettings, plan_trajectory
+from mpv_planner.model.trajectory_settings import TrajectorySettings
+from mpv_planner.planning.trajectory_planning import timed_path, urdf_timing_limits
 
-__all__ = ["QUALITY_PLANNERS", "QUALITY_METRICS", "quality_benchmark", "quality_markdown", "timed_path"]
+__all__ = ["QUALITY_PLANNERS", "QUALITY_METRICS", "quality_benchmark", "quality_markdown"]
 
 QUALITY_PLANNERS = ("mpv", "rrtconnect_simplify", "aorrtc")
 """Rows of the quality table, per scenario."""
 QUALITY_METRICS = ("cost", "vertices", "duration_s", "rest_duration_s", "hausdorff", "toppra_ratio")
 """Columns: each reported as the median and the worst seed (largest value)."""
-
-
-def timed_path(checker, reduced_path: np.ndarray, settings: TrajectorySettings | None = None) -> Trajectory:
-    """The validated trajectory of a checked path over ``checker``'s free joints.
-
-    Velocity limits are the robot's URDF limits of the free joints, scaled and with the
-    acceleration limit and corner deviation of ``settings`` (defaults: 1.0, 2 rad/s^2,
-    0.1 rad).
-    """
-    s = settings or TrajectorySettings()
-    cs = checker.cspace
-    robot = checker.robot
-    vel = np.array([robot.velocity_limits[robot.joint_index(j)] for j in cs.free_joints], dtype=float)
-    return plan_trajectory(
-        np.asarray(reduced_path, dtype=float),
-        s.limits(vel),
-        checker,
-        cs,
-        max_deviation=s.max_deviation,
-        segments_known_valid=True,
-    )
 
 
 def _row(checker, initial: np.ndarray, full: np.ndarray, reduced: np.ndarray, s: TrajectorySettings) -> dict:
@@ -72,9 +52,7 @@ def _row(checker, initial: np.ndarray, full: np.ndarray, reduced: np.ndarray, s:
 
     tr = timed_path(checker, reduced, s)
     rest = timed_path(checker, reduced, replace(s, max_deviation=0.0))  # stopping at every vertex
-    robot = checker.robot
-    vel = np.array([robot.velocity_limits[robot.joint_index(j)] for j in checker.cspace.free_joints], dtype=float)
-    ref = toppra_duration(tr, s.limits(vel))
+    ref = toppra_duration(tr, urdf_timing_limits(checker.robot, checker.cspace.free_joints, s))
     return {
         "cost": float(checker.cspace.path_length(full)),
         "vertices": int(len(full)),
@@ -91,7 +69,7 @@ def _quality_seed(sc, seed: int, samples: int | None, limits: dict[str, float], 
     from mpv_planner.baselines.planners import get_baseline
     from mpv_planner.bench.scenario_run import run_scenario
 
-    settings = sc.settings.replace(samples=samples) if samples else None
+    settings = sc.settings.replace(roadmap={"samples": samples}) if samples else None
     run = run_scenario(sc, seed=seed, settings=settings, census=False)
     chk = run.planner.checker
     initial = np.asarray(run.initial_path, dtype=float)
@@ -108,7 +86,7 @@ def _quality_seed(sc, seed: int, samples: int | None, limits: dict[str, float], 
     return out
 
 
-def _summary(name: str, per: list[dict], errors: list[str]) -> dict[str, Any]:
+def _summary(name: str, per: list[dict], errors: list[str], s: TrajectorySettings) -> dict[str, Any]:
     rows: dict[str, Any] = {}
     for planner in QUALITY_PLANNERS:
         got = [d[planner] for d in per if not d[planner].get("dnf")]
@@ -118,7 +96,7 @@ def _summary(name: str, per: list[dict], errors: list[str]) -> dict[str, Any]:
             row[m] = float(statistics.median(vals)) if vals else math.nan
             row[f"{m}_worst"] = float(max(vals)) if vals else math.nan
         rows[planner] = row
-    return {"scenario": name, "planners": rows, "errors": errors, "per_seed": per}
+    return {"scenario": name, "planners": rows, "errors": errors, "per_seed": per, "trajectory": s.as_dict()}
 
 
 def quality_benchmark(args: argparse.Namespace) -> dict[str, Any]:
@@ -150,7 +128,6 @@ def quality_benchmark(args: argparse.Namespace) -> dict[str, Any]:
         "rrtconnect_simplify": positive_float(getattr(args, "time_limit", 10.0) or 10.0, "--time-limit"),
         "aorrtc": positive_float(getattr(args, "quality_time_limit", 5.0) or 5.0, "--quality-time-limit"),
     }
-    s = TrajectorySettings()
     loaded = [load_scenario(n) for n in names]
     out = []
     for name, sc in zip(names, loaded):
@@ -158,10 +135,13 @@ def quality_benchmark(args: argparse.Namespace) -> dict[str, Any]:
         errors: list[str] = []
         for seed in range(1, runs + 1):
             try:
-                per.append(_quality_seed(sc, seed, samples, limits, s))
+                per.append(_quality_seed(sc, seed, samples, limits, sc.trajectory))
             except MpvError as e:
                 errors.append(f"seed {seed}: {type(e).__name__}: {e}")
-        out.append(_summary(name, per, errors))
+        out.append(_summary(name, per, errors, sc.trajectory))
+    shared = {sc.trajectory for sc in loaded}
+    # one line of timing settings when every scenario times alike (the bundled ones do)
+    common = next(iter(shared)).as_dict() if len(shared) == 1 else dict.fromkeys(TrajectorySettings().as_dict())
     result: dict[str, Any] = {
         "stamp": stamp(getattr(args, "command", None) or "mpv bench --quality"),
         "scenarios": out,
@@ -169,9 +149,7 @@ def quality_benchmark(args: argparse.Namespace) -> dict[str, Any]:
             "runs": runs,
             "samples": samples,
             "time_limits_s": limits,
-            "max_deviation": s.max_deviation,
-            "acceleration_limit": s.acceleration_limit,
-            "velocity_scaling": s.velocity_scaling,
+            **common,
         },
     }
     target = getattr(args, "out", None)
@@ -222,13 +200,23 @@ def quality_markdown(d: dict[str, Any]) -> str:
                 ]
             )
     s = d["settings"]
+
+    def timing(t: dict) -> str:
+        return (
+            f"max_deviation {t['max_deviation']} rad, acceleration {t['acceleration_limit']} rad/s^2, "
+            f"URDF velocities x {t['velocity_scaling']}"
+        )
+
+    if s.get("max_deviation") is not None:
+        how = timing(s)
+    else:  # scenarios whose trajectory groups differ
+        how = "; ".join(f"{sc['scenario']}: {timing(sc['trajectory'])}" for sc in d["scenarios"])
     lines = [
         "# Motion quality: median (worst seed)",
         "",
         stamp_line(d["stamp"]),
         "",
-        f"Seeds 1..{s['runs']}; every path timed by plan_trajectory (max_deviation {s['max_deviation']} rad, "
-        f"acceleration {s['acceleration_limit']} rad/s^2, URDF velocities x {s['velocity_scaling']}); "
+        f"Seeds 1..{s['runs']}; every path timed by plan_trajectory with its scenario's trajectory settings ({how}); "
         f"RRTConnect + simplify {s['time_limits_s']['rrtconnect_simplify']} s, AORRTC "
         f"{s['time_limits_s']['aorrtc']} s; '/ toppra' is the duration over toppra's time-optimal "
         "parameterisation of the same executed geometry.",

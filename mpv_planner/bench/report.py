@@ -1,5 +1,5 @@
-"""The benchmark's tables: Tables I-III, the Fig. 6 table and a timing table in markdown,
-and the runs as CSV (written and read back).
+"""The benchmark's tables: Tables I-III, the Fig. 6 table, an execution-time table and a
+timing table in markdown, and the runs as CSV (written and read back).
 
 Every cell is mean ± sample standard deviation over the successful runs of a scenario x
 planner, annotated "DNF" (every run failed) or "(k/N DNF)"; runs that raised or were lost
@@ -121,7 +121,7 @@ def _cell(rows: Sequence[dict], key: str, digits: int = 3) -> str:
     if not ok:
         errors = sum(r["status"] in (STATUS_ERROR, STATUS_LOST) for r in rows)
         return "error" if errors == len(rows) else "DNF"
-    text = _pm((r[key] for r in ok), digits)
+    text = _pm((r.get(key, math.nan) for r in ok), digits)  # a column an older runs.csv lacks: "-"
     return f"{text} ({failed}/{len(rows)} DNF)" if failed else text
 
 
@@ -242,8 +242,10 @@ def _table2(rows: Sequence[dict], scenarios: Sequence[str]) -> list[str]:
                 scenario_label(s),
                 _cell(g, "initial_path_nodes"),
                 _cell(g, "initial_cost"),
+                _cell(g, "initial_trajectory_duration_s"),
                 _cell(g, "new_path_nodes"),
                 _cell(g, "new_cost"),
+                _cell(g, "new_trajectory_duration_s"),
                 _cell(g, "reconfigurations"),
                 methods or "-",
             ]
@@ -252,16 +254,49 @@ def _table2(rows: Sequence[dict], scenarios: Sequence[str]) -> list[str]:
         "Environments",
         "Initial path: Nodes",
         "Initial path: Cost",
+        "Initial path: Duration [s]",
         "New path: Nodes",
         "New path: Cost",
+        "New path: Duration [s]",
         "Reconfigurations",
         "Recovery method (runs)",
     ]
-    return [md_table(header, t2), ""]
+    return [
+        md_table(header, t2),
+        "",
+        "Duration: the execution time of the path, the duration of its validated trajectory "
+        "(URDF velocity limits, the scenario's trajectory settings).",
+        "",
+    ]
+
+
+def _execution(rows: Sequence[dict], scenarios: Sequence[str], planners: Sequence[str]) -> list[str]:
+    """The execution-time table: trajectory duration and vertices of the initial and the new path."""
+    t = [
+        [
+            scenario_label(s),
+            planner_label(p),
+            *(
+                _cell(g, f"{which}_{k}")
+                for which in ("initial", "new")
+                for k in ("trajectory_duration_s", "trajectory_vertices")
+            ),
+        ]
+        for s, p, g in _groups(rows, scenarios, planners)
+    ]
+    header = [
+        "Environments",
+        "Planner",
+        "Initial: Duration [s]",
+        "Initial: Vertices",
+        "New: Duration [s]",
+        "New: Vertices",
+    ]
+    return [md_table(header, t), ""]
 
 
 def results_markdown(rows: Sequence[dict], meta: dict[str, Any] | None = None) -> str:
-    """Tables I-III (with the Table III claim's status), the Fig. 6 table and a timing table.
+    """Tables I-III (with the Table III claim's status), the Fig. 6 table, the execution-time table and a timing table.
 
     Args:
         rows: rows of :data:`~mpv_planner.bench.runs.COLUMNS` (from a campaign or :func:`read_csv`).
@@ -301,11 +336,12 @@ def results_markdown(rows: Sequence[dict], meta: dict[str, Any] | None = None) -
         ]
 
     out += [
-        "## Fig. 6: Computation time, cost, nodes, clearance, smoothness, path nodes",
+        "## Fig. 6: Computation time, cost, nodes, clearance, smoothness, path nodes, execution time",
         "",
         "Time: MPV rank + recovery, a baseline's plan + re-plan from scratch. Nodes: MPV's roadmap, "
-        "a baseline's tree/roadmap (mean of plan and re-plan). Cost, clearance, smoothness and path "
-        "nodes: mean of the initial and the new path.",
+        "a baseline's tree/roadmap (mean of plan and re-plan). Cost, clearance, smoothness, path "
+        "nodes and execution time (the duration of the path's trajectory): mean of the initial and "
+        "the new path.",
         "",
     ]
     t6 = [
@@ -314,12 +350,22 @@ def results_markdown(rows: Sequence[dict], meta: dict[str, Any] | None = None) -
             planner_label(p),
             f"{sum(bool(r['success']) for r in g)}/{len(g)}",
             _pm(r["time_s"] for r in g),
-            *(_cell(g, k) for k in ("cost", "nodes", "clearance", "smoothness", "path_nodes")),
+            *(_cell(g, k) for k in ("cost", "nodes", "clearance", "smoothness", "path_nodes", "trajectory_duration_s")),
         ]
         for s, p, g in _groups(rows, scenarios, planners)
     ]
     header6 = ["Environments", "Planner", "Solved", "Time [s]", "Cost [rad]", "Nodes", "Clearance [m]"]
-    out += [md_table([*header6, "Smoothness [rad]", "Path nodes"], t6), ""]
+    out += [md_table([*header6, "Smoothness [rad]", "Path nodes", "Duration [s]"], t6), ""]
+
+    out += [
+        "## Execution time",
+        "",
+        "The duration [s] of the initial and the new path's trajectory, and the vertices it is "
+        "timed through: every planner's path timed alike (plan_trajectory, URDF velocity limits, "
+        "the scenario's trajectory settings: velocity scaling, acceleration limit, corner deviation).",
+        "",
+    ]
+    out += _execution(rows, scenarios, planners)
 
     out += [
         "## Timing breakdown",

@@ -15,7 +15,11 @@
 
 For every planner, path cost, path nodes, minimum clearance (over the path densified at
 the checker's resolution) and smoothness are recorded for the initial and the new path
-and averaged, as the paper does for Fig. 6; the Hausdorff distance (Table III) is the
+and averaged, as the paper does for Fig. 6, and so is the execution time: the duration
+of the path's trajectory, every planner's path timed alike
+(:func:`~mpv_planner.planning.trajectory_planning.timed_path`: URDF velocity limits and
+the scenario's ``trajectory`` settings, blends checked in the path's C-space), with the
+vertices it was timed through; the Hausdorff distance (Table III) is the
 symmetric one between the initial path, constrained into the changed C-space, and the
 new path, both densified at the checker's resolution, with the C-space metric.
 
@@ -81,6 +85,11 @@ COLUMNS: tuple[str, ...] = (
     "initial_smoothness",
     "new_smoothness",
     "smoothness",
+    "initial_trajectory_duration_s",
+    "new_trajectory_duration_s",
+    "trajectory_duration_s",
+    "initial_trajectory_vertices",
+    "new_trajectory_vertices",
     "hausdorff",
     "reconfigurations",
     "ranked_paths",
@@ -110,6 +119,9 @@ for a baseline [s] (a failed plan at most its limit); ``nodes_*`` roadmap nodes 
 same roadmap for both) or tree / roadmap nodes of the plan and re-plan; ``cost``,
 ``path_nodes``, ``clearance`` [m] and ``smoothness`` [rad] are the means of the initial and
 new values (Fig. 6); costs and the Hausdorff distance are in C-space units [rad].
+``*_trajectory_duration_s`` is the execution time of the initial / new path [s] (the
+duration of its validated trajectory; ``trajectory_duration_s`` their mean) and
+``*_trajectory_vertices`` the waypoints it was timed through (duplicates merged).
 ``ranked_*`` (Table I) and ``valid_paths`` are MPV's only.
 """
 
@@ -261,16 +273,42 @@ def _hausdorff(checker_new, initial: np.ndarray, new: np.ndarray) -> float:
     )
 
 
-def _fill_paths(row: dict[str, Any], chk0, chk1, initial: np.ndarray | None, new: np.ndarray | None) -> None:
-    """Initial/new/averaged path metrics and the Hausdorff distance into ``row``."""
+def _timing(row: dict[str, Any], which: str, checker, path: np.ndarray, settings) -> None:
+    """The trajectory duration and vertices of a full-configuration path into ``row`` (``which``: initial/new).
+
+    A path that cannot be timed leaves NaN and says why in the message (the run's other
+    figures stand).
+    """
+    from mpv_planner.planning.trajectory_planning import timed_path
+
+    try:
+        tr = timed_path(checker, checker.cspace.project(np.asarray(path, dtype=float)), settings)
+    except MpvError as e:
+        row["message"] = "; ".join(m for m in (row.get("message") or "", f"{which} path not timed: {e}") if m)
+        return
+    row[f"{which}_trajectory_duration_s"] = float(tr.duration)
+    row[f"{which}_trajectory_vertices"] = int(tr.vertices)
+
+
+def _fill_paths(
+    row: dict[str, Any], chk0, chk1, initial: np.ndarray | None, new: np.ndarray | None, trajectory
+) -> None:
+    """Initial/new/averaged path metrics, execution times and the Hausdorff distance into ``row``.
+
+    ``trajectory`` is the scenario's
+    :class:`~mpv_planner.model.trajectory_settings.TrajectorySettings`: every planner's
+    paths are timed with it.
+    """
     if initial is not None and len(initial):
         c, n, cl, sm = _path_stats(chk0, initial)
         row.update(initial_cost=c, initial_path_nodes=n, initial_clearance=cl, initial_smoothness=sm)
+        _timing(row, "initial", chk0, initial, trajectory)
     if new is not None and len(new):
         c, n, cl, sm = _path_stats(chk1, new)
         row.update(new_cost=c, new_path_nodes=n, new_clearance=cl, new_smoothness=sm)
+        _timing(row, "new", chk1, new, trajectory)
     if initial is not None and len(initial) and new is not None and len(new):
-        for k in ("cost", "path_nodes", "clearance", "smoothness"):
+        for k in ("cost", "path_nodes", "clearance", "smoothness", "trajectory_duration_s"):
             row[k] = 0.5 * (float(row[f"initial_{k}"]) + float(row[f"new_{k}"]))
         row["hausdorff"] = _hausdorff(chk1, initial, new)
         row["reconfigurations"] = int(row["new_path_nodes"]) - int(row["initial_path_nodes"])
@@ -316,7 +354,7 @@ def _run_mpv(task: RunTask, row: dict[str, Any]) -> None:
         resolution=p.checker.resolution,
         checks=rk.checks + r.checks,
     )
-    _fill_paths(row, chk0, p.checker, run.initial_path, r.path if r.success else None)
+    _fill_paths(row, chk0, p.checker, run.initial_path, r.path if r.success else None, sc.trajectory)
     if r.success:
         row["reconfigurations"] = int(r.reconfigurations)
 
@@ -377,7 +415,7 @@ def _run_baseline(task: RunTask, row: dict[str, Any]) -> None:
         resolution=chk1.resolution,
         checks=r0.checks + r1.checks,
     )
-    _fill_paths(row, chk0, chk1, r0.path if r0.success else None, r1.path if r1.success else None)
+    _fill_paths(row, chk0, chk1, r0.path if r0.success else None, r1.path if r1.success else None, sc.trajectory)
 
 
 def run_task(task: RunTask) -> dict[str, Any]:

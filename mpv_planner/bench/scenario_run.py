@@ -12,6 +12,8 @@ from mpv_planner.model.scenario import Scenario, ScenarioSetup, load_scenario
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult
+from mpv_planner.planning.trajectory import Trajectory
+from mpv_planner.planning.trajectory_planning import timed_path
 
 
 @dataclass
@@ -59,18 +61,30 @@ def run_scenario(
     return ScenarioRun(sc, setup, planner, rank, initial, bool(still_valid), result)
 
 
+def recovered_trajectory(run: ScenarioRun) -> Trajectory | None:
+    """The validated trajectory of the recovered path, timed as the node times it, or None when recovery failed.
+
+    URDF velocity limits of the free joints and the scenario's ``trajectory`` settings
+    (:func:`~mpv_planner.planning.trajectory_planning.timed_path`).
+
+    Raises:
+        MpvError: the path cannot be timed.
+    """
+    if not run.result.success:
+        return None
+    return timed_path(run.planner.checker, run.result.reduced_path, run.scenario.trajectory)
+
+
 def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     """The JSON object of a scenario run (docs/design.md, "JSON contract").
 
     Beyond the contract's fields: ``trajectory_duration_s``, the duration [s] of the
-    validated trajectory of the recovered path (URDF velocity limits, 2 rad/s^2, corner
-    deviation 0.1 rad: ``TrajectorySettings()``; NaN when recovery failed), and
-    ``trajectory_vertices``, the waypoints it was timed through; ``held_joints``, every
-    movable joint outside the planning group at the value it is held at.
+    validated trajectory of the recovered path (:func:`recovered_trajectory`; NaN when
+    recovery failed), and ``trajectory_vertices``, the waypoints it was timed through
+    (0 when recovery failed); ``held_joints``, every movable joint outside the planning
+    group at the value it is held at.
     """
     import math
-
-    from mpv_planner.bench.quality import timed_path
 
     data = run.result.to_dict(
         cspace=run.planner.cspace,
@@ -83,8 +97,8 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
         rank_time_s=run.rank.time_s,
     )
     duration, vertices = math.nan, 0
-    if run.result.success:
-        tr = timed_path(run.planner.checker, run.result.reduced_path)
+    tr = recovered_trajectory(run)
+    if tr is not None:
         duration, vertices = float(tr.duration), int(tr.vertices)
     data["trajectory_duration_s"] = duration
     data["trajectory_vertices"] = vertices

@@ -125,12 +125,13 @@ def _table(rows: list[list[str]], header: list[str]) -> str:
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    """Rank, apply the scenario's changes, recover; print a table; write PNGs."""
+    """Rank, apply the scenario's changes, recover; print a table (with the execution time and
+    vertices of the recovered trajectory); write PNGs."""
     if args.ros or args.record:
         from mpv_planner.ros_tools.demo import run_ros_demo
 
         return run_ros_demo(_scenarios(args.scenario), seed=args.seed, record=args.record)
-    from mpv_planner.bench.scenario_run import run_scenario
+    from mpv_planner.bench.scenario_run import recovered_trajectory, run_scenario
     from mpv_planner.cli.plotting import plot_run
     from mpv_planner.planning.metrics import hausdorff
 
@@ -149,11 +150,13 @@ def cmd_demo(args: argparse.Namespace) -> int:
             else float("nan")
         )
         png = plot_run(run, out / f"{name}.png")
+        tr = recovered_trajectory(run)
+        timed = f"trajectory {tr.duration:.2f} s through {tr.vertices} vertices" if tr is not None else "no trajectory"
         print(
             f"[{name}] {rk.roadmap_nodes} roadmap nodes, {rk.ranked_paths} ranked paths in {rk.time_s:.2f} s; "
             f"change: {len(run.scenario.changes)} edits, "
             f"top path {'still valid' if run.initial_valid_after_change else 'invalidated'}; "
-            f"recovery {r.method} ({r.reason}); picture {png}",
+            f"recovery {r.method} ({r.reason}), {timed}; picture {png}",
             flush=True,
         )
         rows.append(
@@ -172,6 +175,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
                 f"{hd:.3f}",
                 f"{r.deviation:.3f}" if r.success else "-",
                 f"{r.valid_paths}/{r.ranked_paths}",
+                f"{tr.duration:.2f}" if tr is not None else "-",
+                str(tr.vertices) if tr is not None else "-",
             ]
         )
     print()
@@ -193,6 +198,8 @@ def cmd_demo(args: argparse.Namespace) -> int:
                 "Hausdorff",
                 "deviation",
                 "valid",
+                "execution [s]",
+                "vertices",
             ],
         )
     )

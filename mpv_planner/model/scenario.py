@@ -16,6 +16,7 @@ A scenario is a YAML file (``config/<name>.yaml`` for the bundled ones)::
       - {name: b, type: cylinder, radius: r, length: l, xyz: [...]}
       - {name: c, type: sphere, radius: r, xyz: [...]}
     planner: {seed: 1, roadmap: {samples: 1500}, ...}  # PlannerSettings groups
+    trajectory: {max_deviation: 0.1, velocity_scaling: 1.0, acceleration_limit: 2.0}  # TrajectorySettings
     changes:
       - {add_obstacle: {name: ..., type: ..., ...}}
       - {move_obstacle: {name: a, xyz: [...], rpy: [...]}}
@@ -54,6 +55,7 @@ from mpv_planner.model.cspace import ConfigurationSpace, split_held
 from mpv_planner.model.resources import ROBOT_NAMES, SCENARIO_NAMES, scenario_path
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.trajectory_settings import TrajectorySettings
 from mpv_planner.model.uris import resolve_uri
 from mpv_planner.model.world import Obstacle, World
 
@@ -68,6 +70,7 @@ _TOP_KEYS = {
     "goal",
     "obstacles",
     "planner",
+    "trajectory",
     "changes",
 }
 _REQUIRED = ("robot", "world_frame", "start", "goal")
@@ -285,6 +288,8 @@ class Scenario:
     """Ordered changes of the C-space."""
     srdf: str | None = None
     """SRDF file (absolute path) used with the robot, or None."""
+    trajectory: TrajectorySettings = TrajectorySettings()
+    """How its paths are timed for the robot (the ``trajectory:`` group; defaults without one)."""
 
     @property
     def urdf_path(self) -> Path:
@@ -381,7 +386,14 @@ def load_scenario(name_or_file: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: a scenario must be a YAML mapping")
     unknown = set(data) - _TOP_KEYS
     if unknown:
-        raise ScenarioError(f"{path}: unknown key {sorted(unknown)[0]!r}; valid keys: {', '.join(sorted(_TOP_KEYS))}")
+        key = sorted(unknown)[0]
+        group, _, name = str(key).partition(".")
+        if group == "trajectory" and name:  # the node parameter's name, e.g. trajectory.max_deviation
+            raise ScenarioError(
+                f"{path}: unknown key {key!r}: it is a key of the group 'trajectory' "
+                f"(write trajectory: {{{name}: ...}})"
+            )
+        raise ScenarioError(f"{path}: unknown key {key!r}; valid keys: {', '.join(sorted(_TOP_KEYS))}")
     for key in _REQUIRED:
         if key not in data:
             raise ScenarioError(f"{path}: missing key {key!r}")
@@ -422,6 +434,13 @@ def load_scenario(name_or_file: str | Path) -> Scenario:
         settings = PlannerSettings.from_dict(planner, where=f"{path}: key 'planner'")
     except MpvError as e:
         raise ScenarioError(str(e)) from e
+    trajectory = data.get("trajectory")
+    try:
+        timing = TrajectorySettings.from_mapping(
+            {} if trajectory is None else trajectory, where=f"{path}: key 'trajectory'"
+        )
+    except MpvError as e:
+        raise ScenarioError(str(e)) from e
     changes = data.get("changes") or []
     if not isinstance(changes, list):
         raise ScenarioError(f"{path}: key 'changes' must be a list")
@@ -441,6 +460,7 @@ def load_scenario(name_or_file: str | Path) -> Scenario:
         settings=settings,
         changes=ch,
         srdf=srdf,
+        trajectory=timing,
     )
 
 

@@ -5,8 +5,9 @@
 collision checker's :class:`CheckerSettings`. A scenario's ``planner:`` block uses the
 same keys, grouped (``planner: {roadmap: {samples: 800, neighbours: 12}}``); a flat key
 (``k``, ``tau``, ``samples``, ...) is an error that names its grouped key
-(:data:`FLAT_KEYS`), and so is a key that is gone (:data:`GONE_KEYS`). A field that is
-None is derived, as its docstring says.
+(:data:`FLAT_KEYS`), and so is a key that is gone (:data:`GONE_KEYS`) and a key of the
+scenario's own ``trajectory:`` group (:mod:`mpv_planner.model.trajectory_settings`). A
+field that is None is derived, as its docstring says.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from typing import Any
 from mpv_planner import kernels
 from mpv_planner.errors import MpvError
 from mpv_planner.model.meshes import MESH_MODELS
+from mpv_planner.model.trajectory_settings import TrajectorySettings
 
 FALLBACK_PLANNERS = (
     "RRTConnect",
@@ -329,6 +331,9 @@ does their work (refused, naming it): the roadmap grows while the start and the 
 unconnected for as long as ``ranking.time_limit`` allows, not a fixed number of steps."""
 
 
+_TRAJECTORY_FIELDS = frozenset(f.name for f in fields(TrajectorySettings))
+
+
 def _group(cls: type, data: Any, where: str) -> Any:
     """A settings group from a mapping; unknown keys and bad values are errors naming ``where``."""
     if isinstance(data, cls):
@@ -397,6 +402,12 @@ class PlannerSettings:
                 raise SettingsError(
                     f"{where}: planner key {gone[0]!r} is gone: the roadmap grows while the start and the "
                     f"goal are unconnected, within {GONE_KEYS[gone[0]]!r} [s] (write {group}: {{{name}: ...}})"
+                )
+            if key == "trajectory" or key in _TRAJECTORY_FIELDS:
+                name = "max_deviation" if key == "trajectory" else key
+                raise SettingsError(
+                    f"{where}: planner key {key!r} is not a planner setting; the trajectory settings are the "
+                    f"scenario's top-level group 'trajectory' (write trajectory: {{{name}: ...}} beside planner:)"
                 )
             if key in FLAT_KEYS:
                 group, name = FLAT_KEYS[key].split(".")

@@ -14,17 +14,23 @@ checked too unless the caller says they already are.
 measured velocity when a new trajectory replaces the one it is executing): the motion
 first continues along that velocity, far enough to brake to rest within the limits, and
 then blends into the path.
+
+:func:`timed_path` is how every part of the package times a checked path for the robot
+(the node's ``~/trajectory``, ``mpv recover``, ``mpv demo``, the benchmarks): the URDF
+velocity limits of the free joints (:func:`urdf_timing_limits`) and the
+:class:`~mpv_planner.model.trajectory_settings.TrajectorySettings` of the scenario or the
+node, through :func:`plan_trajectory`.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any
+from collections.abc import Sequence
 
 import numpy as np
 
 from mpv_planner.errors import TrajectoryError
+from mpv_planner.model.trajectory_settings import DEFAULT_MAX_DEVIATION, TrajectorySettings
 from mpv_planner.planning.blends import BlendedPath, arc_states, blend_corners, distinct_waypoints
 from mpv_planner.planning.trajectory import (
     DUPLICATE_TOLERANCE,
@@ -36,8 +42,6 @@ from mpv_planner.planning.trajectory import (
 )
 from mpv_planner.planning.trajectory_samples import INTERPOLATION_TOLERANCE
 
-DEFAULT_MAX_DEVIATION = 0.1
-"""Default bound on a corner blend's distance to its vertex [rad] (MoveIt's TOTG uses 0.1)."""
 MAX_TIGHTENINGS = 4
 """Halvings of a failing blend's deviation before its corner becomes a stop."""
 SPLICE_MARGIN = 1.02
@@ -54,59 +58,6 @@ def _number(value: object, what: str, ok, valid: str) -> float:
     if not (math.isfinite(x) and ok(x)):
         raise TrajectoryError(f"{what} must be {valid}, got {value!r}")
     return x
-
-
-@dataclass(frozen=True)
-class TrajectorySettings:
-    """How a planned path is timed (the ``trajectory`` settings group).
-
-    Raises:
-        TrajectoryError: for a value outside its range (the message names the field).
-    """
-
-    max_deviation: float = DEFAULT_MAX_DEVIATION
-    """Largest distance of a corner blend to its vertex [rad], >= 0; 0 stops at every vertex."""
-    velocity_scaling: float = 1.0
-    """Factor in (0, 1] applied to the URDF velocity limits [-]."""
-    acceleration_limit: float = 2.0
-    """Acceleration limit of every joint [rad/s^2 or m/s^2], positive."""
-
-    def __post_init__(self) -> None:
-        object.__setattr__(
-            self,
-            "max_deviation",
-            _number(self.max_deviation, "trajectory max_deviation", lambda x: x >= 0.0, "a number >= 0 [rad]"),
-        )
-        object.__setattr__(
-            self,
-            "velocity_scaling",
-            _number(self.velocity_scaling, "trajectory velocity_scaling", lambda x: 0.0 < x <= 1.0, "in (0, 1]"),
-        )
-        object.__setattr__(
-            self,
-            "acceleration_limit",
-            _number(
-                self.acceleration_limit, "trajectory acceleration_limit", lambda x: x > 0.0, "a number > 0 [rad/s^2]"
-            ),
-        )
-
-    @classmethod
-    def from_mapping(cls, values: dict[str, Any], where: str = "trajectory") -> TrajectorySettings:
-        """Settings from a mapping such as a scenario's ``trajectory:`` group.
-
-        Raises:
-            TrajectoryError: an unknown key (naming ``where`` and the valid keys) or a bad value.
-        """
-        valid = ("max_deviation", "velocity_scaling", "acceleration_limit")
-        unknown = [k for k in values if k not in valid]
-        if unknown:
-            raise TrajectoryError(f"unknown key {unknown[0]!r} in {where}; valid keys: {', '.join(valid)}")
-        return cls(**values)
-
-    def limits(self, velocity_limits: np.ndarray) -> TimingLimits:
-        """Timing limits for joints with these URDF velocity limits [rad/s or m/s]."""
-        v = np.asarray(velocity_limits, dtype=float).reshape(-1)
-        return TimingLimits(v, np.full(v.size, self.acceleration_limit), velocity_scaling=self.velocity_scaling)
 
 
 def splice_path(
@@ -289,6 +240,53 @@ def plan_trajectory(
     return time_blended(geometry, limits, samples_per_segment, start_velocity=v0, tolerance=tolerance)
 
 
+def urdf_timing_limits(robot, joint_names: Sequence[str], settings: TrajectorySettings) -> TimingLimits:
+    """Timing limits of ``joint_names``: their URDF velocity limits and the ``settings``.
+
+    Args:
+        robot: the :class:`~mpv_planner.model.robot.RobotModel`.
+        joint_names: the joints, in the order of the path's columns.
+        settings: velocity scaling and acceleration limit.
+
+    Raises:
+        MpvError: an unknown joint, or no joints.
+    """
+    idx = [robot.joint_index(j) for j in joint_names]
+    vel = np.asarray(robot.velocity_limits, dtype=float)[idx]
+    return TimingLimits(vel, np.full(len(idx), settings.acceleration_limit), velocity_scaling=settings.velocity_scaling)
+
+
+def timed_path(
+    checker, reduced_path: np.ndarray, settings: TrajectorySettings | None = None, cspace=None
+) -> Trajectory:
+    """The validated trajectory of a checked path over the free joints of ``cspace``.
+
+    Velocity limits are the robot's URDF limits of the free joints; scaling, acceleration
+    limit and corner deviation are those of ``settings`` (default ``TrajectorySettings()``).
+    The path's segments are taken as checked (a planner's returned path); the blends are
+    checked by ``checker``.
+
+    Args:
+        checker: the collision checker of the C-space the path is valid in.
+        reduced_path: (m, n_free) waypoints over ``cspace.free_joints`` [rad or m].
+        settings: how to time it.
+        cspace: that C-space (default ``checker.cspace``).
+
+    Raises:
+        MpvError: no free joint, or the path cannot be timed.
+    """
+    s = settings or TrajectorySettings()
+    cs = checker.cspace if cspace is None else cspace
+    return plan_trajectory(
+        np.asarray(reduced_path, dtype=float),
+        urdf_timing_limits(checker.robot, cs.free_joints, s),
+        checker,
+        cs,
+        max_deviation=s.max_deviation,
+        segments_known_valid=True,
+    )
+
+
 __all__ = [
     "DEFAULT_MAX_DEVIATION",
     "MAX_TIGHTENINGS",
@@ -296,5 +294,7 @@ __all__ = [
     "free_continuous_mask",
     "plan_trajectory",
     "splice_path",
+    "timed_path",
+    "urdf_timing_limits",
     "validated_geometry",
 ]

@@ -17,17 +17,33 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from mpv_planner.errors import ConfigurationError, PlanningError
+from mpv_planner.errors import ConfigurationError, MpvError, PlanningError
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.scenario import Scenario, load_scenario
 from mpv_planner.model.settings import FALLBACK_PLANNERS, PlannerSettings, SettingsError
+from mpv_planner.model.trajectory_settings import (
+    DEFAULT_ACCELERATION_LIMIT,
+    DEFAULT_MAX_DEVIATION,
+    DEFAULT_VELOCITY_SCALING,
+    RANGES,
+    TrajectorySettings,
+)
 from mpv_planner.model.world import World
 from mpv_planner.planning.planner import MPVPlanner
 
 _INT32_MAX = 2**31 - 1
+SCENARIO_VALUE = -1.0
+"""Value of a ``trajectory.*`` parameter that takes the scenario's ``trajectory`` setting
+(0 is a value of ``trajectory.max_deviation``, so the sentinel is negative)."""
+TRAJECTORY_PARAMETERS: dict[str, str] = {
+    "trajectory.velocity_scaling": "velocity_scaling",
+    "trajectory.acceleration_limit": "acceleration_limit",
+    "trajectory.max_deviation": "max_deviation",
+}
+"""The parameters of :class:`~mpv_planner.model.trajectory_settings.TrajectorySettings`, and their fields."""
 
 
 @dataclass(frozen=True)
@@ -169,26 +185,29 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec(
         "trajectory.velocity_scaling",
         Parameter.Type.DOUBLE,
-        1.0,
-        "factor in (0, 1] applied to the URDF velocity limits of the trajectory",
-        float_range=(0.0, 1.0),
-        constraints="0 < value <= 1",
+        SCENARIO_VALUE,
+        "factor in (0, 1] applied to the URDF velocity limits of the trajectory; -1: the scenario's "
+        f"(trajectory.velocity_scaling, default {DEFAULT_VELOCITY_SCALING:g})",
+        float_range=(SCENARIO_VALUE, 1.0),
+        constraints="0 < value <= 1, or -1",
     ),
     ParamSpec(
         "trajectory.acceleration_limit",
         Parameter.Type.DOUBLE,
-        2.0,
-        "acceleration limit of every joint for the trajectory [rad/s^2 or m/s^2]",
-        float_range=(0.0, 1000.0),
-        constraints="value > 0",
+        SCENARIO_VALUE,
+        "acceleration limit of every joint for the trajectory [rad/s^2 or m/s^2]; -1: the scenario's "
+        f"(trajectory.acceleration_limit, default {DEFAULT_ACCELERATION_LIMIT:g})",
+        float_range=(SCENARIO_VALUE, 1000.0),
+        constraints="value > 0, or -1",
     ),
     ParamSpec(
         "trajectory.max_deviation",
         Parameter.Type.DOUBLE,
-        0.1,
-        "largest distance of a corner blend of the trajectory to its waypoint [rad]; 0: stop at every waypoint",
-        float_range=(0.0, 10.0),
-        constraints="value >= 0",
+        SCENARIO_VALUE,
+        "largest distance of a corner blend of the trajectory to its waypoint [rad]; 0: stop at every "
+        f"waypoint; -1: the scenario's (trajectory.max_deviation, default {DEFAULT_MAX_DEVIATION:g})",
+        float_range=(SCENARIO_VALUE, 10.0),
+        constraints="value >= 0, or -1",
     ),
     ParamSpec(
         "roadmap.cache",
@@ -278,18 +297,15 @@ def check_parameter(name: str, value: Any) -> None:
     elif name in ("fallback.time_limit", "query.time_limit"):
         if not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
             raise bad("must be a finite number of seconds >= 0")
-    elif name == "trajectory.velocity_scaling":
-        if not isinstance(value, (int, float)) or not (math.isfinite(value) and 0.0 < value <= 1.0):
-            raise bad("must be in (0, 1]")
-    elif name == "trajectory.max_deviation":
-        if not isinstance(value, (int, float)) or not (math.isfinite(value) and value >= 0.0):
-            raise bad("must be a finite deviation >= 0 [rad]")
+    elif name in TRAJECTORY_PARAMETERS:
+        if value != SCENARIO_VALUE:
+            try:
+                TrajectorySettings(**{TRAJECTORY_PARAMETERS[name]: value})
+            except MpvError:
+                raise bad(f"must be {RANGES[TRAJECTORY_PARAMETERS[name]]}, or -1 for the scenario's") from None
     elif name == "trajectory.replace":
         if value not in ("stop", "splice"):
             raise bad("must be stop or splice")
-    elif name == "trajectory.acceleration_limit":
-        if not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
-            raise bad("must be a positive finite acceleration [rad/s^2]")
 
 
 def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> PlannerSettings:
@@ -319,6 +335,21 @@ def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> Plan
         groups["recovery"]["time_limit"] = float(values["query.time_limit"])
     kw.update({g: v for g, v in groups.items() if v})
     return base.replace(**kw) if kw else base
+
+
+def effective_trajectory(base: TrajectorySettings, values: Mapping[str, Any]) -> TrajectorySettings:
+    """``base`` (the scenario's ``trajectory`` settings) with the ``trajectory.*`` parameters that are set
+    (not -1) applied.
+
+    Raises:
+        TrajectoryError: a value outside its range (the parameter callback refuses it first).
+    """
+    given = {
+        field_name: float(values[param])
+        for param, field_name in TRAJECTORY_PARAMETERS.items()
+        if float(values.get(param, SCENARIO_VALUE)) != SCENARIO_VALUE
+    }
+    return replace(base, **given) if given else base
 
 
 def configuration_vector(value: Sequence[float], cspace: ConfigurationSpace, what: str) -> np.ndarray | None:
@@ -371,6 +402,8 @@ class NodeConfig:
     scenario_name: str
     urdf: str
     """Where the URDF came from (file path, or ``"robot_description"``)."""
+    trajectory: TrajectorySettings = TrajectorySettings()
+    """The scenario's trajectory settings (or the defaults)."""
 
     @property
     def world_frame(self) -> str:
@@ -401,7 +434,16 @@ def load_configuration(values: Mapping[str, Any]) -> NodeConfig:
         setup = sc.setup(robot=given)
         urdf = "robot_description" if given is not None else str(sc.urdf_path)
         return NodeConfig(
-            setup.robot, setup.cspace, setup.world, setup.start, setup.goal, sc.settings, sc, sc.name, urdf
+            setup.robot,
+            setup.cspace,
+            setup.world,
+            setup.start,
+            setup.goal,
+            sc.settings,
+            sc,
+            sc.name,
+            urdf,
+            sc.trajectory,
         )
     name = str(values.get("robot", "planar_3dof"))
     robot = given if given is not None else load_robot(name, package_paths=paths, srdf=semantic or None)

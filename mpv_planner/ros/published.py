@@ -65,3 +65,5 @@ class Active:
     """Input messages accepted per topic when it was planned: the world it is valid in."""
     timed: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
     """``(times [s], positions, velocities)`` of its samples, from ``stamp_ns`` on (a splice predicts from them)."""
+    vertices: int = 0
+    """Waypoints the trajectory was timed through (the path's vertices, duplicates merged)."""

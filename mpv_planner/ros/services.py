@@ -78,6 +78,7 @@ def query(session: PlannerSession, stop: Callable[[], bool] = lambda: False) -> 
                 "joint_names": list(s.active.joint_names),
                 "points": s.active.points,
                 "duration_s": s.active.duration,
+                "vertices": s.active.vertices,
             },
         }
         s.publish_status()

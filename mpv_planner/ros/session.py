@@ -32,8 +32,10 @@ import mpv_msgs_py as mm
 from mpv_planner.errors import MpvError
 from mpv_planner.model.changes import Change, LockJoint, apply_changes
 from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.trajectory_settings import TrajectorySettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult
+from mpv_planner.planning.trajectory_planning import timed_path, urdf_timing_limits
 from mpv_planner.ros import display, splice, status
 from mpv_planner.ros.joint_state import JointStateTracker
 from mpv_planner.ros.params import (
@@ -42,10 +44,11 @@ from mpv_planner.ros.params import (
     choose_start,
     configuration_vector,
     effective_settings,
+    effective_trajectory,
     load_configuration,
 )
 from mpv_planner.ros.published import Active, Outputs
-from mpv_planner.ros.worker import Edit, describe_changes, timed_reduced_path, timing_limits
+from mpv_planner.ros.worker import Edit, describe_changes
 
 
 class PlannerSession:
@@ -152,6 +155,10 @@ class PlannerSession:
     def settings(self) -> PlannerSettings:
         """The planner settings the parameters ask for (a ranking uses all of them)."""
         return effective_settings(self.cfg.settings, self.values)
+
+    def trajectory_settings(self) -> TrajectorySettings:
+        """How trajectories are timed: the scenario's ``trajectory`` group, with the ``trajectory.*`` parameters set."""
+        return effective_trajectory(self.cfg.trajectory, self.values)
 
     def lock_reference(self) -> np.ndarray | None:
         """The configuration a lock without a position holds: joint state, else ranking/query start."""
@@ -266,19 +273,14 @@ class PlannerSession:
         # no second check here: recover() returns a path only after validating every
         # motion of it in this C-space (and, for ranked and repaired paths, the
         # midpoints too), under the same lock; a failed check is method "failed" above
-        v = self.values
+        timing = self.trajectory_settings()
         executed = np.asarray(result.path, dtype=float)
         stamp: Time | None = None  # a splice starts at the predicted time; else now, once timed
         try:
             traj = None
             if spliced is not None:
                 try:
-                    limits = timing_limits(
-                        self.cfg.robot,
-                        result.joint_names,
-                        v["trajectory.velocity_scaling"],
-                        v["trajectory.acceleration_limit"],
-                    )
+                    limits = urdf_timing_limits(self.cfg.robot, result.joint_names, timing)
                     traj, executed, how = splice.spliced_trajectory(result, p.cspace, p.checker, limits, spliced[0])
                     lead_ms = 1e-6 * (spliced[0].start_ns - self.out.clock_ns())
                     self.log.info(f"spliced ({how}): the trajectory takes over in {lead_ms:.0f} ms")
@@ -291,15 +293,7 @@ class PlannerSession:
                         return self._recovery_failed(result, result.reason)
                     executed = np.asarray(result.path, dtype=float)
             if traj is None:
-                traj = timed_reduced_path(
-                    result,
-                    self.cfg.robot,
-                    p.cspace,
-                    v["trajectory.velocity_scaling"],
-                    v["trajectory.acceleration_limit"],
-                    p.checker,
-                    v["trajectory.max_deviation"],
-                )
+                traj = timed_path(p.checker, result.reduced_path, timing, p.cspace)
             msg = mm.create_joint_trajectory(
                 result.joint_names,
                 traj.positions,
@@ -326,12 +320,14 @@ class PlannerSession:
             stamp_ns,
             dict(self.applied),
             (np.asarray(traj.times), np.asarray(traj.positions), np.asarray(traj.velocities)),
+            int(traj.vertices),
         )
         self._valid_memo = ((id(self.active), self.state), True)  # recover() checked it: no recheck
         since = "" if received is None else f", {1e3 * (time.perf_counter() - received):.1f} ms after the input arrived"
         self.log.info(
             f"published trajectory ({trigger}): {result.method}, {result.nodes} nodes, cost {result.cost:.3f}, "
-            f"{len(traj.times)} points, {traj.duration:.2f} s; recovery {1e3 * result.time_s:.1f} ms{since}"
+            f"{len(traj.times)} points through {traj.vertices} vertices, {traj.duration:.2f} s; "
+            f"recovery {1e3 * result.time_s:.1f} ms{since}"
         )
         return result, True
 

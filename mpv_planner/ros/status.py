@@ -207,6 +207,7 @@ def _trajectory_entry(s: StatusSnapshot) -> mm.StatusEntry:
         path_valid=path_valid,
         points=a.points,
         duration_s=a.duration,
+        vertices=a.vertices,
         method=a.method,
         joint_names=list(a.joint_names),
         stamp_ns=a.stamp_ns,

@@ -23,14 +23,8 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, Protocol
 
-import numpy as np
-
 from mpv_planner.model.changes import Change
-from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.model.robot import RobotModel
 from mpv_planner.planning.recovery import RecoveryResult
-from mpv_planner.planning.trajectory import TimingLimits, Trajectory
-from mpv_planner.planning.trajectory_planning import plan_trajectory
 from mpv_planner.ros.census import CensusSession, run_census
 
 if TYPE_CHECKING:
@@ -62,50 +56,6 @@ class Edit:
     """Whether it asks for a recovery."""
     generation: int = -1
     """Configuration generation the message was read in (-1: the current one when queued)."""
-
-
-def timing_limits(
-    robot: RobotModel, joint_names: Sequence[str], velocity_scaling: float, acceleration_limit: float
-) -> TimingLimits:
-    """Velocity limits of ``joint_names`` from the URDF and one acceleration limit for all.
-
-    Raises:
-        MpvError: unknown joint, no joints, or a scaling outside (0, 1].
-    """
-    idx = [robot.joint_index(j) for j in joint_names]
-    vel = np.asarray(robot.velocity_limits, dtype=float)[idx]
-    return TimingLimits(vel, np.full(len(idx), float(acceleration_limit)), velocity_scaling=float(velocity_scaling))
-
-
-def timed_reduced_path(
-    result: RecoveryResult,
-    robot: RobotModel,
-    cspace: ConfigurationSpace,
-    velocity_scaling: float,
-    acceleration_limit: float,
-    checker,
-    max_deviation: float,
-) -> Trajectory:
-    """The validated, time-optimal trajectory of the recovery path over the movable joints.
-
-    :func:`~mpv_planner.planning.trajectory_planning.plan_trajectory`: continuous joints
-    unwrapped (the short way round, as the checker interpolated them), corners blended
-    at most ``max_deviation`` [rad] from their vertex, every blend checked by ``checker``
-    (the recovery's segments are already checked) and tightened or left sharp.
-
-    Raises:
-        MpvError: no movable joint, or the path cannot be timed.
-    """
-    names = list(result.joint_names)
-    limits = timing_limits(robot, names, velocity_scaling, acceleration_limit)
-    return plan_trajectory(
-        np.asarray(result.reduced_path, dtype=float),
-        limits,
-        checker,
-        cspace,
-        max_deviation=max_deviation,
-        segments_known_valid=True,
-    )
 
 
 def describe_changes(changes: Sequence[Change]) -> str:

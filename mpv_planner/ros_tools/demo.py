@@ -62,6 +62,10 @@ class ScenarioReport:
     method: str = "-"
     nodes: int = 0
     joints: str = ""
+    duration_s: float = float("nan")
+    """Execution time of the last trajectory received: its duration [s]."""
+    vertices: int = -1
+    """Waypoints the last trajectory received was timed through (-1: not known)."""
 
     @property
     def median_ms(self) -> float:
@@ -81,6 +85,8 @@ def _table(reports: Sequence[ScenarioReport]) -> str:
         "max [ms]",
         "method",
         "nodes",
+        "execution [s]",
+        "vertices",
         "joints",
         "rank [s]",
         "result",
@@ -94,6 +100,8 @@ def _table(reports: Sequence[ScenarioReport]) -> str:
             _fmt(max(r.latencies_ms) if r.latencies_ms else float("nan")),
             r.method,
             str(r.nodes),
+            _fmt(r.duration_s, ".2f"),
+            str(r.vertices) if r.vertices >= 0 else "-",
             r.joints,
             _fmt(r.rank_time_s, ".2f"),
             "ok" if r.ok else f"FAILED: {r.error}",
@@ -103,7 +111,9 @@ def _table(reports: Sequence[ScenarioReport]) -> str:
     widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(header)]
 
     def line(cells: list[str]) -> str:
-        return "  ".join(c.ljust(w) if i in (0, 5, 7, 9) else c.rjust(w) for i, (c, w) in enumerate(zip(cells, widths)))
+        return "  ".join(
+            c.ljust(w) if i in (0, 5, 9, 11) else c.rjust(w) for i, (c, w) in enumerate(zip(cells, widths))
+        )
 
     return "\n".join([line(header), line(["-" * w for w in widths]), *map(line, rows)])
 
@@ -198,6 +208,22 @@ def run_ros_demo(scenarios: list[str], seed: int | None = None, record: str | No
     if recorder is not None:
         print(f"recorded to {recorder.path}")
     return 0 if reports and all(r.ok for r in reports) else 1
+
+
+def _timing(msg: Any, status: dict | None) -> tuple[float, int]:
+    """Duration [s] of a received ``JointTrajectory`` (its last point's time) and its vertices.
+
+    The vertices come from the ``trajectory`` entry of ``status`` when it describes this
+    message (the same ``stamp_ns``), else -1 (not known): a message carries samples, not
+    the waypoints it was timed through.
+    """
+    last = msg.points[-1].time_from_start if msg.points else None
+    duration = float("nan") if last is None else last.sec + 1e-9 * last.nanosec
+    entry = None if status is None else status.get("trajectory")
+    stamp = int(msg.header.stamp.sec) * 1_000_000_000 + int(msg.header.stamp.nanosec)
+    if entry is None or entry.values.get("stamp_ns") != str(stamp):
+        return duration, -1
+    return duration, int(entry.values.get("vertices", "-1"))
 
 
 def _make_injector(context: Any, target: str, recorder: Any = None):
@@ -389,9 +415,12 @@ def _make_injector(context: Any, target: str, recorder: Any = None):
             if not got:
                 raise RuntimeError("~/query succeeded but no trajectory arrived on ~/trajectory")
             msg = self._trajectories[-1][1]
+            rep.duration_s = float(data["trajectory"]["duration_s"])
+            rep.vertices = int(data["trajectory"]["vertices"])
             print(
                 f"{tag} first trajectory: {data['method']}, {data['nodes']} nodes, cost {data['cost']:.3f}, "
-                f"{len(msg.points)} points over {list(msg.joint_names)}",
+                f"{len(msg.points)} points over {list(msg.joint_names)}, execution time {rep.duration_s:.2f} s "
+                f"through {rep.vertices} vertices",
                 flush=True,
             )
             rep.method, rep.nodes, rep.joints = data["method"], int(data["nodes"]), ",".join(msg.joint_names)
@@ -464,9 +493,11 @@ def _make_injector(context: Any, target: str, recorder: Any = None):
                 if rec is not None:
                     rep.method, rep.nodes = rec.values.get("method", "-"), int(rec.values.get("nodes", "0"))
                 rep.joints = ",".join(msg.joint_names)
+                rep.duration_s, rep.vertices = _timing(msg, status)
                 print(
                     f"{label}: trajectory received {ms:.1f} ms after the message: {rep.method}, {rep.nodes} "
-                    f"nodes, {len(msg.points)} points over {list(msg.joint_names)}",
+                    f"nodes, {len(msg.points)} points over {list(msg.joint_names)}, execution time "
+                    f"{rep.duration_s:.2f} s through {rep.vertices if rep.vertices >= 0 else '?'} vertices",
                     flush=True,
                 )
                 if status is not None and status["trajectory"].level != "OK":
