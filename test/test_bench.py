@@ -99,8 +99,13 @@ def test_quick_bench_writes_tables_csv_figure_and_ompl_formats(serial):
     rc, out, stdout, rows = serial
     assert rc == 0, [r["message"] for r in rows]
     names = {p.name for p in out.iterdir()}
-    assert names >= {"results.md", "runs.csv", "fig6.png", "benchmark.db", "ompl"}
+    assert names >= {"results.md", "runs.csv", "fig6.png", "benchmark.db", "ompl", "results_report.json"}
     assert [p.name for p in (out / "ompl").iterdir()] == ["mpv_bench_cluttered.log"]
+    from mpv_planner.bench.artefacts import read_artefact
+
+    art = read_artefact("results_report", out)  # the stamped tables the docs are filled from
+    assert art["stamp"]["command"].startswith("mpv bench")
+    assert art["tables"]["table1"]["header"][:2] == ["Environments", "Total paths"]
     assert "## Table III" in stdout  # the tables are printed too
     text = (out / "results.md").read_text()
     for head in ("Table I", "Table II", "Table III", "Fig. 6", "Execution time"):

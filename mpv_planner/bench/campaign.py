@@ -72,16 +72,24 @@ def make_tasks(args: argparse.Namespace) -> tuple[list[RunTask], dict[str, Any]]
 
 
 def write_outputs(rows: Sequence[dict], out: str | Path, meta: dict[str, Any] | None = None) -> dict[str, Path]:
-    """Write ``results.md``, ``runs.csv``, ``fig6.png``, the OMPL logs and ``benchmark.db`` into ``out``.
+    """Write ``results.md``, ``runs.csv``, ``fig6.png``, the OMPL logs, ``benchmark.db`` and the
+    artefact ``results_report.json`` (the tables, stamped) into ``out``.
 
     Returns:
-        ``{"markdown", "csv", "png", "database"}`` and ``"log <scenario>"`` -> paths written.
+        ``{"markdown", "csv", "png", "artefact", "database"}`` and ``"log <scenario>"`` -> paths written.
     """
+    from mpv_planner.bench.artefacts import tables_from_markdown, write_report_artefact
+
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     md = out / "results.md"
-    md.write_text(results_markdown(rows, meta) + "\n")
+    text = results_markdown(rows, meta)
+    md.write_text(text + "\n")
     paths = {"markdown": md, "csv": write_csv(rows, out / "runs.csv"), "png": plot_fig6(rows, out / "fig6.png")}
+    # the tables as the stamped artefact docs/results.md is filled from (table1, table2, ... in order)
+    command = "mpv " + " ".join(sys.argv[1:]) if sys.argv[1:] and sys.argv[1] == "bench" else "mpv bench"
+    if tables_from_markdown(text):  # an empty campaign has no table to stamp
+        paths["artefact"] = write_report_artefact("results_report", command, text, out)
     exps = experiments(rows, meta)
     for e, p in zip(exps, write_logs(exps, out / "ompl")):
         paths[f"log {e.scenario}"] = p
