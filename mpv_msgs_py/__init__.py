@@ -17,10 +17,12 @@ from __future__ import annotations
 
 from .cdr import MarkerArrayView, read_marker_array_cdr
 from .conversions import (
+    JointStateParts,
     create_joint_state,
     create_joint_trajectory,
     from_duration,
     read_joint_state,
+    read_joint_state_parts,
     read_joint_state_velocities,
     read_joint_trajectory,
     read_joint_trajectory_velocities,
@@ -107,6 +109,8 @@ __all__ = [
     "from_duration",
     "read_joint_state",
     "read_joint_state_velocities",
+    "read_joint_state_parts",
+    "JointStateParts",
     "create_joint_state",
     "create_joint_trajectory",
     "read_joint_trajectory",

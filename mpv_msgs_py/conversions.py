@@ -13,7 +13,8 @@ type is then serialised silently as garbage instead of raising.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Mapping, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 from builtin_interfaces.msg import Duration, Time
@@ -181,6 +182,72 @@ def read_joint_state_velocities(msg: JointState, joint_names: Sequence[str]) -> 
         if not math.isfinite(v):
             raise MessageError(f"JointState velocity of joint {n!r} must be finite, got {v!r}")
     return out
+
+
+@dataclass(frozen=True)
+class JointStateParts:
+    """A ``sensor_msgs/JointState`` split by what each of its joints is to the planner."""
+
+    position: np.ndarray | None
+    """Positions of the planning joints in the order asked for [rad or m] (finite); None
+    when the message names none of them (another publisher's joints: a gripper's)."""
+    velocity: np.ndarray | None
+    """Their velocities [rad/s or m/s] (finite); None when the message carries none, or
+    no planning joint."""
+    held: Mapping[str, float]
+    """Positions of the joints outside the planning group that the message names [rad or
+    m], as sent: the caller checks them against the joints' limits (a NaN among them
+    does not reject the message)."""
+    unknown: tuple[str, ...]
+    """The names the message carries that are no joint of the robot, in message order."""
+
+
+def read_joint_state_parts(
+    msg: JointState,
+    planning_joints: Sequence[str],
+    held_joints: Sequence[str] = (),
+    other_joints: Collection[str] = (),
+) -> JointStateParts:
+    """The planning joints', the held joints' and the unknown joints' part of a ``sensor_msgs/JointState``.
+
+    Many systems publish several robots (or an arm and its gripper, from two drivers) on
+    ``/joint_states``: a message may name any subset of the robot's joints and joints of
+    other robots. The planning joints are all there or none: a message with only some of
+    them is rejected.
+
+    Args:
+        msg: the received joint state.
+        planning_joints: the joints planned for, in the order wanted.
+        held_joints: the robot's movable joints outside the planning group.
+        other_joints: further names the robot has that are neither (mimic joints): not
+            unknown, not read.
+
+    Returns:
+        The parts (:class:`JointStateParts`).
+
+    Raises:
+        MessageError: names and positions of different lengths, a name twice, some but
+            not all planning joints, or a non-finite planning joint position or velocity
+            (:func:`read_joint_state`, :func:`read_joint_state_velocities`).
+    """
+    wanted, held_names = _names(planning_joints), _names(held_joints, "held_joints")
+    names = list(msg.name)
+    positions = list(msg.position)
+    if len(positions) != len(names):
+        raise MessageError(f"JointState has {len(names)} names but {len(positions)} positions; they must match")
+    present = set(names)
+    if len(present) != len(names):
+        dup = next(n for i, n in enumerate(names) if n in names[:i])
+        raise MessageError(f"JointState names joint {dup!r} twice")
+    position = velocity = None
+    if present.intersection(wanted):
+        position = read_joint_state(msg, wanted)
+        velocity = read_joint_state_velocities(msg, wanted)
+    index = {n: i for i, n in enumerate(names)}
+    held = {j: float(positions[index[j]]) for j in held_names if j in present}
+    known = set(wanted) | set(held_names) | set(other_joints)
+    unknown = tuple(n for n in names if n not in known)
+    return JointStateParts(position, velocity, held, unknown)
 
 
 def create_joint_state(

@@ -35,5 +35,7 @@ RECOVERY_JSON_FIELDS = frozenset(
         "margin",
         "shortcuts",
         "shortcut_time_s",
+        "held_joints",
+        "padding",
     }
 )

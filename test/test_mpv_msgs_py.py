@@ -530,6 +530,34 @@ def test_joint_state_naming_a_joint_twice_is_rejected():
         mm.read_joint_state(JointState(name=["j1", "j1"], position=[1.0, 2.0]), ["j1"])
 
 
+def test_joint_state_parts_split_planning_held_and_unknown_joints():
+    msg = JointState(
+        name=["other_robot_j1", "finger", "j2", "finger_mimic", "j1"],
+        position=[9.0, 0.03, 2.0, 0.03, 1.0],
+        velocity=[0.0, 0.0, 0.2, 0.0, 0.1],
+    )
+    parts = mm.read_joint_state_parts(msg, ["j1", "j2"], ["finger"], {"finger_mimic"})
+    np.testing.assert_array_equal(parts.position, [1.0, 2.0])
+    np.testing.assert_array_equal(parts.velocity, [0.1, 0.2])
+    assert dict(parts.held) == {"finger": 0.03}
+    assert parts.unknown == ("other_robot_j1",), "a mimic joint is the robot's, not unknown"
+
+
+def test_joint_state_parts_of_a_message_without_planning_joints_carry_only_the_held_ones():
+    parts = mm.read_joint_state_parts(JointState(name=["finger"], position=[math.nan]), ["j1", "j2"], ["finger"])
+    assert parts.position is None and parts.velocity is None and parts.unknown == ()
+    assert math.isnan(parts.held["finger"]), "a held value is checked by the caller against the limits"
+
+
+def test_joint_state_parts_with_some_planning_joints_missing_are_rejected():
+    with pytest.raises(MessageError, match=r"lacks joint\(s\) \['j2'\]"):
+        mm.read_joint_state_parts(JointState(name=["j1", "finger"], position=[1.0, 0.0]), ["j1", "j2"], ["finger"])
+    with pytest.raises(MessageError, match="'finger' twice"):
+        mm.read_joint_state_parts(JointState(name=["finger", "finger"], position=[0.0, 0.0]), ["j1"], ["finger"])
+    with pytest.raises(MessageError, match="2 names but 1 positions"):
+        mm.read_joint_state_parts(JointState(name=["j1", "finger"], position=[1.0]), ["j1"], ["finger"])
+
+
 def test_joint_state_stamp_is_kept():
     msg = wire(mm.create_joint_state(["j1"], [0.0], stamp=Time(sec=5, nanosec=7)))
     assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (5, 7)

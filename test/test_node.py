@@ -345,6 +345,9 @@ def test_effective_settings_keep_scenario_values_unless_a_parameter_is_set():
     s = params.effective_settings(base, values)
     got = (s.seed, s.roadmap.samples, s.roadmap.neighbours, s.fallback.planner, s.recovery.time_limit)
     assert got == (7, 400, 5, "PRM", 2.0)
+    assert s.collision.padding == 0.0, "0: the scenario's"
+    values["collision.padding"] = 0.02
+    assert params.effective_settings(base, values).collision.padding == 0.02
 
 
 def test_check_parameter_rejects_out_of_range_values_with_a_reason():
@@ -356,6 +359,11 @@ def test_check_parameter_rejects_out_of_range_values_with_a_reason():
         ("roadmap.samples", -1),
         ("goal", [0.0, float("nan")]),
         ("planning_joints", ["a", "a"]),
+        ("collision.padding", -0.1),
+        ("collision.padding", float("nan")),
+        ("collision.padding", 2.0),
+        ("joint_states.held_tolerance", -0.001),
+        ("joint_states.held_tolerance", float("inf")),
     ]:
         with pytest.raises(SettingsError, match=name.replace(".", r"\.")):
             params.check_parameter(name, value)

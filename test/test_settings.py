@@ -163,3 +163,23 @@ def test_growth_steps_is_refused_naming_the_ranking_time_limit(gone):
         PlannerSettings.from_dict(gone, where="config/x.yaml: key 'planner'")
     msg = str(e.value)
     assert "config/x.yaml" in msg and "growth_steps" in msg and "'ranking.time_limit'" in msg
+
+
+def test_a_saved_ranking_is_not_loaded_for_another_padding(tmp_path):
+    from mpv_planner.errors import RoadmapError
+    from mpv_planner.model.scenario import load_scenario
+    from mpv_planner.planning.planner import MPVPlanner
+
+    setup = load_scenario("cluttered").setup()
+    settings = PlannerSettings.from_dict(
+        {"seed": 1, "roadmap": {"samples": 200}, "ranking": {"max_paths": 3}, "collision": {"resolution": 0.05}}
+    )
+    planner = MPVPlanner(setup.robot, setup.world, setup.cspace, settings)
+    planner.rank(setup.start, setup.goal)
+    saved = tmp_path / "ranking.npz"
+    planner.save(saved)
+    MPVPlanner(setup.robot, setup.world, setup.cspace, settings).load(saved, setup.start, setup.goal)
+    padded = MPVPlanner(setup.robot, setup.world, setup.cspace, settings.replace(collision={"padding": 0.01}))
+    # its edges were validated without the clearance: loaded, they would be taken for valid
+    with pytest.raises(RoadmapError, match="differs in: settings"):
+        padded.load(saved, setup.start, setup.goal)

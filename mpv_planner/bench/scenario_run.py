@@ -66,7 +66,8 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     validated trajectory of the recovered path (URDF velocity limits, 2 rad/s^2, corner
     deviation 0.1 rad: ``TrajectorySettings()``; NaN when recovery failed), and
     ``trajectory_vertices``, the waypoints it was timed through; ``held_joints``, every
-    movable joint outside the planning group at the value it is held at.
+    movable joint outside the planning group at the value it is held at; ``padding``,
+    the checker's padding [m].
     """
     import math
 
@@ -89,4 +90,5 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     data["trajectory_duration_s"] = duration
     data["trajectory_vertices"] = vertices
     data["held_joints"] = run.planner.cspace.held_joints()
+    data["padding"] = run.planner.checker.settings.padding
     return data

@@ -1,4 +1,4 @@
-"""Changes of the C-space: obstacle edits, joint faults and query limits.
+"""Changes of the C-space: obstacle edits, joint faults, held joints and query limits.
 
 A change is an immutable value. :func:`apply_changes` applies a sequence of them to
 copies of a world and a C-space and returns the copies, so a rejected change (any
@@ -91,6 +91,27 @@ class ClearJoint:
 
 
 @dataclass(frozen=True)
+class HoldJoints:
+    """Joints outside the planning group are held at new values (a gripper's fingers moved).
+
+    Their links are part of every state's geometry, so this is a change of the C-space
+    like an obstacle's: the planner's roadmap marks are reset and every path is
+    validated again with the links at the new values
+    (:meth:`~mpv_planner.model.cspace.ConfigurationSpace.hold`).
+    """
+
+    values: tuple[tuple[str, float], ...]
+    """``(joint, position)`` pairs [rad or m], each a robot joint that is not planned."""
+
+    def __post_init__(self) -> None:
+        for item in self.values:
+            if not (isinstance(item, tuple) and len(item) == 2 and isinstance(item[0], str)):
+                raise CSpaceError(f"hold_joints takes (joint, position) pairs, got {item!r}")
+        if not self.values:
+            raise CSpaceError("hold_joints needs at least one joint")
+
+
+@dataclass(frozen=True)
 class QueryTimeLimit:
     """Limit the time a recovery query may take."""
 
@@ -132,6 +153,7 @@ Change = (
     | LockJoint
     | LimitJoint
     | ClearJoint
+    | HoldJoints
     | QueryTimeLimit
     | SetGoal
 )
@@ -197,6 +219,8 @@ def apply_changes(
             c.limit(ch.joint, ch.lower, ch.upper)
         elif isinstance(ch, ClearJoint):
             c.clear(ch.joint)
+        elif isinstance(ch, HoldJoints):
+            c.hold(dict(ch.values))
         elif isinstance(ch, QueryTimeLimit):
             time_limit = float(ch.seconds)
         elif isinstance(ch, SetGoal):

@@ -7,7 +7,8 @@ Terminology used across the library:
 * **reduced** configuration: a vector over the joints that can still move
   (``free_joints``), the dimension ``dim(X)`` of the changed C-space;
 * **robot** configuration: a vector over every movable joint of the robot, with
-  joints that are not planned held at their reference value.
+  joints that are not planned held at their reference value (:meth:`ConfigurationSpace.hold`
+  moves them: a gripper's fingers that opened).
 
 ``project`` and ``lift`` implement Eq. 1 of the paper, generalised to any set of
 locked joints: projection selects the free coordinates, lifting re-inserts the lock
@@ -57,6 +58,7 @@ class ConfigurationSpace:
         continuous: True for joints without limits (revolute, wrapped to [-pi, pi)).
         robot_joint_names: every movable joint of the robot, in robot order.
         reference: robot configuration that holds the joints that are not planned.
+        held_limits: the robot's limits of the joints that are not planned (see the field).
 
     Raises:
         CSpaceError: on inconsistent sizes, NaN bounds or lower > upper.
@@ -74,6 +76,9 @@ class ConfigurationSpace:
     """Joints whose range is restricted, and the restricted range."""
     version: int = 0
     """Increases on every accepted edit."""
+    held_limits: dict[str, tuple[float, float] | None] = field(default_factory=dict)
+    """The robot's limits of each joint that is not planned [rad or m] (None: continuous),
+    which :meth:`hold` checks values against; :meth:`from_robot` fills it."""
 
     def __post_init__(self) -> None:
         self.joint_names = tuple(self.joint_names)
@@ -145,6 +150,11 @@ class ConfigurationSpace:
                 ref[robot.joint_names.index(j)] = float(v)
         elif reference is not None:
             ref = np.asarray(reference, dtype=float).reshape(-1)
+        held_limits: dict[str, tuple[float, float] | None] = {
+            j: None if robot.continuous[i] else (float(robot.lower[i]), float(robot.upper[i]))
+            for i, j in enumerate(robot.joint_names)
+            if j not in names
+        }
         return cls(
             joint_names=names,
             lower=robot.lower[idx],
@@ -152,6 +162,7 @@ class ConfigurationSpace:
             continuous=robot.continuous[idx],
             robot_joint_names=robot.joint_names,
             reference=ref,
+            held_limits=held_limits,
         )
 
     def copy(self) -> ConfigurationSpace:
@@ -163,6 +174,7 @@ class ConfigurationSpace:
             continuous=self.continuous,
             robot_joint_names=self.robot_joint_names,
             reference=self.reference,
+            held_limits=dict(self.held_limits),
         )
         c.locked = dict(self.locked)
         c.limited = dict(self.limited)
@@ -284,6 +296,32 @@ class ConfigurationSpace:
             self.limited.clear()
             self.version += 1
             self._refresh()
+
+    def hold(self, values: Mapping[str, float]) -> None:
+        """Hold joints outside the planning group at new values (all or none).
+
+        The joints that are not planned are posed at :attr:`reference` in every state;
+        this moves them (a gripper's fingers that opened, read from ``/joint_states``).
+
+        Raises:
+            UnknownJointError: a name that is no robot joint, or a planning joint (lock
+                it instead).
+            ConfigurationError: a value that is not finite or outside the joint's limits
+                (:attr:`held_limits`; the message names the joint, the value and the
+                limits), or a joint whose limits are unknown.
+        """
+        ref = np.array(self.reference, dtype=float)
+        for j, v in values.items():
+            if j in self._index:
+                raise UnknownJointError(f"joint {j!r} is a planning joint: lock it instead of holding it")
+            if j not in self.robot_joint_names:
+                raise UnknownJointError(unknown_name("joint", j, self.robot_joint_names))
+            if j not in self.held_limits:
+                raise ConfigurationError(f"held joint {j!r}: its limits are unknown (build the C-space from_robot)")
+            ref[self.robot_joint_names.index(j)] = held_value(j, v, self.held_limits[j])
+        if values:
+            self.reference = ref
+            self.version += 1
 
     def _refresh(self) -> None:
         lo, hi = self.nominal_lower.copy(), self.nominal_upper.copy()
@@ -467,15 +505,26 @@ def split_held(
                 )
             raise UnknownJointError(unknown_name("joint", j, robot.joint_names))
         i = robot.joint_names.index(j)
-        x = float(v)
-        if not math.isfinite(x):
-            raise ConfigurationError(f"held joint {j!r} must have a finite value, got {v!r}")
-        if robot.continuous[i]:
-            x = float(wrap_angle(x))
-        else:
-            lo, hi = float(robot.lower[i]), float(robot.upper[i])
-            if not lo - _BOUNDS_TOL <= x <= hi + _BOUNDS_TOL:
-                raise ConfigurationError(f"held joint {j!r} value {x} is outside its limits [{lo}, {hi}]")
-            x = min(max(x, lo), hi)
-        held[j] = x
+        held[j] = held_value(j, v, None if robot.continuous[i] else (float(robot.lower[i]), float(robot.upper[i])))
     return planned, held
+
+
+def held_value(joint: str, value: float, limits: tuple[float, float] | None) -> float:
+    """A held joint's value checked against its limits (None: continuous, wrapped to [-pi, pi)).
+
+    Raises:
+        ConfigurationError: not finite, or outside ``limits`` by more than 1e-9 (the
+            message names the joint, the value and the limits).
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ConfigurationError(f"held joint {joint!r} must have a number as its value, got {value!r}") from None
+    if not math.isfinite(x):
+        raise ConfigurationError(f"held joint {joint!r} must have a finite value, got {value!r}")
+    if limits is None:
+        return float(wrap_angle(x))
+    lo, hi = limits
+    if not lo - _BOUNDS_TOL <= x <= hi + _BOUNDS_TOL:
+        raise ConfigurationError(f"held joint {joint!r} value {x} is outside its limits [{lo}, {hi}]")
+    return min(max(x, lo), hi)

@@ -427,6 +427,36 @@ class PlannerSettings:
         """The seed and every group's fields, as nested dicts (the grouped YAML keys)."""
         return {"seed": self.seed, **{k: _fields(getattr(self, k)) for k in GROUPS}}
 
+    def ranking_key(self) -> dict[str, Any]:
+        """The settings a ranking depends on, by name (part of a saved ranking's key).
+
+        The collision settings a state's validity depends on are among them: a loaded
+        roadmap's edges are taken for valid, so they must have been checked with the same.
+        """
+        r, k, c = self.roadmap, self.ranking, self.collision
+        return {
+            "seed": self.seed,
+            "samples": r.samples,
+            "neighbours": r.neighbours,
+            "sampler": dict(r.sampler),
+            "sampler_sigma": r.sampler_sigma,
+            "rank_time_limit": k.time_limit,
+            "path_samples": k.path_samples,
+            "resolution": c.resolution,
+            "padding": c.padding,
+            "motion_check": c.motion_check,
+            "mesh_model": c.mesh_model,
+            "self_collision": c.self_collision,
+            "allowed_samples": c.allowed_samples,
+            "max_paths": k.max_paths,
+            "frechet_threshold": k.frechet_threshold,
+            "clearance_scale": k.clearance_scale,
+            "density_radius": k.density_radius,
+            "persistence": k.persistence,
+            "shorten": k.shorten,
+            "shorten_time": k.shorten_time,
+        }
+
 
 def _fields(group: Any) -> dict[str, Any]:
     """A group's fields by name, the sampler mix as a mapping (as in YAML)."""

@@ -192,33 +192,12 @@ class MPVPlanner:
     # ------------------------------------------------------------------ ranking
     def key(self, start: np.ndarray, goal: np.ndarray) -> dict:
         """Identity of a ranking for ``start``/``goal`` in the current world (for caches)."""
-        s = self.settings
-        return roadmap_key(
-            self.robot,
-            self.world,
-            self.cspace,
-            {
-                "seed": s.seed,
-                "samples": s.roadmap.samples,
-                "neighbours": s.roadmap.neighbours,
-                "sampler": dict(s.roadmap.sampler),
-                "sampler_sigma": s.roadmap.sampler_sigma,
-                "rank_time_limit": s.ranking.time_limit,
-                "path_samples": s.ranking.path_samples,
-                "resolution": s.collision.resolution,
-                "max_paths": s.ranking.max_paths,
-                "frechet_threshold": s.ranking.frechet_threshold,
-                "clearance_scale": s.ranking.clearance_scale,
-                "density_radius": s.ranking.density_radius,
-                "persistence": s.ranking.persistence,
-                "shorten": s.ranking.shorten,
-                "shorten_time": s.ranking.shorten_time,
-                "locked": self.cspace.locked,
-                "limited": {j: list(v) for j, v in self.cspace.limited.items()},
-            },
-            start,
-            goal,
-        )
+        key = {
+            **self.settings.ranking_key(),
+            "locked": self.cspace.locked,
+            "limited": {j: list(v) for j, v in self.cspace.limited.items()},
+        }
+        return roadmap_key(self.robot, self.world, self.cspace, key, start, goal)
 
     def rank(self, start: np.ndarray, goal: np.ndarray) -> RankResult:
         """Build the roadmap, topology, diverse paths and ranking (Algorithm 1).
@@ -446,10 +425,12 @@ class MPVPlanner:
         self.checker.cspace = cspace
         self.world, self.cspace, self.time_limit = world, cspace, time_limit
         if self.roadmap is not None:
+            # the held joints' links are geometry every mark was decided with
             same = (
                 world.same_obstacles(self._rank_world)
                 and cspace.locked == self._rank_cspace.locked
                 and cspace.limited == self._rank_cspace.limited
+                and np.array_equal(np.asarray(cspace.reference), np.asarray(self._rank_cspace.reference))
             )
             self.roadmap.reset_marks(valid=same)
 

@@ -396,6 +396,22 @@ class Roadmap:
         with open(path, "wb") as f:
             np.savez_compressed(f, **arrays)
 
+    @staticmethod
+    def stored_key(path: str | Path) -> dict:
+        """The key a roadmap file was saved with (:func:`roadmap_key`), read without its arrays.
+
+        Raises:
+            RoadmapError: unreadable file or another format.
+        """
+        try:
+            with np.load(Path(path), allow_pickle=False) as z:
+                meta = json.loads(str(z["meta"]))
+        except (OSError, KeyError, ValueError) as e:
+            raise RoadmapError(f"cannot read roadmap {path}: {e}") from e
+        if meta.get("format") != FORMAT_VERSION:
+            raise RoadmapError(f"roadmap {path} has format {meta.get('format')}, expected {FORMAT_VERSION}")
+        return dict(meta.get("key", {}))
+
     @classmethod
     def load(cls, path: str | Path, key: dict | None = None) -> tuple[Roadmap, dict[str, np.ndarray]]:
         """Read a roadmap written by :meth:`save`.

@@ -21,7 +21,9 @@ are wired by :class:`~mpv_planner.ros.wiring.PlannerWiring` to a
   was loaded from ``roadmap.cache`` at start-up) recovery runs at once and
   ``~/trajectory`` is republished. A best-effort publisher is reported on ``~/status``.
 * ``/joint_states``: the current configuration (query start when ``start`` is empty,
-  lock position of a fault that gives none).
+  lock position of a fault that gives none), and the joints outside the planning group:
+  held where it measures them, a move beyond ``joint_states.held_tolerance`` applied as
+  a change of the C-space (:mod:`mpv_planner.ros.joint_state`).
 * ``~/trajectory``, ``~/status``, ``~/markers``: latched outputs; ``/diagnostics``: the
   status entries as ``<node>: <entry>`` with the robot as ``hardware_id``, on every
   change and once a second.

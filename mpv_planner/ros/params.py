@@ -23,11 +23,14 @@ from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.scenario import Scenario, load_scenario
-from mpv_planner.model.settings import FALLBACK_PLANNERS, PlannerSettings, SettingsError
+from mpv_planner.model.settings import FALLBACK_PLANNERS, MAX_PADDING, PlannerSettings, SettingsError
 from mpv_planner.model.world import World
 from mpv_planner.planning.planner import MPVPlanner
 
 _INT32_MAX = 2**31 - 1
+MAX_HELD_TOLERANCE = 0.5
+"""Largest ``joint_states.held_tolerance`` [rad or m]: beyond it a held joint could be
+far from where the planner poses it."""
 
 
 @dataclass(frozen=True)
@@ -115,6 +118,26 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         "may reject states whose triangles are free); empty: the scenario's (default triangles)",
         read_only=True,
         constraints="triangles, hulls, or empty",
+    ),
+    ParamSpec(
+        "collision.padding",
+        Parameter.Type.DOUBLE,
+        0.0,
+        "clearance every state and motion keeps from the obstacles and from the links it may hit, as "
+        f"MoveIt's padding [m], at most {MAX_PADDING}; 0: the scenario's (0 unless it sets one). Like "
+        "roadmap.*, a change takes effect at the next ~/rank",
+        float_range=(0.0, MAX_PADDING),
+        constraints=f"0 <= value <= {MAX_PADDING} [m]",
+    ),
+    ParamSpec(
+        "joint_states.held_tolerance",
+        Parameter.Type.DOUBLE,
+        0.002,
+        "how far /joint_states may move a joint outside the planning group (a gripper's finger) from the "
+        "value the planner holds it at before the planner holds it at the new value [rad or m]: a change "
+        "of the C-space, every path validated again with the links there",
+        float_range=(0.0, MAX_HELD_TOLERANCE),
+        constraints=f"0 <= value <= {MAX_HELD_TOLERANCE} [rad or m]",
     ),
     ParamSpec(
         "seed",
@@ -287,6 +310,20 @@ def check_parameter(name: str, value: Any) -> None:
     elif name == "trajectory.replace":
         if value not in ("stop", "splice"):
             raise bad("must be stop or splice")
+    elif name == "collision.padding":
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, (int, float))
+            or not (math.isfinite(value) and 0.0 <= value <= MAX_PADDING)
+        ):
+            raise bad(f"must be a distance from 0 to {MAX_PADDING} [m] (0: the scenario's)")
+    elif name == "joint_states.held_tolerance":
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, (int, float))
+            or not (math.isfinite(value) and 0.0 <= value <= MAX_HELD_TOLERANCE)
+        ):
+            raise bad(f"must be a tolerance from 0 to {MAX_HELD_TOLERANCE} [rad or m]")
     elif name == "trajectory.acceleration_limit":
         if not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0.0):
             raise bad("must be a positive finite acceleration [rad/s^2]")
@@ -311,6 +348,8 @@ def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> Plan
             groups[group][field_name] = int(values[param])
     if values.get("collision.mesh_model"):
         groups["collision"]["mesh_model"] = str(values["collision.mesh_model"])
+    if float(values.get("collision.padding", 0.0)) > 0.0:
+        groups["collision"]["padding"] = float(values["collision.padding"])
     if values.get("fallback.planner"):
         groups["fallback"]["planner"] = str(values["fallback.planner"])
     if float(values.get("fallback.time_limit", 0.0)) > 0:

@@ -9,7 +9,8 @@ Each returns ``(success, data)``; the node sends ``data`` as the JSON ``message`
   :data:`QUERY_CENSUS_S` (then ``valid_paths`` is -1 and the change worker counts it
   for ``~/status``).
 * ``~/rank``: roadmap, diverse paths and ranking on a *new* planner built from a
-  snapshot of the world and C-space, without holding the session lock: the old ranking
+  snapshot of the world and C-space (the joints outside the planning group held where
+  ``/joint_states`` last measured them), without holding the session lock: the old ranking
   keeps serving queries and changes until the new one is installed (under the lock,
   with every change accepted meanwhile replayed onto it). A second ``~/rank`` while one
   runs is answered at once with "ranking already in progress".
@@ -106,6 +107,10 @@ def _rank(s: PlannerSession) -> tuple[bool, dict[str, Any]]:
         cfg, generation = s.cfg, s.generation
         old = s.planner
         world, cspace = old.world.copy(), old.cspace.copy()
+        measured = s.joint_states.measured_held(cspace)
+        if measured:  # the joints outside the planning group: where /joint_states last measured them
+            cspace.hold(measured)
+        held = cspace.held_joints()
         settings = s.settings()
         start, src = s.start()
         goal = s.goal()
@@ -140,6 +145,8 @@ def _rank(s: PlannerSession) -> tuple[bool, dict[str, Any]]:
         )
         s.planner = planner  # atomic switch to the new ranking
         s.state += 1
+        s.rank_held = held
+        s.joint_states.set_in_force(planner.cspace)
         s.rank_result = rr
         s.initial_path = planner.initial_path().copy()
         s.paths.forget()
@@ -160,4 +167,4 @@ def _rank(s: PlannerSession) -> tuple[bool, dict[str, Any]]:
         f"ranked: {rr.roadmap_nodes} roadmap nodes, {rr.ranked_paths} ranked paths in {rr.time_s:.2f} s"
         + (f"; saved to {saved}" if saved else "")
     )
-    return True, {"success": True, **rr.as_dict(), "start_source": src, "cache": saved}
+    return True, {"success": True, **rr.as_dict(), "start_source": src, "held_joints": held, "cache": saved}

@@ -30,7 +30,7 @@ from builtin_interfaces.msg import Time
 
 import mpv_msgs_py as mm
 from mpv_planner.errors import MpvError
-from mpv_planner.model.changes import Change, LockJoint, apply_changes
+from mpv_planner.model.changes import Change, HoldJoints, LockJoint, apply_changes
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.planning.planner import MPVPlanner, RankResult
 from mpv_planner.planning.recovery import RecoveryResult
@@ -81,6 +81,9 @@ class PlannerSession:
         """Increases on every accepted change and every publication (keys of memoised display work)."""
         self.joint_states = JointStateTracker()
         """The robot's latest joint state."""
+        self.joint_states.set_in_force(self.planner.cspace)
+        self.rank_held: dict[str, float] | None = None
+        """The values the ranking holds the joints outside the planning group at (None: no ranking)."""
         self.qos_problems: dict[str, str] = {}
         """Input publishers that cannot be heard, per topic: one sentence naming the policy."""
         self.journal: list | None = None
@@ -192,19 +195,25 @@ class PlannerSession:
         recover, sources = False, []
         current = self.lock_reference()
         for ed in batch:
+            changes = ed.changes
+            if ed.hold_latest:  # the held joints moved: their latest values, read now
+                held = self.joint_states.take_drift(cspace)
+                if not held or ed.generation != self.generation:
+                    continue  # back where they are held, or read for another robot (its values are in force)
+                changes = [HoldJoints(tuple(sorted(held.items())))]
             if ed.error is None and ed.generation != self.generation:
                 ed.error = "the robot or scenario was reconfigured after the message arrived; dropped"
             if ed.error is not None:
                 self.log.warn(f"rejected {ed.source} message: {ed.error}")
                 self.set_input(ed.source, False, ed.error)
                 continue
-            if ed.changes:
+            if changes:
                 try:
                     resolved = [
                         LockJoint(c.joint, float(np.asarray(current)[cspace.index(c.joint)]))
                         if isinstance(c, LockJoint) and c.value is None and current is not None
                         else c
-                        for c in ed.changes
+                        for c in changes
                     ]
                     world, cspace, limit = apply_changes(world, cspace, resolved, current, limit)
                 except MpvError as e:
@@ -219,6 +228,7 @@ class PlannerSession:
             sources.append(ed.source)
         if accepted:
             p.apply(accepted, current=current)  # validated message by message above: cannot fail
+            self.joint_states.set_in_force(p.cspace)
             if self.journal is not None:
                 self.journal.extend(accepted)
             self.state += 1
@@ -398,7 +408,10 @@ class PlannerSession:
             urdf=cfg.urdf,
             initial_path=initial,
             rank_time_s=self.rank_result.time_s if self.rank_result else 0.0,
-        )
+        ) | {
+            "held_joints": self.planner.cspace.held_joints(),
+            "padding": self.planner.checker.settings.padding,
+        }
 
     # ------------------------------------------------------------------ outputs
     def snapshot(self) -> status.StatusSnapshot:
@@ -418,6 +431,12 @@ class PlannerSession:
             limited={j: (float(v[0]), float(v[1])) for j, v in cs.limited.items()},
             free_joints=tuple(cs.free_joints),
             query_time_limit=p.time_limit,
+            padding=p.checker.settings.padding,
+            held=cs.held_joints(),
+            held_measured=self.joint_states.measured_held(cs),
+            held_ranked=None if self.rank_held is None else dict(self.rank_held),
+            held_tolerance=float(self.values.get("joint_states.held_tolerance", 0.0)),
+            held_continuous=frozenset(j for j, lim in cs.held_limits.items() if lim is None),
             applied=dict(self.applied),
             last_apply_s=self.last_apply_s,
             last_apply_parts=dict(self.last_apply_parts),

@@ -51,6 +51,18 @@ class StatusSnapshot:
     """Joints the planner moves."""
     query_time_limit: float | None
     """Wall-clock limit of a recovery [s], None: none."""
+    padding: float
+    """The checker's padding in force [m] (``collision.padding`` applies at ``~/rank``)."""
+    held: Mapping[str, float]
+    """Joints outside the planning group and the values the planner holds them at [rad or m]."""
+    held_measured: Mapping[str, float]
+    """The latest usable ``/joint_states`` value of each held joint it names [rad or m]."""
+    held_ranked: Mapping[str, float] | None
+    """The values the ranking was built with [rad or m]; None: no ranking."""
+    held_tolerance: float
+    """``joint_states.held_tolerance`` [rad or m]."""
+    held_continuous: frozenset[str]
+    """The held joints without limits (compared the short way round)."""
     applied: Mapping[str, int]
     """Input messages accepted per topic since start."""
     last_apply_s: float
@@ -130,6 +142,7 @@ def _world_entry(s: StatusSnapshot) -> mm.StatusEntry:
         limited={j: list(v) for j, v in s.limited.items()},
         joint_names=list(s.free_joints),
         query_time_limit=s.query_time_limit,
+        padding=s.padding,
         applied=s.applied,
         last_apply_s=s.last_apply_s,
         last_apply_parts=s.last_apply_parts,
@@ -214,6 +227,49 @@ def _trajectory_entry(s: StatusSnapshot) -> mm.StatusEntry:
     )
 
 
+def _held_entry(s: StatusSnapshot) -> mm.StatusEntry:
+    """The joints outside the planning group: where they are held, measured and ranked.
+
+    WARN for each one that ``/joint_states`` measures more than the tolerance away from
+    the value the ranking was built with: the planner holds it at the measured value (a
+    change of the C-space), but the ranking's diverse paths were found for the other.
+    """
+    values = dict(
+        joints=list(s.held),
+        values=dict(s.held),
+        measured=dict(s.held_measured),
+        ranked={} if s.held_ranked is None else dict(s.held_ranked),
+        tolerance=s.held_tolerance,
+    )
+    if not s.held:
+        return mm.status_entry("held", "OK", "every movable joint is planned", **values)
+    stale = []
+    for j, v in s.held_measured.items():
+        ranked = None if s.held_ranked is None else s.held_ranked.get(j)
+        if ranked is None:
+            continue
+        d = v - ranked
+        if j in s.held_continuous:
+            d = (d + math.pi) % (2 * math.pi) - math.pi
+        if abs(d) > s.held_tolerance:
+            stale.append(
+                f"held joint {j!r}: /joint_states measures {v:.6g}, the ranking holds {ranked:.6g} "
+                f"(tolerance {s.held_tolerance:g}); planning with it at {s.held[j]:.6g} as a change of the "
+                "C-space (every path validated again); call ~/rank to re-rank for it"
+            )
+
+    def where(j: str, v: float) -> str:
+        m = s.held_measured.get(j)
+        if m is None:
+            return f"{j} = {v:.6g}"
+        return f"{j} = {v:.6g} (/joint_states" + ("" if m == v else f": {m:.6g}") + ")"
+
+    held = ", ".join(where(j, v) for j, v in s.held.items())
+    if stale:
+        return mm.status_entry("held", "WARN", "; ".join(stale) + f"; held: {held}", **values)
+    return mm.status_entry("held", "OK", f"held: {held}", **values)
+
+
 def _input_entry(s: StatusSnapshot) -> mm.StatusEntry:
     if not s.dropped:
         return s.input_entry
@@ -227,13 +283,16 @@ def _input_entry(s: StatusSnapshot) -> mm.StatusEntry:
 
 
 def status_entries(s: StatusSnapshot) -> list[mm.StatusEntry]:
-    """The ``~/status`` entries: roadmap, world, recovery, trajectory, input, joint_states, qos.
+    """The ``~/status`` entries: roadmap, world, recovery, trajectory, input, joint_states, held, qos.
 
     ``trajectory`` is ERROR ("invalid") whenever the last recovery failed for the current
     state, even when the last published path is still collision-free; ``joint_states``
-    is WARN naming the joints of a state outside the current limits and ERROR with the
-    reason for a rejected message; ``qos`` is WARN naming every input publisher that
-    cannot be heard (topic and policy).
+    is WARN naming the joints of a state outside the current limits, each held joint
+    whose value is outside its limits (value and limits; not used) and the joints the
+    URDF does not have, and ERROR with the reason for a rejected message; ``held`` lists
+    the joints outside the planning group and their values, WARN for each one measured
+    beyond the tolerance from the ranking's value; ``qos`` is WARN naming every input
+    publisher that cannot be heard (topic and policy).
     """
     return [
         _roadmap_entry(s),
@@ -242,6 +301,7 @@ def status_entries(s: StatusSnapshot) -> list[mm.StatusEntry]:
         _trajectory_entry(s),
         _input_entry(s),
         s.joint_state_entry,
+        _held_entry(s),
         _qos_entry(s),
     ]
 

@@ -141,6 +141,7 @@ class PlannerWiring:
         node, s = self._node, self.session
         assert s is not None, "configure first"
         self.worker = ChangeWorker(s)
+        s.joint_states.clear_pending()  # a held-joint change queued before a deactivation was dropped with its queue
         obstacles, _ = subscribe_input(
             node,
             MarkerArray,
@@ -303,18 +304,24 @@ class PlannerWiring:
                 s.publish_status()
 
     def _on_joint_state(self, msg: JointState) -> None:
-        s = self.session
+        t = time.perf_counter()
+        s, worker = self.session, self.worker
         if s is None:
             return
-        names = s.cfg.cspace.joint_names
+        cfg = s.cfg
+        cs = cfg.cspace
         try:
-            q = mm.read_joint_state(msg, names)
-            v = mm.read_joint_state_velocities(msg, names)
+            parts = mm.read_joint_state_parts(msg, cs.joint_names, list(cs.held_limits), cfg.robot.mimic_joints)
         except MpvError as e:
             self._node.get_logger().warn(f"ignoring /joint_states: {e}", throttle_duration_sec=5.0)
-            changed = s.joint_states.received(None, s.cfg.cspace, str(e))
+            changed = s.joint_states.received(None, cs, str(e))
         else:
-            changed = s.joint_states.received(q, s.cfg.cspace, velocity=v)
+            changed = s.joint_states.received(parts, cs)
+            tolerance = float(s.values.get("joint_states.held_tolerance", 0.0))
+            if parts.held and worker is not None and s.joint_states.drifted(tolerance):
+                # a held joint moved: the worker holds it at its latest value (a change of the C-space)
+                if not worker.enqueue(Edit("joint_states", [], received=t, hold_latest=True)):
+                    s.joint_states.clear_pending()
         if changed:  # only when the verdict changes: joint states come at 100+ Hz
             with s.lock:
                 s.publish_status()

@@ -62,6 +62,9 @@ class Edit:
     """Whether it asks for a recovery."""
     generation: int = -1
     """Configuration generation the message was read in (-1: the current one when queued)."""
+    hold_latest: bool = False
+    """Hold the joints outside the planning group at their latest ``/joint_states`` values,
+    read when the worker applies it (so a change queued earlier never holds older values)."""
 
 
 def timing_limits(
@@ -114,6 +117,9 @@ def describe_changes(changes: Sequence[Change]) -> str:
     for ch in changes:
         d = getattr(ch, "obstacle", None)
         name = d.name if d is not None else getattr(ch, "name", getattr(ch, "joint", ""))
+        values = getattr(ch, "values", None)  # HoldJoints, SetGoal: (joint, value) pairs
+        if not name and values:
+            name = ", ".join(f"{j}={v:.4g}" for j, v in values)
         out.append(f"{type(ch).__name__}({name})" if name else type(ch).__name__)
     if len(out) > 12:  # a 10,000-marker message must not make a 10,000-item log line
         out = out[:10] + [f"... {len(out) - 10} more"]
