@@ -230,8 +230,8 @@ def _trajectory_entry(s: StatusSnapshot) -> mm.StatusEntry:
 def _held_entry(s: StatusSnapshot) -> mm.StatusEntry:
     """The joints outside the planning group: where they are held, measured and ranked.
 
-    WARN for each one that ``/joint_states`` measures more than the tolerance away from
-    the value the ranking was built with: the planner holds it at the measured value (a
+    WARN for each one that ``/joint_states`` moved more than the tolerance away from the
+    value the ranking was built with: the planner holds it at the measured value (a
     change of the C-space), but the ranking's diverse paths were found for the other.
     """
     values = dict(
@@ -244,7 +244,9 @@ def _held_entry(s: StatusSnapshot) -> mm.StatusEntry:
     if not s.held:
         return mm.status_entry("held", "OK", "every movable joint is planned", **values)
     stale = []
-    for j, v in s.held_measured.items():
+    for j, v in s.held.items():
+        # the values in force move only by a change, which publishes the status: compared
+        # with them, the warning is never left standing by a measurement that came later
         ranked = None if s.held_ranked is None else s.held_ranked.get(j)
         if ranked is None:
             continue
@@ -252,9 +254,10 @@ def _held_entry(s: StatusSnapshot) -> mm.StatusEntry:
         if j in s.held_continuous:
             d = (d + math.pi) % (2 * math.pi) - math.pi
         if abs(d) > s.held_tolerance:
+            measured = s.held_measured.get(j, v)
             stale.append(
-                f"held joint {j!r}: /joint_states measures {v:.6g}, the ranking holds {ranked:.6g} "
-                f"(tolerance {s.held_tolerance:g}); planning with it at {s.held[j]:.6g} as a change of the "
+                f"held joint {j!r}: /joint_states measures {measured:.6g}, the ranking holds {ranked:.6g} "
+                f"(tolerance {s.held_tolerance:g}); planning with it at {v:.6g} as a change of the "
                 "C-space (every path validated again); call ~/rank to re-rank for it"
             )
 
