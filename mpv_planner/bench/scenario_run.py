@@ -82,7 +82,7 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     validated trajectory of the recovered path (:func:`recovered_trajectory`; NaN when
     recovery failed), and ``trajectory_vertices``, the waypoints it was timed through
     (0 when recovery failed); ``held_joints``, every movable joint outside the planning
-    group at the value it is held at.
+    group at the value it is held at; ``padding``, the checker's padding [m].
     """
     import math
 
@@ -103,4 +103,5 @@ def recovery_json(run: ScenarioRun) -> dict[str, Any]:
     data["trajectory_duration_s"] = duration
     data["trajectory_vertices"] = vertices
     data["held_joints"] = run.planner.cspace.held_joints()
+    data["padding"] = run.planner.checker.settings.padding
     return data

@@ -23,7 +23,7 @@ from mpv_planner.model.meshes import MESH_MODELS
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.robot import RobotModel, load_robot
 from mpv_planner.model.scenario import Scenario, load_scenario
-from mpv_planner.model.settings import FALLBACK_PLANNERS, PlannerSettings, SettingsError
+from mpv_planner.model.settings import FALLBACK_PLANNERS, MAX_PADDING, PlannerSettings, SettingsError
 from mpv_planner.model.trajectory_settings import (
     DEFAULT_ACCELERATION_LIMIT,
     DEFAULT_MAX_DEVIATION,
@@ -44,6 +44,9 @@ TRAJECTORY_PARAMETERS: dict[str, str] = {
     "trajectory.max_deviation": "max_deviation",
 }
 """The parameters of :class:`~mpv_planner.model.trajectory_settings.TrajectorySettings`, and their fields."""
+MAX_HELD_TOLERANCE = 0.5
+"""Largest ``joint_states.held_tolerance`` [rad or m]: beyond it a held joint could be
+far from where the planner poses it."""
 
 
 @dataclass(frozen=True)
@@ -131,6 +134,26 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         "may reject states whose triangles are free); empty: the scenario's (default triangles)",
         read_only=True,
         constraints="triangles, hulls, or empty",
+    ),
+    ParamSpec(
+        "collision.padding",
+        Parameter.Type.DOUBLE,
+        0.0,
+        "clearance every state and motion keeps from the obstacles and from the links it may hit, as "
+        f"MoveIt's padding [m], at most {MAX_PADDING}; 0: the scenario's (0 unless it sets one). Like "
+        "roadmap.*, a change takes effect at the next ~/rank",
+        float_range=(0.0, MAX_PADDING),
+        constraints=f"0 <= value <= {MAX_PADDING} [m]",
+    ),
+    ParamSpec(
+        "joint_states.held_tolerance",
+        Parameter.Type.DOUBLE,
+        0.002,
+        "how far /joint_states may move a joint outside the planning group (a gripper's finger) from the "
+        "value the planner holds it at before the planner holds it at the new value [rad or m]: a change "
+        "of the C-space, every path validated again with the links there",
+        float_range=(0.0, MAX_HELD_TOLERANCE),
+        constraints=f"0 <= value <= {MAX_HELD_TOLERANCE} [rad or m]",
     ),
     ParamSpec(
         "seed",
@@ -318,6 +341,20 @@ def check_parameter(name: str, value: Any) -> None:
     elif name == "trajectory.splice_lead":
         if not isinstance(value, (int, float)) or not (math.isfinite(value) and 0.0 <= value <= 5.0):
             raise bad("must be a finite time from 0 to 5 [s]")
+    elif name == "collision.padding":
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, (int, float))
+            or not (math.isfinite(value) and 0.0 <= value <= MAX_PADDING)
+        ):
+            raise bad(f"must be a distance from 0 to {MAX_PADDING} [m] (0: the scenario's)")
+    elif name == "joint_states.held_tolerance":
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, (int, float))
+            or not (math.isfinite(value) and 0.0 <= value <= MAX_HELD_TOLERANCE)
+        ):
+            raise bad(f"must be a tolerance from 0 to {MAX_HELD_TOLERANCE} [rad or m]")
 
 
 def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> PlannerSettings:
@@ -339,6 +376,8 @@ def effective_settings(base: PlannerSettings, values: Mapping[str, Any]) -> Plan
             groups[group][field_name] = int(values[param])
     if values.get("collision.mesh_model"):
         groups["collision"]["mesh_model"] = str(values["collision.mesh_model"])
+    if float(values.get("collision.padding", 0.0)) > 0.0:
+        groups["collision"]["padding"] = float(values["collision.padding"])
     if values.get("fallback.planner"):
         groups["fallback"]["planner"] = str(values["fallback.planner"])
     if float(values.get("fallback.time_limit", 0.0)) > 0:
