@@ -334,6 +334,12 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--rate", type=float, default=100.0, help="send rate of a burst [Hz] (default 100)")
     k.add_argument("--repeats", type=int, default=3, help="repetitions of the adds burst, for RSS (default 3)")
     k.add_argument("--markers", type=int, default=10_000, help="markers of the large message (0: skip)")
+    k.add_argument(
+        "--marker-rounds",
+        type=int,
+        default=3,
+        help="large messages, each followed by ~/query calls and one message deleting its markers (default 3)",
+    )
     k.add_argument("--flaps", type=int, default=100, help="lock/clear messages at 50 Hz (0: skip)")
     k.add_argument(
         "--qos-messages", type=int, default=20, help="messages per publisher kind, latched and volatile (0: skip)"
@@ -343,6 +349,12 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--seed", type=int, default=0, help="seed of the obstacle positions")
     k.add_argument("--domain", type=int, default=None, help="ROS domain id (default: a random one in 101-215)")
     k.add_argument("--log", default=None, help="file to copy the node's output to")
+    k.add_argument(
+        "--out",
+        default=None,
+        metavar="DIR",
+        help="write the figures, judged against the node-load targets, as the stamped artefact DIR/soak_report.json",
+    )
     k.set_defaults(func=cmd_soak)
 
     w = sub.add_parser("warm-up", help="compile the numba kernels now (a first start: about 2 min on 2 cores), once")

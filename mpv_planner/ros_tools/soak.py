@@ -11,7 +11,11 @@ re-plan), then runs each phase with a bounded number of messages and a timeout:
 * ``adds``: ``burst`` distinct spheres added at ``rate_hz`` (repeated ``repeats``
   times, each followed by one message deleting them: the RSS after each repetition
   shows whether memory stays flat);
-* ``markers``: one MarkerArray of ``markers`` spheres, then one deleting them;
+* ``markers``: ``marker_rounds`` times one MarkerArray of ``markers`` spheres, then
+  ``marker_queries`` calls of ``~/query`` with them in the world, then one message
+  deleting them: receipt to applied (the node's figure), publishing to the status with
+  them applied, the ``~/query`` answer time, and publishing the deletion to the next
+  trajectory;
 * ``flapping``: a joint locked and cleared alternately at ``flap_hz``;
 * ``restart``: the node is killed (SIGKILL) and started again; a new latched publisher
   states the whole world in one message and the faults in another; the restarted node
@@ -22,7 +26,9 @@ trajectory the node publishes is checked with our own checker against the world 
 C-space of exactly the messages the node had applied when it planned it. The figures:
 catch-up time after the last message, ``~/query`` latency during the bursts, receipt to
 applied time, apply time per change (in-process, 1000 obstacles), RSS per repetition,
-and the time from start to the first valid trajectory after the restart.
+and the time from start to the first valid trajectory after the restart. With ``--out
+DIR`` they are written as the stamped artefact ``DIR/soak_report.json``, judged against
+the node-load targets (:mod:`mpv_planner.ros_tools.soak_report`).
 """
 
 from __future__ import annotations
@@ -32,10 +38,12 @@ import json
 import math
 import os
 import random
+import sys
 import tempfile
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -48,6 +56,7 @@ from mpv_planner.model.scenario import load_scenario
 from mpv_planner.model.world import Obstacle
 from mpv_planner.ros.executor import HandOffExecutor
 from mpv_planner.ros_tools.soak_client import NodeProcess, SentWorld, SoakClient
+from mpv_planner.ros_tools.soak_report import SoakReport, print_report, write_soak_report
 
 
 @dataclass(frozen=True)
@@ -65,7 +74,11 @@ class SoakSettings:
     repeats: int = 3
     """Repetitions of the adds burst (RSS per repetition)."""
     markers: int = 10_000
-    """Markers of the one large message (0: skip)."""
+    """Markers of the large message (0: skip)."""
+    marker_rounds: int = 3
+    """Large messages sent (each followed by ``~/query`` calls and one message deleting its markers)."""
+    marker_queries: int = 5
+    """``~/query`` calls with the large message's markers in the world, per round."""
     flaps: int = 100
     """Lock/clear messages of the flapping phase (0: skip)."""
     flap_hz: float = 50.0
@@ -80,32 +93,6 @@ class SoakSettings:
     """Longest wait for the node in each phase [s]."""
     seed: int = 0
     """Seed of the obstacle positions."""
-
-
-@dataclass
-class SoakReport:
-    """Figures of one soak run (times in seconds)."""
-
-    phases: dict[str, dict[str, Any]] = field(default_factory=dict)
-    """Per phase: catch-up time, query latencies, receipt-to-applied times, RSS ..."""
-    trajectories: int = 0
-    """Trajectories checked."""
-    invalid: list[str] = field(default_factory=list)
-    """Why each invalid (or unmatched) trajectory failed the check."""
-    apply_ms: dict[str, float] = field(default_factory=dict)
-    """In-process apply time of one change with 1000 obstacles: median and max [ms]."""
-
-    @property
-    def ok(self) -> bool:
-        """No invalid trajectory, and every phase caught up."""
-        return not self.invalid and all(p.get("caught_up", True) for p in self.phases.values())
-
-
-def _stats(values: list[float]) -> str:
-    v = [x for x in values if math.isfinite(x)]
-    if not v:
-        return "-"
-    return f"median {1e3 * float(np.median(v)):.1f} ms, max {1e3 * max(v):.1f} ms (n={len(v)})"
 
 
 def apply_benchmark(n: int = 1000, changes: int = 50, seed: int = 0) -> dict[str, float]:
@@ -123,7 +110,7 @@ def apply_benchmark(n: int = 1000, changes: int = 50, seed: int = 0) -> dict[str
         t = time.perf_counter()
         p.apply([ch])
         times.append(1e3 * (time.perf_counter() - t))
-    return {"median": float(np.median(times)), "max": float(max(times)), "obstacles": float(n)}
+    return {"median": float(np.median(times)), "max": float(max(times)), "obstacles": float(n), "changes": changes}
 
 
 def _sphere(name: str, rng: np.random.Generator, r: float = 0.01):
@@ -194,7 +181,7 @@ class Soak:
         stop.set()
         q.join(timeout=self.s.timeout_s)
         done = c.wait(lambda: c.caught_up(n_stat), self.s.timeout_s)
-        applied_s = [float(s["world"].values.get("last_apply_s", "nan")) for _, s in c.statuses[n_stat:]]
+        applied_s = self._apply_times(n_stat)
         out = {
             "messages": n_msgs,
             "send_s": last - t0,
@@ -209,6 +196,23 @@ class Soak:
             "rss_mib": self.node.rss_mib(),
         }
         self.report.phases[name] = out
+        return out
+
+    def _apply_times(self, since: int) -> list[float]:
+        """Receipt-to-applied time of each batch applied from status ``since`` on [s].
+
+        Only a status whose ``applied`` counts grew reports a new batch: the others (after
+        a query, the census) repeat the last batch's figure.
+        """
+        c = self.client
+        with c.cv:
+            statuses = [s for _, s in c.statuses[max(0, since - 1) :]]
+        out, before = [], c.applied(statuses[0]) if since > 0 and statuses else {}
+        for s in statuses[1:] if since > 0 else statuses:
+            now = c.applied(s)
+            if now != before:
+                out.append(float(s["world"].values.get("last_apply_s", "nan")))
+            before = now
         return out
 
     def _check_new_trajectories(self) -> None:
@@ -276,22 +280,14 @@ class Soak:
             matched = 2 if kind == "latched" else 1  # a latched publisher matches both subscriptions
             c.wait(lambda: c.obstacles_pub.get_subscription_count() >= matched, self.s.timeout_s)
             latencies: list[float] = []
-            once = True
+            once, k_start = True, len(c.trajectories)
             for i in range(n_msgs):
                 want = len(self.model.obstacles) + 1
                 k0 = len(c.trajectories)
                 a = 2 * math.pi * i / n_msgs
                 ob = Obstacle("soak/qos", "sphere", (0.03,), (1.6 * math.cos(a), 1.6 * math.sin(a), 0.1))
                 sent = c.send_obstacles(mm.create_obstacle_markers([ob], self.frame))
-
-                def planned(k0: int = k0, want: int = want) -> tuple[float, dict] | None:
-                    for t, msg in c.trajectories[k0:]:
-                        applied = c.applied_of(msg)
-                        if applied is not None and applied.get("obstacles", 0) >= want:
-                            return t, applied
-                    return None
-
-                got = c.wait(planned, self.s.timeout_s)
+                got = c.wait(self._trajectory_with(k0, want), self.s.timeout_s)
                 if got is None:
                     break
                 latencies.append(got[0] - sent)
@@ -300,6 +296,7 @@ class Soak:
                 "messages": n_msgs,
                 "send_to_trajectory": latencies,
                 "applied_once": once,
+                "trajectories": len(c.trajectories) - k_start,
                 "caught_up": len(latencies) == n_msgs,
                 "rss_mib": self.node.rss_mib(),
             }
@@ -324,14 +321,59 @@ class Soak:
     def _markers(self) -> None:
         if not self.s.markers:
             return
-        names = [f"soak/m{i}" for i in range(self.s.markers)]
-        obs = [_sphere(n, self.rng, r=0.005).obstacle for n in names]
-        msg = mm.create_obstacle_markers(obs, self.frame)
-        out = self._phase("markers", lambda i: self.client.send_obstacles(msg), 1, 1.0)
-        out["markers"] = len(obs)
-        self._check_new_trajectories()
-        self.client.send_obstacles(mm.create_obstacle_deletions(names, self.frame))
-        self.client.wait(lambda: self.client.caught_up(), self.s.timeout_s)
+        c, timeout, nan = self.client, self.s.timeout_s, math.nan
+        out: dict[str, Any] = {
+            "markers": self.s.markers,
+            "rounds": self.s.marker_rounds,
+            "receipt_to_applied": [],
+            "publish_to_applied": [],
+            "apply_parts": [],
+            "query": [],
+            "obstacles_at_query": 0,
+            "delete_receipt_to_applied": [],
+            "delete_to_trajectory": [],
+            "caught_up": True,
+        }
+        self.report.phases["markers"] = out
+        for r in range(self.s.marker_rounds):
+            names = [f"soak/m{r}_{i}" for i in range(self.s.markers)]
+            msg = mm.create_obstacle_markers([_sphere(n, self.rng, r=0.005).obstacle for n in names], self.frame)
+            n_stat = len(c.statuses)
+            sent = c.send_obstacles(msg)
+            done = c.wait(partial(c.caught_up, n_stat), timeout)
+            world = done[1]["world"].values if done else {}
+            out["publish_to_applied"].append(done[0] - sent if done else nan)
+            out["receipt_to_applied"].append(float(world.get("last_apply_s", "nan")))
+            out["apply_parts"].append(json.loads(world.get("last_apply_parts", "{}")))
+            out["obstacles_at_query"] = int(world.get("obstacle_count", 0))
+            for _ in range(self.s.marker_queries):
+                ok, _, dt = c.call("query", timeout=timeout)
+                out["query"].append(dt if ok else nan)
+            self._check_new_trajectories()
+            k0, n_stat = len(c.trajectories), len(c.statuses)
+            sent = c.send_obstacles(mm.create_obstacle_deletions(names, self.frame))
+            got = c.wait(self._trajectory_with(k0, len(self.model.obstacles)), timeout)
+            out["delete_to_trajectory"].append(got[0] - sent if got else nan)
+            done = c.wait(partial(c.caught_up, n_stat), timeout)
+            out["delete_receipt_to_applied"].append(
+                float(done[1]["world"].values.get("last_apply_s", "nan")) if done else nan
+            )
+            out["caught_up"] = out["caught_up"] and bool(done) and bool(got)
+            self._check_new_trajectories()
+        out["rss_mib"] = self.node.rss_mib()
+
+    def _trajectory_with(self, k0: int, want: int) -> Any:
+        """A predicate: the first trajectory from index ``k0`` planned with ``want`` obstacle messages applied."""
+        c = self.client
+
+        def planned() -> tuple[float, dict] | None:
+            for t, msg in c.trajectories[k0:]:
+                applied = c.applied_of(msg)
+                if applied is not None and applied.get("obstacles", 0) >= want:
+                    return t, applied
+            return None
+
+        return planned
 
     def _flapping(self) -> None:
         if not self.s.flaps:
@@ -375,44 +417,22 @@ class Soak:
         }
 
 
-def print_report(report: SoakReport) -> None:
-    """The figures, one line per phase."""
-    a = report.apply_ms
-    print(
-        f"apply one change with {int(a['obstacles'])} obstacles (in-process): "
-        f"median {a['median']:.2f} ms, max {a['max']:.2f} ms"
-    )
-    for name, p in report.phases.items():
-        if name == "restart":
-            print(
-                f"restart: SIGKILL + start -> first valid trajectory {p['start_to_first_valid_s']:.2f} s, "
-                f"ranking from cache: {p['from_cache']}, RSS {p['rss_mib']:.0f} MiB"
-            )
+def _without_domain(argv: list[str]) -> list[str]:
+    """The command line as typed, without ``--domain`` (a free choice, not a setting): what the stamp names."""
+    out, skip = [], False
+    for a in argv:
+        if skip or a.startswith("--domain="):
+            skip = False
             continue
-        if name.startswith("qos_"):
-            print(
-                f"{name}: {p['messages']} messages, send -> trajectory {_stats(p['send_to_trajectory'])}; "
-                f"each applied once: {p['applied_once']}"
-            )
-            continue
-        extra = f", all {p['messages']} in the world: {p['all_in_world']}" if "all_in_world" in p else ""
-        if "markers" in p:
-            parts = ", ".join(f"{k[:-2]} {1e3 * v:.0f} ms" for k, v in p["apply_parts_at_catch_up"].items())
-            extra += (
-                f"; {p['markers']} markers applied {1e3 * p['applied_at_catch_up_s']:.0f} ms after receipt ({parts})"
-            )
-        print(
-            f"{name}: {p['messages']} messages in {p['send_s']:.2f} s; caught up {p['catch_up_s']:.3f} s after the "
-            f"last{extra}; receipt->applied {_stats(p['receipt_to_applied'])}; ~/query {_stats(p['query'])}; "
-            f"RSS {p['rss_mib']:.0f} MiB"
-        )
-    print(f"trajectories checked: {report.trajectories}, invalid: {len(report.invalid)}")
-    for why in report.invalid[:10]:
-        print(f"  INVALID: {why}")
+        skip = a == "--domain"
+        if not skip:
+            out.append(a)
+    return out
 
 
 def main(args: argparse.Namespace) -> int:
-    """``mpv soak``: run, print the figures; 0 when every trajectory was valid and every phase caught up."""
+    """``mpv soak``: run, print the figures (with ``--out``, write them as the artefact
+    ``soak_report``); 0 when every trajectory was valid and every phase caught up."""
     settings = SoakSettings(
         scenario=args.scenario,
         samples=args.samples,
@@ -420,6 +440,7 @@ def main(args: argparse.Namespace) -> int:
         rate_hz=args.rate,
         repeats=args.repeats,
         markers=args.markers,
+        marker_rounds=args.marker_rounds,
         flaps=args.flaps,
         qos_messages=args.qos_messages,
         restart=not args.no_restart,
@@ -437,5 +458,9 @@ def main(args: argparse.Namespace) -> int:
         finally:
             if args.log:
                 Path(args.log).write_text(soak.node.output())
-    print_report(report)
+    print_report(report, asdict(settings))
+    if getattr(args, "out", None):
+        command = " ".join(["mpv", *_without_domain(sys.argv[1:])])
+        path = write_soak_report(report, asdict(settings), command, Path(args.out))
+        print(f"wrote {path}", file=sys.stderr)
     return 0 if report.ok else 1
