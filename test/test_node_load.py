@@ -4,6 +4,7 @@ Slow: ten bursts of 500 messages at 100 Hz."""
 from __future__ import annotations
 
 import json
+import math
 import random
 import threading
 
@@ -86,7 +87,9 @@ def test_bursts_of_500_distinct_adds_at_100_hz_all_end_in_the_world_every_time(n
 
 def test_soak_run_checks_every_trajectory_and_reports_every_phase(tmp_path, monkeypatch):
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    settings = SoakSettings(samples=400, burst=100, repeats=2, markers=2000, flaps=20, qos_messages=5, timeout_s=60.0)
+    settings = SoakSettings(
+        samples=400, burst=100, repeats=2, markers=2000, marker_rounds=2, flaps=20, qos_messages=5, timeout_s=60.0
+    )
     report = Soak(settings, tmp_path, random.randint(30, 200)).run()
     phases = {"moves", "qos_latched", "qos_volatile", "adds#1", "adds#2", "markers", "flapping", "restart"}
     assert set(report.phases) == phases
@@ -96,3 +99,8 @@ def test_soak_run_checks_every_trajectory_and_reports_every_phase(tmp_path, monk
     assert report.phases["restart"]["from_cache"]
     for kind in ("qos_latched", "qos_volatile"):
         assert len(report.phases[kind]["send_to_trajectory"]) == 5 and report.phases[kind]["applied_once"]
+    markers = report.phases["markers"]
+    assert markers["obstacles_at_query"] >= 2000
+    assert len(markers["query"]) == 2 * settings.marker_queries and all(map(math.isfinite, markers["query"]))
+    for key in ("receipt_to_applied", "publish_to_applied", "delete_to_trajectory"):
+        assert len(markers[key]) == 2 and all(map(math.isfinite, markers[key])), (key, markers[key])
