@@ -56,7 +56,9 @@ def test_same_seed_same_path(checker):
 def test_optimal_planner_stop_at_first_and_simplify(checker):
     r = B.plan(checker, START, GOAL, "RRTstar", time_limit=3.0, seed=2, stop_at_first=True, simplify=True)
     assert r.success and checker.path_valid(r.path)
-    assert r.time_s < 2.5  # did not run for the whole time limit
+    # it stopped at its first solution: its tree is smaller than one grown for a whole limit
+    full = B.plan(checker, START, GOAL, "RRTstar", time_limit=0.5, seed=2)
+    assert full.success and r.tree_nodes < full.tree_nodes
 
 
 def test_straight_line_shortcut(robot):
