@@ -217,17 +217,24 @@ def _on_cluster(
                 raise PlanningError(f"cannot reach the Dask scheduler --scheduler {scheduler!r}: {e}") from None
             threads: int | dict[str, int] = _shares(client)
         else:
+            import dask
+
             share = max(1, (os.cpu_count() or 1) // jobs)
             env = {k: str(share) for k in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS")}
-            cluster = LocalCluster(
-                n_workers=jobs,
-                threads_per_worker=1,
-                processes=True,
-                host="127.0.0.1",
-                dashboard_address=None,
-                silence_logs=logging.ERROR,
-                env=env,
-            )
+            # before the worker process starts, not after: a spawned worker re-imports the
+            # parent's main module (``mpv`` imports numba), and numba fixes its thread count at
+            # import; a count changed later fails the next compile ("Cannot set NUMBA_NUM_THREADS")
+            pre_spawn = {**dask.config.get("distributed.nanny.pre-spawn-environ", default={}), **env}
+            with dask.config.set({"distributed.nanny.pre-spawn-environ": pre_spawn}):
+                cluster = LocalCluster(
+                    n_workers=jobs,
+                    threads_per_worker=1,
+                    processes=True,
+                    host="127.0.0.1",
+                    dashboard_address=None,
+                    silence_logs=logging.ERROR,
+                    env=env,
+                )
             client = Client(cluster)
             threads = share
         with client:
