@@ -70,3 +70,25 @@ def test_a_reports_tables_become_an_artefact_with_their_notes(tmp_path):
 def test_a_report_without_a_table_is_refused(tmp_path):
     with pytest.raises(MpvError, match="holds no table"):
         A.write_report_artefact("speed", "mpv bench --speed", "# nothing here\n", tmp_path)
+
+
+def test_a_stamp_is_dirty_for_edited_code_but_not_for_the_outputs_a_benchmark_writes(tmp_path):
+    import subprocess
+
+    from mpv_planner.bench.stamp import OUTPUTS, _commit
+
+    def git(*args: str) -> None:
+        subprocess.run(["git", "-C", str(tmp_path), *args], check=True, capture_output=True)
+
+    git("init", "-q")
+    (tmp_path / OUTPUTS).mkdir(parents=True)
+    (tmp_path / OUTPUTS / "runs.csv").write_text("a\n")
+    (tmp_path / "code.py").write_text("x = 1\n")
+    git("add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "c")
+    clean = _commit(tmp_path)
+    assert len(clean) == 12 and not clean.endswith("-dirty")
+    (tmp_path / OUTPUTS / "runs.csv").write_text("b\n")  # a benchmark rewrote its output
+    assert _commit(tmp_path) == clean
+    (tmp_path / "code.py").write_text("x = 2\n")
+    assert _commit(tmp_path) == clean + "-dirty"

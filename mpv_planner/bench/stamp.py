@@ -20,24 +20,33 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
-def _commit() -> str:
-    here = Path(__file__).resolve().parents[2]
+OUTPUTS = "docs/results"
+"""Where benchmarks write their committed outputs (relative to the checkout): changes there
+do not make a stamp dirty, since a benchmark writing into it changes it before it stamps."""
+
+
+def _git(here: Path, *args: str) -> str | None:
     try:
-        out = subprocess.run(
-            ["git", "-C", str(here), "describe", "--always", "--dirty", "--abbrev=12"],
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=False,
-        )
+        out = subprocess.run(["git", "-C", str(here), *args], capture_output=True, text=True, timeout=10, check=False)
     except (OSError, subprocess.SubprocessError):
+        return None
+    return out.stdout.strip() if out.returncode == 0 else None
+
+
+def _commit(here: Path | None = None) -> str:
+    """The commit of the checkout at ``here`` (default: this package's) as 12 hex digits,
+    ``-dirty`` when tracked files outside :data:`OUTPUTS` differ from it."""
+    here = here or Path(__file__).resolve().parents[2]
+    head = _git(here, "rev-parse", "--short=12", "HEAD")
+    if not head:
         return "unknown"
-    return out.stdout.strip() or "unknown"
+    changed = _git(here, "status", "--porcelain", "--untracked-files=no", "--", ".", f":(exclude){OUTPUTS}")
+    return head + ("-dirty" if changed else "")
 
 
 def stamp(command: str) -> dict[str, Any]:
-    """Where a figure came from: the command, the commit (``-dirty`` with local edits),
-    the UTC date, the CPU model and the number of cores."""
+    """Where a figure came from: the command, the commit (``-dirty`` with local edits to
+    anything but the committed outputs), the UTC date, the CPU model and the number of cores."""
     return {
         "command": command,
         "commit": _commit(),
