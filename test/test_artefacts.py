@@ -92,3 +92,16 @@ def test_a_stamp_is_dirty_for_edited_code_but_not_for_the_outputs_a_benchmark_wr
     assert _commit(tmp_path) == clean
     (tmp_path / "code.py").write_text("x = 2\n")
     assert _commit(tmp_path) == clean + "-dirty"
+
+
+def test_an_artefact_keeps_the_stamp_its_run_took_and_refuses_one_of_another_command(tmp_path):
+    from mpv_planner.bench.artefacts import Table, read_artefact, write_artefact
+    from mpv_planner.bench.stamp import stamp
+    from mpv_planner.errors import MpvError
+
+    began = {**stamp("mpv bench --x"), "date": "2000-01-01 00:00 UTC"}
+    t = {"main": Table(["a"], [["1"]])}
+    write_artefact("x", "mpv bench --x", t, directory=tmp_path, stamped=began)
+    assert read_artefact("x", tmp_path)["stamp"] == began
+    with pytest.raises(MpvError, match="mpv bench --y"):
+        write_artefact("x", "mpv bench --y", t, directory=tmp_path, stamped=began)

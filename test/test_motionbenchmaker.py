@@ -19,9 +19,9 @@ def test_an_unknown_robot_is_an_error_naming_the_valid_ones():
         problems(["fetch"])
 
 
-def test_summary_counts_only_problems_with_a_valid_start_and_goal():
-    base = dict(robot="panda", family="box", left_out=[], message="")
-    rows = [
+def _rows(robot: str = "panda", family: str = "box") -> list[dict]:
+    base = dict(robot=robot, family=family, left_out=[], message="")
+    return [
         {
             **base,
             "status": "ok",
@@ -56,10 +56,27 @@ def test_summary_counts_only_problems_with_a_valid_start_and_goal():
             "rrt_s": None,
         },
     ]
-    (s,) = summary(rows)
+
+
+def test_summary_counts_only_problems_with_a_valid_start_and_goal():
+    (s,) = summary(_rows())
     assert s["problems"] == 3 and s["valid_start_goal"] == 2
     assert s["rank_success"] == "1/2" and s["rank_s"] == "5.500 / 10.000"
     assert s["recover_success"] == "1/1" and s["rrt_success"] == "1/2"
+
+
+def test_the_report_artefact_adds_a_row_per_robot_and_one_over_every_problem_under_the_run_stamp(tmp_path):
+    from mpv_planner.bench.artefacts import read_artefact
+    from mpv_planner.bench.motionbenchmaker import write_report
+    from mpv_planner.bench.stamp import stamp
+
+    rows = _rows("panda", "box") + _rows("panda", "cage") + _rows("baxter", "shelf")
+    meta = stamp("mpv bench --suite motionbenchmaker")
+    art = read_artefact("motionbenchmaker_report", directory=write_report(rows, meta, tmp_path).parent)
+    assert art["stamp"] == meta  # the stamp of the run, not of the writing
+    table = {r[0]: r for r in art["tables"]["main"]["rows"]}
+    assert list(table) == ["baxter/shelf", "panda/box", "panda/cage", "baxter/all", "panda/all", "all"]
+    assert table["panda/all"][1:4] == ["6", "4", "2/4"] and table["all"][1:4] == ["9", "6", "3/6"]
 
 
 def test_parse_sampler_reads_name_weight_pairs():

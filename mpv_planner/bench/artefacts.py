@@ -37,7 +37,7 @@ DOC_FILES = ("README.md", "docs/design.md", "docs/performance.md", "docs/results
 """The Markdown files whose artefact blocks ``--render-docs`` fills (relative to the checkout)."""
 
 _BLOCK = re.compile(
-    r"(?P<open><!-- artefact: (?P<name>[A-Za-z0-9_.-]+)(?: (?P<table>[A-Za-z0-9_.-]+))? -->\n)"
+    r"(?P<open><!-- artefact: (?P<name>[A-Za-z0-9_.-]+(?:/[A-Za-z0-9_.-]+)*)(?: (?P<table>[A-Za-z0-9_.-]+))? -->\n)"
     r"(?P<body>.*?)"
     r"(?P<close><!-- /artefact -->)",
     re.S,
@@ -88,7 +88,8 @@ class Table:
 
 
 def artefact_path(name: str, directory: Path | None = None) -> Path:
-    """``docs/results/<name>.json`` (or under ``directory``)."""
+    """``docs/results/<name>.json`` (or under ``directory``); ``name`` may name a
+    subdirectory (``motionbenchmaker/motionbenchmaker_report``)."""
     return (directory or RESULTS_DIR) / f"{name}.json"
 
 
@@ -98,15 +99,31 @@ def write_artefact(
     tables: dict[str, Table],
     data: Any = None,
     directory: Path | None = None,
+    stamped: dict[str, Any] | None = None,
 ) -> Path:
     """Write the artefact ``name``: its stamp for ``command``, its tables and raw ``data``.
+
+    Args:
+        name: the artefact's name (its file is ``<directory>/<name>.json``).
+        command: the command line that measured it.
+        tables: its tables by name.
+        data: raw measurements (JSON-serialisable).
+        directory: where (default ``docs/results``).
+        stamped: the stamp taken when the measurement began (its command must be
+            ``command``); default: stamped now.
 
     Returns:
         The path written.
     """
+    if stamped is not None and stamped.get("command") != command:
+        raise MpvError(f"artefact {name!r}: its stamp is of `{stamped.get('command')}`, not of `{command}`")
     path = artefact_path(name, directory)
     path.parent.mkdir(parents=True, exist_ok=True)
-    obj = {"stamp": stamp(command), "tables": {k: t.as_dict() for k, t in tables.items()}, "data": data}
+    obj = {
+        "stamp": dict(stamped) if stamped is not None else stamp(command),
+        "tables": {k: t.as_dict() for k, t in tables.items()},
+        "data": data,
+    }
     path.write_text(json.dumps(obj, indent=1, sort_keys=False, default=float) + "\n")
     return path
 

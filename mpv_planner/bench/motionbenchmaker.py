@@ -257,6 +257,35 @@ HEADER = [
 """Columns of the summary table (times: median / worst problem [s])."""
 
 
+def report_table(rows: Sequence[dict[str, Any]]) -> Any:
+    """The summary as an artefact table: a row per family, then per robot over its
+    families (``panda/all``) and over every problem (``all``)."""
+    from mpv_planner.bench.artefacts import Table
+
+    table = summary(rows)
+    for robot in sorted({r["robot"] for r in rows}):
+        table += summary([{**r, "family": "all"} for r in rows if r["robot"] == robot])
+    if len({r["robot"] for r in rows}) > 1:
+        overall = summary([{**r, "robot": "all", "family": ""} for r in rows])
+        table += [{**t, "family": "all"} for t in overall]
+    note = (
+        "times: median / worst problem [s]; RRTConnect's time capped at its limit. "
+        "rank_success over the problems with a valid start and goal; recover_valid: the returned "
+        "path checked again, every motion at the checker's resolution."
+    )
+    return Table(HEADER, [[str(t[h]) for h in HEADER] for t in table], note)
+
+
+def write_report(rows: Sequence[dict[str, Any]], meta: dict[str, Any], out: Path) -> Path:
+    """The run as the stamped artefact ``<out>/motionbenchmaker_report.json`` (the stamp of
+    the run, taken when it started)."""
+    from mpv_planner.bench.artefacts import write_artefact
+
+    return write_artefact(
+        "motionbenchmaker_report", meta["command"], {"main": report_table(rows)}, directory=out, stamped=meta
+    )
+
+
 _WORKER_CACHE: dict = {}
 """A worker process's loaded robots (``run_problem``'s cache)."""
 
@@ -332,5 +361,6 @@ def main(args: argparse.Namespace) -> int:
     (out / "motionbenchmaker.md").write_text(
         f"{stamp_line(meta)}\n\n```\n{text}\n```\n\ntimes: median / worst problem [s]\n"
     )
+    write_report(rows, meta, out)
     run = [r for r in rows if r["status"] != "invalid"]
     return 0 if all(r["rank_ok"] and r["recover_valid"] for r in run) else 1
