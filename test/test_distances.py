@@ -59,9 +59,28 @@ def test_directed_hausdorff_of_a_path_on_the_polyline_is_zero():
     assert directed_hausdorff(CS, X, Y) < 1e-9
 
 
+def _frechet_table(cs, P, Q):
+    """Eiter and Mannila's coupling table in numpy, distances by ``cs.distance``."""
+    d = cs.distance(P[:, None, :], Q[None, :, :])
+    ca = np.empty_like(d)
+    for i in range(len(P)):
+        for j in range(len(Q)):
+            if i == 0 and j == 0:
+                prev = -np.inf
+            elif i == 0:
+                prev = ca[0, j - 1]
+            elif j == 0:
+                prev = ca[i - 1, 0]
+            else:
+                prev = min(ca[i - 1, j], ca[i - 1, j - 1], ca[i, j - 1])
+            ca[i, j] = max(d[i, j], prev)
+    return ca[-1, -1]
+
+
 @settings(max_examples=40, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1), m=st.integers(1, 15), k=st.integers(1, 15))
-def test_compiled_frechet_equals_the_table_of_diverse(seed, m, k):
+def test_frechet_in_the_cspace_metric_equals_the_coupling_table(seed, m, k):
     P, Q = _paths(seed, m, k)
-    expected = discrete_frechet(P, Q, CS.distance)
+    expected = _frechet_table(CS, P, Q)
+    assert abs(discrete_frechet(P, Q, CS.continuous) - expected) < 1e-9
     assert abs(kernels.discrete_frechet(P, Q, CS.continuous) - expected) < 1e-9

@@ -63,11 +63,11 @@ def test_discrete_frechet_respects_order_unlike_hausdorff():
     assert discrete_frechet(P, P[::-1]) == pytest.approx(2.0)
 
 
-def test_discrete_frechet_uses_the_given_distance():
-    P = np.array([[0.0, 0.0], [1.0, 0.0]])
-    Q = P + [0.0, 1.0]
-    doubled = lambda a, b: 2.0 * np.linalg.norm(np.asarray(b) - np.asarray(a), axis=-1)  # noqa: E731
-    assert discrete_frechet(P, Q, doubled) == pytest.approx(2.0)
+def test_discrete_frechet_measures_the_wrapped_coordinates_along_the_shorter_arc():
+    P = np.array([[3.1, 0.0], [3.1, 1.0]])
+    Q = np.array([[-3.1, 0.0], [-3.1, 1.0]])
+    assert discrete_frechet(P, Q) == pytest.approx(6.2)
+    assert discrete_frechet(P, Q, [True, False]) == pytest.approx(2 * math.pi - 6.2)
 
 
 def test_discrete_frechet_handles_long_paths_in_blocks():
@@ -84,6 +84,8 @@ def test_discrete_frechet_rejects_bad_input():
         discrete_frechet(np.zeros((2, 2)), np.zeros((2, 3)))
     with pytest.raises(ConfigurationError, match="NaN"):
         discrete_frechet(np.array([[np.nan, 0.0]]), np.zeros((1, 2)))
+    with pytest.raises(ConfigurationError, match="wrap"):
+        discrete_frechet(np.zeros((2, 2)), np.zeros((2, 2)), [True])
 
 
 # ----------------------------------------------------------------------------------

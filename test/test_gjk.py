@@ -81,7 +81,7 @@ def _fcl_collide(a: Shape, b: Shape) -> bool:
 
 
 def _verdict(a: Shape, b: Shape) -> int:
-    return gjk.pair_verdict(a.code, a.R, a.c, a.half, a.lo, a.hi, b.code, b.R, b.c, b.half, b.lo, b.hi, HV, MARGIN)
+    return gjk.pair_verdict((a.code, a.R, a.c, a.half, a.lo, a.hi), (b.code, b.R, b.c, b.half, b.lo, b.hi), HV, MARGIN)
 
 
 def _place(a: Shape, b: Shape, u: np.ndarray, gap: float) -> float:
@@ -169,7 +169,7 @@ def test_two_spheres_are_decided_by_their_centres_distance(ca, cb, want):
     eye, none = np.eye(3), np.zeros((0, 3))
     h = np.full(3, 0.1)
     got = gjk.pair_verdict(
-        SPHERE, eye, np.array(ca, float), h, 0, 0, SPHERE, eye, np.array(cb, float), h, 0, 0, none, 1e-6
+        (SPHERE, eye, np.array(ca, float), h, 0, 0), (SPHERE, eye, np.array(cb, float), h, 0, 0), none, 1e-6
     )
     assert got == want
 

@@ -9,18 +9,20 @@ from scipy.sparse.csgraph import shortest_path as scipy_all_pairs
 
 from mpv_planner.errors import MpvError, PlanningError, RoadmapError
 from mpv_planner.planning.graph import (
-    NO_PREDECESSOR,
     arcs,
     arcs_csr,
     csr_graph,
     edge_index,
-    masked_shortest_paths,
     neighbours,
     path_edges,
+    validate_graph,
+)
+from mpv_planner.planning.shortest_paths import (
+    NO_PREDECESSOR,
+    masked_shortest_paths,
     path_from_predecessors,
     shortest_path,
     shortest_path_tree,
-    validate_graph,
 )
 
 # 0 -1- 1 -1- 3 ,  0 -1- 2 -1- 3 (two equal routes),  3 -5- 4 ,  5 isolated

@@ -167,7 +167,8 @@ def test_warm_up_compiles_the_production_signatures_once():
     # a real check afterwards adds no new specialisation (warm-up used the same types)
     from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
     from mpv_planner.model.scenario import load_scenario
-    from mpv_planner.planning.graph import arcs, masked_shortest_paths
+    from mpv_planner.planning.graph import arcs
+    from mpv_planner.planning.shortest_paths import masked_shortest_paths
 
     st_ = load_scenario("pick_and_place").setup()
     checker = CollisionChecker(st_.robot, st_.world, st_.cspace, CheckerSettings(threads=2))

@@ -13,8 +13,9 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
-from mpv_planner.planning.path_shortening import DeviationBound, frechet, shorten_detour
+from mpv_planner.planning.distances import resampled_frechet
 from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.planning.vertex_reduction import DeviationBound, shorten_detour
 
 
 @pytest.fixture(scope="module")
@@ -83,9 +84,9 @@ def test_shortened_ranked_paths_stay_pairwise_distinct_by_the_frechet_test(ranke
     assert tau > 0 and len(paths) >= 2
     for i in range(len(paths)):
         for j in range(i + 1, len(paths)):
-            f = frechet(cs, paths[i], paths[j], step)
+            f = resampled_frechet(cs, paths[i], paths[j], step)
             # above tau, or (a pair the raw paths already had closer) no closer than raw
-            assert f > tau or f >= frechet(cs, raws[i], raws[j], step), (i, j)
+            assert f > tau or f >= resampled_frechet(cs, raws[i], raws[j], step), (i, j)
 
 
 def test_the_active_path_is_the_shortened_top_path_and_results_keep_the_roadmap_figures(ranked):

@@ -17,8 +17,9 @@ from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.errors import PlanningError
 from mpv_planner.ompl import bridge as ompl_bridge
 from mpv_planner.ompl.bridge import STATUS_DNF, STATUS_INVALID, STATUS_SOLVED, PlanResult
-from mpv_planner.planning.graph import arcs, arcs_csr, csr_shortest_path_tree, path_from_predecessors
+from mpv_planner.planning.graph import arcs, arcs_csr
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID, kdtree_coordinates
+from mpv_planner.planning.shortest_paths import csr_shortest_path_tree, path_from_predecessors
 
 __all__ = ["LazyPRMstar", "prm_star_radius", "prm_star_k"]
 

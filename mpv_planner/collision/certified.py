@@ -37,7 +37,7 @@ passes within micrometres of contact) is not certified."""
 
 def _chains(robot: RobotModel) -> list[list[int]]:
     """Per link, the indices (in the joint table) of the joints from the root to it."""
-    parent, child = robot._fk_table[0], robot._fk_table[1]
+    parent, child = robot.joint_table.parent, robot.joint_table.child
     chains: list[list[int]] = [[] for _ in robot.link_names]
     for j in range(len(parent)):  # breadth-first: a parent's chain is complete first
         chains[int(child[j])] = chains[int(parent[j])] + [j]
@@ -65,7 +65,8 @@ def travel_table(
     Notes:
         O((G + K) J) for J joints.
     """
-    _, _, kind, _, jp, _, qidx, qmul, qoff = robot._fk_table
+    jt = robot.joint_table
+    kind, jp, qidx, qmul, qoff = jt.kind, jt.jp, jt.qidx, jt.qmul, jt.qoff
     op = robot._prim_arrays[2]
     chains = _chains(robot)
     G, K, dof = len(glinks), len(lp_ga), robot.dof

@@ -18,7 +18,8 @@ import fcl
 import numpy as np
 
 from mpv_planner.model.meshes import MESH_MODELS, MeshPiece  # noqa: F401 (public here too)
-from mpv_planner.model.robot import Primitive, RobotModel
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.urdf import Primitive
 
 _BVH: weakref.WeakKeyDictionary[MeshPiece, fcl.BVHModel] = weakref.WeakKeyDictionary()
 _HULL: weakref.WeakKeyDictionary[MeshPiece, np.ndarray] = weakref.WeakKeyDictionary()

@@ -136,13 +136,12 @@ def pack_tables(v: Any, lp_active: np.ndarray, glink_world: np.ndarray, margin: 
     bounds and held links, the obstacles, the link pairs ``lp_active`` and geometry links
     ``glink_world`` to check, and the filter margins [m]."""
     robot, cs = v.robot, v.cspace
-    joints = dict(zip(("parent", "child", "kind", "jR", "jp", "axis", "qidx", "qmul", "qoff"), robot._fk_table))
+    joints = robot.joint_table._asdict()
     prims = dict(zip(("link", "oR", "op"), robot._prim_arrays))
     cells = dict(zip(("cell_n", "cell_q", "cell_lo", "cell_w", "cell_wrap", "cell_off", "cell_live"), v._cells))
     return kernels.pack(
         {
             **joints,
-            "n_links": len(robot.link_names),
             **prims,
             "prim_half": v._prim_half,
             "prim_radius": v._prim_radius,

@@ -34,7 +34,7 @@ from mpv_planner.kernels.codes import (
 )
 from mpv_planner.kernels.distance import distance_lb
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
-from mpv_planner.kernels.layout import SLOTS, Data, Model, Scene, one_buffers, one_views, pack
+from mpv_planner.kernels.layout import SLOTS, Data, Joints, Model, Scene, one_buffers, one_views, pack
 from mpv_planner.kernels.pose import LANES
 from mpv_planner.kernels.search import (
     cheapest_motions,
@@ -60,6 +60,7 @@ __all__ = [
     "SPHERE",
     "UNDECIDED",
     "Data",
+    "Joints",
     "Model",
     "Scene",
     "broad_phase",
@@ -101,16 +102,18 @@ def warm_up() -> None:
     Q = np.zeros((1, 1))
     R, p = fk_rp(
         Q,
-        one,
-        one + 1,
-        np.ones(1, dtype=i64),
-        np.eye(3)[None].copy(),
-        np.zeros((1, 3)),
-        np.array([[0.0, 0.0, 1.0]]),
-        one,
-        np.ones(1),
-        np.zeros(1),
-        2,
+        Joints(
+            one,
+            one + 1,
+            np.ones(1, dtype=i64),
+            np.eye(3)[None].copy(),
+            np.zeros((1, 3)),
+            np.array([[0.0, 0.0, 1.0]]),
+            one,
+            np.ones(1),
+            np.zeros(1),
+            2,
+        ),
     )
     Rw, Cw = primitive_poses(R, p, one + 1, np.eye(3)[None].copy(), np.zeros((1, 3)))
     h = np.full((1, 3), 0.1)
@@ -178,18 +181,8 @@ def warm_up() -> None:
     states_clear(np.zeros((1, 1)), *packed, 0.0)
     certify_motions(np.zeros((1, 1)), np.full((1, 1), 0.1), *packed, np.ones((1, 1)), 0.0, 8)
     distance_lb(
-        i64(0),
-        eye[0],
-        np.zeros(3),
-        h[0],
-        i64(0),
-        i64(0),
-        i64(0),
-        eye[0],
-        np.ones(3),
-        h[0],
-        i64(0),
-        i64(0),
+        (i64(0), eye[0], np.zeros(3), h[0], i64(0), i64(0)),
+        (i64(0), eye[0], np.ones(3), h[0], i64(0), i64(0)),
         np.zeros((0, 3)),
         np.zeros((4, 3)),
         np.zeros(3, dtype=i64),

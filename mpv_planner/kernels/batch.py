@@ -26,7 +26,7 @@ from mpv_planner.kernels.pose import LANES, hold
 
 DEPENDS = ("broad.py", "codes.py", "gjk.py", "kinematics.py", "layout.py", "narrow.py", "pose.py")
 """The kernel modules whose functions this file's kernels compile in."""
-DEPENDS_DIGEST = "5d7585690f186ed305d20724175630bb77da2b4a3bef4a2e2ed2a228c24a987c"
+DEPENDS_DIGEST = "e436b8b09d5d5f03e624e75a17f3a9e9fd3258274b4509d3260cbf8687613485"
 """SHA-256 of :data:`DEPENDS` (``test/test_kernels.py`` checks it): numba keys the
 on-disk cache of a kernel by its own file only, so a change of a module it compiles in
 must come with an edit here."""

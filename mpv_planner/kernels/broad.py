@@ -22,7 +22,7 @@ from mpv_planner.kernels.pose import centre, column, fk_block, rotation
 
 DEPENDS = ("codes.py", "gjk.py", "kinematics.py", "layout.py", "narrow.py", "pose.py")
 """The kernel modules whose functions this file's kernels compile in."""
-DEPENDS_DIGEST = "7be8ccdd85d81ba356fc5f1786ccca8241fdb6da1f690808497eee7a97fadb6e"
+DEPENDS_DIGEST = "dd9136f10666e1d952632d512bc1b415d2fe53c8c586eabc89d8edd780609df9"
 """SHA-256 of :data:`DEPENDS` (``test/test_kernels.py`` checks it): numba keys the
 on-disk cache of a kernel by its own file only, so a change of a module it compiles in
 must come with an edit here."""

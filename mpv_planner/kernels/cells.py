@@ -15,7 +15,7 @@ from mpv_planner.kernels.codes import FREE
 from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.gjk import pair_verdict
 
-_GJK_DIGEST = "f033bf1d572154716e44a018bb2c1ef38a46da30ad28edd3ab6ac133336cb802"
+_GJK_DIGEST = "f7a0180bcb934cb3549a4b21912736bad1e5d81aa8586ab8fab9256de6202e28"
 """SHA-256 of ``gjk.py``, whose functions :func:`cells_apart` inlines."""
 
 
@@ -59,18 +59,8 @@ def cells_apart(Rw, Cw, pa, pb, slack, prim_radius, prim_half, prim_shape, hull_
                 if dx * dx + dy * dy + dz * dz > r * r:
                     continue
                 v = pair_verdict(
-                    prim_shape[a],
-                    Rw[c, a],
-                    Cw[c, a],
-                    prim_half[a],
-                    hull_off[a],
-                    hull_off[a + 1],
-                    prim_shape[b],
-                    Rw[c, b],
-                    Cw[c, b],
-                    prim_half[b],
-                    hull_off[b],
-                    hull_off[b + 1],
+                    (prim_shape[a], Rw[c, a], Cw[c, a], prim_half[a], hull_off[a], hull_off[a + 1]),
+                    (prim_shape[b], Rw[c, b], Cw[c, b], prim_half[b], hull_off[b], hull_off[b + 1]),
                     hull_v,
                     m,
                 )

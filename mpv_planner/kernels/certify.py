@@ -24,7 +24,7 @@ from mpv_planner.kernels.layout import unpack
 
 DEPENDS = ("codes.py", "distance.py", "gjk.py", "kinematics.py", "layout.py")
 """The kernel modules whose functions this file's kernels compile in."""
-DEPENDS_DIGEST = "ca5dedf706a6bd32669527b4976035c1283401abdc96c4667ed9e6f73d554538"
+DEPENDS_DIGEST = "16cf297397fbd403030012941e75b9b51f2bc0c5636144c1ce35070b9ebeef76"
 """SHA-256 of :data:`DEPENDS` (``test/test_kernels.py`` checks it)."""
 
 
@@ -43,18 +43,24 @@ def _point_box(c, Rb, cb, hb):
 
 
 @njit(inline="always", **_OPTS)
-def _pose(q, model, RL, pL, Rw, Cw, held, A, Rot):
-    """Link and primitive poses of robot configuration ``q`` (1, dof) into index 0."""
+def _pose(q, model, pose, held, A, Rot):
+    """Link and primitive poses of robot configuration ``q`` (1, dof) into index 0 of
+    ``pose`` (:func:`test_distances`)."""
     m = model
-    _fk_state(0, 0, q, m.parent, m.child, m.kind, m.jR, m.jp, m.axis, m.qidx, m.qmul, m.qoff, held, RL, pL, A, Rot)
+    RL, pL, Rw, Cw = pose
+    _fk_state(0, 0, q, m, held, RL, pL, A, Rot)
     _primitive_state(0, RL, pL, m.link, m.oR, m.op, Rw, Cw)
 
 
 @njit(**_OPTS)
-def test_distances(model, scene, RL, pL, Rw, Cw, need, cap, out, W, idx):
+def test_distances(model, scene, pose, need, cap, out, W, idx):
     """``out[t]``: a lower bound on test t's distance in the posed state, for the tests
     with ``need[t]``, clipped to ``cap[t]`` (a bound at least ``cap[t]`` is all a caller
     needs) [m].
+
+    ``pose``: ``(RL, pL, Rw, Cw)``, the state's link rotations (1, L, 3, 3) and
+    positions (1, L, 3) and its primitives' (1, P, 3, 3), (1, P, 3); ``W``, ``idx``:
+    (4, 3) float and (3,) int scratch of GJK.
 
     Far pairs take their bound from the bounding spheres (a link's, then each
     primitive's, against an obstacle's box or the other link's sphere); the pairs whose
@@ -65,6 +71,7 @@ def test_distances(model, scene, RL, pL, Rw, Cw, need, cap, out, W, idx):
     Notes:
         O(G O + K) sphere bounds plus GJK on the primitive pairs they leave near.
     """
+    RL, pL, Rw, Cw = pose
     G = model.glinks.shape[0]
     O = scene.obs_R.shape[0]
     P = model.glink_prims.shape[1]
@@ -98,18 +105,8 @@ def test_distances(model, scene, RL, pL, Rw, Cw, need, cap, out, W, idx):
                     if _point_box(Cw[0, m], obs_R[o], obs_c[o], obs_half[o]) - prim_radius[m] >= d:
                         continue
                     lb = distance_lb(
-                        prim_shape[m],
-                        Rw[0, m],
-                        Cw[0, m],
-                        prim_half[m],
-                        hoff[m],
-                        hoff[m + 1],
-                        obs_shape[o],
-                        obs_R[o],
-                        obs_c[o],
-                        obs_half[o],
-                        0,
-                        0,
+                        (prim_shape[m], Rw[0, m], Cw[0, m], prim_half[m], hoff[m], hoff[m + 1]),
+                        (obs_shape[o], obs_R[o], obs_c[o], obs_half[o], 0, 0),
                         hv,
                         W,
                         idx,
@@ -143,18 +140,8 @@ def test_distances(model, scene, RL, pL, Rw, Cw, need, cap, out, W, idx):
                         if gap - prim_radius[a] - prim_radius[b] >= d:
                             continue
                         lb = distance_lb(
-                            prim_shape[a],
-                            Rw[0, a],
-                            ca,
-                            prim_half[a],
-                            hoff[a],
-                            hoff[a + 1],
-                            prim_shape[b],
-                            Rw[0, b],
-                            cb,
-                            prim_half[b],
-                            hoff[b],
-                            hoff[b + 1],
+                            (prim_shape[a], Rw[0, a], ca, prim_half[a], hoff[a], hoff[a + 1]),
+                            (prim_shape[b], Rw[0, b], cb, prim_half[b], hoff[b], hoff[b + 1]),
                             hv,
                             W,
                             idx,
@@ -195,13 +182,14 @@ def states_clear(Q, fb, ib, bb, meta, padding):
     pL = np.zeros((1, L, 3))
     Rw = np.empty((1, P, 3, 3))
     Cw = np.empty((1, P, 3))
+    pose = (RL, pL, Rw, Cw)
     held = np.zeros(L, dtype=np.bool_)
     A, Rot, W = np.empty((3, 3)), np.empty((3, 3)), np.empty((4, 3))
     idx = np.empty(3, dtype=np.int64)
     out = np.ones(B, dtype=np.bool_)
     for s in range(B):
-        _pose(Q[s : s + 1], model, RL, pL, Rw, Cw, held, A, Rot)
-        test_distances(model, scene, RL, pL, Rw, Cw, act, cap, dist, W, idx)
+        _pose(Q[s : s + 1], model, pose, held, A, Rot)
+        test_distances(model, scene, pose, act, cap, dist, W, idx)
         for t in range(T):
             if act[t] and not dist[t] > padding:
                 out[s] = False
@@ -252,6 +240,7 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
     pL = np.zeros((1, L, 3))
     Rw = np.empty((1, P, 3, 3))
     Cw = np.empty((1, P, 3))
+    pose = (RL, pL, Rw, Cw)
     held = np.zeros(L, dtype=np.bool_)
     Am, Rot, W = np.empty((3, 3)), np.empty((3, 3)), np.empty((4, 3))
     idx = np.empty(3, dtype=np.int64)
@@ -271,8 +260,8 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
         for end in range(2):
             for i in range(dof):
                 q[0, i] = A[e, i] + end * D[e, i]
-            _pose(q, model, RL, pL, Rw, Cw, held, Am, Rot)
-            test_distances(model, scene, RL, pL, Rw, Cw, act, cap, dist[end], W, idx)
+            _pose(q, model, pose, held, Am, Rot)
+            test_distances(model, scene, pose, act, cap, dist[end], W, idx)
             used += 1
             for t in range(T):
                 if act[t] and not dist[end, t] > padding:
@@ -303,8 +292,8 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
                 cap[t] = 0.5 * span * lam[t] + padding + 1e-9
             for i in range(dof):
                 q[0, i] = A[e, i] + sm * D[e, i]
-            _pose(q, model, RL, pL, Rw, Cw, held, Am, Rot)
-            test_distances(model, scene, RL, pL, Rw, Cw, needs[rm], cap, dist[rm], W, idx)
+            _pose(q, model, pose, held, Am, Rot)
+            test_distances(model, scene, pose, needs[rm], cap, dist[rm], W, idx)
             used += 1
             for t in range(T):
                 if needs[rm, t] and not dist[rm, t] > padding:

@@ -20,7 +20,7 @@ from mpv_planner.kernels.gjk import _POINT, _TINY, _reduce, _support
 
 DEPENDS = ("codes.py", "gjk.py")
 """The kernel modules whose functions this file's kernels compile in."""
-DEPENDS_DIGEST = "2668c64ecd7bfee851ef8df1d3d530e643ed6fe72cf8be81605ab5b49b0402b5"
+DEPENDS_DIGEST = "379f5df2c5aef1e6fdb878636ed9a952a7e1746b7ce4d9bbddc2f87f378974c6"
 """SHA-256 of :data:`DEPENDS` (``test/test_kernels.py`` checks it)."""
 
 ITERATIONS = 64
@@ -30,13 +30,13 @@ _CONVERGED = 1e-10
 
 
 @njit(**_OPTS)
-def distance_lb(sa, Ra, ca, ha, alo, ahi, sb, Rb, cb, hb, blo, bhi, hv, W, idx):
+def distance_lb(a, b, hv, W, idx):
     """A lower bound on the distance between two posed convex shapes [m], 0 when they
     overlap (or the bound is not positive).
 
     Args:
-        sa, sb: shape codes; Ra, Rb: (3, 3) rotations; ca, cb: (3,) centres [m];
-            ha, hb: (3,) half extents [m]; alo, ahi, blo, bhi: hull vertex ranges of
+        a, b: the posed shapes, each ``(shape, R, c, h, lo, hi)``: shape code, (3, 3)
+            rotation, (3,) centre [m], (3,) half extents [m] and hull vertex range of
             ``hv`` (as :func:`~mpv_planner.kernels.gjk.pair_verdict`).
         hv: (H, 3) hull vertices [m].
         W, idx: (4, 3) float and (3,) int scratch.
@@ -46,6 +46,8 @@ def distance_lb(sa, Ra, ca, ha, alo, ahi, sb, Rb, cb, hb, blo, bhi, hv, W, idx):
         iterations and V hull vertices. Spheres run as their centres, their radii
         subtracted from the bound.
     """
+    sa, Ra, ca, ha, alo, ahi = a
+    sb, Rb, cb, hb, blo, bhi = b
     rs = 0.0
     if sa == SPHERE:
         rs += ha[0]

@@ -245,14 +245,14 @@ def _deep_inside(W, depth):
 
 
 @njit(**_OPTS)
-def pair_verdict(sa, Ra, ca, ha, alo, ahi, sb, Rb, cb, hb, blo, bhi, hv, margin):
+def pair_verdict(a, b, hv, margin):
     """``FREE``, ``COLLIDING`` or ``UNDECIDED`` for two posed convex shapes (see the module).
 
     Args:
-        sa, sb: shape codes (``BOX``, ``SPHERE``, ``CYLINDER``, ``MESH``, ``HULL``).
-        Ra, Rb: (3, 3) rotations; ca, cb: (3,) centres [m]; ha, hb: (3,) half extents [m].
-        alo, ahi, blo, bhi: the shapes' hull vertices ``hv[alo:ahi]``, ``hv[blo:bhi]``
-            (empty ranges for the primitives).
+        a, b: the posed shapes, each ``(shape, R, c, h, lo, hi)``: the shape code
+            (``BOX``, ``SPHERE``, ``CYLINDER``, ``MESH``, ``HULL``), the (3, 3) rotation,
+            the (3,) centre [m], the (3,) half extents [m] and the range of its hull
+            vertices ``hv[lo:hi]`` (empty for the primitives).
         hv: (H, 3) hull vertices of every mesh piece, each in its piece's frame [m].
         margin: separation above which the pair is free, and overlap above which it
             collides [m].
@@ -267,6 +267,8 @@ def pair_verdict(sa, Ra, ca, ha, alo, ahi, sb, Rb, cb, hb, blo, bhi, hv, margin)
         Ericson (2005). O(k (V_a + V_b)) for k <= ``MAX_ITERATIONS`` iterations and
         V hull vertices (one support point each per iteration), O(k) for primitives.
     """
+    sa, Ra, ca, ha, alo, ahi = a
+    sb, Rb, cb, hb, blo, bhi = b
     exact = sa != MESH and sb != MESH
     rs = 0.0  # the spheres' radii: GJK runs on their centres
     if sa == SPHERE:

@@ -14,9 +14,14 @@ from mpv_planner.kernels.codes import PRISMATIC, REVOLUTE  # noqa: F401
 
 
 @njit(inline="always", **_OPTS)
-def _fk_state(b, qb, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held, R, p, A, Rot):
+def _fk_state(b, qb, Q, joints, held, R, p, A, Rot):
     """Forward kinematics of configuration ``Q[qb]`` into ``R[b]``, ``p[b]``, except the
-    links with ``held`` set, whose poses the caller wrote (``A``, ``Rot``: (3, 3) scratch)."""
+    links with ``held`` set, whose poses the caller wrote (``A``, ``Rot``: (3, 3) scratch).
+
+    ``joints``: the joint table (:func:`fk_rp`): a :class:`~.layout.Joints` or the
+    :class:`~.layout.Model` that holds it (the same fields)."""
+    parent, child, kind, jR, jp = joints.parent, joints.child, joints.kind, joints.jR, joints.jp
+    axis, qidx, qmul, qoff = joints.axis, joints.qidx, joints.qmul, joints.qoff
     J = parent.shape[0]
     R[b, 0, 0, 0] = 1.0
     R[b, 0, 1, 1] = 1.0
@@ -62,19 +67,23 @@ def _fk_state(b, qb, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, hel
 
 
 @njit(**_OPTS)
-def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, n_links):
+def fk_rp(Q, joints):
     """Link poses of a batch of robot configurations.
 
     Args:
         Q: (B, dof) robot configurations.
-        parent, child: (J,) link indices of each joint, joints in breadth-first order.
-        kind: (J,) FIXED, REVOLUTE or PRISMATIC.
-        jR, jp: (J, 3, 3), (J, 3) joint origin in the parent link frame.
-        axis: (J, 3) unit joint axis in the joint frame.
-        qidx: (J,) index into Q (ignored for fixed joints; a mimic joint's leader).
-        qmul, qoff: (J,) the joint value is ``qmul * Q[:, qidx] + qoff`` (1 and 0 except
-            for mimic joints).
-        n_links: number of links.
+        joints: the robot's joint table, a :class:`~.layout.Joints`:
+
+            - ``parent``, ``child``: (J,) link indices of each joint, joints in
+              breadth-first order;
+            - ``kind``: (J,) FIXED, REVOLUTE or PRISMATIC;
+            - ``jR``, ``jp``: (J, 3, 3), (J, 3) joint origin in the parent link frame;
+            - ``axis``: (J, 3) unit joint axis in the joint frame;
+            - ``qidx``: (J,) index into Q (ignored for fixed joints; a mimic joint's
+              leader);
+            - ``qmul``, ``qoff``: (J,) the joint value is ``qmul * Q[:, qidx] + qoff``
+              (1 and 0 except for mimic joints);
+            - ``n_links``: number of links.
 
     Returns:
         ``(R, p)``: (B, L, 3, 3) rotations and (B, L, 3) positions in the root frame.
@@ -84,13 +93,14 @@ def fk_rp(Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, n_links):
         formula.
     """
     B = Q.shape[0]
+    n_links = joints.n_links
     R = np.zeros((B, n_links, 3, 3))
     p = np.zeros((B, n_links, 3))
     A = np.empty((3, 3))
     Rot = np.empty((3, 3))
     held = np.zeros(n_links, dtype=np.bool_)
     for b in range(B):
-        _fk_state(b, b, Q, parent, child, kind, jR, jp, axis, qidx, qmul, qoff, held, R, p, A, Rot)
+        _fk_state(b, b, Q, joints, held, R, p, A, Rot)
     return R, p
 
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections import namedtuple
 from collections.abc import Mapping
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -93,6 +93,36 @@ SCENE_FIELDS = (
     "margin",
     "sat_margin",
 )
+
+
+class Joints(NamedTuple):
+    """The robot's joint table, which :func:`~mpv_planner.kernels.kinematics.fk_rp`
+    walks: the first fields of :class:`Model`, so the kinematics read either."""
+
+    parent: np.ndarray
+    """(J,) int64 parent link of each joint, joints in breadth-first order."""
+    child: np.ndarray
+    """(J,) int64 child link of each joint."""
+    kind: np.ndarray
+    """(J,) int64 FIXED, REVOLUTE or PRISMATIC."""
+    jR: np.ndarray
+    """(J, 3, 3) joint origin rotation in the parent link frame."""
+    jp: np.ndarray
+    """(J, 3) joint origin position in the parent link frame [m]."""
+    axis: np.ndarray
+    """(J, 3) unit joint axis in the joint frame."""
+    qidx: np.ndarray
+    """(J,) int64 index into the robot configuration (a mimic joint's leader's)."""
+    qmul: np.ndarray
+    """(J,) joint value multiplier (1 except for mimic joints)."""
+    qoff: np.ndarray
+    """(J,) joint value offset [rad or m] (0 except for mimic joints)."""
+    n_links: int
+    """Number of links."""
+
+
+if Joints._fields != MODEL_FIELDS[: len(Joints._fields)]:
+    raise MpvError(f"Joints {Joints._fields} must be the first fields of Model {MODEL_FIELDS}")
 Model = namedtuple("Model", MODEL_FIELDS)  # type: ignore[misc]
 Model.__doc__ = "The robot's immutable tables, views of the packed buffers (see the module)."
 Scene = namedtuple("Scene", SCENE_FIELDS)  # type: ignore[misc]

@@ -120,18 +120,8 @@ def prim_obstacle(m, o, model, scene, data, sp, sR, sA, st):
     lo = model.hull_off[m]
     hi = model.hull_off[m + 1]
     verdict = pair_verdict(
-        shape,
-        Rm,
-        cm,
-        model.prim_half[m],
-        lo,
-        hi,
-        scene.obs_shape[o],
-        scene.obs_R[o],
-        scene.obs_c[o],
-        scene.obs_half[o],
-        0,
-        0,
+        (shape, Rm, cm, model.prim_half[m], lo, hi),
+        (scene.obs_shape[o], scene.obs_R[o], scene.obs_c[o], scene.obs_half[o], 0, 0),
         hv,
         margin,
     )
@@ -175,18 +165,8 @@ def prim_pair(a, b, model, scene, data, sp, sR, sA, st):
         return FREE, 0
     hoff = model.hull_off
     verdict = pair_verdict(
-        shape[a],
-        Rw[sp, a],
-        Cw[sp, a],
-        half[a],
-        hoff[a],
-        hoff[a + 1],
-        shape[b],
-        Rw[sp, b],
-        Cw[sp, b],
-        half[b],
-        hoff[b],
-        hoff[b + 1],
+        (shape[a], Rw[sp, a], Cw[sp, a], half[a], hoff[a], hoff[a + 1]),
+        (shape[b], Rw[sp, b], Cw[sp, b], half[b], hoff[b], hoff[b + 1]),
         model.hull_v,
         sat,
     )

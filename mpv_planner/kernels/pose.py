@@ -58,25 +58,7 @@ def fk_block(lo, hi, Q, model, scene, data, A, Rot):
     block's poses, which are never read); ``A``, ``Rot``: (3, 3) scratch."""
     m = model
     for b in range(hi - lo):
-        _fk_state(
-            b,
-            lo + b,
-            Q,
-            m.parent,
-            m.child,
-            m.kind,
-            m.jR,
-            m.jp,
-            m.axis,
-            m.qidx,
-            m.qmul,
-            m.qoff,
-            scene.held_link,
-            data.RL,
-            data.pL,
-            A,
-            Rot,
-        )
+        _fk_state(b, lo + b, Q, m, scene.held_link, data.RL, data.pL, A, Rot)
 
 
 @njit(inline="always", **_OPTS)

@@ -1,86 +1,33 @@
 """Robot model: joints, limits and collision geometry from a URDF, with batched,
 compiled forward kinematics.
 
-yourdfpy parses the URDF; per-state FK through yourdfpy costs hundreds of
+The URDF's tree is read and checked by :mod:`mpv_planner.model.urdf` (yourdfpy parses
+the XML; meshes are resolved, read and split by :mod:`mpv_planner.model.uris` and
+:mod:`mpv_planner.model.meshes`). Per-state FK through yourdfpy costs hundreds of
 microseconds, so :meth:`RobotModel.fk` evaluates the kinematic tree for a whole batch
 of configurations in one compiled call (:mod:`mpv_planner.kernels`), about a
-microsecond per state.
-
-Collision geometry is boxes, spheres, cylinders and meshes (STL, OBJ, DAE, with
-scale; :mod:`mpv_planner.model.meshes`), their files named by ``package://``,
-``file://`` or relative URIs (:mod:`mpv_planner.model.uris`). ``<mimic>`` joints
-follow their leader (value = multiplier * leader + offset) and are not planning
-joints. An optional SRDF (:mod:`mpv_planner.model.srdf`) supplies planning groups and
-disabled collision pairs.
-
-The module is longer than most (about 600 lines): the tree, its joints, its collision
-elements and the kinematic tables are one model; resolving, reading and splitting
-files lives in the modules above.
+microsecond per state. An optional SRDF (:mod:`mpv_planner.model.srdf`) supplies
+planning groups and disabled collision pairs.
 """
 
 from __future__ import annotations
 
 import hashlib
-import io
-import math
 import os
-from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import NamedTuple
 
 import numpy as np
 
 from mpv_planner import kernels
 from mpv_planner.errors import RobotModelError, UnknownJointError, unknown_name
-from mpv_planner.model.meshes import MESH_PIECES, MeshPiece, mesh_pieces, read_mesh
+from mpv_planner.model.meshes import MESH_PIECES
 from mpv_planner.model.resources import ROBOT_NAMES, robot_path
 from mpv_planner.model.srdf import Srdf, load_srdf
+from mpv_planner.model.urdf import MOVABLE, read_urdf
 from mpv_planner.model.uris import resolve_uri
 
-MOVABLE = ("revolute", "continuous", "prismatic")
-
-
-class Primitive(NamedTuple):
-    """One collision primitive attached to a link."""
-
-    link: int
-    """Index of the link in ``RobotModel.link_names``."""
-    shape: str
-    """``"box"``, ``"sphere"``, ``"cylinder"`` or ``"mesh"`` (one piece of a mesh)."""
-    size: tuple[float, ...]
-    """Box full extents (x, y, z) [m]; sphere (radius,) [m]; cylinder (radius, length) [m];
-    mesh: full extents of the piece's bounding box [m]."""
-    origin: np.ndarray
-    """Pose (4, 4) of the primitive (a mesh piece: its bounding box) in its link frame."""
-    mesh: MeshPiece | None = None
-    """The triangles of a mesh piece, in the primitive's frame; None for the other shapes."""
-
-    @property
-    def bounding_radius(self) -> float:
-        """Radius of the sphere about the primitive's centre that contains it [m]."""
-        if self.mesh is not None:
-            return self.mesh.radius
-        if self.shape == "sphere":
-            return self.size[0]
-        if self.shape == "box":
-            return 0.5 * math.sqrt(sum(s * s for s in self.size))
-        r, length = self.size
-        return math.sqrt(r * r + 0.25 * length * length)
-
-
-@dataclass(frozen=True)
-class _Joint:
-    name: str
-    kind: str
-    parent: int
-    child: int
-    R: np.ndarray  # origin rotation (3, 3)
-    p: np.ndarray  # origin translation (3,)
-    axis: np.ndarray  # unit axis (3,)
-    q_index: int  # index into the robot configuration (the leader's for a mimic joint), -1 for fixed
-    multiplier: float = 1.0  # joint value = multiplier * q[q_index] + offset
-    offset: float = 0.0
+__all__ = ["RobotModel", "load_robot"]
 
 
 class RobotModel:
@@ -124,29 +71,24 @@ class RobotModel:
         srdf: Srdf | str | os.PathLike | None = None,
         mesh_pieces: int = MESH_PIECES,
     ) -> None:
-        import yourdfpy  # deferred: parsing only
-
         self.urdf_xml = urdf_xml
         self.source = source
         self.package_paths = tuple(str(p) for p in package_paths)
         self._mesh_pieces = int(mesh_pieces)
-        self._mesh_files: list[str] = []
-        try:
-            urdf = yourdfpy.URDF.load(
-                # bytes: lxml refuses str input that carries an encoding declaration,
-                # which robot_description strings often do
-                io.BytesIO(urdf_xml.encode("utf-8")),
-                build_scene_graph=False,
-                load_meshes=False,
-                build_collision_scene_graph=False,
-            )
-        except Exception as e:  # yourdfpy raises many types (lxml, ValueError, ...)
-            raise RobotModelError(f"cannot parse URDF{' ' + source if source else ''}: {e}") from e
-        robot = urdf.robot
-        if robot is None or not robot.links:
-            raise RobotModelError(f"URDF{' ' + source if source else ''} has no links")
-        self.name = robot.name or "robot"
-        self._parse(robot)
+        tree = read_urdf(urdf_xml, source, self.package_paths, self._mesh_pieces)
+        self.name = tree.name
+        self.link_names = tree.link_names
+        self.root_link = tree.link_names[0]
+        self.mimic_joints = tree.mimic_joints
+        self.joint_names = tree.joint_names
+        self.lower = tree.lower
+        self.upper = tree.upper
+        self.velocity_limits = tree.velocity_limits
+        self.continuous = tree.continuous
+        self._joints = list(tree.joints)
+        self._parent_link = {jt.child: jt.parent for jt in self._joints}
+        self.primitives = tree.primitives
+        self._mesh_files = list(tree.mesh_files)
         self.srdf = load_srdf(srdf, self.package_paths)
 
     # ------------------------------------------------------------------ construction
@@ -199,130 +141,6 @@ class RobotModel:
             RobotModelError: unknown name.
         """
         return cls.from_file(robot_path(name))
-
-    def _parse(self, robot) -> None:
-        links = [lk.name for lk in robot.links]
-        if len(set(links)) != len(links):
-            raise RobotModelError("URDF has duplicate link names")
-        children = {j.child for j in robot.joints}
-        roots = [lk for lk in links if lk not in children]
-        if len(roots) != 1:
-            raise RobotModelError(f"URDF must form one tree; root candidates: {roots}")
-        by_parent: dict[str, list] = {}
-        for j in robot.joints:
-            if j.parent not in links or j.child not in links:
-                raise RobotModelError(f"joint {j.name!r} connects unknown links {j.parent!r} -> {j.child!r}")
-            by_parent.setdefault(j.parent, []).append(j)
-        order = [roots[0]]
-        joints_bfs = []
-        i = 0
-        while i < len(order):
-            for j in by_parent.get(order[i], []):
-                order.append(j.child)
-                joints_bfs.append(j)
-            i += 1
-        if len(order) != len(links):
-            raise RobotModelError("URDF has links not connected to the root")
-        self.link_names = tuple(order)
-        self.root_link = order[0]
-        link_index = {n: k for k, n in enumerate(order)}
-
-        # movable joints in URDF document order (as yourdfpy's actuated joints)
-        movable = [j for j in robot.joints if j.type in MOVABLE and j.mimic is None]
-        self.mimic_joints = _mimic_table(robot)
-        bad = [f"{j.name} ({j.type})" for j in robot.joints if j.type not in MOVABLE + ("fixed",)]
-        if bad:
-            raise RobotModelError(f"unsupported joint types (use revolute, continuous, prismatic, fixed): {bad}")
-        self.joint_names = tuple(j.name for j in movable)
-        q_index = {n: k for k, n in enumerate(self.joint_names)}
-        lower, upper, vel, cont = [], [], [], []
-        for j in movable:
-            lim = j.limit
-            if j.type == "continuous":
-                lo, hi = -math.pi, math.pi
-            else:
-                if lim is None or lim.lower is None or lim.upper is None:
-                    raise RobotModelError(f"joint {j.name!r} ({j.type}) needs <limit lower upper>")
-                lo, hi = float(lim.lower), float(lim.upper)
-                if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
-                    raise RobotModelError(f"joint {j.name!r} has invalid limits [{lo}, {hi}]")
-            v = float(lim.velocity) if lim is not None and lim.velocity else float("nan")
-            if not (math.isfinite(v) and v > 0):
-                raise RobotModelError(f"joint {j.name!r} needs a positive velocity limit, got {v}")
-            lower.append(lo)
-            upper.append(hi)
-            vel.append(v)
-            cont.append(j.type == "continuous")
-        self.lower = np.array(lower, dtype=float)
-        self.upper = np.array(upper, dtype=float)
-        self.velocity_limits = np.array(vel, dtype=float)
-        self.continuous = np.array(cont, dtype=bool)
-
-        self._joints: list[_Joint] = []
-        for j in joints_bfs:
-            leader, mult, off = self.mimic_joints.get(j.name, (j.name, 1.0, 0.0))
-            T = np.eye(4) if j.origin is None else np.asarray(j.origin, dtype=float)
-            axis = np.array([1.0, 0.0, 0.0]) if j.axis is None else np.asarray(j.axis, dtype=float)
-            nrm = np.linalg.norm(axis)
-            if j.type in MOVABLE and not nrm > 0:
-                raise RobotModelError(f"joint {j.name!r} has a zero axis")
-            self._joints.append(
-                _Joint(
-                    name=j.name,
-                    kind=j.type,
-                    parent=link_index[j.parent],
-                    child=link_index[j.child],
-                    R=T[:3, :3].copy(),
-                    p=T[:3, 3].copy(),
-                    axis=axis / (nrm if nrm > 0 else 1.0),
-                    q_index=q_index.get(leader, -1),
-                    multiplier=mult,
-                    offset=off,
-                )
-            )
-        self._parent_link = {jt.child: jt.parent for jt in self._joints}
-
-        prims: list[Primitive] = []
-        base_dir = os.path.dirname(self.source) if self.source else None
-        for lk in robot.links:
-            for c in lk.collisions:
-                g = c.geometry
-                origin = np.eye(4) if c.origin is None else np.asarray(c.origin, dtype=float)
-                if g.mesh is not None:
-                    for piece in self._mesh(lk.name, g.mesh, origin, base_dir):
-                        size = tuple(float(2 * h) for h in piece.half_extents)
-                        prims.append(Primitive(link_index[lk.name], "mesh", size, piece.origin, piece))
-                    continue
-                if g.box is not None:
-                    shape, size = "box", tuple(float(s) for s in g.box.size)
-                elif g.sphere is not None:
-                    shape, size = "sphere", (float(g.sphere.radius),)
-                elif g.cylinder is not None:
-                    shape, size = "cylinder", (float(g.cylinder.radius), float(g.cylinder.length))
-                else:
-                    raise RobotModelError(
-                        f"link {lk.name!r}: a <collision> needs a box, sphere, cylinder or mesh <geometry>"
-                    )
-                if any(not (math.isfinite(s) and s > 0) for s in size):
-                    raise RobotModelError(f"link {lk.name!r}: collision sizes must be positive, got {size}")
-                prims.append(Primitive(link_index[lk.name], shape, size, origin))
-        self.primitives = tuple(prims)
-
-    def _mesh(self, link: str, mesh, origin: np.ndarray, base_dir: str | None) -> list[MeshPiece]:
-        """The pieces of one ``<mesh>`` element (file resolved, read, scaled and split)."""
-        uri = str(mesh.filename or "")
-        if not uri:
-            raise RobotModelError(f"link {link!r}: <mesh> without a filename")
-        try:
-            path = resolve_uri(uri, base_dir, self.package_paths)
-        except RobotModelError as e:
-            raise RobotModelError(f"link {link!r}: collision mesh {uri!r}: {e}") from e
-        scale = np.ones(3) if mesh.scale is None else np.broadcast_to(np.asarray(mesh.scale, dtype=float), (3,))
-        if not np.all(np.isfinite(scale)) or np.any(scale == 0):
-            raise RobotModelError(f"link {link!r}: collision mesh {uri!r} has an invalid scale {scale.tolist()}")
-        v, f = read_mesh(path, scale, link=link, uri=uri)
-        self._mesh_files.append(f"{path}:{os.path.getmtime(path)}:{scale.tolist()}")
-        return mesh_pieces(v, f, origin, str(path), self._mesh_pieces)
 
     # ------------------------------------------------------------------ properties
     @property
@@ -483,14 +301,15 @@ class RobotModel:
         Q = np.atleast_2d(np.asarray(Q, dtype=float))
         if Q.ndim != 2 or Q.shape[-1] != self.dof:
             raise RobotModelError(f"expected configurations with {self.dof} joints, got shape {Q.shape}")
-        return kernels.fk_rp(np.ascontiguousarray(Q), *self._fk_table, len(self.link_names))
+        return kernels.fk_rp(np.ascontiguousarray(Q), self.joint_table)
 
     @cached_property
-    def _fk_table(self) -> tuple[np.ndarray, ...]:
-        """The joint table :func:`kernels.fk_rp` walks (breadth-first joint order)."""
+    def joint_table(self) -> kernels.Joints:
+        """The joint table :func:`kernels.fk_rp` walks (breadth-first joint order), and the
+        collision kernels' tables hold."""
         kinds = {"revolute": kernels.REVOLUTE, "continuous": kernels.REVOLUTE, "prismatic": kernels.PRISMATIC}
         js = self._joints
-        return (
+        return kernels.Joints(
             np.array([j.parent for j in js], dtype=np.int64),
             np.array([j.child for j in js], dtype=np.int64),
             np.array([kinds.get(j.kind, kernels.FIXED) for j in js], dtype=np.int64),
@@ -500,6 +319,7 @@ class RobotModel:
             np.array([max(j.q_index, 0) for j in js], dtype=np.int64),
             np.array([j.multiplier for j in js], dtype=float),
             np.array([j.offset for j in js], dtype=float),
+            len(self.link_names),
         )
 
     def fk(self, Q: np.ndarray) -> np.ndarray:
@@ -575,34 +395,3 @@ def load_robot(
     raise RobotModelError(
         f"unknown robot {name_or_path!r}: not a file and not a bundled robot ({', '.join(ROBOT_NAMES)})"
     )
-
-
-def _mimic_table(robot) -> dict[str, tuple[str, float, float]]:
-    """Per mimic joint, ``(leader, multiplier, offset)`` with chains of mimics resolved to
-    the planning joint at their end.
-
-    Raises:
-        RobotModelError: a mimic of an unknown or non-movable joint, or a cycle.
-    """
-    by_name = {j.name: j for j in robot.joints}
-    direct = {}
-    for j in robot.joints:
-        if j.type in MOVABLE and j.mimic is not None:
-            leader = j.mimic.joint
-            if leader not in by_name or by_name[leader].type not in MOVABLE:
-                raise RobotModelError(f"joint {j.name!r} mimics {leader!r}, which is not a movable joint")
-            mult = 1.0 if j.mimic.multiplier is None else float(j.mimic.multiplier)
-            off = 0.0 if j.mimic.offset is None else float(j.mimic.offset)
-            direct[j.name] = (leader, mult, off)
-    out = {}
-    for name in direct:
-        leader, mult, off = direct[name]
-        seen = {name}
-        while leader in direct:  # a mimic of a mimic: compose the affine maps
-            if leader in seen:
-                raise RobotModelError(f"mimic joints form a cycle through {sorted(seen)}")
-            seen.add(leader)
-            nxt, m2, o2 = direct[leader]
-            mult, off, leader = mult * m2, mult * o2 + off, nxt
-        out[name] = (leader, mult, off)
-    return out

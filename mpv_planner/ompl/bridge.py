@@ -2,95 +2,53 @@
 
 :func:`plan` solves one start -> goal query with an OMPL planner chosen by name, in
 the *reduced* configuration space of the checker's :class:`ConfigurationSpace`
-(locked joints removed, restricted ranges as bounds). OMPL never decides validity
-itself: the state validity checker and the motion validator are ours, so a path
-OMPL returns is valid at our checker's resolution.
+(locked joints removed, restricted ranges as bounds); :func:`plan_between` plans from
+any of several start states to any of several goal states. OMPL never decides
+validity itself: the state validity checker and the motion validator are ours
+(:mod:`.validity`), so a path OMPL returns is valid at our checker's resolution.
 
-How validity is wired (``ompl`` 2.0, nanobind bindings):
+The parts, each a module of this package:
 
-* **Space**: a ``RealVectorStateSpace`` over the free joints with their current
-  bounds. A continuous joint (unrestricted) is *unrolled*: bounds ``start +- 2 pi``,
-  and the goal is given as ``ob.GoalStates`` holding its copies reached either way
-  round (:func:`goal_representatives`), so paths may cross the +-pi seam while the
-  metric stays the C-space's Euclidean one. (An SO2 compound space would wrap
-  natively, but OMPL's informed samplers (InformedRRTstar, SORRTstar, AORRTC,
-  BITstar) reject compound spaces and the KPIECE family needs a projection, and its
-  metric would be a sum over subspaces.)
-* **States**: a Python callable on the ``SpaceInformation``; it lifts the reduced
-  state to a full configuration and calls :meth:`CollisionChecker.is_valid` (which
-  wraps continuous joints itself).
-* **Motions**: a Python subclass of ``ob.MotionValidator``. A motion a -> b is OMPL's
-  straight line in R^n. It is cut into ``k`` equal pieces so that no piece moves a
-  continuous joint by more than :data:`MAX_CONTINUOUS_STEP` (< pi) and the pieces are
-  checked with :meth:`CollisionChecker.motions_valid` in one batch: states at most
-  ``checker.resolution`` apart, both ends included. On such a piece the checker's
-  wrapped (shorter-arc) interpolation is the straight line, so the motion checked is
-  the motion OMPL plans with.
-* **Returned path**: the same cut points are inserted as waypoints (every
-  consecutive pair moves a continuous joint by < pi), continuous joints are wrapped
-  back to [-pi, pi) and the ends are the caller's start and goal (projected), so
-  :meth:`CollisionChecker.path_valid` checks exactly the motions that were checked.
-  The lifted path is verified with ``path_valid`` before it is returned; a failure
-  is reported as status ``"invalid"``, never as a success.
-* OMPL's longest valid segment is set to ``checker.resolution`` (as a fraction of the
-  space's maximum extent), so OMPL-side interpolation (path simplification,
-  ``PathGeometric.interpolate``) uses the same step.
+* :mod:`.unrolled`: the space OMPL plans in, continuous joints unrolled, and the cut
+  points that make the checker's wrapped interpolation follow OMPL's straight lines;
+* :mod:`.validity`: the ``SpaceInformation`` of a query with our state and motion
+  checks;
+* :mod:`.solve`: the planners by name, the problem definition, the run and the
+  simplification, OMPL's log level and seed.
 
-One module of about 830 lines: the space, the validity wiring, planner set-up and path
-conversion are one contract with OMPL's bindings, shared by :func:`plan` and
-:func:`plan_between` (several start and goal states) through its private helpers.
-
-Notes:
-    OMPL 2.0.1 Python API facts this module relies on (verified):
-
-    * ``ob.MotionValidator`` exposes only ``checkMotion(s1, s2)``; the C++ overload
-      with ``lastValid`` calls it and leaves ``lastValid`` untouched. Planners that use
-      the valid prefix (LBKPIECE1) then lose it (and may keep a bad state, which the
-      final ``path_valid`` verification catches). None of the planners the baselines
-      use needs it.
-    * ``si.allocState()`` returns a state owned by Python (freed with the wrapper; do
-      NOT call ``si.freeState`` on it: double free). ``space.allocState()`` leaks.
-    * ``ou.RNG.setSeed`` re-seeds the global seed generator even after random numbers
-      were drawn (OMPL logs an error, which we silence around the call). Each planner,
-      sampler and simplifier creates its RNGs after the call, so a seeded call is
-      reproducible whenever the planner stops on a solution rather than on the clock.
-    * BITstar's ``getPlannerData`` leaks a reference cycle that keeps the
-      ``SpaceInformation`` alive (nanobind reports it at exit), and AORRTC restarts
-      its search so its planner data is usually empty. For both, ``tree_nodes`` is the
-      number of states our validity checker accepted (their samples) instead.
-    * AORRTC returns ``INVALID_GOAL`` ("zero-length path") when the straight line
-      start -> goal is valid, and ignores cost thresholds; :func:`plan` therefore
-      returns a valid straight line directly (for every planner) and stops optimal
-      planners at their first solution with both a cost threshold and an
-      exact-solution termination condition.
-    * PRM and PRMstar check goal states beyond the first in a second C++ thread while
-      holding their graph mutex; our Python callbacks then need the GIL the planning
-      thread holds while it waits for that mutex: a deadlock. They get only the
-      shorter-arc goal (they cannot cross the seam of a continuous joint); the first
-      goal is added on the calling thread, which is safe.
-    * Callbacks must not reference OMPL objects: a Python callable held by C++ that
-      refers back to the ``SpaceInformation`` forms a cycle the garbage collector
-      cannot see. Every OMPL object of a query is released before :func:`plan`
-      returns, so no nanobind leak warning is printed at interpreter exit.
+**Returned path** (this module): the cut points are inserted as waypoints (every
+consecutive pair moves a continuous joint by < pi), continuous joints are wrapped back
+to [-pi, pi) and the ends are the caller's start and goal (projected), so
+:meth:`CollisionChecker.path_valid` checks exactly the motions that were checked. The
+lifted path is verified with ``path_valid`` before it is returned; a failure is
+reported as status ``"invalid"``, never as a success.
 """
 
 from __future__ import annotations
 
 import gc
 import math
-import sys
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-from ompl import base as ob
-from ompl import geometric as og
-from ompl import util as ou
 
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.errors import ConfigurationError, PlanningError, unknown_name
 from mpv_planner.model.cspace import TWO_PI, ConfigurationSpace, wrap_angle
+from mpv_planner.ompl.solve import (
+    OPTIMAL_PLANNERS,
+    PLANNERS,
+    SINGLE_GOAL,
+    STATUS_DNF,
+    STATUS_INVALID,
+    STATUS_SOLVED,
+    seed_ompl,
+    set_log_level,
+    solve,
+)
+from mpv_planner.ompl.unrolled import MAX_CONTINUOUS_STEP, goal_representatives, split_motion, split_path
+from mpv_planner.ompl.validity import ValidityCallbacks
 
 __all__ = [
     "PLANNERS",
@@ -110,129 +68,6 @@ __all__ = [
     "set_log_level",
     "seed_ompl",
 ]
-
-_CANDIDATES = (
-    "RRTConnect",
-    "RRT",
-    "PRM",
-    "PRMstar",
-    "RRTstar",
-    "InformedRRTstar",
-    "SORRTstar",
-    "AORRTC",
-    "BITstar",
-    "ABITstar",
-    "AITstar",
-    "EITstar",
-    "KPIECE1",
-    "BKPIECE1",
-    "LBKPIECE1",
-    "EST",
-    "BiEST",
-    "ProjEST",
-    "SBL",
-    "STRIDE",
-    "FMT",
-    "BFMT",
-    "LazyPRM",
-    "LazyPRMstar",
-    "LazyRRT",
-    "TRRT",
-    "BiTRRT",
-)
-
-PLANNERS: tuple[str, ...] = tuple(n for n in _CANDIDATES if isinstance(getattr(og, n, None), type))
-"""OMPL geometric planners available in the installed bindings (checked at import)."""
-
-OPTIMAL_PLANNERS: frozenset[str] = frozenset(
-    n
-    for n in (
-        "PRMstar",
-        "RRTstar",
-        "InformedRRTstar",
-        "SORRTstar",
-        "AORRTC",
-        "BITstar",
-        "ABITstar",
-        "AITstar",
-        "EITstar",
-        "FMT",
-        "BFMT",
-        "LazyPRMstar",
-    )
-    if n in PLANNERS
-)
-"""Asymptotically optimal planners among :data:`PLANNERS` (path-length objective)."""
-
-_NO_PLANNER_DATA = frozenset({"BITstar", "AORRTC"})
-"""Planners whose vertex count is taken from accepted states (see module notes)."""
-
-_SINGLE_GOAL = frozenset({"PRM", "PRMstar", "LazyPRM", "LazyPRMstar"})
-"""Planners that check extra goal states in a second thread (deadlock with Python callbacks)."""
-
-MAX_CONTINUOUS_STEP: float = 3.0
-"""Largest change of a continuous joint within one checked piece of a motion [rad] (< pi)."""
-
-STATUS_SOLVED = "solved"
-"""Status of a successful plan."""
-STATUS_DNF = "DNF"
-"""Status when no exact solution was found within the time limit (approximate ones included)."""
-STATUS_INVALID = "invalid"
-"""Status when the planner's path failed our final ``path_valid`` verification."""
-
-_LOG_LEVELS = {
-    "debug": ou.LOG_DEBUG,
-    "info": ou.LOG_INFO,
-    "warn": ou.LOG_WARN,
-    "error": ou.LOG_ERROR,
-    "none": ou.LOG_NONE,
-}
-
-
-def set_log_level(level: str = "error") -> None:
-    """Set OMPL's console log level.
-
-    Args:
-        level: one of ``debug``, ``info``, ``warn``, ``error``, ``none``.
-
-    Raises:
-        PlanningError: an unknown level name.
-
-    Notes:
-        OMPL's log level is process-wide. Importing this module sets ``error``: OMPL's
-        Info/Debug output stays off the console, and so do its warnings, which the
-        :class:`PlanResult` reports in its own terms (and some of which our fast-failing
-        checks after the time limit provoke, e.g. "Solution path may slightly touch on
-        an invalid region" from AORRTC's internal simplifier).
-    """
-    key = str(level).lower()
-    if key not in _LOG_LEVELS:
-        raise PlanningError(unknown_name("log level", level, list(_LOG_LEVELS)))
-    ou.setLogLevel(_LOG_LEVELS[key])
-
-
-set_log_level("error")
-
-
-def seed_ompl(seed: int) -> None:
-    """Seed OMPL's global seed generator (``ou.RNG.setSeed``), quietly.
-
-    Args:
-        seed: a non-negative integer; mapped to OMPL's non-zero 32-bit seed range.
-
-    Notes:
-        OMPL logs an error when the seed is changed after random numbers were drawn,
-        but still re-seeds its seed generator, from which every RNG created afterwards
-        takes its seed. Planners, samplers and simplifiers of a :func:`plan` call are
-        created after this call, so per-call seeds are reproducible for planners that
-        stop on a solution; planners that stop on the clock differ run to run anyway.
-    """
-    level = ou.getLogLevel()
-    ou.setLogLevel(ou.LOG_NONE)
-    try:
-        ou.RNG.setSeed(int(seed) % 4294967295 + 1)
-    finally:
-        ou.setLogLevel(level)
 
 
 @dataclass(frozen=True, eq=False)
@@ -289,152 +124,6 @@ class PlanResult:
             int(checks),
             message,
         )
-
-
-# ---------------------------------------------------------------------------- geometry
-def split_motion(a: np.ndarray, b: np.ndarray, continuous: np.ndarray) -> np.ndarray:
-    """Cut the straight line a -> b in R^n so no piece moves a continuous joint by > 3 rad.
-
-    The checker interpolates continuous joints along the shorter arc; OMPL plans
-    straight lines in R^n. On a piece that moves every continuous joint by less than pi
-    the two coincide, so a motion is checked (and returned) as such pieces.
-
-    Args:
-        a, b: (d,) configurations (continuous joints unwrapped: any real value).
-        continuous: (d,) bool, True for continuous joints.
-
-    Returns:
-        (k + 1, d) waypoints ``a + (i / k) (b - a)``, first exactly ``a``, last exactly
-        ``b``; ``k = 1`` unless a continuous joint moves by more than
-        :data:`MAX_CONTINUOUS_STEP`.
-    """
-    a = np.asarray(a, dtype=float)
-    b = np.asarray(b, dtype=float)
-    k = 1
-    if np.any(continuous):
-        k = max(1, int(math.ceil(float(np.max(np.abs(b[continuous] - a[continuous]))) / MAX_CONTINUOUS_STEP)))
-    if k == 1:
-        return np.stack([a, b])
-    W = a + (np.arange(k + 1, dtype=float) / k)[:, None] * (b - a)
-    W[0], W[-1] = a, b
-    return W
-
-
-def split_path(path: np.ndarray, continuous: np.ndarray) -> np.ndarray:
-    """A path in R^n with the :func:`split_motion` waypoints of every pair inserted.
-
-    Args:
-        path: (m, d) configurations (continuous joints unwrapped).
-        continuous: (d,) bool, True for continuous joints.
-
-    Returns:
-        (m', d) path, m' >= m, on which the checker's wrapped interpolation follows the
-        straight R^n segments (so :meth:`CollisionChecker.path_valid` checks them).
-    """
-    P = np.atleast_2d(np.asarray(path, dtype=float))
-    if len(P) < 2 or not np.any(continuous):
-        return P.copy()
-    out = [P[:1]]
-    for i in range(len(P) - 1):
-        out.append(split_motion(P[i], P[i + 1], continuous)[1:])
-    return np.vstack(out)
-
-
-def goal_representatives(start: np.ndarray, goal: np.ndarray, wrap: np.ndarray, limit: int = 16) -> np.ndarray:
-    """Copies of ``goal`` in the unrolled space: each wrapping joint reached either way round.
-
-    For a wrapping continuous joint, the goal angle is represented once on the shorter
-    arc from the start (``start + wrap(goal - start)``) and once on the longer arc (a
-    full turn less or more), both within ``start +- 2 pi``.
-
-    Args:
-        start: (d,) start.
-        goal: (d,) goal.
-        wrap: (d,) bool, the wrapping continuous joints.
-        limit: at most this many representatives; the longer arc is offered for the
-            joints with the longest shorter arc first.
-
-    Returns:
-        (r, d) goal states, the shorter-arc one first.
-    """
-    near = np.asarray(goal, dtype=float).copy()
-    near[wrap] = start[wrap] + wrap_angle(near[wrap] - start[wrap])
-    reps = [near]
-    idx = np.flatnonzero(wrap)
-    delta = near[idx] - start[idx]
-    for i in idx[np.argsort(-np.abs(delta), kind="stable")].tolist():
-        dv = near[i] - start[i]
-        if dv == 0.0 or 2 * len(reps) > limit:
-            continue
-        more = []
-        for r in reps:
-            q = r.copy()
-            q[i] = near[i] - math.copysign(TWO_PI, dv)
-            more.append(q)
-        reps.extend(more)
-    return np.array(reps)
-
-
-# ---------------------------------------------------------------------------- callbacks
-class _MotionValidator(ob.MotionValidator):
-    """OMPL motion validator delegating to a Python function of two states."""
-
-    def __init__(self, si: ob.SpaceInformation, fn: Callable[[ob.State, ob.State], bool]) -> None:
-        super().__init__(si)
-        self._fn = fn
-
-    def checkMotion(self, s1: ob.State, s2: ob.State) -> bool:  # noqa: N802 (OMPL name)
-        return self._fn(s1, s2)
-
-
-class _Callbacks:
-    """Validity callbacks in the reduced space; holds no OMPL object (no C++ cycles)."""
-
-    def __init__(self, checker: CollisionChecker, dim: int, continuous: np.ndarray) -> None:
-        self.checker = checker
-        self.cspace = checker.cspace
-        self.dim = dim
-        self.continuous = continuous
-        self.accepted = 0
-        self.error: BaseException | None = None
-        self.deadline = math.inf
-        """After this time (``time.perf_counter``) every check fails fast, so a planner
-        iteration that checks many motions cannot overrun the time limit by much."""
-        self.timed_out = False
-        """Whether a check was refused because the deadline had passed."""
-
-    def values(self, state: ob.State) -> np.ndarray:
-        return np.fromiter((state[i] for i in range(self.dim)), dtype=float, count=self.dim)
-
-    def motion_ok(self, a: np.ndarray, b: np.ndarray) -> bool:
-        W = self.cspace.lift(split_motion(a, b, self.continuous))
-        return bool(np.all(self.checker.motions_valid(W[:-1], W[1:])))
-
-    def expired(self) -> bool:
-        if time.perf_counter() > self.deadline:
-            self.timed_out = True
-            return True
-        return False
-
-    def state(self, s: ob.State) -> bool:
-        if self.error is not None or self.expired():
-            return False
-        try:
-            ok = self.checker.is_valid(self.cspace.lift(self.values(s)))
-        except Exception as e:  # surfaced after solve()
-            self.error = e
-            return False
-        self.accepted += ok
-        return ok
-
-    def motion(self, s1: ob.State, s2: ob.State) -> bool:
-        if self.error is not None or self.expired():
-            return False
-        try:
-            return self.motion_ok(self.values(s1), self.values(s2))
-        except Exception as e:  # surfaced after solve()
-            self.error = e
-            return False
 
 
 # ---------------------------------------------------------------------------- plan
@@ -587,8 +276,8 @@ def plan(
     rs, rg = cs.project(start), cs.project(goal)
     lo, hi = cs.reduced_bounds()
     lo[wrap], hi[wrap] = rs[wrap] - TWO_PI, rs[wrap] + TWO_PI  # unrolled continuous joints
-    goals = goal_representatives(rs, rg, wrap, 1 if planner in _SINGLE_GOAL else 16)
-    cb = _Callbacks(checker, d, continuous)
+    goals = goal_representatives(rs, rg, wrap, 1 if planner in SINGLE_GOAL else 16)
+    cb = ValidityCallbacks(checker, d, continuous)
     if cb.motion_ok(rs, goals[0]):
         reduced = split_path(np.stack([rs, goals[0]]), continuous)
         reduced[1:-1, wrap] = wrap_angle(reduced[1:-1, wrap])
@@ -596,19 +285,19 @@ def plan(
         return _result(checker, planner, STATUS_SOLVED, t0, checks0, 0, reduced, "straight line is valid")
     if seed is not None:
         seed_ompl(int(seed))
-    raw, status, tree_nodes, message = _solve(
+    raw, status, tree_nodes, message = solve(
         cb,
         lo,
         hi,
         rs[None],
         goals,
         planner,
-        float(time_limit),
-        bool(simplify),
-        bool(optimizing_objective),
-        bool(stop_at_first),
-        range,
-        checker.resolution,
+        time_limit=float(time_limit),
+        simplify=bool(simplify),
+        objective=bool(optimizing_objective),
+        stop_at_first=bool(stop_at_first),
+        step=range,
+        resolution=checker.resolution,
     )
     gc.collect()
     if cb.error is not None:
@@ -667,7 +356,7 @@ def plan_between(
         checker: collision checker of the current C-space.
         starts_full: (a, n_full) start states; row 0 is the query start. Projected.
         goals_full: (b, n_full) goal states; row 0 is the query goal. Projected.
-        planner: a name from :data:`PLANNERS`; planners of ``_SINGLE_GOAL`` get only
+        planner: a name from :data:`PLANNERS`; planners of ``SINGLE_GOAL`` get only
             the query goal's shorter-arc copy as goal (see the module notes).
         time_limit: planning time budget [s].
         seed: seeds OMPL's RNGs for this call (see :func:`seed_ompl`).
@@ -711,15 +400,26 @@ def plan_between(
     SA, SB = RA.copy(), RB.copy()
     SA[:, wrap] = rs[wrap] + wrap_angle(SA[:, wrap] - rs[wrap])
     SB[:, wrap] = rs[wrap] + wrap_angle(SB[:, wrap] - rs[wrap])
-    single = planner in _SINGLE_GOAL
+    single = planner in SINGLE_GOAL
     reps = goal_representatives(rs, RB[0], wrap, 1 if single else 16)
     goals = reps if single else np.vstack([reps, SB[1:]])
     goal_row = np.concatenate([np.zeros(len(reps), dtype=np.int64), np.arange(1, len(SB))])[: len(goals)]
     if seed is not None:
         seed_ompl(int(seed))
-    cb = _Callbacks(checker, free.size, continuous)
-    raw, status, tree_nodes, message = _solve(
-        cb, lo, hi, SA, goals, planner, float(time_limit), False, True, False, range, checker.resolution
+    cb = ValidityCallbacks(checker, free.size, continuous)
+    raw, status, tree_nodes, message = solve(
+        cb,
+        lo,
+        hi,
+        SA,
+        goals,
+        planner,
+        time_limit=float(time_limit),
+        simplify=False,
+        objective=True,
+        stop_at_first=False,
+        step=range,
+        resolution=checker.resolution,
     )
     gc.collect()
     if cb.error is not None:
@@ -736,92 +436,3 @@ def plan_between(
         bad = "the planner's path failed path_valid at the checker's resolution"
         return SeededPlan(_result(checker, planner, STATUS_INVALID, t0, checks0, tree_nodes, None, bad, checks), -1, -1)
     return SeededPlan(_result(checker, planner, STATUS_SOLVED, t0, checks0, tree_nodes, reduced, message, checks), i, j)
-
-
-def _solve(
-    cb: _Callbacks, lo, hi, starts, goals, name, time_limit, simplify, objective, stop_at_first, step, resolution
-) -> tuple[np.ndarray | None, str, int, str]:
-    """Run one OMPL query from any of ``starts`` to any of ``goals`` ((k, d) each); every
-    OMPL object is local and released on return."""
-    d = cb.dim
-    space = ob.RealVectorStateSpace(d)
-    bounds = ob.RealVectorBounds(d)
-    for i in range(d):
-        a, b = float(lo[i]), float(hi[i])
-        if b - a < 1e-9:  # a joint restricted to a single value: OMPL needs an interval
-            a, b = a - 5e-10, b + 5e-10
-        bounds.setLow(i, a)
-        bounds.setHigh(i, b)
-    space.setBounds(bounds)
-    si = ob.SpaceInformation(space)
-    si.setStateValidityChecker(cb.state)
-    mv = _MotionValidator(si, cb.motion)
-    si.setMotionValidator(mv)
-    si.setStateValidityCheckingResolution(min(1.0, max(1e-9, resolution / max(space.getMaximumExtent(), 1e-12))))
-    si.setup()
-    pdef = ob.ProblemDefinition(si)
-    for q in np.atleast_2d(starts):  # the problem definition keeps copies
-        s = si.allocState()
-        for i in range(d):
-            s[i] = float(q[i])
-        pdef.addStartState(s)
-        del s
-    goal = ob.GoalStates(si)
-    for q in goals:
-        g = si.allocState()
-        for i in range(d):
-            g[i] = float(q[i])
-        goal.addState(g)
-        del g
-    pdef.setGoal(goal)
-    obj = None
-    if objective:
-        obj = ob.PathLengthOptimizationObjective(si)
-        if stop_at_first:
-            obj.setCostThreshold(ob.Cost(sys.float_info.max))
-        pdef.setOptimizationObjective(obj)
-    p = getattr(og, name)(si)
-    if step is not None and hasattr(p, "setRange"):
-        p.setRange(float(step))
-    p.setProblemDefinition(pdef)
-    p.setup()
-    ptc = ob.timedPlannerTerminationCondition(time_limit)
-    if stop_at_first:
-        ptc = ob.plannerOrTerminationCondition(ptc, ob.exactSolnPlannerTerminationCondition(pdef))
-    cb.deadline = time.perf_counter() + time_limit
-    status = p.solve(ptc)
-    cb.deadline = math.inf
-    kind = status.getStatus()
-    raw = None
-    message = ""
-    if kind == ob.PlannerStatus.EXACT_SOLUTION and pdef.hasExactSolution() and cb.error is None:
-        path = pdef.getSolutionPath()
-        if simplify:
-            ps = og.PathSimplifier(si)
-            cb.deadline = time.perf_counter() + time_limit
-            ps.simplify(path, time_limit)
-            cb.deadline = math.inf
-            del ps
-        raw = np.array([cb.values(path.getState(i)) for i in range(path.getStateCount())], dtype=float).reshape(-1, d)
-        del path
-        text = STATUS_SOLVED
-    elif (
-        kind in (ob.PlannerStatus.TIMEOUT, ob.PlannerStatus.APPROXIMATE_SOLUTION, ob.PlannerStatus.EXACT_SOLUTION)
-        or cb.timed_out
-    ):  # e.g. INVALID_START when even the start check came too late
-        text = STATUS_DNF
-        message = f"no exact solution within {time_limit} s" + (
-            " (approximate solution discarded)" if kind == ob.PlannerStatus.APPROXIMATE_SOLUTION else ""
-        )
-    else:
-        text = kind.name.lower()
-        message = f"OMPL status {status.asString()}"
-    if name in _NO_PLANNER_DATA:
-        tree_nodes = cb.accepted
-    else:
-        pd = ob.PlannerData(si)
-        p.getPlannerData(pd)
-        tree_nodes = int(pd.numVertices())
-        del pd
-    del ptc, status, p, obj, goal, pdef, mv, si, space, bounds
-    return raw, text, tree_nodes, message

@@ -22,6 +22,7 @@ __all__ = [
     "nearest_point",
     "nearest_points",
     "path_deviation",
+    "resampled_frechet",
     "segment_distances",
 ]
 
@@ -91,22 +92,30 @@ def path_deviation(cs: ConfigurationSpace, path: np.ndarray, reference: np.ndarr
     return max(a, directed_hausdorff(cs, densify(reference, resolution, cs.distance, cs.interpolate), path))
 
 
-def frechet(cs: ConfigurationSpace, path: np.ndarray, reference: np.ndarray, resolution: float) -> float:
-    """Discrete Fréchet distance [rad] of two polylines, both resampled at
-    :data:`FRECHET_STEPS` times ``resolution``.
+def resampled_frechet(cs: ConfigurationSpace, A: np.ndarray, B: np.ndarray, step: float) -> float:
+    """Discrete Fréchet distance [rad] of two polylines resampled at most ``step`` apart.
+
+    Within ``step`` / 2 of the continuous Fréchet distance of the polylines, so paths
+    with different vertex counts compare by their geometry.
 
     Notes:
-        O(m' k' n) time, O(k') memory, compiled (:func:`kernels.discrete_frechet`, Eiter
-        and Mannila).
+        O(m' k' n) time, O(k') memory for resampled sizes m', k', compiled
+        (:func:`kernels.discrete_frechet`, Eiter and Mannila).
     """
-    step = FRECHET_STEPS * resolution
     return float(
         kernels.discrete_frechet(
-            _rows(densify(path, step, cs.distance, cs.interpolate)),
-            _rows(densify(reference, step, cs.distance, cs.interpolate)),
+            _rows(densify(A, step, cs.distance, cs.interpolate)),
+            _rows(densify(B, step, cs.distance, cs.interpolate)),
             cs.continuous,
         )
     )
+
+
+def frechet(cs: ConfigurationSpace, path: np.ndarray, reference: np.ndarray, resolution: float) -> float:
+    """Discrete Fréchet distance [rad] of two polylines, both resampled at
+    :data:`FRECHET_STEPS` times ``resolution`` (:func:`resampled_frechet`): the Fréchet
+    distance of a recovery."""
+    return resampled_frechet(cs, path, reference, FRECHET_STEPS * resolution)
 
 
 def nearest_point(cs: ConfigurationSpace, Y: np.ndarray, x: np.ndarray) -> tuple[int, np.ndarray]:

@@ -23,14 +23,10 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from mpv_planner.errors import ConfigurationError, PlanningError, RoadmapError
-from mpv_planner.planning.graph import (
-    arcs,
-    arcs_csr,
-    csr_shortest_path_tree,
-    path_from_predecessors,
-    validate_graph,
-    validate_node,
-)
+from mpv_planner.kernels import search
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.planning.graph import arcs, arcs_csr, validate_graph, validate_node
+from mpv_planner.planning.shortest_paths import csr_shortest_path_tree, path_from_predecessors
 
 __all__ = [
     "Distance",
@@ -92,16 +88,19 @@ def pairwise_distances(P: np.ndarray, Q: np.ndarray, distance: Distance | None =
     return out
 
 
-def discrete_frechet(P: ArrayLike, Q: ArrayLike, distance: Distance | None = None) -> float:
+def discrete_frechet(P: ArrayLike, Q: ArrayLike, wrap: ArrayLike | None = None) -> float:
     """Discrete Fréchet distance between two polygonal paths (Eiter & Mannila).
 
     ``ca(i, j) = max(d(P_i, Q_j), min(ca(i-1, j), ca(i-1, j-1), ca(i, j-1)))`` with
-    ``ca(0, 0) = d(P_0, Q_0)``; the result is ``ca(m-1, n-1)``.
+    ``ca(0, 0) = d(P_0, Q_0)``; the result is ``ca(m-1, n-1)``. ``d`` is the Euclidean
+    distance with the ``wrap`` coordinates along the shorter arc: the C-space metric
+    (:meth:`ConfigurationSpace.distance` with ``wrap = cspace.continuous``).
 
     Args:
         P: ``(m, d)`` configurations (a 1-D array is read as m scalars).
         Q: ``(n, d)`` configurations, same d.
-        distance: broadcasting metric ``distance(a, b)``; default Euclidean.
+        wrap: ``(d,)`` bool, the coordinates measured along the shorter arc
+            (continuous joints); None: none (Euclidean).
 
     Returns:
         The distance [rad or m].
@@ -110,29 +109,19 @@ def discrete_frechet(P: ArrayLike, Q: ArrayLike, distance: Distance | None = Non
         ConfigurationError: on empty paths, NaN, or mismatched dimensions.
 
     Notes:
-        O(mn) time and memory. The distance matrix is built vectorised (in row
-        blocks, see :func:`pairwise_distances`). The DP is iterative (no recursion)
-        and sweeps the table by anti-diagonals rather than cell by cell: all cells with
-        the same i + j depend only on the two previous anti-diagonals, so each
-        anti-diagonal is one numpy step, m + n - 1 steps in all instead of mn Python
-        steps (a row cannot be vectorised because of its ca(i, j-1) dependency).
+        O(mnd) time, O(n) memory: the compiled kernel
+        (:func:`mpv_planner.kernels.search.discrete_frechet`), the one implementation
+        of the recursion, which the recovery's and the shortening's Fréchet distances
+        (:mod:`mpv_planner.planning.distances`) call too.
     """
     p = _polyline(P, "P")
     q = _polyline(Q, "Q")
     if p.shape[1] != q.shape[1]:
         raise ConfigurationError(f"P and Q must have the same dimension, got {p.shape[1]} and {q.shape[1]}")
-    d = pairwise_distances(p, q, distance)
-    m, n = d.shape
-    if m == 1 or n == 1:
-        return float(d.max())
-    ca = np.full((m + 1, n + 1), np.inf)
-    ca[0, 0] = -np.inf  # so that cell (1, 1) gets d[0, 0]
-    for k in range(m + n - 1):  # anti-diagonal i + j = k in d's indices
-        i = np.arange(max(0, k - n + 1), min(k, m - 1) + 1)
-        j = k - i
-        prev = np.minimum(np.minimum(ca[i, j + 1], ca[i, j]), ca[i + 1, j])
-        ca[i + 1, j + 1] = np.maximum(d[i, j], prev)
-    return float(ca[m, n])
+    w = np.zeros(p.shape[1], dtype=bool) if wrap is None else np.asarray(wrap, dtype=bool)
+    if w.shape != (p.shape[1],):
+        raise ConfigurationError(f"wrap must have one flag per coordinate ({p.shape[1]}), got shape {w.shape}")
+    return float(search.discrete_frechet(np.ascontiguousarray(p), np.ascontiguousarray(q), w))
 
 
 def remove_loops(path: Sequence[int]) -> list[int]:
@@ -251,7 +240,7 @@ def coarsely_diverse_paths(
     goal: int,
     critical: ArrayLike = (),
     settings: DiverseSettings | None = None,
-    distance: Distance | None = None,
+    cspace: ConfigurationSpace | None = None,
     node_mask: ArrayLike | None = None,
     edge_mask: ArrayLike | None = None,
 ) -> DiversePaths:
@@ -282,7 +271,9 @@ def coarsely_diverse_paths(
             ``CriticalPoints.indices``, sorted by f; an object with an ``indices``
             attribute is accepted). Masked or unreachable ones are skipped.
         settings: :class:`DiverseSettings`; default ``DiverseSettings()``.
-        distance: broadcasting C-space metric; default Euclidean.
+        cspace: the C-space of the nodes, whose metric (:meth:`ConfigurationSpace.distance`,
+            continuous joints along the shorter arc) the balls, the start-goal
+            distance and the Fréchet test measure with; None: Euclidean.
         node_mask: optional ``(N,)`` bool, True = usable.
         edge_mask: optional ``(E,)`` bool, True = usable.
 
@@ -303,7 +294,8 @@ def coarsely_diverse_paths(
         against up to n kept paths. Paper: Algorithm 1 lines 4-10 (GetPath, [15]).
     """
     cfg = settings or DiverseSettings()
-    dist_fn = distance or euclidean
+    dist_fn = euclidean if cspace is None else cspace.distance
+    wrap = None if cspace is None else cspace.continuous
     x = np.asarray(nodes, dtype=np.float64)
     if x.ndim != 2:
         raise ConfigurationError(f"nodes must have shape (N, d), got {x.shape}")
@@ -346,7 +338,7 @@ def coarsely_diverse_paths(
         tried += 1
         key = tuple(path)
         xy = x[path]
-        if key in seen or any(discrete_frechet(xy, k, dist_fn) <= tau for k in kept_xy):
+        if key in seen or any(discrete_frechet(xy, k, wrap) <= tau for k in kept_xy):
             rejected += 1
             seen.add(key)
             return

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -27,114 +27,19 @@ from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import World
-from mpv_planner.planning.connection import Connection, connect_start_goal
-from mpv_planner.planning.diverse import DiversePaths, DiverseSettings, coarsely_diverse_paths
+from mpv_planner.planning.connection import connect_start_goal
+from mpv_planner.planning.diverse import DiverseSettings, coarsely_diverse_paths
 from mpv_planner.planning.graph import path_edges
 from mpv_planner.planning.path_shortening import shorten_ranked_paths
+from mpv_planner.planning.rank_result import RankResult, rank_result, shortfall_reason
 from mpv_planner.planning.ranking import RankedPaths, rank_paths
+from mpv_planner.planning.ranking_file import load_ranking, save_ranking
 from mpv_planner.planning.recovery import Deadline, RankedSet, RecoveryResult, recover
 from mpv_planner.planning.roadmap import Roadmap, kdtree_coordinates, roadmap_key
 from mpv_planner.planning.sampling import SamplerMix
 from mpv_planner.planning.topology import critical_points, morse_function, topology_graph
 
 _CLEARANCE_CAP = 10.0  # [m] stand-in for "no obstacle in range" (f must be finite)
-
-
-@dataclass(frozen=True)
-class RankResult:
-    """What :meth:`MPVPlanner.rank` built and how long it took."""
-
-    roadmap_nodes: int
-    """Nodes of the PRM roadmap G (start and goal included)."""
-    roadmap_edges: int
-    """Valid edges of G."""
-    topology_nodes: int
-    """Vertices left by the strong collapse (T)."""
-    critical_points: int
-    """Persistent local minima of the Morse function (M)."""
-    diverse_paths: int
-    """Coarsely diverse paths found (|P|)."""
-    ranked_paths: int
-    """Ranked paths (|R|)."""
-    initial_cost: float
-    """Cost of the active path, the top-ranked path as the robot follows it (shortened
-    when ``ranking.shorten`` is on) [rad]."""
-    initial_nodes: int
-    """Vertices of the active path."""
-    raw_initial_cost: float
-    """Cost of the top-ranked roadmap path [rad] (Table I)."""
-    raw_initial_nodes: int
-    """Nodes of the top-ranked roadmap path (Table I)."""
-    cost_range: tuple[float, float]
-    """Min and max cost over the ranked roadmap paths [rad] (Table I)."""
-    nodes_range: tuple[int, int]
-    """Min and max nodes over the ranked roadmap paths (Table I)."""
-    edges_range: tuple[int, int]
-    """Min and max edges over the ranked roadmap paths (Table I)."""
-    shortened_cost_range: tuple[float, float]
-    """Min and max cost over the ranked paths as the robot would follow them [rad]."""
-    shortened_nodes_range: tuple[int, int]
-    """Min and max vertices over the ranked paths as the robot would follow them."""
-    tau: float
-    """Fréchet threshold the diverse paths were kept by [rad]; the shortened paths stay
-    distinct by it (:func:`~mpv_planner.planning.path_shortening.distinct_versions`)."""
-    shortened_paths: int
-    """Ranked paths that keep a shortened version (the others keep their roadmap path:
-    shortening off, out of time, or every shortened version too close to another path)."""
-    roadmap_time_s: float
-    """Roadmap construction [s]."""
-    topology_time_s: float
-    """Strong collapse, clearance and critical points [s]."""
-    diverse_time_s: float
-    """Diverse path extraction [s]."""
-    ranking_time_s: float
-    """Algorithm 1 ranking [s]."""
-    shortening_time_s: float
-    """Shortening of the ranked paths [s] (0 when off or loaded)."""
-    time_s: float
-    """Total [s]."""
-    checks: int
-    """States checked by the collision checker."""
-    from_cache: bool = False
-    """Whether the ranking was loaded from a saved file."""
-    requested_paths: int = 0
-    """Ranked paths asked for (the setting ``ranking.max_paths``, n)."""
-    shortfall: str = ""
-    """Why fewer than ``requested_paths`` paths were ranked; empty when not fewer."""
-    connection: str = "roadmap"
-    """What connected start and goal: ``"roadmap"`` (as built), ``"growth"`` or
-    ``"planner"`` (the fallback planner's path joined the roadmap;
-    :mod:`mpv_planner.planning.connection`)."""
-    growth_steps: int = 0
-    """Roadmap growth steps taken while start and goal were unconnected."""
-    planner_time_s: float = 0.0
-    """Time of the fallback planner call that connected start and goal [s]; 0 when none."""
-    inserted_nodes: int = 0
-    """Roadmap nodes added from the planner's path and sampled about it."""
-
-    def as_dict(self) -> dict:
-        """Fields as a JSON-ready dict."""
-        from dataclasses import asdict
-
-        d = asdict(self)
-        d["cost_range"] = list(self.cost_range)
-        d["nodes_range"] = list(self.nodes_range)
-        d["edges_range"] = list(self.edges_range)
-        d["shortened_cost_range"] = list(self.shortened_cost_range)
-        d["shortened_nodes_range"] = list(self.shortened_nodes_range)
-        return d
-
-
-def _shortfall(diverse: DiversePaths, asked: int, connection: Connection) -> str:
-    """Why the diverse-path step found fewer than ``asked`` paths, in words."""
-    why = (
-        f"{len(diverse.paths)} of {asked} paths: the roadmap holds no more paths that differ by the "
-        f"Fréchet threshold tau = {diverse.tau:.3f} rad ({diverse.candidates_tried} candidates tried, "
-        f"{diverse.rejected} too close to a kept one)"
-    )
-    if connection.how == "planner":
-        why += "; start and goal are joined only through the fallback planner's passage"
-    return why
 
 
 class MPVPlanner:
@@ -286,11 +191,11 @@ class MPVPlanner:
                 roadmap.goal,
                 crit.indices,
                 DiverseSettings(max_paths=ks.max_paths, tau=ks.frechet_threshold, seed=s.seed),
-                distance=cs.distance,
+                cspace=cs,
             )
         except PlanningError as e:
             raise PlanningError(f"cannot rank: {e} (try more roadmap samples)") from e
-        shortfall = "" if len(diverse.paths) >= ks.max_paths else _shortfall(diverse, ks.max_paths, connection)
+        shortfall = "" if len(diverse.paths) >= ks.max_paths else shortfall_reason(diverse, ks.max_paths, connection)
         t3 = time.perf_counter()
         D = float(cs.distance(start, goal))
         ranked = rank_paths(
@@ -339,28 +244,8 @@ class MPVPlanner:
         self, ranked: RankedPaths, shortened: int, tau: float, **fields: float | int | bool | str
     ) -> RankResult:
         """The :class:`RankResult` of the installed ranking: sizes and costs, with ``fields``."""
-        roadmap = self.roadmap
-        assert roadmap is not None  # set by _install
-        cs, costs = self.cspace, ranked.cost
-        cost = np.array([cs.path_length(p) for p in self.paths])
-        nodes = np.array([len(p) for p in self.paths])
-        return RankResult(
-            roadmap_nodes=roadmap.n_nodes,
-            roadmap_edges=roadmap.n_edges,
-            ranked_paths=len(ranked.paths),
-            initial_cost=float(cost[0]),
-            initial_nodes=int(nodes[0]),
-            raw_initial_cost=float(costs[0]),
-            raw_initial_nodes=int(ranked.n_nodes[0]),
-            cost_range=(float(costs.min()), float(costs.max())),
-            nodes_range=(int(ranked.n_nodes.min()), int(ranked.n_nodes.max())),
-            edges_range=(int(ranked.n_edges.min()), int(ranked.n_edges.max())),
-            shortened_cost_range=(float(cost.min()), float(cost.max())),
-            shortened_nodes_range=(int(nodes.min()), int(nodes.max())),
-            tau=float(tau),
-            shortened_paths=shortened,
-            **fields,  # type: ignore[arg-type]
-        )
+        assert self.roadmap is not None  # set by _install
+        return rank_result(self.roadmap, ranked, self.paths, self.cspace, shortened, tau, **fields)
 
     def _install(
         self, roadmap: Roadmap, ranked: RankedPaths, start: np.ndarray, goal: np.ndarray, followed: list[np.ndarray]
@@ -530,31 +415,11 @@ class MPVPlanner:
             PlanningError: before :meth:`rank`.
         """
         roadmap, _, start, goal = self._require_ranking()
-        r = self.ranked
-        if r is None:
+        if self.ranked is None:
             raise PlanningError("no ranking yet: call rank() (the ~/rank service) first")
-        lengths = np.array([len(p) for p in r.paths], dtype=np.int64)
-        followed = self.paths
-        roadmap.save(
-            path,
-            extra={
-                "paths": np.concatenate([np.asarray(p, dtype=np.int64) for p in r.paths]),
-                "path_lengths": lengths,
-                "order": r.order,
-                "cost": r.cost,
-                "visibility_score": r.visibility_score,
-                "expansiveness_score": r.expansiveness_score,
-                "n_nodes": r.n_nodes,
-                "n_edges": r.n_edges,
-                "scalars": np.array([r.D, r.K, r.cost_tolerance, r.expansive_min_length]),
-                "start": start,
-                "goal": goal,
-                "followed": np.concatenate(followed),
-                "followed_lengths": np.array([len(p) for p in followed], dtype=np.int64),
-                "shortened": np.array(
-                    [self.rank_result.shortened_paths, self.rank_result.tau] if self.rank_result else [0, 0.0]
-                ),
-            },
+        rr = self.rank_result
+        save_ranking(
+            path, roadmap, self.ranked, self.paths, start, goal, (rr.shortened_paths, rr.tau) if rr else (0, 0.0)
         )
 
     def load(self, path: str | Path, start: np.ndarray, goal: np.ndarray) -> RankResult:
@@ -567,36 +432,17 @@ class MPVPlanner:
         t0 = time.perf_counter()
         start = self.cspace.check_full(start, "start")
         goal = self.cspace.check_full(goal, "goal")
-        roadmap, extra = Roadmap.load(path, key=self.key(start, goal))
-        split = np.cumsum(extra["path_lengths"])[:-1]
-        paths = [p.tolist() for p in np.split(extra["paths"], split)]
-        D, K, tol, eml = extra["scalars"].tolist()
-        ranked = RankedPaths(
-            order=extra["order"],
-            paths=paths,
-            cost=extra["cost"],
-            visibility_score=extra["visibility_score"],
-            expansiveness_score=extra["expansiveness_score"],
-            n_nodes=extra["n_nodes"],
-            n_edges=extra["n_edges"],
-            D=D,
-            K=int(K),
-            cost_tolerance=tol,
-            expansive_min_length=eml,
-        )
-        # the followed (shortened) paths are stored, not recomputed: a shortening cut by
-        # its time budget would not come out the same
-        fsplit = np.cumsum(extra["followed_lengths"])[:-1]
-        followed = list(np.split(extra["followed"], fsplit))
-        self._install(roadmap, ranked, start, goal, followed)
+        saved = load_ranking(path, self.key(start, goal))
+        ranked, paths = saved.ranked, saved.ranked.paths
+        self._install(saved.roadmap, ranked, start, goal, saved.followed)
         self.rank_result = self._rank_result(
             ranked,
-            int(extra["shortened"][0]),
-            float(extra["shortened"][1]),
+            saved.shortened_paths,
+            saved.tau,
             topology_nodes=-1,
             critical_points=-1,
             diverse_paths=len(paths),
-            roadmap_time_s=roadmap.build_time,
+            roadmap_time_s=saved.roadmap.build_time,
             topology_time_s=0.0,
             diverse_time_s=0.0,
             ranking_time_s=0.0,

@@ -15,10 +15,11 @@ import math
 import numpy as np
 
 from mpv_planner.kernels import cheapest_motions
-from mpv_planner.planning.graph import arcs, arcs_indptr, masked_shortest_paths
+from mpv_planner.planning.graph import arcs, arcs_indptr
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.dedup import merge_repeats
 from mpv_planner.planning.roadmap import INVALID, UNKNOWN, VALID
+from mpv_planner.planning.shortest_paths import masked_shortest_paths
 
 __all__ = ["lazy_route"]
 

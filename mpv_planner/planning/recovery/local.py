@@ -7,7 +7,7 @@ edges weighted by their length plus a penalty for their distance from the refere
 When no detour exists, the re-join points are widened along the reference (1, 2, 4, ...
 states each way, merging with neighbouring stretches) until one does or the whole
 reference has been replaced. The rest of the reference is kept as it is. Every detour
-is shortened before it is spliced in (:func:`~mpv_planner.planning.path_shortening.shorten_detour`:
+is shortened before it is spliced in (:func:`~mpv_planner.planning.vertex_reduction.shorten_detour`:
 the vertices it does not need dropped, no farther from the reference).
 """
 
@@ -19,7 +19,6 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from mpv_planner.planning.distances import distance_to_polyline
-from mpv_planner.planning.path_shortening import shorten_detour
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.dedup import merge_repeats
 from mpv_planner.planning.recovery.detours import BEND_SHARE, bend, pull
@@ -27,6 +26,7 @@ from mpv_planner.planning.recovery.lazy import lazy_route
 from mpv_planner.planning.recovery.reference import Reference
 from mpv_planner.planning.recovery.selection import Candidate
 from mpv_planner.planning.recovery.stage import StageOutcome
+from mpv_planner.planning.vertex_reduction import shorten_detour
 
 __all__ = ["LocalStage", "greedy_shortcut", "local_repair", "node_offsets"]
 
