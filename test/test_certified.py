@@ -102,7 +102,8 @@ def _no_contact_along(ref: ReferenceChecker, cs: ConfigurationSpace, a: np.ndarr
 
 
 @pytest.mark.parametrize(
-    "name", ["cluttered", "pick_and_place", pytest.param("object_displacement", marks=pytest.mark.slow)]
+    "name",
+    ["cluttered", "pick_and_place", pytest.param("object_displacement", marks=[pytest.mark.slow, pytest.mark.ci])],
 )
 def test_motions_certified_free_have_no_contact_at_a_thousand_samples(name):
     s, sampled, certified = _checkers(name)

@@ -112,6 +112,7 @@ def test_fused_kernel_verdicts_agree_with_brute_force_fcl_on_the_bundled_robots(
 
 
 @pytest.mark.slow
+@pytest.mark.ci
 @pytest.mark.parametrize("name", MESH)
 def test_fused_kernel_verdicts_agree_with_brute_force_fcl_on_real_meshes(mesh_checkers, name):
     checker = mesh_checkers[name]

@@ -325,6 +325,7 @@ def test_a_ranked_set_of_one_still_recovers_by_local_repair(robot):
 
 
 @pytest.mark.slow
+@pytest.mark.ci
 @pytest.mark.parametrize("name", EXTRA_SCENARIO_NAMES)
 def test_every_extra_scenario_is_solved_on_15_seeds(name):
     from mpv_planner.bench.scenario_run import run_scenario

@@ -69,6 +69,7 @@ def test_parse_sampler_reads_name_weight_pairs():
 
 
 @pytest.mark.slow
+@pytest.mark.ci
 def test_a_box_problem_is_ranked_recovered_validly_and_solved_by_rrtconnect():
     _, fam, scene, request = problems(["panda"], per_family=1)[3]
     assert fam == "box"

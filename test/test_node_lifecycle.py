@@ -21,7 +21,7 @@ from mpv_planner.model.scenario import load_scenario  # noqa: E402
 from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
 from mpv_planner.ros_tools.soak_client import NodeProcess, SentWorld, SoakClient  # noqa: E402
 
-pytestmark = [pytest.mark.ros, pytest.mark.slow]
+pytestmark = [pytest.mark.ros, pytest.mark.slow, pytest.mark.ci]
 
 NAME = "mpv_managed"
 
@@ -55,7 +55,7 @@ def test_lifecycle_transitions_configure_activate_deactivate_cleanup_and_shutdow
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     domain = random.randint(30, 200)
     sc = load_scenario("cluttered")
-    model = SentWorld(sc.setup(), sc.settings.resolution)
+    model = SentWorld(sc.setup(), sc.settings.collision.resolution)
     params = {"scenario": "cluttered", "roadmap.samples": 400}
     node = NodeProcess(NAME, params, tmp_path / "node.log", {"ROS_DOMAIN_ID": str(domain)}, args=["--managed"])
     context = rclpy.Context()
@@ -124,7 +124,7 @@ def test_configure_with_a_bad_scenario_fails_and_stays_unconfigured(tmp_path, mo
     context = rclpy.Context()
     rclpy.init(context=context, args=[], domain_id=domain)
     executor = HandOffExecutor(num_threads=3, context=context)
-    client = SoakClient(context, f"/{NAME}", SentWorld(sc.setup(), sc.settings.resolution))
+    client = SoakClient(context, f"/{NAME}", SentWorld(sc.setup(), sc.settings.collision.resolution))
     life = Lifecycle(client)
     executor.add_node(client)
     spinner = threading.Thread(target=executor.spin, daemon=True)

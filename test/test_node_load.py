@@ -19,7 +19,7 @@ from mpv_planner.ros.executor import HandOffExecutor  # noqa: E402
 from mpv_planner.ros_tools.soak import Soak, SoakSettings, _sphere  # noqa: E402
 from mpv_planner.ros_tools.soak_client import NodeProcess, SentWorld, SoakClient  # noqa: E402
 
-pytestmark = [pytest.mark.ros, pytest.mark.slow]
+pytestmark = [pytest.mark.ros, pytest.mark.slow, pytest.mark.ci]
 
 BURST, RATE, REPETITIONS = 500, 100.0, 10
 

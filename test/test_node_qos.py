@@ -98,7 +98,7 @@ def test_best_effort_publisher_gives_a_qos_warning_naming_the_topic_and_the_poli
 def _drive(kind: str, tmp_path, domain: int) -> list[tuple[np.ndarray, dict]]:
     """A node process driven by a client with ``kind`` publishers; its trajectories (positions, applied)."""
     sc = load_scenario("cluttered")
-    model = SentWorld(sc.setup(), sc.settings.resolution)
+    model = SentWorld(sc.setup(), sc.settings.collision.resolution)
     params = {"scenario": "cluttered", "roadmap.samples": 400}
     node = NodeProcess(f"mpv_{kind}", params, tmp_path / f"{kind}.log", {"ROS_DOMAIN_ID": str(domain)})
     context = rclpy.Context()
@@ -144,6 +144,7 @@ def _drive(kind: str, tmp_path, domain: int) -> list[tuple[np.ndarray, dict]]:
 
 
 @pytest.mark.slow
+@pytest.mark.ci
 def test_default_qos_client_and_latched_client_get_the_same_trajectories(tmp_path, monkeypatch):
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     domain = random.randint(30, 200)
