@@ -144,6 +144,7 @@ def _drive(kind: str, tmp_path, domain: int) -> list[tuple[np.ndarray, dict]]:
 
 
 @pytest.mark.slow
+@pytest.mark.ci
 def test_default_qos_client_and_latched_client_get_the_same_trajectories(tmp_path, monkeypatch):
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     domain = random.randint(30, 200)
