@@ -155,9 +155,15 @@ def test_quick_bench_rows_hold_consistent_metrics(serial):
 
 def test_two_worker_local_cluster_gives_the_serial_tables(serial, tmp_path):
     pytest.importorskip("distributed")
+    import os
+
     _, out1, _, rows1 = serial
+    keys = ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS")
+    before = {k: os.environ.get(k) for k in keys}
     rc = cli.main(["bench", *QUICK, "--jobs", "2", "--out", str(tmp_path)])
     assert rc == 0
+    # the workers' thread counts do not stay in this process (its numba would refuse to compile)
+    assert {k: os.environ.get(k) for k in keys} == before
     rows2 = report.read_csv(tmp_path / "runs.csv")
     assert deterministic(rows2) == deterministic(rows1)
     assert "LocalCluster, 2 worker processes" in (tmp_path / "results.md").read_text()

@@ -196,6 +196,15 @@ def collect_runs(
     return [r if r is not None else failed_row(t, STATUS_LOST, "no result") for r, t in zip(rows, tasks)]
 
 
+def _restore_environ(saved: dict[str, str | None]) -> None:
+    """Put back the environment variables ``saved`` (None: unset)."""
+    for k, v in saved.items():
+        if v is None:
+            os.environ.pop(k, None)
+        else:
+            os.environ[k] = v
+
+
 def _on_cluster(
     tasks: Sequence[RunTask],
     jobs: int,
@@ -209,6 +218,7 @@ def _on_cluster(
         raise PlanningError(f"--jobs {jobs} / --scheduler need Dask ({e}); {_DASK_HINT}") from None
 
     cluster = None
+    saved: dict[str, str | None] = {}
     try:
         if scheduler:
             try:
@@ -225,16 +235,22 @@ def _on_cluster(
             # parent's main module (``mpv`` imports numba), and numba fixes its thread count at
             # import; a count changed later fails the next compile ("Cannot set NUMBA_NUM_THREADS")
             pre_spawn = {**dask.config.get("distributed.nanny.pre-spawn-environ", default={}), **env}
-            with dask.config.set({"distributed.nanny.pre-spawn-environ": pre_spawn}):
-                cluster = LocalCluster(
-                    n_workers=jobs,
-                    threads_per_worker=1,
-                    processes=True,
-                    host="127.0.0.1",
-                    dashboard_address=None,
-                    silence_logs=logging.ERROR,
-                    env=env,
-                )
+            # the nanny sets these in this process too before it spawns a worker; this
+            # process's numba keeps its own count, so its next compile must see it again
+            saved = {k: os.environ.get(k) for k in pre_spawn}
+            try:
+                with dask.config.set({"distributed.nanny.pre-spawn-environ": pre_spawn}):
+                    cluster = LocalCluster(
+                        n_workers=jobs,
+                        threads_per_worker=1,
+                        processes=True,
+                        host="127.0.0.1",
+                        dashboard_address=None,
+                        silence_logs=logging.ERROR,
+                        env=env,
+                    )
+            finally:
+                _restore_environ(saved)
             client = Client(cluster)
             threads = share
         with client:
@@ -252,3 +268,4 @@ def _on_cluster(
     finally:
         if cluster is not None:
             cluster.close()
+            _restore_environ(saved)  # a worker restarted meanwhile set them again
