@@ -35,6 +35,7 @@ RECOVERY_JSON_FIELDS = frozenset(
         "margin",
         "shortcuts",
         "shortcut_time_s",
+        "shorten_time_s",
         "held_joints",
         "padding",
     }

@@ -382,12 +382,13 @@ def test_recover_runs_the_stages_it_is_given(robot):
     from mpv_planner.planning.recovery import Stages
     from mpv_planner.planning.recovery.kept import KeptStage
     from mpv_planner.planning.recovery.shortcut import ShortcutStage
+    from mpv_planner.planning.recovery.shorten import ShortenStage
 
     p = _planner(robot)
     top = p.initial_path()
     tip = _tip(robot, p, top[len(top) // 2])
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
-    only_kept = Stages(KeptStage(), (), None, ShortcutStage())
+    only_kept = Stages(KeptStage(), (), None, ShortenStage(), ShortcutStage())
     s = p.settings
     r = recover(p.roadmap, p.ranked_set, p.checker, START, GOAL, s.recovery, None, seed=1, stages=only_kept)
     assert r.method == "failed" and r.violated_stretches >= 1 and len(r.path) == 0

@@ -51,6 +51,8 @@ MAX_PADDING = 1.0
 margin, so a larger value is a unit mistake (mm for m)."""
 MOTION_CHECKS = ("sampled", "certified")
 """Values of :attr:`CheckerSettings.motion_check`."""
+SHORTEN_METRICS = ("time", "length")
+"""Values of :attr:`RankingSettings.shorten_metric` (:mod:`mpv_planner.planning.path_metric`)."""
 
 
 class SettingsError(MpvError):
@@ -105,6 +107,12 @@ class RecoverySettings:
     planned_detours: bool = True
     """When no roadmap detour serves a stretch, ask the complete planner for one, and pull
     every detour towards the stretch it replaces."""
+    shorten: bool = True
+    """Shorten the chosen path (not a ``kept`` one) before it is returned
+    (:mod:`mpv_planner.planning.recovery.shorten`): the furthest-vertex shortcut, and for
+    ``ranked`` and ``repaired`` roadmap paths the rank-time chain too, every new motion
+    validated at the guarantee; taken only when it keeps the path as close to the
+    reference. Off: the chosen path as its method built it."""
     shortcut: bool = False
     """Shortcut the recovered path (:mod:`mpv_planner.planning.recovery.shortcut`): only
     valid straight motions that shorten it without taking it farther from the reference."""
@@ -116,7 +124,7 @@ class RecoverySettings:
         _check_number(self, "detour_penalty", 0.0)
         _check_number(self, "cost_bound", 1.0)
         _check_number(self, "time_limit", 0.0, strict=True, optional=True)
-        for name in ("bends", "planned_detours", "shortcut"):
+        for name in ("bends", "planned_detours", "shorten", "shortcut"):
             _check_bool(self, name)
         _check_number(self, "shortcut_time", 0.0, strict=True)
 
@@ -207,11 +215,19 @@ class RankingSettings:
     """Safety cap on the rank-time shortening of all ranked paths [s] (> 0); the work is
     bounded by counts, so the result does not depend on the machine's speed unless
     this cap cuts it: a path it does not reach keeps its raw roadmap version."""
+    shorten_metric: str = "length"
+    """What the rank-time shortening minimises: ``"length"``, the C-space length [rad],
+    or ``"time"``, each joint's travel weighed by the inverse of its URDF velocity limit
+    [s] (:mod:`mpv_planner.planning.path_metric`)."""
 
     def __post_init__(self) -> None:
         _check_int(self, "max_paths", 1)
         _check_bool(self, "shorten")
         _check_number(self, "shorten_time", 0.0, strict=True)
+        if self.shorten_metric not in SHORTEN_METRICS:
+            raise SettingsError(
+                f"shorten_metric must be one of {', '.join(SHORTEN_METRICS)}, got {self.shorten_metric!r}"
+            )
         _check_number(self, "frechet_threshold", 0.0, optional=True)
         _check_number(self, "clearance_scale", 0.0)
         _check_number(self, "density_radius", 0.0, strict=True, optional=True)
@@ -466,6 +482,7 @@ class PlannerSettings:
             "persistence": k.persistence,
             "shorten": k.shorten,
             "shorten_time": k.shorten_time,
+            "shorten_metric": k.shorten_metric,
         }
 
 

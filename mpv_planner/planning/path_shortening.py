@@ -24,6 +24,7 @@ from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.kernels.search import discrete_frechet
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.planning.metrics import densify
+from mpv_planner.planning.path_metric import PathMetric, length_metric
 from mpv_planner.planning.shortcuts import MIN_GAIN, furthest_shortcut, never, partial_shortcuts, smooth
 from mpv_planner.planning.vertex_reduction import reduce_vertices
 
@@ -33,7 +34,7 @@ _PARTIAL_BLOCKS = 4
 """Blocks of partial shortcuts, each followed by a vertex reduction, at most."""
 _FRECHET_STEPS = 4
 """The Fréchet test resamples both paths at ``tau`` / this."""
-_TOP_WORK = 5
+_TOP_WORK = 40
 """The top-ranked path's shortening stops once it has checked this many times the states
 of the roadmap path at the checker's resolution (a count, so the result does not depend
 on the machine's speed)."""
@@ -46,8 +47,10 @@ def shorten_path(
     *,
     stop: Callable[[], bool] = never,
     full: bool = True,
+    metric: PathMetric | None = None,
 ) -> list[np.ndarray]:
-    """Versions of a valid path, each shorter than the one before (or the same).
+    """Versions of a valid path, each shorter than the one before (or the same) in
+    ``metric`` (default the C-space length; :mod:`.path_metric`).
 
     ``[raw, shortcut, partial, smoothed]``: the input; its :func:`furthest_shortcut`;
     that with blocks of :func:`partial_shortcuts`, each followed by a vertex reduction
@@ -62,7 +65,8 @@ def shorten_path(
         (O(L) batches, O(L^2) motions) and the partial rounds.
     """
     raw = np.asarray(path, dtype=float)
-    L = checker.cspace.path_length
+    cost = metric or length_metric(checker.cspace)
+    L = cost.length
     out = [raw]
     a = furthest_shortcut(raw, checker, stop=stop)
     out.append(a)
@@ -72,12 +76,12 @@ def shorten_path(
     for _ in range(_PARTIAL_BLOCKS):
         # partial shortcuts add two vertices each: reduce between blocks, so that the
         # next proposals span few vertices
-        c = reduce_vertices(partial_shortcuts(b, checker, rng, stop=stop), checker, stop=stop)
+        c = reduce_vertices(partial_shortcuts(b, checker, rng, stop=stop, metric=cost), checker, stop=stop)
         if not L(c) < L(b) - MIN_GAIN:
             break
         b = c
     out.append(b)
-    c = reduce_vertices(smooth(b, checker, stop=stop), checker, stop=stop)
+    c = reduce_vertices(smooth(b, checker, stop=stop, metric=cost), checker, stop=stop)
     out.append(c if L(c) <= L(b) else b)
     return out
 
@@ -145,6 +149,7 @@ def shorten_ranked_paths(
     *,
     rng: np.random.Generator,
     time_limit: float,
+    metric: PathMetric | None = None,
 ) -> tuple[list[np.ndarray], list[int]]:
     """The top-ranked path shortened inside its corridor, the set kept pairwise distinct.
 
@@ -166,6 +171,7 @@ def shorten_ranked_paths(
         tau: the diverse paths' Fréchet threshold [rad].
         rng: the partial shortcuts' source (seeded: deterministic).
         time_limit: safety cap [s].
+        metric: what the shortening minimises (:func:`shorten_path`; default the C-space length).
 
     Returns:
         ``(shortened, levels)``: the chosen version per path and its index (0 = raw,
@@ -191,6 +197,6 @@ def shorten_ranked_paths(
         def stop() -> bool:
             return late() or checker.stats.states >= cap
 
-        versions[0] = shorten_path(raw, checker, rng, stop=stop)
+        versions[0] = shorten_path(raw, checker, rng, stop=stop, metric=metric)
     levels = distinct_versions(checker.cspace, versions, tau)
     return [v[k] for v, k in zip(versions, levels)], levels

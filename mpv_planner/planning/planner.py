@@ -30,6 +30,7 @@ from mpv_planner.model.world import World
 from mpv_planner.planning.connection import connect_start_goal
 from mpv_planner.planning.diverse import DiverseSettings, coarsely_diverse_paths
 from mpv_planner.planning.graph import path_edges
+from mpv_planner.planning.path_metric import path_metric
 from mpv_planner.planning.path_shortening import shorten_ranked_paths
 from mpv_planner.planning.rank_result import RankResult, rank_result, shortfall_reason
 from mpv_planner.planning.ranking import RankedPaths, rank_paths
@@ -192,7 +193,12 @@ class MPVPlanner:
         paths, levels = raw, [0] * len(raw)
         if s.ranking.shorten:
             paths, levels = shorten_ranked_paths(
-                raw, checker, diverse.tau, rng=np.random.default_rng(s.seed), time_limit=s.ranking.shorten_time
+                raw,
+                checker,
+                diverse.tau,
+                rng=np.random.default_rng(s.seed),
+                time_limit=s.ranking.shorten_time,
+                metric=path_metric(s.ranking.shorten_metric, self.robot, checker.cspace),
             )
         t5 = time.perf_counter()
         self._install(roadmap, ranked, start, goal, paths)

@@ -7,7 +7,8 @@ motion of a returned path is either a motion of the input or was checked as that
 apart) and :meth:`CollisionChecker.midpoints_valid` (the states halfway between them):
 :func:`valid_motions`; every state that is not a state of the input was checked by
 :meth:`CollisionChecker.are_valid`. Every pass only takes a change that does not
-lengthen the path, and keeps its ends; locked joints keep their values: every new state
+lengthen the path in its metric (:mod:`.path_metric`: the C-space length by default, or
+the velocity-weighted time), and keeps its ends; locked joints keep their values: every new state
 interpolates between states that hold them.
 
 * :func:`furthest_shortcut`: from each kept vertex, the straight motion to the furthest
@@ -29,6 +30,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.planning.path_metric import PathMetric, length_metric
 
 __all__ = [
     "MIN_GAIN",
@@ -149,6 +151,7 @@ def partial_shortcuts(
     rounds: int = _PARTIAL_ROUNDS,
     proposals: int = _PARTIAL_PROPOSALS,
     stop: Callable[[], bool] = never,
+    metric: PathMetric | None = None,
 ) -> np.ndarray:
     """Partial shortcuts: between two points of the path, a subset of the joints moves linearly.
 
@@ -167,6 +170,8 @@ def partial_shortcuts(
         rng: the proposals' source (seeded: deterministic).
         rounds, proposals: rounds made and proposals per round.
         stop: says when to stop (read before every round).
+        metric: what "shorten" means (default the C-space length); the proposals are
+            drawn along the C-space arc length either way.
 
     Returns:
         (L', n) the shortened path, same ends.
@@ -178,6 +183,7 @@ def partial_shortcuts(
         shortcut); Hauser and Ng-Thow-Hing, ICRA 2010 (subsets of joints).
     """
     cs = checker.cspace
+    cost = metric or length_metric(cs)
     P = np.asarray(path, dtype=float).copy()
     free = np.asarray(cs.free_index, dtype=np.int64)
     if free.size == 0:
@@ -210,7 +216,7 @@ def partial_shortcuts(
             line = cs.interpolate(pa, pb, (c[i : k + 1] - s) / (t - s))
             Q[:, J] = line[:, J]
             chain = np.vstack([P[i - 1], pa, Q, pb, P[k + 1]])
-            gain = cs.path_length(P[i - 1 : k + 2]) - cs.path_length(chain)
+            gain = cost.length(P[i - 1 : k + 2]) - cost.length(chain)
             if gain > MIN_GAIN:
                 props.append((i, k, chain, gain))
         # the proposals that do not overlap an earlier one (a chain runs from P[i - 1] to
@@ -262,6 +268,7 @@ def smooth(
     passes: int = _SMOOTH_PASSES,
     levels: Sequence[float] = _SMOOTH_LEVELS,
     stop: Callable[[], bool] = never,
+    metric: PathMetric | None = None,
 ) -> np.ndarray:
     """Vertex averaging: each interior vertex moved towards the midpoint of its neighbours.
 
@@ -270,13 +277,15 @@ def smooth(
     midpoint, the moves that shorten the path are checked in batches (states, motions to
     both neighbours, their midpoints), and each vertex takes its largest valid move.
     Moving a vertex towards the midpoint of its neighbours never lengthens the path (the
-    length through it is convex in its position); only moves that shorten it are taken.
+    length through it is convex in its position, in any ``metric``: a weighted norm);
+    only moves that shorten it in ``metric`` (default the C-space length) are taken.
 
     Notes:
         ``passes`` x 2 x three batches over at most ``len(levels)`` x L states and twice
         as many motions.
     """
     cs = checker.cspace
+    dist = (metric or length_metric(cs)).segments
     P = np.asarray(path, dtype=float).copy()
     lv = np.asarray(levels, dtype=float)
     for _ in range(passes):
@@ -290,8 +299,8 @@ def smooth(
             u, v, w = P[m - 1], P[m], P[m + 1]
             mid = cs.interpolate(u, w, 0.5)
             C = cs.interpolate(v[None], mid[None], lv[:, None])  # (levels, M, n)
-            before = cs.distance(u, v) + cs.distance(v, w)
-            gain = before[None] - cs.distance(u[None], C) - cs.distance(C, w[None])
+            before = dist(u, v) + dist(v, w)
+            gain = before[None] - dist(u[None], C) - dist(C, w[None])
             ok = gain > MIN_GAIN
             if not ok.any():
                 continue

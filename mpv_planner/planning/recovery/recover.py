@@ -27,7 +27,12 @@ Order of work:
    C-space, its range scaled to the checker's resolution, within the query time limit,
    optionally with its trees grown from the parts of the roadmap the start and the goal
    reach (:mod:`~mpv_planner.planning.recovery.fallback`);
-6. **shortcut** (optional, setting ``shortcut``): the chosen path (not a ``kept`` one)
+6. **shorten** (setting ``shorten``, on by default): the chosen path (not a ``kept``
+   one) without the vertices it does not need, by the furthest-vertex shortcut, and a
+   ``ranked`` or ``repaired`` roadmap path by the rank-time chain of shortening passes,
+   taken only when no farther from the reference
+   (:mod:`~mpv_planner.planning.recovery.shorten`);
+7. **shortcut** (optional, setting ``shortcut``): the chosen path (not a ``kept`` one)
    is shortened by valid straight motions that do not take it farther from the
    reference (:mod:`~mpv_planner.planning.recovery.shortcut`); ``deviation`` and ``frechet`` are
    those of the returned path.
@@ -64,6 +69,7 @@ from mpv_planner.planning.recovery.repaired import RepairedStage
 from mpv_planner.planning.recovery.result import RecoveryResult
 from mpv_planner.planning.recovery.selection import Candidate, choose, cost_limit
 from mpv_planner.planning.recovery.shortcut import ShortcutStage
+from mpv_planner.planning.recovery.shorten import ShortenStage
 from mpv_planner.planning.recovery.stage import Stage
 from mpv_planner.planning.roadmap import Roadmap
 
@@ -88,16 +94,19 @@ class Stages:
     after the first runs only while the deadline has not expired."""
     fallback: Stage | None
     """The complete planner, when no candidate survives; None for none."""
+    shorten: Stage
+    """The deterministic shortening of the chosen path."""
     shortcut: Stage
-    """The pass over the chosen path."""
+    """The optional random shortcut pass over the chosen path."""
 
     @classmethod
     def default(cls, ranked: RankedSet, fallback: FallbackSettings | None) -> Stages:
-        """kept; local, ranked, repaired; the fallback planner of ``fallback`` (None: none); shortcut."""
+        """kept; local, ranked, repaired; the fallback planner of ``fallback`` (None: none); shorten; shortcut."""
         return cls(
             KeptStage(),
             (LocalStage(), RankedStage(ranked), RepairedStage()),
             None if fallback is None else FallbackStage(fallback),
+            ShortenStage(),
             ShortcutStage(),
         )
 
@@ -204,6 +213,14 @@ def recover(
         if out.candidates:
             path, method = out.candidates[0].path, out.candidates[0].name
         reason = f"{reason}; {out.note}"
+    shorten_s = 0.0
+    if path is not None:
+        out = stages.shorten.run(ctx, (Candidate(method, path, cs.path_length(path), deviation, rank),))
+        shorten_s = out.time_s
+        if out.candidates:
+            path, deviation = out.candidates[0].path, out.candidates[0].deviation
+        if out.note:
+            reason = f"{reason}; {out.note}"
     shortcut_s, shortcuts = 0.0, 0
     if path is not None:
         out = stages.shortcut.run(ctx, (Candidate(method, path, cs.path_length(path), deviation, rank),))
@@ -264,4 +281,5 @@ def recover(
         reference=ref.rest,
         shortcuts=shortcuts if len(path) else 0,
         shortcut_time_s=shortcut_s,
+        shorten_time_s=shorten_s,
     )

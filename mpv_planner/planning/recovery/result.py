@@ -85,6 +85,9 @@ class RecoveryResult:
     """Shortcuts taken by the optional shortcut pass (setting ``shortcut``); 0 when off."""
     shortcut_time_s: float = 0.0
     """Time the shortcut pass took [s] (part of ``time_s``); 0 when off."""
+    shorten_time_s: float = 0.0
+    """Time the shortening of the chosen path took [s] (part of ``time_s``; setting
+    ``shorten``, :mod:`~mpv_planner.planning.recovery.shorten`); 0 when off or ``kept``."""
 
     @property
     def success(self) -> bool:
@@ -153,5 +156,6 @@ class RecoveryResult:
                 "margin": float(self.margin),
                 "shortcuts": int(self.shortcuts),
                 "shortcut_time_s": float(self.shortcut_time_s),
+                "shorten_time_s": float(self.shorten_time_s),
             }
         )

@@ -1,0 +1,82 @@
+"""Shortening of the chosen path before it is returned: the robot does not follow a
+detour's subdivision or a raw roadmap polyline.
+
+Every path a recovery chooses (not a ``kept`` one: that is the active path, already
+shortened at rank time) goes through the deterministic furthest-vertex shortcut of
+:func:`~mpv_planner.planning.shortcuts.furthest_shortcut`: from each kept vertex the
+straight motion to the furthest later vertex that is valid at the guarantee. A
+``ranked`` or ``repaired`` path is a roadmap polyline, never shortened before; it gets
+the rank-time chain of :func:`~mpv_planner.planning.path_shortening.shorten_path`
+(partial shortcuts and smoothing after the furthest-vertex shortcut). The shortened
+path is taken only when it is no farther from the reference (the symmetric Hausdorff
+distance of :func:`~mpv_planner.planning.distances.path_deviation`) than the path chosen,
+so the choice's closeness holds for what is returned; it is never longer (each pass
+only takes changes that shorten the path) and keeps the ends.
+
+The work is bounded by a count of checked states (so the result does not depend on
+the machine's speed) and by the query's deadline.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+
+import numpy as np
+
+from mpv_planner.planning.distances import path_deviation
+from mpv_planner.planning.path_shortening import shorten_path
+from mpv_planner.planning.recovery.context import RecoveryContext
+from mpv_planner.planning.recovery.selection import Candidate
+from mpv_planner.planning.recovery.stage import StageOutcome
+
+__all__ = ["ShortenStage", "FULL_METHODS"]
+
+FULL_METHODS = ("ranked", "repaired")
+"""Methods whose paths are roadmap polylines: they get the whole rank-time chain."""
+_WORK = 20
+"""The pass stops once it has checked this many times the chosen path's states at the
+checker's resolution."""
+
+
+class ShortenStage:
+    """The chosen path shortened at the guarantee, never farther from the reference.
+
+    Notes:
+        :func:`~mpv_planner.planning.shortcuts.furthest_shortcut`: O(L log L) batches
+        for L vertices; the full chain for roadmap paths adds O(rounds) batches over
+        about the path's states; both capped at ``_WORK`` times the path's states at the
+        resolution. The deviation check is O(m' k n) (:func:`path_deviation`).
+    """
+
+    name = "shorten"
+
+    def run(self, ctx: RecoveryContext, found: Sequence[Candidate]) -> StageOutcome:
+        """``found`` holds the chosen path; the outcome holds it shortened when the
+        shortening took vertices out and kept it as close to the reference, else nothing."""
+        if not found or not ctx.settings.shorten or found[0].name == "kept" or len(found[0].path) < 3:
+            return StageOutcome()
+        t0 = time.perf_counter()
+        win, checker, cs = found[0], ctx.checker, ctx.cspace
+        path = np.asarray(win.path, dtype=float)
+        states = int(math.ceil(cs.path_length(path) / checker.resolution)) + len(path)
+        cap = checker.stats.states + _WORK * states
+
+        def stop() -> bool:
+            return checker.stats.states >= cap or ctx.expired()
+
+        full = win.name in FULL_METHODS
+        short = shorten_path(path, checker, np.random.default_rng(ctx.seed), stop=stop, full=full)[-1]
+        if len(short) == len(path) and np.array_equal(short, path):
+            return StageOutcome(time_s=time.perf_counter() - t0)
+        before = win.deviation
+        if not math.isfinite(before):
+            before = path_deviation(cs, path, ctx.ref.rest, checker.resolution)
+        after = path_deviation(cs, short, ctx.ref.rest, checker.resolution)
+        if after > before + 1e-9:
+            note = "shortening left out: it moved the path farther from the reference"
+            return StageOutcome(note=note, time_s=time.perf_counter() - t0)
+        out = Candidate(win.name, short, cs.path_length(short), after, win.rank)
+        note = f"shortened from {len(path)} to {len(short)} vertices"
+        return StageOutcome((out,), note, 1, time.perf_counter() - t0)

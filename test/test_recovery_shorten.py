@@ -1,0 +1,140 @@
+"""The chosen path shortened before it is returned: valid at the guarantee, no longer,
+no farther from the reference; roadmap paths get the whole rank-time chain; the
+shortening metric weighs slow joints."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from planar_pillars import GOAL, PILLARS, START
+
+from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
+from mpv_planner.errors import MpvError
+from mpv_planner.model.changes import AddObstacle
+from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.settings import PlannerSettings
+from mpv_planner.model.world import Obstacle, World
+from mpv_planner.planning.distances import path_deviation
+from mpv_planner.planning.path_metric import PathMetric, path_metric, time_weights
+from mpv_planner.planning.planner import MPVPlanner
+from mpv_planner.planning.recovery import Stages, recover
+from mpv_planner.planning.recovery.kept import KeptStage
+from mpv_planner.planning.recovery.repaired import RepairedStage
+from mpv_planner.planning.recovery.shortcut import ShortcutStage
+from mpv_planner.planning.recovery.shorten import ShortenStage
+from mpv_planner.planning.shortcuts import partial_shortcuts, smooth
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return RobotModel.from_name("planar_3dof")
+
+
+def _planner(robot, shorten=True):
+    cs = ConfigurationSpace.from_robot(robot)
+    world = World.from_obstacles(PILLARS, frame=robot.root_link)
+    s = PlannerSettings.from_dict(
+        {
+            "seed": 2,
+            "roadmap": {"samples": 500},
+            "collision": {"resolution": 0.02},
+            "ranking": {"max_paths": 12, "shorten_time": 60.0},
+            "recovery": {"shorten": shorten},
+        }
+    )
+    p = MPVPlanner(robot, world, cs, s)
+    p.rank(START, GOAL)
+    top = p.initial_path()
+    tip = robot.fk_rp(cs.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
+    p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
+    return p
+
+
+def _half(p):
+    """A checker built anew at half the planner's resolution (nothing shared but the robot)."""
+    return CollisionChecker(
+        p.robot, p.world.copy(), p.cspace.copy(), CheckerSettings(resolution=p.checker.resolution / 2)
+    )
+
+
+def test_a_shortened_recovery_is_valid_no_longer_no_farther_and_has_no_more_vertices(robot):
+    off = _planner(robot, shorten=False).recover(census=False)
+    p = _planner(robot)
+    on = p.recover(census=False)
+    assert off.success and on.success and off.method == on.method != "kept"
+    assert off.shorten_time_s == 0.0
+    assert _half(p).path_valid(on.path)
+    np.testing.assert_array_equal(on.path[[0, -1]], off.path[[0, -1]])
+    assert on.cost <= off.cost + 1e-9
+    assert on.deviation <= off.deviation + 1e-9
+    assert on.deviation == pytest.approx(path_deviation(p.cspace, on.path, on.reference, p.checker.resolution))
+    assert len(on.path) <= len(off.path)
+    assert on.nodes == len(on.path)  # reconfigurations are counted on the returned polyline
+
+
+def test_a_repaired_roadmap_path_is_shortened_by_the_rank_time_chain(robot):
+    p = _planner(robot)
+    s = p.settings.recovery
+    args = (p.roadmap, p.ranked_set, p.checker, START, GOAL)
+    only = (KeptStage(), (RepairedStage(),), None)
+    raw = recover(*args, replace(s, shorten=False), None, seed=1, stages=Stages(*only, ShortenStage(), ShortcutStage()))
+    p.roadmap.reset_marks()
+    short = recover(*args, s, None, seed=1, stages=Stages(*only, ShortenStage(), ShortcutStage()))
+    assert raw.method == short.method == "repaired"
+    assert short.cost < raw.cost
+    assert short.deviation <= raw.deviation + 1e-9
+    assert _half(p).path_valid(short.path)
+
+
+def test_shorten_settings_are_validated_by_name():
+    assert PlannerSettings().recovery.shorten is True
+    assert PlannerSettings().ranking.shorten_metric == "length"
+    with pytest.raises(MpvError, match="shorten"):
+        PlannerSettings.from_dict({"recovery": {"shorten": "yes"}})
+    with pytest.raises(MpvError, match=r"shorten_metric must be one of time, length, got 'fast'"):
+        PlannerSettings.from_dict({"ranking": {"shorten_metric": "fast"}})
+
+
+def test_the_time_metric_weighs_each_joint_by_its_inverse_velocity_limit():
+    w = time_weights(np.array([2.0, 0.5, 0.0, np.inf]))
+    np.testing.assert_allclose(w, [0.5, 2.0, 1.25, 1.25])  # unset limits weigh as the median
+    pr2 = RobotModel.from_name("pr2")
+    cs = ConfigurationSpace.from_robot(pr2)
+    m = path_metric("time", pr2, cs)
+    torso = list(cs.joint_names).index("torso_lift_joint")
+    a, b = np.zeros(cs.dim), np.zeros(cs.dim)
+    b[torso] = 0.013  # one second of the torso at its URDF limit
+    assert float(m.segments(a, b)) == pytest.approx(1.0)
+    with pytest.raises(MpvError, match="shortening metric must be one of time, length, got 'fast'"):
+        path_metric("fast", pr2, cs)
+    with pytest.raises(MpvError, match="metric weights must be"):
+        PathMetric(cs, np.ones(cs.dim + 1))
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 10_000))
+def test_the_time_metric_is_a_norm_of_the_joint_differences(seed):
+    rng = np.random.default_rng(seed)
+    cs = ConfigurationSpace.from_robot(RobotModel.from_name("planar_3dof"))
+    m = PathMetric(cs, rng.uniform(0.0, 5.0, cs.dim), "time")
+    a, b, c = rng.uniform(-2, 2, (3, cs.dim))
+    assert m.segments(a, c) <= m.segments(a, b) + m.segments(b, c) + 1e-9
+    assert m.segments(a, b) == pytest.approx(m.segments(b, a))
+    assert m.segments(a, a) == 0.0
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_passes_in_the_time_metric_never_lengthen_the_path_in_it(robot, seed):
+    p = _planner(robot, shorten=False)
+    path = p.roadmap_paths()[0]  # the raw roadmap path, valid before the change
+    cs = ConfigurationSpace.from_robot(robot)
+    chk = CollisionChecker(robot, World.from_obstacles(PILLARS, frame=robot.root_link), cs, CheckerSettings(0.02))
+    m = PathMetric(cs, np.array([1.0, 4.0, 0.25]), "time")
+    P = partial_shortcuts(path, chk, np.random.default_rng(seed), metric=m)
+    Q = smooth(P, chk, metric=m)
+    assert m.length(P) < m.length(path) and m.length(Q) <= m.length(P) + 1e-9
+    np.testing.assert_array_equal(Q[[0, -1]], path[[0, -1]])
+    assert chk.are_valid(Q).all()
