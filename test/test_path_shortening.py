@@ -5,13 +5,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from planar_pillars import GOAL, PILLARS, START
+from planar_pillars import GOAL, PILLARS, START, ranked_planner
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.model.changes import AddObstacle
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.robot import RobotModel
-from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.distances import resampled_frechet
 from mpv_planner.planning.planner import MPVPlanner
@@ -24,20 +23,7 @@ def robot():
 
 
 def _planner(robot, obstacles=PILLARS, shorten=True):
-    cs = ConfigurationSpace.from_robot(robot)
-    world = World.from_obstacles(obstacles, frame=robot.root_link)
-    # a budget no test machine exhausts on this arm: the shortening is deterministic
-    s = PlannerSettings.from_dict(
-        {
-            "seed": 2,
-            "roadmap": {"samples": 500},
-            "collision": {"resolution": 0.02},
-            "ranking": {"max_paths": 12, "shorten": shorten, "shorten_time": 60.0},
-        }
-    )
-    p = MPVPlanner(robot, world, cs, s)
-    p.rank(START, GOAL)
-    return p
+    return ranked_planner(robot, obstacles, ranking={"shorten": shorten})
 
 
 @pytest.fixture(scope="module")

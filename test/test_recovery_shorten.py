@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from planar_pillars import GOAL, PILLARS, START
+from planar_pillars import GOAL, PILLARS, START, ranked_planner
 
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
 from mpv_planner.errors import MpvError
@@ -19,7 +19,6 @@ from mpv_planner.model.settings import PlannerSettings
 from mpv_planner.model.world import Obstacle, World
 from mpv_planner.planning.distances import path_deviation
 from mpv_planner.planning.path_metric import PathMetric, path_metric, time_weights
-from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.recovery import Stages, recover
 from mpv_planner.planning.recovery.kept import KeptStage
 from mpv_planner.planning.recovery.repaired import RepairedStage
@@ -34,19 +33,8 @@ def robot():
 
 
 def _planner(robot, shorten=True):
-    cs = ConfigurationSpace.from_robot(robot)
-    world = World.from_obstacles(PILLARS, frame=robot.root_link)
-    s = PlannerSettings.from_dict(
-        {
-            "seed": 2,
-            "roadmap": {"samples": 500},
-            "collision": {"resolution": 0.02},
-            "ranking": {"max_paths": 12, "shorten_time": 60.0},
-            "recovery": {"shorten": shorten},
-        }
-    )
-    p = MPVPlanner(robot, world, cs, s)
-    p.rank(START, GOAL)
+    p = ranked_planner(robot, recovery={"shorten": shorten})
+    cs = p.cspace
     top = p.initial_path()
     tip = robot.fk_rp(cs.to_robot(top[len(top) // 2][None]))[1][0, robot.link_index("tool_link")]
     p.apply(AddObstacle(Obstacle("new", "cylinder", (0.06, 0.6), (tip[0], tip[1], 0.3))))
