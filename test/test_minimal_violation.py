@@ -262,9 +262,9 @@ def test_every_returned_path_is_valid_at_half_resolution_and_holds_locked_joints
     chk = _half(p)
     assert chk.path_valid(r.path)
     assert p.checker.path_valid(r.path) and p.checker.midpoints_valid(r.path[:-1], r.path[1:]).all()
-    # the winner is the closest candidate within the bound
+    # the winner is the closest candidate within the bound, returned shortened within r of its deviation
     ok = [c for c in r.candidates if c["within_bound"]]
-    assert r.deviation == pytest.approx(min(c["deviation"] for c in ok))
+    assert r.deviation <= min(c["deviation"] for c in ok) + p.checker.resolution
 
 
 def test_set_goal_changes_the_query_goal_only(robot):

@@ -1,5 +1,5 @@
 """The chosen path shortened before it is returned: valid at the guarantee, no longer,
-no farther from the reference; roadmap paths get the whole rank-time chain; the
+at most one resolution step farther from the reference; roadmap paths get the whole rank-time chain; the
 shortening metric weighs slow joints."""
 
 from dataclasses import replace
@@ -24,7 +24,7 @@ from mpv_planner.planning.recovery.kept import KeptStage
 from mpv_planner.planning.recovery.repaired import RepairedStage
 from mpv_planner.planning.recovery.shortcut import ShortcutStage
 from mpv_planner.planning.recovery.shorten import ShortenStage
-from mpv_planner.planning.shortcuts import partial_shortcuts, smooth
+from mpv_planner.planning.shortcuts import partial_shortcuts, smooth, straighten_joints
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +48,7 @@ def _half(p):
     )
 
 
-def test_a_shortened_recovery_is_valid_no_longer_no_farther_and_has_no_more_vertices(robot):
+def test_a_shortened_recovery_is_valid_no_longer_within_r_of_the_deviation_and_has_no_more_vertices(robot):
     off = _planner(robot, shorten=False).recover(census=False)
     p = _planner(robot)
     on = p.recover(census=False)
@@ -57,7 +57,7 @@ def test_a_shortened_recovery_is_valid_no_longer_no_farther_and_has_no_more_vert
     assert _half(p).path_valid(on.path)
     np.testing.assert_array_equal(on.path[[0, -1]], off.path[[0, -1]])
     assert on.cost <= off.cost + 1e-9
-    assert on.deviation <= off.deviation + 1e-9
+    assert on.deviation <= off.deviation + p.checker.resolution
     assert on.deviation == pytest.approx(path_deviation(p.cspace, on.path, on.reference, p.checker.resolution))
     assert len(on.path) <= len(off.path)
     assert on.nodes == len(on.path)  # reconfigurations are counted on the returned polyline
@@ -73,7 +73,7 @@ def test_a_repaired_roadmap_path_is_shortened_by_the_rank_time_chain(robot):
     short = recover(*args, s, None, seed=1, stages=Stages(*only, ShortenStage(), ShortcutStage()))
     assert raw.method == short.method == "repaired"
     assert short.cost < raw.cost
-    assert short.deviation <= raw.deviation + 1e-9
+    assert short.deviation <= raw.deviation + p.checker.resolution
     assert _half(p).path_valid(short.path)
 
 
@@ -126,3 +126,43 @@ def test_passes_in_the_time_metric_never_lengthen_the_path_in_it(robot, seed):
     assert m.length(P) < m.length(path) and m.length(Q) <= m.length(P) + 1e-9
     np.testing.assert_array_equal(Q[[0, -1]], path[[0, -1]])
     assert chk.are_valid(Q).all()
+
+
+@pytest.fixture(scope="module")
+def pr2_free():
+    pr2 = RobotModel.from_name("pr2")
+    cs = ConfigurationSpace.from_robot(pr2)
+    return CollisionChecker(pr2, World.from_obstacles([], frame=pr2.root_link), cs, CheckerSettings(0.1))
+
+
+def _valid_walk(chk, rng, torso, k=6):
+    """A path of valid states whose torso goes up and down through ``torso``, each motion valid."""
+    cs = chk.cspace
+    lo, hi = cs.bounds()
+    t = list(cs.joint_names).index("torso_lift_joint")
+    base = np.clip(np.zeros(cs.dim), lo, hi)
+    while True:
+        P = np.array([np.clip(base + rng.normal(0.0, 0.15, cs.dim), lo, hi) for _ in range(k)])
+        P[:, t] = torso
+        if chk.are_valid(P).all() and chk.path_valid(P) and chk.midpoints_valid(P[:-1], P[1:]).all():
+            return P, t
+
+
+@settings(max_examples=8, deadline=None)
+@given(seed=st.integers(0, 10_000))
+def test_straightened_slow_joints_keep_the_path_valid_no_longer_and_take_out_the_torso_back_and_forth(pr2_free, seed):
+    rng = np.random.default_rng(seed)
+    chk = pr2_free
+    P, t = _valid_walk(chk, rng, np.array([0.05, 0.2, 0.08, 0.25, 0.1, 0.12]))
+    S = straighten_joints(P, chk)
+    cs = chk.cspace
+    assert S.shape == P.shape
+    np.testing.assert_array_equal(S[[0, -1]], P[[0, -1]])
+    assert chk.are_valid(S).all() and chk.path_valid(S) and chk.midpoints_valid(S[:-1], S[1:]).all()
+    assert cs.path_length(S) <= cs.path_length(P) + 1e-9
+    slow = path_metric("time", chk.robot, cs)
+    assert slow.length(S) <= slow.length(P) + 1e-9
+    travel = lambda X: float(np.abs(np.diff(X[:, t])).sum())  # noqa: E731
+    assert travel(S) < travel(P)
+    others = [i for i in range(cs.dim) if i != t]
+    np.testing.assert_array_equal(S[:, others], P[:, others])  # only the torso moved

@@ -25,7 +25,14 @@ from mpv_planner.kernels.search import discrete_frechet
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.path_metric import PathMetric, length_metric
-from mpv_planner.planning.shortcuts import MIN_GAIN, furthest_shortcut, never, partial_shortcuts, smooth
+from mpv_planner.planning.shortcuts import (
+    MIN_GAIN,
+    furthest_shortcut,
+    never,
+    partial_shortcuts,
+    smooth,
+    straighten_joints,
+)
 from mpv_planner.planning.vertex_reduction import reduce_vertices
 
 __all__ = ["shorten_path", "distinct_versions", "shorten_ranked_paths"]
@@ -34,7 +41,7 @@ _PARTIAL_BLOCKS = 4
 """Blocks of partial shortcuts, each followed by a vertex reduction, at most."""
 _FRECHET_STEPS = 4
 """The Fréchet test resamples both paths at ``tau`` / this."""
-_TOP_WORK = 40
+_TOP_WORK = 100
 """The top-ranked path's shortening stops once it has checked this many times the states
 of the roadmap path at the checker's resolution (a count, so the result does not depend
 on the machine's speed)."""
@@ -54,7 +61,8 @@ def shorten_path(
 
     ``[raw, shortcut, partial, smoothed]``: the input; its :func:`furthest_shortcut`;
     that with blocks of :func:`partial_shortcuts`, each followed by a vertex reduction
-    (at most ``_PARTIAL_BLOCKS``, while a block shortens the path); that smoothed
+    (at most ``_PARTIAL_BLOCKS``, while a block shortens the path), then its slow joints
+    straightened (:func:`straighten_joints`, kept when no longer); that smoothed
     (:func:`smooth`) and reduced again (:func:`reduce_vertices`); with ``full`` False
     only ``[raw, shortcut]``. Every version is valid
     at the guarantee with the same ends; a version cut by ``stop`` is the previous
@@ -80,6 +88,8 @@ def shorten_path(
         if not L(c) < L(b) - MIN_GAIN:
             break
         b = c
+    s = straighten_joints(b, checker, stop=stop)
+    b = s if L(s) <= L(b) else b
     out.append(b)
     c = reduce_vertices(smooth(b, checker, stop=stop, metric=cost), checker, stop=stop)
     out.append(c if L(c) <= L(b) else b)

@@ -16,6 +16,10 @@ interpolates between states that hold them.
 * :func:`partial_shortcuts`: Geraerts and Overmars' partial shortcut over a random subset
   of the free joints (Hauser's generalisation): between two points of the path those
   joints move linearly along the path's arc length, the others follow the path;
+* :func:`straighten_joints`: the slow joints' back and forth taken out: a joint whose
+  travel exceeds its net displacement moves linearly over a range of vertices (a
+  partial shortcut of that joint alone, between vertices), the whole path first, then
+  halves of what fails;
 * :func:`smooth`: vertex averaging, each interior vertex moved towards the midpoint of
   its neighbours (as far as a validated move allows).
 
@@ -30,7 +34,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
-from mpv_planner.planning.path_metric import PathMetric, length_metric
+from mpv_planner.planning.path_metric import PathMetric, length_metric, path_metric
 
 __all__ = [
     "MIN_GAIN",
@@ -39,6 +43,7 @@ __all__ = [
     "valid_motions",
     "furthest_shortcut",
     "partial_shortcuts",
+    "straighten_joints",
     "smooth",
 ]
 
@@ -53,6 +58,15 @@ _PARTIAL_STALL = 6
 _FURTHEST_CHUNK = 2
 """Targets of the furthest-vertex shortcut checked in its first batch from a vertex (then
 twice as many per batch)."""
+_STRAIGHTEN_JOINTS = 3
+"""Joints :func:`straighten_joints` works on: those whose excess travel costs the most time."""
+_STRAIGHTEN_SHARE = 0.1
+"""A joint is straightened only when its excess is more than this share of the path's
+time at the velocity limits (the sum over segments of the slowest joint's time)."""
+_STRAIGHTEN_DEPTH = 3
+"""Halvings of a vertex range whose straightened version is invalid."""
+_STRAIGHTEN_LEVELS = (1.0, 0.5, 0.25)
+"""Fractions of the way to the linear profile a range tries (the largest valid one is taken)."""
 _SMOOTH_PASSES = 3
 """Passes of vertex averaging (each two batches: odd, then even vertices)."""
 _SMOOTH_LEVELS = (1.0, 0.5, 0.25)
@@ -258,6 +272,104 @@ def partial_shortcuts(
             prev = k + 1
         parts.append(P[prev:])
         P = np.vstack([p for p in parts if len(p)])
+    return P
+
+
+def straighten_joints(
+    path: np.ndarray,
+    checker: CollisionChecker,
+    *,
+    most: int = _STRAIGHTEN_JOINTS,
+    depth: int = _STRAIGHTEN_DEPTH,
+    stop: Callable[[], bool] = never,
+) -> np.ndarray:
+    """The path with its slow joints' back and forth taken out where that stays valid.
+
+    A free joint's *excess* is the time its travel along the path takes beyond its net
+    displacement, at its URDF velocity limit; the robot waits for it, whatever the other
+    joints do (the PR2's torso lifts at 0.013 m/s). For the ``most`` joints of largest
+    excess whose excess is more than ``_STRAIGHTEN_SHARE`` of the path's time at the
+    limits, in that order: over a range of vertices a..b the joint's values at the
+    vertices strictly between move all, half or a quarter of the way to the linear
+    interpolation of its values at a and b along the path's arc length (a partial
+    shortcut of that joint alone, with no new vertex); the whole path first, then the
+    two halves of each range whose whole move is invalid, ``depth`` times. A range takes
+    its largest move whose states and motions are valid at the guarantee (one batch
+    each per level) and that neither lengthens the path nor makes it slower in the
+    velocity-weighted metric (:mod:`.path_metric`).
+
+    Args:
+        path: (L, n) configurations, valid at the guarantee.
+        checker: checker of the C-space it is valid in (its robot gives the velocity limits).
+        most: joints worked on.
+        depth: halvings of a failing range.
+        stop: says when to stop (read before every level).
+
+    Returns:
+        (L, n) the path, same vertices count and ends.
+
+    Notes:
+        O(most x depth) levels of three batches, each over at most three times the path's
+        states at the checker's resolution (a level's ranges do not overlap). Geraerts and Overmars,
+        IJRR 2007 (partial shortcut), with the range and the joint chosen by the time
+        the joint costs.
+    """
+    cs = checker.cspace
+    P = np.asarray(path, dtype=float).copy()
+    L = len(P)
+    free = np.asarray(cs.free_index, dtype=np.int64)
+    if L < 3 or free.size == 0:
+        return P
+    length, slow = length_metric(cs), path_metric("time", checker.robot, cs)
+    w = np.asarray(slow.weights)[free]
+    travel = np.abs(cs.difference(P[:-1], P[1:]))[:, free].sum(axis=0)
+    excess = (travel - np.abs(cs.difference(P[0], P[-1]))[free]) * w
+    cruise = float(np.sum(np.max(np.abs(cs.difference(P[:-1], P[1:]))[:, free] * w, axis=1)))
+    # a joint whose excess is a small share of the path's time at the limits is not what the robot waits for
+    order = [int(free[k]) for k in np.argsort(-excess, kind="stable")[:most] if excess[k] > _STRAIGHTEN_SHARE * cruise]
+    for j in order:
+        ranges = [(0, L - 1)]
+        for _ in range(depth + 1):
+            if not ranges or stop():
+                break
+            c = np.concatenate([[0.0], np.cumsum(cs.distance(P[:-1], P[1:]))])
+            props = []
+            for a, b in ranges:
+                if b - a < 2 or c[b] <= c[a]:
+                    continue
+                old = P[a : b + 1]
+                line = cs.interpolate(P[a], P[b], (c[a + 1 : b] - c[a]) / (c[b] - c[a]))[:, j]
+                for f in _STRAIGHTEN_LEVELS:
+                    Q = old.copy()
+                    Q[1:-1, j] = old[1:-1, j] + f * (line - old[1:-1, j])
+                    if slow.length(Q) < slow.length(old) - MIN_GAIN and length.length(Q) <= length.length(old):
+                        props.append((a, b, f, Q))
+            if not props:
+                break
+            ok = np.ones(len(props), dtype=bool)
+            states = np.vstack([Q[1:-1] for *_, Q in props])
+            owner = np.concatenate([np.full(len(Q) - 2, n) for n, (*_, Q) in enumerate(props)])
+            ok[owner[~checker.are_valid(states)]] = False
+            live = np.flatnonzero(ok)
+            if live.size:
+                A = np.vstack([props[n][3][:-1] for n in live])
+                B = np.vstack([props[n][3][1:] for n in live])
+                mown = np.concatenate([np.full(len(props[n][3]) - 1, n) for n in live])
+                ok[mown[~valid_motions(checker, A, B)]] = False
+            best: dict[tuple[int, int], tuple[float, np.ndarray]] = {}
+            tried: set[tuple[int, int]] = set()
+            for n, (a, b, f, Q) in enumerate(props):
+                tried.add((a, b))
+                if ok[n] and f > best.get((a, b), (0.0, Q))[0]:
+                    best[a, b] = (f, Q)
+            ranges = []
+            for a, b in sorted(tried):
+                f, Q = best.get((a, b), (0.0, P[a : b + 1]))
+                if f > 0.0:
+                    P[a : b + 1] = Q
+                if f < 1.0:  # the whole of it was not valid: its halves next
+                    mid = (a + b) // 2
+                    ranges += [(a, mid), (mid, b)]
     return P
 
 

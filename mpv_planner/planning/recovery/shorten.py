@@ -3,14 +3,19 @@ detour's subdivision or a raw roadmap polyline.
 
 Every path a recovery chooses (not a ``kept`` one: that is the active path, already
 shortened at rank time) goes through the deterministic furthest-vertex shortcut of
-:func:`~mpv_planner.planning.shortcuts.furthest_shortcut`: from each kept vertex the
-straight motion to the furthest later vertex that is valid at the guarantee. A
+:func:`~mpv_planner.planning.shortcuts.furthest_shortcut` (from each kept vertex the
+straight motion to the furthest later vertex that is valid at the guarantee) and the
+straightening of its slow joints (:func:`~mpv_planner.planning.shortcuts.straighten_joints`:
+a joint whose travel exceeds its net displacement moves linearly over ranges of
+vertices, where that stays valid). A
 ``ranked`` or ``repaired`` path is a roadmap polyline, never shortened before; it gets
 the rank-time chain of :func:`~mpv_planner.planning.path_shortening.shorten_path`
-(partial shortcuts and smoothing after the furthest-vertex shortcut). The shortened
-path is taken only when it is no farther from the reference (the symmetric Hausdorff
-distance of :func:`~mpv_planner.planning.distances.path_deviation`) than the path chosen,
-so the choice's closeness holds for what is returned; it is never longer (each pass
+(partial shortcuts and smoothing after the furthest-vertex shortcut). The most
+shortened version is taken whose deviation from the reference (the symmetric Hausdorff
+distance of :func:`~mpv_planner.planning.distances.path_deviation`, measured on both
+polylines densified at the checker's resolution r, so within r/2 of the continuous
+distance) exceeds the chosen path's by at most r, so the choice's closeness holds for
+what is returned to the precision it is measured at; it is never longer (each pass
 only takes changes that shorten the path) and keeps the ends.
 
 The work is bounded by a count of checked states (so the result does not depend on
@@ -30,6 +35,7 @@ from mpv_planner.planning.path_shortening import shorten_path
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.selection import Candidate
 from mpv_planner.planning.recovery.stage import StageOutcome
+from mpv_planner.planning.shortcuts import straighten_joints
 
 __all__ = ["ShortenStage", "FULL_METHODS"]
 
@@ -41,7 +47,7 @@ checker's resolution."""
 
 
 class ShortenStage:
-    """The chosen path shortened at the guarantee, never farther from the reference.
+    """The chosen path shortened at the guarantee, at most one resolution step farther from the reference.
 
     Notes:
         :func:`~mpv_planner.planning.shortcuts.furthest_shortcut`: O(L log L) batches
@@ -54,7 +60,7 @@ class ShortenStage:
 
     def run(self, ctx: RecoveryContext, found: Sequence[Candidate]) -> StageOutcome:
         """``found`` holds the chosen path; the outcome holds it shortened when the
-        shortening took vertices out and kept it as close to the reference, else nothing."""
+        shortening changed it and kept it as close to the reference (within r), else nothing."""
         if not found or not ctx.settings.shorten or found[0].name == "kept" or len(found[0].path) < 3:
             return StageOutcome()
         t0 = time.perf_counter()
@@ -67,15 +73,23 @@ class ShortenStage:
             return checker.stats.states >= cap or ctx.expired()
 
         full = win.name in FULL_METHODS
-        short = shorten_path(path, checker, np.random.default_rng(ctx.seed), stop=stop, full=full)[-1]
-        if len(short) == len(path) and np.array_equal(short, path):
-            return StageOutcome(time_s=time.perf_counter() - t0)
+        versions = [shorten_path(path, checker, np.random.default_rng(ctx.seed), stop=stop, full=full)[-1]]
+        if not full:
+            versions.append(straighten_joints(versions[0], checker, stop=stop))
         before = win.deviation
         if not math.isfinite(before):
             before = path_deviation(cs, path, ctx.ref.rest, checker.resolution)
-        after = path_deviation(cs, short, ctx.ref.rest, checker.resolution)
-        if after > before + 1e-9:
-            note = "shortening left out: it moved the path farther from the reference"
+        short, after, farther = path, before, False
+        for v in reversed(versions):  # the most shortened version within r of the chosen deviation
+            if len(v) == len(path) and np.array_equal(v, path):
+                break
+            d = path_deviation(cs, v, ctx.ref.rest, checker.resolution)
+            if d <= before + checker.resolution:
+                short, after = v, d
+                break
+            farther = True
+        if short is path:
+            note = "shortening left out: it moved the path farther from the reference than r" if farther else ""
             return StageOutcome(note=note, time_s=time.perf_counter() - t0)
         out = Candidate(win.name, short, cs.path_length(short), after, win.rank)
         note = f"shortened from {len(path)} to {len(short)} vertices"
