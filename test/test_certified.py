@@ -14,11 +14,12 @@ from real_robots import ReferenceChecker, near_obstacles, real_robot
 from scipy.spatial.transform import Rotation
 
 from mpv_planner import kernels
-from mpv_planner.collision.certified import travel_table
+from mpv_planner.collision.certified import _chains, travel_table
 from mpv_planner.collision.checker import CheckerSettings, CollisionChecker
-from mpv_planner.collision.geometry import shape_geometry
+from mpv_planner.collision.geometry import hull_vertices, shape_geometry
 from mpv_planner.errors import MpvError
 from mpv_planner.model.cspace import ConfigurationSpace
+from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.model.world import Obstacle, World
 
@@ -45,26 +46,144 @@ def _motions(cs: ConfigurationSpace, rng: np.random.Generator, n: int, step: flo
     return A, np.clip(A + rng.normal(0.0, step, A.shape), *cs.bounds())
 
 
+def _surface_points(robot: RobotModel) -> list[np.ndarray]:
+    """Per primitive, points (N, 3) of the shape the distance bounds see, in its link
+    frame: a box's corners, a mesh piece's hull vertices, points round a cylinder's end
+    circles, a sphere's poles and diagonals."""
+    out = []
+    t = np.linspace(0.0, 2.0 * np.pi, 24, endpoint=False)
+    signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    for p in robot.primitives:
+        if p.shape == "sphere":
+            dirs = np.vstack([np.eye(3), -np.eye(3), signs / np.sqrt(3.0)])
+            local = p.size[0] * dirs
+        elif p.shape == "cylinder":
+            r, h = p.size[0], p.size[1] / 2.0
+            rim = np.column_stack([r * np.cos(t), r * np.sin(t)])
+            local = np.vstack([np.column_stack([rim, np.full(len(t), z)]) for z in (-h, h)])
+        elif p.mesh is not None:
+            local = hull_vertices(p.mesh)
+        else:
+            local = signs * np.asarray(p.size) / 2.0
+        out.append(local @ p.origin[:3, :3].T + p.origin[:3, 3])
+    return out
+
+
+def _path_lengths(robot: RobotModel, Q: np.ndarray, frame_of: np.ndarray) -> np.ndarray:
+    """Per link, the longest path any of its shapes' points travels over the states
+    ``Q`` (T, dof), in the frame of link ``frame_of[link]`` (0 for links without
+    geometry)."""
+    R, p = robot.fk_rp(Q)
+    out = np.zeros(len(robot.link_names))
+    for m, local in enumerate(_surface_points(robot)):
+        link = robot.primitives[m].link
+        f = frame_of[link]
+        world = np.einsum("tij,kj->tki", R[:, link], local) + p[:, link, None, :]
+        rel = np.einsum("tji,tkj->tki", R[:, f], world - p[:, f, None, :])  # in link f's frame
+        out[link] = max(out[link], float(np.linalg.norm(np.diff(rel, axis=0), axis=-1).sum(axis=0).max()))
+    return out
+
+
+def _common_link(robot: RobotModel, a: int, b: int) -> int:
+    """The deepest link on both links' chains (the link their shared joints move)."""
+    chains = _chains(robot)
+    ca, cb = chains[a], chains[b]
+    k = 0
+    while k < min(len(ca), len(cb)) and ca[k] == cb[k]:
+        k += 1
+    return int(robot.joint_table.child[ca[k - 1]]) if k else robot.link_index(robot.root_link)
+
+
+def _random_robot_motion(robot: RobotModel, rng: np.random.Generator) -> np.ndarray:
+    """200 states on a random straight motion inside the joint limits (a third of the
+    range per joint on average)."""
+    lo, hi = robot.lower, robot.upper
+    a = rng.uniform(lo, hi)
+    b = np.clip(a + rng.normal(0.0, (hi - lo) / 3.0), lo, hi)
+    t = np.linspace(0.0, 1.0, 200)
+    return a + t[:, None] * (b - a)
+
+
+def _check_travel_bound(robot: RobotModel, seed: int) -> None:
+    """Every geometry link, alone and in each pair with another, travels no farther than
+    its row of :func:`travel_table` on a random motion."""
+    glinks = np.array(sorted({p.link for p in robot.primitives}))
+    ga, gb = np.triu_indices(len(glinks), 1)
+    travel = travel_table(robot, glinks, ga, gb)
+    rng = np.random.default_rng(seed)
+    Q = _random_robot_motion(robot, rng)
+    dq = np.abs(Q[-1] - Q[0])
+    root = np.full(len(robot.link_names), robot.link_index(robot.root_link))
+    alone = _path_lengths(robot, Q, root)
+    for g, link in enumerate(glinks.tolist()):
+        assert alone[link] <= travel[g] @ dq + 1e-9, f"link {robot.link_names[link]} travels {alone[link]}"
+    for k in rng.choice(len(ga), size=min(len(ga), 12), replace=False).tolist():
+        la, lb = int(glinks[ga[k]]), int(glinks[gb[k]])
+        frame = np.full(len(robot.link_names), _common_link(robot, la, lb))
+        lengths = _path_lengths(robot, Q, frame)
+        moved = lengths[la] + lengths[lb]
+        bound = travel[len(glinks) + k] @ dq
+        assert moved <= bound + 1e-9, f"{robot.link_names[la]}, {robot.link_names[lb]} move {moved} > {bound}"
+
+
 @settings(max_examples=15, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1))
 def test_no_point_of_a_link_travels_farther_than_its_travel_bound(bundled, seed):
-    s, checker, _ = bundled
-    v = checker.validity
-    travel = travel_table(s.robot, v._prim_radius, v._glinks, v._glink_prims, v._lp_ga, v._lp_gb)
-    rng = np.random.default_rng(seed)
-    cs = checker.cspace
-    A, B = _motions(cs, rng, 1, 0.5)
-    Ar, Br = cs.to_robot(A), cs.to_robot(A + cs.difference(A, B))
-    t = np.linspace(0.0, 1.0, 400)
-    Rw, Cw = s.robot.primitive_poses(Ar + t[:, None] * (Br - Ar))
-    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
-    bound = travel[: len(v._glinks)] @ np.abs(Br - Ar)[0]
-    for g in range(len(v._glinks)):
-        for m in v._glink_prims[g][v._glink_prims[g] >= 0]:
-            # the corners of the primitive's box, along the motion: their path lengths
-            pts = Cw[:, m, None, :] + np.einsum("tij,kj->tki", Rw[:, m], corners * v._prim_half[m])
-            length = np.linalg.norm(np.diff(pts, axis=0), axis=-1).sum(axis=0)
-            assert length.max() <= bound[g] + 1e-9, f"link {g} primitive {m} travels {length.max()} > {bound[g]}"
+    _check_travel_bound(bundled[0].robot, seed)
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5", "pr2", "baxter"])
+@settings(max_examples=8, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1))
+def test_no_point_of_a_mesh_link_travels_farther_than_its_travel_bound(name, seed):
+    _check_travel_bound(real_robot(name), seed)
+
+
+def _origin_bound_table(robot: RobotModel, glinks: np.ndarray, lp_ga: np.ndarray, lp_gb: np.ndarray) -> np.ndarray:
+    """The travel table with each revolute joint's reach taken from its origin: the
+    joint offsets below it, the prismatic joints' largest extension and the geometry's
+    radius about its link's origin."""
+    jt = robot.joint_table
+    op, radius = robot._prim_arrays[2], np.array([p.bounding_radius for p in robot.primitives])
+    link_of = np.array([p.link for p in robot.primitives])
+    chains = _chains(robot)
+    ext = np.linalg.norm(jt.jp, axis=1)
+    for j in np.flatnonzero(jt.kind == kernels.PRISMATIC).tolist():
+        i = int(jt.qidx[j])
+        ext[j] += np.abs(jt.qmul[j] * np.array([robot.lower[i], robot.upper[i]]) + jt.qoff[j]).max()
+    coef = np.zeros((len(glinks), len(jt.kind)))
+    for g, link in enumerate(glinks.tolist()):
+        reach = float(np.max(np.linalg.norm(op[link_of == link], axis=1) + radius[link_of == link]))
+        for j in reversed(chains[link]):
+            if jt.kind[j] == kernels.REVOLUTE:
+                coef[g, j] = reach * abs(jt.qmul[j])
+            elif jt.kind[j] == kernels.PRISMATIC:
+                coef[g, j] = abs(jt.qmul[j])
+            reach += ext[j]
+    out = np.zeros((len(glinks) + len(lp_ga), robot.dof))
+    for g, link in enumerate(glinks.tolist()):
+        for j in chains[link]:
+            out[g, jt.qidx[j]] += coef[g, j]
+    for k, (a, b) in enumerate(zip(lp_ga.tolist(), lp_gb.tolist())):
+        ca, cb = set(chains[int(glinks[a])]), set(chains[int(glinks[b])])
+        for g, own, other in ((a, ca, cb), (b, cb, ca)):
+            for j in own - other:
+                out[len(glinks) + k, jt.qidx[j]] += coef[g, j]
+    return out
+
+
+@pytest.mark.parametrize("name", BUNDLED)
+def test_the_axis_bound_is_never_above_the_origin_bound_and_below_it_for_the_pr2_roll_joints(name):
+    robot = load_scenario(name).setup().robot
+    glinks = np.array(sorted({p.link for p in robot.primitives}))
+    ga, gb = np.triu_indices(len(glinks), 1)
+    axis, origin = travel_table(robot, glinks, ga, gb), _origin_bound_table(robot, glinks, ga, gb)
+    assert (axis <= origin + 1e-12).all()
+    if name == "object_displacement":
+        for joint in ("r_forearm_roll_joint", "l_upper_arm_roll_joint", "r_wrist_roll_joint"):
+            i = robot.joint_names.index(joint)
+            moved = origin[: len(glinks), i] > 0
+            assert (axis[: len(glinks), i][moved] < 0.7 * origin[: len(glinks), i][moved]).any(), joint
 
 
 @settings(max_examples=60, deadline=None)

@@ -28,7 +28,9 @@ from __future__ import annotations
 import numpy as np
 
 from mpv_planner import kernels
+from mpv_planner.collision.geometry import hull_vertices, local_half_extents
 from mpv_planner.model.robot import RobotModel
+from mpv_planner.model.urdf import Primitive
 
 MAX_STATES = 4096
 """Most states one motion's certification evaluates; a motion that needs more (it
@@ -44,11 +46,130 @@ def _chains(robot: RobotModel) -> list[list[int]]:
     return chains
 
 
+_SIDES = 16
+"""Sides of the polygon about a cylinder's circles whose prism holds it."""
+
+
+def _shape_points(prim: Primitive) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Covers of the set the distance bounds see for ``prim``, each as points (N, 3) in
+    the link frame and radii (N,) [m] of balls about them: a box's corners, a mesh
+    piece's hull vertices (its box's corners without a hull), a sphere's centre with its
+    radius; a cylinder is held by its end centres with its radius, by the prism on the
+    polygon of :data:`_SIDES` sides about its circles, and every shape by the ball about
+    its centre. The distances from a point or a line and the size of a projection are
+    convex, so over a polytope they are largest at a vertex."""
+    R, p = prim.origin[:3, :3], prim.origin[:3, 3]
+    h = local_half_extents(prim.shape, prim.size)
+    ball = (p[None], np.array([prim.bounding_radius]))
+    if prim.shape == "sphere":
+        return [ball]
+    if prim.shape == "cylinder":
+        ends = np.array([[0.0, 0.0, -h[2]], [0.0, 0.0, h[2]]])
+        t = 2.0 * np.pi * np.arange(_SIDES) / _SIDES
+        rim = h[0] / np.cos(np.pi / _SIDES) * np.column_stack([np.cos(t), np.sin(t)])
+        prism = np.vstack([np.column_stack([rim, np.full(_SIDES, z)]) for z in (-h[2], h[2])])
+        return [(ends @ R.T + p, np.full(2, float(h[0]))), (prism @ R.T + p, np.zeros(len(prism))), ball]
+    if prim.mesh is not None:
+        pts = hull_vertices(prim.mesh)
+    else:
+        pts = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
+    return [(pts @ R.T + p, np.zeros(len(pts))), ball]
+
+
+def _reaches(covers: list[list[tuple[np.ndarray, np.ndarray]]], u: np.ndarray) -> tuple[float, float, float]:
+    """Largest distance of the shapes (each its :func:`_shape_points` covers, in one
+    frame) from the origin, from the line through it along the unit ``u``, and along
+    ``u`` [m]: per shape the least over its covers."""
+    out = np.zeros(3)
+    for shape in covers:
+        best = np.full(3, np.inf)
+        for pts, extra in shape:
+            along = pts @ u
+            perp = np.linalg.norm(pts - along[:, None] * u, axis=1)
+            cover = [np.linalg.norm(pts, axis=1), perp, np.abs(along)]
+            best = np.minimum(best, [float(np.max(c + extra)) for c in cover])
+        out = np.maximum(out, best)
+    return float(out[0]), float(out[1]), float(out[2])
+
+
+def _moved(covers: list[list[tuple[np.ndarray, np.ndarray]]], R: np.ndarray, p: np.ndarray) -> list:
+    """The covers in the frame where their frame has rotation ``R`` and origin ``p``."""
+    return [[(pts @ R.T + p, extra) for pts, extra in shape] for shape in covers]
+
+
+def _line_ends(robot: RobotModel, j: int) -> tuple[np.ndarray, np.ndarray]:
+    """Joint ``j``'s line in its parent link's frame: the (2, 3) positions its child
+    frame's origin takes (one point twice for a revolute joint, the travel's ends for a
+    prismatic one) and its unit direction."""
+    jt = robot.joint_table
+    u = jt.jR[j] @ jt.axis[j]
+    ends = np.array([jt.jp[j], jt.jp[j]], dtype=float)
+    if jt.kind[j] == kernels.PRISMATIC:
+        i = int(jt.qidx[j])
+        q = jt.qmul[j] * np.array([robot.lower[i], robot.upper[i]]) + jt.qoff[j]
+        ends = ends + q[:, None] * u
+    return ends, u
+
+
+def axis_reach(robot: RobotModel, glinks: np.ndarray) -> np.ndarray:
+    """Per geometry link g (link ``glinks[g]``) and joint table row j,
+    an upper bound on the distance of g's geometry from joint j's axis over every
+    configuration [m] (0 where j is not on g's chain or is not revolute).
+
+    For each moving joint k on the chain three bounds are carried up from the link: the
+    distance of the geometry from k's child frame origin (``rad``), from k's axis
+    (``perp``) and along it (``along``). Below the last moving joint the geometry is
+    rigid in k's child frame and they are exact (:func:`_shape_points`); for the next
+    moving joint j above, with k's axis ``u`` and origin ``o`` in j's child frame
+    (through the fixed joints between; for a prismatic k its travel's two ends), a
+    point ``x = o + a u + w``, ``|a| <= along``, ``w`` perpendicular to ``u`` with
+    ``|w| <= perp``, is at most ``|P o| + along sin t + perp`` from j's axis (``P`` the
+    projection across j's axis ``e``, ``t`` the angle of ``u`` and ``e``), at most
+    ``|e . o| + along |cos t| + perp sin t`` along it and at most ``|o| + rad`` from
+    j's origin; each is also at most the last. A rotation about k's axis and a slide
+    along it keep the three, so they hold at every value of k and the joints below.
+
+    Notes:
+        O(J^2 + H) for J joints and H geometry points per geometry link.
+    """
+    jt = robot.joint_table
+    kind = jt.kind
+    chains = _chains(robot)
+    prims = robot.primitives
+    out = np.zeros((len(glinks), len(kind)))
+    for g, link in enumerate(glinks.tolist()):
+        covers = [_shape_points(p) for p in prims if p.link == link]
+        state = None  # (rad, perp, along, ends, u) of the last moving joint passed
+        for j in reversed(chains[link]):
+            e = jt.axis[j]
+            if kind[j] == kernels.FIXED:
+                if state is None:
+                    covers = _moved(covers, jt.jR[j], jt.jp[j])
+                else:
+                    rad, perp, along, ends, u = state
+                    state = (rad, perp, along, ends @ jt.jR[j].T + jt.jp[j], jt.jR[j] @ u)
+                continue
+            if state is None:
+                rad, perp, along = _reaches(covers, e)
+            else:
+                rad_k, perp_k, along_k, ends, u = state
+                cos = min(1.0, abs(float(e @ u)))
+                sin = float(np.sqrt(max(0.0, 1.0 - cos * cos)))
+                o_along = ends @ e
+                o_perp = np.linalg.norm(ends - o_along[:, None] * e, axis=1)
+                rad = float(np.max(np.linalg.norm(ends, axis=1))) + rad_k
+                perp = min(rad, float(np.max(o_perp)) + min(rad_k, along_k * sin + perp_k))
+                along = min(rad, float(np.max(np.abs(o_along))) + min(rad_k, along_k * cos + perp_k * sin))
+            if kind[j] == kernels.REVOLUTE:
+                out[g, j] = perp
+            ends, u = _line_ends(robot, j)
+            state = (rad, perp, along, ends, u)
+    return out
+
+
 def travel_table(
     robot: RobotModel,
-    radius: np.ndarray,
     glinks: np.ndarray,
-    glink_prims: np.ndarray,
     lp_ga: np.ndarray,
     lp_gb: np.ndarray,
 ) -> np.ndarray:
@@ -56,37 +177,23 @@ def travel_table(
     robot joint i, an upper bound on how far any point of the test's links moves per
     unit of joint i [m per rad, or 1 for a prismatic joint] (see the module).
 
-    The farthest point of link g from the origin of joint j on its chain is bounded by
-    the joint offsets after j along the chain (plus the largest extension of the
-    prismatic joints among them) and the radius of g's geometry about its own origin
-    (each primitive's centre distance plus its bounding radius ``radius``). A mimic joint adds
-    its multiplier times its leader's travel.
+    A revolute joint j moves a point at the distance r from its axis at the speed
+    r |dq_j|, so each contributes :func:`axis_reach` times its multiplier's size; a
+    prismatic joint moves every point below it by its own travel.
 
     Notes:
-        O((G + K) J) for J joints.
+        O((G + K) J) for J joints, after :func:`axis_reach`.
     """
     jt = robot.joint_table
-    kind, jp, qidx, qmul, qoff = jt.kind, jt.jp, jt.qidx, jt.qmul, jt.qoff
-    op = robot._prim_arrays[2]
+    kind, qidx, qmul = jt.kind, jt.qidx, jt.qmul
     chains = _chains(robot)
     G, K, dof = len(glinks), len(lp_ga), robot.dof
-    ext = np.linalg.norm(jp, axis=1)
-    for j in np.flatnonzero(kind == kernels.PRISMATIC).tolist():
-        i = int(qidx[j])
-        ends = qmul[j] * np.array([robot.lower[i], robot.upper[i]]) + qoff[j]
-        ext[j] += float(np.max(np.abs(ends)))
-    coef = np.zeros((G, len(kind)))  # per geometry link and joint table row
+    coef = axis_reach(robot, glinks) * np.abs(qmul)  # per geometry link and joint table row
+    coef[:, kind == kernels.PRISMATIC] = np.abs(qmul[kind == kernels.PRISMATIC])
+    on_chain = np.zeros_like(coef, dtype=bool)
     for g in range(G):
-        prims = glink_prims[g][glink_prims[g] >= 0]
-        rho = float(np.max(np.linalg.norm(op[prims], axis=1) + radius[prims])) if prims.size else 0.0
-        chain = chains[int(glinks[g])]
-        reach = rho
-        for j in reversed(chain):  # from the link back to the root
-            if kind[j] == kernels.REVOLUTE:
-                coef[g, j] = reach * abs(qmul[j])
-            elif kind[j] == kernels.PRISMATIC:
-                coef[g, j] = abs(qmul[j])
-            reach += ext[j]
+        on_chain[g, chains[int(glinks[g])]] = True
+    coef = np.where(on_chain, coef, 0.0)
     out = np.zeros((G + K, dof))
     for g in range(G):
         for j in chains[int(glinks[g])]:

@@ -74,7 +74,7 @@ class MotionValidator:
             return ok
         v._refresh_static()
         if self._travel is None:
-            self._travel = travel_table(v.robot, v._prim_radius, v._glinks, v._glink_prims, v._lp_ga, v._lp_gb)
+            self._travel = travel_table(v.robot, v._glinks, v._lp_ga, v._lp_gb)
         idx = np.flatnonzero(ok)
         Ar = np.ascontiguousarray(cs.to_robot(A[idx]))
         Dr = np.ascontiguousarray(cs.to_robot(A[idx] + diff[idx]) - Ar)
