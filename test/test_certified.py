@@ -205,7 +205,12 @@ def test_gjk_distance_bound_is_below_fcl_distance_and_meets_it_for_primitives(se
         shapes.append((code, R, c, h, fcl.CollisionObject(shape_geometry(name, tuple(size)), fcl.Transform(R, c))))
     (sa, Ra, ca, ha, oa), (sb, Rb, cb, hb, ob) = shapes
     lb = kernels.distance_lb(
-        (sa, Ra, ca, ha, 0, 0), (sb, Rb, cb, hb, 0, 0), np.zeros((0, 3)), np.empty((4, 3)), np.empty(3, dtype=np.int64)
+        (sa, Ra, ca, ha, 0, 0),
+        (sb, Rb, cb, hb, 0, 0),
+        np.zeros((0, 3)),
+        np.empty((4, 3)),
+        np.empty(3, dtype=np.int64),
+        np.inf,
     )
     d = fcl.distance(oa, ob, fcl.DistanceRequest(), fcl.DistanceResult())
     assert lb >= 0.0

@@ -186,6 +186,7 @@ def warm_up() -> None:
         np.zeros((0, 3)),
         np.zeros((4, 3)),
         np.zeros(3, dtype=i64),
+        f64(np.inf),
     )
     within_bounds(Q, np.zeros(1), np.ones(1), np.ones(1, dtype=np.bool_), f64(1e-9))
     cells_apart(

@@ -24,7 +24,7 @@ from mpv_planner.kernels.layout import unpack
 
 DEPENDS = ("codes.py", "distance.py", "gjk.py", "kinematics.py", "layout.py")
 """The kernel modules whose functions this file's kernels compile in."""
-DEPENDS_DIGEST = "16cf297397fbd403030012941e75b9b51f2bc0c5636144c1ce35070b9ebeef76"
+DEPENDS_DIGEST = "b4b5a745a4e6314387763d55204dd2b39fdb8731899c1e58613edd9a2898b191"
 """SHA-256 of :data:`DEPENDS` (``test/test_kernels.py`` checks it)."""
 
 
@@ -53,7 +53,7 @@ def _pose(q, model, pose, held, A, Rot):
 
 
 @njit(**_OPTS)
-def test_distances(model, scene, pose, need, cap, out, W, idx):
+def test_distances(model, scene, pose, need, cap, spare, out, W, idx):
     """``out[t]``: a lower bound on test t's distance in the posed state, for the tests
     with ``need[t]``, clipped to ``cap[t]`` (a bound at least ``cap[t]`` is all a caller
     needs) [m].
@@ -110,6 +110,7 @@ def test_distances(model, scene, pose, need, cap, out, W, idx):
                         hv,
                         W,
                         idx,
+                        d,
                     )
                     if lb < d:
                         d = lb
@@ -127,14 +128,19 @@ def test_distances(model, scene, pose, need, cap, out, W, idx):
                     c2[r] += RL[0, lb_, r, j] * model.glink_c[gb, j]
             gap = np.sqrt((c[0] - c2[0]) ** 2 + (c[1] - c2[1]) ** 2 + (c[2] - c2[2]) ** 2)
             if gap - model.glink_r[ga] - model.glink_r[gb] < d:
+                masked = spare.shape[1] > 0
                 for wa in range(P):
                     a = glink_prims[ga, wa]
                     if a < 0:
                         break
+                    if masked and spare[k, wa]:
+                        continue
                     for wb in range(P):
                         b = glink_prims[gb, wb]
                         if b < 0:
                             break
+                        if masked and spare[k, P + wb]:
+                            continue
                         ca, cb = Cw[0, a], Cw[0, b]
                         gap = np.sqrt((ca[0] - cb[0]) ** 2 + (ca[1] - cb[1]) ** 2 + (ca[2] - cb[2]) ** 2)
                         if gap - prim_radius[a] - prim_radius[b] >= d:
@@ -145,10 +151,91 @@ def test_distances(model, scene, pose, need, cap, out, W, idx):
                             hv,
                             W,
                             idx,
+                            d,
                         )
                         if lb < d:
                             d = lb
         out[t] = d if d > 0.0 else 0.0
+
+
+_EDGE_CELLS = 1e-9
+"""Widening [cells] of a segment's cell range, so that rounding at a cell's edge never
+leaves out the cell on the other side."""
+
+
+@njit(inline="always", **_OPTS)
+def segment_cells(k, A, D, e, s0, s1, model, live_out):
+    """What link pair ``k``'s joint cells prove on the motion ``A[e] + s D[e]`` for s in
+    [s0, s1] (:mod:`mpv_planner.collision.joint_cells`): 0 when every cell of its grid
+    the segment meets is apart (the links cannot touch on it), 1 when some is not, -1
+    when nothing is proven (no grid, the segment leaves it or crosses the seam of a
+    continuous joint). With ``live_out`` (a (2 W,) bool row, else size 0) and 1, the
+    primitives live in some cell met are set in it (as ``cell_live``'s columns); the
+    others are apart from the other link on the whole segment.
+
+    The two joints' values move on a straight segment of the grid: its columns are
+    walked, and in each the rows the segment's part spans, widened by
+    :data:`_EDGE_CELLS`: a superset of the cells it meets.
+
+    Notes:
+        O(cells met), at most the cells of the grid.
+    """
+    n0 = model.cell_n[k, 0]
+    n1 = model.cell_n[k, 1]
+    if n0 == 0:
+        return -1
+    xa = 0.0
+    xb = 0.0
+    ya = 0.0
+    yb = 0.0
+    for ax in range(2):
+        i = model.cell_q[k, ax]
+        v0 = A[e, i] + s0 * D[e, i]
+        v1 = A[e, i] + s1 * D[e, i]
+        if model.cell_wrap[k, ax]:
+            w0 = (v0 + np.pi) % (2.0 * np.pi) - np.pi
+            v1 = w0 + (v1 - v0)
+            v0 = w0
+            if not (v1 >= -np.pi and v1 < np.pi):
+                return -1  # across the seam: the wrapped values jump
+        x0 = (v0 - model.cell_lo[k, ax]) / model.cell_w[k, ax]
+        x1 = (v1 - model.cell_lo[k, ax]) / model.cell_w[k, ax]
+        n = n0 if ax == 0 else n1
+        if not (min(x0, x1) >= 0.0 and max(x0, x1) < n):
+            return -1  # outside the grid nothing is proven
+        if ax == 0:
+            xa, xb = x0, x1
+        else:
+            ya, yb = x0, x1
+    live = model.cell_live
+    W2 = live.shape[1] - 1
+    base = model.cell_off[k]
+    found = 0
+    c_lo = max(0, int(np.floor(min(xa, xb) - _EDGE_CELLS)))
+    c_hi = min(n0 - 1, int(np.floor(max(xa, xb) + _EDGE_CELLS)))
+    for c in range(c_lo, c_hi + 1):
+        u0 = 0.0
+        u1 = 1.0
+        if xb != xa:  # the part of the segment in column c, as fractions of it
+            ua = (c - _EDGE_CELLS - xa) / (xb - xa)
+            ub = (c + 1 + _EDGE_CELLS - xa) / (xb - xa)
+            u0 = max(0.0, min(ua, ub))
+            u1 = min(1.0, max(ua, ub))
+        y0 = ya + u0 * (yb - ya)
+        y1 = ya + u1 * (yb - ya)
+        r_lo = max(0, int(np.floor(min(y0, y1) - _EDGE_CELLS)))
+        r_hi = min(n1 - 1, int(np.floor(max(y0, y1) + _EDGE_CELLS)))
+        for r in range(r_lo, r_hi + 1):
+            row = base + c * n1 + r
+            if live[row, W2]:
+                if live_out.shape[0] == 0:
+                    return 1
+                if found == 0:
+                    live_out[:] = False
+                found = 1
+                for w in range(W2):
+                    live_out[w] = live_out[w] or live[row, w]
+    return found
 
 
 @njit(inline="always", **_OPTS)
@@ -177,6 +264,7 @@ def states_clear(Q, fb, ib, bb, meta, padding):
     act = _active(model, scene)
     T = act.shape[0]
     cap = np.full(T, padding + 1.0)
+    spare = np.zeros((T - model.glinks.shape[0], 0), dtype=np.bool_)
     dist = np.empty(T)
     RL = np.zeros((1, L, 3, 3))
     pL = np.zeros((1, L, 3))
@@ -189,7 +277,7 @@ def states_clear(Q, fb, ib, bb, meta, padding):
     out = np.ones(B, dtype=np.bool_)
     for s in range(B):
         _pose(Q[s : s + 1], model, pose, held, A, Rot)
-        test_distances(model, scene, pose, act, cap, dist, W, idx)
+        test_distances(model, scene, pose, act, cap, spare, dist, W, idx)
         for t in range(T):
             if act[t] and not dist[t] > padding:
                 out[s] = False
@@ -228,6 +316,12 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
     P = model.link.shape[0]
     act = _active(model, scene)
     T = act.shape[0]
+    G = model.glinks.shape[0]
+    cells = padding <= 0.0  # the cells prove separation, not a padding
+    W2 = model.cell_live.shape[1] - 1
+    spare = np.zeros((T - G, W2), dtype=np.bool_)  # per link pair, its primitives apart on the motion
+    row = np.empty(W2, dtype=np.bool_)
+    no_row = np.empty(0, dtype=np.bool_)
     S = max(2, max_states)
     dist = np.empty((S + 1, T))
     needs = np.empty((S + 1, T), dtype=np.bool_)
@@ -255,16 +349,29 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
             lam[t] = x
             cap[t] = x + padding + 1e-9  # a bound this large proves the test with any free other end
         needs[S, :] = act  # the root segment's tests
+        spare[:, :] = False
+        if cells:  # link pairs their joint cells prove apart on the whole motion, or some of their primitives
+            for t in range(G, T):
+                if act[t]:
+                    found = segment_cells(t - G, A, D, e, 0.0, 1.0, model, row)
+                    if found == 0:
+                        needs[S, t] = False
+                    elif found == 1:
+                        for w in range(row.shape[0]):
+                            spare[t - G, w] = not row[w]
         ok = True
         used = 0
         for end in range(2):
+            if end == 1:  # the second end needs only what the first leaves of the travel
+                for t in range(T):
+                    cap[t] = max(lam[t] - dist[0, t] + 2.0 * padding, padding) + 1e-9
             for i in range(dof):
                 q[0, i] = A[e, i] + end * D[e, i]
             _pose(q, model, pose, held, Am, Rot)
-            test_distances(model, scene, pose, act, cap, dist[end], W, idx)
+            test_distances(model, scene, pose, needs[S], cap, spare, dist[end], W, idx)
             used += 1
             for t in range(T):
-                if act[t] and not dist[end, t] > padding:
+                if needs[S, t] and not dist[end, t] > padding:
                     ok = False
         top = 0
         if ok:
@@ -283,17 +390,19 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
             any_open = False
             for t in range(T):
                 op = needs[rn, t] and not (lam[t] * span < (dist[r0, t] - padding) + (dist[r1, t] - padding))
+                if op and cells and t >= G and rn != S:  # the root's segment was tried
+                    op = segment_cells(t - G, A, D, e, s0, s1, model, no_row) != 0
                 needs[rm, t] = op
                 any_open = any_open or op
             if not any_open:
                 continue
             sm = 0.5 * (s0 + s1)
-            for t in range(T):  # the halves need bounds up to their own travel only
-                cap[t] = 0.5 * span * lam[t] + padding + 1e-9
+            for t in range(T):  # the halves need bounds up to what their other ends leave of their travel
+                cap[t] = max(0.5 * span * lam[t] - min(dist[r0, t], dist[r1, t]) + 2.0 * padding, padding) + 1e-9
             for i in range(dof):
                 q[0, i] = A[e, i] + sm * D[e, i]
             _pose(q, model, pose, held, Am, Rot)
-            test_distances(model, scene, pose, needs[rm], cap, dist[rm], W, idx)
+            test_distances(model, scene, pose, needs[rm], cap, spare, dist[rm], W, idx)
             used += 1
             for t in range(T):
                 if needs[rm, t] and not dist[rm, t] > padding:

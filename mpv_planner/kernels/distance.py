@@ -30,9 +30,10 @@ _CONVERGED = 1e-10
 
 
 @njit(**_OPTS)
-def distance_lb(a, b, hv, W, idx):
+def distance_lb(a, b, hv, W, idx, enough):
     """A lower bound on the distance between two posed convex shapes [m], 0 when they
-    overlap (or the bound is not positive).
+    overlap (or the bound is not positive); the iteration stops once the bound reaches
+    ``enough`` [m] (``inf``: at convergence), a bound the caller needs no more of.
 
     Args:
         a, b: the posed shapes, each ``(shape, R, c, h, lo, hi)``: shape code, (3, 3)
@@ -40,6 +41,7 @@ def distance_lb(a, b, hv, W, idx):
             ``hv`` (as :func:`~mpv_planner.kernels.gjk.pair_verdict`).
         hv: (H, 3) hull vertices [m].
         W, idx: (4, 3) float and (3,) int scratch.
+        enough: a bound at which to stop [m].
 
     Notes:
         Gilbert, Johnson and Keerthi (1988); O(k (V_a + V_b)) for k <= ``ITERATIONS``
@@ -76,6 +78,8 @@ def distance_lb(a, b, hv, W, idx):
         lb = vw / nv - rs
         if lb > best:
             best = lb
+            if best >= enough:
+                break
         if vv - vw <= _CONVERGED * vv:
             break
         W[n, 0], W[n, 1], W[n, 2] = wx, wy, wz
