@@ -245,17 +245,7 @@ def test_motions_certified_free_have_no_contact_at_a_thousand_samples(name):
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "name",
-    [
-        "panda",
-        "ur5",
-        pytest.param(
-            "pr2",
-            marks=pytest.mark.xfail(
-                strict=True, reason="no short random motion is certified on the PR2's meshes: the proof gives up"
-            ),
-        ),
-        "baxter",
-    ],
+    ["panda", "ur5", "pr2", "baxter"],
 )
 def test_motions_certified_free_on_real_meshes_have_no_contact_at_a_thousand_samples(name):
     robot = real_robot(name)
@@ -269,6 +259,8 @@ def test_motions_certified_free_on_real_meshes_have_no_contact_at_a_thousand_sam
     assert ok.any(), "some short motions should be certified"
     for i in np.flatnonzero(ok)[:3]:
         assert _no_contact_along(ref, cs, A[i], B[i], 1000), f"{name}: motion {i} certified but collides"
+    sampled = CollisionChecker(robot, world, cs, CheckerSettings(threads=1), allowed=checker.allowed)
+    assert not (ok & ~sampled.motions_valid(A, B)).any(), "a certified motion is valid when sampled too"
 
 
 def _plate_between_samples(name: str, resolution: float):

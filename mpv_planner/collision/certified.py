@@ -25,10 +25,12 @@ overlap where the triangles do not), never the reverse.
 
 from __future__ import annotations
 
+import fcl
 import numpy as np
 
 from mpv_planner import kernels
 from mpv_planner.collision.geometry import hull_vertices, local_half_extents
+from mpv_planner.collision.validity import StateValidity
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.urdf import Primitive
 
@@ -207,3 +209,119 @@ def travel_table(
                 if coef[g, j]:
                     out[G + k, qidx[j]] += coef[g, j]
     return out
+
+
+FCL_SLACK = 1e-5
+"""Taken off FCL's distances [m]: its shape-to-triangle distances run GJK to a
+tolerance, its triangle-to-triangle ones are exact to rounding."""
+MAX_ROUNDS = 8
+"""Rounds of :func:`certify` that hand a link pair's test over to the triangles."""
+
+
+def triangle_distance(validity: StateValidity, la: int, lb: int, Rw: np.ndarray, Cw: np.ndarray) -> float:
+    """A lower bound on the distance between links ``la`` and ``lb`` at the primitive
+    poses ``Rw`` (P, 3, 3), ``Cw`` (P, 3) [m]: FCL's on their triangles (a link of mesh
+    pieces only as one model of all its triangles) and other shapes, less
+    :data:`FCL_SLACK`; 0 or less when they touch."""
+    prims_a = [m for m, link in enumerate(validity._prim_link) if link == la]
+    prims_b = [m for m, link in enumerate(validity._prim_link) if link == lb]
+    best = np.inf
+    done: set = set()
+    for a in prims_a:
+        oa, ka = validity._pose(a, Rw[a], Cw[a], 0)
+        for b in prims_b:
+            ob, kb = validity._pose(b, Rw[b], Cw[b], 1)
+            if (ka, kb) in done:
+                continue
+            done.add((ka, kb))
+            best = min(best, fcl.distance(oa, ob, validity._dreq, fcl.DistanceResult()))
+    return float(best) - FCL_SLACK
+
+
+def pair_on_triangles(
+    validity: StateValidity, la: int, lb: int, a: np.ndarray, d: np.ndarray, lam: float, padding: float
+) -> tuple[bool, int]:
+    """Whether the links ``la`` and ``lb`` keep more than ``padding`` apart on the
+    motion ``a + s d`` (robot configurations, s in [0, 1]) by their triangles, their
+    relative travel on it at most ``lam`` [m]; and the states it took. The bisection of
+    :func:`mpv_planner.kernels.certify_motions` on :func:`triangle_distance`.
+
+    Notes:
+        O(states) FCL distance calls on the two links, at most :data:`MAX_STATES`.
+    """
+    robot = validity.robot
+
+    def bound(s: float) -> float:
+        Rw, Cw = robot.primitive_poses((a + s * d)[None])
+        return triangle_distance(validity, la, lb, Rw[0], Cw[0]) - padding
+
+    d0, d1 = bound(0.0), bound(1.0)
+    used = 2
+    if not (d0 > 0.0 and d1 > 0.0):
+        return False, used
+    stack = [(0.0, 1.0, d0, d1)]
+    while stack:
+        s0, s1, b0, b1 = stack.pop()
+        if lam * (s1 - s0) < b0 + b1:
+            continue
+        if used >= MAX_STATES:
+            return False, used
+        sm = 0.5 * (s0 + s1)
+        bm = bound(sm)
+        used += 1
+        if not bm > 0.0:
+            return False, used
+        stack += [(s0, sm, b0, bm), (sm, s1, bm, b1)]
+    return True, used
+
+
+def certify(
+    validity: StateValidity, travel: np.ndarray, leave: np.ndarray, Ar: np.ndarray, Dr: np.ndarray
+) -> tuple[np.ndarray, int]:
+    """Whether each motion ``Ar[e] + s Dr[e]`` (robot configurations) is certified free
+    (see the module), and the states it took; ``leave`` (G + K,) bool, the link pairs
+    decided on their triangles, grows with the pairs this finds.
+
+    The kernel (:func:`mpv_planner.kernels.certify_motions`) bounds a mesh piece by its
+    convex hull; a link pair whose hulls overlap where the triangles do not (the pieces
+    of two links at a joint) would fail every motion. A motion it fails at a link pair
+    with a mesh piece (under the ``triangles`` mesh model) is tried again with that
+    pair left to :func:`pair_on_triangles`, for at most :data:`MAX_ROUNDS` rounds; a
+    motion the kernel certifies is certified when each left pair also is.
+
+    Notes:
+        The kernel's cost, plus per motion and left pair O(states) FCL distance calls.
+    """
+    v = validity
+    padding = float(v.settings.padding)
+    tables = v._tables()
+    proven, states, culprit = kernels.certify_motions(Ar, Dr, *tables, travel, padding, MAX_STATES, leave)
+    used = int(states.sum())
+    G = len(v._glinks)
+    if v.settings.mesh_model == "triangles":
+        mesh_link = np.zeros(len(v.robot.link_names), dtype=bool)
+        mesh_link[np.asarray(v._prim_link)[v._prim_is_mesh]] = True
+        mesh_pair = mesh_link[v._lp_a] | mesh_link[v._lp_b]
+        for _ in range(MAX_ROUNDS):
+            new = {
+                int(t) for t in culprit[~proven] if t >= G and mesh_pair[t - G] and v._lp_active[t - G] and not leave[t]
+            }
+            if not new:
+                break
+            leave[list(new)] = True
+            redo = np.flatnonzero(~proven & np.isin(culprit, list(new)))
+            p, s, c = kernels.certify_motions(Ar[redo], Dr[redo], *tables, travel, padding, MAX_STATES, leave)
+            proven[redo], culprit[redo] = p, c
+            used += int(s.sum())
+    left = np.flatnonzero(leave[G:] & v._lp_active)
+    for e in np.flatnonzero(proven).tolist():
+        absd = np.abs(Dr[e])
+        for k in left.tolist():
+            ok, n = pair_on_triangles(
+                v, int(v._lp_a[k]), int(v._lp_b[k]), Ar[e], Dr[e], float(travel[G + k] @ absd), padding
+            )
+            used += n
+            if not ok:
+                proven[e] = False
+                break
+    return proven, used

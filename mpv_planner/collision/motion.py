@@ -10,8 +10,7 @@ import math
 
 import numpy as np
 
-from mpv_planner import kernels
-from mpv_planner.collision.certified import MAX_STATES, travel_table
+from mpv_planner.collision.certified import certify, travel_table
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
@@ -26,6 +25,7 @@ class MotionValidator:
         self.v = validity
         self.stats = validity.stats
         self._travel: np.ndarray | None = None  # per test and robot joint (travel_table)
+        self._leave = np.zeros(0, dtype=bool)  # the link pairs decided on their triangles (certify)
 
     @property
     def cspace(self) -> ConfigurationSpace:
@@ -75,13 +75,12 @@ class MotionValidator:
         v._refresh_static()
         if self._travel is None:
             self._travel = travel_table(v.robot, v._glinks, v._lp_ga, v._lp_gb)
+            self._leave = np.zeros(len(self._travel), dtype=bool)
         idx = np.flatnonzero(ok)
         Ar = np.ascontiguousarray(cs.to_robot(A[idx]))
         Dr = np.ascontiguousarray(cs.to_robot(A[idx] + diff[idx]) - Ar)
-        proven, states = kernels.certify_motions(
-            Ar, Dr, *v._tables(), self._travel, float(v.settings.padding), MAX_STATES
-        )
-        self.stats.states += int(states.sum())
+        proven, states = certify(v, self._travel, self._leave, Ar, Dr)
+        self.stats.states += states
         out[idx] = proven
         return out
 

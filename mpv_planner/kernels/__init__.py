@@ -179,7 +179,9 @@ def warm_up() -> None:
     check_serial(np.zeros((1, 1)), *packed, order, LANES, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
     check_one(np.zeros(1), *packed, order, *one_buffers(2, 1, 1, 1, 1))
     states_clear(np.zeros((1, 1)), *packed, 0.0)
-    certify_motions(np.zeros((1, 1)), np.full((1, 1), 0.1), *packed, np.ones((1, 1)), 0.0, 8)
+    certify_motions(
+        np.zeros((1, 1)), np.full((1, 1), 0.1), *packed, np.ones((1, 1)), 0.0, 8, np.zeros(1, dtype=np.bool_)
+    )
     distance_lb(
         (i64(0), eye[0], np.zeros(3), h[0], i64(0), i64(0)),
         (i64(0), eye[0], np.ones(3), h[0], i64(0), i64(0)),

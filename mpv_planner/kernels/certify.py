@@ -286,7 +286,7 @@ def states_clear(Q, fb, ib, bb, meta, padding):
 
 
 @njit(**_OPTS)
-def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
+def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states, leave):
     """Whether each straight motion ``A[e] + s D[e]``, s in [0, 1], of robot
     configurations is proven to keep every test's distance above ``padding``.
 
@@ -298,9 +298,12 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
         padding: the distance every state keeps [m].
         max_states: most states evaluated per motion; a motion that needs more is not
             certified.
+        leave: (G + K,) bool, the tests left to the caller (not checked here).
 
     Returns:
-        ``(certified, states)``: (E,) bool, and (E,) int64 the states evaluated.
+        ``(certified, states, culprit)``: (E,) bool, (E,) int64 the states evaluated,
+        and (E,) int64 per motion not certified the test whose bound was not above the
+        padding (-1 for none: certified, or more than ``max_states`` needed).
 
     Notes:
         Per motion: the end states' bounds (:func:`test_distances`, clipped to the
@@ -340,6 +343,7 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
     idx = np.empty(3, dtype=np.int64)
     certified = np.zeros(E, dtype=np.bool_)
     states = np.zeros(E, dtype=np.int64)
+    culprit = np.full(E, -1, dtype=np.int64)
     for e in range(E):
         for t in range(T):
             x = 0.0
@@ -348,7 +352,8 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
                     x += travel[t, i] * abs(D[e, i])
             lam[t] = x
             cap[t] = x + padding + 1e-9  # a bound this large proves the test with any free other end
-        needs[S, :] = act  # the root segment's tests
+        for t in range(T):  # the root segment's tests
+            needs[S, t] = act[t] and not leave[t]
         spare[:, :] = False
         if cells:  # link pairs their joint cells prove apart on the whole motion, or some of their primitives
             for t in range(G, T):
@@ -373,6 +378,7 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
             for t in range(T):
                 if needs[S, t] and not dist[end, t] > padding:
                     ok = False
+                    culprit[e] = t
         top = 0
         if ok:
             stack_s[0, 0], stack_s[0, 1] = 0.0, 1.0
@@ -407,6 +413,7 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
             for t in range(T):
                 if needs[rm, t] and not dist[rm, t] > padding:
                     ok = False
+                    culprit[e] = t
                     break
             if not ok or top + 2 > S + 2:
                 ok = False
@@ -418,4 +425,4 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states):
             top += 2
         certified[e] = ok
         states[e] = used
-    return certified, states
+    return certified, states, culprit
