@@ -11,16 +11,25 @@ joints the short way round):
   bounding spheres for far pairs, from GJK on the convex shapes for near ones (a mesh
   piece's convex hull holds its triangles, so its bound holds for the triangles);
 - per motion, an upper bound ``lam`` on how far any point of the test's links travels
-  (:func:`travel_table`): for each joint on the link's chain, the joint's travel times
-  the farthest the link's geometry can be from that joint's origin (a point of its
-  axis), plus the travel of prismatic joints; for a link pair, the sum over the joints
-  on one chain and not the other (joints they share move both rigidly);
+  (:func:`travel_table`): a point at the distance r from a revolute joint's axis moves
+  at r per radian of it, so the bound sums over the joints on the link's chain the
+  joint's travel times the farthest the link's geometry is from that joint's axis in
+  any configuration (:func:`axis_reach`), plus the travel of prismatic joints; for a
+  link pair, the sum over the joints on one chain and not the other (the joints they
+  share move both rigidly, and the distance of two sets does not change under a rigid
+  motion of both);
 - a segment is free for a test when ``lam < (d0 - p) + (d1 - p)``; otherwise it is
   bisected, until every test is proven or a state's bound is not above the padding
-  ``p`` (a collision fails the motion).
+  ``p`` (a collision fails the motion);
+- without padding, a link pair with joint cells (:mod:`.joint_cells`) is proven on a
+  segment when every cell the segment crosses is apart, and on a motion its primitives
+  that every crossed cell spares are left out of its bounds;
+- under the ``triangles`` mesh model, a link pair with a mesh piece that fails a
+  motion (hulls overlap where the triangles need not) is decided by the same bisection
+  on FCL's distance between the two links' triangles (:func:`certify`).
 
-The proof is conservative: a motion it rejects may be free (contact, or hulls that
-overlap where the triangles do not), never the reverse.
+The proof is conservative: a motion it rejects may be free (contact, or hulls of a
+link and an obstacle that overlap where the triangles do not), never the reverse.
 """
 
 from __future__ import annotations

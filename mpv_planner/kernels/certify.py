@@ -10,6 +10,8 @@ between two states with distance bounds ``d0`` and ``d1`` cannot meet on the mot
 when ``lam < d0 + d1``: at a fraction ``s`` of it the links have moved at most
 ``s lam`` from the first state and ``(1 - s) lam`` from the second, and contact would
 need both to reach their distance. With a padding ``p`` the bounds are ``d - p``.
+Without padding, a link pair whose joint cells are apart wherever a segment goes is
+proven on it (:func:`segment_cells`).
 """
 
 from __future__ import annotations
@@ -64,7 +66,10 @@ def test_distances(model, scene, pose, need, cap, spare, out, W, idx):
 
     Far pairs take their bound from the bounding spheres (a link's, then each
     primitive's, against an obstacle's box or the other link's sphere); the pairs whose
-    sphere bound is below the cap get GJK's (:func:`~.distance.distance_lb`). Test ids
+    sphere bound is below the cap get GJK's (:func:`~.distance.distance_lb`, stopped
+    once it reaches the test's bound so far). ``spare``: (K, 2 W) bool, per link pair
+    the primitives left out (of its first link, then its second, as ``cell_live``), or
+    (K, 0) for none. Test ids
     as the broad phase's: ``g < G`` geometry link g against the obstacles, ``G + k``
     link pair k.
 
@@ -306,10 +311,15 @@ def certify_motions(A, D, fb, ib, bb, meta, travel, padding, max_states, leave):
         padding (-1 for none: certified, or more than ``max_states`` needed).
 
     Notes:
-        Per motion: the end states' bounds (:func:`test_distances`, clipped to the
-        motion's travel), then for each segment the tests with ``lam (s1 - s0) >= (d0 -
-        p) + (d1 - p)`` are bisected; a state whose bound is not above ``p`` (a
-        collision, contact, or a pair GJK cannot separate) fails the motion.
+        Per motion: without padding, the link pairs whose joint cells prove them apart
+        on the motion are dropped, and the primitives every crossed cell spares left
+        out (:func:`segment_cells`); the end states' bounds (:func:`test_distances`,
+        the first clipped to the motion's travel, the second to what the first leaves
+        of it), then for each segment the tests with ``lam (s1 - s0) >= (d0 - p) + (d1
+        - p)`` and not proven by their cells on it are bisected, the midpoint's bounds
+        clipped to what the segment's ends leave of its halves' travel; a state whose
+        bound is not above ``p`` (a collision, contact, or a pair GJK cannot separate)
+        fails the motion.
         O(states (G O + K + near pairs)); far from obstacles a motion costs its two end
         states.
     """
