@@ -246,9 +246,11 @@ class CheckerSettings:
     """Check link pairs against each other (outside the allowed set)."""
     allowed_samples: int = 2000
     """Random configurations used to compute the allowed self-collision pairs."""
-    threads: int = 0
-    """Threads a large batch (16 states and 4096 primitive-states on) is split across; 0
-    for numba's thread count (``NUMBA_NUM_THREADS``, by default every core), 1 for none."""
+    threads: int = 1
+    """Threads a large batch (16 states and 4096 primitive-states on) is split across; 1
+    for none (the default: recovery's batches are small, and a pool of threads waits on
+    any core another process holds; ``docs/results/threads_recovery.txt``), 0 for
+    numba's thread count (``NUMBA_NUM_THREADS``, by default every core)."""
 
     joint_cells: bool = True
     """Skip the self-collision test of two links a joint or two apart where the joints
