@@ -65,6 +65,8 @@ _STRAIGHTEN_SHARE = 0.1
 time at the velocity limits (the sum over segments of the slowest joint's time)."""
 _STRAIGHTEN_DEPTH = 3
 """Halvings of a vertex range whose straightened version is invalid."""
+_STRAIGHTEN_PASSES = 3
+"""Descents per joint, while the last one moved a vertex."""
 _STRAIGHTEN_LEVELS = (1.0, 0.5, 0.25)
 """Fractions of the way to the linear profile a range tries (the largest valid one is taken)."""
 _SMOOTH_PASSES = 3
@@ -293,7 +295,8 @@ def straighten_joints(
     vertices strictly between move all, half or a quarter of the way to the linear
     interpolation of its values at a and b along the path's arc length (a partial
     shortcut of that joint alone, with no new vertex); the whole path first, then the
-    two halves of each range whose whole move is invalid, ``depth`` times. A range takes
+    two halves of each range whose whole move is invalid, ``depth`` times (and the
+    descent again, ``_STRAIGHTEN_PASSES`` times at most, while it moves a vertex). A range takes
     its largest move whose states and motions are valid at the guarantee (one batch
     each per level) and that neither lengthens the path nor makes it slower in the
     velocity-weighted metric (:mod:`.path_metric`).
@@ -309,7 +312,7 @@ def straighten_joints(
         (L, n) the path, same vertices count and ends.
 
     Notes:
-        O(most x depth) levels of three batches, each over at most three times the path's
+        O(most x passes x depth) levels of three batches, each over at most three times the path's
         states at the checker's resolution (a level's ranges do not overlap). Geraerts and Overmars,
         IJRR 2007 (partial shortcut), with the range and the joint chosen by the time
         the joint costs.
@@ -327,7 +330,10 @@ def straighten_joints(
     cruise = float(np.sum(np.max(np.abs(cs.difference(P[:-1], P[1:]))[:, free] * w, axis=1)))
     # a joint whose excess is a small share of the path's time at the limits is not what the robot waits for
     order = [int(free[k]) for k in np.argsort(-excess, kind="stable")[:most] if excess[k] > _STRAIGHTEN_SHARE * cruise]
-    for j in order:
+
+    def descend(j: int) -> bool:
+        """One descent over joint j's ranges, the whole path first; whether it moved a vertex."""
+        moved = False
         ranges = [(0, L - 1)]
         for _ in range(depth + 1):
             if not ranges or stop():
@@ -367,9 +373,16 @@ def straighten_joints(
                 f, Q = best.get((a, b), (0.0, P[a : b + 1]))
                 if f > 0.0:
                     P[a : b + 1] = Q
+                    moved = True
                 if f < 1.0:  # the whole of it was not valid: its halves next
                     mid = (a + b) // 2
                     ranges += [(a, mid), (mid, b)]
+        return moved
+
+    for j in order:
+        for _ in range(_STRAIGHTEN_PASSES):  # a move can make a wider range straight next time
+            if not descend(j):
+                break
     return P
 
 

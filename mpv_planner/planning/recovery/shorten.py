@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 import numpy as np
 
@@ -73,16 +73,26 @@ class ShortenStage:
             return checker.stats.states >= cap or ctx.expired()
 
         full = win.name in FULL_METHODS
-        versions = [shorten_path(path, checker, np.random.default_rng(ctx.seed), stop=stop, full=full)[-1]]
-        if not full:
-            versions.append(straighten_joints(versions[0], checker, stop=stop))
+        rng = np.random.default_rng(ctx.seed)
+
+        def versions() -> Iterator[np.ndarray]:
+            # most shortened first: a furthest-vertex shortcut that cuts a corner away
+            # from the reference falls back to the path with only its slow joints straightened
+            cut = shorten_path(path, checker, rng, stop=stop, full=full)[-1]
+            if full:
+                yield cut
+                return
+            yield straighten_joints(cut, checker, stop=stop)
+            yield cut
+            yield straighten_joints(path, checker, stop=stop)
+
         before = win.deviation
         if not math.isfinite(before):
             before = path_deviation(cs, path, ctx.ref.rest, checker.resolution)
         short, after, farther = path, before, False
-        for v in reversed(versions):  # the most shortened version within r of the chosen deviation
+        for v in versions():  # the most shortened version within r of the chosen deviation
             if len(v) == len(path) and np.array_equal(v, path):
-                break
+                continue
             d = path_deviation(cs, v, ctx.ref.rest, checker.resolution)
             if d <= before + checker.resolution:
                 short, after = v, d
