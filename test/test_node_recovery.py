@@ -42,12 +42,12 @@ def _halfway(path: np.ndarray) -> tuple[np.ndarray, int]:
 
 
 def _unshortened_cluttered(tmp_path) -> str:
-    """The cluttered scenario with rank-time shortening off, as a YAML file.
+    """The cluttered scenario with rank-time and recovery shortening off, as a YAML file.
 
     The active path is then the roadmap path, with a vertex per roadmap node: a segment
     ahead can be blocked with vertices of the active path after it left to re-join (a
     shortened path has a handful of vertices, often none between a blocked segment and
-    the goal).
+    the goal, and a shortened recovery jumps over the ones it can).
     """
     import yaml
 
@@ -55,6 +55,7 @@ def _unshortened_cluttered(tmp_path) -> str:
 
     data = yaml.safe_load(scenario_path("cluttered").read_text())
     data["planner"].setdefault("ranking", {})["shorten"] = False
+    data["planner"].setdefault("recovery", {})["shorten"] = False
     out = tmp_path / "cluttered_unshortened.yaml"
     out.write_text(yaml.safe_dump(data))
     return str(out)
@@ -65,7 +66,7 @@ def test_recovery_from_the_current_state_rejoins_the_rest_of_the_active_path(ros
 
     path = _unshortened_cluttered(tmp_path)
     scenario = load_scenario(path)
-    assert not scenario.settings.ranking.shorten
+    assert not scenario.settings.ranking.shorten and not scenario.settings.recovery.shorten
     # max_deviation 0: the trajectory stops at every waypoint, so its rest points are the path
     with ros.session(scenario=path, trajectory__max_deviation=0.0) as (node, client):
         assert client.rank()[0]
