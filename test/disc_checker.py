@@ -10,7 +10,12 @@ import numpy as np
 
 
 class DiscChecker:
-    """A checker of a C-space whose only obstacle is a disc in the (joint1, joint2) plane."""
+    """A checker of a C-space whose only obstacle is a disc in the (joint1, joint2) plane.
+
+    Its motions are sampled; it has no gate (a returned path is proven by sampling)."""
+
+    gate = "sampled"
+    proof = "sampled"
 
     def __init__(self, cspace, centre, radius, resolution=0.02):
         self.cspace, self.c, self.r, self.resolution = cspace, np.asarray(centre), radius, resolution

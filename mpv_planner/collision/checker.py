@@ -16,7 +16,9 @@ parts, split as OMPL splits them:
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Iterable
+from dataclasses import replace
 
 import numpy as np
 
@@ -151,6 +153,38 @@ class CollisionChecker:
         """Validity of the states halfway between the states :meth:`motions_valid` checks
         (see :meth:`MotionValidator.midpoints_valid`)."""
         return self.motion.midpoints_valid(A, B)
+
+    def certify(
+        self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0
+    ) -> np.ndarray:
+        """Whether each straight motion A[i] -> B[i] is proven free at every configuration
+        on it (and within ``tube`` [rad] of it), whatever :attr:`settings` says: (E,) bool
+        (see :meth:`MotionValidator.certify`)."""
+        return self.motion.certify(A, B, ends_known_valid=ends_known_valid, tube=tube)
+
+    @property
+    def gate(self) -> str:
+        """What a returned path must pass: ``"certified"`` when :attr:`CheckerSettings.gate`
+        asks for certified motions and the motions are not certified already, else
+        ``"sampled"`` (the sampled checks alone, or every check certified already)."""
+        return "certified" if self.settings.gate == "certified" and not self.motion.certified else "sampled"
+
+    @property
+    def proof(self) -> str:
+        """What a path that passed :attr:`gate` is proven by: ``"certified"`` (every
+        motion free at every configuration on it) or ``"sampled"`` (at its states at
+        most ``resolution`` apart and their midpoints)."""
+        return "certified" if self.settings.gate == "certified" or self.motion.certified else "sampled"
+
+    def certifying(self) -> CollisionChecker:
+        """This checker with every motion certified (``motion_check="certified"``), sharing
+        its state validity, world, C-space, counters and clearance: a view, not a copy."""
+        if self.motion.certified:
+            return self
+        view = copy.copy(self)
+        view.settings = replace(self.settings, motion_check="certified")
+        view.motion = MotionValidator(self.validity, certified=True)
+        return view
 
     def path_valid(self, path: np.ndarray) -> bool:
         """Whether every node and every segment of a full-configuration path is valid."""

@@ -22,9 +22,10 @@ class MotionValidator:
     :class:`~mpv_planner.collision.validity.StateValidity` at the resolution of its
     settings."""
 
-    def __init__(self, validity: StateValidity) -> None:
+    def __init__(self, validity: StateValidity, *, certified: bool | None = None) -> None:
         self.v = validity
         self.stats = validity.stats
+        self._certified = certified  # None: as the settings' motion_check says
         self._travel: np.ndarray | None = None  # per test and robot joint (travel_table)
 
     @property
@@ -48,15 +49,27 @@ class MotionValidator:
     @property
     def certified(self) -> bool:
         """Whether motions are certified (else sampled)."""
+        if self._certified is not None:
+            return self._certified
         return self.v.settings.motion_check == "certified"
 
-    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
+    def certify(
+        self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0
+    ) -> np.ndarray:
         """Whether each straight motion A[i] -> B[i] is proven valid at every configuration
         on it: (E,) bool (see :mod:`mpv_planner.collision.certified`).
 
         The end states must be inside the bounds (not checked again with
         ``ends_known_valid``); the states between stay inside, the bounds being a box.
         Every state on the motion keeps each test's distance above the padding.
+
+        With ``tube`` > 0 [rad], every configuration within C-space distance ``tube`` of
+        a point of the motion is proven free too (a curve, such as a blend's arc, that
+        stays that close to its chord): a displacement ``delta`` moves a point of a
+        test's links at most ``sum_i |delta_i| rho_ti <= |delta| |rho_t|`` (the travel
+        table's row over the C-space's joints), so the motion is certified with the
+        padding raised by ``tube`` times the largest ``|rho_t|``. Bounds are not widened:
+        such a curve must stay inside the box itself.
         """
         A, diff, _ = self._motions(A, B)
         E = len(A)
@@ -78,9 +91,12 @@ class MotionValidator:
         idx = np.flatnonzero(ok)
         Ar = np.ascontiguousarray(cs.to_robot(A[idx]))
         Dr = np.ascontiguousarray(cs.to_robot(A[idx] + diff[idx]) - Ar)
-        proven, states = kernels.certify_motions(
-            Ar, Dr, *v._tables(), self._travel, float(v.settings.padding), MAX_STATES
-        )
+        padding = float(v.settings.padding)
+        if tube > 0.0 and self._travel.size:
+            # the C-space's joints are robot joints (to_robot only embeds them)
+            rows = self._travel[:, [cs.robot_joint_names.index(j) for j in cs.joint_names]]
+            padding += float(tube) * float(np.linalg.norm(rows, axis=1).max(initial=0.0))
+        proven, states = kernels.certify_motions(Ar, Dr, *v._tables(), self._travel, padding, MAX_STATES)
         self.stats.states += int(states.sum())
         out[idx] = proven
         return out

@@ -51,6 +51,8 @@ MAX_PADDING = 1.0
 margin, so a larger value is a unit mistake (mm for m)."""
 MOTION_CHECKS = ("sampled", "certified")
 """Values of :attr:`CheckerSettings.motion_check`."""
+GATES = ("certified", "sampled")
+"""Values of :attr:`CheckerSettings.gate`."""
 
 
 class SettingsError(MpvError):
@@ -259,10 +261,19 @@ class CheckerSettings:
     """How a motion is validated: ``"sampled"`` (its states at most ``resolution`` apart,
     as MoveIt and OMPL do) or ``"certified"`` (proven free at every configuration on it,
     :mod:`mpv_planner.collision.certified`)."""
+    gate: str = "certified"
+    """What a path must pass before it is returned, and a trajectory before it is published:
+    ``"certified"`` (every motion of the path, and every chord of the executed blends,
+    proven free at every configuration on it, :meth:`CollisionChecker.certify`; a path
+    that fails is refused as invalid and the recovery goes on to its next method) or
+    ``"sampled"`` (the sampled checks of ``motion_check`` alone). With
+    ``motion_check="certified"`` every motion is certified already and the gate adds
+    nothing."""
 
     def __post_init__(self) -> None:
-        if self.mesh_model not in MESH_MODELS:
-            raise SettingsError(f"mesh_model must be one of {', '.join(MESH_MODELS)}, got {self.mesh_model!r}")
+        for name, options in (("mesh_model", MESH_MODELS), ("motion_check", MOTION_CHECKS), ("gate", GATES)):
+            if getattr(self, name) not in options:
+                raise SettingsError(f"{name} must be one of {', '.join(options)}, got {getattr(self, name)!r}")
         if (
             isinstance(self.padding, bool)
             or not isinstance(self.padding, (int, float))
@@ -270,8 +281,6 @@ class CheckerSettings:
             or not 0.0 <= self.padding <= MAX_PADDING
         ):
             raise SettingsError(f"padding must be a distance from 0 to {MAX_PADDING} [m], got {self.padding!r}")
-        if self.motion_check not in MOTION_CHECKS:
-            raise SettingsError(f"motion_check must be one of {', '.join(MOTION_CHECKS)}, got {self.motion_check!r}")
         _check_number(self, "resolution", 0.0, strict=True)
         _check_bool(self, "self_collision")
         _check_int(self, "allowed_samples", 1)

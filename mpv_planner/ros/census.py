@@ -108,6 +108,15 @@ class YieldingChecker(CollisionChecker):
     def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
         return np.concatenate(self._by_motions(self._inner.midpoints_valid, A, B))
 
+    def certify(self, A: np.ndarray, B: np.ndarray, **options: Any) -> np.ndarray:
+        return np.concatenate(self._by_motions(self._inner.certify, A, B, **options))
+
+    def certifying(self) -> CollisionChecker:
+        inner = self._inner.certifying()
+        if inner is self._inner:
+            return self
+        return YieldingChecker(inner, self._stop_asked, self._state_batch, self._motion_batch)
+
     def path_valid(self, path: np.ndarray) -> bool:
         path = np.atleast_2d(np.asarray(path, dtype=float))
         if len(path) == 1:

@@ -40,6 +40,15 @@ planner's, spliced with roadmap routes when seeded) with
 :meth:`CollisionChecker.path_valid` (every motion at ``resolution``) plus the midpoints.
 Locked joints are held at their values in every state. A path that fails the final
 check is never returned (method ``failed``).
+
+The gate (:mod:`~mpv_planner.planning.recovery.gate`; the checker's ``gate``, by default
+``"certified"``): every path a stage offers, the kept reference, the fallback's and the
+shortcut pass's included, passes through one place before it counts, where every motion
+of it is certified free at every configuration on it. A path that fails is dropped as
+invalid (the kept reference's failing motions become invalid stretches, to be repaired
+locally), and the stages after it validate with every motion certified; a shortened
+path that fails leaves the unshortened one. The result's ``proof`` says which check
+proved the path.
 """
 
 from __future__ import annotations
@@ -57,6 +66,7 @@ from mpv_planner.planning.distances import frechet, path_deviation
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.deadline import Deadline
 from mpv_planner.planning.recovery.fallback import FallbackStage
+from mpv_planner.planning.recovery.gate import Gate
 from mpv_planner.planning.recovery.kept import KeptStage
 from mpv_planner.planning.recovery.local import LocalStage
 from mpv_planner.planning.recovery.ranked import RankedSet, RankedStage, census
@@ -64,7 +74,7 @@ from mpv_planner.planning.recovery.repaired import RepairedStage
 from mpv_planner.planning.recovery.result import RecoveryResult
 from mpv_planner.planning.recovery.selection import Candidate, choose, cost_limit
 from mpv_planner.planning.recovery.shortcut import ShortcutStage
-from mpv_planner.planning.recovery.stage import Stage
+from mpv_planner.planning.recovery.stage import Stage, StageOutcome
 from mpv_planner.planning.roadmap import Roadmap
 
 __all__ = ["Stages", "recover", "theorem1_log_bound"]
@@ -164,24 +174,48 @@ def recover(
     checks0 = checker.stats.states
     active = roadmap.nodes[ranked.paths[0]] if reference is None else np.asarray(reference, dtype=float)
     ctx = RecoveryContext.open(roadmap, checker, start, goal, active, settings, deadline or Deadline.never(), seed)
-    ref, violation = ctx.ref, ctx.violation
-    assert violation is not None
+    ref = ctx.ref
     path: np.ndarray | None = None
     method, rank, reason = "failed", -1, ""
     summaries: tuple[dict[str, Any], ...] = ()
     margin = math.nan
     deviation = math.nan
-    kept = stages.kept.run(ctx, ())
+    gate = Gate(checker.gate, checker.proof)
+
+    def run(stage: Stage, found: tuple[Candidate, ...]) -> StageOutcome:
+        # the one place every candidate passes through: the gate (see recovery.gate)
+        out = stage.run(ctx, found)
+        passed = gate.admit(ctx, out.candidates)
+        if len(passed) == len(out.candidates):
+            return out
+        refused = [c for c in out.candidates if c not in passed]
+        bad = sum(len(gate.failing(ctx, c.path)) for c in refused)
+        what = "the reference passed the sampled checks" if stage is stages.kept else out.note
+        note = f"{what}; the gate refused {len(refused)} {stage.name} path(s) ({bad} motion(s) not certified)"
+        if stage is stages.kept and ctx.violation is not None:
+            # the reference's motions that failed are its invalid stretches now
+            ctx.violation = ctx.violation.refuse(gate.failing(ctx, ctx.ref.states))
+        if ctx.checker.gate == "certified":
+            # sampling missed what certification found: the stages after this one certify every motion
+            ctx.checker = ctx.checker.certifying()
+            note += "; the next methods certify every motion"
+        return replace(out, candidates=passed, note=note)
+
+    kept = run(stages.kept, ())
     if kept.candidates:
         path, method, reason = kept.candidates[0].path, kept.candidates[0].name, kept.note
     else:
+        assert ctx.violation is not None
+        violation = ctx.violation
         reason = f"{len(violation.stretches)} invalid stretch(es) of the reference ({violation.violated_states} states)"
+        if kept.note:
+            reason = f"{kept.note}; {reason}"
         cands: list[Candidate] = []
         notes: list[str] = []
         for i, stage in enumerate(stages.candidates):
             if i and ctx.expired():
                 continue
-            out = stage.run(ctx, tuple(cands))
+            out = run(stage, tuple(cands))
             cands.extend(out.candidates)
             if out.note:
                 notes.append(out.note)
@@ -200,17 +234,20 @@ def recover(
         else:
             reason = f"{reason}; {'; '.join(notes)}"
     if path is None and stages.fallback is not None:
-        out = stages.fallback.run(ctx, ())
+        out = run(stages.fallback, ())
         if out.candidates:
             path, method = out.candidates[0].path, out.candidates[0].name
         reason = f"{reason}; {out.note}"
     shortcut_s, shortcuts = 0.0, 0
     if path is not None:
-        out = stages.shortcut.run(ctx, (Candidate(method, path, cs.path_length(path), deviation, rank),))
-        shortcut_s, shortcuts = out.time_s, out.taken
+        out = run(stages.shortcut, (Candidate(method, path, cs.path_length(path), deviation, rank),))
+        shortcut_s = out.time_s
         if out.candidates:
+            shortcuts = out.taken
             path, deviation = out.candidates[0].path, math.nan  # measured again on the returned path
             reason = f"{reason}; {out.note}"
+        elif out.taken:
+            reason = f"{reason}; {out.note}; the unshortened path is returned"
     verified = path is not None and (
         checker.are_valid(path).all() if method != "fallback" else checker.path_valid(path)
     )
@@ -221,6 +258,9 @@ def recover(
         deviation = _deviation(ctx, path)
     elapsed = time.perf_counter() - t0
     checks = checker.stats.states - checks0
+    ctx.checker = checker  # the census counts with the stages' own checks
+    violation = ctx.violation
+    assert violation is not None
 
     valid, census_t, m_valid = -1, 0.0, 0
     if census_paths and len(ranked):
@@ -264,4 +304,8 @@ def recover(
         reference=ref.rest,
         shortcuts=shortcuts if len(path) else 0,
         shortcut_time_s=shortcut_s,
+        proof=gate.proof if len(path) else "",
+        certified_motions=gate.motions,
+        certify_time_s=gate.time_s,
+        gate_rejected=tuple(gate.rejected),
     )

@@ -111,6 +111,29 @@ class Violation:
         """Reference states found invalid (|Q'|)."""
         return int((~self.state_ok).sum())
 
+    def refuse(self, segments: np.ndarray) -> Violation:
+        """The same check with the reference segments ``segments`` invalid too (motions the
+        recovery's gate did not certify, :mod:`~mpv_planner.planning.recovery.gate`)."""
+        seg_ok = self.segment_ok.copy()
+        seg_ok[np.asarray(segments, dtype=np.int64)] = False
+        return Violation(self.state_ok, seg_ok, _stretches(seg_ok))
+
+
+def _stretches(seg_ok: np.ndarray) -> tuple[tuple[int, int], ...]:
+    """Every maximal run of invalid segments, as ``(last valid state before, first valid state after)``."""
+    stretches = []
+    j, m1 = 0, len(seg_ok)
+    while j < m1:
+        if seg_ok[j]:
+            j += 1
+            continue
+        k = j
+        while k < m1 and not seg_ok[k]:
+            k += 1
+        stretches.append((j, k))
+        j = k
+    return tuple(stretches)
+
 
 def check_reference(checker: CollisionChecker, roadmap: Roadmap, ref: Reference) -> Violation:
     """Check the whole reference once, in batches: states, then motions, then midpoints.
@@ -155,15 +178,4 @@ def check_reference(checker: CollisionChecker, roadmap: Roadmap, ref: Reference)
     fine = np.flatnonzero(seg_ok)
     if fine.size:
         seg_ok[fine] = checker.midpoints_valid(Y[fine], Y[fine + 1])
-    stretches = []
-    j = 0
-    while j < m - 1:
-        if seg_ok[j]:
-            j += 1
-            continue
-        k = j
-        while k < m - 1 and not seg_ok[k]:
-            k += 1
-        stretches.append((j, k))
-        j = k
-    return Violation(state_ok, seg_ok, tuple(stretches))
+    return Violation(state_ok, seg_ok, _stretches(seg_ok))

@@ -85,6 +85,19 @@ class RecoveryResult:
     """Shortcuts taken by the optional shortcut pass (setting ``shortcut``); 0 when off."""
     shortcut_time_s: float = 0.0
     """Time the shortcut pass took [s] (part of ``time_s``); 0 when off."""
+    proof: str = ""
+    """What the path is proven by (:mod:`~mpv_planner.planning.recovery.gate`):
+    ``"certified"`` (every motion free at every configuration on it) or ``"sampled"``
+    (free at its states at most the resolution apart and the midpoints between them);
+    empty when failed."""
+    certified_motions: int = 0
+    """Motions the gate certified in this query, over every path it examined (each
+    distinct motion once); 0 when it certifies nothing (``gate="sampled"``, or every
+    motion certified when it was validated)."""
+    certify_time_s: float = 0.0
+    """Wall time of the gate's certification [s] (part of ``time_s``)."""
+    gate_rejected: tuple[str, ...] = ()
+    """Methods whose path the gate refused (a motion not certified), in order."""
 
     @property
     def success(self) -> bool:
@@ -153,5 +166,9 @@ class RecoveryResult:
                 "margin": float(self.margin),
                 "shortcuts": int(self.shortcuts),
                 "shortcut_time_s": float(self.shortcut_time_s),
+                "proof": self.proof,
+                "certified_motions": int(self.certified_motions),
+                "certify_time_ms": 1e3 * float(self.certify_time_s),
+                "gate_rejected": list(self.gate_rejected),
             }
         )
