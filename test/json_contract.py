@@ -35,6 +35,10 @@ RECOVERY_JSON_FIELDS = frozenset(
         "margin",
         "shortcuts",
         "shortcut_time_s",
+        "proof",
+        "certified_motions",
+        "certify_time_ms",
+        "gate_rejected",
         "held_joints",
         "padding",
     }

@@ -348,6 +348,9 @@ def test_effective_settings_keep_scenario_values_unless_a_parameter_is_set():
     assert s.collision.padding == 0.0, "0: the scenario's"
     values["collision.padding"] = 0.02
     assert params.effective_settings(base, values).collision.padding == 0.02
+    assert s.collision.gate == "certified", "empty: the scenario's"
+    values["collision.gate"] = "sampled"
+    assert params.effective_settings(base, values).collision.gate == "sampled"
 
 
 def test_trajectory_parameters_keep_the_scenario_group_unless_set():
@@ -399,6 +402,13 @@ def test_check_parameter_rejects_out_of_range_values_with_a_reason():
     params.check_parameter("trajectory.max_deviation", 0.0)
     params.check_parameter("fallback.planner", "")
     params.check_parameter("trajectory.splice_lead", 0.5)
+
+
+def test_collision_gate_is_refused_naming_the_bad_value_and_the_valid_options():
+    with pytest.raises(SettingsError, match=r"'collision\.gate': must be empty .* certified, sampled, got 'proven'"):
+        params.check_parameter("collision.gate", "proven")
+    for ok in ("", "certified", "sampled"):
+        params.check_parameter("collision.gate", ok)
 
 
 def test_start_is_the_parameter_then_the_joint_state_then_the_default():

@@ -4,7 +4,7 @@ The planar arm planned over ``joint1`` and ``joint2`` holds ``joint3`` (its wris
 gripper's finger is held: at its measured value when the node builds its C-space or
 ranks, refused outside its limits, and moved as a change of the C-space when a later
 state measures it beyond ``joint_states.held_tolerance``. Also: joints the URDF does
-not have, and the ``collision.padding`` parameter.
+not have, and the ``collision.padding`` and ``collision.gate`` parameters.
 """
 
 from __future__ import annotations
@@ -206,6 +206,23 @@ def test_collision_padding_is_refused_out_of_range_and_reaches_the_checker_at_th
         ok, data = client.query()
         assert ok and data["padding"] == 0.02
         assert float(client.status()["world"].values["padding"]) == 0.02
+
+
+def test_collision_gate_is_refused_unless_certified_or_sampled_and_applies_at_once(ros):
+    with ros.session(collision__gate="sampled") as (node, client):
+        assert node.session.planner.checker.settings.gate == "sampled"
+        ok, rank = client.rank()
+        assert ok, rank
+        ok, data = client.query()
+        assert ok and data["proof"] == "sampled" and data["certified_motions"] == 0
+        (result,) = client.set_params(collision__gate="proven")
+        assert not result.successful and "collision.gate" in result.reason and "'proven'" in result.reason
+        assert "certified, sampled" in result.reason, result.reason
+        (result,) = client.set_params(collision__gate="certified")
+        assert result.successful, result.reason
+        assert node.session.planner.checker.settings.gate == "certified", "at once, not at the next ~/rank"
+        ok, data = client.query()
+        assert ok and data["proof"] == "certified" and data["certified_motions"] > 0, data["reason"]
 
 
 def test_a_saved_ranking_loads_with_the_held_values_it_was_built_with(ros, wrist_held, tmp_path):

@@ -42,6 +42,7 @@ BAD = [
     ("collision", "lanes", 65),
     ("collision", "padding", 2.0),
     ("collision", "motion_check", "exact"),
+    ("collision", "gate", "proven"),
 ]
 
 

@@ -154,9 +154,7 @@ class CollisionChecker:
         (see :meth:`MotionValidator.midpoints_valid`)."""
         return self.motion.midpoints_valid(A, B)
 
-    def certify(
-        self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0
-    ) -> np.ndarray:
+    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0) -> np.ndarray:
         """Whether each straight motion A[i] -> B[i] is proven free at every configuration
         on it (and within ``tube`` [rad] of it), whatever :attr:`settings` says: (E,) bool
         (see :meth:`MotionValidator.certify`)."""
@@ -175,6 +173,15 @@ class CollisionChecker:
         motion free at every configuration on it) or ``"sampled"`` (at its states at
         most ``resolution`` apart and their midpoints)."""
         return "certified" if self.settings.gate == "certified" or self.motion.certified else "sampled"
+
+    def set_gate(self, gate: str) -> None:
+        """Use :attr:`CheckerSettings.gate` ``gate`` from the next query on (nothing else changes).
+
+        Raises:
+            SettingsError: not one of :data:`~mpv_planner.model.settings.GATES`.
+        """
+        self.settings = replace(self.settings, gate=gate)
+        self.validity.settings = self.settings
 
     def certifying(self) -> CollisionChecker:
         """This checker with every motion certified (``motion_check="certified"``), sharing

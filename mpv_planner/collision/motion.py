@@ -53,9 +53,7 @@ class MotionValidator:
             return self._certified
         return self.v.settings.motion_check == "certified"
 
-    def certify(
-        self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0
-    ) -> np.ndarray:
+    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0) -> np.ndarray:
         """Whether each straight motion A[i] -> B[i] is proven valid at every configuration
         on it: (E,) bool (see :mod:`mpv_planner.collision.certified`).
 

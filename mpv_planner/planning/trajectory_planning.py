@@ -8,7 +8,12 @@ halfway between them (``r`` the checker's resolution: the guarantee a returned p
 gets). A blend that fails is tightened, its deviation halved up to
 ``max_tightenings`` times; a corner whose blend still fails keeps its sharp vertex and
 the motion stops there. The straight pieces lie on the path's segments, which are
-checked too unless the caller says they already are.
+checked too unless the caller says they already are. Under the checker's certified gate
+(:attr:`~mpv_planner.model.settings.CheckerSettings.gate`) every arc is also certified:
+its chords at most ``r`` long, the densified polyline between the samples, each proven
+free together with the tube of the arc's sagitta around it, so the arc and its chords
+are free at every configuration; the splice segments and a caller's unchecked segments
+are certified too.
 
 :func:`splice_path` prepares a path for a start at non-zero velocity (the robot's
 measured velocity when a new trajectory replaces the one it is executing): the motion
@@ -110,8 +115,14 @@ def free_continuous_mask(cspace) -> np.ndarray:
     )
 
 
+def _gated(checker) -> bool:
+    """Whether the checker's gate asks for certified motions its own checks do not give."""
+    return getattr(checker, "gate", "sampled") == "certified"
+
+
 def _segments_valid(checker, cspace, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """Validity of straight motions A[i] -> B[i] (reduced) at states r apart and their midpoints."""
+    """Validity of straight motions A[i] -> B[i] (reduced) at states r apart and their
+    midpoints, and certified when the checker's gate asks for it."""
     if len(A) == 0:
         return np.zeros(0, dtype=bool)
     FA, FB = cspace.lift(A), cspace.lift(B)
@@ -119,11 +130,15 @@ def _segments_valid(checker, cspace, A: np.ndarray, B: np.ndarray) -> np.ndarray
     if np.any(ok):
         idx = np.flatnonzero(ok)
         ok[idx] = checker.midpoints_valid(FA[idx], FB[idx])
+    if _gated(checker) and np.any(ok):
+        idx = np.flatnonzero(ok)
+        ok[idx] = checker.certify(FA[idx], FB[idx], ends_known_valid=True)
     return ok
 
 
 def _failing_blends(geometry: BlendedPath, checker, cspace) -> np.ndarray:
-    """Interior corners whose blend has an invalid state (all checked in one batch)."""
+    """Interior corners whose blend has an invalid state (all checked in one batch); under
+    a certified gate also those whose arc is not certified (:func:`_arcs_certified`)."""
     corners = np.flatnonzero(geometry.arc_of_corner >= 0)
     if corners.size == 0:
         return corners
@@ -131,7 +146,31 @@ def _failing_blends(geometry: BlendedPath, checker, cspace) -> np.ndarray:
     valid = checker.are_valid(cspace.lift(np.concatenate(parts)))
     ends = np.cumsum([len(p) for p in parts])
     ok = np.logical_and.reduceat(valid, ends - np.array([len(p) for p in parts]))
+    if _gated(checker) and np.any(ok):
+        ok[ok] = _arcs_certified(geometry, corners[ok], checker, cspace)
     return corners[~ok]
+
+
+def _arcs_certified(geometry: BlendedPath, corners: np.ndarray, checker, cspace) -> np.ndarray:
+    """Whether each corner's arc is proven free at every configuration on it: (k,) bool.
+
+    The arc (radius R, length L) is cut into ``c = ceil(L / r)`` chords, the densified
+    polyline the robot's controller follows between the samples; every point of the arc
+    is within the sagitta ``R (1 - cos(L / (2 c R)))`` of its chord, so the chords are
+    certified with that tube (:meth:`CollisionChecker.certify`): the arc and the chords
+    are both proven free. One batch of O(L / r) chords per arc.
+    """
+    ok = np.ones(len(corners), dtype=bool)
+    r = checker.resolution
+    for i, c in enumerate(corners.tolist()):
+        k = int(geometry.arc_of_corner[c])
+        L, R = float(geometry.length[k]), float(geometry.radius[k])
+        count = max(1, int(math.ceil(L / r)))
+        pts = cspace.lift(geometry.evaluate(np.full(count + 1, k), np.linspace(0.0, L, count + 1))[0])
+        sagitta = R * (1.0 - math.cos(0.5 * L / (count * R)))
+        # rounding of the sagitta's formula: a hair more tube than the arc needs
+        ok[i] = bool(np.all(checker.certify(pts[:-1], pts[1:], ends_known_valid=True, tube=sagitta * (1 + 1e-6))))
+    return ok
 
 
 def validated_geometry(

@@ -82,13 +82,15 @@ AT_RANK = ("seed", "roadmap.samples", "roadmap.neighbours", "diverse.max_paths",
 
 
 def apply_live_settings(s: PlannerSession, settings: PlannerSettings) -> None:
-    """Fallback and query time limit act on the live planner; the rest waits for ~/rank."""
+    """Fallback, query time limit and gate act on the live planner; the rest waits for ~/rank."""
     p = s.planner
     p.settings = p.settings.replace(
         fallback={"planner": settings.fallback.planner, "time_limit": settings.fallback.time_limit},
         recovery={"time_limit": settings.recovery.time_limit},
+        collision={"gate": settings.collision.gate},
     )
     p.time_limit = settings.recovery.time_limit
+    p.checker.set_gate(settings.collision.gate)
 
 
 def install_config(s: PlannerSession, cfg: NodeConfig, planner: MPVPlanner) -> None:

@@ -188,7 +188,7 @@ def recover(
         passed = gate.admit(ctx, out.candidates)
         if len(passed) == len(out.candidates):
             return out
-        refused = [c for c in out.candidates if c not in passed]
+        refused = [c for c in out.candidates if all(c is not k for k in passed)]
         bad = sum(len(gate.failing(ctx, c.path)) for c in refused)
         what = "the reference passed the sampled checks" if stage is stages.kept else out.note
         note = f"{what}; the gate refused {len(refused)} {stage.name} path(s) ({bad} motion(s) not certified)"
