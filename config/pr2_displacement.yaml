@@ -7,7 +7,9 @@ description: >
   across in front of the right arm, moves out to the left while the right arm reaches
   over the table. The fault locks the left arm and gripper where they are and holds
   the head; the query is limited to 10 s. The right arm (with torso and right
-  gripper, 9 DOF) must find a way past the held left arm.
+  gripper, 9 DOF) must find a way past the held left arm. Returned paths are gated by
+  sampling (collision.gate: sampled): certification proves no motion of these meshes
+  free yet, so the certified gate would refuse every path.
 robot: package://example-robot-data/robots/pr2_description/urdf/pr2.urdf
 world_frame: base_footprint
 planning_joints: [torso_lift_joint, head_pan_joint,
@@ -30,7 +32,7 @@ planner:
   roadmap: {samples: 400, neighbours: 5}
   ranking: {max_paths: 10}
   fallback: {planner: RRTConnect, time_limit: 5.0}
-  collision: {resolution: 0.1}
+  collision: {resolution: 0.1, gate: sampled}
 changes:
   - {lock_joint: {joint: head_pan_joint}}
   - {lock_joint: {joint: l_shoulder_pan_joint}}

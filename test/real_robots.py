@@ -5,15 +5,13 @@ from __future__ import annotations
 
 from functools import cache
 
-import fcl
 import numpy as np
 import pytest
-import yourdfpy
 
+from mpv_planner.bench.fcl_reference import ReferenceChecker  # noqa: F401 (the tests' reference, here too)
 from mpv_planner.errors import RobotModelError
-from mpv_planner.model.meshes import read_mesh
 from mpv_planner.model.robot import RobotModel, load_robot
-from mpv_planner.model.uris import find_package, resolve_uri
+from mpv_planner.model.uris import find_package
 from mpv_planner.model.world import Obstacle
 
 ERD = "package://example-robot-data/robots/"
@@ -83,79 +81,3 @@ def near_obstacles(robot: RobotModel, n: int, seed: int, mesh_model: str = "tria
         if checker.are_valid(probe).mean() >= 2 / 3:
             out.append(ob)
     return out
-
-
-class ReferenceChecker:
-    """Brute-force FCL on the URDF's true geometry: every collision element of every
-    link (a mesh as one BVH of the whole file, read again here), every obstacle, every
-    link pair outside ``allowed``. Bounding spheres of the elements (all vertices
-    inside) skip the pairs that cannot touch."""
-
-    def __init__(self, robot: RobotModel, obstacles: list[Obstacle], allowed: frozenset) -> None:
-        urdf = yourdfpy.URDF.load(
-            robot.source, build_scene_graph=False, load_meshes=False, build_collision_scene_graph=False
-        )
-        base = robot.source.rsplit("/", 1)[0]
-        self.robot = robot
-        self.elements = []  # (link index, origin 4x4, fcl object, radius)
-        for lk in urdf.robot.links:
-            for c in lk.collisions:
-                g = c.geometry
-                T = np.eye(4) if c.origin is None else np.asarray(c.origin, dtype=float)
-                if g.mesh is not None:
-                    scale = np.ones(3) if g.mesh.scale is None else np.broadcast_to(g.mesh.scale, (3,))
-                    v, f = read_mesh(resolve_uri(g.mesh.filename, base), scale, link=lk.name, uri=g.mesh.filename)
-                    geom = fcl.BVHModel()
-                    geom.beginModel(len(v), len(f))
-                    geom.addSubModel(v, f)
-                    geom.endModel()
-                    radius = float(np.linalg.norm(v, axis=1).max())
-                elif g.box is not None:
-                    geom, radius = fcl.Box(*g.box.size), 0.5 * float(np.linalg.norm(g.box.size))
-                elif g.sphere is not None:
-                    geom, radius = fcl.Sphere(g.sphere.radius), float(g.sphere.radius)
-                else:
-                    r, length = g.cylinder.radius, g.cylinder.length
-                    geom, radius = fcl.Cylinder(r, length), float(np.hypot(r, length / 2))
-                self.elements.append((robot.link_index(lk.name), T, fcl.CollisionObject(geom), radius))
-        self.obstacles = [
-            (
-                fcl.CollisionObject(
-                    fcl.Box(*o.size)
-                    if o.shape == "box"
-                    else fcl.Sphere(o.size[0])
-                    if o.shape == "sphere"
-                    else fcl.Cylinder(*o.size),
-                    fcl.Transform(o.rotation, np.asarray(o.xyz, dtype=float)),
-                ),
-                np.asarray(o.xyz, dtype=float),
-                o.bounding_radius,
-            )
-            for o in obstacles
-        ]
-        self.allowed = allowed
-        self.req = fcl.CollisionRequest()
-
-    def colliding(self, q: np.ndarray) -> bool:
-        """Whether robot configuration ``q`` collides (world or self)."""
-        T = self.robot.fk(q)[0]
-        centres = []
-        for link, origin, obj, _ in self.elements:
-            P = T[link] @ origin
-            obj.setRotation(P[:3, :3])
-            obj.setTranslation(P[:3, 3])
-            centres.append(P[:3, 3])
-        for i, (_, _, obj, r) in enumerate(self.elements):
-            for ob, c, ro in self.obstacles:
-                if np.linalg.norm(centres[i] - c) <= r + ro + 1e-6 and fcl.collide(obj, ob, self.req) > 0:
-                    return True
-        n = len(self.elements)
-        for i in range(n):
-            li, _, oi, ri = self.elements[i]
-            for j in range(i + 1, n):
-                lj, _, oj, rj = self.elements[j]
-                if li == lj or (min(li, lj), max(li, lj)) in self.allowed:
-                    continue
-                if np.linalg.norm(centres[i] - centres[j]) <= ri + rj + 1e-6 and fcl.collide(oi, oj, self.req) > 0:
-                    return True
-        return False

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from real_robots import ReferenceChecker
 
+from mpv_planner.bench.fcl_reference import path_contacts
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.model.scenario import load_scenario
-from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.trajectory_planning import timed_path
 
@@ -35,10 +35,7 @@ def _ranked(name: str, gate: str, **collision) -> tuple[MPVPlanner, np.ndarray]:
 def _contacts(checker: CollisionChecker, path: np.ndarray, step: float) -> int:
     """States of ``path`` densified at ``step`` in contact under brute-force FCL on the
     robot's URDF geometry (independent of our kernels)."""
-    cs = checker.cspace
-    fcl = ReferenceChecker(checker.robot, list(checker.world), frozenset(checker.allowed))
-    D = densify(np.asarray(path, dtype=float), step, cs.distance, cs.interpolate)
-    return sum(fcl.colliding(q) for q in cs.to_robot(D))
+    return path_contacts(checker, path, step)
 
 
 @pytest.fixture(scope="module", params=THIN)
