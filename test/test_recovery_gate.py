@@ -12,6 +12,7 @@ from real_robots import ReferenceChecker
 
 from mpv_planner.bench.fcl_reference import path_contacts
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.model.resources import EXTRA_SCENARIO_NAMES, SCENARIO_NAMES
 from mpv_planner.model.scenario import load_scenario
 from mpv_planner.planning.planner import MPVPlanner
 from mpv_planner.planning.trajectory_planning import timed_path
@@ -116,3 +117,15 @@ def test_the_gate_refuses_what_the_checker_cannot_certify_and_the_recovery_moves
     assert "the gate refused 1 kept path(s) (1 motion(s) not certified)" in r.reason, r.reason
     assert "the next methods certify every motion" in r.reason
     assert r.violated_stretches == 1 and r.violated_states == 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", SCENARIO_NAMES + EXTRA_SCENARIO_NAMES)
+def test_every_returned_path_of_every_bundled_scenario_has_no_contact_under_fcl_at_a_sixteenth_of_r(name):
+    from mpv_planner.bench.scenario_run import run_scenario
+
+    for seed in range(1, 16):
+        run = run_scenario(name, seed=seed, census=False)
+        r, chk = run.result, run.planner.checker
+        assert r.success and r.proof == "certified", (seed, r.reason)
+        assert path_contacts(chk, r.path, chk.resolution / 16) == 0, (seed, r.method)

@@ -26,11 +26,10 @@ from mpv_planner.bench.fcl_reference import path_contacts
 from mpv_planner.bench.stamp import stamp
 from mpv_planner.model.resources import SCENARIO_NAMES
 from mpv_planner.model.scenario import load_scenario
+from mpv_planner.model.settings import GATES
 from mpv_planner.planning.planner import MPVPlanner
 
 __all__ = ["gate_rows", "main", "summary"]
-
-GATES = ("certified", "sampled")
 
 
 def gate_rows(scenarios: Sequence[str], seeds: Sequence[int], fcl_step: float = 1 / 16) -> list[dict[str, Any]]:

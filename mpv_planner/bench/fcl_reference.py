@@ -7,6 +7,7 @@ import fcl
 import numpy as np
 import yourdfpy
 
+from mpv_planner.errors import RobotModelError
 from mpv_planner.model.meshes import read_mesh
 from mpv_planner.model.robot import RobotModel
 from mpv_planner.model.uris import resolve_uri
@@ -25,9 +26,14 @@ class ReferenceChecker:
         robot: the robot (its URDF is read again from :attr:`RobotModel.source`).
         obstacles: the world's obstacles.
         allowed: link index pairs ``(i, j)``, i < j, never checked against each other.
+
+    Raises:
+        RobotModelError: the robot has no URDF file (built from XML alone).
     """
 
     def __init__(self, robot: RobotModel, obstacles: list[Obstacle], allowed: frozenset) -> None:
+        if robot.source is None:
+            raise RobotModelError(f"robot {robot.name!r} has no URDF file to read the reference geometry from")
         urdf = yourdfpy.URDF.load(
             robot.source, build_scene_graph=False, load_meshes=False, build_collision_scene_graph=False
         )

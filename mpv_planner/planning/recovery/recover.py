@@ -259,8 +259,8 @@ def recover(
     elapsed = time.perf_counter() - t0
     checks = checker.stats.states - checks0
     ctx.checker = checker  # the census counts with the stages' own checks
-    violation = ctx.violation
-    assert violation is not None
+    final = ctx.violation
+    assert final is not None
 
     valid, census_t, m_valid = -1, 0.0, 0
     if census_paths and len(ranked):
@@ -297,8 +297,8 @@ def recover(
         deviation=deviation if len(path) else math.nan,
         frechet=frechet(cs, path, ref.rest, checker.resolution) if len(path) else math.nan,
         kept_fraction=ref.kept_fraction(cs, path),
-        violated_stretches=len(violation.stretches),
-        violated_states=violation.violated_states,
+        violated_stretches=len(final.stretches),
+        violated_states=final.violated_states,
         candidates=summaries,
         margin=margin,
         reference=ref.rest,
