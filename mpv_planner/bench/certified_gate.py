@@ -5,7 +5,9 @@ against brute-force FCL (:mod:`mpv_planner.bench.fcl_reference`).
 Per scenario and seed the planner ranks once and the change is applied; then both gates
 recover from the same state (the roadmap's marks and the reference restored between
 them), in alternating order (certified first on odd seeds). Each certified path is
-densified at ``r / 16`` and checked with the FCL reference.
+densified at ``r / 16`` and checked with the FCL reference; of each sampled path, the
+motions certification does not prove are densified at ``r / 256`` and checked too
+(whether the gate's refusals are real contacts that sampling missed).
 
 ``python -m mpv_planner.bench.certified_gate --out docs/results`` writes
 ``certified_gate.json`` (stamped: command, commit, date, CPU).
@@ -22,6 +24,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from mpv_planner.bench.fcl_reference import path_contacts
 from mpv_planner.bench.stamp import stamp
 from mpv_planner.model.resources import SCENARIO_NAMES
@@ -34,8 +38,9 @@ __all__ = ["gate_rows", "main", "summary"]
 
 def gate_rows(scenarios: Sequence[str], seeds: Sequence[int], fcl_step: float = 1 / 16) -> list[dict[str, Any]]:
     """One row per scenario, seed and gate: method, proof, recovery time [ms], the gate's
-    certification time [ms] and motions, the methods it refused, and (certified gate) the
-    FCL contacts of the path densified at ``fcl_step`` resolutions.
+    certification time [ms] and motions, the methods it refused; for the certified gate
+    the FCL contacts of the path densified at ``fcl_step`` resolutions, for the sampled
+    gate its motions that are not certified and their FCL contacts at ``r / 256``.
 
     Notes:
         Per scenario and seed one ranking and two recoveries, plus O(path length /
@@ -72,6 +77,14 @@ def gate_rows(scenarios: Sequence[str], seeds: Sequence[int], fcl_step: float = 
                 }
                 if gate == "certified" and r.success:
                     row["fcl_contacts"] = path_contacts(p.checker, r.path, fcl_step * p.checker.resolution)
+                if gate == "sampled" and r.success:
+                    # what the certified gate would have refused, and whether FCL finds contact on it
+                    P = r.path
+                    bad = np.flatnonzero(~p.checker.certify(P[:-1], P[1:]))
+                    row["uncertified_motions"] = int(bad.size)
+                    row["uncertified_fcl_contacts"] = sum(
+                        path_contacts(p.checker, P[k : k + 2], p.checker.resolution / 256) for k in bad.tolist()
+                    )
                 rows.append(row)
     return rows
 
@@ -100,6 +113,8 @@ def summary(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
                     "refused": dict(Counter(m for r in rs for m in r["gate_rejected"])),
                     "methods": dict(Counter(r["method"] for r in rs)),
                     "fcl_contacts": sum(r.get("fcl_contacts", 0) for r in rs),
+                    "uncertified_paths": sum(r.get("uncertified_motions", 0) > 0 for r in rs),
+                    "uncertified_paths_in_contact": sum(r.get("uncertified_fcl_contacts", 0) > 0 for r in rs),
                 }
             )
     return out

@@ -11,9 +11,10 @@ it through narrow views: the status through a frozen
 through the protocols :class:`~mpv_planner.ros.worker.WorkerSession` and
 :class:`~mpv_planner.ros.census.CensusSession`.
 
-Safety: a trajectory is published only when ``planner.checker.path_valid`` holds for its
-path in the current C-space (``recover()`` checks every motion, and the midpoints of a
-ranked or repaired path, before it returns a path). When recovery fails the last
+Safety: a trajectory is published only when its path is valid in the current C-space
+and passed the checker's gate (``recover()`` checks every motion at the resolution and
+the midpoints, and by default certifies every motion, before it returns a path; the
+blends and splice segments are checked and certified the same way). When recovery fails the last
 trajectory is left as it is and ``~/status`` reports an ERROR.
 """
 
@@ -281,8 +282,9 @@ class PlannerSession:
         if not result.success:
             return self._recovery_failed(result, result.reason)
         # no second check here: recover() returns a path only after validating every
-        # motion of it in this C-space (and, for ranked and repaired paths, the
-        # midpoints too), under the same lock; a failed check is method "failed" above
+        # motion of it in this C-space (at the resolution and the midpoints) and passing
+        # the checker's gate (every motion certified, by default), under the same lock; a
+        # failed check is method "failed" above. timed_path certifies the blends too.
         timing = self.trajectory_settings()
         executed = np.asarray(result.path, dtype=float)
         stamp: Time | None = None  # a splice starts at the predicted time; else now, once timed

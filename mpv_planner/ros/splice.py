@@ -14,7 +14,8 @@ moving along the last published trajectory, the node
 3. starts the path at the predicted velocity: as it is when the velocity points along
    its first segment, else with a braking segment along the velocity in front of it
    (turning on to the path, or braking to rest and coming back: ``splice_path`` of the
-   timing module), the first of these whose motions pass the checks every path passes;
+   timing module), the first of these whose motions pass the checks every path passes
+   (the gate's certification among them);
    and times it from that velocity (``time_parameterize(..., start_velocity=v)``);
 4. stamps the message (``header.stamp``) with the predicted time, so that the
    controller starts it exactly there.
@@ -187,6 +188,10 @@ def spliced_trajectory(
         full = cspace.lift(spliced)
         if not (checker.path_valid(full) and bool(np.all(checker.midpoints_valid(full[:-1], full[1:])))):
             why.append(f"{how}: a spliced motion is not collision-free")
+            continue
+        # the executed polyline (timed without blends) passes the gate as every path does
+        if checker.gate == "certified" and not np.all(checker.certify(full[:-1], full[1:], ends_known_valid=True)):
+            why.append(f"{how}: a spliced motion is not certified free")
             continue
         try:
             return time_from(spliced, limits, start.velocity), full, how
