@@ -39,6 +39,7 @@ RECOVERY_JSON_FIELDS = frozenset(
         "certified_motions",
         "certify_time_ms",
         "gate_rejected",
+        "shorten_time_s",
         "held_joints",
         "padding",
     }

@@ -7,14 +7,16 @@ from __future__ import annotations
 
 import functools
 import math
+from dataclasses import replace
+from typing import cast
 
 import numpy as np
 
-from mpv_planner import kernels
-from mpv_planner.collision.certified import MAX_STATES, travel_table
+from mpv_planner.collision.certified import certify, travel_table
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
+from mpv_planner.model.settings import MAX_PADDING
 
 
 class MotionValidator:
@@ -27,6 +29,7 @@ class MotionValidator:
         self.stats = validity.stats
         self._certified = certified  # None: as the settings' motion_check says
         self._travel: np.ndarray | None = None  # per test and robot joint (travel_table)
+        self._leave = np.zeros(0, dtype=bool)  # the link pairs decided on their triangles (certify)
 
     @property
     def cspace(self) -> ConfigurationSpace:
@@ -66,8 +69,10 @@ class MotionValidator:
         stays that close to its chord): a displacement ``delta`` moves a point of a
         test's links at most ``sum_i |delta_i| rho_ti <= |delta| |rho_t|`` (the travel
         table's row over the C-space's joints), so the motion is certified with the
-        padding raised by ``tube`` times the largest ``|rho_t|``. Bounds are not widened:
-        such a curve must stay inside the box itself.
+        padding raised by ``tube`` times the largest ``|rho_t|`` (joint cells, which prove
+        separation only, then take no part); a raised padding beyond
+        :data:`~mpv_planner.model.settings.MAX_PADDING` proves nothing. Bounds are not
+        widened: such a curve must stay inside the box itself.
         """
         A, diff, _ = self._motions(A, B)
         E = len(A)
@@ -85,17 +90,20 @@ class MotionValidator:
             return ok
         v._refresh_static()
         if self._travel is None:
-            self._travel = travel_table(v.robot, v._prim_radius, v._glinks, v._glink_prims, v._lp_ga, v._lp_gb)
+            self._travel = travel_table(v.robot, v._glinks, v._lp_ga, v._lp_gb)
+            self._leave = np.zeros(len(self._travel), dtype=bool)
         idx = np.flatnonzero(ok)
         Ar = np.ascontiguousarray(cs.to_robot(A[idx]))
         Dr = np.ascontiguousarray(cs.to_robot(A[idx] + diff[idx]) - Ar)
-        padding = float(v.settings.padding)
         if tube > 0.0 and self._travel.size:
             # the C-space's joints are robot joints (to_robot only embeds them)
             rows = self._travel[:, [cs.robot_joint_names.index(j) for j in cs.joint_names]]
-            padding += float(tube) * float(np.linalg.norm(rows, axis=1).max(initial=0.0))
-        proven, states = kernels.certify_motions(Ar, Dr, *v._tables(), self._travel, padding, MAX_STATES)
-        self.stats.states += int(states.sum())
+            padding = float(v.settings.padding) + float(tube) * float(np.linalg.norm(rows, axis=1).max(initial=0.0))
+            if padding > MAX_PADDING:
+                return np.zeros(E, dtype=bool)  # a tube that wide: nothing is proven
+            v = cast(StateValidity, _Padded(v, padding))
+        proven, states = certify(v, self._travel, self._leave, Ar, Dr)
+        self.stats.states += states
         out[idx] = proven
         return out
 
@@ -277,6 +285,17 @@ class MotionValidator:
         if len(path) == 1:
             return self.is_valid(path[0])
         return bool(np.all(self.motions_valid(path[:-1], path[1:])))
+
+
+class _Padded:
+    """A state validity read with a larger padding [m] (the tube of :meth:`MotionValidator.certify`)."""
+
+    def __init__(self, validity: StateValidity, padding: float) -> None:
+        self._v = validity
+        self.settings = replace(validity.settings, padding=padding)
+
+    def __getattr__(self, name: str):
+        return getattr(self._v, name)
 
 
 def _coarse_to_fine(n: int) -> np.ndarray:

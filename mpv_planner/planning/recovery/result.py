@@ -98,6 +98,9 @@ class RecoveryResult:
     """Wall time of the gate's certification [s] (part of ``time_s``)."""
     gate_rejected: tuple[str, ...] = ()
     """Methods whose path the gate refused (a motion not certified), in order."""
+    shorten_time_s: float = 0.0
+    """Time the shortening of the chosen path took [s] (part of ``time_s``; setting
+    ``shorten``, :mod:`~mpv_planner.planning.recovery.shorten`); 0 when off or ``kept``."""
 
     @property
     def success(self) -> bool:
@@ -170,5 +173,6 @@ class RecoveryResult:
                 "certified_motions": int(self.certified_motions),
                 "certify_time_ms": 1e3 * float(self.certify_time_s),
                 "gate_rejected": list(self.gate_rejected),
+                "shorten_time_s": float(self.shorten_time_s),
             }
         )
