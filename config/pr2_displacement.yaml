@@ -8,8 +8,9 @@ description: >
   over the table. The fault locks the left arm and gripper where they are and holds
   the head; the query is limited to 10 s. The right arm (with torso and right
   gripper, 9 DOF) must find a way past the held left arm. Returned paths are gated by
-  sampling (collision.gate: sampled): certification proves no motion of these meshes
-  free yet, so the certified gate would refuse every path.
+  sampling (collision.gate: sampled): certifying the long motions of these meshes on
+  their triangles takes longer than the query's 10 s (27 s for the 5 motions of the
+  kept path, seed 1), so the certified gate would run out of time.
 robot: package://example-robot-data/robots/pr2_description/urdf/pr2.urdf
 world_frame: base_footprint
 planning_joints: [torso_lift_joint, head_pan_joint,
