@@ -154,11 +154,11 @@ class CollisionChecker:
         (see :meth:`MotionValidator.midpoints_valid`)."""
         return self.motion.midpoints_valid(A, B)
 
-    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0) -> np.ndarray:
+    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
         """Whether each straight motion A[i] -> B[i] is proven free at every configuration
-        on it (and within ``tube`` [rad] of it), whatever :attr:`settings` says: (E,) bool
+        on it, whatever :attr:`settings` says: (E,) bool
         (see :meth:`MotionValidator.certify`)."""
-        return self.motion.certify(A, B, ends_known_valid=ends_known_valid, tube=tube)
+        return self.motion.certify(A, B, ends_known_valid=ends_known_valid)
 
     @property
     def gate(self) -> str:

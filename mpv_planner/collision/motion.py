@@ -7,8 +7,6 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import replace
-from typing import cast
 
 import numpy as np
 
@@ -16,7 +14,6 @@ from mpv_planner.collision.certified import certify, travel_table
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
-from mpv_planner.model.settings import MAX_PADDING
 
 
 class MotionValidator:
@@ -56,23 +53,13 @@ class MotionValidator:
             return self._certified
         return self.v.settings.motion_check == "certified"
 
-    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, tube: float = 0.0) -> np.ndarray:
+    def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
         """Whether each straight motion A[i] -> B[i] is proven valid at every configuration
         on it: (E,) bool (see :mod:`mpv_planner.collision.certified`).
 
         The end states must be inside the bounds (not checked again with
         ``ends_known_valid``); the states between stay inside, the bounds being a box.
         Every state on the motion keeps each test's distance above the padding.
-
-        With ``tube`` > 0 [rad], every configuration within C-space distance ``tube`` of
-        a point of the motion is proven free too (a curve, such as a blend's arc, that
-        stays that close to its chord): a displacement ``delta`` moves a point of a
-        test's links at most ``sum_i |delta_i| rho_ti <= |delta| |rho_t|`` (the travel
-        table's row over the C-space's joints), so the motion is certified with the
-        padding raised by ``tube`` times the largest ``|rho_t|`` (joint cells, which prove
-        separation only, then take no part); a raised padding beyond
-        :data:`~mpv_planner.model.settings.MAX_PADDING` proves nothing. Bounds are not
-        widened: such a curve must stay inside the box itself.
         """
         A, diff, _ = self._motions(A, B)
         E = len(A)
@@ -95,13 +82,6 @@ class MotionValidator:
         idx = np.flatnonzero(ok)
         Ar = np.ascontiguousarray(cs.to_robot(A[idx]))
         Dr = np.ascontiguousarray(cs.to_robot(A[idx] + diff[idx]) - Ar)
-        if tube > 0.0 and self._travel.size:
-            # the C-space's joints are robot joints (to_robot only embeds them)
-            rows = self._travel[:, [cs.robot_joint_names.index(j) for j in cs.joint_names]]
-            padding = float(v.settings.padding) + float(tube) * float(np.linalg.norm(rows, axis=1).max(initial=0.0))
-            if padding > MAX_PADDING:
-                return np.zeros(E, dtype=bool)  # a tube that wide: nothing is proven
-            v = cast(StateValidity, _Padded(v, padding))
         proven, states = certify(v, self._travel, self._leave, Ar, Dr)
         self.stats.states += states
         out[idx] = proven
@@ -285,17 +265,6 @@ class MotionValidator:
         if len(path) == 1:
             return self.is_valid(path[0])
         return bool(np.all(self.motions_valid(path[:-1], path[1:])))
-
-
-class _Padded:
-    """A state validity read with a larger padding [m] (the tube of :meth:`MotionValidator.certify`)."""
-
-    def __init__(self, validity: StateValidity, padding: float) -> None:
-        self._v = validity
-        self.settings = replace(validity.settings, padding=padding)
-
-    def __getattr__(self, name: str):
-        return getattr(self._v, name)
 
 
 def _coarse_to_fine(n: int) -> np.ndarray:

@@ -31,15 +31,15 @@ EXTRA_SCENARIO_NAMES = (
     "pr2_right_goal",
     "pr2_elbow_lock",
     "pr2_stick_moved",
-    "youbot_thin_plate",
-    "youbot_thin_rod",
+    "pr2_thin_plate",
+    "pr2_thin_rod",
 )
 """More bundled scenarios in ``config/``: one change each of the kinds users meet (a joint
 locked mid-arm, a range cut, an obstacle across the middle of the path, moved or
 removed, a new goal for the free arm), one where the ranked set dies and the roadmap
 disconnects (``cluttered_bulkhead``: only the fallback planner solves it), and two
 thin obstacles across the path the robot follows that sampling at the resolution
-misses (``youbot_thin_plate``, ``youbot_thin_rod``: only the certified gate sees them)."""
+misses (``pr2_thin_plate``, ``pr2_thin_rod``: only the certified gate sees them)."""
 REAL_ROBOT_SCENARIO_NAMES = ("panda_locked", "ur5_range_cut", "pr2_displacement", "baxter_arm_locked")
 """Scenarios on the unmodified robots of the ``example-robot-data`` wheel (extra ``robots``)."""
 ALL_SCENARIO_NAMES = SCENARIO_NAMES + EXTRA_SCENARIO_NAMES + REAL_ROBOT_SCENARIO_NAMES

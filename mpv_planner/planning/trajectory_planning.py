@@ -10,10 +10,9 @@ gets). A blend that fails is tightened, its deviation halved up to
 the motion stops there. The straight pieces lie on the path's segments, which are
 checked too unless the caller says they already are. Under the checker's certified gate
 (:attr:`~mpv_planner.model.settings.CheckerSettings.gate`) every arc is also certified:
-its chords at most ``r`` long, the densified polyline between the samples, each proven
-free together with the tube of the arc's sagitta around it, so the arc and its chords
-are free at every configuration; the splice segments and a caller's unchecked segments
-are certified too.
+densified into chords at most ``r`` long and within the interpolation tolerance (1e-4
+rad) of the arc, each chord proven free at every configuration on it; the splice
+segments and a caller's unchecked segments are certified too.
 
 :func:`splice_path` prepares a path for a start at non-zero velocity (the robot's
 measured velocity when a new trajectory replaces the one it is executing): the motion
@@ -152,24 +151,28 @@ def _failing_blends(geometry: BlendedPath, checker, cspace) -> np.ndarray:
 
 
 def _arcs_certified(geometry: BlendedPath, corners: np.ndarray, checker, cspace) -> np.ndarray:
-    """Whether each corner's arc is proven free at every configuration on it: (k,) bool.
+    """Whether each corner's arc, densified, has every chord certified free: (k,) bool.
 
-    The arc (radius R, length L) is cut into ``c = ceil(L / r)`` chords, the densified
-    polyline the robot's controller follows between the samples; every point of the arc
-    is within the sagitta ``R (1 - cos(L / (2 c R)))`` of its chord, so the chords are
-    certified with that tube (:meth:`CollisionChecker.certify`): the arc and the chords
-    are both proven free. One batch of O(L / r) chords per arc.
+    The arc (radius R, length L) is cut into chords at most ``r`` long and short enough
+    that the arc is within :data:`INTERPOLATION_TOLERANCE` of them (sagitta
+    ``R (1 - cos(phi / 2))`` for a chord turning by ``phi``): the polyline proven free at
+    every configuration, the arc within the same distance of it as the controller's
+    interpolation is of the arc. One batch of the chords of every arc.
     """
-    ok = np.ones(len(corners), dtype=bool)
     r = checker.resolution
+    A, B, owner = [], [], []
     for i, c in enumerate(corners.tolist()):
         k = int(geometry.arc_of_corner[c])
         L, R = float(geometry.length[k]), float(geometry.radius[k])
-        count = max(1, int(math.ceil(L / r)))
+        turn = 2.0 * math.acos(max(-1.0, 1.0 - INTERPOLATION_TOLERANCE / R))  # largest chord turn
+        count = max(1, int(math.ceil(L / r)), int(math.ceil(L / (R * turn))))
         pts = cspace.lift(geometry.evaluate(np.full(count + 1, k), np.linspace(0.0, L, count + 1))[0])
-        sagitta = R * (1.0 - math.cos(0.5 * L / (count * R)))
-        # rounding of the sagitta's formula: a hair more tube than the arc needs
-        ok[i] = bool(np.all(checker.certify(pts[:-1], pts[1:], ends_known_valid=True, tube=sagitta * (1 + 1e-6))))
+        A.append(pts[:-1])
+        B.append(pts[1:])
+        owner.append(np.full(count, i))
+    proven = checker.certify(np.concatenate(A), np.concatenate(B), ends_known_valid=True)
+    ok = np.ones(len(corners), dtype=bool)
+    np.logical_and.at(ok, np.concatenate(owner), proven)
     return ok
 
 
