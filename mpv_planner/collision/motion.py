@@ -21,9 +21,10 @@ class MotionValidator:
     :class:`~mpv_planner.collision.validity.StateValidity` at the resolution of its
     settings."""
 
-    def __init__(self, validity: StateValidity) -> None:
+    def __init__(self, validity: StateValidity, *, certified: bool | None = None) -> None:
         self.v = validity
         self.stats = validity.stats
+        self._certified = certified  # None: as the settings' motion_check says
         self._travel: np.ndarray | None = None  # per test and robot joint (travel_table)
         self._leave = np.zeros(0, dtype=bool)  # the link pairs decided on their triangles (certify)
 
@@ -48,6 +49,8 @@ class MotionValidator:
     @property
     def certified(self) -> bool:
         """Whether motions are certified (else sampled)."""
+        if self._certified is not None:
+            return self._certified
         return self.v.settings.motion_check == "certified"
 
     def certify(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:

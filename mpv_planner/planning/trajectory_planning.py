@@ -8,7 +8,11 @@ halfway between them (``r`` the checker's resolution: the guarantee a returned p
 gets). A blend that fails is tightened, its deviation halved up to
 ``max_tightenings`` times; a corner whose blend still fails keeps its sharp vertex and
 the motion stops there. The straight pieces lie on the path's segments, which are
-checked too unless the caller says they already are.
+checked too unless the caller says they already are. Under the checker's certified gate
+(:attr:`~mpv_planner.model.settings.CheckerSettings.gate`) every arc is also certified:
+densified into chords at most ``r`` long and within the interpolation tolerance (1e-4
+rad) of the arc, each chord proven free at every configuration on it; the splice
+segments and a caller's unchecked segments are certified too.
 
 :func:`splice_path` prepares a path for a start at non-zero velocity (the robot's
 measured velocity when a new trajectory replaces the one it is executing): the motion
@@ -110,8 +114,14 @@ def free_continuous_mask(cspace) -> np.ndarray:
     )
 
 
+def _gated(checker) -> bool:
+    """Whether the checker's gate asks for certified motions its own checks do not give."""
+    return getattr(checker, "gate", "sampled") == "certified"
+
+
 def _segments_valid(checker, cspace, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """Validity of straight motions A[i] -> B[i] (reduced) at states r apart and their midpoints."""
+    """Validity of straight motions A[i] -> B[i] (reduced) at states r apart and their
+    midpoints, and certified when the checker's gate asks for it."""
     if len(A) == 0:
         return np.zeros(0, dtype=bool)
     FA, FB = cspace.lift(A), cspace.lift(B)
@@ -119,11 +129,15 @@ def _segments_valid(checker, cspace, A: np.ndarray, B: np.ndarray) -> np.ndarray
     if np.any(ok):
         idx = np.flatnonzero(ok)
         ok[idx] = checker.midpoints_valid(FA[idx], FB[idx])
+    if _gated(checker) and np.any(ok):
+        idx = np.flatnonzero(ok)
+        ok[idx] = checker.certify(FA[idx], FB[idx], ends_known_valid=True)
     return ok
 
 
 def _failing_blends(geometry: BlendedPath, checker, cspace) -> np.ndarray:
-    """Interior corners whose blend has an invalid state (all checked in one batch)."""
+    """Interior corners whose blend has an invalid state (all checked in one batch); under
+    a certified gate also those whose arc is not certified (:func:`_arcs_certified`)."""
     corners = np.flatnonzero(geometry.arc_of_corner >= 0)
     if corners.size == 0:
         return corners
@@ -131,7 +145,35 @@ def _failing_blends(geometry: BlendedPath, checker, cspace) -> np.ndarray:
     valid = checker.are_valid(cspace.lift(np.concatenate(parts)))
     ends = np.cumsum([len(p) for p in parts])
     ok = np.logical_and.reduceat(valid, ends - np.array([len(p) for p in parts]))
+    if _gated(checker) and np.any(ok):
+        ok[ok] = _arcs_certified(geometry, corners[ok], checker, cspace)
     return corners[~ok]
+
+
+def _arcs_certified(geometry: BlendedPath, corners: np.ndarray, checker, cspace) -> np.ndarray:
+    """Whether each corner's arc, densified, has every chord certified free: (k,) bool.
+
+    The arc (radius R, length L) is cut into chords at most ``r`` long and short enough
+    that the arc is within :data:`INTERPOLATION_TOLERANCE` of them (sagitta
+    ``R (1 - cos(phi / 2))`` for a chord turning by ``phi``): the polyline proven free at
+    every configuration, the arc within the same distance of it as the controller's
+    interpolation is of the arc. One batch of the chords of every arc.
+    """
+    r = checker.resolution
+    A, B, owner = [], [], []
+    for i, c in enumerate(corners.tolist()):
+        k = int(geometry.arc_of_corner[c])
+        L, R = float(geometry.length[k]), float(geometry.radius[k])
+        turn = 2.0 * math.acos(max(-1.0, 1.0 - INTERPOLATION_TOLERANCE / R))  # largest chord turn
+        count = max(1, int(math.ceil(L / r)), int(math.ceil(L / (R * turn))))
+        pts = cspace.lift(geometry.evaluate(np.full(count + 1, k), np.linspace(0.0, L, count + 1))[0])
+        A.append(pts[:-1])
+        B.append(pts[1:])
+        owner.append(np.full(count, i))
+    proven = checker.certify(np.concatenate(A), np.concatenate(B), ends_known_valid=True)
+    ok = np.ones(len(corners), dtype=bool)
+    np.logical_and.at(ok, np.concatenate(owner), proven)
+    return ok
 
 
 def validated_geometry(
