@@ -31,6 +31,7 @@ BAD = [
     ("recovery", "shorten", "yes"),
     ("recovery", "shortcut", 1),
     ("recovery", "shortcut_time", 0.0),
+    ("recovery", "incremental", "yes"),
     ("fallback", "planner", "Dijkstra"),
     ("fallback", "time_limit", -5.0),
     ("fallback", "range", 0.0),

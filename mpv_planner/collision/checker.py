@@ -23,6 +23,7 @@ import numpy as np
 from mpv_planner.collision.acm import allowed_pairs, compute_allowed_pairs  # noqa: F401 (public here too)
 from mpv_planner.collision.clearance import Clearance
 from mpv_planner.collision.motion import MotionValidator
+from mpv_planner.collision.scope import Scope
 from mpv_planner.collision.settings import MAX_LANES, CheckerSettings, CollisionStats
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.model.cspace import ConfigurationSpace
@@ -114,6 +115,14 @@ class CollisionChecker:
         """Validity of one full configuration (see :meth:`are_valid`)."""
         return self.validity.is_valid(q)
 
+    def are_valid_scoped(self, Q: np.ndarray, scope: Scope | None) -> np.ndarray:
+        """:meth:`are_valid`, each state checked as ``scope`` says (:mod:`.scope`: states
+        known valid before some obstacles changed need only the bounds and those); None
+        checks every state in full. The verdicts are those of :meth:`are_valid`."""
+        if scope is None:
+            return self.are_valid(Q)
+        return self.motion.subset.valid_scoped(Q, scope)
+
     def explain(self, q: np.ndarray) -> str:
         """Why one configuration is invalid (for error messages), or ``"valid"``."""
         return self.validity.explain(q)
@@ -151,6 +160,21 @@ class CollisionChecker:
         """Validity of the states halfway between the states :meth:`motions_valid` checks
         (see :meth:`MotionValidator.midpoints_valid`)."""
         return self.motion.midpoints_valid(A, B)
+
+    def motions_status_scoped(
+        self, A: np.ndarray, B: np.ndarray, scope: Scope | None, **options: bool | np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`motions_status` (same ``options``), each motion checked as ``scope``
+        says (one item per motion; None: every motion in full). Same verdicts."""
+        if scope is None:
+            return self.motions_status(A, B, **options)  # type: ignore[arg-type]
+        return self.motion.motions_status(A, B, scope=scope, **options)  # type: ignore[arg-type]
+
+    def midpoints_valid_scoped(self, A: np.ndarray, B: np.ndarray, scope: Scope | None) -> np.ndarray:
+        """:meth:`midpoints_valid`, each motion checked as ``scope`` says (None: in full). Same verdicts."""
+        if scope is None:
+            return self.midpoints_valid(A, B)
+        return self.motion.midpoints_valid(A, B, scope=scope)
 
     def path_valid(self, path: np.ndarray) -> bool:
         """Whether every node and every segment of a full-configuration path is valid."""

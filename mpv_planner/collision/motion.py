@@ -12,6 +12,7 @@ import numpy as np
 
 from mpv_planner import kernels
 from mpv_planner.collision.certified import MAX_STATES, travel_table
+from mpv_planner.collision.scope import Scope, SubsetValidity
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
@@ -26,6 +27,8 @@ class MotionValidator:
         self.v = validity
         self.stats = validity.stats
         self._travel: np.ndarray | None = None  # per test and robot joint (travel_table)
+        self.subset = SubsetValidity(validity)
+        """Validity against some obstacles only (:mod:`.scope`)."""
 
     @property
     def cspace(self) -> ConfigurationSpace:
@@ -105,12 +108,14 @@ class MotionValidator:
                 return False
         return True
 
-    def motions_valid(self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False) -> np.ndarray:
+    def motions_valid(
+        self, A: np.ndarray, B: np.ndarray, *, ends_known_valid: bool = False, scope: Scope | None = None
+    ) -> np.ndarray:
         """Validity of many straight motions A[i] -> B[i] at once: (E,) bool.
 
         Every state of every motion is decided; see :meth:`motions_status`.
         """
-        return self.motions_status(A, B, ends_known_valid=ends_known_valid)[0]
+        return self.motions_status(A, B, ends_known_valid=ends_known_valid, scope=scope)[0]
 
     def motions_status(
         self,
@@ -120,6 +125,7 @@ class MotionValidator:
         ends_known_valid: bool = False,
         stop_at_first_invalid: bool = False,
         verified: np.ndarray | None = None,
+        scope: Scope | None = None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Validity of many straight motions A[i] -> B[i] at once, possibly undecided.
 
@@ -144,6 +150,10 @@ class MotionValidator:
                 motion's entry says how far this call got. Positions depend only on
                 the number of states, so the entry stays meaningful for the same
                 motion in the same C-space and world.
+            scope: optional, one item per motion: the motions known valid before some
+                obstacles changed, whose states need only the bounds and those obstacles
+                (:class:`~.scope.Scope`; ignored under certified motions). The verdicts,
+                the states counted and the rounds are those of the full check.
 
         Returns:
             ``(valid, decided)``, (E,) bool each: ``valid`` is True for a motion
@@ -165,6 +175,7 @@ class MotionValidator:
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool), np.ones(0, dtype=bool)
+        scope = self._swept(scope, A, diff)
         self.stats.motions += E
         # priority of every state of every motion: its position in the coarse-to-fine
         # order of its motion (0, 1 = endpoints)
@@ -193,7 +204,7 @@ class MotionValidator:
             if sel.size == 0:
                 continue
             e = edge_of[sel]
-            bad = ~self.are_valid(self._along(A, diff, e, index[sel] / steps[e]))
+            bad = ~self._states_valid(self._along(A, diff, e, index[sel] / steps[e]), e, scope)
             ok[e[bad]] = False
             if hi == np.inf:
                 break
@@ -204,7 +215,30 @@ class MotionValidator:
                 return ok & ~unfinished, ~ok | ~unfinished
         return ok, np.ones(E, dtype=bool)
 
-    def midpoints_valid(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    def _swept(self, scope: Scope | None, A: np.ndarray, diff: np.ndarray) -> Scope | None:
+        """``scope`` with the motions whose swept links miss their obstacles
+        (:meth:`~.scope.SubsetValidity.sweep_misses`) moved to a group of the bounds alone."""
+        if scope is None or self.certified:
+            return None
+        if len(scope.group) != len(A):
+            raise ConfigurationError(f"a scope of {len(scope.group)} items for {len(A)} motions")
+        if not np.any(scope.group >= 0):
+            return None
+        group = scope.group.copy()
+        bounds_only = len(scope.slots)
+        for g, slots in enumerate(scope.slots):
+            sel = np.flatnonzero(group == g)
+            if sel.size and slots.size:
+                group[sel[self.subset.sweep_misses(A[sel], diff[sel], slots)]] = bounds_only
+        return Scope(group, (*scope.slots, np.zeros(0, dtype=np.int64)))
+
+    def _states_valid(self, Q: np.ndarray, motion: np.ndarray, scope: Scope | None) -> np.ndarray:
+        """Validity of states ``Q`` of motions ``motion``: full, or as the motions' scope says."""
+        if scope is None:
+            return self.are_valid(Q)
+        return self.subset.valid_scoped(Q, scope.take(motion))
+
+    def midpoints_valid(self, A: np.ndarray, B: np.ndarray, scope: Scope | None = None) -> np.ndarray:
         """Validity of the states halfway between the states :meth:`motions_valid` checks,
         and of the states a check at half the resolution visits.
 
@@ -218,6 +252,7 @@ class MotionValidator:
 
         Args:
             A, B: (E, n) start and end configurations.
+            scope: optional, one item per motion, as :meth:`motions_status` takes it.
 
         Returns:
             (E,) bool.
@@ -228,6 +263,7 @@ class MotionValidator:
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool)
+        scope = self._swept(scope, A, diff)
         half = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / (0.5 * self.resolution)).astype(int))
         # the half-resolution grid's interior states where they are not the midpoints
         extra = np.where(half == 2 * steps, 0, half - 1)
@@ -239,7 +275,7 @@ class MotionValidator:
         t = np.where(mid, (k + 0.5) / steps[edge_of], (k - steps[edge_of] + 1) / np.maximum(half[edge_of], 1)).astype(
             float
         )
-        return np.logical_and.reduceat(self.are_valid(self._along(A, diff, edge_of, t)), offsets)
+        return np.logical_and.reduceat(self._states_valid(self._along(A, diff, edge_of, t), edge_of, scope), offsets)
 
     def _motions(self, A: np.ndarray, B: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(A, B - A, steps)`` of straight motions: the difference respects continuous

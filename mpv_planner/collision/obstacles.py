@@ -140,6 +140,10 @@ class ObstacleTable:
     def __contains__(self, name: object) -> bool:
         return name in self._slot
 
+    def slots_of(self, names: Iterable[str]) -> np.ndarray:
+        """The slots (int64, in the order given) of the obstacles called ``names`` (each must be in the table)."""
+        return np.array([self._slot[n] for n in names], dtype=np.int64)
+
     # ------------------------------------------------------------------ views
     @property
     def R(self) -> np.ndarray:

@@ -130,12 +130,21 @@ def robot_tables(robot: RobotModel, allowed: frozenset, self_collision: bool) ->
     return tables
 
 
-def pack_tables(v: Any, lp_active: np.ndarray, glink_world: np.ndarray, margin: float, sat_margin: float) -> tuple:
+def pack_tables(
+    v: Any,
+    lp_active: np.ndarray,
+    glink_world: np.ndarray,
+    margin: float,
+    sat_margin: float,
+    obstacles: np.ndarray | None = None,
+) -> tuple:
     """The compiled kernels' tables packed (:func:`mpv_planner.kernels.pack`): the robot's
     (a :class:`~mpv_planner.collision.validity.StateValidity` ``v``'s tables), its C-space
-    bounds and held links, the obstacles, the link pairs ``lp_active`` and geometry links
-    ``glink_world`` to check, and the filter margins [m]."""
+    bounds and held links, the obstacles (only the slots ``obstacles`` of its table when
+    given, in that order), the link pairs ``lp_active`` and geometry links ``glink_world``
+    to check, and the filter margins [m]."""
     robot, cs = v.robot, v.cspace
+    obs = slice(None) if obstacles is None else np.asarray(obstacles, dtype=np.int64)
     joints = robot.joint_table._asdict()
     prims = dict(zip(("link", "oR", "op"), robot._prim_arrays))
     cells = dict(zip(("cell_n", "cell_q", "cell_lo", "cell_w", "cell_wrap", "cell_off", "cell_live"), v._cells))
@@ -169,10 +178,10 @@ def pack_tables(v: Any, lp_active: np.ndarray, glink_world: np.ndarray, margin: 
             "held_Cw": v._held_Cw,
             "glink_world": glink_world,
             "lp_active": lp_active,
-            "obs_R": v._obs_R,
-            "obs_c": v._obs_c,
-            "obs_half": v._obs_half,
-            "obs_shape": v._obs_shape,
+            "obs_R": v._obs_R[obs],
+            "obs_c": v._obs_c[obs],
+            "obs_half": v._obs_half[obs],
+            "obs_shape": v._obs_shape[obs],
             "margin": margin,
             "sat_margin": sat_margin,
         }

@@ -118,13 +118,19 @@ class RecoverySettings:
     valid straight motions that shorten it without taking it farther from the reference."""
     shortcut_time: float = 0.25
     """Time budget of the shortcut pass when ``shortcut`` is on [s] (capped by the query time limit)."""
+    incremental: bool = True
+    """Check after a change only what it can invalidate: the active path and the roadmap
+    marks that were valid before it are checked against the obstacles added or moved
+    since, states a lock or limit does not move keep their collision verdicts
+    (:mod:`mpv_planner.collision.records`); the verdicts are the full check's. Off: every
+    state and motion is checked against the whole world after each change."""
 
     def __post_init__(self) -> None:
         _check_int(self, "connect_neighbours", 1)
         _check_number(self, "detour_penalty", 0.0)
         _check_number(self, "cost_bound", 1.0)
         _check_number(self, "time_limit", 0.0, strict=True, optional=True)
-        for name in ("bends", "planned_detours", "shorten", "shortcut"):
+        for name in ("bends", "planned_detours", "shorten", "shortcut", "incremental"):
             _check_bool(self, name)
         _check_number(self, "shortcut_time", 0.0, strict=True)
 

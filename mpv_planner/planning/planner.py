@@ -21,6 +21,7 @@ from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.collision.obstacles import changed_obstacles
+from mpv_planner.collision.records import record_of
 from mpv_planner.errors import PlanningError, RoadmapError
 from mpv_planner.model.changes import Change, SetGoal, apply_changes, changed_goal
 from mpv_planner.model.cspace import ConfigurationSpace
@@ -36,7 +37,7 @@ from mpv_planner.planning.rank_result import RankResult, rank_result, shortfall_
 from mpv_planner.planning.ranking import RankedPaths, rank_paths
 from mpv_planner.planning.ranking_file import load_ranking, save_ranking
 from mpv_planner.planning.recovery import Deadline, RankedSet, RecoveryResult, recover
-from mpv_planner.planning.roadmap import Roadmap, kdtree_coordinates, roadmap_key
+from mpv_planner.planning.roadmap import VALID, Roadmap, kdtree_coordinates, roadmap_key
 from mpv_planner.planning.sampling import SamplerMix
 from mpv_planner.planning.topology import critical_points, morse_function, topology_graph
 
@@ -247,6 +248,12 @@ class MPVPlanner:
         self._rank_world = self.world.copy()
         self._rank_cspace = self.cspace.copy()
         roadmap.reset_marks(valid=True)
+        if self.settings.recovery.incremental:
+            # the ranked paths are valid here: their states, and their motions at the
+            # resolution (a kept roadmap edge was never checked at the midpoints)
+            record = record_of(self.checker)
+            for path in self.paths:
+                roadmap.ledger.add_path(path, record, midpoints=False)
 
     @property
     def is_ranked(self) -> bool:
@@ -311,7 +318,15 @@ class MPVPlanner:
     def _set_state(
         self, world: World, cspace: ConfigurationSpace, time_limit: float | None, changed: set[str] | None = None
     ) -> None:
-        """Install a changed world and C-space; the checker re-reads only the ``changed`` obstacles (all: None)."""
+        """Install a changed world and C-space; the checker re-reads only the ``changed`` obstacles (all: None).
+
+        The roadmap's valid marks are recorded as valid in the world and C-space they
+        were decided in (:class:`~mpv_planner.collision.records.ValidityLedger`), so that
+        recovery checks them again only against what changed since.
+        """
+        if self.roadmap is not None and self.settings.recovery.incremental:
+            rm = self.roadmap
+            rm.ledger.carry(rm.node_mark == VALID, rm.edge_mark == VALID, record_of(self.checker))
         self.checker.set_world(world, changed)
         self.checker.cspace = cspace
         self.world, self.cspace, self.time_limit = world, cspace, time_limit
@@ -349,6 +364,9 @@ class MPVPlanner:
         result = self._recover(start, goal, self.checker, census=census, fallback=True)
         if result.success:
             self.reference = result.path.copy()
+            if self.settings.recovery.incremental and self.roadmap is not None:
+                # a returned path is valid at the guarantee: states, motions, midpoints
+                self.roadmap.ledger.add_path(self.reference, record_of(self.checker), midpoints=True)
         return result
 
     def census(

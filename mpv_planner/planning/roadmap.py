@@ -8,7 +8,10 @@ result is a plain object tests can inspect; planning consumes it.
 Validity is kept as marks (``VALID``, ``INVALID``, ``UNKNOWN``) on nodes and edges.
 A C-space change never deletes anything: it resets the marks of the changed C-space
 to ``UNKNOWN`` and they are filled in lazily as recovery checks what it needs, so
-removing an obstacle again restores every node and edge it had blocked.
+removing an obstacle again restores every node and edge it had blocked. The
+:attr:`Roadmap.ledger` remembers what each node and edge was last valid under
+(:mod:`mpv_planner.collision.records`): deciding an unknown mark then checks only what
+changed since (the obstacles added or moved), with the full check's verdict.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.collision.records import ValidityLedger
 from mpv_planner.errors import RoadmapError
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.planning.sampling import SamplerMix
@@ -107,6 +111,9 @@ class Roadmap:
         key: what the roadmap was built for (robot, world, C-space, settings).
         build_time: seconds spent in :meth:`build`.
         checks: states checked while building.
+        ledger: the records the marks were last valid under, and of the paths known
+            valid (:class:`~mpv_planner.collision.records.ValidityLedger`; filled by the
+            planner, empty by default: every unknown mark is then checked in full).
     """
 
     nodes: np.ndarray
@@ -122,6 +129,7 @@ class Roadmap:
     edge_mark: np.ndarray = field(default=None)  # type: ignore[arg-type]
     start: int = 0
     goal: int = 1
+    ledger: ValidityLedger = field(default_factory=ValidityLedger, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if self.node_mark is None:
@@ -317,7 +325,8 @@ class Roadmap:
         todo = idx[self.node_mark[idx] == UNKNOWN]
         if todo.size:
             todo = np.unique(todo)
-            ok = checker.are_valid(cspace.constrain(self.nodes[todo]))
+            scope = self.ledger.node_scope(checker, cspace, self.nodes, todo)
+            ok = checker.are_valid_scoped(cspace.constrain(self.nodes[todo]), scope)
             self.node_mark[todo] = np.where(ok, VALID, INVALID)
         return self.node_mark[idx] == VALID
 
@@ -363,8 +372,9 @@ class Roadmap:
             if rest.size:
                 A = cspace.constrain(self.nodes[self.edges[rest, 0]])
                 B = cspace.constrain(self.nodes[self.edges[rest, 1]])
-                ok, decided = checker.motions_status(
-                    A, B, ends_known_valid=True, stop_at_first_invalid=stop_at_first_invalid
+                scope = self.ledger.edge_scope(checker, cspace, self.nodes, self.edges, rest)
+                ok, decided = checker.motions_status_scoped(
+                    A, B, scope, ends_known_valid=True, stop_at_first_invalid=stop_at_first_invalid
                 )
                 self.edge_mark[rest[decided]] = np.where(ok[decided], VALID, INVALID)
         return self.edge_mark[eidx] == VALID

@@ -90,7 +90,9 @@ class RecoveryContext:
                 raise PlanningError(f"{what} is invalid in the changed C-space: {checker.explain(x)}")
         ctx = cls(roadmap, checker, Sa, Sb, settings, deadline, seed)
         ctx.reference = make_reference(cs, active, Sa, Sb, ctx.P)
-        ctx.violation = check_reference(checker, roadmap, ctx.reference)
+        # the active path's record (if the roadmap's ledger has one) spares re-checking
+        # what did not change since it was valid (recovery.incremental)
+        ctx.violation = check_reference(checker, roadmap, ctx.reference, active if settings.incremental else None)
         return ctx
 
     @property

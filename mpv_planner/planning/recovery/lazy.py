@@ -230,8 +230,15 @@ def lazy_route(
         # all or nothing for the path: stop at the first round that breaks a motion
         # (the lookahead's unfinished motions stay unknown, with their progress kept)
         progress = motion_verified[batch]
-        ok, decided = ctx.checker.motions_status(
-            X[ends[batch, 0]], X[ends[batch, 1]], ends_known_valid=True, stop_at_first_invalid=True, verified=progress
+        # roadmap edges valid before the change need only what changed since (the ledger)
+        scope = rm.ledger.edge_scope(ctx.checker, cs, rm.nodes, rm.edges, np.where(batch < E, batch, -1))
+        ok, decided = ctx.checker.motions_status_scoped(
+            X[ends[batch, 0]],
+            X[ends[batch, 1]],
+            scope,
+            ends_known_valid=True,
+            stop_at_first_invalid=True,
+            verified=progress,
         )
         motion_verified[batch] = progress
         batch, ok = batch[decided], ok[decided]

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.collision.records import ValidityLedger, changed_slots, unmoved
+from mpv_planner.collision.scope import Scope
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.planning.distances import nearest_point
 from mpv_planner.planning.recovery.dedup import SAME_STATE, merge_repeats
@@ -112,13 +114,56 @@ class Violation:
         return int((~self.state_ok).sum())
 
 
-def check_reference(checker: CollisionChecker, roadmap: Roadmap, ref: Reference) -> Violation:
+def _known_parts(
+    checker: CollisionChecker, ledger: ValidityLedger, Y: np.ndarray, active: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray, bool, np.ndarray | None]:
+    """Which reference states and segments are states and motions of ``active`` that the
+    ledger knows valid under a record covering the checker (unmoved by both C-spaces'
+    projections): ``(states, segments, midpoints known, changed obstacles' slots)``."""
+    m = len(Y)
+    none = (np.zeros(m, dtype=bool), np.zeros(max(m - 1, 0), dtype=bool), False, None)
+    known = None if active is None else ledger.path(active)
+    if known is None:
+        return none
+    record, midpoints = known
+    slots = changed_slots(record, checker)
+    if slots is None:
+        return none
+    A = np.asarray(active, dtype=float)
+    cs = checker.cspace
+    fixed = unmoved(record, cs, A) & np.all(record.cspace.constrain(A) == A, axis=1)
+    where: dict[bytes, list[int]] = {}
+    for i in np.flatnonzero(fixed).tolist():
+        where.setdefault(A[i].tobytes(), []).append(i)
+    at = [where.get(np.ascontiguousarray(y).tobytes(), []) for y in Y]
+    states = np.array([bool(a) for a in at], dtype=bool)
+    segments = np.array([any(i + 1 in at[j + 1] for i in at[j]) for j in range(m - 1)], dtype=bool)
+    return states, segments, midpoints, slots
+
+
+def _scope(known: np.ndarray, slots: np.ndarray | None, other: Scope | None = None) -> Scope | None:
+    """The scope of a batch whose items ``known`` need only the obstacles ``slots``; the
+    other items as ``other`` says (or in full)."""
+    if slots is None or not known.any():
+        return other
+    if other is None:
+        return Scope(np.where(known, 0, -1).astype(np.int64), (slots,))
+    group = np.where(other.group >= 0, other.group + 1, -1)
+    return Scope(np.where(known, 0, group).astype(np.int64), (slots, *other.slots))
+
+
+def check_reference(
+    checker: CollisionChecker, roadmap: Roadmap, ref: Reference, active: np.ndarray | None = None
+) -> Violation:
     """Check the whole reference once, in batches: states, then motions, then midpoints.
 
     States and motions that coincide with roadmap nodes and edges use and update the
     roadmap's marks (shared with the rest of the recovery). Every motion is decided at
     every state (an invalid one usually after a few states, coarse-to-fine), so every
-    invalid stretch is found, not just the first.
+    invalid stretch is found, not just the first. The states and motions of ``active``
+    (the path the reference was made from) that the roadmap's ledger knows valid under
+    an earlier world, and the marks valid then, are checked only against what changed
+    since (:mod:`mpv_planner.collision.records`); the verdicts are the full check's.
 
     Notes:
         O(states of the reference at the checker's resolution, twice) in 3 batches.
@@ -126,13 +171,22 @@ def check_reference(checker: CollisionChecker, roadmap: Roadmap, ref: Reference)
     cs = checker.cspace
     Y, nodes = ref.states, ref.nodes
     m = len(Y)
+    known_state, known_seg, known_mid, slots = _known_parts(checker, roadmap.ledger, Y, active)
     state_ok = np.ones(m, dtype=bool)
     on_map = nodes >= 0
     if on_map.any():
+        # nodes the path's record covers are decided with it, the rest by their marks
+        first = np.flatnonzero(on_map & known_state)
+        first = first[roadmap.node_mark[nodes[first]] == UNKNOWN]
+        first = first[np.all(Y[first] == cs.constrain(roadmap.nodes[nodes[first]]), axis=1)]
+        if first.size and slots is not None:
+            first = first[np.unique(nodes[first], return_index=True)[1]]
+            ok = checker.are_valid_scoped(Y[first], _scope(np.ones(first.size, dtype=bool), slots))
+            roadmap.node_mark[nodes[first]] = np.where(ok, VALID, INVALID)
         state_ok[on_map] = roadmap.mark_nodes(checker, cs, nodes[on_map])
     off = np.flatnonzero(~on_map)
     if off.size:
-        state_ok[off] = checker.are_valid(Y[off])
+        state_ok[off] = checker.are_valid_scoped(Y[off], _scope(known_state[off], slots))
     seg_ok = state_ok[:-1] & state_ok[1:]
     if m < 2:
         return Violation(state_ok, seg_ok, ())
@@ -149,12 +203,19 @@ def check_reference(checker: CollisionChecker, roadmap: Roadmap, ref: Reference)
     seg_ok[todo[mark == INVALID]] = False
     rest = todo[mark == UNKNOWN]
     if rest.size:
-        seg_ok[rest] = checker.motions_valid(Y[rest], Y[rest + 1], ends_known_valid=True)
+        # an edge's record speaks for the segment only when the segment is that motion, bit for bit
+        ends = roadmap.edges[np.maximum(eids[rest], 0)] if roadmap.n_edges else np.zeros((rest.size, 2), dtype=int)
+        a, b = roadmap.nodes[ends[:, 0]], roadmap.nodes[ends[:, 1]]
+        same = np.all(Y[rest] == cs.constrain(a), axis=1) & np.all(Y[rest + 1] == cs.constrain(b), axis=1)
+        marks = roadmap.ledger.edge_scope(checker, cs, roadmap.nodes, roadmap.edges, np.where(same, eids[rest], -1))
+        scope = _scope(known_seg[rest], slots, marks)
+        seg_ok[rest] = checker.motions_status_scoped(Y[rest], Y[rest + 1], scope, ends_known_valid=True)[0]
         hit = rest[eids[rest] >= 0]
         roadmap.edge_mark[eids[hit]] = np.where(seg_ok[hit], VALID, INVALID)
     fine = np.flatnonzero(seg_ok)
     if fine.size:
-        seg_ok[fine] = checker.midpoints_valid(Y[fine], Y[fine + 1])
+        scope = _scope(known_seg[fine], slots if known_mid else None)
+        seg_ok[fine] = checker.midpoints_valid_scoped(Y[fine], Y[fine + 1], scope)
     stretches = []
     j = 0
     while j < m - 1:
