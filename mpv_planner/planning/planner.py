@@ -250,10 +250,13 @@ class MPVPlanner:
         roadmap.reset_marks(valid=True)
         if self.settings.recovery.incremental:
             # the ranked paths are valid here: their states, and their motions at the
-            # resolution (a kept roadmap edge was never checked at the midpoints)
+            # resolution (a kept roadmap edge was never checked at the midpoints); the
+            # active one's midpoints are checked once now, so that the first recovery
+            # after a change checks them only against what changed
             record = record_of(self.checker)
-            for path in self.paths:
-                roadmap.ledger.add_path(path, record, midpoints=False)
+            for k, path in enumerate(self.paths):
+                mid = k == 0 and len(path) > 1 and bool(self.checker.midpoints_valid(path[:-1], path[1:]).all())
+                roadmap.ledger.add_path(path, record, midpoints=mid)
 
     @property
     def is_ranked(self) -> bool:
