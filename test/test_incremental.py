@@ -76,7 +76,7 @@ def _verdicts(checker, Q, A, B, scopes=None):
 
 
 @pytest.mark.parametrize("robot_name", ["planar_3dof", "youbot", "pr2"])
-@settings(max_examples=12, deadline=None, derandomize=True)
+@settings(max_examples=25, deadline=None, derandomize=True)
 @given(seed=st.integers(0, 2**31 - 1), kind=st.sampled_from(["add", "move", "remove", "lock", "limit"]))
 def test_change_proportional_verdicts_equal_a_full_check_in_the_changed_world(robot_name, seed, kind):
     robot, cs0, reach = _robot(robot_name)

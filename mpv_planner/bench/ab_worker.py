@@ -12,7 +12,9 @@ on a line that starts with :data:`TAG` (anything else the planner prints is igno
 * ``{"op": "setup", "scenario": NAME, "seed": K}``: rank, apply the changes, recover once
   (not timed);
 * ``{"op": "recover"}``: one recovery from unknown roadmap marks and the path the robot
-  followed before the change, timed around ``recover`` alone;
+  followed before the change, timed around ``recover`` alone (in a tree whose roadmap
+  keeps a validity ledger, without the record of the path the setup's recovery
+  returned: what the timed recoveries know is what the change left);
 * ``{"op": "quit"}``.
 """
 
@@ -41,6 +43,15 @@ def _answer(obj: dict[str, Any]) -> None:
     sys.stdout.flush()
 
 
+def _forget(planner: Any, success: bool) -> None:
+    """Drop the record of the path a successful recovery returned (the newest of the
+    roadmap's validity ledger, in trees that keep one): every timed recovery starts from
+    what the change left, not from what an earlier recovery of the same query learned."""
+    ledger = getattr(planner.roadmap, "ledger", None)
+    if ledger is not None and success and ledger.paths:
+        ledger.paths.pop()
+
+
 def main() -> int:
     """Serve requests until ``quit`` or the end of stdin."""
     import numpy as np
@@ -65,6 +76,7 @@ def main() -> int:
                 return 0
             if op == "setup":
                 run = run_scenario(req["scenario"], seed=int(req["seed"]), census=False)
+                _forget(run.planner, run.result.success)
                 state["planner"] = run.planner
                 state["reference"] = np.array(run.initial_path, dtype=float, copy=True)
                 _answer({"ok": True})
@@ -75,6 +87,7 @@ def main() -> int:
                 t0 = time.perf_counter()
                 res = p.recover(census=False)
                 dt = time.perf_counter() - t0
+                _forget(p, res.success)
                 digest = hashlib.sha256(np.ascontiguousarray(res.path, dtype=np.float64).tobytes()).hexdigest()
                 _answer({"ok": True, "time_s": dt, "method": res.method, "path": digest})
             else:

@@ -130,6 +130,7 @@ class ValidityLedger:
         self.paths: list[tuple[np.ndarray, int, bool]] = []
         """``(path, record, midpoints checked)`` of the paths known valid, newest last."""
         self._slots: dict[int, tuple[object, int, object, int, np.ndarray | None]] = {}
+        self._nodes: dict[int, tuple] = {}
 
     def _add(self, record: ValidityRecord) -> int:
         for i, r in enumerate(self.records):
@@ -137,6 +138,7 @@ class ValidityLedger:
                 return i
         self.records.append(record)
         self._slots.clear()
+        self._nodes.clear()
         return len(self.records) - 1
 
     @staticmethod
@@ -160,7 +162,7 @@ class ValidityLedger:
         motions at the resolution, and with ``midpoints`` its midpoints too."""
         if record is None:
             return
-        self.paths = [p for p in self.paths if not np.array_equal(p[0], path)][-(_MAX_PATHS - 1) :]
+        self.paths = self.paths[-(_MAX_PATHS - 1) :]
         self.paths.append((np.array(path, dtype=float, copy=True), self._add(record), bool(midpoints)))
         self._compact()
 
@@ -185,6 +187,7 @@ class ValidityLedger:
         self.edge_record = remap[self.edge_record]
         self.paths = [(p, int(remap[r]), m) for p, r, m in self.paths]
         self._slots.clear()
+        self._nodes.clear()
 
     def slots(self, r: int, checker: CollisionChecker) -> np.ndarray | None:
         """:func:`changed_slots` of record ``r``, cached per world and C-space of the checker."""
@@ -225,10 +228,57 @@ class ValidityLedger:
                 slots.append(d)
         return Scope(group, tuple(slots)) if slots else None
 
-    def node_scope(self, checker: CollisionChecker, cspace: ConfigurationSpace, nodes: np.ndarray, idx: np.ndarray):
+    def _unmoved_nodes(
+        self, r: int, checker: CollisionChecker, cspace: ConfigurationSpace, nodes: np.ndarray
+    ) -> np.ndarray | None:
+        """(N,) whether each of ``nodes`` projects unmoved under record ``r``, or None when the
+        record does not cover the checker or moves every node; once per record, world and
+        C-space (a recovery asks for a few nodes or edges at a time, many times)."""
+        v = checker.validity
+        hit = self._nodes.get(r)
+        if hit is not None and all(a is b for a, b in zip(hit[:4], (v.world, cspace, nodes, self.records[r]))):
+            if hit[4] == (v.world_version, cspace.version):
+                return hit[5]
+        out = None
+        if self.slots(r, checker) is not None:
+            m = unmoved(self.records[r], cspace, nodes)
+            out = m if m.any() else None
+        self._nodes[r] = (v.world, cspace, nodes, self.records[r], (v.world_version, cspace.version), out)
+        return out
+
+    def _roadmap_scope(
+        self,
+        checker: CollisionChecker,
+        cspace: ConfigurationSpace,
+        nodes: np.ndarray,
+        records: np.ndarray,
+        ends: tuple[np.ndarray, ...],
+    ) -> Scope | None:
+        """The scope of roadmap items under ``records`` whose nodes ``ends`` (one or two index
+        arrays) must all project unmoved."""
+        if cspace is not checker.cspace or not np.any(records >= 0):
+            return None
+        group = np.full(len(records), -1, dtype=np.int64)
+        slots: list[np.ndarray] = []
+        for r in np.unique(records[records >= 0]).tolist():
+            m = self._unmoved_nodes(r, checker, cspace, nodes)
+            if m is None:
+                continue
+            ok = records == r
+            for e in ends:
+                ok &= m[e]
+            if ok.any():
+                group[ok] = len(slots)
+                slots.append(self.slots(r, checker))  # type: ignore[arg-type]  # not None: m is not None
+        return Scope(group, tuple(slots)) if slots else None
+
+    def node_scope(
+        self, checker: CollisionChecker, cspace: ConfigurationSpace, nodes: np.ndarray, idx: np.ndarray
+    ) -> Scope | None:
         """The scope of the roadmap nodes ``idx`` (coordinates ``nodes``), or None."""
+        idx = np.asarray(idx, dtype=np.int64)
         rec = self._fit(self.node_record, len(nodes))[idx]
-        return self.scope(checker, cspace, rec, nodes[idx])
+        return self._roadmap_scope(checker, cspace, nodes, rec, (idx,))
 
     def edge_scope(
         self, checker: CollisionChecker, cspace: ConfigurationSpace, nodes: np.ndarray, edges: np.ndarray, idx
@@ -240,4 +290,4 @@ class ValidityLedger:
         rec = np.full(idx.size, -1, dtype=np.int64)
         rec[on] = self._fit(self.edge_record, len(edges))[idx[on]]
         e = edges[np.where(on, idx, 0)] if len(edges) else np.zeros((idx.size, 2), dtype=np.int64)
-        return self.scope(checker, cspace, rec, nodes[e[:, 0]], nodes[e[:, 1]])
+        return self._roadmap_scope(checker, cspace, nodes, rec, (e[:, 0], e[:, 1]))
