@@ -5,6 +5,7 @@ verdict; recovery returns the same paths with it as without."""
 from __future__ import annotations
 
 from dataclasses import replace
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -14,6 +15,7 @@ from hypothesis import strategies as st
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.collision.obstacles import changed_obstacles
 from mpv_planner.collision.records import ValidityLedger, record_of
+from mpv_planner.collision.scope import SubsetValidity
 from mpv_planner.collision.settings import CheckerSettings
 from mpv_planner.errors import MpvError
 from mpv_planner.model.changes import AddObstacle, LimitJoint, LockJoint, MoveObstacle, RemoveObstacle, apply_changes
@@ -114,7 +116,17 @@ def test_change_proportional_verdicts_equal_a_full_check_in_the_changed_world(ro
             assert n == 0 or (s is not None and np.all(s.group >= 0))
     reference = CollisionChecker(robot, world1, cs1, settings_, allowed=checker.allowed)
     full = _verdicts(reference, Q1, A1, B1)
-    part = _verdicts(checker, Q1, A1, B1, scopes)
+    # every scoped item through the subset check and the sweep, however small the batch
+    with (
+        mock.patch("mpv_planner.collision.scope.SCOPE_MIN_WORK", 0),
+        mock.patch("mpv_planner.collision.motion.SCOPE_MIN_WORK", 0),
+        mock.patch.object(
+            SubsetValidity, "valid_against", autospec=True, side_effect=SubsetValidity.valid_against
+        ) as sub,
+    ):
+        part = _verdicts(checker, Q1, A1, B1, scopes)
+    if kind in ("add", "move") and len(Q):
+        assert sub.called  # the covered items went through the subset check
     for what, f, p in zip(("states", "motions", "midpoints"), full, part):
         assert np.array_equal(f, p), f"{what} differ after {change}"
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from mpv_planner import kernels
 from mpv_planner.collision.certified import MAX_STATES, travel_table
-from mpv_planner.collision.scope import Scope, SubsetValidity
+from mpv_planner.collision.scope import SCOPE_MIN_WORK, Scope, SubsetValidity
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.errors import ConfigurationError
 from mpv_planner.model.cspace import ConfigurationSpace, wrap_angle
@@ -175,7 +175,7 @@ class MotionValidator:
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool), np.ones(0, dtype=bool)
-        scope = self._swept(scope, A, diff)
+        scope = self._swept(scope, A, diff, steps)
         self.stats.motions += E
         # priority of every state of every motion: its position in the coarse-to-fine
         # order of its motion (0, 1 = endpoints)
@@ -215,14 +215,17 @@ class MotionValidator:
                 return ok & ~unfinished, ~ok | ~unfinished
         return ok, np.ones(E, dtype=bool)
 
-    def _swept(self, scope: Scope | None, A: np.ndarray, diff: np.ndarray) -> Scope | None:
+    def _swept(self, scope: Scope | None, A: np.ndarray, diff: np.ndarray, steps: np.ndarray) -> Scope | None:
         """``scope`` with the motions whose swept links miss their obstacles
-        (:meth:`~.scope.SubsetValidity.sweep_misses`) moved to a group of the bounds alone."""
+        (:meth:`~.scope.SubsetValidity.sweep_misses`) moved to a group of the bounds alone;
+        None (all in full) when the scoped motions' states are too few to pay for it
+        (:data:`~.scope.SCOPE_MIN_WORK`)."""
         if scope is None or self.certified:
             return None
         if len(scope.group) != len(A):
             raise ConfigurationError(f"a scope of {len(scope.group)} items for {len(A)} motions")
-        if not np.any(scope.group >= 0):
+        scoped = scope.group >= 0
+        if int((steps[scoped] + 1).sum()) * len(self.v._prim_radius) < SCOPE_MIN_WORK:
             return None
         group = scope.group.copy()
         bounds_only = len(scope.slots)
@@ -263,7 +266,7 @@ class MotionValidator:
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool)
-        scope = self._swept(scope, A, diff)
+        scope = self._swept(scope, A, diff, steps)
         half = np.maximum(1, np.ceil(np.linalg.norm(diff, axis=-1) / (0.5 * self.resolution)).astype(int))
         # the half-resolution grid's interior states where they are not the midpoints
         extra = np.where(half == 2 * steps, 0, half - 1)

@@ -37,7 +37,7 @@ from mpv_planner.model.world import Obstacle
 
 __all__ = ["ValidityLedger", "ValidityRecord", "changed_slots", "record_of", "unmoved"]
 
-_MAX_PATHS = 8
+_MAX_PATHS = 16
 """Paths a ledger remembers (the most recent)."""
 _MAX_RECORDS = 8
 """Records a ledger keeps before it drops those nothing refers to."""

@@ -36,7 +36,6 @@ from mpv_planner.collision.validity import (
     _CHUNK,
     _MARGIN,
     _PARALLEL_MIN,
-    _PARALLEL_WORK,
     _SAT_MARGIN,
     StateValidity,
     _parallel,
@@ -44,6 +43,15 @@ from mpv_planner.collision.validity import (
 
 __all__ = ["Scope", "SubsetValidity"]
 
+_SUBSET_PARALLEL_WORK = 65536
+"""A subset check is split across threads from this many link-obstacle tests (states
+times geometry links times obstacles) on: below it one thread is quicker than a parallel
+launch (20-30 µs, more on a loaded machine)."""
+SCOPE_MIN_WORK = 4096
+"""Fewest primitive-states (states times robot primitives) a batch's scoped part must
+have to be checked apart from its full part: below it the fixed cost of a second kernel
+call (tens of microseconds) exceeds what the skipped tests save, and the scoped states
+join the full check (the verdicts are the same either way)."""
 _SWEEP_SLACK = 1e-6
 """Added to the grown spheres of :meth:`SubsetValidity.sweep_misses` [m]: rounding of the
 poses and the travel bound never clears an obstacle a link reaches."""
@@ -129,8 +137,10 @@ class SubsetValidity:
         tables = self._tables(slots)
         Q_robot = np.ascontiguousarray(v.cspace.to_robot(Q_full))
         B = len(Q_robot)
+        # a state's work here is its forward kinematics and a few link-obstacle tests, a
+        # fraction of a full check's: a parallel launch pays off only for large batches
         chunks = 1
-        if B >= _PARALLEL_MIN and B * len(v._prim_radius) >= _PARALLEL_WORK:
+        if B >= _PARALLEL_MIN and B * len(v._glinks) * len(slots) >= _SUBSET_PARALLEL_WORK:
             chunks = max(1, min(v._threads(), B // (_PARALLEL_MIN // 2)))
         if chunks > 1:
             status, exact, _ = _parallel(kernels.check_batch, Q_robot, *tables, v._order, v.settings.lanes, chunks)
@@ -156,10 +166,13 @@ class SubsetValidity:
 
     def valid_scoped(self, Q: np.ndarray, scope: Scope) -> np.ndarray:
         """Validity of each state of ``Q`` (B, n) as ``scope`` (one item per state) says:
-        the full check for group -1, :meth:`valid_against` for the others."""
+        the full check for group -1, :meth:`valid_against` for the others (all in full when
+        the others are too few to pay for a kernel call of their own, :data:`SCOPE_MIN_WORK`)."""
         Q = np.atleast_2d(np.asarray(Q, dtype=float))
         out = np.empty(len(Q), dtype=bool)
         full = scope.group < 0
+        if np.count_nonzero(~full) * len(self.v._prim_radius) < SCOPE_MIN_WORK:
+            return self.v.are_valid(Q)
         if full.any():
             out[full] = self.v.are_valid(Q[full])
         for g in np.unique(scope.group[~full]).tolist():

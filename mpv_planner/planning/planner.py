@@ -254,7 +254,8 @@ class MPVPlanner:
             # active one's midpoints are checked once now, so that the first recovery
             # after a change checks them only against what changed
             record = record_of(self.checker)
-            for k, path in enumerate(self.paths):
+            for k in reversed(range(len(self.paths))):  # the active one last: the ledger keeps the newest
+                path = self.paths[k]
                 mid = k == 0 and len(path) > 1 and bool(self.checker.midpoints_valid(path[:-1], path[1:]).all())
                 roadmap.ledger.add_path(path, record, midpoints=mid)
 
