@@ -52,6 +52,8 @@ SCOPE_MIN_WORK = 4096
 have to be checked apart from its full part: below it the fixed cost of a second kernel
 call (tens of microseconds) exceeds what the skipped tests save, and the scoped states
 join the full check (the verdicts are the same either way)."""
+_SWEEP_MEMO = 4096
+"""Most motions whose sweep verdict is remembered (per world and C-space)."""
 _SWEEP_SLACK = 1e-6
 """Added to the grown spheres of :meth:`SubsetValidity.sweep_misses` [m]: rounding of the
 poses and the travel bound never clears an obstacle a link reaches."""
@@ -81,6 +83,8 @@ class SubsetValidity:
         self._base: tuple | None = None  # the full tables the cached subset tables go with
         self._packed: dict[bytes, tuple] = {}
         self._travel: np.ndarray | None = None
+        self._sweep_base: tuple | None = None  # the full tables the remembered sweeps go with
+        self._swept: dict[bytes, bool] = {}
 
     def _tables(self, slots: np.ndarray) -> tuple:
         """The kernels' tables with the obstacles ``slots`` only, no self-collision pair and
@@ -193,6 +197,23 @@ class SubsetValidity:
         E = len(A)
         if E == 0 or not slots.size or not v.robot.primitives:
             return np.ones(E, dtype=bool)
+        # the midpoints pass after the motions pass asks again for the same motions
+        base = v._tables()
+        if base is not self._sweep_base or len(self._swept) > _SWEEP_MEMO:
+            self._sweep_base, self._swept = base, {}
+        key = slots.tobytes()
+        rows = [key + a.tobytes() + d.tobytes() for a, d in zip(A, diff)]
+        known = [self._swept.get(r) for r in rows]
+        if all(k is not None for k in known):
+            return np.array(known, dtype=bool)
+        out = self._sweep(A, diff, slots)
+        self._swept.update(zip(rows, out.tolist()))
+        return out
+
+    def _sweep(self, A: np.ndarray, diff: np.ndarray, slots: np.ndarray) -> np.ndarray:
+        """:meth:`sweep_misses` computed."""
+        v = self.v
+        E = len(A)
         if self._travel is None:
             self._travel = travel_table(v.robot, v._prim_radius, v._glinks, v._glink_prims, v._lp_ga, v._lp_gb)
         G = len(v._glinks)
