@@ -131,6 +131,7 @@ class ValidityLedger:
         """``(path, record, midpoints checked)`` of the paths known valid, newest last."""
         self._slots: dict[int, tuple[object, int, object, int, np.ndarray | None]] = {}
         self._nodes: dict[int, tuple] = {}
+        self._cover: tuple | None = None
 
     def _add(self, record: ValidityRecord) -> int:
         for i, r in enumerate(self.records):
@@ -139,6 +140,7 @@ class ValidityLedger:
         self.records.append(record)
         self._slots.clear()
         self._nodes.clear()
+        self._cover = None
         return len(self.records) - 1
 
     @staticmethod
@@ -155,6 +157,7 @@ class ValidityLedger:
         r = self._add(record)
         self.node_record[node_valid] = r
         self.edge_record[edge_valid] = r
+        self._cover = None
         self._compact()
 
     def add_path(self, path: np.ndarray, record: ValidityRecord | None, midpoints: bool) -> None:
@@ -188,6 +191,7 @@ class ValidityLedger:
         self.paths = [(p, int(remap[r]), m) for p, r, m in self.paths]
         self._slots.clear()
         self._nodes.clear()
+        self._cover = None
 
     def slots(self, r: int, checker: CollisionChecker) -> np.ndarray | None:
         """:func:`changed_slots` of record ``r``, cached per world and C-space of the checker."""
@@ -272,10 +276,37 @@ class ValidityLedger:
                 slots.append(self.slots(r, checker))  # type: ignore[arg-type]  # not None: m is not None
         return Scope(group, tuple(slots)) if slots else None
 
+    def _covers(self, checker: CollisionChecker, cspace: ConfigurationSpace, nodes: np.ndarray) -> bool:
+        """Whether any record covers the checker with some node unmoved: once per world and
+        C-space, so that a recovery after a change nothing is known about since (a lock that
+        moves every node) pays a few identity tests per batch."""
+        v = checker.validity
+        key = (v.world, cspace, nodes, len(self.records))
+        hit = self._cover
+        if (
+            hit is not None
+            and all(a is b for a, b in zip(hit[0], key[:3]))
+            and hit[1]
+            == (
+                v.world_version,
+                cspace.version,
+                key[3],
+            )
+        ):
+            return hit[2]
+        used = np.unique(np.concatenate([self.node_record, self.edge_record]))
+        out = cspace is checker.cspace and any(
+            self._unmoved_nodes(r, checker, cspace, nodes) is not None for r in used[used >= 0].tolist()
+        )
+        self._cover = (key[:3], (v.world_version, cspace.version, key[3]), out)
+        return out
+
     def node_scope(
         self, checker: CollisionChecker, cspace: ConfigurationSpace, nodes: np.ndarray, idx: np.ndarray
     ) -> Scope | None:
         """The scope of the roadmap nodes ``idx`` (coordinates ``nodes``), or None."""
+        if not self._covers(checker, cspace, nodes):
+            return None
         idx = np.asarray(idx, dtype=np.int64)
         rec = self._fit(self.node_record, len(nodes))[idx]
         return self._roadmap_scope(checker, cspace, nodes, rec, (idx,))
@@ -285,6 +316,8 @@ class ValidityLedger:
     ) -> Scope | None:
         """The scope of the roadmap edges ``idx`` (of ``edges`` between ``nodes``; an entry
         -1 is a motion that is no roadmap edge, checked in full), or None."""
+        if not self._covers(checker, cspace, nodes):
+            return None
         idx = np.asarray(idx, dtype=np.int64)
         on = idx >= 0
         rec = np.full(idx.size, -1, dtype=np.int64)
