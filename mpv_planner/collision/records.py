@@ -32,6 +32,7 @@ import numpy as np
 from mpv_planner.collision.checker import CollisionChecker
 from mpv_planner.collision.scope import Scope
 from mpv_planner.collision.settings import CheckerSettings
+from mpv_planner.collision.validity import StateValidity
 from mpv_planner.model.cspace import ConfigurationSpace
 from mpv_planner.model.world import Obstacle
 
@@ -76,7 +77,9 @@ def changed_slots(record: ValidityRecord, checker: CollisionChecker) -> np.ndarr
     Notes:
         O(n) for n obstacles: one identity (else equality) test per obstacle.
     """
-    v = checker.validity
+    v = getattr(checker, "validity", None)
+    if not isinstance(v, StateValidity):
+        return None  # another kind of checker (a test double): nothing is known about it
     s = v.settings
     if s.padding > 0.0 or s.motion_check != "sampled":
         return None
@@ -215,6 +218,8 @@ class ValidityLedger:
         """The scope of a batch of items under their records ``records`` ((B,), -1 for
         none), each item the configurations ``raws[k][i]`` (raw, as the roadmap stores
         them) that must project unmoved; None when no item is covered."""
+        if not isinstance(getattr(checker, "validity", None), StateValidity):
+            return None
         if cspace is not checker.cspace or not np.any(records >= 0):
             return None
         group = np.full(len(records), -1, dtype=np.int64)
@@ -280,7 +285,9 @@ class ValidityLedger:
         """Whether any record covers the checker with some node unmoved: once per world and
         C-space, so that a recovery after a change nothing is known about since (a lock that
         moves every node) pays a few identity tests per batch."""
-        v = checker.validity
+        v = getattr(checker, "validity", None)
+        if not isinstance(v, StateValidity) or not len(self.records):
+            return False
         key = (v.world, cspace, nodes, len(self.records))
         hit = self._cover
         if (

@@ -326,7 +326,8 @@ class Roadmap:
         if todo.size:
             todo = np.unique(todo)
             scope = self.ledger.node_scope(checker, cspace, self.nodes, todo)
-            ok = checker.are_valid_scoped(cspace.constrain(self.nodes[todo]), scope)
+            X = cspace.constrain(self.nodes[todo])
+            ok = checker.are_valid(X) if scope is None else checker.are_valid_scoped(X, scope)
             self.node_mark[todo] = np.where(ok, VALID, INVALID)
         return self.node_mark[idx] == VALID
 
@@ -373,9 +374,13 @@ class Roadmap:
                 A = cspace.constrain(self.nodes[self.edges[rest, 0]])
                 B = cspace.constrain(self.nodes[self.edges[rest, 1]])
                 scope = self.ledger.edge_scope(checker, cspace, self.nodes, self.edges, rest)
-                ok, decided = checker.motions_status_scoped(
-                    A, B, scope, ends_known_valid=True, stop_at_first_invalid=stop_at_first_invalid
-                )
+                stop = stop_at_first_invalid
+                if scope is None:
+                    ok, decided = checker.motions_status(A, B, ends_known_valid=True, stop_at_first_invalid=stop)
+                else:
+                    ok, decided = checker.motions_status_scoped(
+                        A, B, scope, ends_known_valid=True, stop_at_first_invalid=stop
+                    )
                 self.edge_mark[rest[decided]] = np.where(ok[decided], VALID, INVALID)
         return self.edge_mark[eidx] == VALID
 

@@ -232,14 +232,15 @@ def lazy_route(
         progress = motion_verified[batch]
         # roadmap edges valid before the change need only what changed since (the ledger)
         scope = rm.ledger.edge_scope(ctx.checker, cs, rm.nodes, rm.edges, np.where(batch < E, batch, -1))
-        ok, decided = ctx.checker.motions_status_scoped(
-            X[ends[batch, 0]],
-            X[ends[batch, 1]],
-            scope,
-            ends_known_valid=True,
-            stop_at_first_invalid=True,
-            verified=progress,
-        )
+        A, B = X[ends[batch, 0]], X[ends[batch, 1]]
+        if scope is None:
+            ok, decided = ctx.checker.motions_status(
+                A, B, ends_known_valid=True, stop_at_first_invalid=True, verified=progress
+            )
+        else:
+            ok, decided = ctx.checker.motions_status_scoped(
+                A, B, scope, ends_known_valid=True, stop_at_first_invalid=True, verified=progress
+            )
         motion_verified[batch] = progress
         batch, ok = batch[decided], ok[decided]
         motion_mark[batch] = np.where(ok, VALID, INVALID)

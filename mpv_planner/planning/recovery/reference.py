@@ -186,7 +186,8 @@ def check_reference(
         state_ok[on_map] = roadmap.mark_nodes(checker, cs, nodes[on_map])
     off = np.flatnonzero(~on_map)
     if off.size:
-        state_ok[off] = checker.are_valid_scoped(Y[off], _scope(known_state[off], slots))
+        scope = _scope(known_state[off], slots)
+        state_ok[off] = checker.are_valid(Y[off]) if scope is None else checker.are_valid_scoped(Y[off], scope)
     seg_ok = state_ok[:-1] & state_ok[1:]
     if m < 2:
         return Violation(state_ok, seg_ok, ())
@@ -209,13 +210,19 @@ def check_reference(
         same = np.all(Y[rest] == cs.constrain(a), axis=1) & np.all(Y[rest + 1] == cs.constrain(b), axis=1)
         marks = roadmap.ledger.edge_scope(checker, cs, roadmap.nodes, roadmap.edges, np.where(same, eids[rest], -1))
         scope = _scope(known_seg[rest], slots, marks)
-        seg_ok[rest] = checker.motions_status_scoped(Y[rest], Y[rest + 1], scope, ends_known_valid=True)[0]
+        if scope is None:
+            seg_ok[rest] = checker.motions_valid(Y[rest], Y[rest + 1], ends_known_valid=True)
+        else:
+            seg_ok[rest] = checker.motions_status_scoped(Y[rest], Y[rest + 1], scope, ends_known_valid=True)[0]
         hit = rest[eids[rest] >= 0]
         roadmap.edge_mark[eids[hit]] = np.where(seg_ok[hit], VALID, INVALID)
     fine = np.flatnonzero(seg_ok)
     if fine.size:
         scope = _scope(known_seg[fine], slots if known_mid else None)
-        seg_ok[fine] = checker.midpoints_valid_scoped(Y[fine], Y[fine + 1], scope)
+        if scope is None:
+            seg_ok[fine] = checker.midpoints_valid(Y[fine], Y[fine + 1])
+        else:
+            seg_ok[fine] = checker.midpoints_valid_scoped(Y[fine], Y[fine + 1], scope)
     stretches = []
     j = 0
     while j < m - 1:
