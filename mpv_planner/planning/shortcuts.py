@@ -41,6 +41,7 @@ __all__ = [
     "never",
     "end_pins",
     "valid_motions",
+    "chains_valid",
     "furthest_shortcut",
     "partial_shortcuts",
     "straighten_joints",
@@ -91,6 +92,25 @@ def valid_motions(
     live = np.flatnonzero(ok)
     if live.size:
         ok[live] = checker.midpoints_valid(A[live], B[live])
+    return ok
+
+
+def chains_valid(checker: CollisionChecker, chains: Sequence[np.ndarray]) -> np.ndarray:
+    """(C,) whether each chain (a polyline whose ends are valid states) has valid interior
+    states and motions valid at the guarantee: the states of all chains in one batch, then
+    the motions of the chains whose states are valid, then their midpoints."""
+    ok = np.ones(len(chains), dtype=bool)
+    if not chains:
+        return ok
+    states = np.vstack([ch[1:-1] for ch in chains])
+    owner = np.concatenate([np.full(len(ch) - 2, n) for n, ch in enumerate(chains)])
+    ok[owner[~checker.are_valid(states)]] = False
+    live = np.flatnonzero(ok).tolist()
+    if live:
+        A = np.vstack([chains[n][:-1] for n in live])
+        B = np.vstack([chains[n][1:] for n in live])
+        mown = np.concatenate([np.full(len(chains[n]) - 1, n) for n in live])
+        ok[mown[~valid_motions(checker, A, B)]] = False
     return ok
 
 
@@ -249,18 +269,7 @@ def partial_shortcuts(
         props = chosen
         taken: list[int] = []
         if props:
-            # the new states, then the motions of the chains whose states are valid, then their midpoints
-            states = np.vstack([ch[1:-1] for _, _, ch, _ in props])
-            owner = np.concatenate([np.full(len(ch) - 2, n) for n, (_, _, ch, _) in enumerate(props)])
-            alive = np.ones(len(props), dtype=bool)
-            alive[owner[~checker.are_valid(states)]] = False
-            live = np.flatnonzero(alive)
-            if live.size:
-                A = np.vstack([props[n][2][:-1] for n in live])
-                B = np.vstack([props[n][2][1:] for n in live])
-                mown = np.concatenate([np.full(len(props[n][2]) - 1, n) for n in live])
-                alive[mown[~valid_motions(checker, A, B)]] = False
-            taken = np.flatnonzero(alive).tolist()
+            taken = np.flatnonzero(chains_valid(checker, [ch for _, _, ch, _ in props])).tolist()
         stall = 0 if taken else stall + 1
         if stall >= _PARTIAL_STALL:
             break
@@ -352,16 +361,7 @@ def straighten_joints(
                         props.append((a, b, f, Q))
             if not props:
                 break
-            ok = np.ones(len(props), dtype=bool)
-            states = np.vstack([Q[1:-1] for *_, Q in props])
-            owner = np.concatenate([np.full(len(Q) - 2, n) for n, (*_, Q) in enumerate(props)])
-            ok[owner[~checker.are_valid(states)]] = False
-            live = np.flatnonzero(ok)
-            if live.size:
-                A = np.vstack([props[n][3][:-1] for n in live])
-                B = np.vstack([props[n][3][1:] for n in live])
-                mown = np.concatenate([np.full(len(props[n][3]) - 1, n) for n in live])
-                ok[mown[~valid_motions(checker, A, B)]] = False
+            ok = chains_valid(checker, [Q for *_, Q in props])
             best: dict[tuple[int, int], tuple[float, np.ndarray]] = {}
             tried: set[tuple[int, int]] = set()
             for n, (a, b, f, Q) in enumerate(props):
