@@ -16,7 +16,8 @@ def _check_run(run, must_break=True):
     if must_break:
         assert not run.initial_valid_after_change, "the scenario's change must break the top-ranked path"
     elif run.initial_valid_after_change:
-        assert r.method == "kept", "a path the change leaves valid is kept"
+        # valid by sampling: kept, unless the certified gate refused it
+        assert r.method == "kept" or "kept" in r.gate_rejected, "a path the change leaves valid is kept"
     assert r.success, r.reason
     half = CollisionChecker(
         p.robot, p.world, p.cspace, CheckerSettings(resolution=p.checker.resolution / 2), allowed=p.checker.allowed
