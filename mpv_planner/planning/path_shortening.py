@@ -35,7 +35,7 @@ from mpv_planner.planning.shortcuts import (
 )
 from mpv_planner.planning.vertex_reduction import reduce_vertices
 
-__all__ = ["shorten_path", "distinct_versions", "shorten_ranked_paths"]
+__all__ = ["shorten_path", "distinct_versions", "shorten_ranked_paths", "work_stop"]
 
 _PARTIAL_BLOCKS = 4
 """Blocks of partial shortcuts, each followed by a vertex reduction, at most."""
@@ -45,6 +45,19 @@ _TOP_WORK = 100
 """The top-ranked path's shortening stops once it has checked this many times the states
 of the roadmap path at the checker's resolution (a count, so the result does not depend
 on the machine's speed)."""
+
+
+def work_stop(checker: CollisionChecker, path: np.ndarray, times: int, also: Callable[[], bool]) -> Callable[[], bool]:
+    """A ``stop`` for the shortening passes: true once ``checker`` has checked ``times``
+    the states of ``path`` at its resolution (its vertices counted too) from now, or when
+    ``also`` says so. A count, so the result does not depend on the machine's speed."""
+    states = int(math.ceil(checker.cspace.path_length(path) / checker.resolution)) + len(path)
+    cap = checker.stats.states + times * states
+
+    def stop() -> bool:
+        return checker.stats.states >= cap or also()
+
+    return stop
 
 
 def shorten_path(
@@ -201,12 +214,6 @@ def shorten_ranked_paths(
     versions: list[list[np.ndarray]] = [[np.asarray(p, dtype=float)] for p in paths]
     if versions:
         raw = versions[0][0]
-        cs = checker.cspace
-        cap = checker.stats.states + _TOP_WORK * int(math.ceil(cs.path_length(raw) / checker.resolution) + len(raw))
-
-        def stop() -> bool:
-            return late() or checker.stats.states >= cap
-
-        versions[0] = shorten_path(raw, checker, rng, stop=stop, metric=metric)
+        versions[0] = shorten_path(raw, checker, rng, stop=work_stop(checker, raw, _TOP_WORK, late), metric=metric)
     levels = distinct_versions(checker.cspace, versions, tau)
     return [v[k] for v, k in zip(versions, levels)], levels

@@ -334,9 +334,9 @@ def straighten_joints(
         return P
     length, slow = length_metric(cs), path_metric("time", checker.robot, cs)
     w = np.asarray(slow.weights)[free]
-    travel = np.abs(cs.difference(P[:-1], P[1:]))[:, free].sum(axis=0)
-    excess = (travel - np.abs(cs.difference(P[0], P[-1]))[free]) * w
-    cruise = float(np.sum(np.max(np.abs(cs.difference(P[:-1], P[1:]))[:, free] * w, axis=1)))
+    steps = np.abs(cs.difference(P[:-1], P[1:]))[:, free]
+    excess = (steps.sum(axis=0) - np.abs(cs.difference(P[0], P[-1]))[free]) * w
+    cruise = float(np.sum(np.max(steps * w, axis=1)))
     # a joint whose excess is a small share of the path's time at the limits is not what the robot waits for
     order = [int(free[k]) for k in np.argsort(-excess, kind="stable")[:most] if excess[k] > _STRAIGHTEN_SHARE * cruise]
 

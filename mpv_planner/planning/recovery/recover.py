@@ -30,7 +30,8 @@ Order of work:
 6. **shorten** (setting ``shorten``, on by default): the chosen path (not a ``kept``
    one) without the vertices it does not need, by the furthest-vertex shortcut, and a
    ``ranked`` or ``repaired`` roadmap path by the rank-time chain of shortening passes,
-   taken only when no farther from the reference
+   any other by the straightening of its slow joints too, taken only when at most one
+   resolution step farther from the reference than the chosen path
    (:mod:`~mpv_planner.planning.recovery.shorten`);
 7. **shortcut** (optional, setting ``shortcut``): the chosen path (not a ``kept`` one)
    is shortened by valid straight motions that do not take it farther from the

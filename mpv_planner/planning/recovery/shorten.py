@@ -31,7 +31,7 @@ from collections.abc import Iterator, Sequence
 import numpy as np
 
 from mpv_planner.planning.distances import path_deviation
-from mpv_planner.planning.path_shortening import shorten_path
+from mpv_planner.planning.path_shortening import shorten_path, work_stop
 from mpv_planner.planning.recovery.context import RecoveryContext
 from mpv_planner.planning.recovery.selection import Candidate
 from mpv_planner.planning.recovery.stage import StageOutcome
@@ -52,7 +52,8 @@ class ShortenStage:
     Notes:
         :func:`~mpv_planner.planning.shortcuts.furthest_shortcut`: O(L log L) batches
         for L vertices; the full chain for roadmap paths adds O(rounds) batches over
-        about the path's states; both capped at ``_WORK`` times the path's states at the
+        about the path's states, the slow-joint straightening of the others
+        O(joints x passes x depth) levels of three batches; all capped at ``_WORK`` times the path's states at the
         resolution. The deviation check is O(m' k n) (:func:`path_deviation`).
     """
 
@@ -66,12 +67,7 @@ class ShortenStage:
         t0 = time.perf_counter()
         win, checker, cs = found[0], ctx.checker, ctx.cspace
         path = np.asarray(win.path, dtype=float)
-        states = int(math.ceil(cs.path_length(path) / checker.resolution)) + len(path)
-        cap = checker.stats.states + _WORK * states
-
-        def stop() -> bool:
-            return checker.stats.states >= cap or ctx.expired()
-
+        stop = work_stop(checker, path, _WORK, ctx.expired)
         full = win.name in FULL_METHODS
         rng = np.random.default_rng(ctx.seed)
 
