@@ -178,6 +178,14 @@ def axis_reach(robot: RobotModel, glinks: np.ndarray) -> np.ndarray:
     return out
 
 
+def travel_of(v: StateValidity) -> np.ndarray:
+    """:func:`travel_table` of ``v``'s robot and tests, built once per state validity
+    (it depends on the robot's tables only; the certifying views of a checker share it)."""
+    if v.travel_cache is None:
+        v.travel_cache = travel_table(v.robot, v._glinks, v._lp_ga, v._lp_gb)
+    return v.travel_cache
+
+
 def travel_table(
     robot: RobotModel,
     glinks: np.ndarray,

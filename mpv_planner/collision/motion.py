@@ -10,7 +10,8 @@ import math
 
 import numpy as np
 
-from mpv_planner.collision.certified import certify, travel_table
+from mpv_planner.collision import packed
+from mpv_planner.collision.certified import certify, travel_of
 from mpv_planner.collision.scope import SCOPE_MIN_WORK, Scope, SubsetValidity
 from mpv_planner.collision.validity import StateValidity
 from mpv_planner.errors import ConfigurationError
@@ -80,7 +81,7 @@ class MotionValidator:
             return ok
         v._refresh_static()
         if self._travel is None:
-            self._travel = travel_table(v.robot, v._glinks, v._lp_ga, v._lp_gb)
+            self._travel = travel_of(v)
             self._leave = np.zeros(len(self._travel), dtype=bool)
         idx = np.flatnonzero(ok)
         Ar = np.ascontiguousarray(cs.to_robot(A[idx]))
@@ -173,12 +174,27 @@ class MotionValidator:
         if self.certified:
             valid = self.certify(A, B, ends_known_valid=ends_known_valid)
             return valid, np.ones(len(valid), dtype=bool)
+        if scope is None and packed.applies(self.v):
+            # one compiled call: the same rounds, states and verdicts
+            got = packed.rounds_status(
+                self.v, A, B, self.resolution, ends_known_valid, _ROUNDS, _ONE_BATCH, stop_at_first_invalid, verified
+            )
+            if got is not None:
+                self.stats.motions += len(got[0])
+                return got
         A, diff, steps = self._motions(A, B)
         E = len(A)
         if E == 0:
             return np.zeros(0, dtype=bool), np.ones(0, dtype=bool)
         scope = self._swept(scope, A, diff, steps)
         self.stats.motions += E
+        first = np.full(E, 2 if ends_known_valid else 0, dtype=np.int64)
+        if verified is not None:
+            if not (isinstance(verified, np.ndarray) and verified.shape == (E,)):
+                raise ConfigurationError(
+                    f"verified must be an ({E},) int array, got {getattr(verified, 'shape', type(verified).__name__)}"
+                )
+            np.maximum(first, verified, out=first)
         # priority of every state of every motion: its position in the coarse-to-fine
         # order of its motion (0, 1 = endpoints)
         counts = steps + 1
@@ -187,13 +203,6 @@ class MotionValidator:
         index = np.arange(edge_of.size) - offsets[edge_of]
         prio = _priorities(counts)
         ok = np.ones(E, dtype=bool)
-        first = np.full(E, 2 if ends_known_valid else 0, dtype=np.int64)
-        if verified is not None:
-            if not (isinstance(verified, np.ndarray) and verified.shape == (E,)):
-                raise ConfigurationError(
-                    f"verified must be an ({E},) int array, got {getattr(verified, 'shape', type(verified).__name__)}"
-                )
-            np.maximum(first, verified, out=first)
         todo = prio >= first[edge_of]
         lo: float = 0
         hi: float
@@ -264,6 +273,13 @@ class MotionValidator:
         """
         if self.certified:
             return self.certify(A, B)  # a certified motion is valid at every state between
+        if scope is None and packed.applies(self.v):
+            got = packed.states_free(self.v, A, B, self.resolution)  # one compiled call, the same states
+            if got is not None:
+                free, owner = got
+                ok = np.ones(len(np.atleast_2d(A)), dtype=bool)
+                ok[owner[~free]] = False
+                return ok
         A, diff, steps = self._motions(A, B)
         E = len(A)
         if E == 0:

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mpv_planner import kernels
-from mpv_planner.collision.certified import travel_table
+from mpv_planner.collision.certified import travel_of
 from mpv_planner.collision.tables import pack_tables
 from mpv_planner.collision.validity import (
     _CHUNK,
@@ -215,7 +215,7 @@ class SubsetValidity:
         v = self.v
         E = len(A)
         if self._travel is None:
-            self._travel = travel_table(v.robot, v._glinks, v._lp_ga, v._lp_gb)
+            self._travel = travel_of(v)
         G = len(v._glinks)
         cs = v.cspace
         Ar = cs.to_robot(A)

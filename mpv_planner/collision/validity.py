@@ -32,6 +32,7 @@ import numba
 import numpy as np
 
 from mpv_planner import kernels
+from mpv_planner.collision import packed
 from mpv_planner.collision.acm import allowed_pairs
 from mpv_planner.collision.geometry import fcl_geometry, link_meshes
 from mpv_planner.collision.joint_cells import joint_cells, no_cells
@@ -150,6 +151,8 @@ class StateValidity:
         self._order = np.arange(n_tests, dtype=np.int64)
         self._hits = np.zeros(n_tests, dtype=np.int64)
         self._unsorted = 0
+        self.travel_cache: np.ndarray | None = None
+        """The certified check's travel table (:func:`~.certified.travel_of`), once built."""
         # links held by the locks, posed once per change of the C-space (see _refresh_static)
         L, P = len(robot.link_names), len(prims)
         self._held_link = np.zeros(L, dtype=bool)
@@ -454,7 +457,12 @@ class StateValidity:
         Raises:
             ConfigurationError: wrong shape or non-finite values.
         """
-        Q = self.cspace.check_full(np.atleast_2d(np.asarray(Q, dtype=float)))
+        Q = np.atleast_2d(np.asarray(Q, dtype=float))
+        if packed.applies(self):
+            got = packed.states_free(self, Q)
+            if got is not None:
+                return got[0]
+        Q = self.cspace.check_full(Q)
         out = self.cspace.within_bounds(Q)
         self.stats.states += len(Q)
         idx = np.flatnonzero(out)

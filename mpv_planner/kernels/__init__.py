@@ -35,6 +35,7 @@ from mpv_planner.kernels.codes import (
 from mpv_planner.kernels.distance import distance_lb
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
 from mpv_planner.kernels.layout import SLOTS, Data, Joints, Model, Scene, one_buffers, one_views, pack
+from mpv_planner.kernels.packed import motions_rounds, states_check
 from mpv_planner.kernels.pose import LANES
 from mpv_planner.kernels.search import (
     cheapest_motions,
@@ -74,11 +75,13 @@ __all__ = [
     "distance_lb",
     "fk_rp",
     "masked_dijkstra",
+    "motions_rounds",
     "one_buffers",
     "one_views",
     "pack",
     "polyline_nearest",
     "primitive_poses",
+    "states_check",
     "states_clear",
     "warm_up",
     "within_bounds",
@@ -179,6 +182,13 @@ def warm_up() -> None:
     check_serial(np.zeros((1, 1)), *packed, order, LANES, np.zeros(1, dtype=np.int8), np.zeros(1, dtype=i64))
     check_one(np.zeros(1), *packed, order, *one_buffers(2, 1, 1, 1, 1))
     states_clear(np.zeros((1, 1)), *packed, 0.0)
+    hits = np.zeros(1, dtype=i64)
+    states_check(0, Q, Q, 0.1, wrap1 := np.zeros(1, dtype=np.bool_), np.zeros(1), *packed, order, LANES, hits)
+    motions_rounds(
+        Q, Q + 0.1, 0.1, False, np.ones(1, dtype=np.bool_), np.array([3, np.iinfo(i64).max], dtype=i64), 0, -1,
+        False, 512, False, wrap1, np.zeros(1), *packed, order, LANES, hits, np.zeros(1, dtype=i64),
+        np.zeros(1, dtype=np.bool_), np.zeros(8, dtype=i64),
+    )  # fmt: skip
     certify_motions(
         np.zeros((1, 1)), np.full((1, 1), 0.1), *packed, np.ones((1, 1)), 0.0, 8, np.zeros(1, dtype=np.bool_)
     )

@@ -90,6 +90,7 @@ class ConfigurationSpace:
         self.lower = np.asarray(self.lower, dtype=float).reshape(-1).copy()
         self.upper = np.asarray(self.upper, dtype=float).reshape(-1).copy()
         self.continuous = np.asarray(self.continuous, dtype=bool).reshape(-1).copy()
+        self._any_continuous = bool(self.continuous.any())  # read per difference: a flag, not a reduction
         if not (self.lower.size == self.upper.size == self.continuous.size == n):
             raise CSpaceError("lower, upper and continuous must have one entry per planning joint")
         self.lower[self.continuous] = -math.pi
@@ -431,7 +432,7 @@ class ConfigurationSpace:
     def difference(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """``b - a`` per joint, continuous joints along the shorter arc."""
         d = np.asarray(b, dtype=float) - np.asarray(a, dtype=float)
-        if np.any(self.continuous):
+        if self._any_continuous:
             d[..., self.continuous] = wrap_angle(d[..., self.continuous])
         return d
 
@@ -444,7 +445,7 @@ class ConfigurationSpace:
         a = np.asarray(a, dtype=float)
         t = np.asarray(t, dtype=float)
         out = a + t[..., None] * self.difference(a, b) if t.ndim else a + float(t) * self.difference(a, b)
-        if np.any(self.continuous):
+        if self._any_continuous:
             out[..., self.continuous] = wrap_angle(out[..., self.continuous])
         return out
 
