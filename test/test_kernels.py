@@ -232,7 +232,7 @@ def test_threaded_batch_check_gives_the_serial_kernels_verdicts(chunks, lanes):
     assert free.any() and hit.any()
 
 
-@pytest.mark.parametrize("module", ["broad", "batch", "distance", "certify", "packed"])
+@pytest.mark.parametrize("module", ["broad", "batch", "distance", "certify", "packed", "deviation"])
 def test_kernel_modules_record_the_digest_of_the_modules_they_compile_in(module):
     """numba keys a kernel's on-disk cache by its own file: a module whose kernels compile
     in functions of other files must change (its recorded digest) when they do."""

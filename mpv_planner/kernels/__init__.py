@@ -32,6 +32,7 @@ from mpv_planner.kernels.codes import (
     SPHERE,
     UNDECIDED,
 )
+from mpv_planner.kernels.deviation import drop_backward, motions_forward
 from mpv_planner.kernels.distance import distance_lb
 from mpv_planner.kernels.kinematics import fk_rp, primitive_poses
 from mpv_planner.kernels.layout import SLOTS, Data, Joints, Model, Scene, one_buffers, one_views, pack
@@ -73,8 +74,10 @@ __all__ = [
     "directed_hausdorff",
     "discrete_frechet",
     "distance_lb",
+    "drop_backward",
     "fk_rp",
     "masked_dijkstra",
+    "motions_forward",
     "motions_rounds",
     "one_buffers",
     "one_views",
@@ -242,4 +245,6 @@ def warm_up() -> None:
     polyline_nearest(Q, line, wrap)
     directed_hausdorff(Q, line, wrap)
     discrete_frechet(Q, line, wrap)
+    motions_forward(Q, Q + 0.1, line, 0.1, wrap)
+    drop_backward(Q, np.zeros((3, 1)), one + 1, wrap)
     _WARM = True

@@ -30,12 +30,15 @@ from mpv_planner.kernels.batch import _check_range
 from mpv_planner.kernels.codes import COLLIDING, UNDECIDED
 from mpv_planner.kernels.codes import OPTS as _OPTS
 from mpv_planner.kernels.layout import unpack
+from mpv_planner.kernels.search import pairwise_sum
 
 __all__ = ["OUT", "BIG", "NEED_FCL", "states_check", "motions_rounds"]
 
-DEPENDS = ("batch.py", "broad.py", "codes.py", "gjk.py", "kinematics.py", "layout.py", "narrow.py", "pose.py")
+DEPENDS = (
+    "batch.py", "broad.py", "codes.py", "gjk.py", "kinematics.py", "layout.py", "narrow.py", "pose.py", "search.py",
+)  # fmt: skip
 """The kernel modules whose functions this file's kernels compile in."""
-DEPENDS_DIGEST = "6a9b20bedfc9541c952168d83daee8a45e238f23ae86b9a1d954c2a53f3787e1"
+DEPENDS_DIGEST = "015b19b76259581d66eb03a29689f36fac1eee3d181b014358e5fdc01e965fcd"
 """SHA-256 of :data:`DEPENDS` (``test/test_kernels.py`` checks it)."""
 
 OUT = 3
@@ -113,35 +116,6 @@ def _finite(X):
 
 
 @njit(**_OPTS)
-def _pairwise_sum(a):
-    """The sum of ``a`` (n,) in numpy's pairwise order (eight accumulators from eight
-    values on), so that a motion's length, and its step count, are numpy's to the bit."""
-    n = a.shape[0]
-    if n < 8:
-        r = 0.0
-        for i in range(n):
-            r += a[i]
-        return r
-    r0, r1, r2, r3, r4, r5, r6, r7 = a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]
-    i = 8
-    while i < n - (n % 8):
-        r0 += a[i]
-        r1 += a[i + 1]
-        r2 += a[i + 2]
-        r3 += a[i + 3]
-        r4 += a[i + 4]
-        r5 += a[i + 5]
-        r6 += a[i + 6]
-        r7 += a[i + 7]
-        i += 8
-    r = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
-    while i < n:
-        r += a[i]
-        i += 1
-    return r
-
-
-@njit(**_OPTS)
 def _motions(A, B, cont, res):
     """``(diff, steps, half)`` of motions A[e] -> B[e]: the difference (continuous joints
     along the shorter arc), the steps at most ``res`` and ``res / 2`` long (at least 1),
@@ -157,7 +131,7 @@ def _motions(A, B, cont, res):
         _wrap_cols(diff[e], cont)
         for i in range(n):
             sq[i] = diff[e, i] * diff[e, i]
-        length = np.sqrt(_pairwise_sum(sq))
+        length = np.sqrt(pairwise_sum(sq))
         steps[e] = max(1, np.int64(np.ceil(length / res)))
         half[e] = max(1, np.int64(np.ceil(length / (0.5 * res))))
     return diff, steps, half

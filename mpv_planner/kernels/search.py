@@ -179,6 +179,35 @@ def cheapest_motions(da, db, tail, head, weight, motion_ok, node_ok, lo, hi, k):
 
 
 @njit(**_OPTS)
+def pairwise_sum(a):
+    """The sum of ``a`` (n,) in numpy's pairwise order (eight accumulators from eight
+    values on), so that a motion's length, and its step count, are numpy's to the bit."""
+    n = a.shape[0]
+    if n < 8:
+        r = 0.0
+        for i in range(n):
+            r += a[i]
+        return r
+    r0, r1, r2, r3, r4, r5, r6, r7 = a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]
+    i = 8
+    while i < n - (n % 8):
+        r0 += a[i]
+        r1 += a[i + 1]
+        r2 += a[i + 2]
+        r3 += a[i + 3]
+        r4 += a[i + 4]
+        r5 += a[i + 5]
+        r6 += a[i + 6]
+        r7 += a[i + 7]
+        i += 8
+    r = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        r += a[i]
+        i += 1
+    return r
+
+
+@njit(**_OPTS)
 def _segment_distance(X, k, Y, j, wrap, pair):
     """Distance of X[k] to the segment Y[j] -> Y[j + 1], and its parameter in [0, 1]
     (continuous ``wrap`` joints along the shorter arc, as the C-space moves)."""

@@ -35,7 +35,8 @@ Difference = Callable[[np.ndarray, np.ndarray], np.ndarray]
 """``difference(a, b)``: the displacement ``b - a`` (continuous joints wrapped)."""
 
 Interpolate = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
-"""``interpolate(a, b, t)``: ``a + t (b - a)`` for t of shape (k,), returns (k, d)."""
+"""``interpolate(a, b, t)``: ``a + t (b - a)`` for t of shape (k,), returns (k, d); ``a``
+and ``b`` are (d,) configurations or (k, d) rows, one per entry of ``t``."""
 
 _MIN_SEGMENT = 1e-12
 """Segments shorter than this [rad or m] count as zero-length in :func:`smoothness`."""
@@ -113,7 +114,8 @@ def densify(
         path_configs: ``(L, d)`` configurations [rad or m].
         resolution: maximum step [rad or m], > 0.
         distance: broadcasting metric; default Euclidean.
-        interpolate: ``interpolate(a, b, t)``; default linear ``a + t (b - a)``.
+        interpolate: ``interpolate(a, b, t)`` over rows (:data:`Interpolate`); default
+            linear ``a + t (b - a)``.
 
     Returns:
         ``(L', d)`` configurations containing every original vertex, in order.
@@ -133,12 +135,12 @@ def densify(
     interp = interpolate or _linear
     seg = np.asarray((distance or euclidean)(x[:-1], x[1:]), dtype=np.float64)
     steps = np.maximum(1, np.ceil(seg / res).astype(np.int64))
-    out = []
-    for i, k in enumerate(steps.tolist()):
-        t = np.arange(k, dtype=np.float64) / k
-        out.append(np.asarray(interp(x[i], x[i + 1], t), dtype=np.float64).reshape(k, -1))
-    out.append(x[-1:])
-    return np.concatenate(out, axis=0)
+    # every segment's points in one interpolation: segment i's k points at j / k, j < k
+    seg_of = np.repeat(np.arange(len(steps)), steps)
+    first = np.cumsum(steps) - steps
+    t = (np.arange(seg_of.size) - first[seg_of]) / steps[seg_of]
+    pts = np.asarray(interp(x[seg_of], x[seg_of + 1], t), dtype=np.float64).reshape(seg_of.size, -1)
+    return np.concatenate([pts, x[-1:]], axis=0)
 
 
 def hausdorff(

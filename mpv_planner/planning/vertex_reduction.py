@@ -18,8 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from mpv_planner.collision.checker import CollisionChecker
+from mpv_planner.kernels import deviation
 from mpv_planner.model.cspace import ConfigurationSpace
-from mpv_planner.planning.distances import distance_to_polyline, segment_distances
+from mpv_planner.planning.distances import distance_to_polyline
 from mpv_planner.planning.metrics import densify
 from mpv_planner.planning.shortcuts import end_pins, never, valid_motions
 
@@ -76,15 +77,27 @@ class DeviationBound:
     def motions_forward(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
         """(C,) the largest distance of the densified motions A[c] -> B[c] to the reference."""
         cs = self.cs
+        if len(self.reference) >= 2:
+            return deviation.motions_forward(
+                np.ascontiguousarray(A, dtype=float),
+                np.ascontiguousarray(B, dtype=float),
+                np.ascontiguousarray(self.reference),
+                self.resolution,
+                cs.continuous,
+            )
         steps = np.maximum(1, np.ceil(cs.distance(A, B) / self.resolution).astype(np.int64))
         offsets = np.concatenate([[0], np.cumsum(steps + 1)[:-1]])
         of = np.repeat(np.arange(len(A)), steps + 1)
         t = (np.arange(of.size) - offsets[of]) / steps[of]
         return np.maximum.reduceat(distance_to_polyline(cs, cs.interpolate(A[of], B[of], t), self.reference), offsets)
 
-    def table(self, A: np.ndarray, B: np.ndarray) -> np.ndarray:
-        """(K, S) distance of each stretch point to each segment A[s] -> B[s]."""
-        return segment_distances(self.cs, self.stretch_points, A, B)
+    def drop_backward(self, Z: np.ndarray, cand: np.ndarray) -> np.ndarray:
+        """(C,) the backward distance of the polyline ``Z`` without its vertex ``cand[c]``
+        (interior): the largest distance of a stretch point to what remains."""
+        return deviation.drop_backward(
+            np.ascontiguousarray(self.stretch_points), np.ascontiguousarray(Z, dtype=float),
+            np.ascontiguousarray(cand, dtype=np.int64), self.cs.continuous,
+        )  # fmt: skip
 
 
 def reduce_vertices(
@@ -132,17 +145,10 @@ def reduce_vertices(
             break
         A, B = Z[cand - 1], Z[cand + 1]
         ok = np.ones(cand.size, dtype=bool)
-        back = np.zeros(cand.size)
         if bound is not None:
             ok &= bound.motions_forward(A, B) <= bound.forward + _TOL
-            T = bound.table(Z[:-1], Z[1:])  # (K, m - 1)
-            big = np.full((len(T), 1), np.inf)
-            pre = np.minimum.accumulate(np.hstack([big, T]), axis=1)  # pre[:, s] = min over cols < s
-            suf = np.minimum.accumulate(np.hstack([T, big])[:, ::-1], axis=1)[:, ::-1]  # suf[:, s] = min over cols >= s
-            new = bound.table(A, B)
             # dropping vertex c replaces segments c - 1 and c by the new one
-            back = np.minimum(np.minimum(pre[:, cand - 1], suf[:, cand + 1]), new).max(axis=0)
-            ok &= back <= bound.backward + _TOL
+            ok &= bound.drop_backward(Z, cand) <= bound.backward + _TOL
         pairs = [(int(idx[c - 1]), int(idx[c + 1])) for c in cand]
         unknown = [k for k in np.flatnonzero(ok) if pairs[k] not in known]
         if unknown:
@@ -209,5 +215,5 @@ def shorten_detour(
     cs = checker.cspace
     bound = DeviationBound.of(cs, X, stretch, reference, checker.resolution)
     S = np.asarray(stretch, dtype=float)
-    vert = np.array([bool(np.any(cs.distance(S, x) < 1e-9)) for x in X])  # the reference's own vertices
+    vert = (cs.distance(S[None], X[:, None]) < 1e-9).any(axis=1)  # the reference's own vertices
     return reduce_vertices(X, checker, bound=bound, pinned=vert, stop=stop)
