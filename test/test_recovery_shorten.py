@@ -166,3 +166,45 @@ def test_straightened_slow_joints_keep_the_path_valid_no_longer_and_take_out_the
     assert travel(S) < travel(P)
     others = [i for i in range(cs.dim) if i != t]
     np.testing.assert_array_equal(S[:, others], P[:, others])  # only the torso moved
+
+
+def _shorten_runs(p, refuse_first: bool):
+    """Recover ``p`` recording each shortening run's checker (certified or not) and,
+    with ``refuse_first``, the gate refusing every version of the first run."""
+    from unittest import mock
+
+    from mpv_planner.planning.recovery.gate import Gate
+
+    runs: list[tuple[bool, tuple]] = []
+    real_run, real_first = ShortenStage.run, Gate.first
+
+    def run(self, ctx, found):
+        out = real_run(self, ctx, found)
+        runs.append((ctx.checker.motion.certified, out.candidates))
+        return out
+
+    def first(self, ctx, candidates):
+        if refuse_first and len(runs) == 1 and candidates and candidates is runs[0][1]:
+            self.rejected.extend(c.name for c in candidates)
+            return (), list(candidates)
+        return real_first(self, ctx, candidates)
+
+    with mock.patch.object(ShortenStage, "run", run), mock.patch.object(Gate, "first", first):
+        return p.recover(census=False), runs
+
+
+def test_the_shortening_samples_and_the_gate_certifies_its_path(robot):
+    result, runs = _shorten_runs(_planner(robot), refuse_first=False)
+    assert result.success and result.proof == "certified"
+    assert [certified for certified, _ in runs] == [False]
+    assert runs[0][1] and np.array_equal(result.path, runs[0][1][0].path)
+
+
+def test_a_shortened_path_the_gate_refuses_is_shortened_again_with_every_motion_certified(robot):
+    result, runs = _shorten_runs(_planner(robot), refuse_first=True)
+    assert [certified for certified, _ in runs] == [False, True]
+    assert result.success and result.proof == "certified"
+    again = runs[1][1]
+    if again:
+        assert np.array_equal(result.path, again[0].path)
+    assert "local" in result.gate_rejected

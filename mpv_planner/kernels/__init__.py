@@ -3,9 +3,10 @@ broad phase (:mod:`.broad`, the poses of a block in :mod:`.pose`), its narrow ph
 pair of primitive kinds (:mod:`.narrow`, GJK in :mod:`.gjk`), the entry points of the
 fused checks of a batch (threaded, in blocks of states), of a small batch and of one
 state (:mod:`.batch`) on tables packed in a Model/Data split (:mod:`.layout`), the
-joint-cell proofs (:mod:`.cells`), certified motions (:mod:`.certify`, on the GJK
-distance bounds of :mod:`.distance`), and the repair search's graph and bounds kernels
-(:mod:`.search`).
+checker's batched state, motion and midpoint entries in one call each (:mod:`.packed`),
+the joint-cell proofs (:mod:`.cells`), certified motions (:mod:`.certify`, on the GJK
+distance bounds of :mod:`.distance`), the repair search's graph and bounds kernels
+(:mod:`.search`) and the vertex reduction's deviation bounds (:mod:`.deviation`).
 
 Compiled once per machine (``cache=True`` keeps the machine code next to the modules,
 or under ``NUMBA_CACHE_DIR``) and released from the GIL (``nogil=True``), so a ROS

@@ -80,6 +80,24 @@ class Gate:
                 out.append(c)
         return tuple(out)
 
+    def first(
+        self, ctx: RecoveryContext, candidates: Sequence[Candidate]
+    ) -> tuple[tuple[Candidate, ...], list[Candidate]]:
+        """``(passed, refused)``: the first of ``candidates`` (in order of preference)
+        whose every motion is certified (none when none is), and those refused before
+        it, counted and marked as :meth:`admit` does; the ones after it are not certified."""
+        if not self.certifies:
+            return tuple(candidates[:1]), []
+        refused = []
+        for c in candidates:
+            bad = self.failing(ctx, c.path)
+            if not bad.size:
+                return (c,), refused
+            self.rejected.append(c.name)
+            self._mark(ctx, c.path, bad)
+            refused.append(c)
+        return (), refused
+
     def failing(self, ctx: RecoveryContext, path: np.ndarray) -> np.ndarray:
         """Indices of the motions ``path[i] -> path[i + 1]`` that are not certified."""
         X = np.atleast_2d(np.asarray(path, dtype=float))

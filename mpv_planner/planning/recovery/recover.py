@@ -52,8 +52,10 @@ The gate (:mod:`~mpv_planner.planning.recovery.gate`; the checker's ``gate``, by
 shortening's and shortcut pass's included, passes through one place before it counts, where every motion
 of it is certified free at every configuration on it. A path that fails is dropped as
 invalid (the kept reference's failing motions become invalid stretches, to be repaired
-locally), and the stages after it validate with every motion certified; a shortened
-path that fails leaves the unshortened one. The result's ``proof`` says which check
+locally), and the stages after it validate with every motion certified, except the
+shortening, whose passes sample and whose path the gate certifies: a shortened path
+that fails is shortened again with every motion certified, and one that fails again
+leaves the unshortened one. The result's ``proof`` says which check
 proved the path.
 """
 
@@ -192,13 +194,20 @@ def recover(
     deviation = math.nan
     gate = Gate(checker.gate, checker.proof)
 
-    def run(stage: Stage, found: tuple[Candidate, ...]) -> StageOutcome:
-        # the one place every candidate passes through: the gate (see recovery.gate)
+    def run(stage: Stage, found: tuple[Candidate, ...], first: bool = False) -> StageOutcome:
+        # the one place every candidate passes through: the gate (see recovery.gate);
+        # ``first``: the candidates are versions of one path, most preferred first, and
+        # only the first that passes counts
         out = stage.run(ctx, found)
-        passed = gate.admit(ctx, out.candidates)
-        if len(passed) == len(out.candidates):
-            return out
-        refused = [c for c in out.candidates if all(c is not k for k in passed)]
+        if first:
+            passed, refused = gate.first(ctx, out.candidates)
+            if not refused:
+                return replace(out, candidates=passed)
+        else:
+            passed = gate.admit(ctx, out.candidates)
+            if len(passed) == len(out.candidates):
+                return out
+            refused = [c for c in out.candidates if all(c is not k for k in passed)]
         bad = sum(len(gate.failing(ctx, c.path)) for c in refused)
         what = "the reference passed the sampled checks" if stage is stages.kept else out.note
         note = f"{what}; the gate refused {len(refused)} {stage.name} path(s) ({bad} motion(s) not certified)"
@@ -250,8 +259,22 @@ def recover(
         reason = f"{reason}; {out.note}"
     shorten_s = 0.0
     if path is not None:
-        out = run(stages.shorten, (Candidate(method, path, cs.path_length(path), deviation, rank),))
-        shorten_s = out.time_s  # a shortened path the gate refuses leaves the unshortened one
+        chosen = (Candidate(method, path, cs.path_length(path), deviation, rank),)
+        # the shortening's passes sample even after a refusal (the gate certifies what
+        # they return: one pass of certification instead of one per trial motion); only
+        # a shortened path the gate refuses is shortened again with every motion certified
+        refused = len(gate.rejected)
+        after = ctx.checker
+        ctx.checker = checker
+        out = run(stages.shorten, chosen, first=True)
+        shorten_s = out.time_s
+        if not out.candidates and len(gate.rejected) > refused and gate.certifies:
+            ctx.checker = checker.certifying()
+            out = run(stages.shorten, chosen, first=True)
+            shorten_s += out.time_s
+        elif ctx.checker is checker:
+            ctx.checker = after
+        # a shortened path the gate refuses twice leaves the unshortened one
         if out.candidates:
             path, deviation = out.candidates[0].path, out.candidates[0].deviation
         if out.note:

@@ -44,6 +44,10 @@ FULL_METHODS = ("ranked", "repaired")
 _WORK = 20
 """The pass stops once it has checked this many times the chosen path's states at the
 checker's resolution."""
+_FULL_WORK = 50
+"""The same for a ``ranked`` or ``repaired`` roadmap path: the budget of the active
+path's shortening at rank time (:data:`~mpv_planner.planning.path_shortening._TOP_WORK`),
+since it gets the same chain of passes."""
 
 
 class ShortenStage:
@@ -67,36 +71,38 @@ class ShortenStage:
         t0 = time.perf_counter()
         win, checker, cs = found[0], ctx.checker, ctx.cspace
         path = np.asarray(win.path, dtype=float)
-        stop = work_stop(checker, path, _WORK, ctx.expired)
         full = win.name in FULL_METHODS
+        stop = work_stop(checker, path, _FULL_WORK if full else _WORK, ctx.expired)
         rng = np.random.default_rng(ctx.seed)
 
         def versions() -> Iterator[np.ndarray]:
             # most shortened first: a furthest-vertex shortcut that cuts a corner away
             # from the reference falls back to the path with only its slow joints straightened
-            cut = shorten_path(path, checker, rng, stop=stop, full=full)[-1]
             if full:
-                yield cut
+                yield shorten_path(path, checker, rng, stop=stop, full=True)[-1]
                 return
+            cut = shorten_path(path, checker, rng, stop=stop, full=False)[-1]
             yield straighten_joints(cut, checker, stop=stop)
             yield cut
-            yield straighten_joints(path, checker, stop=stop)
+            if not offered:  # a pass of its own: only when neither version above serves
+                yield straighten_joints(path, checker, stop=stop)
 
         before = win.deviation
         if not math.isfinite(before):
             before = path_deviation(cs, path, ctx.ref.rest, checker.resolution)
-        short, after, farther = path, before, False
-        for v in versions():  # the most shortened version within r of the chosen deviation
-            if len(v) == len(path) and np.array_equal(v, path):
+        offered: list[Candidate] = []
+        farther = False
+        for v in versions():  # the shortened versions within r of the chosen deviation
+            if any(len(v) == len(u) and np.array_equal(v, u) for u in (path, *(c.path for c in offered))):
                 continue
             d = path_deviation(cs, v, ctx.ref.rest, checker.resolution)
             if d <= before + checker.resolution:
-                short, after = v, d
-                break
-            farther = True
-        if short is path:
+                offered.append(Candidate(win.name, v, cs.path_length(v), d, win.rank))
+            else:
+                farther = True
+        if not offered:
             note = "shortening left out: it moved the path farther from the reference than r" if farther else ""
             return StageOutcome(note=note, time_s=time.perf_counter() - t0)
-        out = Candidate(win.name, short, cs.path_length(short), after, win.rank)
+        short = offered[0].path
         note = f"shortened from {len(path)} to {len(short)} vertices"
-        return StageOutcome((out,), note, 1, time.perf_counter() - t0)
+        return StageOutcome(tuple(offered), note, 1, time.perf_counter() - t0)
