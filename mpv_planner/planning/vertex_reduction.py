@@ -215,5 +215,7 @@ def shorten_detour(
     cs = checker.cspace
     bound = DeviationBound.of(cs, X, stretch, reference, checker.resolution)
     S = np.asarray(stretch, dtype=float)
-    vert = (cs.distance(S[None], X[:, None]) < 1e-9).any(axis=1)  # the reference's own vertices
+    vert: np.ndarray = np.any(
+        np.asarray(cs.distance(S[None], X[:, None])) < 1e-9, axis=1
+    )  # the reference's own vertices
     return reduce_vertices(X, checker, bound=bound, pinned=vert, stop=stop)

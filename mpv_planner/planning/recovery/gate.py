@@ -88,7 +88,7 @@ class Gate:
         it, counted and marked as :meth:`admit` does; the ones after it are not certified."""
         if not self.certifies:
             return tuple(candidates[:1]), []
-        refused = []
+        refused: list[Candidate] = []
         for c in candidates:
             bad = self.failing(ctx, c.path)
             if not bad.size:
