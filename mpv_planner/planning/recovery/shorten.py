@@ -79,6 +79,8 @@ class ShortenStage:
             # most shortened first: a furthest-vertex shortcut that cuts a corner away
             # from the reference falls back to the path with only its slow joints straightened
             if full:
+                # the whole chain's last version only: its earlier ones are much longer, and
+                # when the gate refuses it the chain with certified motions does better
                 yield shorten_path(path, checker, rng, stop=stop, full=True)[-1]
                 return
             cut = shorten_path(path, checker, rng, stop=stop, full=False)[-1]
