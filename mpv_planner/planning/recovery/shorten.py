@@ -45,9 +45,12 @@ _WORK = 20
 """The pass stops once it has checked this many times the chosen path's states at the
 checker's resolution."""
 _FULL_WORK = 50
-"""The same for a ``ranked`` or ``repaired`` roadmap path: the budget of the active
-path's shortening at rank time (:data:`~mpv_planner.planning.path_shortening._TOP_WORK`),
-since it gets the same chain of passes."""
+"""The same for a ``ranked`` or ``repaired`` roadmap path checked by sampling (half the
+budget of the active path's shortening at rank time,
+:data:`~mpv_planner.planning.path_shortening._TOP_WORK`: it gets the same chain of
+passes). Certified passes keep ``_WORK``: a certified motion counts a few states, a
+sampled one about twice its length over r, so the same count buys them several times
+the trial motions."""
 
 
 class ShortenStage:
@@ -72,7 +75,7 @@ class ShortenStage:
         win, checker, cs = found[0], ctx.checker, ctx.cspace
         path = np.asarray(win.path, dtype=float)
         full = win.name in FULL_METHODS
-        stop = work_stop(checker, path, _FULL_WORK if full else _WORK, ctx.expired)
+        stop = work_stop(checker, path, _FULL_WORK if full and not checker.motion.certified else _WORK, ctx.expired)
         rng = np.random.default_rng(ctx.seed)
 
         def versions() -> Iterator[np.ndarray]:
