@@ -106,8 +106,30 @@ def test_the_gate_refuses_what_the_checker_cannot_certify_and_the_recovery_moves
     p, ref = _ranked("pr2_thin_rod", "certified")
     r = p.recover(census=False)
     assert "the gate refused 1 kept path(s) (1 motion(s) not certified)" in r.reason, r.reason
-    assert "the next methods certify every motion" in r.reason
     assert r.violated_stretches == 1 and r.violated_states == 0
+    assert r.success and r.proof == "certified" and p.checker.certify(r.path[:-1], r.path[1:]).all()
+
+
+def test_a_stage_whose_every_path_the_gate_refuses_runs_again_with_every_motion_certified():
+    from unittest import mock
+
+    from mpv_planner.planning.recovery.local import LocalStage
+
+    p, ref = _ranked("pr2_thin_rod", "certified")
+    runs: list[bool] = []
+    real = LocalStage.run
+
+    def run(self, ctx, found=()):
+        runs.append(ctx.checker.motion.certified)
+        return real(self, ctx, found)
+
+    with mock.patch.object(LocalStage, "run", run):
+        r = p.recover(census=False)
+    # the kept reference through the rod is refused; the local repair's sampled detours
+    # are refused too, and the local repair runs again with certified motions
+    assert runs == [False, True], r.reason
+    assert "again with every motion certified" in r.reason
+    assert r.success and r.proof == "certified" and p.checker.certify(r.path[:-1], r.path[1:]).all()
 
 
 @pytest.mark.slow

@@ -9,8 +9,9 @@ of every path a stage offers (``kept``, ``local``, ``ranked``, ``repaired``,
 (:meth:`~mpv_planner.collision.checker.CollisionChecker.certify`) before the path
 counts as a candidate; a path with a motion that is not certified is dropped as if it
 were invalid, and the motions that failed are marked ``INVALID`` where they are
-roadmap edges, so the stages after it, and a second round with every motion certified
-(:func:`~mpv_planner.planning.recovery.recover.recover`), do not offer them again.
+roadmap edges, so that the stages after it do not offer them again. A stage all of
+whose paths it refuses runs again with every motion certified
+(:func:`~mpv_planner.planning.recovery.recover.recover`); the stages after it sample.
 With ``motion_check="certified"`` every motion was certified when it was validated:
 the gate adds no second pass.
 """

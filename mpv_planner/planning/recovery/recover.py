@@ -52,10 +52,9 @@ The gate (:mod:`~mpv_planner.planning.recovery.gate`; the checker's ``gate``, by
 shortening's and shortcut pass's included, passes through one place before it counts, where every motion
 of it is certified free at every configuration on it. A path that fails is dropped as
 invalid (the kept reference's failing motions become invalid stretches, to be repaired
-locally), and the stages after it validate with every motion certified, except the
-shortening, whose passes sample and whose path the gate certifies: a shortened path
-that fails is shortened again with every motion certified, and one that fails again
-leaves the unshortened one. The result's ``proof`` says which check
+locally); a stage all of whose paths fail runs again with every motion certified, and
+the stages after it sample again (the gate certifies theirs). A shortened path that
+fails twice leaves the unshortened one. The result's ``proof`` says which check
 proved the path.
 """
 
@@ -214,10 +213,15 @@ def recover(
         if stage is stages.kept and ctx.violation is not None:
             # the reference's motions that failed are its invalid stretches now
             ctx.violation = ctx.violation.refuse(gate.failing(ctx, ctx.ref.states))
-        if ctx.checker.gate == "certified":
-            # sampling missed what certification found: the stages after this one certify every motion
-            ctx.checker = ctx.checker.certifying()
-            note += "; the next methods certify every motion"
+        if not passed and stage is not stages.kept and ctx.checker.gate == "certified":
+            # sampling missed what certification found: this stage again with every
+            # motion certified (the later stages sample, and the gate certifies theirs)
+            sampled, ctx.checker = ctx.checker, ctx.checker.certifying()
+            again = stage.run(ctx, found)
+            ctx.checker = sampled
+            passed = gate.first(ctx, again.candidates)[0] if first else gate.admit(ctx, again.candidates)
+            note += f"; again with every motion certified: {again.note}" if again.note else ""
+            return replace(out, candidates=passed, note=note, time_s=out.time_s + again.time_s)
         return replace(out, candidates=passed, note=note)
 
     kept = run(stages.kept, ())
@@ -260,20 +264,8 @@ def recover(
     shorten_s = 0.0
     if path is not None:
         chosen = (Candidate(method, path, cs.path_length(path), deviation, rank),)
-        # the shortening's passes sample even after a refusal (the gate certifies what
-        # they return: one pass of certification instead of one per trial motion); only
-        # a shortened path the gate refuses is shortened again with every motion certified
-        refused = len(gate.rejected)
-        after = ctx.checker
-        ctx.checker = checker
-        out = run(stages.shorten, chosen, first=True)
+        out = run(stages.shorten, chosen, first=True)  # a refused shortening runs again certified
         shorten_s = out.time_s
-        if not out.candidates and len(gate.rejected) > refused and gate.certifies:
-            ctx.checker = checker.certifying()
-            out = run(stages.shorten, chosen, first=True)
-            shorten_s += out.time_s
-        elif ctx.checker is checker:
-            ctx.checker = after
         # a shortened path the gate refuses twice leaves the unshortened one
         if out.candidates:
             path, deviation = out.candidates[0].path, out.candidates[0].deviation
