@@ -216,3 +216,34 @@ def test_quality_table_reports_every_planner_on_a_tiny_run(tmp_path):
     assert 0.0 < mpv["toppra_ratio"] <= 1.15
     text = (tmp_path / "quality.md").read_text()
     assert "duration [s]" in text and "cluttered" in text and d["stamp"]["command"] in text
+
+
+def test_straight_motions_between_consecutive_samples_are_valid_where_an_arc_passes_a_pillar_closely():
+    """The samples of an arc are spaced for a spline's error; straight motions between
+    them (what a linear controller executes) leave the arc by their sagitta. On this
+    path of the cluttered scenario one such chord cut pillar_g by 0.2 mrad; its corner is
+    tightened until every chord between samples is valid and certified."""
+    from mpv_planner.collision.checker import CollisionChecker
+    from mpv_planner.model.scenario import load_scenario
+    from mpv_planner.planning.trajectory_planning import timed_path
+
+    sc = load_scenario("cluttered")
+    setup = sc.setup()
+    chk = CollisionChecker(setup.robot, setup.world, setup.cspace.copy(), sc.settings.collision)
+    P = np.array(
+        [
+            [0.0, 0.0, 0.0],
+            [-0.35337491, 1.15086106, 0.0],
+            [-0.26218823, 1.24041556, 0.0],
+            [1.3995668, 1.24882702, 0.0],
+            [2.18691728, 1.01708268, 0.0],
+            [2.33048731, 0.83396308, 0.0],
+            [2.9, 0.0, 0.0],
+        ]
+    )
+    assert chk.path_valid(P) and chk.certify(P[:-1], P[1:]).all()
+    tr = timed_path(chk, chk.cspace.project(P), sc.trajectory, chk.cspace)
+    T = chk.cspace.lift(np.asarray(tr.positions))
+    assert chk.motions_valid(T[:-1], T[1:]).all()
+    assert chk.midpoints_valid(T[:-1], T[1:]).all()
+    assert chk.certify(T[:-1], T[1:]).all()

@@ -12,7 +12,12 @@ checked too unless the caller says they already are. Under the checker's certifi
 (:attr:`~mpv_planner.model.settings.CheckerSettings.gate`) every arc is also certified:
 densified into chords at most ``r`` long and within the interpolation tolerance (1e-4
 rad) of the arc, each chord proven free at every configuration on it; the splice
-segments and a caller's unchecked segments are certified too.
+segments and a caller's unchecked segments are certified too. Once timed, the straight
+motions between consecutive samples that meet an arc and leave it by more than half
+the interpolation tolerance (the samples are spaced for a spline's error, and a chord
+between two of them can be milliradians off the arc) are checked the same way: what a
+controller that joins the samples linearly executes; a corner with a failing one is
+tightened and the path timed again.
 
 :func:`splice_path` prepares a path for a start at non-zero velocity (the robot's
 measured velocity when a new trajectory replaces the one it is executing): the motion
@@ -35,7 +40,7 @@ import numpy as np
 
 from mpv_planner.errors import TrajectoryError
 from mpv_planner.model.trajectory_settings import DEFAULT_MAX_DEVIATION, TrajectorySettings
-from mpv_planner.planning.blends import BlendedPath, arc_states, blend_corners, distinct_waypoints
+from mpv_planner.planning.blends import ARC, BlendedPath, arc_states, blend_corners, distinct_waypoints
 from mpv_planner.planning.trajectory import (
     DUPLICATE_TOLERANCE,
     TimingLimits,
@@ -196,13 +201,65 @@ def validated_geometry(
     m = len(vertices)
     dev = np.full(max(0, m - 2), float(max_deviation))
     tries = np.zeros(dev.size, dtype=np.int64)
+    return _tightened(vertices, checker, cspace, dev, tries, max_tightenings)
+
+
+def _tightened(
+    vertices: np.ndarray, checker, cspace, dev: np.ndarray, tries: np.ndarray, max_tightenings: int
+) -> BlendedPath:
+    """:func:`validated_geometry` from the corner deviations ``dev`` and tightening counts
+    ``tries`` (both updated in place)."""
     while True:
         geometry = blend_corners(vertices, dev)
         bad = _failing_blends(geometry, checker, cspace)
         if bad.size == 0:
             return geometry
-        tries[bad] += 1
-        dev[bad] = np.where(tries[bad] > max_tightenings, 0.0, 0.5 * geometry.deviations[bad])
+        _tighten(geometry, bad, dev, tries, max_tightenings)
+
+
+def _tighten(geometry: BlendedPath, bad: np.ndarray, dev: np.ndarray, tries: np.ndarray, max_tightenings: int) -> None:
+    """Halve the deviation of the corners ``bad`` (from what they had), or make them sharp
+    once they have been tightened ``max_tightenings`` times."""
+    tries[bad] += 1
+    dev[bad] = np.where(tries[bad] > max_tightenings, 0.0, 0.5 * geometry.deviations[bad])
+
+
+def _failing_chords(traj: Trajectory, checker, cspace, tolerance: float) -> np.ndarray:
+    """Interior corners with a straight motion between two consecutive samples of
+    ``traj`` on their arc that is not valid at r and the midpoints (and certified under a
+    certified gate): what a controller that interpolates the samples linearly executes.
+
+    A chord between two samples on one line piece lies on a segment of the path (checked
+    already). The samples of an arc are spaced for a cubic or quintic interpolation
+    within ``tolerance`` of it, so a chord between two of them can leave the arc by more
+    (its sagitta, up to a few milliradians): a chord that meets an arc and is farther than
+    ``tolerance / 2`` from it at the middle of its time is checked itself (one batch of
+    them all); the others stay within the tolerance the arc's own check allows for.
+    """
+    g, prof = traj.geometry, traj.profile
+    if g is None or prof is None or len(traj.times) < 2 or not np.any(g.arc_of_corner >= 0):
+        return np.zeros(0, dtype=np.int64)
+    interval = np.clip(np.searchsorted(prof.t0, traj.times, side="right") - 1, 0, prof.t0.size - 1)
+    piece = prof.piece[interval]
+    is_arc = np.r_[0, np.cumsum(g.kind == ARC)]  # arcs among pieces < k: is_arc[k]
+    first, last = piece[:-1], piece[1:]
+    meets = is_arc[last + 1] - is_arc[first] > 0  # an arc among the pieces first..last
+    P = traj.positions
+    mid = traj.states_at(0.5 * (traj.times[:-1] + traj.times[1:]))[0]
+    sagitta = np.linalg.norm(mid - 0.5 * (P[:-1] + P[1:]), axis=1)
+    chords = np.flatnonzero(meets & (sagitta > 0.5 * tolerance))
+    if chords.size == 0:
+        return np.zeros(0, dtype=np.int64)
+    ok = _segments_valid(checker, cspace, P[chords], P[chords + 1])
+    corner_of = np.full(g.kind.size, -1, dtype=np.int64)
+    corners = np.flatnonzero(g.arc_of_corner >= 0)
+    corner_of[g.arc_of_corner[corners]] = corners
+    bad: set[int] = set()
+    for c in chords[~ok].tolist():
+        for k in range(int(first[c]), int(last[c]) + 1):
+            if corner_of[k] >= 0:
+                bad.add(int(corner_of[k]))
+    return np.array(sorted(bad), dtype=np.int64)
 
 
 def plan_trajectory(
@@ -278,8 +335,16 @@ def plan_trajectory(
                     "collides or leaves the joint bounds"
                 )
         q = distinct_waypoints(spliced, DUPLICATE_TOLERANCE)
-    geometry = validated_geometry(q, checker, cs, dev, max_tightenings)
-    return time_blended(geometry, limits, samples_per_segment, start_velocity=v0, tolerance=tolerance)
+    deviation = np.full(max(0, len(q) - 2), dev)
+    tries = np.zeros(deviation.size, dtype=np.int64)
+    while True:
+        geometry = _tightened(q, checker, cs, deviation, tries, max_tightenings)
+        traj = time_blended(geometry, limits, samples_per_segment, start_velocity=v0, tolerance=tolerance)
+        bad = _failing_chords(traj, checker, cs, tolerance)
+        if bad.size == 0:
+            return traj
+        # the samples a controller may join by straight motions cut into an obstacle
+        _tighten(geometry, bad, deviation, tries, max_tightenings)
 
 
 def urdf_timing_limits(robot, joint_names: Sequence[str], settings: TrajectorySettings) -> TimingLimits:
