@@ -96,6 +96,7 @@ def test_packed_checks_of_a_mesh_robot_decide_undecided_states_with_fcl_as_numpy
     assert calls, "no state went to FCL: the test does not reach the resumed rounds"
 
 
+@pytest.mark.filterwarnings("ignore:invalid value encountered in cast:RuntimeWarning")
 def test_a_non_finite_state_is_refused_naming_it_through_the_packed_entries():
     chk = _checker("cluttered")
     A, B = _motions(chk, 1, 3, 0.2)
