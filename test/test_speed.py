@@ -38,6 +38,8 @@ def test_speed_benchmark_quick(tmp_path, capsys):
         "states_per_s",
         "validate_fine_s",
         "validate_fine_ratio",
+        "certify_s",
+        "certify_ratio",
     ):
         assert math.isfinite(s[k]) and s[k] > 0, k
     assert d["targets"] == SPEED_TARGETS
@@ -85,6 +87,9 @@ def test_speed_markdown_gives_median_and_worst_seed_of_every_ratio_and_the_callb
         "validate_ratio_max": 3.5,
         "validate_fine_ratio": 1.25,
         "validate_fine_ratio_max": 1.5,
+        "certify_s": 0.004,
+        "certify_ratio": 2.0,
+        "certify_ratio_max": 4.0,
         "states_per_s": 1e5,
         "replan_solved": 3,
         "replan_tries": 3,
@@ -102,5 +107,6 @@ def test_speed_markdown_gives_median_and_worst_seed_of_every_ratio_and_the_callb
     assert "50.0× median ok, 8.0× worst seed MISS" in line
     assert "2.5× median ok, 3.5× worst seed MISS" in line
     assert "1.2× median ok, 1.5× worst seed ok" in line
+    assert "2.0× median ok, 4.0× worst seed MISS" in line
     assert "Re-plan / recovery †" in md
     assert "checks states one at a time through Python callbacks" in md and "recovery batches compiled" in md

@@ -76,17 +76,20 @@ def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, 
         return p.recover(census=False)
 
     res = recover_fresh()  # warm-up (imports, caches)
-    t_rec, t_val, t_fine, plans = [], [], [], []
+    t_rec, t_val, t_fine, t_cert, plans = [], [], [], [], []
     for k in range(repeats):
         t, res = _median_time(recover_fresh, 1)
         t_rec.append(t)
         if res.success:
             t_val.append(_median_time(lambda: p.checker.path_valid(res.path), 1)[0])
             t_fine.append(_median_time(lambda: _valid_at_half_resolution(p.checker, res.path), 1)[0])
+            if len(res.path) > 1:
+                t_cert.append(_median_time(lambda: p.checker.certify(res.path[:-1], res.path[1:]), 1)[0])
         plans.append(rrt.replan(p.checker, run.setup.start, run.setup.goal, time_limit=limit, seed=1000 * seed + k))
     rec = float(statistics.median(t_rec))
     val = float(statistics.median(t_val)) if t_val else math.nan
     fine = float(statistics.median(t_fine)) if t_fine else math.nan
+    cert = float(statistics.median(t_cert)) if t_cert else math.nan
     # a DNF counts as the limit: the ratio is then a lower bound of the true one
     replan = float(statistics.median(r.time_s if r.success else limit for r in plans))
     return {
@@ -98,6 +101,8 @@ def _speed_seed(sc, seed: int, samples: int | None, repeats: int, limit: float, 
         "validate_ratio": rec / val if val > 0 else math.nan,
         "validate_fine_s": fine,
         "validate_fine_ratio": rec / fine if fine > 0 else math.nan,
+        "certify_s": cert,
+        "certify_ratio": rec / cert if cert > 0 else math.nan,
         "replan_solved": sum(bool(r.success) for r in plans),
         "replan_tries": len(plans),
         "method": res.method,
@@ -115,6 +120,7 @@ def _speed_summary(name: str, per: list[dict[str, Any]], errors: list[str], repe
     rr = finite(d["replan_ratio"] for d in per)
     vr = finite(d["validate_ratio"] for d in per)
     fr = finite(d["validate_fine_ratio"] for d in per)
+    cr = finite(d.get("certify_ratio", math.nan) for d in per)
     return {
         "scenario": name,
         "seeds": [d["seed"] for d in per],
@@ -129,6 +135,9 @@ def _speed_summary(name: str, per: list[dict[str, Any]], errors: list[str], repe
         "validate_fine_s": med("validate_fine_s"),
         "validate_fine_ratio": float(statistics.median(fr)) if fr else math.nan,
         "validate_fine_ratio_max": float(max(fr)) if fr else math.nan,
+        "certify_s": med("certify_s") if all("certify_s" in d for d in per) else math.nan,
+        "certify_ratio": float(statistics.median(cr)) if cr else math.nan,
+        "certify_ratio_max": float(max(cr)) if cr else math.nan,
         "states_per_s": med("states_per_s"),
         "recovery_checks": med("recovery_checks"),
         "replan_solved": sum(d["replan_solved"] for d in per),
@@ -243,6 +252,8 @@ def speed_markdown(d: dict[str, Any]) -> str:
                 ratio(vr, s["validate_ratio_max"], low),
                 ms(s.get("validate_fine_s", math.nan)),
                 ratio(fr, s.get("validate_fine_ratio_max", math.nan), low),
+                ms(s.get("certify_s", math.nan)),
+                ratio(s.get("certify_ratio", math.nan), s.get("certify_ratio_max", math.nan), low),
                 f"{s['states_per_s']:,.0f}" if math.isfinite(s["states_per_s"]) else "-",
                 f"{s['replan_solved']}/{s['replan_tries']}",
                 ", ".join(s["methods"]) or "-",
@@ -258,7 +269,9 @@ def speed_markdown(d: dict[str, Any]) -> str:
         f"{t['validate_ratio']:g}×. Recovery starts from unknown roadmap marks. Validation is "
         f"`checker.path_valid` of the returned path (every state at the checker's resolution r); "
         f"validation at r/2 adds the midpoints between those states, which is what recovery verifies "
-        f"before it returns a path (so that it stays valid re-checked at half the resolution). "
+        f"before it returns a path (so that it stays valid re-checked at half the resolution); "
+        f"certification proves every motion of the returned path free at every configuration on it "
+        f"(`checker.certify`, what the certified gate checks). "
         f"Measured in one process on a shared machine.\n"
     )
     table = md_table(
@@ -271,6 +284,8 @@ def speed_markdown(d: dict[str, Any]) -> str:
             "Recovery / validation",
             "Validate at r/2 [ms]",
             "Recovery / validation at r/2",
+            "Certify path [ms]",
+            "Recovery / certification",
             "Checker [states/s]",
             "RRTConnect solved",
             "Recovery method",
