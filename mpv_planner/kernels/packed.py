@@ -225,6 +225,20 @@ def _ctf_rank(c, rank, seen):
 
 
 @njit(**_OPTS)
+def _in_round(ok, off, prio, first, lo, hi):
+    """How many states of the motions still ``ok`` have a position p with ``lo <= p < hi``
+    and ``p >= first`` of their motion."""
+    count = 0
+    for e in range(ok.shape[0]):
+        if ok[e]:
+            for k in range(off[e], off[e + 1]):
+                p = prio[k]
+                if p >= lo and p >= first[e] and p < hi:
+                    count += 1
+    return count
+
+
+@njit(**_OPTS)
 def motions_rounds(
     A, B, res, ends_known, ok, rounds, r0, post_hi, post_bad, one_batch, stop, cont, qref,
     fb, ib, bb, meta, order, lanes, hits, verified, decided, io,
@@ -304,21 +318,9 @@ def motions_rounds(
                 break
             hi = rounds[r]
             r += 1
-            rest = 0
-            for e in range(E):
-                if ok[e]:
-                    for k in range(off[e], off[e + 1]):
-                        if prio[k] >= lo and prio[k] >= first[e]:
-                            rest += 1
-            if rest <= one_batch and not stop:
+            if _in_round(ok, off, prio, first, lo, BIG) <= one_batch and not stop:
                 hi = BIG
-            nsel = 0
-            for e in range(E):
-                if ok[e]:
-                    for k in range(off[e], off[e + 1]):
-                        p = prio[k]
-                        if p >= lo and p >= first[e] and p < hi:
-                            nsel += 1
+            nsel = _in_round(ok, off, prio, first, lo, hi)
             low, lo = lo, hi
             if nsel == 0:
                 continue
