@@ -18,6 +18,8 @@ COMPILE_S: dict[str, float] = {
     "broad_phase": 30.0,
     "check_one": 29.0,
     "check_serial": 26.0,
+    "drop_backward": 4.0,
+    "motions_forward": 4.0,
     "motions_rounds": 24.0,
     "states_check": 21.0,
     "fk_rp": 2.0,
