@@ -28,21 +28,10 @@ if TYPE_CHECKING:
 
 __all__ = ["applies", "states_free", "rounds_status"]
 
-_RESORT = 256
-"""States checked between two re-orderings of the tests (as :mod:`.validity` orders them)."""
-
 
 def applies(v: StateValidity) -> bool:
     """Whether the packed entries serve ``v``: a robot with primitives, no padding, one thread."""
     return bool(v.robot.primitives) and v.settings.padding <= 0.0 and v._threads() <= 1
-
-
-def _learned(v: StateValidity, checked: int) -> None:
-    """Re-order the tests every ``_RESORT`` states checked (the hits are counted in the kernel)."""
-    v._unsorted += checked
-    if v._unsorted >= _RESORT:
-        v._unsorted = 0
-        v._order[:] = np.argsort(-v._hits, kind="stable")
 
 
 def _rows(v: StateValidity, X: np.ndarray) -> np.ndarray | None:
@@ -78,7 +67,7 @@ def states_free(
         return None  # a value that is not finite: the numpy version raises, naming it
     v.stats.states += len(status)
     v.stats.exact += exact
-    _learned(v, checked)
+    v._checked(checked)  # the kernel counted their collisions into v._hits
     free = status == kernels.FREE
     todo = np.flatnonzero(status == kernels.UNDECIDED)
     if todo.size:
@@ -134,7 +123,7 @@ def rounds_status(
             return None  # a value that is not finite: the numpy version raises, naming it
         v.stats.states += int(io[4])
         v.stats.exact += int(io[5])
-        _learned(v, int(io[6]))
+        v._checked(int(io[6]))
         if io[0] != kp.NEED_FCL:
             return ok, decided
         hit = v._with_fcl(und_q, tables)

@@ -272,7 +272,12 @@ class StateValidity:
         hit = hit_by[hit_by >= 0]
         if hit.size:
             self._hits += np.bincount(hit, minlength=self._hits.size)
-        self._unsorted += hit_by.size
+        self._checked(hit_by.size)
+
+    def _checked(self, states: int) -> None:
+        """Count ``states`` more states checked (their collisions already counted in
+        ``_hits``) and re-order the tests once ``_RESORT`` have been since the last time."""
+        self._unsorted += states
         if self._unsorted >= _RESORT:
             self._unsorted = 0
             self._order[:] = np.argsort(-self._hits, kind="stable")
@@ -437,9 +442,7 @@ class StateValidity:
         h = int(hit[0])
         if h >= 0:
             self._hits[h] += 1
-        self._unsorted += 1
-        if self._unsorted >= _RESORT:
-            self._learn_order(hit[:0])
+        self._checked(1)
         verdict = int(status[0])
         if verdict == kernels.UNDECIDED:
             return not bool(self._with_fcl(Q_robot, self._tables())[0])

@@ -142,8 +142,7 @@ def states_check(mode, A, B, res, cont, qref, fb, ib, bb, meta, order, lanes, hi
     """The verdicts of a batch of states, in one call.
 
     Args:
-        mode: 0: the states are the rows of ``A`` (``diff``, ``steps``, ``half`` unused);
-            2: the midpoint states of the motions ``A[e] -> B[e]``
+        mode: 0: the states are the rows of ``A``; 2: the midpoint states of the motions ``A[e] -> B[e]``
             (:meth:`~mpv_planner.collision.motion.MotionValidator.midpoints_valid`): at
             ``(k + 1/2) / s`` for k < s, s the motion's steps at the resolution ``res``,
             and the interior states of its grid at ``res / 2`` when that has not 2 s steps.
@@ -160,7 +159,8 @@ def states_check(mode, A, B, res, cont, qref, fb, ib, bb, meta, order, lanes, hi
         ``(status, Qr, owner, exact, checked)``: (S,) int8 verdicts (``FREE``,
         ``COLLIDING``, ``UNDECIDED``, :data:`OUT`), (S, dof) robot configurations, (S,)
         the motion of each state (mode 0: the row), the exact tests and the states
-        checked for collision; S = -1 rows (status of length 0) when a value is not finite.
+        checked for collision; an empty ``status`` and ``owner == [-1]`` when a value is
+        not finite.
     """
     model, scene = unpack(fb, ib, bb, meta)
     E, n = A.shape
@@ -172,21 +172,20 @@ def states_check(mode, A, B, res, cont, qref, fb, ib, bb, meta, order, lanes, hi
         owner = np.arange(E)
     else:
         diff, steps, half = _motions(A, B, cont, res)
-        S = 0
+        # per motion its midpoints, and the half-resolution grid's interior states when
+        # they are not the midpoints
+        count = np.empty(E, dtype=np.int64)
         for e in range(E):
-            extra = 0 if half[e] == 2 * steps[e] else half[e] - 1
-            S += steps[e] + extra
-        Q = np.empty((S, n))
-        owner = np.empty(S, dtype=np.int64)
+            count[e] = steps[e] + (0 if half[e] == 2 * steps[e] else half[e] - 1)
+        Q = np.empty((count.sum(), n))
+        owner = np.empty(Q.shape[0], dtype=np.int64)
         s = 0
         for e in range(E):
-            extra = 0 if half[e] == 2 * steps[e] else half[e] - 1
-            h = max(half[e], 1)
-            for k in range(steps[e] + extra):
+            for k in range(count[e]):
                 if k < steps[e]:
                     t = (k + 0.5) / steps[e]
                 else:
-                    t = (k - steps[e] + 1) / h
+                    t = (k - steps[e] + 1) / half[e]
                 for i in range(n):
                     Q[s, i] = A[e, i] + t * diff[e, i]
                 _wrap_cols(Q[s], cont)
