@@ -46,6 +46,20 @@ class ParamSpec:
     constraints: str = ""
 
 
+def _trajectory_spec(field: str, what: str, default: float, upper: float, constraints: str) -> ParamSpec:
+    """The ``trajectory.<field>`` parameter: a double up to ``upper``, or
+    :data:`SCENARIO_VALUE` (its default) for the scenario's setting (``default`` when the
+    scenario sets none)."""
+    return ParamSpec(
+        f"trajectory.{field}",
+        Parameter.Type.DOUBLE,
+        SCENARIO_VALUE,
+        f"{what}; -1: the scenario's (trajectory.{field}, default {default:g})",
+        float_range=(SCENARIO_VALUE, upper),
+        constraints=constraints,
+    )
+
+
 PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec(
         "robot_description",
@@ -198,32 +212,26 @@ PARAMETERS: tuple[ParamSpec, ...] = (
         "Applies at once (and re-plans when a trajectory is active)",
         float_range=(0.0, 3600.0),
     ),
-    ParamSpec(
-        "trajectory.velocity_scaling",
-        Parameter.Type.DOUBLE,
-        SCENARIO_VALUE,
-        "factor in (0, 1] applied to the URDF velocity limits of the trajectory; -1: the scenario's "
-        f"(trajectory.velocity_scaling, default {DEFAULT_VELOCITY_SCALING:g})",
-        float_range=(SCENARIO_VALUE, 1.0),
-        constraints="0 < value <= 1, or -1",
+    _trajectory_spec(
+        "velocity_scaling",
+        "factor in (0, 1] applied to the URDF velocity limits of the trajectory",
+        DEFAULT_VELOCITY_SCALING,
+        1.0,
+        "0 < value <= 1, or -1",
     ),
-    ParamSpec(
-        "trajectory.acceleration_limit",
-        Parameter.Type.DOUBLE,
-        SCENARIO_VALUE,
-        "acceleration limit of every joint for the trajectory [rad/s^2 or m/s^2]; -1: the scenario's "
-        f"(trajectory.acceleration_limit, default {DEFAULT_ACCELERATION_LIMIT:g})",
-        float_range=(SCENARIO_VALUE, 1000.0),
-        constraints="value > 0, or -1",
+    _trajectory_spec(
+        "acceleration_limit",
+        "acceleration limit of every joint for the trajectory [rad/s^2 or m/s^2]",
+        DEFAULT_ACCELERATION_LIMIT,
+        1000.0,
+        "value > 0, or -1",
     ),
-    ParamSpec(
-        "trajectory.max_deviation",
-        Parameter.Type.DOUBLE,
-        SCENARIO_VALUE,
-        "largest distance of a corner blend of the trajectory to its waypoint [rad]; 0: stop at every "
-        f"waypoint; -1: the scenario's (trajectory.max_deviation, default {DEFAULT_MAX_DEVIATION:g})",
-        float_range=(SCENARIO_VALUE, 10.0),
-        constraints="value >= 0, or -1",
+    _trajectory_spec(
+        "max_deviation",
+        "largest distance of a corner blend of the trajectory to its waypoint [rad]; 0: stop at every waypoint",
+        DEFAULT_MAX_DEVIATION,
+        10.0,
+        "value >= 0, or -1",
     ),
     ParamSpec(
         "roadmap.cache",
